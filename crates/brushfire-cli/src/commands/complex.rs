@@ -1,0 +1,32 @@
+//! `brushfire complex`.
+
+use std::process::ExitCode;
+
+use brushfire::analysis::{analyze, Which};
+use brushfire::io::write::write_atomic;
+use brushfire::pipeline::Options;
+use brushfire::Error;
+
+use crate::{exit, table, ComplexArgs};
+
+/// Compute the complexes of one input; print, and write what was asked for.
+pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
+    if let Some(out) = &args.output {
+        brushfire::io::write::Format::of(out)?;
+    }
+    let options = Options { base_complex: args.base_complex, ..Options::default() };
+    let a = analyze(&args.input, &options)?;
+    super::print_notes(&args.input, a.input.notes());
+    println!("{}", table::header());
+    println!("{}", table::row(&a.statistics));
+    if let Some(out) = &args.output {
+        let which = if args.keep_singular_walls { Which::McPlus } else { Which::Mc };
+        a.write(which, out)?;
+        eprintln!("wrote {}", out.display());
+    }
+    if let Some(json) = &args.json {
+        write_atomic(json, (a.statistics.to_json() + "\n").as_bytes())?;
+        eprintln!("wrote {}", json.display());
+    }
+    Ok(ExitCode::from(exit::OK))
+}

@@ -1,0 +1,41 @@
+//! `brushfire demo`.
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use brushfire::generate;
+use brushfire::io::write::{write_atomic, write_complex};
+use brushfire::pipeline::Options;
+use brushfire::stats::Statistics;
+use brushfire::Error;
+
+use crate::{exit, table, DemoArgs};
+
+/// Generate the built-in models, run the pipeline, write files, print the table.
+pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
+    std::fs::create_dir_all(&args.dir).map_err(|e| Error::io(&args.dir, e))?;
+    let models = [(generate::bracket(), 3), (generate::wedges(5, 2), 3), (generate::torus(12, 1), 2)];
+    println!("{}", table::header());
+    let mut written = Vec::new();
+    for (layout, n) in &models {
+        let start = Instant::now();
+        let mesh = layout.hex_mesh(*n)?;
+        let read = start.elapsed().as_secs_f64();
+        let c = brushfire::hex::run(&mesh, &Options { base_complex: true, ..Options::default() })?;
+        let s = Statistics::of(&layout.name, &mesh, &c, read, start.elapsed().as_secs_f64());
+        println!("{}", table::row(&s));
+        let base = args.dir.join(&layout.name);
+        let mc = base.with_extension("mc.vtu");
+        let bc = base.with_extension("bc.vtu");
+        let json = base.with_extension("stats.json");
+        write_complex(&mesh, &c.mc, &mc)?;
+        write_complex(&mesh, c.bc.as_ref().expect("computed"), &bc)?;
+        write_atomic(&json, (s.to_json() + "\n").as_bytes())?;
+        written.extend([mc, bc, json]);
+    }
+    println!("all complexes validated");
+    for w in written {
+        println!("wrote {}", w.display());
+    }
+    Ok(ExitCode::from(exit::OK))
+}

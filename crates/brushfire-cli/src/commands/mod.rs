@@ -1,0 +1,18 @@
+//! The subcommands.
+
+mod complex;
+mod demo;
+mod stats;
+mod validate;
+
+pub use complex::complex;
+pub use demo::demo;
+pub use stats::stats;
+pub use validate::validate;
+
+/// Print an input's notes on standard error.
+fn print_notes(input: &std::path::Path, notes: &[String]) {
+    for n in notes {
+        eprintln!("note: {}: {n}", input.display());
+    }
+}

@@ -1,0 +1,85 @@
+//! `brushfire stats`.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use brushfire::analysis::analyze;
+use brushfire::io::write::write_atomic;
+use brushfire::io::HEX_EXTENSIONS;
+use brushfire::pipeline::Options;
+use brushfire::stats::{reset_peak_rss, Statistics, CSV_COLUMNS};
+use brushfire::Error;
+
+use crate::progress::Progress;
+use crate::{exit, table, StatsArgs};
+
+/// The input files under `paths`, folders walked recursively, sorted.
+fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, Error> {
+    let mut out = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            walk(p, &mut out)?;
+        } else {
+            out.push(p.clone());
+        }
+    }
+    Ok(out)
+}
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), Error> {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| Error::io(dir, e))?
+        .map(|e| e.map(|e| e.path()).map_err(|e| Error::io(dir, e)))
+        .collect::<Result<_, _>>()?;
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            walk(&p, out)?;
+        } else if p.extension().and_then(|e| e.to_str()).is_some_and(|e| HEX_EXTENSIONS.contains(&e)) {
+            out.push(p);
+        }
+    }
+    Ok(())
+}
+
+/// Compute all five complexes for every input; one row each.
+pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
+    if let Some(csv) = &args.csv {
+        if csv.is_dir() {
+            return Err(Error::io(csv, std::io::Error::other("is a folder")));
+        }
+    }
+    let files = collect(&args.inputs)?;
+    let progress = Progress::new(files.len());
+    let options = Options { base_complex: true, ..Options::default() };
+    let mut rows = vec![CSV_COLUMNS.join(",")];
+    let mut lines = Vec::new();
+    let mut failed = 0;
+    for (i, file) in files.iter().enumerate() {
+        progress.step(i, &file.display().to_string());
+        reset_peak_rss();
+        match analyze(file, &options) {
+            Ok(a) => {
+                rows.push(a.statistics.csv_row());
+                lines.push(table::row(&a.statistics));
+            }
+            Err(e) => {
+                failed += 1;
+                let msg = e.to_string();
+                rows.push(Statistics::csv_error_row(&file.display().to_string(), &msg));
+                lines.push(format!("{:<44} error: {msg}", file.display()));
+            }
+        }
+    }
+    progress.finish();
+    println!("{}", table::header());
+    for l in &lines {
+        println!("{l}");
+    }
+    println!("{} inputs, {} failed", files.len(), failed);
+    if let Some(csv) = &args.csv {
+        write_atomic(csv, (rows.join("\n") + "\n").as_bytes())?;
+        eprintln!("wrote {}", csv.display());
+    }
+    Ok(ExitCode::from(if failed == 0 { exit::OK } else { exit::SOME_INPUTS_FAILED }))
+}

@@ -1,0 +1,98 @@
+//! `brushfire`: the command-line front end.
+
+mod commands;
+mod exit;
+mod progress;
+mod table;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+/// Structured block decomposition of volumes: the 3D motorcycle complex.
+#[derive(Parser)]
+#[command(name = "brushfire", version, about, long_about = None)]
+#[command(after_help = exit::EXIT_CODES_HELP)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Compute the motorcycle complex (raw, MC⁺, MC) of one input.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Complex(ComplexArgs),
+    /// Compute all five complexes for many inputs and tabulate them.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Stats(StatsArgs),
+    /// Build every complex of an input and run the validator on each.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Validate(ValidateArgs),
+    /// Run the pipeline on a built-in model and write its files.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Demo(DemoArgs),
+}
+
+/// Arguments of `brushfire complex`.
+#[derive(Args)]
+pub struct ComplexArgs {
+    /// The input: a hex mesh (.mesh, .vtk, .ovm).
+    pub input: PathBuf,
+    /// Write the MC (or the MC⁺ with --keep-singular-walls) here (.vtu, .vtk or .mesh).
+    #[arg(short, long, value_name = "OUT")]
+    pub output: Option<PathBuf>,
+    /// Write the statistics as JSON here.
+    #[arg(long, value_name = "STATS.json")]
+    pub json: Option<PathBuf>,
+    /// Also compute the base complex (BC) and its reduction (BC⁻).
+    #[arg(long)]
+    pub base_complex: bool,
+    /// Write the MC⁺ (walls at singularities kept) instead of the MC.
+    #[arg(long)]
+    pub keep_singular_walls: bool,
+}
+
+/// Arguments of `brushfire stats`.
+#[derive(Args)]
+pub struct StatsArgs {
+    /// Input files or folders (walked recursively for .mesh, .vtk, .ovm).
+    #[arg(required = true)]
+    pub inputs: Vec<PathBuf>,
+    /// Write one CSV row per input here.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+}
+
+/// Arguments of `brushfire validate`.
+#[derive(Args)]
+pub struct ValidateArgs {
+    /// The input: a hex mesh (.mesh, .vtk, .ovm).
+    pub input: PathBuf,
+}
+
+/// Arguments of `brushfire demo`.
+#[derive(Args)]
+pub struct DemoArgs {
+    /// Where to write the demo's files.
+    #[arg(default_value = "brushfire-demo")]
+    pub dir: PathBuf,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Complex(a) => commands::complex(&a),
+        Command::Stats(a) => commands::stats(&a),
+        Command::Validate(a) => commands::validate(&a),
+        Command::Demo(a) => commands::demo(&a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(exit::code(&e))
+        }
+    }
+}

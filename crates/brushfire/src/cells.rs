@@ -1,0 +1,142 @@
+//! The contract between a cell mesh and the mesh-independent stages
+//! (discovery, reduction, validation, output).
+//!
+//! A [`CellMesh`] is a conforming mesh of cells (hexahedra or tetrahedra)
+//! with a chart per cell: exact parameters for each corner, and exact chart
+//! transitions across interior facets. Everything the complex needs from a
+//! mesh goes through this trait, so the same code serves both kinds of input.
+
+use crate::exact::Rational;
+use crate::frame::{Dir, Transition};
+use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
+
+/// The facets and cells around an edge, in cyclic order.
+///
+/// `facets[i]` is the facet before `cells[i]` and `facets[(i + 1) % n]` the
+/// one after it, turning counter-clockwise about the edge's direction from
+/// its first to its second vertex. At an interior edge there are as many
+/// facets as cells; at a boundary edge one more, and the first and last
+/// facets are boundary facets.
+#[derive(Clone, Copy, Debug)]
+pub struct EdgeFan<'a> {
+    /// Facets around the edge.
+    pub facets: &'a [FacetId],
+    /// Cells around the edge.
+    pub cells: &'a [CellId],
+}
+
+impl EdgeFan<'_> {
+    /// True for a boundary edge.
+    pub fn is_boundary(&self) -> bool {
+        self.facets.len() > self.cells.len()
+    }
+
+    /// The facet after `cells[i]`.
+    pub fn facet_after(&self, i: usize) -> FacetId {
+        self.facets[(i + 1) % self.facets.len()]
+    }
+}
+
+/// A cell mesh with a parametrization, as seen by the mesh-independent stages.
+pub trait CellMesh {
+    /// Facets per cell: 6 for hexahedra, 4 for tetrahedra.
+    const FACETS_PER_CELL: usize;
+    /// Corners per cell: 8 or 4.
+    const CORNERS_PER_CELL: usize;
+    /// A short name of the cell kind ("hex", "tet").
+    const KIND: &'static str;
+
+    /// Number of cells.
+    fn cell_count(&self) -> usize;
+    /// Number of facets.
+    fn facet_count(&self) -> usize;
+    /// Number of edges.
+    fn edge_count(&self) -> usize;
+    /// Number of vertices.
+    fn vertex_count(&self) -> usize;
+
+    /// The vertices of a cell, in its local corner order.
+    fn cell_vertices(&self, c: CellId) -> &[VertexId];
+    /// The facets of a cell, in its local facet order.
+    fn cell_facets(&self, c: CellId) -> &[FacetId];
+    /// The edges of a cell, in its local edge order.
+    fn cell_edges(&self, c: CellId) -> &[EdgeId];
+    /// The corners (local indices) of a local edge.
+    fn local_edge_corners(&self, local: usize) -> [usize; 2];
+    /// The corners (local indices) of a local facet.
+    fn local_facet_corners(&self, local: usize) -> &'static [usize];
+
+    /// The half-facet of `c` with local index `local`.
+    fn half_facet(&self, c: CellId, local: usize) -> HalfFacetId {
+        HalfFacetId::new(c.index() * Self::FACETS_PER_CELL + local)
+    }
+    /// The cell of a half-facet.
+    fn half_facet_cell(&self, h: HalfFacetId) -> CellId {
+        CellId::new(h.index() / Self::FACETS_PER_CELL)
+    }
+    /// The local facet index of a half-facet within its cell.
+    fn half_facet_local(&self, h: HalfFacetId) -> usize {
+        h.index() % Self::FACETS_PER_CELL
+    }
+    /// The facet of a half-facet.
+    fn half_facet_facet(&self, h: HalfFacetId) -> FacetId {
+        self.cell_facets(self.half_facet_cell(h))[self.half_facet_local(h)]
+    }
+    /// The one or two half-facets of a facet; the second is `None` on the boundary.
+    fn facet_half_facets(&self, f: FacetId) -> [Option<HalfFacetId>; 2];
+    /// The half-facet of `f` on the side of cell `c`.
+    fn half_facet_of(&self, f: FacetId, c: CellId) -> HalfFacetId {
+        let [a, b] = self.facet_half_facets(f);
+        match (a, b) {
+            (Some(a), _) if self.half_facet_cell(a) == c => a,
+            (_, Some(b)) if self.half_facet_cell(b) == c => b,
+            _ => panic!("cell {c} is not incident to facet {f}"),
+        }
+    }
+    /// The vertices of a facet.
+    fn facet_vertices(&self, f: FacetId) -> &[VertexId];
+    /// The edges of a facet.
+    fn facet_edges(&self, f: FacetId) -> &[EdgeId];
+    /// The two vertices of an edge, lower id first.
+    fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2];
+    /// The fan around an edge.
+    fn edge_fan(&self, e: EdgeId) -> EdgeFan<'_>;
+    /// True for a singular edge (interior with other than 360°, boundary with
+    /// other than 180° of parametric angle around it).
+    fn is_singular(&self, e: EdgeId) -> bool;
+    /// A vertex's position in space.
+    fn position(&self, v: VertexId) -> [f64; 3];
+
+    /// The transition from the chart of `h`'s cell to the chart of the cell
+    /// on the other side of its facet. Not defined for boundary half-facets.
+    fn transition(&self, h: HalfFacetId) -> Transition;
+    /// The parameters of a cell's corner, in the cell's chart.
+    fn corner_param(&self, c: CellId, local_corner: usize) -> [Rational; 3];
+    /// The smallest box containing a cell in its own chart: `[low, high]`.
+    fn cell_box(&self, c: CellId) -> [[Rational; 3]; 2] {
+        let mut lo = self.corner_param(c, 0);
+        let mut hi = lo.clone();
+        for k in 1..Self::CORNERS_PER_CELL {
+            let p = self.corner_param(c, k);
+            for i in 0..3 {
+                if p[i] < lo[i] {
+                    lo[i] = p[i].clone();
+                }
+                if p[i] > hi[i] {
+                    hi[i] = p[i].clone();
+                }
+            }
+        }
+        [lo, hi]
+    }
+    /// The outward normal of a half-facet in its cell's chart, when the
+    /// facet is aligned with an iso-plane.
+    fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir>;
+    /// The parametric volume of a cell in its own chart.
+    fn cell_volume(&self, c: CellId) -> Rational;
+    /// The parametric area of an aligned facet.
+    fn facet_area(&self, h: HalfFacetId) -> Rational;
+    /// The parametric angle, in quarter turns, spanned by `count` consecutive
+    /// cells of `e`'s fan starting at `cells[first]`.
+    fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;
+}

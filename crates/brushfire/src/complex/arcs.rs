@@ -1,0 +1,197 @@
+//! Arcs as chains of arc edges between nodes, and nodes as the vertices where
+//! other than two arc edges meet.
+
+use super::walls::{sectors, tagged_positions};
+use super::{Arc, Node, Sector};
+use crate::cells::CellMesh;
+use crate::error::InternalError;
+use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
+use crate::walls::Walls;
+
+/// Arcs and nodes with the per-element maps into them.
+pub(super) struct ArcParts {
+    pub arcs: Vec<Arc>,
+    pub nodes: Vec<Node>,
+    pub edge_arc: Vec<Option<ArcId>>,
+    pub vertex_node: Vec<Option<NodeId>>,
+}
+
+/// Chain the arc edges into arcs.
+pub(super) fn chain<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    is_arc: &[bool],
+    facet_wall: &[Option<WallId>],
+    cell_block: &[BlockId],
+    singular_vertex: &[bool],
+) -> Result<ArcParts, InternalError> {
+    let nv = mesh.vertex_count();
+    // Arc edges per vertex (CSR).
+    let mut start = vec![0u32; nv + 1];
+    for (e, &a) in is_arc.iter().enumerate() {
+        if a {
+            for v in mesh.edge_vertices(EdgeId::new(e)) {
+                start[v.index() + 1] += 1;
+            }
+        }
+    }
+    for i in 0..nv {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut incident = vec![EdgeId(0); start[nv] as usize];
+    for (e, &a) in is_arc.iter().enumerate() {
+        if a {
+            for v in mesh.edge_vertices(EdgeId::new(e)) {
+                incident[fill[v.index()] as usize] = EdgeId::new(e);
+                fill[v.index()] += 1;
+            }
+        }
+    }
+    let mut vertex_node = vec![None; nv];
+    let mut nodes = Vec::new();
+    for v in 0..nv {
+        let vid = VertexId::new(v);
+        match start[v + 1] - start[v] {
+            0 | 2 => {}
+            1 => {
+                return Err(InternalError::new("discovery", format!("an arc ends without a node at vertex {vid}")))
+            }
+            _ => {
+                vertex_node[v] = Some(NodeId::new(nodes.len()));
+                nodes.push(Node { vertex: vid, arcs: Vec::new(), singular: singular_vertex[v] });
+            }
+        }
+    }
+
+    let mut chains = Chains {
+        mesh,
+        walls,
+        facet_wall,
+        cell_block,
+        singular_vertex,
+        start: &start,
+        incident: &incident,
+        nodes,
+        vertex_node,
+        edge_arc: vec![None; mesh.edge_count()],
+        arcs: Vec::new(),
+    };
+    for n in 0..chains.nodes.len() {
+        let v = chains.nodes[n].vertex;
+        for k in start[v.index()]..start[v.index() + 1] {
+            let e = incident[k as usize];
+            if chains.edge_arc[e.index()].is_none() {
+                chains.walk(v, e);
+            }
+        }
+    }
+    for e in 0..mesh.edge_count() {
+        if is_arc[e] && chains.edge_arc[e].is_none() {
+            let e = EdgeId::new(e);
+            chains.walk(mesh.edge_vertices(e)[0], e);
+        }
+    }
+    let Chains { arcs, nodes, edge_arc, vertex_node, .. } = chains;
+    Ok(ArcParts { arcs, nodes, edge_arc, vertex_node })
+}
+
+/// The state of chaining arc edges into arcs.
+struct Chains<'a, M> {
+    mesh: &'a M,
+    walls: &'a Walls,
+    facet_wall: &'a [Option<WallId>],
+    cell_block: &'a [BlockId],
+    singular_vertex: &'a [bool],
+    start: &'a [u32],
+    incident: &'a [EdgeId],
+    nodes: Vec<Node>,
+    vertex_node: Vec<Option<NodeId>>,
+    edge_arc: Vec<Option<ArcId>>,
+    arcs: Vec<Arc>,
+}
+
+impl<M: CellMesh> Chains<'_, M> {
+    fn around(&self, v: VertexId) -> &[EdgeId] {
+        &self.incident[self.start[v.index()] as usize..self.start[v.index() + 1] as usize]
+    }
+
+    fn node_at(&mut self, v: VertexId) -> NodeId {
+        if let Some(n) = self.vertex_node[v.index()] {
+            return n;
+        }
+        let n = NodeId::new(self.nodes.len());
+        self.nodes.push(Node { vertex: v, arcs: Vec::new(), singular: self.singular_vertex[v.index()] });
+        self.vertex_node[v.index()] = Some(n);
+        n
+    }
+
+    /// Follow arc edges from vertex `from` along `first` to the next node.
+    /// A closed chain without a node gets one at `from`.
+    fn walk(&mut self, from: VertexId, first: EdgeId) {
+        let id = ArcId::new(self.arcs.len());
+        let mut edges = vec![first];
+        self.edge_arc[first.index()] = Some(id);
+        let mut at = other_end(self.mesh, first, from);
+        while self.vertex_node[at.index()].is_none() {
+            let last = *edges.last().expect("non-empty");
+            let next = *self.around(at).iter().find(|&&e| e != last).expect("two arc edges");
+            if self.edge_arc[next.index()].is_some() {
+                break;
+            }
+            self.edge_arc[next.index()] = Some(id);
+            edges.push(next);
+            at = other_end(self.mesh, next, at);
+        }
+        let begin = self.node_at(from);
+        let end = self.vertex_node[at.index()].unwrap_or(begin);
+        self.nodes[begin.index()].arcs.push(id);
+        if end != begin || edges.len() > 1 {
+            self.nodes[end.index()].arcs.push(id);
+        }
+        let arc = describe(self.mesh, self.walls, edges, [begin, end], self.facet_wall, self.cell_block);
+        self.arcs.push(arc);
+    }
+}
+
+fn other_end<M: CellMesh>(mesh: &M, e: EdgeId, v: VertexId) -> VertexId {
+    let [a, b] = mesh.edge_vertices(e);
+    if a == v {
+        b
+    } else {
+        a
+    }
+}
+
+/// An arc's walls and sectors, read off its first edge's fan.
+fn describe<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    edges: Vec<EdgeId>,
+    nodes: [NodeId; 2],
+    facet_wall: &[Option<WallId>],
+    cell_block: &[BlockId],
+) -> Arc {
+    let e = edges[0];
+    let fan = mesh.edge_fan(e);
+    let tagged = tagged_positions(&fan, walls);
+    let walls_around = tagged
+        .iter()
+        .map(|&p| facet_wall[fan.facets[p].index()].expect("tagged facets have walls"))
+        .collect();
+    let sectors_around = sectors(&fan, &tagged)
+        .into_iter()
+        .map(|(first, count)| Sector {
+            block: cell_block[fan.cells[first].index()],
+            quarter_turns: mesh.sector_quarter_turns(e, first, count),
+        })
+        .collect();
+    Arc {
+        singular: edges.iter().any(|&e| mesh.is_singular(e)),
+        boundary: fan.is_boundary(),
+        edges,
+        nodes,
+        walls: walls_around,
+        sectors: sectors_around,
+    }
+}

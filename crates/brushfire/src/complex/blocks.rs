@@ -1,0 +1,141 @@
+//! Blocks: the components of cells between walls, each developed into one
+//! chart by composing transitions across its facets.
+
+use super::ToroidalBlock;
+use crate::cells::CellMesh;
+use crate::error::InternalError;
+use crate::exact::Rational;
+use crate::frame::{Axis, Transition};
+use crate::ids::{BlockId, CellId};
+use crate::walls::Walls;
+
+/// The blocks of a wall tagging, each with its chart.
+pub(super) struct BlockCharts {
+    pub cell_block: Vec<BlockId>,
+    pub cell_chart: Vec<Transition>,
+    /// Per block: dims and cell count.
+    pub shapes: Vec<([Rational; 3], usize)>,
+    pub tori: Vec<ToroidalBlock>,
+}
+
+/// The axis a holonomy translates or turns about.
+fn holonomy_axis(h: &Transition) -> Option<Axis> {
+    if let Some(a) = h.rotation.fixed_axis() {
+        return Some(a);
+    }
+    if h.rotation != crate::frame::Rotation::IDENTITY {
+        return None;
+    }
+    let moving: Vec<usize> = (0..3).filter(|&i| !h.shift[i].is_zero()).collect();
+    match moving[..] {
+        [i] => Some(Axis::from_index(i)),
+        _ => None,
+    }
+}
+
+/// Flood-fill the cells across untagged facets and develop each block's chart.
+pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockCharts, InternalError> {
+    let nc = mesh.cell_count();
+    let mut cell_block = vec![BlockId(u32::MAX); nc];
+    let mut cell_chart = vec![Transition::identity(); nc];
+    let mut shapes = Vec::new();
+    let mut tori = Vec::new();
+    let mut members: Vec<CellId> = Vec::new();
+    for root in 0..nc {
+        if cell_block[root].0 != u32::MAX {
+            continue;
+        }
+        let b = BlockId::new(shapes.len());
+        members.clear();
+        members.push(CellId::new(root));
+        cell_block[root] = b;
+        let mut holonomy: Option<Transition> = None;
+        let mut next = 0;
+        while next < members.len() {
+            let c = members[next];
+            next += 1;
+            for local in 0..M::FACETS_PER_CELL {
+                let f = mesh.cell_facets(c)[local];
+                if walls.is_tagged(f) {
+                    continue;
+                }
+                let h = mesh.half_facet(c, local);
+                let [h0, h1] = mesh.facet_half_facets(f);
+                let other = if h0 == Some(h) { h1 } else { h0 };
+                let Some(other) = other else { continue };
+                let d = mesh.half_facet_cell(other);
+                let via = mesh.transition(other).then(&cell_chart[c.index()]);
+                if cell_block[d.index()] == b {
+                    if holonomy.is_none() && via != cell_chart[d.index()] {
+                        holonomy = Some(cell_chart[d.index()].inverse().then(&via));
+                    }
+                } else {
+                    cell_block[d.index()] = b;
+                    cell_chart[d.index()] = via;
+                    members.push(d);
+                }
+            }
+        }
+        if let Some(h) = holonomy {
+            let axis = holonomy_axis(&h).ok_or_else(|| {
+                InternalError::new(
+                    "discovery",
+                    format!("block {b} has a holonomy {h:?} that is not a torus's"),
+                )
+            })?;
+            let charts = members.iter().map(|c| cell_chart[c.index()].clone()).collect();
+            tori.push(ToroidalBlock { block: b, cells: members.clone(), charts, axis });
+            shapes.push(([Rational::ZERO, Rational::ZERO, Rational::ZERO], members.len()));
+            continue;
+        }
+        let dims = normalize(mesh, &members, &mut cell_chart, b)?;
+        shapes.push((dims, members.len()));
+    }
+    Ok(BlockCharts { cell_block, cell_chart, shapes, tori })
+}
+
+/// Shift a block's charts so that its box starts at the origin; check that
+/// the cells fill the box exactly; return the box's extent.
+fn normalize<M: CellMesh>(
+    mesh: &M,
+    members: &[CellId],
+    cell_chart: &mut [Transition],
+    b: BlockId,
+) -> Result<[Rational; 3], InternalError> {
+    let mut lo: Option<[Rational; 3]> = None;
+    let mut hi: Option<[Rational; 3]> = None;
+    let mut volume = Rational::ZERO;
+    for &c in members {
+        let chart = &cell_chart[c.index()];
+        // The image of an axis-aligned box is the box of its two corners' images.
+        let [a, b] = mesh.cell_box(c).map(|p| chart.apply(&p));
+        let (l, h) = (lo.get_or_insert_with(|| a.clone()), hi.get_or_insert_with(|| a.clone()));
+        for p in [a, b] {
+            for i in 0..3 {
+                if p[i] < l[i] {
+                    l[i] = p[i].clone();
+                }
+                if p[i] > h[i] {
+                    h[i] = p[i].clone();
+                }
+            }
+        }
+        volume = &volume + &mesh.cell_volume(c);
+    }
+    let (lo, hi) = (lo.expect("non-empty block"), hi.expect("non-empty block"));
+    let dims: [Rational; 3] = std::array::from_fn(|i| &hi[i] - &lo[i]);
+    let box_volume = &(&dims[0] * &dims[1]) * &dims[2];
+    if box_volume != volume {
+        return Err(InternalError::new(
+            "discovery",
+            format!(
+                "block {b} is not a cuboid: its cells have volume {volume}, its bounding box {dims:?} has {box_volume}"
+            ),
+        ));
+    }
+    let shift = lo.map(|x| -x);
+    for &c in members {
+        cell_chart[c.index()] = cell_chart[c.index()].shifted(&shift);
+    }
+    Ok(dims)
+}

@@ -1,0 +1,106 @@
+//! Discovery: from burnt facets to a complex.
+
+use super::{arcs, blocks, walls, Block, Complex};
+use crate::cells::CellMesh;
+use crate::error::InternalError;
+use crate::frame::{Axis, Transition};
+use crate::ids::{BlockId, CellId, EdgeId, WallId};
+use crate::walls::Walls;
+
+/// A block with non-trivial holonomy: a solid torus, to be cut.
+#[derive(Clone, Debug)]
+pub struct ToroidalBlock {
+    /// Its id in this discovery.
+    pub block: BlockId,
+    /// Its cells, in the order they were reached.
+    pub cells: Vec<CellId>,
+    /// Per cell (same order), its chart in the block's development.
+    pub charts: Vec<Transition>,
+    /// The axis the block winds along (in the development's chart).
+    pub axis: Axis,
+}
+
+/// What discovery found.
+#[derive(Debug)]
+pub enum Discovered {
+    /// A complex of cuboid blocks.
+    Complex(Complex),
+    /// Some blocks are tori and must be cut first.
+    Tori(Vec<ToroidalBlock>),
+}
+
+/// Per vertex: true when other than 0 or 2 singular edges meet there.
+fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
+    let mut count = vec![0u32; mesh.vertex_count()];
+    for e in 0..mesh.edge_count() {
+        let e = EdgeId::new(e);
+        if mesh.is_singular(e) {
+            for v in mesh.edge_vertices(e) {
+                count[v.index()] += 1;
+            }
+        }
+    }
+    count.into_iter().map(|c| c != 0 && c != 2).collect()
+}
+
+/// Discover the complex that `walls` cut `mesh` into.
+pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, InternalError> {
+    let charts = blocks::develop(mesh, walls)?;
+    if !charts.tori.is_empty() {
+        return Ok(Discovered::Tori(charts.tori));
+    }
+    let is_arc = walls::classify_edges(mesh, walls)?;
+    let parts = walls::components(mesh, walls, &is_arc)?;
+    let singular_vertex = singular_vertices(mesh);
+    let mut wall_list = walls::assemble(
+        mesh,
+        walls,
+        &parts,
+        &charts.cell_block,
+        &charts.cell_chart,
+        &singular_vertex,
+    )?;
+    let arc_parts = arcs::chain(
+        mesh,
+        walls,
+        &is_arc,
+        &parts.facet_wall,
+        &charts.cell_block,
+        &singular_vertex,
+    )?;
+    for (a, arc) in arc_parts.arcs.iter().enumerate() {
+        for &w in &arc.walls {
+            let list = &mut wall_list[w.index()].arcs;
+            let id = crate::ids::ArcId::new(a);
+            if !list.contains(&id) {
+                list.push(id);
+            }
+        }
+    }
+    let mut block_list: Vec<Block> = charts
+        .shapes
+        .into_iter()
+        .map(|(dims, cell_count)| Block { dims, cell_count, faces: Default::default() })
+        .collect();
+    for (w, wall) in wall_list.iter().enumerate() {
+        for (s, side) in wall.sides.iter().enumerate() {
+            if let Some(bf) = side {
+                block_list[bf.block.index()].faces[bf.face.index()]
+                    .push(super::WallSide { wall: WallId::new(w), side: s as u8 });
+            }
+        }
+    }
+    Ok(Discovered::Complex(Complex {
+        blocks: block_list,
+        walls: wall_list,
+        arcs: arc_parts.arcs,
+        nodes: arc_parts.nodes,
+        cell_block: charts.cell_block,
+        cell_chart: charts.cell_chart,
+        facet_wall: parts.facet_wall,
+        facet_flip: parts.facet_flip,
+        edge_arc: arc_parts.edge_arc,
+        vertex_node: arc_parts.vertex_node,
+        torus_splits: 0,
+    }))
+}

@@ -1,0 +1,185 @@
+//! The block complex: blocks, walls, arcs and nodes with their incidences,
+//! embedded in a cell mesh through per-element id maps.
+//!
+//! The same type holds the base complex, the raw motorcycle complex and their
+//! reductions, for hexahedral and tetrahedral input alike.
+
+mod arcs;
+mod blocks;
+mod discover;
+mod walls;
+
+pub use discover::{discover, Discovered, ToroidalBlock};
+
+use crate::exact::Rational;
+use crate::frame::{Dir, Rotation, Transition};
+use crate::ids::{ArcId, BlockId, EdgeId, FacetId, NodeId, VertexId, WallId};
+
+/// One side of a wall: the wall and 0 or 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct WallSide {
+    /// The wall.
+    pub wall: WallId,
+    /// Which side (0 or 1).
+    pub side: u8,
+}
+
+/// A face of a block: the block and the outward normal of the face in the
+/// block's chart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct BlockFace {
+    /// The block.
+    pub block: BlockId,
+    /// The face's outward normal.
+    pub face: Dir,
+}
+
+/// A cuboid block: a regular region of the mesh, a box `[0, dims]` in its chart.
+#[derive(Clone, Debug)]
+pub struct Block {
+    /// Extent along u, v and w in the parametrization.
+    pub dims: [Rational; 3],
+    /// Number of cells.
+    pub cell_count: usize,
+    /// The wall sides on each of the six faces, indexed by [`Dir::index`].
+    pub faces: [Vec<WallSide>; 6],
+}
+
+impl Block {
+    /// The wall sides on face `d`.
+    pub fn face(&self, d: Dir) -> &[WallSide] {
+        &self.faces[d.index()]
+    }
+
+    /// True when some wall has this block on both sides.
+    pub fn is_self_adjacent(&self, walls: &[Wall]) -> bool {
+        self.faces.iter().flatten().any(|ws| {
+            let w = &walls[ws.wall.index()];
+            matches!(w.sides, [Some(a), Some(b)] if a.block == b.block)
+        })
+    }
+}
+
+/// A wall (patch): a maximal connected piece of burnt surface between arcs.
+#[derive(Clone, Debug)]
+pub struct Wall {
+    /// Its facets, in increasing id order.
+    pub facets: Vec<FacetId>,
+    /// The block face on each side; side 1 is `None` for a boundary wall.
+    pub sides: [Option<BlockFace>; 2],
+    /// The rotation from the chart of side 1's block to that of side 0's.
+    pub side_rotation: Rotation,
+    /// The smallest fire distance over its facets.
+    pub distance: Rational,
+    /// The largest fire distance over its facets: how far its fire spread.
+    pub reach: Rational,
+    /// Its parametric area.
+    pub area: Rational,
+    /// True when it touches a singular arc or a singular node (a node where
+    /// other than 0 or 2 singular edges meet): such walls stay in the MC⁺.
+    pub touches_singularity: bool,
+    /// The arcs on its boundary.
+    pub arcs: Vec<ArcId>,
+}
+
+impl Wall {
+    /// True for a wall on the mesh boundary.
+    pub fn is_boundary(&self) -> bool {
+        self.sides[1].is_none()
+    }
+}
+
+/// The cells between two consecutive walls around an arc.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sector {
+    /// The block the sector lies in.
+    pub block: BlockId,
+    /// Its parametric angle in quarter turns: 1 where the arc is an edge of
+    /// the block, 2 where the arc lies inside a face of the block.
+    pub quarter_turns: u32,
+}
+
+/// An arc: a chain of mesh edges where walls meet, between two nodes.
+#[derive(Clone, Debug)]
+pub struct Arc {
+    /// Its edges, in order from `nodes[0]` to `nodes[1]`.
+    pub edges: Vec<EdgeId>,
+    /// Its end nodes (equal for a closed arc).
+    pub nodes: [NodeId; 2],
+    /// The walls around it, in cyclic order.
+    pub walls: Vec<WallId>,
+    /// The sectors between consecutive walls, in the same order.
+    pub sectors: Vec<Sector>,
+    /// True when it contains singular edges.
+    pub singular: bool,
+    /// True when it lies on the mesh boundary.
+    pub boundary: bool,
+}
+
+impl Arc {
+    /// True for a T-arc: some incident block is flat along it (the arc lies
+    /// inside one of that block's faces).
+    pub fn is_t_arc(&self) -> bool {
+        self.sectors.iter().any(|s| s.quarter_turns == 2)
+    }
+}
+
+/// A node: a vertex where three or more arc edges meet.
+#[derive(Clone, Debug)]
+pub struct Node {
+    /// The mesh vertex.
+    pub vertex: VertexId,
+    /// The arcs that end here.
+    pub arcs: Vec<ArcId>,
+    /// True when other than 0 or 2 singular edges meet here.
+    pub singular: bool,
+}
+
+/// A complex of cuboid blocks over a cell mesh.
+#[derive(Clone, Debug)]
+pub struct Complex {
+    /// The blocks, numbered by their lowest cell.
+    pub blocks: Vec<Block>,
+    /// The walls, numbered by their lowest facet.
+    pub walls: Vec<Wall>,
+    /// The arcs.
+    pub arcs: Vec<Arc>,
+    /// The nodes.
+    pub nodes: Vec<Node>,
+    /// Per cell, its block.
+    pub cell_block: Vec<BlockId>,
+    /// Per cell, the map from its chart to its block's chart.
+    pub cell_chart: Vec<Transition>,
+    /// Per facet, its wall.
+    pub facet_wall: Vec<Option<WallId>>,
+    /// Per facet, true when its first half-facet lies on side 1 of its wall.
+    pub facet_flip: Vec<bool>,
+    /// Per edge, its arc.
+    pub edge_arc: Vec<Option<ArcId>>,
+    /// Per vertex, its node.
+    pub vertex_node: Vec<Option<NodeId>>,
+    /// How many toroidal blocks were cut on the way to this complex.
+    pub torus_splits: usize,
+}
+
+impl Complex {
+    /// The number of T-arcs.
+    pub fn t_arc_count(&self) -> usize {
+        self.arcs.iter().filter(|a| a.is_t_arc()).count()
+    }
+
+    /// The number of singular arcs.
+    pub fn singular_arc_count(&self) -> usize {
+        self.arcs.iter().filter(|a| a.singular).count()
+    }
+
+    /// The number of self-adjacent blocks.
+    pub fn self_adjacent_block_count(&self) -> usize {
+        self.blocks.iter().filter(|b| b.is_self_adjacent(&self.walls)).count()
+    }
+
+    /// The wall facets, as a tagging of all facets.
+    pub fn wall_facets(&self) -> impl Iterator<Item = FacetId> + '_ {
+        self.walls.iter().flat_map(|w| w.facets.iter().copied())
+    }
+}

@@ -1,0 +1,200 @@
+//! Error types.
+//!
+//! Problems with the user's input ([`InputError`]) are kept apart from broken
+//! invariants inside the engine ([`InternalError`]): the first says what is
+//! wrong with the file and where, the second asks to be reported.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// Where in an input file a problem was found.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Location {
+    /// A 1-based line of the file.
+    Line(usize),
+    /// An element of the mesh, by its 0-based index in the file.
+    Element {
+        /// What kind of element ("cell", "vertex", "edge", "facet").
+        kind: &'static str,
+        /// Its index as read.
+        index: usize,
+    },
+    /// The file as a whole.
+    File,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Location::Line(l) => write!(f, "line {l}"),
+            Location::Element { kind, index } => write!(f, "{kind} {index}"),
+            Location::File => Ok(()),
+        }
+    }
+}
+
+/// What is wrong with an input.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum InputErrorKind {
+    /// A token that is not what the format requires here.
+    #[error("expected {expected}, found `{found}`")]
+    Syntax {
+        /// What the reader needed.
+        expected: String,
+        /// What the file had.
+        found: String,
+    },
+    /// The file ends before a section is complete.
+    #[error("file ends early: expected {expected}")]
+    Truncated {
+        /// What the reader still needed.
+        expected: String,
+    },
+    /// A keyword or section the reader does not know.
+    #[error("unknown keyword `{0}`")]
+    UnknownKeyword(String),
+    /// A file kind or variant that is not supported.
+    #[error("unsupported: {0}")]
+    Unsupported(String),
+    /// A vertex (or other element) index outside the declared range.
+    #[error("index {index} is out of range (there are {count})")]
+    IndexOutOfRange {
+        /// The index as written in the file (1-based where the format is).
+        index: i64,
+        /// How many elements there are.
+        count: usize,
+    },
+    /// A cell that is not a hexahedron.
+    #[error("not a hexahedron: {0}")]
+    NonHexCell(String),
+    /// A cell with repeated vertices or collapsed faces.
+    #[error("degenerate cell: {0}")]
+    DegenerateCell(String),
+    /// A face shared by more than two cells.
+    #[error("non-manifold facet with vertices {vertices:?}: shared by {cells} cells")]
+    NonManifoldFacet {
+        /// The facet's vertices (0-based, as read).
+        vertices: Vec<usize>,
+        /// How many cells share it.
+        cells: usize,
+    },
+    /// An edge whose cells do not form one fan.
+    #[error("non-manifold edge ({a}, {b}): its cells do not form a single fan")]
+    NonManifoldEdge {
+        /// One end (0-based, as read).
+        a: usize,
+        /// The other end.
+        b: usize,
+    },
+    /// A vertex whose cells fall apart into several pieces.
+    #[error("non-manifold vertex {0}: its cells are not connected through faces")]
+    NonManifoldVertex(usize),
+    /// Cells whose orientations cannot be made consistent.
+    #[error("the cells cannot be oriented consistently (non-orientable or inconsistent face order)")]
+    NonOrientable,
+    /// No cells at all.
+    #[error("the mesh has no cells")]
+    Empty,
+}
+
+impl InputErrorKind {
+    /// True for problems with the file's syntax, false for a well-formed file
+    /// that describes an invalid mesh.
+    pub fn is_format(&self) -> bool {
+        matches!(
+            self,
+            InputErrorKind::Syntax { .. }
+                | InputErrorKind::Truncated { .. }
+                | InputErrorKind::UnknownKeyword(_)
+                | InputErrorKind::Unsupported(_)
+                | InputErrorKind::IndexOutOfRange { .. }
+        )
+    }
+}
+
+/// A problem with the user's input: the file, where in it, and what.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InputError {
+    /// The file.
+    pub file: PathBuf,
+    /// Where in the file.
+    pub location: Location,
+    /// What is wrong.
+    pub kind: InputErrorKind,
+}
+
+impl InputError {
+    /// An error at `location` of `file`.
+    pub fn new(file: &Path, location: Location, kind: InputErrorKind) -> InputError {
+        InputError { file: file.to_path_buf(), location, kind }
+    }
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.location {
+            Location::File => write!(f, "{}: {}", self.file.display(), self.kind),
+            _ => write!(f, "{}: {}: {}", self.file.display(), self.location, self.kind),
+        }
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// A broken invariant inside the engine. This is a bug: please report it with
+/// the input that caused it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InternalError {
+    /// The pipeline stage that found the problem.
+    pub stage: &'static str,
+    /// What was found.
+    pub message: String,
+}
+
+impl InternalError {
+    /// An internal error found in `stage`.
+    pub fn new(stage: &'static str, message: impl Into<String>) -> InternalError {
+        InternalError { stage, message: message.into() }
+    }
+}
+
+impl fmt::Display for InternalError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "internal error in {}: {} (this is a bug in brushfire; please report it with the input file)",
+            self.stage, self.message
+        )
+    }
+}
+
+impl std::error::Error for InternalError {}
+
+/// Any error the library returns.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+    /// The input is malformed or describes an invalid mesh.
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// An invariant broke inside the engine.
+    #[error(transparent)]
+    Internal(#[from] InternalError),
+}
+
+impl Error {
+    /// An I/O error on `path`.
+    pub fn io(path: &Path, source: std::io::Error) -> Error {
+        Error::Io { path: path.to_path_buf(), source }
+    }
+}
+
+/// The library's result type.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

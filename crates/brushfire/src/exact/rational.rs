@@ -1,0 +1,512 @@
+//! An exact rational number with an inline fast path.
+//!
+//! Values whose numerator and denominator fit in `i64` are stored inline and
+//! computed with `i128` intermediates; anything larger falls back to an
+//! arbitrary-precision [`BigRational`]. The representation is canonical (a
+//! value that fits inline is always inline, fractions are always reduced, the
+//! denominator is positive), so structural equality and hashing are exact.
+
+use std::cmp::Ordering;
+use std::fmt;
+use std::hash::{Hash, Hasher};
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// An exact rational number.
+pub struct Rational(Repr);
+
+enum Repr {
+    /// `num / den` with `den > 0` and `gcd(num, den) == 1`.
+    Small { num: i64, den: i64 },
+    /// Only for values that do not fit `Small`.
+    Big(Box<BigRational>),
+}
+
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+impl Rational {
+    /// Zero.
+    pub const ZERO: Rational = Rational(Repr::Small { num: 0, den: 1 });
+    /// One.
+    pub const ONE: Rational = Rational(Repr::Small { num: 1, den: 1 });
+
+    /// The integer `n`.
+    pub const fn from_int(n: i64) -> Rational {
+        Rational(Repr::Small { num: n, den: 1 })
+    }
+
+    /// `num / den`, reduced. Returns `None` when `den` is zero.
+    pub fn new(num: i64, den: i64) -> Option<Rational> {
+        if den == 0 {
+            return None;
+        }
+        Some(Self::from_i128(num as i128, den as i128))
+    }
+
+    /// `num / den` from arbitrary-precision parts. Returns `None` when `den` is zero.
+    pub fn from_big(num: BigInt, den: BigInt) -> Option<Rational> {
+        if den.is_zero() {
+            return None;
+        }
+        Some(Self::from_big_ratio(BigRational::new(num, den)))
+    }
+
+    /// Reduce `num / den` (with `den != 0`) into canonical form.
+    fn from_i128(mut num: i128, mut den: i128) -> Rational {
+        debug_assert!(den != 0);
+        if den < 0 {
+            // i128::MIN cannot arise from products of i64 values.
+            num = -num;
+            den = -den;
+        }
+        let g = gcd_u128(num.unsigned_abs(), den as u128) as i128;
+        if g > 1 {
+            num /= g;
+            den /= g;
+        }
+        match (i64::try_from(num), i64::try_from(den)) {
+            (Ok(num), Ok(den)) => Rational(Repr::Small { num, den }),
+            _ => Rational(Repr::Big(Box::new(BigRational::new_raw(
+                BigInt::from(num),
+                BigInt::from(den),
+            )))),
+        }
+    }
+
+    /// Canonicalize a (reduced) big ratio: demote to inline when it fits.
+    fn from_big_ratio(r: BigRational) -> Rational {
+        if let (Some(num), Some(den)) = (r.numer().to_i64(), r.denom().to_i64()) {
+            return Rational(Repr::Small { num, den });
+        }
+        Rational(Repr::Big(Box::new(r)))
+    }
+
+    fn to_big(&self) -> BigRational {
+        match &self.0 {
+            Repr::Small { num, den } => {
+                BigRational::new_raw(BigInt::from(*num), BigInt::from(*den))
+            }
+            Repr::Big(b) => (**b).clone(),
+        }
+    }
+
+    /// True when the value is stored inline (numerator and denominator fit `i64`).
+    pub fn is_inline(&self) -> bool {
+        matches!(self.0, Repr::Small { .. })
+    }
+
+    /// True for zero.
+    #[inline]
+    pub fn is_zero(&self) -> bool {
+        matches!(self.0, Repr::Small { num: 0, .. })
+    }
+
+    /// True when the denominator is one.
+    pub fn is_integer(&self) -> bool {
+        match &self.0 {
+            Repr::Small { den, .. } => *den == 1,
+            Repr::Big(b) => b.is_integer(),
+        }
+    }
+
+    /// The integer value, when the value is an integer that fits `i64`.
+    pub fn to_i64(&self) -> Option<i64> {
+        match &self.0 {
+            Repr::Small { num, den: 1 } => Some(*num),
+            _ => None,
+        }
+    }
+
+    /// −1, 0 or 1.
+    #[inline]
+    pub fn signum(&self) -> i32 {
+        match &self.0 {
+            Repr::Small { num, .. } => num.signum() as i32,
+            Repr::Big(b) => {
+                if b.is_negative() {
+                    -1
+                } else if b.is_zero() {
+                    0
+                } else {
+                    1
+                }
+            }
+        }
+    }
+
+    /// The absolute value.
+    pub fn abs(&self) -> Rational {
+        if self.signum() < 0 {
+            -self
+        } else {
+            self.clone()
+        }
+    }
+
+    /// The nearest `f64` (for geometry output only; never for decisions).
+    pub fn to_f64(&self) -> f64 {
+        match &self.0 {
+            Repr::Small { num, den } => *num as f64 / *den as f64,
+            Repr::Big(b) => b.to_f64().unwrap_or(f64::NAN),
+        }
+    }
+
+    /// The number of decimal digits of the denominator.
+    pub fn denominator_digits(&self) -> usize {
+        match &self.0 {
+            Repr::Small { den, .. } => den.to_string().len(),
+            Repr::Big(b) => b.denom().to_string().len(),
+        }
+    }
+
+    /// The multiplicative inverse; `None` for zero.
+    pub fn recip(&self) -> Option<Rational> {
+        if self.is_zero() {
+            return None;
+        }
+        Some(match &self.0 {
+            Repr::Small { num, den } => Self::from_i128(*den as i128, *num as i128),
+            Repr::Big(b) => Self::from_big_ratio(b.recip()),
+        })
+    }
+
+    /// `self / rhs`; `None` when `rhs` is zero.
+    pub fn checked_div(&self, rhs: &Rational) -> Option<Rational> {
+        rhs.recip().map(|r| self * &r)
+    }
+
+    /// The smaller of two values.
+    pub fn min(self, other: Rational) -> Rational {
+        if other < self {
+            other
+        } else {
+            self
+        }
+    }
+
+    /// The larger of two values.
+    pub fn max(self, other: Rational) -> Rational {
+        if other > self {
+            other
+        } else {
+            self
+        }
+    }
+}
+
+impl Clone for Rational {
+    #[inline]
+    fn clone(&self) -> Self {
+        match &self.0 {
+            Repr::Small { num, den } => Rational(Repr::Small { num: *num, den: *den }),
+            Repr::Big(b) => Rational(Repr::Big(b.clone())),
+        }
+    }
+}
+
+impl Default for Rational {
+    fn default() -> Self {
+        Rational::ZERO
+    }
+}
+
+impl From<i64> for Rational {
+    fn from(n: i64) -> Self {
+        Rational::from_int(n)
+    }
+}
+
+impl From<i32> for Rational {
+    fn from(n: i32) -> Self {
+        Rational::from_int(n as i64)
+    }
+}
+
+impl PartialEq for Rational {
+    #[inline]
+    fn eq(&self, other: &Self) -> bool {
+        match (&self.0, &other.0) {
+            (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) => a == c && b == d,
+            (Repr::Big(a), Repr::Big(b)) => a == b,
+            // Canonical form: an inline value never equals a big one.
+            _ => false,
+        }
+    }
+}
+
+impl Eq for Rational {}
+
+impl Hash for Rational {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        match &self.0 {
+            Repr::Small { num, den } => {
+                0u8.hash(state);
+                num.hash(state);
+                den.hash(state);
+            }
+            Repr::Big(b) => {
+                1u8.hash(state);
+                b.hash(state);
+            }
+        }
+    }
+}
+
+impl Ord for Rational {
+    #[inline]
+    fn cmp(&self, other: &Self) -> Ordering {
+        match (&self.0, &other.0) {
+            (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) => {
+                if b == d {
+                    a.cmp(c)
+                } else {
+                    (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
+                }
+            }
+            _ => self.to_big().cmp(&other.to_big()),
+        }
+    }
+}
+
+impl PartialOrd for Rational {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl fmt::Display for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.0 {
+            Repr::Small { num, den: 1 } => write!(f, "{num}"),
+            Repr::Small { num, den } => write!(f, "{num}/{den}"),
+            Repr::Big(b) if b.is_integer() => write!(f, "{}", b.numer()),
+            Repr::Big(b) => write!(f, "{}/{}", b.numer(), b.denom()),
+        }
+    }
+}
+
+impl fmt::Debug for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+impl Neg for &Rational {
+    type Output = Rational;
+    #[inline]
+    fn neg(self) -> Rational {
+        match &self.0 {
+            Repr::Small { num, den } => match num.checked_neg() {
+                Some(n) => Rational(Repr::Small { num: n, den: *den }),
+                None => Rational::from_big_ratio(-self.to_big()),
+            },
+            Repr::Big(b) => Rational::from_big_ratio(-(**b).clone()),
+        }
+    }
+}
+
+impl Neg for Rational {
+    type Output = Rational;
+    fn neg(self) -> Rational {
+        -&self
+    }
+}
+
+impl Add for &Rational {
+    type Output = Rational;
+    #[inline]
+    fn add(self, rhs: &Rational) -> Rational {
+        if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
+        {
+            if *b == 1 && *d == 1 {
+                if let Some(s) = a.checked_add(*c) {
+                    return Rational::from_int(s);
+                }
+            }
+            let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+            return Rational::from_i128(a * d + c * b, b * d);
+        }
+        Rational::from_big_ratio(self.to_big() + rhs.to_big())
+    }
+}
+
+impl Sub for &Rational {
+    type Output = Rational;
+    #[inline]
+    fn sub(self, rhs: &Rational) -> Rational {
+        if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
+        {
+            if *b == 1 && *d == 1 {
+                if let Some(s) = a.checked_sub(*c) {
+                    return Rational::from_int(s);
+                }
+            }
+            let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+            return Rational::from_i128(a * d - c * b, b * d);
+        }
+        Rational::from_big_ratio(self.to_big() - rhs.to_big())
+    }
+}
+
+impl Mul for &Rational {
+    type Output = Rational;
+    #[inline]
+    fn mul(self, rhs: &Rational) -> Rational {
+        if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
+        {
+            if *b == 1 && *d == 1 {
+                if let Some(p) = a.checked_mul(*c) {
+                    return Rational::from_int(p);
+                }
+            }
+            let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+            return Rational::from_i128(a * c, b * d);
+        }
+        Rational::from_big_ratio(self.to_big() * rhs.to_big())
+    }
+}
+
+impl Div for &Rational {
+    type Output = Rational;
+    /// Panics on division by zero, like integer division; use
+    /// [`Rational::checked_div`] where the divisor comes from input.
+    fn div(self, rhs: &Rational) -> Rational {
+        self.checked_div(rhs).expect("division of a rational by zero")
+    }
+}
+
+macro_rules! forward_owned {
+    ($trait:ident, $method:ident) => {
+        impl $trait for Rational {
+            type Output = Rational;
+            fn $method(self, rhs: Rational) -> Rational {
+                (&self).$method(&rhs)
+            }
+        }
+        impl $trait<&Rational> for Rational {
+            type Output = Rational;
+            fn $method(self, rhs: &Rational) -> Rational {
+                (&self).$method(rhs)
+            }
+        }
+        impl $trait<Rational> for &Rational {
+            type Output = Rational;
+            fn $method(self, rhs: Rational) -> Rational {
+                self.$method(&rhs)
+            }
+        }
+    };
+}
+
+forward_owned!(Add, add);
+forward_owned!(Sub, sub);
+forward_owned!(Mul, mul);
+forward_owned!(Div, div);
+
+impl std::iter::Sum for Rational {
+    fn sum<I: Iterator<Item = Rational>>(iter: I) -> Rational {
+        iter.fold(Rational::ZERO, |acc, x| &acc + &x)
+    }
+}
+
+impl<'a> std::iter::Sum<&'a Rational> for Rational {
+    fn sum<I: Iterator<Item = &'a Rational>>(iter: I) -> Rational {
+        iter.fold(Rational::ZERO, |acc, x| &acc + x)
+    }
+}
+
+impl One for Rational {
+    fn one() -> Self {
+        Rational::ONE
+    }
+}
+
+impl Zero for Rational {
+    fn zero() -> Self {
+        Rational::ZERO
+    }
+    fn is_zero(&self) -> bool {
+        Rational::is_zero(self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn r(n: i64, d: i64) -> Rational {
+        Rational::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn reduces_and_normalizes_sign() {
+        assert_eq!(r(2, 4), r(1, 2));
+        assert_eq!(r(3, -6), r(-1, 2));
+        assert_eq!(r(0, -5), Rational::ZERO);
+        assert_eq!(r(-1, 2).to_string(), "-1/2");
+        assert!(Rational::new(1, 0).is_none());
+    }
+
+    #[test]
+    fn arithmetic_matches_big_rationals() {
+        let values = [r(1, 3), r(-7, 2), r(5, 1), r(i64::MAX, 3), r(-3, i64::MAX), r(0, 1)];
+        for a in &values {
+            for b in &values {
+                let (ba, bb) = (a.to_big(), b.to_big());
+                assert_eq!((a + b).to_big(), &ba + &bb, "{a} + {b}");
+                assert_eq!((a - b).to_big(), &ba - &bb, "{a} - {b}");
+                assert_eq!((a * b).to_big(), &ba * &bb, "{a} * {b}");
+                assert_eq!(a.cmp(b), ba.cmp(&bb), "{a} <=> {b}");
+                if !b.is_zero() {
+                    assert_eq!(a.checked_div(b).unwrap().to_big(), &ba / &bb, "{a} / {b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn overflow_falls_back_and_demotes_back() {
+        let big = &Rational::from_int(i64::MAX) * &Rational::from_int(4);
+        assert!(!big.is_inline());
+        let back = &big / &Rational::from_int(4);
+        assert!(back.is_inline());
+        assert_eq!(back, Rational::from_int(i64::MAX));
+        let neg_min = -Rational::from_int(i64::MIN);
+        assert!(!neg_min.is_inline());
+        assert_eq!(-neg_min, Rational::from_int(i64::MIN));
+    }
+
+    #[test]
+    fn equal_values_hash_equally() {
+        use std::collections::hash_map::DefaultHasher;
+        let h = |x: &Rational| {
+            let mut s = DefaultHasher::new();
+            x.hash(&mut s);
+            s.finish()
+        };
+        let a = &r(1, 3) + &r(1, 6);
+        assert_eq!(h(&a), h(&r(1, 2)));
+    }
+}

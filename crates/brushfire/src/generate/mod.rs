@@ -1,0 +1,8 @@
+//! Generated inputs: models with known complexes for tests and the demo,
+//! built in code so that nothing depends on files.
+
+mod layout;
+mod models;
+
+pub use layout::Layout;
+pub use models::{bracket, cube, l_shape, polycube, staircase, torus, wedges};

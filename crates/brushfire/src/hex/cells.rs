@@ -1,0 +1,117 @@
+//! [`CellMesh`] for hexahedral meshes: every hex is the unit cube in its own
+//! chart.
+
+use super::mesh::{split_half, HexMesh, NO_CELL};
+use super::tables::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
+use crate::cells::{CellMesh, EdgeFan};
+use crate::exact::Rational;
+use crate::frame::{Dir, Transition};
+use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
+
+impl CellMesh for HexMesh {
+    const FACETS_PER_CELL: usize = 6;
+    const CORNERS_PER_CELL: usize = 8;
+    const KIND: &'static str = "hex";
+
+    fn cell_count(&self) -> usize {
+        self.hexes.len()
+    }
+
+    fn facet_count(&self) -> usize {
+        self.facet_halves.len()
+    }
+
+    fn edge_count(&self) -> usize {
+        self.edge_vertices.len()
+    }
+
+    fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    fn cell_vertices(&self, c: CellId) -> &[VertexId] {
+        &self.hexes[c.index()]
+    }
+
+    fn cell_facets(&self, c: CellId) -> &[FacetId] {
+        &self.hex_facets[c.index()]
+    }
+
+    fn cell_edges(&self, c: CellId) -> &[EdgeId] {
+        &self.hex_edges[c.index()]
+    }
+
+    fn local_edge_corners(&self, local: usize) -> [usize; 2] {
+        HEX_EDGES[local]
+    }
+
+    fn local_facet_corners(&self, local: usize) -> &'static [usize] {
+        &HEX_FACES[local]
+    }
+
+    fn facet_half_facets(&self, f: FacetId) -> [Option<HalfFacetId>; 2] {
+        self.facet_halves[f.index()].map(|s| (s != NO_CELL).then(|| HalfFacetId(s)))
+    }
+
+    fn facet_vertices(&self, f: FacetId) -> &[VertexId] {
+        &self.facet_vertices[f.index()]
+    }
+
+    fn facet_edges(&self, f: FacetId) -> &[EdgeId] {
+        &self.facet_edges[f.index()]
+    }
+
+    fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2] {
+        self.edge_vertices[e.index()]
+    }
+
+    fn edge_fan(&self, e: EdgeId) -> EdgeFan<'_> {
+        let i = e.index();
+        let cells = self.fan_offsets[i] as usize..self.fan_offsets[i + 1] as usize;
+        let facets = self.fan_facet_offsets[i] as usize..self.fan_facet_offsets[i + 1] as usize;
+        EdgeFan { facets: &self.fan_facets[facets], cells: &self.fan_cells[cells] }
+    }
+
+    fn is_singular(&self, e: EdgeId) -> bool {
+        self.edge_singular[e.index()]
+    }
+
+    fn position(&self, v: VertexId) -> [f64; 3] {
+        self.positions[v.index()]
+    }
+
+    fn transition(&self, h: HalfFacetId) -> Transition {
+        let f = self.half_facet_facet(h);
+        let (rot, shift) = self.facet_transition[f.index()];
+        let t = Transition::from_int(rot, shift.map(i64::from));
+        if self.facet_halves[f.index()][0] == h.0 {
+            t
+        } else {
+            t.inverse()
+        }
+    }
+
+    fn corner_param(&self, _c: CellId, local_corner: usize) -> [Rational; 3] {
+        CORNER_PARAMS[local_corner].map(Rational::from_int)
+    }
+
+    fn cell_box(&self, _c: CellId) -> [[Rational; 3]; 2] {
+        [[Rational::ZERO, Rational::ZERO, Rational::ZERO], [Rational::ONE, Rational::ONE, Rational::ONE]]
+    }
+
+    fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {
+        Some(FACE_DIRS[split_half(h).1])
+    }
+
+    fn cell_volume(&self, _c: CellId) -> Rational {
+        Rational::ONE
+    }
+
+    fn facet_area(&self, _h: HalfFacetId) -> Rational {
+        Rational::ONE
+    }
+
+    fn sector_quarter_turns(&self, _e: EdgeId, _first: usize, count: usize) -> u32 {
+        count as u32
+    }
+}

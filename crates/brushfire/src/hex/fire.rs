@@ -1,0 +1,128 @@
+//! The brush fire on a hexahedral mesh (paper Alg. 1), and the confined fire
+//! that cuts a toroidal block (Sec. 5.3).
+
+use std::collections::VecDeque;
+
+use super::mesh::HexMesh;
+use crate::cells::CellMesh;
+use crate::exact::Rational;
+use crate::ids::{EdgeId, FacetId};
+use crate::walls::Walls;
+
+/// Which fire to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FireRule {
+    /// Stop where a front meets burnt terrain (stopping rule (i)): the motorcycle complex.
+    Motorcycle,
+    /// Burn whole sheets, stopping only at singularities and the boundary: the base complex.
+    BaseComplex,
+}
+
+/// The order in which singular edges are ignited. Fronts that meet at the
+/// same distance are resolved by queue order, so the two orders give two
+/// equally valid raw complexes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ignition {
+    /// Singular edges in increasing id order.
+    Forward,
+    /// Singular edges in decreasing id order.
+    Reverse,
+}
+
+impl HexMesh {
+    /// True for an interior edge with four hexes.
+    fn is_regular_interior(&self, e: EdgeId) -> bool {
+        !self.edge_boundary[e.index()] && !self.edge_singular[e.index()]
+    }
+
+    /// The facet across regular interior edge `e` from `f`, in the same sheet.
+    fn opposite_facet(&self, e: EdgeId, f: FacetId) -> FacetId {
+        let fan = self.edge_fan(e);
+        let i = fan.facets.iter().position(|&g| g == f).expect("facet at edge");
+        fan.facets[(i + 2) % 4]
+    }
+
+    /// Run the fire from every singular edge (paper Alg. 1). Entries are
+    /// processed in order of distance, ties in order of insertion: a FIFO
+    /// queue, since every push is one step farther than the entry that made
+    /// it. Boundary facets are tagged at the end.
+    pub fn burn(&self, rule: FireRule, ignition: Ignition) -> Walls {
+        let mut walls = Walls::new(self.facet_count());
+        let mut tags_at_edge = vec![0u8; self.edge_count()];
+        let mut queue: VecDeque<(EdgeId, FacetId, u32)> = VecDeque::new();
+        let mut ignite = |e: usize| {
+            let e = EdgeId::new(e);
+            if self.is_singular(e) {
+                for &f in self.edge_fan(e).facets {
+                    if self.facet_half_facets(f)[1].is_some() {
+                        queue.push_back((e, f, 0));
+                    }
+                }
+            }
+        };
+        match ignition {
+            Ignition::Forward => (0..self.edge_count()).for_each(&mut ignite),
+            Ignition::Reverse => (0..self.edge_count()).rev().for_each(&mut ignite),
+        }
+        while let Some((e, f, d)) = queue.pop_front() {
+            if walls.is_tagged(f) {
+                continue;
+            }
+            let alive = self.is_singular(e) || tags_at_edge[e.index()] <= 2;
+            if rule == FireRule::Motorcycle && !alive {
+                continue;
+            }
+            walls.burn(f, Rational::from_int(d as i64));
+            for &g in self.facet_edges(f) {
+                tags_at_edge[g.index()] = tags_at_edge[g.index()].saturating_add(1);
+            }
+            for &next in self.facet_edges(f) {
+                if next == e || !self.is_regular_interior(next) {
+                    continue;
+                }
+                let opp = self.opposite_facet(next, f);
+                if !walls.is_tagged(opp) {
+                    queue.push_back((next, opp, d + 1));
+                }
+            }
+        }
+        walls.tag_boundary(self);
+        walls
+    }
+
+    /// Burn the iso-plane through `seed` inside its block: spread across
+    /// edges that touch no wall, so the fire stays within the block and ends
+    /// on its faces. Where the plane meets a flat wall (an edge with two
+    /// opposite wall facets) and `may_cross` accepts the facet beyond, the
+    /// cut goes on through the wall. Returns the facets burnt.
+    pub fn burn_cut(&self, walls: &mut Walls, seed: FacetId, may_cross: impl Fn(FacetId) -> bool) -> Vec<FacetId> {
+        // Edges are judged against the walls before the cut, so the cut's
+        // own facets do not stop it.
+        let mut queue = VecDeque::from([seed]);
+        let mut cut: Vec<FacetId> = Vec::new();
+        let mut in_cut = std::collections::HashSet::from([seed]);
+        while let Some(f) = queue.pop_front() {
+            cut.push(f);
+            for &e in self.facet_edges(f) {
+                if !self.is_regular_interior(e) {
+                    continue;
+                }
+                let fan = self.edge_fan(e);
+                let i = fan.facets.iter().position(|&g| g == f).expect("facet at edge");
+                let opp = fan.facets[(i + 2) % 4];
+                let wall_count = fan.facets.iter().filter(|&&g| walls.is_tagged(g)).count();
+                let flat_wall = wall_count == 2
+                    && walls.is_tagged(fan.facets[(i + 1) % 4])
+                    && walls.is_tagged(fan.facets[(i + 3) % 4]);
+                let go = wall_count == 0 || (flat_wall && !walls.is_tagged(opp) && may_cross(opp));
+                if go && in_cut.insert(opp) {
+                    queue.push_back(opp);
+                }
+            }
+        }
+        for &f in &cut {
+            walls.burn(f, Rational::ZERO);
+        }
+        cut
+    }
+}

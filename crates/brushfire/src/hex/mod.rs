@@ -1,0 +1,15 @@
+//! Hexahedral meshes: connectivity, the brush fire of paper Alg. 1, and the
+//! hex pipeline.
+
+mod cells;
+mod fire;
+mod mesh;
+mod orient;
+mod pipeline;
+mod raw;
+pub(crate) mod tables;
+
+pub use fire::FireRule;
+pub use mesh::HexMesh;
+pub use pipeline::run;
+pub use raw::RawHexMesh;

@@ -1,0 +1,174 @@
+//! A whitespace tokenizer that knows line numbers, shared by the readers.
+
+use std::path::Path;
+
+use crate::error::{InputError, InputErrorKind, Location};
+
+/// Splits a text into whitespace-separated tokens, tracking the line of each.
+/// `\r` counts as whitespace, so CRLF files read like LF files.
+pub struct Lexer<'a> {
+    text: &'a str,
+    pos: usize,
+    line: usize,
+    file: &'a Path,
+    comment: Option<u8>,
+}
+
+impl<'a> Lexer<'a> {
+    /// A lexer over `text`, which came from `file`. Tokens starting with
+    /// `comment` run to the end of their line and are skipped.
+    pub fn new(text: &'a str, file: &'a Path, comment: Option<u8>) -> Lexer<'a> {
+        Lexer { text, pos: 0, line: 1, file, comment }
+    }
+
+    /// The 1-based line of the last token returned (or of the current position).
+    pub fn line(&self) -> usize {
+        self.line
+    }
+
+    /// The file being read.
+    pub fn file(&self) -> &'a Path {
+        self.file
+    }
+
+    fn skip_space(&mut self) {
+        let bytes = self.text.as_bytes();
+        while self.pos < bytes.len() {
+            let b = bytes[self.pos];
+            if b == b'\n' {
+                self.line += 1;
+                self.pos += 1;
+            } else if b.is_ascii_whitespace() {
+                self.pos += 1;
+            } else if Some(b) == self.comment {
+                while self.pos < bytes.len() && bytes[self.pos] != b'\n' {
+                    self.pos += 1;
+                }
+            } else {
+                break;
+            }
+        }
+    }
+
+    /// The next token, or `None` at the end of the text.
+    pub fn next_token(&mut self) -> Option<&'a str> {
+        self.skip_space();
+        let bytes = self.text.as_bytes();
+        if self.pos >= bytes.len() {
+            return None;
+        }
+        let start = self.pos;
+        while self.pos < bytes.len() && !bytes[self.pos].is_ascii_whitespace() {
+            self.pos += 1;
+        }
+        Some(&self.text[start..self.pos])
+    }
+
+    /// The next token without consuming it.
+    pub fn peek_token(&mut self) -> Option<&'a str> {
+        let (pos, line) = (self.pos, self.line);
+        let t = self.next_token();
+        self.pos = pos;
+        self.line = line;
+        t
+    }
+
+    /// The rest of the current line (after the last token), consumed
+    /// together with its line break.
+    pub fn rest_of_line(&mut self) -> &'a str {
+        let bytes = self.text.as_bytes();
+        let start = self.pos;
+        while self.pos < bytes.len() && bytes[self.pos] != b'\n' {
+            self.pos += 1;
+        }
+        let s = &self.text[start..self.pos];
+        if self.pos < bytes.len() {
+            self.pos += 1;
+            self.line += 1;
+        }
+        s.trim()
+    }
+
+    /// The next whole line, skipping blank lines; `None` at the end.
+    pub fn next_line(&mut self) -> Option<&'a str> {
+        self.skip_space();
+        if self.pos >= self.text.len() {
+            return None;
+        }
+        Some(self.rest_of_line())
+    }
+
+    /// An error at the current line.
+    pub fn error(&self, kind: InputErrorKind) -> InputError {
+        InputError::new(self.file, Location::Line(self.line), kind)
+    }
+
+    /// A syntax error: `expected` was needed, `found` was there.
+    pub fn syntax(&self, expected: &str, found: &str) -> InputError {
+        self.error(InputErrorKind::Syntax { expected: expected.into(), found: found.into() })
+    }
+
+    /// The next token, or a truncation error naming what was `expected`.
+    pub fn expect_token(&mut self, expected: &str) -> Result<&'a str, InputError> {
+        self.next_token()
+            .ok_or_else(|| self.error(InputErrorKind::Truncated { expected: expected.into() }))
+    }
+
+    /// The next token as a non-negative count.
+    pub fn expect_count(&mut self, what: &str) -> Result<usize, InputError> {
+        let t = self.expect_token(what)?;
+        t.parse::<usize>().map_err(|_| self.syntax(what, t))
+    }
+
+    /// The next token as an integer.
+    pub fn expect_int(&mut self, what: &str) -> Result<i64, InputError> {
+        let t = self.expect_token(what)?;
+        t.parse::<i64>().map_err(|_| self.syntax(what, t))
+    }
+
+    /// The next token as a finite floating-point number.
+    pub fn expect_float(&mut self, what: &str) -> Result<f64, InputError> {
+        let t = self.expect_token(what)?;
+        match t.parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(self.syntax(what, t)),
+        }
+    }
+
+    /// The next token as an index into `count` elements, `base`-based.
+    pub fn expect_index(&mut self, what: &str, base: i64, count: usize) -> Result<u32, InputError> {
+        let i = self.expect_int(what)?;
+        let zero_based = i - base;
+        if zero_based < 0 || zero_based as u64 >= count as u64 {
+            return Err(self.error(InputErrorKind::IndexOutOfRange { index: i, count }));
+        }
+        Ok(zero_based as u32)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tracks_lines_across_crlf_and_comments() {
+        let path = Path::new("t");
+        let mut lx = Lexer::new("a b\r\n# note\r\n\r\n  c\n", path, Some(b'#'));
+        assert_eq!(lx.next_token(), Some("a"));
+        assert_eq!(lx.line(), 1);
+        assert_eq!(lx.next_token(), Some("b"));
+        assert_eq!(lx.next_token(), Some("c"));
+        assert_eq!(lx.line(), 4);
+        assert_eq!(lx.next_token(), None);
+    }
+
+    #[test]
+    fn reports_bad_numbers_with_line() {
+        let path = Path::new("t");
+        let mut lx = Lexer::new("1\nx2\n", path, None);
+        assert_eq!(lx.expect_count("n").unwrap(), 1);
+        let e = lx.expect_float("coordinate").unwrap_err();
+        assert_eq!(e.location, Location::Line(2));
+        assert!(e.to_string().contains("`x2`"), "{e}");
+    }
+}

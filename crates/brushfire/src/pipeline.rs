@@ -1,0 +1,104 @@
+//! The parts of the pipeline shared by every input kind: cutting tori until
+//! discovery yields cuboids, the five complexes, and their stage times.
+
+use std::time::Duration;
+
+use crate::cells::CellMesh;
+use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
+use crate::error::InternalError;
+use crate::walls::Walls;
+
+/// What to compute.
+#[derive(Clone, Copy, Debug)]
+pub struct Options {
+    /// Also compute the base complex and its reduction.
+    pub base_complex: bool,
+    /// Run the validator on every complex (on by default; it is cheap).
+    pub validate: bool,
+    /// Explore both fire ignition orders and every reduction tie order, and
+    /// keep the smallest complexes (on by default). Off: one fire, one order,
+    /// as the paper states the algorithms.
+    pub search: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { base_complex: false, validate: true, search: true }
+    }
+}
+
+/// Wall-clock time per stage.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Stages {
+    /// The fires.
+    pub trace: Duration,
+    /// Discovery, including torus cuts.
+    pub build: Duration,
+    /// Reduction, including rediscovery.
+    pub reduce: Duration,
+    /// Validation.
+    pub validate: Duration,
+}
+
+/// The complexes of one input.
+#[derive(Debug)]
+pub struct Complexes {
+    /// The raw motorcycle complex (after torus cuts).
+    pub raw: Complex,
+    /// The motorcycle complex with walls at singularities kept.
+    pub mc_plus: Complex,
+    /// The fully reduced motorcycle complex.
+    pub mc: Complex,
+    /// The base complex, when asked for.
+    pub bc: Option<Complex>,
+    /// The reduced base complex, when asked for.
+    pub bc_reduced: Option<Complex>,
+    /// Facets burnt by the motorcycle fire and its torus cuts.
+    pub facets_tagged: usize,
+    /// Time per stage.
+    pub stages: Stages,
+}
+
+/// How many rounds of torus cutting to try before giving up.
+const MAX_CUT_ROUNDS: usize = 8;
+
+/// Discover the complex of `walls`, cutting toroidal blocks with `cut` and
+/// discovering again until every block is a cuboid. `cut` returns how many
+/// tori it cut.
+pub fn build_cutting_tori<M: CellMesh>(
+    mesh: &M,
+    walls: &mut Walls,
+    mut cut: impl FnMut(&mut Walls, &[ToroidalBlock]) -> Result<usize, InternalError>,
+) -> Result<Complex, InternalError> {
+    let mut splits = 0;
+    for _ in 0..MAX_CUT_ROUNDS {
+        match discover(mesh, walls)? {
+            Discovered::Complex(mut c) => {
+                c.torus_splits = splits;
+                return Ok(c);
+            }
+            Discovered::Tori(tori) => splits += cut(walls, &tori)?,
+        }
+    }
+    Err(InternalError::new(
+        "discovery",
+        format!("toroidal blocks remain after {MAX_CUT_ROUNDS} rounds of cutting"),
+    ))
+}
+
+/// Validate `complex` when `options` ask for it, adding the time to `stages`.
+pub fn check<M: CellMesh>(
+    mesh: &M,
+    complex: &Complex,
+    what: &str,
+    options: &Options,
+    stages: &mut Stages,
+) -> Result<(), InternalError> {
+    if !options.validate {
+        return Ok(());
+    }
+    let t = std::time::Instant::now();
+    let r = crate::validate::validate(mesh, complex).into_result(what);
+    stages.validate += t.elapsed();
+    r
+}

@@ -1,0 +1,166 @@
+//! Validation of arc edges, block edges and corners, arcs and nodes.
+
+use super::Report;
+use crate::cells::CellMesh;
+use crate::complex::Complex;
+use crate::exact::Rational;
+use crate::ids::{ArcId, BlockId, CellId, EdgeId, NodeId, VertexId, WallId};
+
+/// What is around an edge: its walls (in fan order) and sectors
+/// (block, quarter turns), from the complex's facet map.
+fn around<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId) -> (Vec<WallId>, Vec<(BlockId, u32)>) {
+    let fan = mesh.edge_fan(e);
+    let tagged: Vec<usize> =
+        (0..fan.facets.len()).filter(|&i| c.facet_wall[fan.facets[i].index()].is_some()).collect();
+    let walls = tagged.iter().map(|&i| c.facet_wall[fan.facets[i].index()].expect("tagged")).collect();
+    let n = fan.cells.len();
+    let mut sectors = Vec::new();
+    let count = if fan.is_boundary() { tagged.len().saturating_sub(1) } else { tagged.len() };
+    for i in 0..count {
+        let a = tagged[i];
+        let b = tagged[(i + 1) % tagged.len()];
+        let cells = if fan.is_boundary() { b - a } else { (b + n - a - 1) % n + 1 };
+        let block = c.cell_block[fan.cells[a].index()];
+        sectors.push((block, mesh.sector_quarter_turns(e, a, cells)));
+    }
+    (walls, sectors)
+}
+
+/// Arc edges are exactly the singular, branching and bent ones; block
+/// edges and corners are on arcs and nodes.
+pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
+    for e in 0..mesh.edge_count() {
+        let e = EdgeId::new(e);
+        let (walls, sectors) = around(mesh, c, e);
+        let singular = mesh.is_singular(e);
+        if walls.len() == 1 {
+            r.fail(format!("edge {e} is an open wall end"));
+        }
+        if walls.is_empty() && singular {
+            r.fail(format!("singular edge {e} lies inside a block"));
+        }
+        let bent = sectors.iter().any(|s| s.1 != 2);
+        let expected = !walls.is_empty() && (singular || walls.len() >= 3 || bent);
+        let arc = c.edge_arc[e.index()];
+        if expected != arc.is_some() {
+            r.fail(format!("edge {e}: arc membership {arc:?}, expected {expected}"));
+        }
+        if singular {
+            if let Some(a) = arc {
+                if !c.arcs[a.index()].singular {
+                    r.fail(format!("singular edge {e} is on regular arc {a}"));
+                }
+            }
+        }
+    }
+}
+
+/// Corners of a cell on corners of its block's box must be nodes, and its
+/// edges along the box's edges must lie on arcs. `corners` are the cell's
+/// corner parameters in the block's chart.
+pub(super) fn check_cell_on_box<M: CellMesh>(
+    mesh: &M,
+    c: &Complex,
+    id: CellId,
+    corners: &[Option<[Rational; 3]>],
+    r: &mut Report,
+) {
+    let block = c.cell_block[id.index()];
+    let dims = &c.blocks[block.index()].dims;
+    let at_bound: [[bool; 3]; 8] = std::array::from_fn(|k| match corners.get(k) {
+        Some(Some(p)) => std::array::from_fn(|i| p[i].is_zero() || p[i] == dims[i]),
+        _ => [false; 3],
+    });
+    for (k, &v) in mesh.cell_vertices(id).iter().enumerate() {
+        if at_bound[k].iter().all(|&b| b) && c.vertex_node[v.index()].is_none() {
+            r.fail(format!("vertex {v} is a corner of block {block} but no node"));
+        }
+    }
+    for (l, &e) in mesh.cell_edges(id).iter().enumerate() {
+        let [a, b] = mesh.local_edge_corners(l);
+        let (Some(pa), Some(pb)) = (&corners[a], &corners[b]) else { continue };
+        // On a box edge: two coordinates fixed at bounds, the same for both ends.
+        let fixed = (0..3).filter(|&i| at_bound[a][i] && at_bound[b][i] && pa[i] == pb[i]).count();
+        if fixed >= 2 && c.edge_arc[e.index()].is_none() {
+            r.fail(format!("edge {e} lies on an edge of block {block} but on no arc"));
+        }
+    }
+}
+
+fn other_end(ends: [VertexId; 2], v: VertexId) -> Option<VertexId> {
+    if ends[0] == v {
+        Some(ends[1])
+    } else if ends[1] == v {
+        Some(ends[0])
+    } else {
+        None
+    }
+}
+
+/// Arcs are chains between nodes with constant surroundings; nodes are
+/// where other than two arc edges meet.
+pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
+    for (a, arc) in c.arcs.iter().enumerate() {
+        let aid = ArcId::new(a);
+        if arc.edges.is_empty() {
+            r.fail(format!("arc {aid} has no edges"));
+            continue;
+        }
+        let mut at = c.nodes[arc.nodes[0].index()].vertex;
+        for (i, &e) in arc.edges.iter().enumerate() {
+            if c.edge_arc[e.index()] != Some(aid) {
+                r.fail(format!("edge {e} of arc {aid} is mapped to {:?}", c.edge_arc[e.index()]));
+            }
+            let Some(next) = other_end(mesh.edge_vertices(e), at) else {
+                r.fail(format!("arc {aid} is not a chain at edge {e}"));
+                break;
+            };
+            at = next;
+            if i + 1 < arc.edges.len() && c.vertex_node[at.index()].is_some() {
+                r.fail(format!("arc {aid} runs through node vertex {at}"));
+            }
+        }
+        if at != c.nodes[arc.nodes[1].index()].vertex {
+            r.fail(format!("arc {aid} does not end at its node {}", arc.nodes[1]));
+        }
+        let mut walls = arc.walls.clone();
+        let mut sectors: Vec<(BlockId, u32)> = arc.sectors.iter().map(|s| (s.block, s.quarter_turns)).collect();
+        walls.sort_unstable();
+        sectors.sort_unstable();
+        for &e in &arc.edges {
+            let (mut w, mut s) = around(mesh, c, e);
+            w.sort_unstable();
+            s.sort_unstable();
+            if w != walls || s != sectors {
+                r.fail(format!("arc {aid} changes its walls or sectors at edge {e}"));
+                break;
+            }
+        }
+        if arc.singular != arc.edges.iter().any(|&e| mesh.is_singular(e)) {
+            r.fail(format!("arc {aid} has a wrong singular flag"));
+        }
+    }
+    let mut arc_edges_at = vec![0usize; mesh.vertex_count()];
+    for e in 0..mesh.edge_count() {
+        if c.edge_arc[e].is_some() {
+            for v in mesh.edge_vertices(EdgeId::new(e)) {
+                arc_edges_at[v.index()] += 1;
+            }
+        }
+    }
+    for (n, node) in c.nodes.iter().enumerate() {
+        let nid = NodeId::new(n);
+        if c.vertex_node[node.vertex.index()] != Some(nid) {
+            r.fail(format!("node {nid} at {} is not mapped back", node.vertex));
+        }
+        let closed = node.arcs.iter().any(|a| c.arcs[a.index()].nodes == [nid, nid]);
+        if arc_edges_at[node.vertex.index()] == 2 && !closed {
+            r.fail(format!("node {nid} has only two arc edges"));
+        }
+    }
+    for (v, &count) in arc_edges_at.iter().enumerate() {
+        if count != 0 && count != 2 && c.vertex_node[v].is_none() {
+            r.fail(format!("vertex v{v} joins {count} arc edges but is no node"));
+        }
+    }
+}

@@ -1,0 +1,86 @@
+//! The validator: checks that a complex is a valid cuboid block complex over
+//! its mesh. It runs in release builds, from the library and the CLI, and
+//! every test that builds a complex calls it.
+//!
+//! What it checks:
+//! - every cell is in exactly one block; cells meet across a non-wall facet
+//!   only inside one block and only with consistent charts;
+//! - every block is the box `[0, dims]` in its chart: its cells lie inside
+//!   and their parametric volumes add up to the box's;
+//! - every wall facet lies on the face of each adjacent block that its wall
+//!   side names, the block faces' wall lists match the walls' sides, and each
+//!   face is covered exactly (areas add up);
+//! - mesh edges on block edges belong to arcs, block corners are nodes;
+//! - arcs are chains of edges between nodes with the same walls and sectors
+//!   all along, exactly the singular, branching or bent edges are arc edges,
+//!   and every singular edge lies on a singular arc;
+//! - every cell is positively oriented in the parametrization.
+
+mod arcs;
+mod blocks;
+
+use crate::cells::CellMesh;
+use crate::complex::Complex;
+use crate::error::InternalError;
+
+/// How many violations a report keeps in full.
+const KEPT: usize = 20;
+
+/// The outcome of validating a complex.
+#[derive(Clone, Debug, Default)]
+pub struct Report {
+    /// The first violations found, in the order found.
+    pub violations: Vec<String>,
+    /// How many violations there were in all.
+    pub count: usize,
+}
+
+impl Report {
+    /// True when nothing is wrong.
+    pub fn is_valid(&self) -> bool {
+        self.count == 0
+    }
+
+    fn fail(&mut self, message: String) {
+        if self.violations.len() < KEPT {
+            self.violations.push(message);
+        }
+        self.count += 1;
+    }
+
+    /// `Ok` for a valid complex, otherwise an internal error naming what is
+    /// broken (a complex the engine built must be valid).
+    pub fn into_result(self, what: &str) -> Result<(), InternalError> {
+        if self.is_valid() {
+            return Ok(());
+        }
+        Err(InternalError::new(
+            "validation",
+            format!(
+                "the {what} has {} violations; first: {}",
+                self.count,
+                self.violations.join("; ")
+            ),
+        ))
+    }
+}
+
+/// Check `complex` against `mesh`.
+pub fn validate<M: CellMesh>(mesh: &M, complex: &Complex) -> Report {
+    let mut report = Report::default();
+    if complex.cell_block.len() != mesh.cell_count()
+        || complex.cell_chart.len() != mesh.cell_count()
+        || complex.facet_wall.len() != mesh.facet_count()
+        || complex.facet_flip.len() != mesh.facet_count()
+        || complex.edge_arc.len() != mesh.edge_count()
+        || complex.vertex_node.len() != mesh.vertex_count()
+    {
+        report.fail("the complex's element maps do not match the mesh's sizes".into());
+        return report;
+    }
+    blocks::check_cells(mesh, complex, &mut report);
+    blocks::check_walls(mesh, complex, &mut report);
+    arcs::check_edges(mesh, complex, &mut report);
+    arcs::check_arcs(mesh, complex, &mut report);
+    report
+}

@@ -1,0 +1,67 @@
+//! The burnt facets left by a fire: the stage between a fire and discovery.
+
+use crate::cells::CellMesh;
+use crate::exact::Rational;
+use crate::ids::FacetId;
+
+/// Which facets are walls, and for each wall facet its parametric distance
+/// from the fire's origin (used to order reduction, farthest first).
+#[derive(Clone, Debug)]
+pub struct Walls {
+    tagged: Vec<bool>,
+    distance: Vec<Rational>,
+    burnt: usize,
+}
+
+impl Walls {
+    /// No facet tagged, on a mesh with `facets` facets.
+    pub fn new(facets: usize) -> Walls {
+        Walls { tagged: vec![false; facets], distance: vec![Rational::ZERO; facets], burnt: 0 }
+    }
+
+    /// Tag `f` as burnt by the fire at `distance`.
+    pub fn burn(&mut self, f: FacetId, distance: Rational) {
+        if !self.tagged[f.index()] {
+            self.tagged[f.index()] = true;
+            self.distance[f.index()] = distance;
+            self.burnt += 1;
+        }
+    }
+
+    /// Tag every boundary facet of `mesh` as a wall (distance zero); these do
+    /// not count as burnt.
+    pub fn tag_boundary<M: CellMesh>(&mut self, mesh: &M) {
+        for f in 0..mesh.facet_count() {
+            let f = FacetId::new(f);
+            if mesh.facet_half_facets(f)[1].is_none() {
+                self.tagged[f.index()] = true;
+            }
+        }
+    }
+
+    /// Remove a facet from the walls (used when walls are retracted).
+    pub fn untag(&mut self, f: FacetId) {
+        self.tagged[f.index()] = false;
+    }
+
+    /// True when `f` is a wall facet.
+    #[inline]
+    pub fn is_tagged(&self, f: FacetId) -> bool {
+        self.tagged[f.index()]
+    }
+
+    /// The distance recorded for a wall facet.
+    pub fn distance(&self, f: FacetId) -> &Rational {
+        &self.distance[f.index()]
+    }
+
+    /// The number of facets the fire burnt (boundary facets excluded).
+    pub fn burnt_count(&self) -> usize {
+        self.burnt
+    }
+
+    /// The number of facets in the mesh.
+    pub fn facet_count(&self) -> usize {
+        self.tagged.len()
+    }
+}
