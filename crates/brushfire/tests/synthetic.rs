@@ -1,19 +1,18 @@
 //! Generated models whose complexes are derived by hand.
 
+mod common;
+
+use brushfire::exact::Rational;
 use brushfire::generate::{self, Layout};
-use brushfire::hex;
-use brushfire::pipeline::{Complexes, Options};
-use brushfire::reduce::{removable_walls, ReductionRule};
+use brushfire::pipeline::Complexes;
+use brushfire::stats::Statistics;
 
 fn run(layout: &Layout, n: u32) -> Complexes {
     let mesh = layout.hex_mesh(n).expect("generated meshes are valid");
-    let out = hex::run(&mesh, &Options { base_complex: true, ..Options::default() }).expect("pipeline");
-    assert!(removable_walls(&out.mc, ReductionRule::Full).is_empty(), "MC is irreducible");
-    assert!(removable_walls(&out.mc_plus, ReductionRule::KeepSingularWalls).is_empty(), "MC+ is irreducible");
-    assert!(removable_walls(out.bc_reduced.as_ref().unwrap(), ReductionRule::Full).is_empty());
-    out
+    common::run_checked(&mesh)
 }
 
+/// BC, BC⁻, raw, MC⁺, MC.
 fn counts(c: &Complexes) -> [usize; 5] {
     [
         c.bc.as_ref().unwrap().blocks.len(),
@@ -32,33 +31,47 @@ fn cube_is_one_block() {
         assert_eq!(c.mc.walls.len(), 6);
         assert_eq!(c.mc.arcs.len(), 12);
         assert_eq!(c.mc.nodes.len(), 8);
-        assert_eq!(c.mc.blocks[0].dims, [n as i64; 3].map(brushfire::exact::Rational::from_int));
+        assert_eq!(c.mc.singular_arc_count(), 12, "the cube's edges are convex, hence singular");
+        assert_eq!(c.mc.blocks[0].dims, [n as i64; 3].map(Rational::from_int));
     }
 }
 
 #[test]
 fn three_wedges() {
+    // Three 90° wedges around a valence-3 edge: every wall touches it, so the
+    // MC⁺ keeps all three blocks; fully reduced, two wedges merge into one
+    // 180° block and the third cannot join.
     let c = run(&generate::wedges(3, 2), 2);
     assert_eq!(counts(&c), [3, 2, 3, 3, 2]);
+    let central = c.raw.arcs.iter().filter(|a| a.singular && a.walls.len() == 3).count();
+    assert_eq!(central, 1, "one singular arc with three walls around the centre");
 }
 
 #[test]
 fn five_wedges() {
+    // Any first merge leaves a 180° block and three 90° ones; exactly one
+    // more merge is possible, whichever it is.
     let c = run(&generate::wedges(5, 1), 3);
     assert_eq!(counts(&c), [5, 3, 5, 5, 3]);
+    let b = &c.raw.blocks[0];
+    assert_eq!(b.dims, [3, 3, 3].map(Rational::from_int));
 }
 
 #[test]
 fn l_shape() {
+    // A concave edge sends two walls across; either one can go.
     let c = run(&generate::l_shape(), 2);
     assert_eq!(counts(&c), [3, 2, 3, 3, 2]);
 }
 
 #[test]
 fn staircase_has_a_t_junction() {
+    // Two concave edges; their fronts cross at the same distance and one
+    // stops at the other: a T-arc, and one block fewer than the base complex.
     let c = run(&generate::staircase(), 2);
     let [bc, _, raw, plus, mc] = counts(&c);
     assert_eq!([bc, raw, plus, mc], [6, 5, 5, 3]);
+    assert_eq!(c.bc.as_ref().unwrap().t_arc_count(), 0, "the base complex is conforming");
     assert!(c.raw.t_arc_count() >= 1);
 }
 
@@ -69,5 +82,31 @@ fn torus_is_cut_once() {
         assert_eq!(counts(&c), [1; 5], "twist {twist}");
         assert_eq!(c.raw.torus_splits, 1);
         assert_eq!(c.raw.self_adjacent_block_count(), 1);
+        let dims = &c.raw.blocks[0].dims;
+        let mut sorted: Vec<i64> = dims.iter().map(|d| d.to_i64().unwrap()).collect();
+        sorted.sort();
+        assert_eq!(sorted, vec![2, 2, 16], "twist {twist}: the ring cut open is 2 × 2 × 16");
     }
+}
+
+#[test]
+fn demo_model_reduces() {
+    let c = run(&generate::bracket(), 2);
+    let [bc, bcr, raw, plus, mc] = counts(&c);
+    assert!(mc < plus && plus <= raw && raw < bc && bcr < bc, "{:?}", counts(&c));
+}
+
+#[test]
+fn same_input_same_json() {
+    let stats = || {
+        let mesh = generate::bracket().hex_mesh(2).unwrap();
+        let c = common::run_checked(&mesh);
+        let mut s = Statistics::of("bracket", &mesh, &c, 0.0, 0.0);
+        s.seconds = Default::default();
+        s.peak_rss_bytes = None;
+        (s.to_json(), brushfire::io::write::render(&mesh, &c.mc, brushfire::io::write::Format::Vtu))
+    };
+    let (a, b) = (stats(), stats());
+    assert_eq!(a.0, b.0);
+    assert_eq!(a.1, b.1, "the written complex is identical too");
 }

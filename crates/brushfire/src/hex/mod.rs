@@ -9,7 +9,7 @@ mod pipeline;
 mod raw;
 pub(crate) mod tables;
 
-pub use fire::FireRule;
+pub use fire::{FireRule, Ignition};
 pub use mesh::HexMesh;
 pub use pipeline::run;
 pub use raw::RawHexMesh;

@@ -5,7 +5,9 @@
 //! before each cell) or the 5.x layout (`OFFSETS` / `CONNECTIVITY`), and
 //! `CELL_TYPES`. Cells are classified by their index count: type 12 with 8
 //! indices is a hexahedron, and so is type 10 with 8 indices (a mislabelled
-//! hexahedron written by some tools; noted). Anything after the cell types
+//! hexahedron written by some tools; noted). Cells of lower dimension
+//! (vertices, lines, triangles, quadrilaterals, …) are skipped with a note;
+//! other volume cells are refused. Anything after the cell types
 //! (`CELL_DATA`, `POINT_DATA`, `FIELD`) is ignored.
 
 use std::path::Path;
@@ -16,6 +18,9 @@ use crate::hex::RawHexMesh;
 
 const VTK_HEXAHEDRON: i64 = 12;
 const VTK_TETRA: i64 = 10;
+/// VTK cell types 1–9: vertex, poly-vertex, line, poly-line, triangle,
+/// triangle strip, polygon, pixel, quadrilateral.
+const SURFACE_TYPES: std::ops::RangeInclusive<i64> = 1..=9;
 
 /// The cells as read: per cell its vertex indices.
 struct CellList {
@@ -93,12 +98,17 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
         ));
     }
     let mut relabelled = 0usize;
+    let mut skipped = 0usize;
     for (i, &ty) in types.iter().enumerate() {
         let idx = &cells.indices[cells.offsets[i]..cells.offsets[i + 1]];
         let element = Location::Element { kind: "cell", index: i };
         match (ty, idx.len()) {
             (VTK_HEXAHEDRON, 8) => {}
             (VTK_TETRA, 8) => relabelled += 1,
+            (t, _) if SURFACE_TYPES.contains(&t) => {
+                skipped += 1;
+                continue;
+            }
             _ => {
                 return Err(InputError::new(
                     path,
@@ -112,6 +122,9 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
             }
         }
         mesh.hexes.push(std::array::from_fn(|k| idx[k]));
+    }
+    if skipped > 0 {
+        mesh.notes.push(format!("{skipped} cells of lower dimension (points, lines, faces) skipped"));
     }
     if relabelled > 0 {
         mesh.notes.push(format!(

@@ -1,0 +1,137 @@
+//! The `brushfire` binary: subcommands, files, exit codes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use brushfire::generate;
+use brushfire::hex;
+use brushfire::io::write::write_complex;
+use brushfire::pipeline::Options;
+
+fn brushfire(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_brushfire")).args(args).output().expect("run brushfire")
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("brushfire-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A valid input file: the staircase model written by our own MEDIT writer.
+fn staircase(at: &Path) -> String {
+    let mesh = generate::staircase().hex_mesh(2).unwrap();
+    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let path = at.join("staircase.mesh");
+    write_complex(&mesh, &c.mc, &path).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn help_names_commands_and_exit_codes() {
+    let out = brushfire(&["--help"]);
+    assert!(out.status.success());
+    let s = text(&out.stdout);
+    for word in ["complex", "stats", "validate", "demo", "Exit codes"] {
+        assert!(s.contains(word), "{word} missing from --help:\n{s}");
+    }
+    for sub in ["complex", "stats", "validate", "demo"] {
+        assert!(brushfire(&[sub, "--help"]).status.success(), "{sub} --help");
+    }
+    assert_eq!(brushfire(&["complex"]).status.code(), Some(2), "usage error");
+}
+
+#[test]
+fn complex_writes_statistics_and_the_mc() {
+    let d = dir("complex");
+    let input = staircase(&d);
+    let json = d.join("s.json");
+    let vtu = d.join("mc.vtu");
+    let out = brushfire(&["complex", &input, "--json", json.to_str().unwrap(), "-o", vtu.to_str().unwrap(), "--base-complex"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(s["kind"], "hex");
+    assert_eq!(s["cells"], 48);
+    assert_eq!(s["blocks"]["bc"], 6);
+    assert_eq!(s["blocks"]["mc"], 3);
+    for key in ["walls", "arcs", "t_arcs", "singular_arcs", "nodes", "torus_splits", "facets_tagged", "peak_rss_bytes"] {
+        assert!(s.get(key).is_some(), "{key}");
+    }
+    for key in ["read", "trace", "build", "reduce", "total"] {
+        assert!(s["seconds"][key].is_number(), "seconds.{key}");
+    }
+    assert!(std::fs::read_to_string(&vtu).unwrap().contains("UnstructuredGrid"));
+
+    let out = brushfire(&["complex", &input, "--json", json.to_str().unwrap()]);
+    assert!(out.status.success());
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(s["blocks"]["bc"].is_null() && s["blocks"]["bc_reduced"].is_null());
+}
+
+#[test]
+fn bad_inputs_get_distinct_exit_codes_and_one_line() {
+    let d = dir("bad");
+    let garbage = d.join("garbage.mesh");
+    std::fs::write(&garbage, "MeshVersionFormatted 1\nDimension 3\nVertices\n1\n0 0 zero 0\n").unwrap();
+    let out = brushfire(&["complex", garbage.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(4));
+    let err = text(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("garbage.mesh: line 5") && err.contains("`zero`"), "{err}");
+
+    let tet = d.join("tet.vtk");
+    std::fs::write(
+        &tet,
+        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n",
+    )
+    .unwrap();
+    let out = brushfire(&["complex", tet.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(5), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("cell 0: not a hexahedron"));
+
+    let out = brushfire(&["complex", d.join("missing.mesh").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(3));
+
+    let out = brushfire(&["complex", &staircase(&d), "-o", d.join("out.obj").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(4), "an unknown output format is refused up front");
+}
+
+#[test]
+fn stats_goes_on_past_failures() {
+    let d = dir("stats");
+    staircase(&d);
+    std::fs::write(d.join("broken.vtk"), "# vtk DataFile Version 3.0\nx\nBINARY\n").unwrap();
+    let csv = d.join("out.csv");
+    let out = brushfire(&["stats", d.to_str().unwrap(), "--csv", csv.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows.len(), 3, "{table}");
+    assert!(rows[0].starts_with("input,error,kind,vertices,cells,singular_edges,blocks_bc,"));
+    assert!(rows[1].contains("broken.vtk") && rows[1].contains("unsupported"));
+    assert!(rows[2].contains("staircase.mesh,,hex,"), "{}", rows[2]);
+}
+
+#[test]
+fn validate_reports_every_complex() {
+    let d = dir("validate");
+    let out = brushfire(&["validate", &staircase(&d)]);
+    assert!(out.status.success());
+    assert_eq!(text(&out.stdout).matches(": valid (").count(), 5, "{}", text(&out.stdout));
+}
+
+#[test]
+fn demo_writes_its_files() {
+    let d = dir("demo");
+    let out = brushfire(&["demo", d.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    for f in ["bracket.mc.vtu", "bracket.bc.vtu", "bracket.stats.json", "wedges-5.mc.vtu", "torus-12-1.mc.vtu"] {
+        assert!(d.join(f).is_file(), "{f}");
+    }
+    assert!(text(&out.stdout).contains("all complexes validated"));
+}

@@ -1,0 +1,52 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+
+use brushfire::hex::{self, HexMesh};
+use brushfire::pipeline::{Complexes, Options};
+use brushfire::reduce::{removable_walls, ReductionRule};
+
+/// The dev data folder: `$BRUSHFIRE_DATA`, else `../shared/data` beside the
+/// repository. `None` (after saying so) when it is absent.
+pub fn data_dir(test: &str) -> Option<PathBuf> {
+    let dir = match std::env::var_os("BRUSHFIRE_DATA") {
+        Some(d) => PathBuf::from(d),
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"),
+    };
+    if dir.join("MANIFEST.tsv").is_file() {
+        Some(dir)
+    } else {
+        eprintln!("{test}: skipped, no dev data at {} (set BRUSHFIRE_DATA)", dir.display());
+        None
+    }
+}
+
+/// Run all five complexes (validated by the pipeline) and check the
+/// invariants every run must keep.
+pub fn run_checked(mesh: &HexMesh) -> Complexes {
+    let out = hex::run(mesh, &Options { base_complex: true, ..Options::default() })
+        .unwrap_or_else(|e| panic!("{}: {e}", mesh.path().display()));
+    check_invariants(&out, &mesh.path().display().to_string());
+    out
+}
+
+/// MC ≤ MC⁺ ≤ raw, BC⁻ ≤ BC, raw ≤ BC without torus cuts, and the reduced
+/// complexes irreducible under their rules.
+pub fn check_invariants(c: &Complexes, name: &str) {
+    let bc = c.bc.as_ref().expect("base complex");
+    let bcr = c.bc_reduced.as_ref().expect("reduced base complex");
+    let [b, br, raw, plus, mc] =
+        [bc, bcr, &c.raw, &c.mc_plus, &c.mc].map(|x| x.blocks.len());
+    assert!(mc <= plus && plus <= raw, "{name}: MC {mc} ≤ MC+ {plus} ≤ raw {raw}");
+    assert!(br <= b, "{name}: BC- {br} ≤ BC {b}");
+    if c.raw.torus_splits == 0 && bc.torus_splits == 0 {
+        assert!(raw <= b, "{name}: raw {raw} ≤ BC {b}");
+    }
+    assert!(removable_walls(&c.mc, ReductionRule::Full).is_empty(), "{name}: MC irreducible");
+    assert!(removable_walls(bcr, ReductionRule::Full).is_empty(), "{name}: BC- irreducible");
+    assert!(
+        removable_walls(&c.mc_plus, ReductionRule::KeepSingularWalls).is_empty(),
+        "{name}: MC+ irreducible"
+    );
+}

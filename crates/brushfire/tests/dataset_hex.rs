@@ -1,0 +1,145 @@
+//! The dev hex meshes in `../shared/data/hex` (or `$BRUSHFIRE_DATA/hex`).
+//! Quick checks run with the normal tests when the data is there; the full
+//! sweeps are `#[ignore]`d and run by `.ci/run`.
+
+mod common;
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use brushfire::analysis::{load, Input};
+use brushfire::error::{Error, InputErrorKind, Location};
+use brushfire::pipeline::Complexes;
+use brushfire::stats::Statistics;
+
+/// Files that must be refused, with the reason.
+const REFUSED: &[(&str, &str)] = &[
+    ("hex/negative/mixedElementMesh.vtk", "tetrahedron"),
+    ("hex/negative/ref_elements.vtk", "wedge"),
+    ("hex/ovm/NonManifold.ovm", "polyhedron with 5 faces"),
+];
+
+fn hex_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            hex_files(&p, out);
+        } else if matches!(p.extension().and_then(|e| e.to_str()), Some("mesh" | "vtk" | "ovm")) {
+            out.push(p);
+        }
+    }
+}
+
+fn run(path: &Path) -> Complexes {
+    let Input::Hex(mesh) = load(path).unwrap_or_else(|e| panic!("{e}"));
+    common::run_checked(&mesh)
+}
+
+fn counts(c: &Complexes) -> [usize; 5] {
+    [
+        c.bc.as_ref().unwrap().blocks.len(),
+        c.bc_reduced.as_ref().unwrap().blocks.len(),
+        c.raw.blocks.len(),
+        c.mc_plus.blocks.len(),
+        c.mc.blocks.len(),
+    ]
+}
+
+#[test]
+fn refused_files_get_typed_errors() {
+    let Some(data) = common::data_dir("refused_files_get_typed_errors") else { return };
+    for (file, reason) in REFUSED {
+        match load(&data.join(file)) {
+            Err(Error::Input(e)) => {
+                assert!(matches!(e.kind, InputErrorKind::NonHexCell(_)), "{file}: {e}");
+                assert!(matches!(e.location, Location::Element { kind: "cell", .. }), "{file}: {e}");
+                assert!(e.to_string().contains(reason), "{file}: {e}");
+            }
+            other => panic!("{file}: expected an input error, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn example_5_is_one_block_everywhere() {
+    let Some(data) = common::data_dir("example_5_is_one_block_everywhere") else { return };
+    let c = run(&data.join("hex/hexalab/2018_wu_fuzzy/Example_5.mesh"));
+    assert_eq!(counts(&c), [1; 5]);
+}
+
+#[test]
+fn impeller_stresstest_against_the_paper() {
+    let Some(data) = common::data_dir("impeller_stresstest_against_the_paper") else { return };
+    let c = run(&data.join("hex/hexalab/2015_livesu_ecr/impeller_stresstest_out.mesh"));
+    let [bc, bcr, raw, plus, mc] = counts(&c);
+    // Paper Table 1: 878 / 176 / 184 / 124 / 37. The base complex is unique;
+    // raw and MC⁺ match the paper; MC3D itself gets 37–41 for the MC on
+    // renumbered copies. (Our BC⁻ is fully reduced; see the issue note.)
+    assert_eq!((bc, raw, plus), (878, 184, 124));
+    assert!(mc <= 38, "MC {mc}");
+    assert!(bcr <= 176, "BC- {bcr}");
+}
+
+#[test]
+fn dev_mesh_statistics_are_deterministic() {
+    let Some(data) = common::data_dir("dev_mesh_statistics_are_deterministic") else { return };
+    let path = data.join("hex/hexalab/2019_takayama_dualsheet/hanger.vtk");
+    let json = || {
+        let Input::Hex(mesh) = load(&path).unwrap();
+        let c = common::run_checked(&mesh);
+        let mut s = Statistics::of("hanger", &mesh, &c, 0.0, 0.0);
+        s.seconds = Default::default();
+        s.peak_rss_bytes = None;
+        s.to_json()
+    };
+    assert_eq!(json(), json());
+}
+
+/// Every hex mesh outside the refused list runs through all five complexes
+/// with the validator and the invariants passing.
+#[test]
+#[ignore = "dataset sweep; run by .ci/run"]
+fn every_dev_hex_mesh() {
+    let Some(data) = common::data_dir("every_dev_hex_mesh") else { return };
+    let mut files = Vec::new();
+    hex_files(&data.join("hex"), &mut files);
+    assert!(files.len() > 100, "the dev data has {} hex files", files.len());
+    for path in &files {
+        let rel = path.strip_prefix(&data).unwrap().to_str().unwrap().to_string();
+        if REFUSED.iter().any(|(f, _)| *f == rel) {
+            assert!(load(path).is_err(), "{rel} must be refused");
+            continue;
+        }
+        let c = run(path);
+        eprintln!("{rel}: {:?}", counts(&c));
+    }
+}
+
+/// The base complex is unique: ours equals MC3D's on every mesh it ran on,
+/// and our raw, MC⁺ and MC are no larger than its.
+#[test]
+#[ignore = "dataset sweep; run by .ci/run"]
+fn against_the_reference_implementation() {
+    let Some(data) = common::data_dir("against_the_reference_implementation") else { return };
+    let table = std::fs::read_to_string(data.join("../reference/mc3d_hex.csv")).unwrap();
+    let mut lines = table.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (file, bc, raw, plus, mc) = (col("file"), col("bc_blocks"), col("raw_blocks"), col("mc_plus_blocks"), col("mc_blocks"));
+    let mut checked = 0;
+    for line in lines {
+        let f: Vec<&str> = line.split(',').collect();
+        let want: HashMap<&str, usize> = [("bc", bc), ("raw", raw), ("mc+", plus), ("mc", mc)]
+            .into_iter()
+            .map(|(k, i)| (k, f[i].parse().unwrap()))
+            .collect();
+        let c = run(&data.join(f[file]));
+        let [b, _, r, p, m] = counts(&c);
+        eprintln!("{}: BC {b}/{} raw {r}/{} MC+ {p}/{} MC {m}/{}", f[file], want["bc"], want["raw"], want["mc+"], want["mc"]);
+        assert_eq!(b, want["bc"], "{}: base complex", f[file]);
+        assert!(r <= want["raw"] && p <= want["mc+"] && m <= want["mc"], "{}: more blocks than MC3D", f[file]);
+        checked += 1;
+    }
+    assert_eq!(checked, 40);
+}

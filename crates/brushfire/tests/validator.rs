@@ -1,0 +1,85 @@
+//! The validator notices broken complexes: each test breaks one thing in a
+//! valid complex and expects a violation that names it.
+
+use brushfire::complex::Complex;
+use brushfire::exact::Rational;
+use brushfire::generate;
+use brushfire::hex::{self, HexMesh};
+use brushfire::ids::{BlockId, VertexId};
+use brushfire::pipeline::Options;
+use brushfire::validate::validate;
+
+fn staircase() -> (HexMesh, Complex) {
+    let mesh = generate::staircase().hex_mesh(2).unwrap();
+    let mc = hex::run(&mesh, &Options::default()).unwrap().mc;
+    assert!(validate(&mesh, &mc).is_valid());
+    (mesh, mc)
+}
+
+fn violations(mesh: &HexMesh, c: &Complex) -> String {
+    let r = validate(mesh, c);
+    assert!(!r.is_valid(), "the validator missed a broken complex");
+    r.violations.join("\n")
+}
+
+#[test]
+fn notices_a_cell_in_the_wrong_block() {
+    let (mesh, mut c) = staircase();
+    c.cell_block[0] = BlockId(c.cell_block[0].0 ^ 1);
+    let v = violations(&mesh, &c);
+    assert!(v.contains("claims") || v.contains("different blocks"), "{v}");
+}
+
+#[test]
+fn notices_wrong_block_dimensions() {
+    let (mesh, mut c) = staircase();
+    c.blocks[0].dims[0] = &c.blocks[0].dims[0] + &Rational::ONE;
+    let v = violations(&mesh, &c);
+    assert!(v.contains("volume") && v.contains("block b0"), "{v}");
+}
+
+#[test]
+fn notices_a_chart_that_does_not_fit() {
+    let (mesh, mut c) = staircase();
+    c.cell_chart[3].shift[1] = &c.cell_chart[3].shift[1] + &Rational::new(1, 2).unwrap();
+    let v = violations(&mesh, &c);
+    assert!(v.contains("disagree") || v.contains("outside"), "{v}");
+}
+
+#[test]
+fn notices_an_edge_missing_from_its_arc() {
+    let (mesh, mut c) = staircase();
+    let e = c.arcs[0].edges[0];
+    c.edge_arc[e.index()] = None;
+    let v = violations(&mesh, &c);
+    assert!(v.contains(&format!("edge {e}")), "{v}");
+}
+
+#[test]
+fn notices_a_wall_missing_from_a_block_face() {
+    let (mesh, mut c) = staircase();
+    let face = c.blocks[1].faces.iter_mut().find(|f| !f.is_empty()).unwrap();
+    face.pop();
+    let v = violations(&mesh, &c);
+    assert!(v.contains("listed 0 times"), "{v}");
+}
+
+#[test]
+fn notices_a_misplaced_node() {
+    let (mesh, mut c) = staircase();
+    let n = &mut c.nodes[0];
+    c.vertex_node[n.vertex.index()] = None;
+    n.vertex = VertexId(n.vertex.0 + 1);
+    let v = violations(&mesh, &c);
+    assert!(v.contains("node"), "{v}");
+}
+
+#[test]
+fn notices_a_wall_facet_dropped() {
+    let (mesh, mut c) = staircase();
+    let w = c.walls.iter().position(|w| !w.is_boundary()).unwrap();
+    let f = c.walls[w].facets.pop().unwrap();
+    c.facet_wall[f.index()] = None;
+    let v = violations(&mesh, &c);
+    assert!(v.contains("different blocks") || v.contains("area"), "{v}");
+}

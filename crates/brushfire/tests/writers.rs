@@ -1,0 +1,58 @@
+//! Written files read back: our `.mesh` and `.vtk` through our own readers,
+//! `.vtu` checked for consistent counts.
+
+use brushfire::analysis::{load, Input};
+use brushfire::generate;
+use brushfire::hex;
+use brushfire::io::write::write_complex;
+use brushfire::pipeline::Options;
+
+fn temp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("brushfire-writers-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn mesh_and_vtk_read_back_with_the_same_complex() {
+    let mesh = generate::staircase().hex_mesh(2).unwrap();
+    let c = hex::run(&mesh, &Options::default()).unwrap();
+    for ext in ["mesh", "vtk"] {
+        let path = temp(&format!("staircase.{ext}"));
+        write_complex(&mesh, &c.mc, &path).unwrap();
+        let Input::Hex(back) = load(&path).unwrap();
+        assert_eq!(back.hex_count(), mesh.hex_count(), "{ext}");
+        assert_eq!(back.vertex_count(), mesh.vertex_count(), "{ext}");
+        let again = hex::run(&back, &Options::default()).unwrap();
+        assert_eq!(again.mc.blocks.len(), c.mc.blocks.len(), "{ext}: the same complex");
+        std::fs::remove_file(path).unwrap();
+    }
+}
+
+#[test]
+fn vtu_counts_are_consistent() {
+    let mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
+    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let path = temp("wedges.vtu");
+    write_complex(&mesh, &c.mc, &path).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let facets: usize = c.mc.walls.iter().map(|w| w.facets.len()).sum();
+    let edges: usize = c.mc.arcs.iter().map(|a| a.edges.len()).sum();
+    let cells = mesh.hex_count() + facets + edges;
+    assert!(text.contains(&format!("NumberOfPoints=\"{}\" NumberOfCells=\"{cells}\"", mesh.vertex_count())));
+    let blocks = text.split("Name=\"block\"").nth(1).unwrap().split("</DataArray>").next().unwrap();
+    let ids: Vec<i64> = blocks.split_whitespace().skip(1).map(|t| t.parse().unwrap()).collect();
+    assert_eq!(ids.len(), cells);
+    assert_eq!(ids.iter().filter(|&&b| b >= 0).count(), mesh.hex_count());
+    assert_eq!(*ids.iter().max().unwrap() as usize + 1, c.mc.blocks.len());
+    std::fs::remove_file(path).unwrap();
+}
+
+#[test]
+fn unknown_output_extension_is_refused_before_writing() {
+    let mesh = generate::cube().hex_mesh(1).unwrap();
+    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let path = temp("cube.obj");
+    assert!(write_complex(&mesh, &c.mc, &path).is_err());
+    assert!(!path.exists());
+}
