@@ -75,7 +75,7 @@ pub fn build_cutting_tori<M: CellMesh>(
         match discover(mesh, walls)? {
             Discovered::Complex(mut c) => {
                 c.torus_splits = splits;
-                return Ok(c);
+                return Ok(*c);
             }
             Discovered::Tori(tori) => splits += cut(walls, &tori)?,
         }

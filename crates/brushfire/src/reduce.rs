@@ -378,7 +378,7 @@ fn realize<M: CellMesh>(
         }
     }
     let mut reduced = match discover(mesh, &walls)? {
-        Discovered::Complex(c) => c,
+        Discovered::Complex(c) => *c,
         Discovered::Tori(t) => {
             return Err(InternalError::new(
                 "reduction",

@@ -86,8 +86,8 @@ pub(super) fn chain<M: CellMesh>(
             }
         }
     }
-    for e in 0..mesh.edge_count() {
-        if is_arc[e] && chains.edge_arc[e].is_none() {
+    for (e, &arc) in is_arc.iter().enumerate() {
+        if arc && chains.edge_arc[e].is_none() {
             let e = EdgeId::new(e);
             chains.walk(mesh.edge_vertices(e)[0], e);
         }

@@ -24,7 +24,7 @@ pub struct ToroidalBlock {
 #[derive(Debug)]
 pub enum Discovered {
     /// A complex of cuboid blocks.
-    Complex(Complex),
+    Complex(Box<Complex>),
     /// Some blocks are tori and must be cut first.
     Tori(Vec<ToroidalBlock>),
 }
@@ -90,7 +90,7 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
             }
         }
     }
-    Ok(Discovered::Complex(Complex {
+    Ok(Discovered::Complex(Box::new(Complex {
         blocks: block_list,
         walls: wall_list,
         arcs: arc_parts.arcs,
@@ -102,5 +102,5 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         edge_arc: arc_parts.edge_arc,
         vertex_node: arc_parts.vertex_node,
         torus_splits: 0,
-    }))
+    })))
 }

@@ -50,7 +50,7 @@ impl CellMesh for HexMesh {
     }
 
     fn facet_half_facets(&self, f: FacetId) -> [Option<HalfFacetId>; 2] {
-        self.facet_halves[f.index()].map(|s| (s != NO_CELL).then(|| HalfFacetId(s)))
+        self.facet_halves[f.index()].map(|s| (s != NO_CELL).then_some(HalfFacetId(s)))
     }
 
     fn facet_vertices(&self, f: FacetId) -> &[VertexId] {
@@ -82,13 +82,9 @@ impl CellMesh for HexMesh {
 
     fn transition(&self, h: HalfFacetId) -> Transition {
         let f = self.half_facet_facet(h);
-        let (rot, shift) = self.facet_transition[f.index()];
-        let t = Transition::from_int(rot, shift.map(i64::from));
-        if self.facet_halves[f.index()][0] == h.0 {
-            t
-        } else {
-            t.inverse()
-        }
+        let side = usize::from(self.facet_halves[f.index()][0] != h.0);
+        let (rot, shift) = self.facet_transition[f.index()][side];
+        Transition::from_int(rot, shift.map(i64::from))
     }
 
     fn corner_param(&self, _c: CellId, local_corner: usize) -> [Rational; 3] {

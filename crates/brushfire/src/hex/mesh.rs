@@ -32,8 +32,8 @@ pub struct HexMesh {
     pub(crate) facet_vertices: Vec<[VertexId; 4]>,
     pub(crate) facet_edges: Vec<[EdgeId; 4]>,
     /// Per interior facet: rotation and integer shift from the first cell's
-    /// chart to the second's.
-    pub(crate) facet_transition: Vec<(Rotation, [i8; 3])>,
+    /// chart to the second's, and back (identity on boundary facets).
+    pub(crate) facet_transition: Vec<[HexTransition; 2]>,
     pub(crate) edge_vertices: Vec<[VertexId; 2]>,
     /// Per edge, the start of its cells in `fan_cells` (CSR).
     pub(crate) fan_offsets: Vec<u32>,
@@ -349,12 +349,15 @@ impl HexMesh {
             .zip(&self.facet_vertices)
             .map(|(&[a, b], cycle)| {
                 if b == NO_CELL {
-                    return (Rotation::IDENTITY, [0; 3]);
+                    return [(Rotation::IDENTITY, [0; 3]); 2];
                 }
                 let (hb, fb) = (b as usize / 6, b as usize % 6);
                 let b_cycle = HEX_FACES[fb].map(|i| self.hexes[hb][i]);
                 let j = b_cycle.iter().position(|v| *v == cycle[0]).expect("shared corner");
-                table[a as usize % 6][fb][j]
+                let (rot, shift) = table[a as usize % 6][fb][j];
+                let inv = rot.inverse();
+                let back = inv.apply_int(shift.map(i64::from)).map(|x| -x as i8);
+                [(rot, shift), (inv, back)]
             })
             .collect();
     }
@@ -402,10 +405,13 @@ fn compact_vertices(
     (kept, file_vertex)
 }
 
+/// A transition between hex charts: rotation and integer shift.
+type HexTransition = (Rotation, [i8; 3]);
+
 /// Transition between the charts of two hexes sharing a face, for every pair
 /// of local faces `(fa, fb)` and offset `j` such that corner 0 of `fa`'s cycle
 /// is corner `j` of `fb`'s cycle (which runs the other way).
-fn transition_table() -> [[[(Rotation, [i8; 3]); 4]; 6]; 6] {
+fn transition_table() -> [[[HexTransition; 4]; 6]; 6] {
     let dir_of = |v: [i64; 3]| -> Dir {
         let axis = v.iter().position(|&x| x != 0).expect("unit vector");
         Dir::new(crate::frame::Axis::from_index(axis), v[axis] > 0)
