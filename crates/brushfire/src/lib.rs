@@ -22,6 +22,7 @@
 pub mod analysis;
 pub mod cells;
 pub mod complex;
+mod csr;
 pub mod error;
 pub mod exact;
 pub mod frame;

@@ -36,16 +36,6 @@ fn run(path: &Path) -> Complexes {
     common::run_checked(&mesh)
 }
 
-fn counts(c: &Complexes) -> [usize; 5] {
-    [
-        c.bc.as_ref().unwrap().blocks.len(),
-        c.bc_reduced.as_ref().unwrap().blocks.len(),
-        c.raw.blocks.len(),
-        c.mc_plus.blocks.len(),
-        c.mc.blocks.len(),
-    ]
-}
-
 #[test]
 fn refused_files_get_typed_errors() {
     let Some(data) = common::data_dir("refused_files_get_typed_errors") else { return };
@@ -65,14 +55,14 @@ fn refused_files_get_typed_errors() {
 fn example_5_is_one_block_everywhere() {
     let Some(data) = common::data_dir("example_5_is_one_block_everywhere") else { return };
     let c = run(&data.join("hex/hexalab/2018_wu_fuzzy/Example_5.mesh"));
-    assert_eq!(counts(&c), [1; 5]);
+    assert_eq!(common::counts(&c), [1; 5]);
 }
 
 #[test]
 fn impeller_stresstest_against_the_paper() {
     let Some(data) = common::data_dir("impeller_stresstest_against_the_paper") else { return };
     let c = run(&data.join("hex/hexalab/2015_livesu_ecr/impeller_stresstest_out.mesh"));
-    let [bc, bcr, raw, plus, mc] = counts(&c);
+    let [bc, bcr, raw, plus, mc] = common::counts(&c);
     // Paper Table 1: 878 / 176 / 184 / 124 / 37. The base complex is unique;
     // raw and MC⁺ match the paper; MC3D itself gets 37–41 for the MC on
     // renumbered copies. (Our BC⁻ is fully reduced; see the issue note.)
@@ -112,7 +102,7 @@ fn every_dev_hex_mesh() {
             continue;
         }
         let c = run(path);
-        eprintln!("{rel}: {:?}", counts(&c));
+        eprintln!("{rel}: {:?}", common::counts(&c));
     }
 }
 
@@ -135,7 +125,7 @@ fn against_the_reference_implementation() {
             .map(|(k, i)| (k, f[i].parse().unwrap()))
             .collect();
         let c = run(&data.join(f[file]));
-        let [b, _, r, p, m] = counts(&c);
+        let [b, _, r, p, m] = common::counts(&c);
         eprintln!("{}: BC {b}/{} raw {r}/{} MC+ {p}/{} MC {m}/{}", f[file], want["bc"], want["raw"], want["mc+"], want["mc"]);
         assert_eq!(b, want["bc"], "{}: base complex", f[file]);
         assert!(r <= want["raw"] && p <= want["mc+"] && m <= want["mc"], "{}: more blocks than MC3D", f[file]);

@@ -12,22 +12,11 @@ fn run(layout: &Layout, n: u32) -> Complexes {
     common::run_checked(&mesh)
 }
 
-/// BC, BC⁻, raw, MC⁺, MC.
-fn counts(c: &Complexes) -> [usize; 5] {
-    [
-        c.bc.as_ref().unwrap().blocks.len(),
-        c.bc_reduced.as_ref().unwrap().blocks.len(),
-        c.raw.blocks.len(),
-        c.mc_plus.blocks.len(),
-        c.mc.blocks.len(),
-    ]
-}
-
 #[test]
 fn cube_is_one_block() {
     for n in [1, 3] {
         let c = run(&generate::cube(), n);
-        assert_eq!(counts(&c), [1; 5]);
+        assert_eq!(common::counts(&c), [1; 5]);
         assert_eq!(c.mc.walls.len(), 6);
         assert_eq!(c.mc.arcs.len(), 12);
         assert_eq!(c.mc.nodes.len(), 8);
@@ -42,7 +31,7 @@ fn three_wedges() {
     // MC⁺ keeps all three blocks; fully reduced, two wedges merge into one
     // 180° block and the third cannot join.
     let c = run(&generate::wedges(3, 2), 2);
-    assert_eq!(counts(&c), [3, 2, 3, 3, 2]);
+    assert_eq!(common::counts(&c), [3, 2, 3, 3, 2]);
     let central = c.raw.arcs.iter().filter(|a| a.singular && a.walls.len() == 3).count();
     assert_eq!(central, 1, "one singular arc with three walls around the centre");
 }
@@ -52,7 +41,7 @@ fn five_wedges() {
     // Any first merge leaves a 180° block and three 90° ones; exactly one
     // more merge is possible, whichever it is.
     let c = run(&generate::wedges(5, 1), 3);
-    assert_eq!(counts(&c), [5, 3, 5, 5, 3]);
+    assert_eq!(common::counts(&c), [5, 3, 5, 5, 3]);
     let b = &c.raw.blocks[0];
     assert_eq!(b.dims, [3, 3, 3].map(Rational::from_int));
 }
@@ -61,7 +50,7 @@ fn five_wedges() {
 fn l_shape() {
     // A concave edge sends two walls across; either one can go.
     let c = run(&generate::l_shape(), 2);
-    assert_eq!(counts(&c), [3, 2, 3, 3, 2]);
+    assert_eq!(common::counts(&c), [3, 2, 3, 3, 2]);
 }
 
 #[test]
@@ -69,7 +58,7 @@ fn staircase_has_a_t_junction() {
     // Two concave edges; their fronts cross at the same distance and one
     // stops at the other: a T-arc, and one block fewer than the base complex.
     let c = run(&generate::staircase(), 2);
-    let [bc, _, raw, plus, mc] = counts(&c);
+    let [bc, _, raw, plus, mc] = common::counts(&c);
     assert_eq!([bc, raw, plus, mc], [6, 5, 5, 3]);
     assert_eq!(c.bc.as_ref().unwrap().t_arc_count(), 0, "the base complex is conforming");
     assert!(c.raw.t_arc_count() >= 1);
@@ -79,7 +68,7 @@ fn staircase_has_a_t_junction() {
 fn torus_is_cut_once() {
     for twist in 0..4 {
         let c = run(&generate::torus(8, twist), 2);
-        assert_eq!(counts(&c), [1; 5], "twist {twist}");
+        assert_eq!(common::counts(&c), [1; 5], "twist {twist}");
         assert_eq!(c.raw.torus_splits, 1);
         assert_eq!(c.raw.self_adjacent_block_count(), 1);
         let dims = &c.raw.blocks[0].dims;
@@ -92,8 +81,8 @@ fn torus_is_cut_once() {
 #[test]
 fn demo_model_reduces() {
     let c = run(&generate::bracket(), 2);
-    let [bc, bcr, raw, plus, mc] = counts(&c);
-    assert!(mc < plus && plus <= raw && raw < bc && bcr < bc, "{:?}", counts(&c));
+    let [bc, bcr, raw, plus, mc] = common::counts(&c);
+    assert!(mc < plus && plus <= raw && raw < bc && bcr < bc, "{:?}", common::counts(&c));
 }
 
 #[test]

@@ -4,6 +4,7 @@
 use super::walls::{sectors, tagged_positions};
 use super::{Arc, Node, Sector};
 use crate::cells::CellMesh;
+use crate::csr::Csr;
 use crate::error::InternalError;
 use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
 use crate::walls::Walls;
@@ -26,33 +27,17 @@ pub(super) fn chain<M: CellMesh>(
     singular_vertex: &[bool],
 ) -> Result<ArcParts, InternalError> {
     let nv = mesh.vertex_count();
-    // Arc edges per vertex (CSR).
-    let mut start = vec![0u32; nv + 1];
-    for (e, &a) in is_arc.iter().enumerate() {
-        if a {
-            for v in mesh.edge_vertices(EdgeId::new(e)) {
-                start[v.index() + 1] += 1;
-            }
-        }
-    }
-    for i in 0..nv {
-        start[i + 1] += start[i];
-    }
-    let mut fill = start.clone();
-    let mut incident = vec![EdgeId(0); start[nv] as usize];
-    for (e, &a) in is_arc.iter().enumerate() {
-        if a {
-            for v in mesh.edge_vertices(EdgeId::new(e)) {
-                incident[fill[v.index()] as usize] = EdgeId::new(e);
-                fill[v.index()] += 1;
-            }
-        }
-    }
+    let arc_edges = || {
+        is_arc.iter().enumerate().filter(|(_, &a)| a).flat_map(|(e, _)| {
+            mesh.edge_vertices(EdgeId::new(e)).map(|v| (v.index(), e as u32))
+        })
+    };
+    let incident = Csr::build(nv, arc_edges());
     let mut vertex_node = vec![None; nv];
     let mut nodes = Vec::new();
     for v in 0..nv {
         let vid = VertexId::new(v);
-        match start[v + 1] - start[v] {
+        match incident.row(v).len() {
             0 | 2 => {}
             1 => {
                 return Err(InternalError::new("discovery", format!("an arc ends without a node at vertex {vid}")))
@@ -70,7 +55,6 @@ pub(super) fn chain<M: CellMesh>(
         facet_wall,
         cell_block,
         singular_vertex,
-        start: &start,
         incident: &incident,
         nodes,
         vertex_node,
@@ -79,8 +63,8 @@ pub(super) fn chain<M: CellMesh>(
     };
     for n in 0..chains.nodes.len() {
         let v = chains.nodes[n].vertex;
-        for k in start[v.index()]..start[v.index() + 1] {
-            let e = incident[k as usize];
+        for &e in incident.row(v.index()) {
+            let e = EdgeId(e);
             if chains.edge_arc[e.index()].is_none() {
                 chains.walk(v, e);
             }
@@ -103,8 +87,7 @@ struct Chains<'a, M> {
     facet_wall: &'a [Option<WallId>],
     cell_block: &'a [BlockId],
     singular_vertex: &'a [bool],
-    start: &'a [u32],
-    incident: &'a [EdgeId],
+    incident: &'a Csr,
     nodes: Vec<Node>,
     vertex_node: Vec<Option<NodeId>>,
     edge_arc: Vec<Option<ArcId>>,
@@ -112,8 +95,8 @@ struct Chains<'a, M> {
 }
 
 impl<M: CellMesh> Chains<'_, M> {
-    fn around(&self, v: VertexId) -> &[EdgeId] {
-        &self.incident[self.start[v.index()] as usize..self.start[v.index() + 1] as usize]
+    fn around(&self, v: VertexId) -> impl Iterator<Item = EdgeId> + '_ {
+        self.incident.row(v.index()).iter().map(|&e| EdgeId(e))
     }
 
     fn node_at(&mut self, v: VertexId) -> NodeId {
@@ -135,7 +118,7 @@ impl<M: CellMesh> Chains<'_, M> {
         let mut at = other_end(self.mesh, first, from);
         while self.vertex_node[at.index()].is_none() {
             let last = *edges.last().expect("non-empty");
-            let next = *self.around(at).iter().find(|&&e| e != last).expect("two arc edges");
+            let next = self.around(at).find(|&e| e != last).expect("two arc edges");
             if self.edge_arc[next.index()].is_some() {
                 break;
             }

@@ -10,6 +10,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use crate::error::InputError;
+use crate::hex::tables::CORNER_PARAMS;
 use crate::hex::{HexMesh, RawHexMesh};
 
 /// A coarse hex mesh to be refined.
@@ -25,18 +26,8 @@ pub struct Layout {
 
 /// Trilinear weights of corner `c` (VTK order) at lattice point (i, j, k) of n.
 fn weight(c: usize, [i, j, k]: [u32; 3], n: u32) -> u32 {
-    const BITS: [[u32; 3]; 8] = [
-        [0, 0, 0],
-        [1, 0, 0],
-        [1, 1, 0],
-        [0, 1, 0],
-        [0, 0, 1],
-        [1, 0, 1],
-        [1, 1, 1],
-        [0, 1, 1],
-    ];
-    let f = |bit: u32, t: u32| if bit == 1 { t } else { n - t };
-    let b = BITS[c];
+    let f = |bit: i64, t: u32| if bit == 1 { t } else { n - t };
+    let b = CORNER_PARAMS[c];
     f(b[0], i) * f(b[1], j) * f(b[2], k)
 }
 

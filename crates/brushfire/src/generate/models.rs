@@ -4,6 +4,7 @@ use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
 use super::Layout;
+use crate::hex::tables::CORNER_PARAMS;
 
 /// A cube: one coarse hex. Its complex is a single block.
 pub fn cube() -> Layout {
@@ -15,11 +16,9 @@ pub fn cube() -> Layout {
 pub fn polycube(name: &str, cells: &[[i32; 3]]) -> Layout {
     let mut l = Layout::new(name);
     let mut ids: HashMap<[i32; 3], u32> = HashMap::new();
-    const CORNERS: [[i32; 3]; 8] =
-        [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]];
     for c in cells {
-        let corners = CORNERS.map(|d| {
-            let p = [c[0] + d[0], c[1] + d[1], c[2] + d[2]];
+        let corners = CORNER_PARAMS.map(|d| {
+            let p = [c[0] + d[0] as i32, c[1] + d[1] as i32, c[2] + d[2] as i32];
             *ids.entry(p).or_insert_with(|| l.vertex(p.map(f64::from)))
         });
         l.hex(corners);

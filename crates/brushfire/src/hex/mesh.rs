@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use super::orient::{group_faces, orient};
 use super::raw::RawHexMesh;
 use super::tables::{CORNER_PARAMS, EDGE_FACES, FACE_DIRS, FACE_EDGES, HEX_EDGES, HEX_FACES};
+use crate::csr::Csr;
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::frame::{Dir, Rotation};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
@@ -197,24 +198,14 @@ impl HexMesh {
     /// the edge's direction from its lower to its higher vertex.
     fn build_fans(&mut self) -> Result<(), InputError> {
         let ne = self.edge_vertices.len();
-        // Hex slots per edge (CSR), in hex order.
-        let mut count = vec![0u32; ne + 1];
-        for he in &self.hex_edges {
-            for e in he {
-                count[e.index() + 1] += 1;
-            }
-        }
-        for i in 0..ne {
-            count[i + 1] += count[i];
-        }
-        let mut fill = count.clone();
-        let mut slots = vec![0u32; count[ne] as usize];
-        for (h, he) in self.hex_edges.iter().enumerate() {
-            for (l, e) in he.iter().enumerate() {
-                slots[fill[e.index()] as usize] = (12 * h + l) as u32;
-                fill[e.index()] += 1;
-            }
-        }
+        // Hex slots per edge, in hex order.
+        let slots = Csr::build(
+            ne,
+            self.hex_edges
+                .iter()
+                .enumerate()
+                .flat_map(|(h, he)| he.iter().enumerate().map(move |(l, e)| (e.index(), (12 * h + l) as u32))),
+        );
         self.fan_offsets = Vec::with_capacity(ne + 1);
         self.fan_offsets.push(0);
         self.fan_facet_offsets = Vec::with_capacity(ne + 1);
@@ -226,7 +217,7 @@ impl HexMesh {
         for e in 0..ne {
             let [lo, _] = self.edge_vertices[e];
             items.clear();
-            for &s in &slots[count[e] as usize..count[e + 1] as usize] {
+            for &s in slots.row(e) {
                 let (h, l) = (s as usize / 12, s as usize % 12);
                 let forward = self.hexes[h][HEX_EDGES[l][0]] == lo;
                 let [a, b] = EDGE_FACES[l];
@@ -283,27 +274,17 @@ impl HexMesh {
     /// Every vertex's hexes must be connected through faces at the vertex.
     fn check_vertex_manifold(&self) -> Result<(), InputError> {
         let nv = self.positions.len();
-        let mut start = vec![0u32; nv + 1];
-        for hex in &self.hexes {
-            for v in hex {
-                start[v.index() + 1] += 1;
-            }
-        }
-        for i in 0..nv {
-            start[i + 1] += start[i];
-        }
-        let mut fill = start.clone();
-        let mut corner_slots = vec![0u32; start[nv] as usize];
-        for (h, hex) in self.hexes.iter().enumerate() {
-            for (c, v) in hex.iter().enumerate() {
-                corner_slots[fill[v.index()] as usize] = (8 * h + c) as u32;
-                fill[v.index()] += 1;
-            }
-        }
+        let corners = Csr::build(
+            nv,
+            self.hexes
+                .iter()
+                .enumerate()
+                .flat_map(|(h, hex)| hex.iter().enumerate().map(move |(c, v)| (v.index(), (8 * h + c) as u32))),
+        );
         let mut stamp = vec![u32::MAX; self.hexes.len()];
         let mut stack = Vec::new();
         for v in 0..nv {
-            let around = &corner_slots[start[v] as usize..start[v + 1] as usize];
+            let around = corners.row(v);
             let first = around[0] as usize / 8;
             stamp[first] = v as u32;
             stack.push(first);

@@ -135,6 +135,11 @@ impl<'a> Lexer<'a> {
         }
     }
 
+    /// The next three tokens as a point.
+    pub fn expect_point(&mut self, what: &str) -> Result<[f64; 3], InputError> {
+        Ok([self.expect_float(what)?, self.expect_float(what)?, self.expect_float(what)?])
+    }
+
     /// The next token as an index into `count` elements, `base`-based.
     pub fn expect_index(&mut self, what: &str, base: i64, count: usize) -> Result<u32, InputError> {
         let i = self.expect_int(what)?;

@@ -66,11 +66,8 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 let n = lx.expect_count("the number of vertices")?;
                 mesh.positions.reserve(n);
                 for _ in 0..n {
-                    let x = lx.expect_float("a vertex coordinate")?;
-                    let y = lx.expect_float("a vertex coordinate")?;
-                    let z = lx.expect_float("a vertex coordinate")?;
+                    mesh.positions.push(lx.expect_point("a vertex coordinate")?);
                     lx.expect_int("a vertex reference")?;
-                    mesh.positions.push([x, y, z]);
                 }
                 have_vertices = true;
             }

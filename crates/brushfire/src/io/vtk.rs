@@ -63,10 +63,7 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 }
                 mesh.positions.reserve(n);
                 for _ in 0..n {
-                    let x = lx.expect_float("a point coordinate")?;
-                    let y = lx.expect_float("a point coordinate")?;
-                    let z = lx.expect_float("a point coordinate")?;
-                    mesh.positions.push([x, y, z]);
+                    mesh.positions.push(lx.expect_point("a point coordinate")?);
                 }
             }
             "CELLS" => cells = Some(read_cells(&mut lx, mesh.positions.len())?),

@@ -50,3 +50,14 @@ pub fn check_invariants(c: &Complexes, name: &str) {
         "{name}: MC+ irreducible"
     );
 }
+
+/// Block counts: BC, BC⁻, raw, MC⁺, MC.
+pub fn counts(c: &Complexes) -> [usize; 5] {
+    [
+        c.bc.as_ref().expect("base complex").blocks.len(),
+        c.bc_reduced.as_ref().expect("reduced base complex").blocks.len(),
+        c.raw.blocks.len(),
+        c.mc_plus.blocks.len(),
+        c.mc.blocks.len(),
+    ]
+}

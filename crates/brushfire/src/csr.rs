@@ -1,0 +1,34 @@
+//! Compressed sparse rows: values grouped by a dense key, in input order.
+
+/// Values grouped by key: row `k` holds the values given with key `k`, in
+/// the order they were given.
+pub(crate) struct Csr {
+    start: Vec<u32>,
+    values: Vec<u32>,
+}
+
+impl Csr {
+    /// Group `(key, value)` pairs with keys below `keys`. The iterator is
+    /// walked twice: once to count, once to fill.
+    pub(crate) fn build(keys: usize, pairs: impl Iterator<Item = (usize, u32)> + Clone) -> Csr {
+        let mut start = vec![0u32; keys + 1];
+        for (k, _) in pairs.clone() {
+            start[k + 1] += 1;
+        }
+        for i in 0..keys {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut values = vec![0u32; start[keys] as usize];
+        for (k, v) in pairs {
+            values[fill[k] as usize] = v;
+            fill[k] += 1;
+        }
+        Csr { start, values }
+    }
+
+    /// The values of row `k`.
+    pub(crate) fn row(&self, k: usize) -> &[u32] {
+        &self.values[self.start[k] as usize..self.start[k + 1] as usize]
+    }
+}
