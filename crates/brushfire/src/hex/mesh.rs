@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use super::orient::{group_faces, orient};
 use super::raw::RawHexMesh;
 use super::tables::{CORNER_PARAMS, EDGE_FACES, FACE_DIRS, FACE_EDGES, HEX_EDGES, HEX_FACES};
-use crate::csr::Csr;
+use crate::csr::{group_by_key, Csr};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::frame::{Dir, Rotation};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
@@ -137,12 +137,12 @@ impl HexMesh {
 
     fn build_facets(&mut self, hexes: &[[u32; 8]]) -> Result<(), InputError> {
         let groups = group_faces(hexes, &self.path)?;
-        let nf = groups.offsets.len() - 1;
+        let nf = groups.slots.rows();
         self.hex_facets = vec![[FacetId(0); 6]; hexes.len()];
         self.facet_halves = Vec::with_capacity(nf);
         self.facet_vertices = Vec::with_capacity(nf);
         for f in 0..nf {
-            let slots = &groups.slots[groups.offsets[f] as usize..groups.offsets[f + 1] as usize];
+            let slots = groups.slots.row(f);
             for &s in slots {
                 self.hex_facets[s as usize / 6][s as usize % 6] = FacetId::new(f);
             }
@@ -163,25 +163,12 @@ impl HexMesh {
                 keyed.push(([x.min(y), x.max(y)], (12 * h + e) as u32));
             }
         }
-        keyed.sort_unstable();
-        let mut groups: Vec<(u32, u32, u32)> = Vec::new();
-        let mut i = 0;
-        while i < keyed.len() {
-            let mut j = i + 1;
-            while j < keyed.len() && keyed[j].0 == keyed[i].0 {
-                j += 1;
-            }
-            groups.push((keyed[i].1, i as u32, j as u32));
-            i = j;
-        }
-        groups.sort_unstable();
+        let groups = group_by_key(keyed);
         self.hex_edges = vec![[EdgeId(0); 12]; n];
-        self.edge_vertices = Vec::with_capacity(groups.len());
-        for (id, &(_, s, e)) in groups.iter().enumerate() {
-            let key = keyed[s as usize].0;
-            self.edge_vertices.push([VertexId(key[0]), VertexId(key[1])]);
-            for k in &keyed[s as usize..e as usize] {
-                self.hex_edges[k.1 as usize / 12][k.1 as usize % 12] = EdgeId::new(id);
+        self.edge_vertices = groups.keys.iter().map(|k| [VertexId(k[0]), VertexId(k[1])]).collect();
+        for id in 0..groups.slots.rows() {
+            for &k in groups.slots.row(id) {
+                self.hex_edges[k as usize / 12][k as usize % 12] = EdgeId::new(id);
             }
         }
         self.facet_edges = self

@@ -10,23 +10,16 @@
 use std::path::Path;
 
 use super::tables::HEX_FACES;
+use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
 
 /// Reorders corners so that the hex's orientation is reversed.
 pub const FLIP: [usize; 8] = [4, 5, 6, 7, 0, 1, 2, 3];
 
-/// The faces of all hexes grouped by corner set: for each face, the
-/// (hex, local face) slots that have it, in slot order.
-pub struct FaceGroups {
-    /// Start of each group in `slots`.
-    pub offsets: Vec<u32>,
-    /// `6 · hex + local face`, grouped.
-    pub slots: Vec<u32>,
-}
-
-/// Group the faces of `hexes` by their corner sets. Fails on a face shared by
-/// more than two hexes. Groups are numbered by their first slot.
-pub fn group_faces(hexes: &[[u32; 8]], path: &Path) -> Result<FaceGroups, InputError> {
+/// Group the faces of `hexes` (slots `6 · hex + local face`) by their corner
+/// sets. Fails on a face shared by more than two hexes. Groups are numbered
+/// by their first slot.
+pub fn group_faces(hexes: &[[u32; 8]], path: &Path) -> Result<Groups<[u32; 4]>, InputError> {
     let mut keyed: Vec<([u32; 4], u32)> = Vec::with_capacity(hexes.len() * 6);
     for (h, hex) in hexes.iter().enumerate() {
         for (f, cyc) in HEX_FACES.iter().enumerate() {
@@ -35,36 +28,21 @@ pub fn group_faces(hexes: &[[u32; 8]], path: &Path) -> Result<FaceGroups, InputE
             keyed.push((key, (6 * h + f) as u32));
         }
     }
-    keyed.sort_unstable();
-    let mut groups: Vec<(u32, u32, u32)> = Vec::new(); // (first slot, start, end) in keyed
-    let mut i = 0;
-    while i < keyed.len() {
-        let mut j = i + 1;
-        while j < keyed.len() && keyed[j].0 == keyed[i].0 {
-            j += 1;
-        }
-        if j - i > 2 {
+    let groups = group_by_key(keyed);
+    for g in 0..groups.slots.rows() {
+        let slots = groups.slots.row(g);
+        if slots.len() > 2 {
             return Err(InputError::new(
                 path,
-                Location::Element { kind: "cell", index: keyed[i].1 as usize / 6 },
+                Location::Element { kind: "cell", index: slots[0] as usize / 6 },
                 InputErrorKind::NonManifoldFacet {
-                    vertices: keyed[i].0.iter().map(|&v| v as usize).collect(),
-                    cells: j - i,
+                    vertices: groups.keys[g].iter().map(|&v| v as usize).collect(),
+                    cells: slots.len(),
                 },
             ));
         }
-        groups.push((keyed[i].1, i as u32, j as u32));
-        i = j;
     }
-    groups.sort_unstable();
-    let mut offsets = Vec::with_capacity(groups.len() + 1);
-    let mut slots = Vec::with_capacity(keyed.len());
-    offsets.push(0);
-    for (_, s, e) in groups {
-        slots.extend(keyed[s as usize..e as usize].iter().map(|k| k.1));
-        offsets.push(slots.len() as u32);
-    }
-    Ok(FaceGroups { offsets, slots })
+    Ok(groups)
 }
 
 /// True when the face at `slot_b` runs opposite to the face at `slot_a`
@@ -123,9 +101,8 @@ pub fn orient(
     let n = hexes.len();
     // Per slot, the slot on the other side of its face.
     let mut across = vec![u32::MAX; 6 * n];
-    for g in groups.offsets.windows(2) {
-        if g[1] - g[0] == 2 {
-            let (a, b) = (groups.slots[g[0] as usize], groups.slots[g[0] as usize + 1]);
+    for g in 0..groups.slots.rows() {
+        if let &[a, b] = groups.slots.row(g) {
             across[a as usize] = b;
             across[b as usize] = a;
         }
