@@ -23,6 +23,7 @@ pub mod analysis;
 pub mod cells;
 pub mod complex;
 mod csr;
+mod topology;
 pub mod error;
 pub mod exact;
 pub mod frame;

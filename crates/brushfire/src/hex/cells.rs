@@ -1,12 +1,13 @@
 //! [`CellMesh`] for hexahedral meshes: every hex is the unit cube in its own
 //! chart.
 
-use super::mesh::{split_half, HexMesh, NO_CELL};
+use super::mesh::{split_half, HexMesh};
 use super::tables::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::exact::Rational;
 use crate::frame::{Dir, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
+use crate::topology::NO_CELL;
 
 impl CellMesh for HexMesh {
     const FACETS_PER_CELL: usize = 6;
@@ -14,15 +15,15 @@ impl CellMesh for HexMesh {
     const KIND: &'static str = "hex";
 
     fn cell_count(&self) -> usize {
-        self.hexes.len()
+        self.hex_count()
     }
 
     fn facet_count(&self) -> usize {
-        self.facet_halves.len()
+        self.conn.facet_halves.len()
     }
 
     fn edge_count(&self) -> usize {
-        self.edge_vertices.len()
+        self.conn.edge_vertices.len()
     }
 
     fn vertex_count(&self) -> usize {
@@ -30,15 +31,15 @@ impl CellMesh for HexMesh {
     }
 
     fn cell_vertices(&self, c: CellId) -> &[VertexId] {
-        &self.hexes[c.index()]
+        self.hex(c.index())
     }
 
     fn cell_facets(&self, c: CellId) -> &[FacetId] {
-        &self.hex_facets[c.index()]
+        &self.conn.cell_facets[6 * c.index()..6 * c.index() + 6]
     }
 
     fn cell_edges(&self, c: CellId) -> &[EdgeId] {
-        &self.hex_edges[c.index()]
+        &self.conn.cell_edges[12 * c.index()..12 * c.index() + 12]
     }
 
     fn local_edge_corners(&self, local: usize) -> [usize; 2] {
@@ -50,26 +51,23 @@ impl CellMesh for HexMesh {
     }
 
     fn facet_half_facets(&self, f: FacetId) -> [Option<HalfFacetId>; 2] {
-        self.facet_halves[f.index()].map(|s| (s != NO_CELL).then_some(HalfFacetId(s)))
+        self.conn.facet_halves[f.index()].map(|s| (s != NO_CELL).then_some(HalfFacetId(s)))
     }
 
     fn facet_vertices(&self, f: FacetId) -> &[VertexId] {
-        &self.facet_vertices[f.index()]
+        &self.conn.facet_vertices[4 * f.index()..4 * f.index() + 4]
     }
 
     fn facet_edges(&self, f: FacetId) -> &[EdgeId] {
-        &self.facet_edges[f.index()]
+        &self.conn.facet_edges[4 * f.index()..4 * f.index() + 4]
     }
 
     fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2] {
-        self.edge_vertices[e.index()]
+        self.conn.edge_vertices[e.index()]
     }
 
     fn edge_fan(&self, e: EdgeId) -> EdgeFan<'_> {
-        let i = e.index();
-        let cells = self.fan_offsets[i] as usize..self.fan_offsets[i + 1] as usize;
-        let facets = self.fan_facet_offsets[i] as usize..self.fan_facet_offsets[i + 1] as usize;
-        EdgeFan { facets: &self.fan_facets[facets], cells: &self.fan_cells[cells] }
+        self.conn.fan(e)
     }
 
     fn is_singular(&self, e: EdgeId) -> bool {
@@ -82,7 +80,7 @@ impl CellMesh for HexMesh {
 
     fn transition(&self, h: HalfFacetId) -> Transition {
         let f = self.half_facet_facet(h);
-        let side = usize::from(self.facet_halves[f.index()][0] != h.0);
+        let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
         let (rot, shift) = self.facet_transition[f.index()][side];
         Transition::from_int(rot, shift.map(i64::from))
     }

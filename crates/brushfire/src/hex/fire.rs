@@ -32,7 +32,7 @@ pub enum Ignition {
 impl HexMesh {
     /// True for an interior edge with four hexes.
     fn is_regular_interior(&self, e: EdgeId) -> bool {
-        !self.edge_boundary[e.index()] && !self.edge_singular[e.index()]
+        !self.conn.edge_boundary[e.index()] && !self.edge_singular[e.index()]
     }
 
     /// The facet across regular interior edge `e` from `f`, in the same sheet.

@@ -3,16 +3,13 @@
 
 use std::path::{Path, PathBuf};
 
-use super::orient::{group_faces, orient};
+use super::orient::orient;
 use super::raw::RawHexMesh;
 use super::tables::{CORNER_PARAMS, EDGE_FACES, FACE_DIRS, FACE_EDGES, HEX_EDGES, HEX_FACES};
-use crate::csr::{group_by_key, Csr};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::frame::{Dir, Rotation};
-use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
-
-/// Marks a missing second cell of a boundary facet.
-pub(crate) const NO_CELL: u32 = u32::MAX;
+use crate::ids::{EdgeId, HalfFacetId, VertexId};
+use crate::topology::{Connectivity, Shape, NO_CELL};
 
 /// An all-hexahedral mesh, consistently and positively oriented, with its
 /// facets, edges and edge fans. Every hex is a unit cube in its own chart
@@ -24,30 +21,26 @@ pub struct HexMesh {
     pub(crate) positions: Vec<[f64; 3]>,
     /// For each vertex, its 0-based index in the file.
     pub(crate) file_vertex: Vec<u32>,
-    pub(crate) hexes: Vec<[VertexId; 8]>,
-    pub(crate) hex_facets: Vec<[FacetId; 6]>,
-    pub(crate) hex_edges: Vec<[EdgeId; 12]>,
-    /// Per facet its two half-facets; the second is `NO_CELL` on the boundary.
-    pub(crate) facet_halves: Vec<[u32; 2]>,
-    /// Per facet its corner cycle as seen (outward) from its first cell.
-    pub(crate) facet_vertices: Vec<[VertexId; 4]>,
-    pub(crate) facet_edges: Vec<[EdgeId; 4]>,
+    /// Corners, eight per hex.
+    pub(crate) hexes: Vec<VertexId>,
+    pub(crate) conn: Connectivity,
     /// Per interior facet: rotation and integer shift from the first cell's
     /// chart to the second's, and back (identity on boundary facets).
     pub(crate) facet_transition: Vec<[HexTransition; 2]>,
-    pub(crate) edge_vertices: Vec<[VertexId; 2]>,
-    /// Per edge, the start of its cells in `fan_cells` (CSR).
-    pub(crate) fan_offsets: Vec<u32>,
-    /// Per edge, the start of its facets in `fan_facets` (CSR).
-    pub(crate) fan_facet_offsets: Vec<u32>,
-    pub(crate) fan_facets: Vec<FacetId>,
-    pub(crate) fan_cells: Vec<CellId>,
-    pub(crate) edge_boundary: Vec<bool>,
     pub(crate) edge_singular: Vec<bool>,
     /// Things worth telling the user about the input (dropped vertices,
     /// reoriented or tangled hexes, relabelled cells).
     pub notes: Vec<String>,
 }
+
+/// The hexahedron's local topology, for the shared connectivity builder.
+pub(crate) static SHAPE: Shape = Shape {
+    corners: 8,
+    facets: &[&HEX_FACES[0], &HEX_FACES[1], &HEX_FACES[2], &HEX_FACES[3], &HEX_FACES[4], &HEX_FACES[5]],
+    edges: &HEX_EDGES,
+    facet_edges: &[&FACE_EDGES[0], &FACE_EDGES[1], &FACE_EDGES[2], &FACE_EDGES[3], &FACE_EDGES[4], &FACE_EDGES[5]],
+    edge_facets: &EDGE_FACES,
+};
 
 impl HexMesh {
     /// Build the connectivity of a mesh as read. Refuses degenerate hexes,
@@ -78,30 +71,26 @@ impl HexMesh {
                 orientation.tangled
             ));
         }
+        let corners: Vec<VertexId> = hexes.iter().flatten().map(|&v| VertexId(v)).collect();
+        let conn = Connectivity::build(&SHAPE, &corners, positions.len(), &path, &|v| {
+            file_vertex[v.index()] as usize
+        })?;
+        let edge_singular = (0..conn.edge_vertices.len())
+            .map(|e| {
+                let fan = conn.fan(EdgeId::new(e));
+                if fan.is_boundary() { fan.cells.len() != 2 } else { fan.cells.len() != 4 }
+            })
+            .collect();
         let mut mesh = HexMesh {
             path,
             positions,
             file_vertex,
-            hexes: hexes.iter().map(|h| h.map(VertexId)).collect(),
-            hex_facets: Vec::new(),
-            hex_edges: Vec::new(),
-            facet_halves: Vec::new(),
-            facet_vertices: Vec::new(),
-            facet_edges: Vec::new(),
+            hexes: corners,
+            conn,
             facet_transition: Vec::new(),
-            edge_vertices: Vec::new(),
-            fan_offsets: Vec::new(),
-            fan_facet_offsets: Vec::new(),
-            fan_facets: Vec::new(),
-            fan_cells: Vec::new(),
-            edge_boundary: Vec::new(),
-            edge_singular: Vec::new(),
+            edge_singular,
             notes,
         };
-        mesh.build_facets(&hexes)?;
-        mesh.build_edges();
-        mesh.build_fans()?;
-        mesh.check_vertex_manifold()?;
         mesh.build_transitions();
         Ok(mesh)
     }
@@ -113,7 +102,7 @@ impl HexMesh {
 
     /// Number of hexahedra.
     pub fn hex_count(&self) -> usize {
-        self.hexes.len()
+        self.hexes.len() / 8
     }
 
     /// Number of (referenced) vertices.
@@ -131,197 +120,26 @@ impl HexMesh {
         self.file_vertex[v.index()] as usize
     }
 
-    fn error(&self, location: Location, kind: InputErrorKind) -> InputError {
-        InputError::new(&self.path, location, kind)
-    }
-
-    fn build_facets(&mut self, hexes: &[[u32; 8]]) -> Result<(), InputError> {
-        let groups = group_faces(hexes, &self.path)?;
-        let nf = groups.slots.rows();
-        self.hex_facets = vec![[FacetId(0); 6]; hexes.len()];
-        self.facet_halves = Vec::with_capacity(nf);
-        self.facet_vertices = Vec::with_capacity(nf);
-        for f in 0..nf {
-            let slots = groups.slots.row(f);
-            for &s in slots {
-                self.hex_facets[s as usize / 6][s as usize % 6] = FacetId::new(f);
-            }
-            let first = slots[0] as usize;
-            let cycle = HEX_FACES[first % 6].map(|i| VertexId(hexes[first / 6][i]));
-            self.facet_vertices.push(cycle);
-            self.facet_halves.push([slots[0], slots.get(1).copied().unwrap_or(NO_CELL)]);
-        }
-        Ok(())
-    }
-
-    fn build_edges(&mut self) {
-        let n = self.hexes.len();
-        let mut keyed: Vec<([u32; 2], u32)> = Vec::with_capacity(12 * n);
-        for (h, hex) in self.hexes.iter().enumerate() {
-            for (e, [a, b]) in HEX_EDGES.iter().enumerate() {
-                let (x, y) = (hex[*a].0, hex[*b].0);
-                keyed.push(([x.min(y), x.max(y)], (12 * h + e) as u32));
-            }
-        }
-        let groups = group_by_key(keyed);
-        self.hex_edges = vec![[EdgeId(0); 12]; n];
-        self.edge_vertices = groups.keys.iter().map(|k| [VertexId(k[0]), VertexId(k[1])]).collect();
-        for id in 0..groups.slots.rows() {
-            for &k in groups.slots.row(id) {
-                self.hex_edges[k as usize / 12][k as usize % 12] = EdgeId::new(id);
-            }
-        }
-        self.facet_edges = self
-            .facet_halves
-            .iter()
-            .map(|&[s, _]| {
-                let (h, f) = (s as usize / 6, s as usize % 6);
-                FACE_EDGES[f].map(|le| self.hex_edges[h][le])
-            })
-            .collect();
-    }
-
-    /// Order the facets and hexes around every edge, counter-clockwise about
-    /// the edge's direction from its lower to its higher vertex.
-    fn build_fans(&mut self) -> Result<(), InputError> {
-        let ne = self.edge_vertices.len();
-        // Hex slots per edge, in hex order.
-        let slots = Csr::build(
-            ne,
-            self.hex_edges
-                .iter()
-                .enumerate()
-                .flat_map(|(h, he)| he.iter().enumerate().map(move |(l, e)| (e.index(), (12 * h + l) as u32))),
-        );
-        self.fan_offsets = Vec::with_capacity(ne + 1);
-        self.fan_offsets.push(0);
-        self.fan_facet_offsets = Vec::with_capacity(ne + 1);
-        self.fan_facet_offsets.push(0);
-        self.edge_boundary = vec![false; ne];
-        self.edge_singular = vec![false; ne];
-        let mut items: Vec<(FacetId, CellId, FacetId)> = Vec::new();
-        let mut order: Vec<usize> = Vec::new();
-        for e in 0..ne {
-            let [lo, _] = self.edge_vertices[e];
-            items.clear();
-            for &s in slots.row(e) {
-                let (h, l) = (s as usize / 12, s as usize % 12);
-                let forward = self.hexes[h][HEX_EDGES[l][0]] == lo;
-                let [a, b] = EDGE_FACES[l];
-                let (entry, exit) = if forward { (a, b) } else { (b, a) };
-                items.push((self.hex_facets[h][entry], CellId::new(h), self.hex_facets[h][exit]));
-            }
-            let k = items.len();
-            let next = |i: usize| items.iter().position(|it| it.0 == items[i].2);
-            let starts: Vec<usize> =
-                (0..k).filter(|&i| !items.iter().any(|it| it.2 == items[i].0)).collect();
-            let start = match starts.len() {
-                0 => 0,
-                1 => starts[0],
-                _ => return Err(self.non_manifold_edge(e)),
-            };
-            order.clear();
-            let mut i = start;
-            loop {
-                order.push(i);
-                match next(i) {
-                    Some(j) if j == start => break,
-                    Some(j) if order.len() < k => i = j,
-                    Some(_) => return Err(self.non_manifold_edge(e)),
-                    None => break,
-                }
-            }
-            if order.len() != k {
-                return Err(self.non_manifold_edge(e));
-            }
-            let boundary = !starts.is_empty();
-            for &i in &order {
-                self.fan_facets.push(items[i].0);
-                self.fan_cells.push(items[i].1);
-            }
-            if boundary {
-                self.fan_facets.push(items[order[k - 1]].2);
-            }
-            self.fan_offsets.push(self.fan_cells.len() as u32);
-            self.fan_facet_offsets.push(self.fan_facets.len() as u32);
-            self.edge_boundary[e] = boundary;
-            self.edge_singular[e] = if boundary { k != 2 } else { k != 4 };
-        }
-        Ok(())
-    }
-
-    fn non_manifold_edge(&self, e: usize) -> InputError {
-        let [a, b] = self.edge_vertices[e];
-        self.error(
-            Location::File,
-            InputErrorKind::NonManifoldEdge { a: self.file_vertex(a), b: self.file_vertex(b) },
-        )
-    }
-
-    /// Every vertex's hexes must be connected through faces at the vertex.
-    fn check_vertex_manifold(&self) -> Result<(), InputError> {
-        let nv = self.positions.len();
-        let corners = Csr::build(
-            nv,
-            self.hexes
-                .iter()
-                .enumerate()
-                .flat_map(|(h, hex)| hex.iter().enumerate().map(move |(c, v)| (v.index(), (8 * h + c) as u32))),
-        );
-        let mut stamp = vec![u32::MAX; self.hexes.len()];
-        let mut stack = Vec::new();
-        for v in 0..nv {
-            let around = corners.row(v);
-            let first = around[0] as usize / 8;
-            stamp[first] = v as u32;
-            stack.push(first);
-            let mut reached = 1;
-            while let Some(h) = stack.pop() {
-                let c = self.hexes[h].iter().position(|x| x.index() == v).expect("corner");
-                for (f, cyc) in HEX_FACES.iter().enumerate() {
-                    if !cyc.contains(&c) {
-                        continue;
-                    }
-                    if let Some(g) = self.neighbour(h, f) {
-                        if stamp[g] != v as u32 {
-                            stamp[g] = v as u32;
-                            reached += 1;
-                            stack.push(g);
-                        }
-                    }
-                }
-            }
-            if reached != around.len() {
-                return Err(self.error(
-                    Location::Element { kind: "vertex", index: self.file_vertex[v] as usize },
-                    InputErrorKind::NonManifoldVertex(self.file_vertex[v] as usize),
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    /// The hex across local face `f` of hex `h`.
-    fn neighbour(&self, h: usize, f: usize) -> Option<usize> {
-        let [a, b] = self.facet_halves[self.hex_facets[h][f].index()];
-        let me = (6 * h + f) as u32;
-        let other = if a == me { b } else { a };
-        (other != NO_CELL).then_some(other as usize / 6)
+    /// The corners of hex `h`.
+    pub(crate) fn hex(&self, h: usize) -> &[VertexId] {
+        &self.hexes[8 * h..8 * h + 8]
     }
 
     fn build_transitions(&mut self) {
         let table = transition_table();
         self.facet_transition = self
+            .conn
             .facet_halves
             .iter()
-            .zip(&self.facet_vertices)
-            .map(|(&[a, b], cycle)| {
+            .enumerate()
+            .map(|(f, &[a, b])| {
                 if b == NO_CELL {
                     return [(Rotation::IDENTITY, [0; 3]); 2];
                 }
                 let (hb, fb) = (b as usize / 6, b as usize % 6);
-                let b_cycle = HEX_FACES[fb].map(|i| self.hexes[hb][i]);
-                let j = b_cycle.iter().position(|v| *v == cycle[0]).expect("shared corner");
+                let first_corner = self.conn.facet_vertices[4 * f];
+                let b_cycle = HEX_FACES[fb].map(|i| self.hex(hb)[i]);
+                let j = b_cycle.iter().position(|v| *v == first_corner).expect("shared corner");
                 let (rot, shift) = table[a as usize % 6][fb][j];
                 let inv = rot.inverse();
                 let back = inv.apply_int(shift.map(i64::from)).map(|x| -x as i8);

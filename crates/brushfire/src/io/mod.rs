@@ -1,5 +1,6 @@
 //! Reading and writing files.
 
+pub mod hexex;
 mod lexer;
 mod medit;
 mod ovm;

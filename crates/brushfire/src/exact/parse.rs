@@ -1,0 +1,138 @@
+//! Exact parsing of number tokens: integers, decimals (with exponents) and
+//! fractions `n/d`, each to the rational it denotes.
+
+use std::fmt;
+
+use num_bigint::BigInt;
+
+use super::Rational;
+
+/// Why a token is not a number.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParseError;
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("not a number (integer, decimal or n/d)")
+    }
+}
+
+impl std::error::Error for ParseError {}
+
+/// Split an optional sign off `s`: (negative, rest).
+fn sign(s: &str) -> (bool, &str) {
+    match s.as_bytes().first() {
+        Some(b'-') => (true, &s[1..]),
+        Some(b'+') => (false, &s[1..]),
+        _ => (false, s),
+    }
+}
+
+fn digits(s: &str) -> bool {
+    !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit())
+}
+
+/// `10^k` as a rational (k may be negative).
+fn pow10(k: i64) -> Rational {
+    let p = BigInt::from(10u8).pow(k.unsigned_abs() as u32);
+    if k >= 0 {
+        Rational::from_big(p, BigInt::from(1u8)).expect("non-zero")
+    } else {
+        Rational::from_big(BigInt::from(1u8), p).expect("non-zero")
+    }
+}
+
+/// An unsigned decimal `ddd[.ddd][e±dd]` as an exact rational.
+fn decimal(s: &str) -> Result<Rational, ParseError> {
+    let (mantissa, exp) = match s.find(['e', 'E']) {
+        Some(i) => {
+            let (es_neg, e) = sign(&s[i + 1..]);
+            if !digits(e) || e.len() > 6 {
+                return Err(ParseError);
+            }
+            let e: i64 = e.parse().map_err(|_| ParseError)?;
+            (&s[..i], if es_neg { -e } else { e })
+        }
+        None => (s, 0),
+    };
+    let (int, frac) = match mantissa.find('.') {
+        Some(i) => (&mantissa[..i], &mantissa[i + 1..]),
+        None => (mantissa, ""),
+    };
+    if (int.is_empty() && frac.is_empty()) || !(int.is_empty() || digits(int)) || !(frac.is_empty() || digits(frac)) {
+        return Err(ParseError);
+    }
+    let all = format!("{int}{frac}");
+    let scale = exp - frac.len() as i64;
+    if all.len() <= 18 && (-18..=0).contains(&scale) {
+        // Fast path: fits i64 over a power of ten.
+        let n: i64 = all.parse().map_err(|_| ParseError)?;
+        return Rational::new(n, 10i64.pow((-scale) as u32)).ok_or(ParseError);
+    }
+    let n: BigInt = all.parse().map_err(|_| ParseError)?;
+    let n = Rational::from_big(n, BigInt::from(1u8)).expect("non-zero");
+    Ok(&n * &pow10(scale))
+}
+
+impl Rational {
+    /// Parse an integer, a decimal (`-0.25`, `1.5e-3`, the exact expansion of
+    /// a double) or a fraction (`n/d`, signed or not) to the exact value it
+    /// denotes.
+    pub fn parse(token: &str) -> Result<Rational, ParseError> {
+        let (neg, body) = sign(token);
+        let value = match body.split_once('/') {
+            Some((n, d)) => {
+                let (dneg, d) = sign(d);
+                if !digits(n) || !digits(d) {
+                    return Err(ParseError);
+                }
+                let v = match (n.parse::<i64>(), d.parse::<i64>()) {
+                    (Ok(n), Ok(d)) => Rational::new(n, d),
+                    _ => Rational::from_big(n.parse().map_err(|_| ParseError)?, d.parse().map_err(|_| ParseError)?),
+                };
+                let v = v.ok_or(ParseError)?;
+                if dneg {
+                    -v
+                } else {
+                    v
+                }
+            }
+            None => decimal(body)?,
+        };
+        Ok(if neg { -value } else { value })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(s: &str) -> Rational {
+        Rational::parse(s).unwrap_or_else(|_| panic!("{s}"))
+    }
+
+    #[test]
+    fn parses_every_token_kind_exactly() {
+        assert_eq!(p("7"), Rational::from_int(7));
+        assert_eq!(p("-0.25"), Rational::new(-1, 4).unwrap());
+        assert_eq!(p("+1.5e-3"), Rational::new(3, 2000).unwrap());
+        assert_eq!(p("2E2"), Rational::from_int(200));
+        assert_eq!(p("-377453767/8388608"), Rational::new(-377453767, 8388608).unwrap());
+        assert_eq!(p("+3/-6"), Rational::new(-1, 2).unwrap());
+        assert_eq!(p(".5"), Rational::new(1, 2).unwrap());
+        assert_eq!(p("5."), Rational::from_int(5));
+        // The exact expansion of the double nearest 0.1.
+        let d = p("0.1000000000000000055511151231257827021181583404541015625");
+        assert_eq!(d.to_f64(), 0.1);
+        assert_eq!(d, Rational::new(3602879701896397, 1 << 55).unwrap());
+        let big = p("-172719383065342064847524228385/5038521001901024644125687808");
+        assert!(big.signum() < 0 && !big.is_inline());
+    }
+
+    #[test]
+    fn refuses_garbage() {
+        for s in ["", "-", "1/0", "1.2.3", "e5", "1e", "0x10", "1/2/3", "abc", "1e99999999", "--1", "1/ 2"] {
+            assert!(Rational::parse(s).is_err(), "{s:?} must not parse");
+        }
+    }
+}

@@ -1,0 +1,292 @@
+//! `.hexex`: a tet mesh with a per-tet parametrization (libHexEx format, as
+//! extended by MC3D with a wall list and a feature list).
+//!
+//! `NV`, NV lines `x y z`; `NT`, NT lines of 4 vertex indices and 12
+//! parameters (u v w per corner, in corner order); optionally `NW` and NW
+//! lines `a b c dist` (wall triangles); optionally `FV FE FF` and the feature
+//! vertex, edge and face lists. Parameters are read exactly: integers,
+//! decimals (with exponents) and fractions `n/d`. The optional sections are
+//! told apart by how many tokens are left.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use super::lexer::Lexer;
+use crate::error::{InputError, InputErrorKind, Location};
+use crate::exact::Rational;
+
+/// Feature constraints: vertices, edges and faces that must stay in the complex.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Features {
+    /// Feature vertices.
+    pub vertices: Vec<u32>,
+    /// Feature edges.
+    pub edges: Vec<[u32; 2]>,
+    /// Feature faces.
+    pub faces: Vec<[u32; 3]>,
+}
+
+/// A tet mesh with its parametrization, as read.
+#[derive(Clone, Debug, Default)]
+pub struct RawParamMesh {
+    /// The file (for messages).
+    pub path: PathBuf,
+    /// Vertex positions.
+    pub positions: Vec<[f64; 3]>,
+    /// Tets as 0-based vertex indices.
+    pub tets: Vec<[u32; 4]>,
+    /// Per tet, the parameters of its four corners.
+    pub params: Vec<[[Rational; 3]; 4]>,
+    /// Per tet, the line it was read from.
+    pub tet_lines: Vec<usize>,
+    /// The wall triangles with their distances, when the file has them.
+    pub walls: Option<Vec<([u32; 3], Rational)>>,
+    /// The feature lists, when the file has them.
+    pub features: Option<Features>,
+}
+
+impl RawParamMesh {
+    /// The location of tet `t` for messages: its line, when known.
+    pub fn tet_location(&self, t: usize) -> Location {
+        match self.tet_lines.get(t) {
+            Some(&l) => Location::Line(l),
+            None => Location::Element { kind: "tet", index: t },
+        }
+    }
+}
+
+/// A coordinate: any number token, as the nearest `f64`.
+fn coordinate(lx: &mut Lexer) -> Result<f64, InputError> {
+    let t = lx.expect_token("a vertex coordinate")?;
+    if let Ok(x) = t.parse::<f64>() {
+        if x.is_finite() {
+            return Ok(x);
+        }
+    }
+    Rational::parse(t).map(|r| r.to_f64()).map_err(|_| lx.syntax("a vertex coordinate", t))
+}
+
+/// Parse a `.hexex` file's text.
+pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
+    let mut lx = Lexer::new(text, path, Some(b'#'));
+    let mut m = RawParamMesh { path: path.to_path_buf(), ..RawParamMesh::default() };
+    let nv = lx.expect_count("the number of vertices")?;
+    m.positions.reserve(nv);
+    for _ in 0..nv {
+        m.positions.push([coordinate(&mut lx)?, coordinate(&mut lx)?, coordinate(&mut lx)?]);
+    }
+    let nt = lx.expect_count("the number of tets")?;
+    m.tets.reserve(nt);
+    m.params.reserve(nt);
+    for _ in 0..nt {
+        let mut tet = [0u32; 4];
+        for v in &mut tet {
+            *v = lx.expect_index("a vertex index", 0, nv)?;
+        }
+        m.tet_lines.push(lx.line());
+        let mut p: [[Rational; 3]; 4] = Default::default();
+        for corner in &mut p {
+            for x in corner.iter_mut() {
+                let t = lx.expect_token("a parameter value")?;
+                *x = Rational::parse(t).map_err(|_| lx.syntax("a parameter value (integer, decimal or n/d)", t))?;
+            }
+        }
+        m.tets.push(tet);
+        m.params.push(p);
+    }
+    let mut rest: Vec<(&str, usize)> = Vec::new();
+    while let Some(t) = lx.next_token() {
+        rest.push((t, lx.line()));
+    }
+    read_tail(&rest, nv, &mut m, &lx)?;
+    Ok(m)
+}
+
+/// The optional wall and feature lists, told apart by how many tokens remain.
+fn read_tail(rest: &[(&str, usize)], nv: usize, m: &mut RawParamMesh, lx: &Lexer) -> Result<(), InputError> {
+    if rest.is_empty() {
+        return Ok(());
+    }
+    let count = |i: usize| rest.get(i).and_then(|(t, _)| t.parse::<usize>().ok());
+    let features_fit = |at: usize| match (count(at), count(at + 1), count(at + 2)) {
+        (Some(v), Some(e), Some(f)) => rest.len() - at == 3 + v + 2 * e + 3 * f,
+        _ => false,
+    };
+    let walls_end = count(0).map(|nw| 1 + 4 * nw).filter(|&end| end <= rest.len());
+    let (walls, features_at) = match walls_end {
+        Some(end) if end == rest.len() => (true, None),
+        Some(end) if features_fit(end) => (true, Some(end)),
+        _ if features_fit(0) => (false, Some(0)),
+        _ => {
+            let (t, line) = rest[0];
+            return Err(InputError::new(
+                lx.file(),
+                Location::Line(line),
+                InputErrorKind::Syntax {
+                    expected: "a wall list (NW, then NW lines `a b c dist`) and/or a feature list (FV FE FF and the lists)"
+                        .into(),
+                    found: format!("{} tokens starting with `{t}`", rest.len()),
+                },
+            ));
+        }
+    };
+    let index = |i: usize| -> Result<u32, InputError> {
+        let (t, line) = rest[i];
+        let at = InputError::new(lx.file(), Location::Line(line), InputErrorKind::Syntax {
+            expected: "a vertex index".into(),
+            found: t.into(),
+        });
+        let v: i64 = t.parse().map_err(|_| at.clone())?;
+        if v < 0 || v as usize >= nv {
+            return Err(InputError::new(lx.file(), Location::Line(line), InputErrorKind::IndexOutOfRange { index: v, count: nv }));
+        }
+        Ok(v as u32)
+    };
+    if walls {
+        let nw = count(0).expect("checked");
+        let mut list = Vec::with_capacity(nw);
+        for w in 0..nw {
+            let i = 1 + 4 * w;
+            let (t, line) = rest[i + 3];
+            let d = Rational::parse(t).map_err(|_| {
+                InputError::new(lx.file(), Location::Line(line), InputErrorKind::Syntax {
+                    expected: "a wall distance".into(),
+                    found: t.into(),
+                })
+            })?;
+            list.push(([index(i)?, index(i + 1)?, index(i + 2)?], d));
+        }
+        m.walls = Some(list);
+    }
+    if let Some(at) = features_at {
+        let (v, e, f) = (count(at).expect("fit"), count(at + 1).expect("fit"), count(at + 2).expect("fit"));
+        let mut i = at + 3;
+        let mut feats = Features::default();
+        for _ in 0..v {
+            feats.vertices.push(index(i)?);
+            i += 1;
+        }
+        for _ in 0..e {
+            feats.edges.push([index(i)?, index(i + 1)?]);
+            i += 2;
+        }
+        for _ in 0..f {
+            feats.faces.push([index(i)?, index(i + 1)?, index(i + 2)?]);
+            i += 3;
+        }
+        m.features = Some(feats);
+    }
+    Ok(())
+}
+
+/// How to write parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Numbers {
+    /// Exact rationals (`n/d`).
+    Exact,
+    /// The nearest doubles.
+    Float,
+}
+
+/// Render a `.hexex` text: positions, tets with parameters, and optionally
+/// walls and features.
+pub fn render(
+    positions: &[[f64; 3]],
+    tets: &[[u32; 4]],
+    params: &[[[Rational; 3]; 4]],
+    walls: Option<&[([u32; 3], Rational)]>,
+    features: Option<&Features>,
+    numbers: Numbers,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{}", positions.len());
+    for p in positions {
+        let _ = writeln!(s, "{:?} {:?} {:?}", p[0], p[1], p[2]);
+    }
+    let _ = writeln!(s, "{}", tets.len());
+    for (t, p) in tets.iter().zip(params) {
+        let _ = write!(s, "{} {} {} {}", t[0], t[1], t[2], t[3]);
+        for x in p.iter().flatten() {
+            match numbers {
+                Numbers::Exact => {
+                    let _ = write!(s, " {x}");
+                }
+                Numbers::Float => {
+                    let _ = write!(s, " {:?}", x.to_f64());
+                }
+            }
+        }
+        s.push('\n');
+    }
+    if let Some(walls) = walls {
+        let _ = writeln!(s, "{}", walls.len());
+        for (f, d) in walls {
+            let _ = writeln!(s, "{} {} {} {d}", f[0], f[1], f[2]);
+        }
+    }
+    if let Some(f) = features {
+        let _ = writeln!(s, "{} {} {}", f.vertices.len(), f.edges.len(), f.faces.len());
+        for v in &f.vertices {
+            let _ = writeln!(s, "{v}");
+        }
+        for e in &f.edges {
+            let _ = writeln!(s, "{} {}", e[0], e[1]);
+        }
+        for x in &f.faces {
+            let _ = writeln!(s, "{} {} {}", x[0], x[1], x[2]);
+        }
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MINIMAL: &str = "4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1\n0 1 2 3 0 0 0 1/2 0 0 0 0.5 0 0 0 5e-1\n";
+
+    #[test]
+    fn reads_exact_parameters() {
+        let m = parse(MINIMAL, Path::new("m.hexex")).unwrap();
+        assert_eq!(m.params[0][1][0], Rational::new(1, 2).unwrap());
+        assert_eq!(m.params[0][3][2], Rational::new(1, 2).unwrap());
+        assert!(m.walls.is_none() && m.features.is_none());
+        assert_eq!(m.tet_lines, vec![7]);
+    }
+
+    #[test]
+    fn tells_walls_and_features_apart() {
+        let walls = format!("{MINIMAL}2\n0 1 2 0\n0 1 3 1/2\n");
+        let m = parse(&walls, Path::new("w.hexex")).unwrap();
+        assert_eq!(m.walls.as_ref().unwrap().len(), 2);
+        assert!(m.features.is_none());
+        let both = format!("{walls}1 1 1\n3\n0 1\n0 1 2\n");
+        let m = parse(&both, Path::new("b.hexex")).unwrap();
+        assert_eq!(m.features.as_ref().unwrap().edges, vec![[0, 1]]);
+        let feats = format!("{MINIMAL}1 0 1\n2\n1 2 3\n");
+        let m = parse(&feats, Path::new("f.hexex")).unwrap();
+        assert!(m.walls.is_none());
+        assert_eq!(m.features.unwrap().faces, vec![[1, 2, 3]]);
+        let junk = format!("{MINIMAL}2\n0 1 2\n");
+        assert!(parse(&junk, Path::new("j.hexex")).is_err());
+    }
+
+    #[test]
+    fn round_trips_exactly() {
+        let m = parse(MINIMAL, Path::new("m.hexex")).unwrap();
+        let text = render(&m.positions, &m.tets, &m.params, None, None, Numbers::Exact);
+        let back = parse(&text, Path::new("r.hexex")).unwrap();
+        assert_eq!(back.params, m.params);
+        assert_eq!(back.positions, m.positions);
+    }
+
+    #[test]
+    fn names_the_line_of_bad_tokens() {
+        let bad = MINIMAL.replace("1/2", "1/x");
+        let e = parse(&bad, Path::new("m.hexex")).unwrap_err();
+        assert_eq!(e.location, Location::Line(7));
+        let short = MINIMAL.replace(" 5e-1", "");
+        let e = parse(&short, Path::new("m.hexex")).unwrap_err();
+        assert!(matches!(e.kind, InputErrorKind::Truncated { .. }), "{e}");
+    }
+}
