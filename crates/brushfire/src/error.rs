@@ -89,6 +89,15 @@ pub enum InputErrorKind {
     /// A vertex whose cells fall apart into several pieces.
     #[error("non-manifold vertex {0}: its cells are not connected through faces")]
     NonManifoldVertex(usize),
+    /// A tet whose chart is inverted or degenerate (parametric volume ≤ 0).
+    #[error("invalid chart: {0}")]
+    InvertedChart(String),
+    /// Charts that no cube rotation and translation relate across a face.
+    #[error("not exactly seamless: {0}")]
+    NotSeamless(String),
+    /// A boundary face or singular edge that is not aligned with the parameter axes.
+    #[error("not aligned: {0}")]
+    NotAligned(String),
     /// Cells whose orientations cannot be made consistent.
     #[error("the cells cannot be oriented consistently (non-orientable or inconsistent face order)")]
     NonOrientable,

@@ -31,6 +31,7 @@ pub mod generate;
 pub mod hex;
 pub mod ids;
 pub mod io;
+pub mod param;
 pub mod pipeline;
 pub mod reduce;
 pub mod stats;

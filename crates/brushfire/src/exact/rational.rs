@@ -173,6 +173,17 @@ impl Rational {
         }
     }
 
+    /// The value as an `f64` when that is exact (a dyadic fraction with a
+    /// numerator of at most 53 bits).
+    pub fn exact_f64(&self) -> Option<f64> {
+        match &self.0 {
+            Repr::Small { num, den } if num.unsigned_abs() <= 1 << 53 && den.count_ones() == 1 => {
+                Some(*num as f64 / *den as f64)
+            }
+            _ => None,
+        }
+    }
+
     /// The number of decimal digits of the denominator.
     pub fn denominator_digits(&self) -> usize {
         match &self.0 {

@@ -180,6 +180,19 @@ impl Rotation {
         std::array::from_fn(|i| m.sign[i] as i64 * x[m.perm[i] as usize])
     }
 
+    /// The image of a vector of any signed number type.
+    pub fn apply_to<T: Clone + std::ops::Neg<Output = T>>(self, x: &[T; 3]) -> [T; 3] {
+        let m = TABLE[self.0 as usize];
+        std::array::from_fn(|i| {
+            let c = x[m.perm[i] as usize].clone();
+            if m.sign[i] > 0 {
+                c
+            } else {
+                -c
+            }
+        })
+    }
+
     /// The image of an exact vector.
     #[inline]
     pub fn apply(self, x: &[Rational; 3]) -> [Rational; 3] {

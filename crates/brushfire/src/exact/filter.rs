@@ -1,0 +1,155 @@
+//! A floating-point filter for signs of exact expressions.
+//!
+//! [`Approx`] carries an `f64` value and a bound on its distance from the
+//! exact value, propagated through `+`, `−` and `×` (every rounding adds at
+//! most one relative ulp of the result). When the bound is smaller than the
+//! value's magnitude the sign is certain; otherwise the caller recomputes
+//! exactly. Signs decided here are never wrong, only sometimes unknown.
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+use super::Rational;
+
+/// One relative ulp of an `f64`, with a margin.
+const EPS: f64 = 2.3e-16;
+
+/// An `f64` with an error bound.
+#[derive(Clone, Copy, Debug)]
+pub struct Approx {
+    value: f64,
+    error: f64,
+}
+
+impl Approx {
+    /// The nearest `f64` to `r`, with a bound covering the conversion.
+    pub fn of(r: &Rational) -> Approx {
+        if let Some(value) = r.exact_f64() {
+            return Approx { value, error: 0.0 };
+        }
+        let value = r.to_f64();
+        if !value.is_finite() {
+            return Approx { value: 0.0, error: f64::INFINITY };
+        }
+        // Conversion of a big rational may be off by a few ulps, and tiny
+        // values may lose precision entirely: cover both.
+        Approx { value, error: value.abs() * 4.0 * EPS + f64::MIN_POSITIVE }
+    }
+
+    /// An exact zero.
+    pub const ZERO: Approx = Approx { value: 0.0, error: 0.0 };
+
+    /// The sign of the exact value, when the filter can tell (zero only for
+    /// an exact zero).
+    pub fn sign(self) -> Option<i32> {
+        if self.value == 0.0 && self.error == 0.0 {
+            Some(0)
+        } else if self.value.abs() > self.error {
+            Some(if self.value > 0.0 { 1 } else { -1 })
+        } else {
+            None
+        }
+    }
+
+    fn rounded(value: f64, error: f64) -> Approx {
+        if !value.is_finite() || !error.is_finite() {
+            return Approx { value: 0.0, error: f64::INFINITY };
+        }
+        Approx { value, error: error + value.abs() * EPS }
+    }
+}
+
+impl Add for Approx {
+    type Output = Approx;
+    fn add(self, b: Approx) -> Approx {
+        Approx::rounded(self.value + b.value, self.error + b.error)
+    }
+}
+
+impl Sub for Approx {
+    type Output = Approx;
+    fn sub(self, b: Approx) -> Approx {
+        Approx::rounded(self.value - b.value, self.error + b.error)
+    }
+}
+
+impl Mul for Approx {
+    type Output = Approx;
+    fn mul(self, b: Approx) -> Approx {
+        let err = self.value.abs() * b.error + b.value.abs() * self.error + self.error * b.error;
+        Approx::rounded(self.value * b.value, err)
+    }
+}
+
+impl Neg for Approx {
+    type Output = Approx;
+    fn neg(self) -> Approx {
+        Approx { value: -self.value, error: self.error }
+    }
+}
+
+/// A number type to evaluate sign predicates in: exact ([`Rational`]) or
+/// filtered ([`Approx`]).
+pub trait Field:
+    Sized + Clone + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// The value of `r` in this type.
+    fn of(r: &Rational) -> Self;
+    /// The sign, when this type can tell it.
+    fn sign_of(&self) -> Option<i32>;
+    /// `a − b`.
+    fn difference(a: &Rational, b: &Rational) -> Self {
+        Self::of(a) - Self::of(b)
+    }
+}
+
+impl Field for Approx {
+    fn of(r: &Rational) -> Self {
+        Approx::of(r)
+    }
+    fn sign_of(&self) -> Option<i32> {
+        self.sign()
+    }
+    fn difference(a: &Rational, b: &Rational) -> Self {
+        if a == b {
+            Approx::ZERO
+        } else {
+            Approx::of(a) - Approx::of(b)
+        }
+    }
+}
+
+impl Field for Rational {
+    fn of(r: &Rational) -> Self {
+        r.clone()
+    }
+    fn sign_of(&self) -> Option<i32> {
+        Some(self.signum())
+    }
+    fn difference(a: &Rational, b: &Rational) -> Self {
+        a - b
+    }
+}
+
+/// Evaluate a sign predicate with the filter, and exactly where it cannot tell.
+pub fn decide<T>(predicate: impl Fn(bool) -> Option<T>) -> T {
+    predicate(false).unwrap_or_else(|| predicate(true).expect("exact evaluation always decides"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn certain_signs_are_right_and_doubtful_ones_unknown() {
+        let third = Rational::new(1, 3).unwrap();
+        let a = Approx::of(&third);
+        // 3 · (1/3) − 1 is exactly zero: the filter must not claim a sign.
+        let z = a * Approx::of(&Rational::from_int(3)) - Approx::of(&Rational::ONE);
+        assert_eq!(z.sign(), None);
+        let p = a * a - Approx::of(&Rational::new(1, 10).unwrap());
+        assert_eq!(p.sign(), Some(1));
+        let big = Rational::parse("1/100000000000000000000000000000000000001").unwrap();
+        let tiny = Approx::of(&big) - Approx::of(&Rational::parse("1/100000000000000000000000000000000000000").unwrap());
+        assert_eq!(tiny.sign(), None, "a difference below the resolution is left to exact arithmetic");
+    }
+}

@@ -1,0 +1,132 @@
+//! A seamless parametrization as read and checked: the tet mesh, its
+//! singular and feature edges, feature faces, and the walls the file gives.
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+use super::mesh::{Singularities, TetMesh};
+use crate::cells::CellMesh;
+use crate::error::{Error, InputError, InputErrorKind, Location};
+use crate::exact::Rational;
+use crate::ids::{EdgeId, FacetId, VertexId};
+use crate::io::hexex::{Features, RawParamMesh};
+
+/// A checked parametrization.
+#[derive(Debug)]
+pub struct ParamInput {
+    /// The input tet mesh, validated: exactly seamless, aligned.
+    pub mesh: TetMesh,
+    /// Feature edges (vertex pairs, lower id first).
+    pub feature_edges: HashSet<[u32; 2]>,
+    /// Feature faces (sorted vertex triples).
+    pub feature_faces: HashSet<[u32; 3]>,
+    /// The features as read (for writing them back).
+    pub features: Option<Features>,
+    /// Wall triangles given in the file (sorted vertex triples) with their distances.
+    pub walls: Option<Vec<([u32; 3], Rational)>>,
+    /// Things worth telling the user.
+    pub notes: Vec<String>,
+}
+
+fn sorted3(f: [u32; 3]) -> [u32; 3] {
+    let mut f = f;
+    f.sort_unstable();
+    f
+}
+
+impl ParamInput {
+    /// Check a parametrization as read.
+    pub fn build(raw: RawParamMesh) -> Result<ParamInput, InputError> {
+        let locate = |t: usize| raw.tet_location(t);
+        let tets: Vec<VertexId> = raw.tets.iter().flatten().map(|&v| VertexId(v)).collect();
+        let original: Vec<u32> = (0..raw.tets.len() as u32).collect();
+        let mesh = TetMesh::build(
+            &raw.path,
+            raw.positions.clone(),
+            tets,
+            raw.params.clone(),
+            original,
+            Singularities::Compute,
+            &locate,
+        )?;
+        let mut notes = Vec::new();
+        let unused = mesh.vertex_count() - used_vertices(&mesh);
+        if unused > 0 {
+            notes.push(format!("{unused} vertices are in no tet"));
+        }
+        let edges: HashSet<[u32; 2]> = mesh.conn.edge_vertices.iter().map(|[a, b]| [a.0, b.0]).collect();
+        let faces: HashSet<[u32; 3]> = (0..mesh.facet_count())
+            .map(|f| {
+                let v = mesh.facet_vertices(FacetId::new(f));
+                sorted3([v[0].0, v[1].0, v[2].0])
+            })
+            .collect();
+        let mut feature_edges = HashSet::new();
+        let mut feature_faces = HashSet::new();
+        if let Some(f) = &raw.features {
+            for &[a, b] in &f.edges {
+                let e = [a.min(b), a.max(b)];
+                if !edges.contains(&e) {
+                    return Err(not_in_mesh(&raw.path, format!("feature edge ({a}, {b}) is not an edge of the mesh")));
+                }
+                feature_edges.insert(e);
+            }
+            for &t in &f.faces {
+                let s = sorted3(t);
+                if !faces.contains(&s) {
+                    return Err(not_in_mesh(&raw.path, format!("feature face {t:?} is not a face of the mesh")));
+                }
+                feature_faces.insert(s);
+            }
+        }
+        let walls = match raw.walls {
+            Some(list) => {
+                let mut out = Vec::with_capacity(list.len());
+                for (t, d) in list {
+                    let s = sorted3(t);
+                    if !faces.contains(&s) {
+                        return Err(not_in_mesh(&raw.path, format!("wall triangle {t:?} is not a face of the mesh")));
+                    }
+                    out.push((s, d));
+                }
+                Some(out)
+            }
+            None => None,
+        };
+        Ok(ParamInput { mesh, feature_edges, feature_faces, features: raw.features, walls, notes })
+    }
+
+    /// The path of the input.
+    pub fn path(&self) -> &Path {
+        &self.mesh.path
+    }
+
+    /// The number of singular edges.
+    pub fn singular_edge_count(&self) -> usize {
+        (0..self.mesh.edge_count()).filter(|&e| self.mesh.is_singular(EdgeId::new(e))).count()
+    }
+}
+
+fn used_vertices(mesh: &TetMesh) -> usize {
+    let mut used = vec![false; mesh.vertex_count()];
+    for v in &mesh.tets {
+        used[v.index()] = true;
+    }
+    used.into_iter().filter(|&u| u).count()
+}
+
+fn not_in_mesh(path: &Path, what: String) -> InputError {
+    InputError::new(path, Location::File, InputErrorKind::Syntax { expected: "elements of the tet mesh".into(), found: what })
+}
+
+/// Read and check a `.hexex` file.
+pub fn read(path: &Path) -> Result<ParamInput, Error> {
+    let text = crate::io::read_text(path)?;
+    let raw = crate::io::hexex::parse(&text, path)?;
+    Ok(ParamInput::build(raw)?)
+}
+
+/// A path's display name for statistics.
+pub fn name(path: &Path) -> String {
+    PathBuf::from(path).display().to_string()
+}

@@ -1,0 +1,334 @@
+//! A tet mesh with a chart per tet, fixed in shape: the [`CellMesh`] that
+//! discovery, reduction, validation and output see.
+//!
+//! The same type holds the input (where it checks that the parametrization
+//! is valid and exactly seamless) and every refinement the fire makes.
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+use super::geom::{aligned_axis, fit, orientation, sub, volume6, P3};
+use super::tables::{SHAPE, TET_EDGES, TET_FACETS};
+use super::turns::{quarter_turns_about, sweep};
+use crate::cells::{CellMesh, EdgeFan};
+use crate::error::{InputError, InputErrorKind, Location};
+use crate::exact::Rational;
+use crate::frame::{Axis, Dir, Rotation, Transition};
+use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
+use crate::topology::{Connectivity, NO_CELL};
+
+/// Where the singular edges come from.
+pub enum Singularities<'a> {
+    /// Count the parametric angle around every edge (the input).
+    Compute,
+    /// These vertex pairs (lower id first) are singular (a refinement, which
+    /// inherits them from the input).
+    Given(&'a HashSet<[u32; 2]>),
+}
+
+/// A tet mesh with per-tet charts and exact transitions across its facets.
+#[derive(Debug)]
+pub struct TetMesh {
+    pub(crate) path: PathBuf,
+    pub(crate) positions: Vec<[f64; 3]>,
+    /// Corners, four per tet, each tet positively oriented in its chart.
+    pub(crate) tets: Vec<VertexId>,
+    /// Per tet, its corners' parameters.
+    pub(crate) params: Vec<[P3; 4]>,
+    /// Per tet, the input tet it lies in (whose chart it uses).
+    pub(crate) original: Vec<u32>,
+    pub(crate) conn: Connectivity,
+    /// Per facet, the transitions from its first cell's chart to its
+    /// second's and back (identity on the boundary).
+    pub(crate) transitions: Vec<[Transition; 2]>,
+    pub(crate) edge_singular: Vec<bool>,
+}
+
+fn error(path: &Path, location: Location, kind: InputErrorKind) -> InputError {
+    InputError::new(path, location, kind)
+}
+
+impl TetMesh {
+    /// Build a tet mesh and check its parametrization: every tet positively
+    /// oriented, a cube-rotation transition fitting exactly across every
+    /// interior facet, every boundary facet aligned, and (when computed)
+    /// every singular edge aligned. `locate` names a tet for messages.
+    pub fn build(
+        path: &Path,
+        positions: Vec<[f64; 3]>,
+        tets: Vec<VertexId>,
+        params: Vec<[P3; 4]>,
+        original: Vec<u32>,
+        singularities: Singularities,
+        locate: &dyn Fn(usize) -> Location,
+    ) -> Result<TetMesh, InputError> {
+        let nt = params.len();
+        if nt == 0 {
+            return Err(error(path, Location::File, InputErrorKind::Empty));
+        }
+        for t in 0..nt {
+            let c = &tets[4 * t..4 * t + 4];
+            if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
+                return Err(error(path, locate(t), InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex"))));
+            }
+            if orientation(&params[t]) <= 0 {
+                let v = &volume6(&params[t]) / &Rational::from_int(6);
+                return Err(error(
+                    path,
+                    locate(t),
+                    InputErrorKind::InvertedChart(format!("tet {t} has parametric volume {v} (inverted or degenerate chart)")),
+                ));
+            }
+        }
+        let conn = Connectivity::build(&SHAPE, &tets, positions.len(), path, &|v| v.index())?;
+        let mut mesh = TetMesh {
+            path: path.to_path_buf(),
+            positions,
+            tets,
+            params,
+            original,
+            conn,
+            transitions: Vec::new(),
+            edge_singular: Vec::new(),
+        };
+        mesh.fit_transitions(locate)?;
+        mesh.check_boundary_alignment(locate)?;
+        mesh.edge_singular = match singularities {
+            Singularities::Compute => mesh.find_singular_edges(locate)?,
+            Singularities::Given(set) => mesh
+                .conn
+                .edge_vertices
+                .iter()
+                .map(|[a, b]| set.contains(&[a.0, b.0]))
+                .collect(),
+        };
+        Ok(mesh)
+    }
+
+    /// The corner of tet `t` holding vertex `v`.
+    fn corner(&self, t: usize, v: VertexId) -> usize {
+        self.tets[4 * t..4 * t + 4].iter().position(|&x| x == v).expect("vertex of tet")
+    }
+
+    /// The parameters of facet `f`'s corners in the chart of tet `t`.
+    fn facet_params(&self, f: usize, t: usize) -> [&P3; 3] {
+        let vs = &self.conn.facet_vertices[3 * f..3 * f + 3];
+        std::array::from_fn(|k| &self.params[t][self.corner(t, vs[k])])
+    }
+
+    fn facet_text(&self, f: usize) -> String {
+        let vs = &self.conn.facet_vertices[3 * f..3 * f + 3];
+        format!("({}, {}, {})", vs[0], vs[1], vs[2])
+    }
+
+    fn fit_transitions(&mut self, locate: &dyn Fn(usize) -> Location) -> Result<(), InputError> {
+        let mut out = Vec::with_capacity(self.conn.facet_halves.len());
+        for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
+            if b == NO_CELL {
+                out.push([Transition::identity(), Transition::identity()]);
+                continue;
+            }
+            let (ta, tb) = (a as usize / 4, b as usize / 4);
+            let there = if self.original[ta] == self.original[tb] {
+                Transition::identity()
+            } else {
+                fit(self.facet_params(f, ta), self.facet_params(f, tb)).ok_or_else(|| {
+                    error(
+                        &self.path,
+                        locate(ta),
+                        InputErrorKind::NotSeamless(format!(
+                            "no rotation and translation maps the charts of tets {ta} and {tb} onto each other across face {}",
+                            self.facet_text(f)
+                        )),
+                    )
+                })?
+            };
+            let back = there.inverse();
+            out.push([there, back]);
+        }
+        self.transitions = out;
+        Ok(())
+    }
+
+    fn check_boundary_alignment(&self, locate: &dyn Fn(usize) -> Location) -> Result<(), InputError> {
+        for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
+            if b != NO_CELL {
+                continue;
+            }
+            let t = a as usize / 4;
+            if aligned_axis(&self.facet_params(f, t)).is_none() {
+                return Err(error(
+                    &self.path,
+                    locate(t),
+                    InputErrorKind::NotAligned(format!("boundary face {} of tet {t} is not aligned with an iso-plane", self.facet_text(f))),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Singular edges: those around which the parametric angle is not a full
+    /// (interior) or half (boundary) turn, or the charts do not come back.
+    fn find_singular_edges(&self, locate: &dyn Fn(usize) -> Location) -> Result<Vec<bool>, InputError> {
+        let mut out = vec![false; self.conn.edge_vertices.len()];
+        for (e, flag) in out.iter_mut().enumerate() {
+            let id = EdgeId::new(e);
+            let fan = self.conn.fan(id);
+            let s = sweep(self, id, 0, fan.cells.len());
+            let singular = if fan.is_boundary() { s.turns != 2 } else { s.turns != 4 || s.rotation != Rotation::IDENTITY };
+            if !singular {
+                continue;
+            }
+            let t0 = fan.cells[0].index();
+            let [v0, v1] = self.conn.edge_vertices[e];
+            let dir = sub(&self.params[t0][self.corner(t0, v1)], &self.params[t0][self.corner(t0, v0)]);
+            let zeros = dir.iter().filter(|x| x.is_zero()).count();
+            if zeros != 2 {
+                return Err(error(
+                    &self.path,
+                    locate(t0),
+                    InputErrorKind::NotAligned(format!(
+                        "singular edge ({v0}, {v1}) ({} quarter turns around it) is not aligned with a parameter axis",
+                        s.turns
+                    )),
+                ));
+            }
+            if !fan.is_boundary() {
+                // The charts must come back turned by the swept angle about the edge.
+                let axis = Axis::from_index(dir.iter().position(|x| !x.is_zero()).expect("one non-zero"));
+                let expected = quarter_turns_about(Dir::new(axis, dir[axis.index()].signum() > 0), s.turns);
+                if s.rotation != expected {
+                    return Err(error(
+                        &self.path,
+                        locate(t0),
+                        InputErrorKind::NotSeamless(format!(
+                            "the charts around edge ({v0}, {v1}) turn by {:?}, not by the {} quarter turns swept",
+                            s.rotation, s.turns
+                        )),
+                    ));
+                }
+            }
+            *flag = true;
+        }
+        Ok(out)
+    }
+
+    /// Number of tets.
+    pub fn tet_count(&self) -> usize {
+        self.params.len()
+    }
+
+    /// The total parametric volume.
+    pub fn volume(&self) -> Rational {
+        (0..self.tet_count()).map(|t| self.cell_volume(CellId::new(t))).sum()
+    }
+}
+
+impl CellMesh for TetMesh {
+    const FACETS_PER_CELL: usize = 4;
+    const CORNERS_PER_CELL: usize = 4;
+    const KIND: &'static str = "tet";
+
+    fn cell_count(&self) -> usize {
+        self.params.len()
+    }
+
+    fn facet_count(&self) -> usize {
+        self.conn.facet_halves.len()
+    }
+
+    fn edge_count(&self) -> usize {
+        self.conn.edge_vertices.len()
+    }
+
+    fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    fn cell_vertices(&self, c: CellId) -> &[VertexId] {
+        &self.tets[4 * c.index()..4 * c.index() + 4]
+    }
+
+    fn cell_facets(&self, c: CellId) -> &[FacetId] {
+        &self.conn.cell_facets[4 * c.index()..4 * c.index() + 4]
+    }
+
+    fn cell_edges(&self, c: CellId) -> &[EdgeId] {
+        &self.conn.cell_edges[6 * c.index()..6 * c.index() + 6]
+    }
+
+    fn local_edge_corners(&self, local: usize) -> [usize; 2] {
+        TET_EDGES[local]
+    }
+
+    fn local_facet_corners(&self, local: usize) -> &'static [usize] {
+        &TET_FACETS[local]
+    }
+
+    fn facet_half_facets(&self, f: FacetId) -> [Option<HalfFacetId>; 2] {
+        self.conn.facet_halves[f.index()].map(|s| (s != NO_CELL).then_some(HalfFacetId(s)))
+    }
+
+    fn facet_vertices(&self, f: FacetId) -> &[VertexId] {
+        &self.conn.facet_vertices[3 * f.index()..3 * f.index() + 3]
+    }
+
+    fn facet_edges(&self, f: FacetId) -> &[EdgeId] {
+        &self.conn.facet_edges[3 * f.index()..3 * f.index() + 3]
+    }
+
+    fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2] {
+        self.conn.edge_vertices[e.index()]
+    }
+
+    fn edge_fan(&self, e: EdgeId) -> EdgeFan<'_> {
+        self.conn.fan(e)
+    }
+
+    fn is_singular(&self, e: EdgeId) -> bool {
+        self.edge_singular[e.index()]
+    }
+
+    fn position(&self, v: VertexId) -> [f64; 3] {
+        self.positions[v.index()]
+    }
+
+    fn transition(&self, h: HalfFacetId) -> Transition {
+        let f = self.half_facet_facet(h);
+        let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
+        self.transitions[f.index()][side].clone()
+    }
+
+    fn corner_param(&self, c: CellId, local_corner: usize) -> [Rational; 3] {
+        self.params[c.index()][local_corner].clone()
+    }
+
+    fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {
+        let (t, local) = (h.index() / 4, h.index() % 4);
+        let p = &self.params[t];
+        let corners = TET_FACETS[local].map(|k| &p[k]);
+        let k = aligned_axis(&corners)?;
+        // Facet `local` lies opposite corner `local`: the outward normal points away from it.
+        let inside_above = p[local][k] > corners[0][k];
+        Some(Dir::new(Axis::from_index(k), !inside_above))
+    }
+
+    fn cell_volume(&self, c: CellId) -> Rational {
+        &volume6(&self.params[c.index()]) / &Rational::from_int(6)
+    }
+
+    fn facet_area(&self, h: HalfFacetId) -> Rational {
+        let (t, local) = (h.index() / 4, h.index() % 4);
+        let p = &self.params[t];
+        let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
+        let k = aligned_axis(&[a, b, c]).unwrap_or(0);
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (u, v) = (sub(b, a), sub(c, a));
+        let twice = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
+        &twice.abs() / &Rational::from_int(2)
+    }
+
+    fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {
+        sweep(self, e, first, count).turns
+    }
+}
