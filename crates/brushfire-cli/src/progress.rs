@@ -13,7 +13,11 @@ pub struct Progress {
 impl Progress {
     /// Progress over `total` steps; silent when standard error is not a terminal.
     pub fn new(total: usize) -> Progress {
-        Progress { total, start: Instant::now(), shown: std::io::stderr().is_terminal() }
+        Progress {
+            total,
+            start: Instant::now(),
+            shown: std::io::stderr().is_terminal(),
+        }
     }
 
     /// Show that step `done` (0-based) is starting on `what`.
@@ -22,13 +26,28 @@ impl Progress {
             return;
         }
         let elapsed = self.start.elapsed().as_secs_f64();
-        let eta = if done > 0 { elapsed / done as f64 * (self.total - done) as f64 } else { 0.0 };
+        let eta = if done > 0 {
+            elapsed / done as f64 * (self.total - done) as f64
+        } else {
+            0.0
+        };
         let width = 24;
         let filled = width * done / self.total.max(1);
         let bar: String = "#".repeat(filled) + &"-".repeat(width - filled);
-        let name: String = what.chars().rev().take(40).collect::<Vec<_>>().into_iter().rev().collect();
+        let name: String = what
+            .chars()
+            .rev()
+            .take(40)
+            .collect::<Vec<_>>()
+            .into_iter()
+            .rev()
+            .collect();
         let mut err = std::io::stderr();
-        let _ = write!(err, "\r[{bar}] {done}/{} eta {eta:.0}s {name:<40}", self.total);
+        let _ = write!(
+            err,
+            "\r[{bar}] {done}/{} eta {eta:.0}s {name:<40}",
+            self.total
+        );
         let _ = err.flush();
     }
 

@@ -16,7 +16,15 @@ pub fn header() -> String {
 
 /// One line per input.
 pub fn row(s: &Statistics) -> String {
-    let name: String = s.input.chars().rev().take(44).collect::<Vec<_>>().into_iter().rev().collect();
+    let name: String = s
+        .input
+        .chars()
+        .rev()
+        .take(44)
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect();
     format!(
         "{:<44} {:>7} {:>6} {:>6} {:>6} {:>6} {:>6} {:>5} {:>5} {:>5} {:>5} {:>8.3}",
         name,

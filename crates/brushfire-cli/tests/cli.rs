@@ -9,7 +9,10 @@ use brushfire::io::write::write_complex;
 use brushfire::pipeline::Options;
 
 fn brushfire(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_brushfire")).args(args).output().expect("run brushfire")
+    Command::new(env!("CARGO_BIN_EXE_brushfire"))
+        .args(args)
+        .output()
+        .expect("run brushfire")
 }
 
 fn dir(name: &str) -> PathBuf {
@@ -43,7 +46,11 @@ fn help_names_commands_and_exit_codes() {
     for sub in ["complex", "stats", "validate", "demo"] {
         assert!(brushfire(&[sub, "--help"]).status.success(), "{sub} --help");
     }
-    assert_eq!(brushfire(&["complex"]).status.code(), Some(2), "usage error");
+    assert_eq!(
+        brushfire(&["complex"]).status.code(),
+        Some(2),
+        "usage error"
+    );
 }
 
 #[test]
@@ -52,24 +59,45 @@ fn complex_writes_statistics_and_the_mc() {
     let input = staircase(&d);
     let json = d.join("s.json");
     let vtu = d.join("mc.vtu");
-    let out = brushfire(&["complex", &input, "--json", json.to_str().unwrap(), "-o", vtu.to_str().unwrap(), "--base-complex"]);
+    let out = brushfire(&[
+        "complex",
+        &input,
+        "--json",
+        json.to_str().unwrap(),
+        "-o",
+        vtu.to_str().unwrap(),
+        "--base-complex",
+    ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(s["kind"], "hex");
     assert_eq!(s["cells"], 48);
     assert_eq!(s["blocks"]["bc"], 6);
     assert_eq!(s["blocks"]["mc"], 3);
-    for key in ["walls", "arcs", "t_arcs", "singular_arcs", "nodes", "torus_splits", "facets_tagged", "peak_rss_bytes"] {
+    for key in [
+        "walls",
+        "arcs",
+        "t_arcs",
+        "singular_arcs",
+        "nodes",
+        "torus_splits",
+        "facets_tagged",
+        "peak_rss_bytes",
+    ] {
         assert!(s.get(key).is_some(), "{key}");
     }
     for key in ["read", "trace", "build", "reduce", "total"] {
         assert!(s["seconds"][key].is_number(), "seconds.{key}");
     }
-    assert!(std::fs::read_to_string(&vtu).unwrap().contains("UnstructuredGrid"));
+    assert!(std::fs::read_to_string(&vtu)
+        .unwrap()
+        .contains("UnstructuredGrid"));
 
     let out = brushfire(&["complex", &input, "--json", json.to_str().unwrap()]);
     assert!(out.status.success());
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert!(s["blocks"]["bc"].is_null() && s["blocks"]["bc_reduced"].is_null());
 }
 
@@ -77,12 +105,19 @@ fn complex_writes_statistics_and_the_mc() {
 fn bad_inputs_get_distinct_exit_codes_and_one_line() {
     let d = dir("bad");
     let garbage = d.join("garbage.mesh");
-    std::fs::write(&garbage, "MeshVersionFormatted 1\nDimension 3\nVertices\n1\n0 0 zero 0\n").unwrap();
+    std::fs::write(
+        &garbage,
+        "MeshVersionFormatted 1\nDimension 3\nVertices\n1\n0 0 zero 0\n",
+    )
+    .unwrap();
     let out = brushfire(&["complex", garbage.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(4));
     let err = text(&out.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.contains("garbage.mesh: line 5") && err.contains("`zero`"), "{err}");
+    assert!(
+        err.contains("garbage.mesh: line 5") && err.contains("`zero`"),
+        "{err}"
+    );
 
     let tet = d.join("tet.vtk");
     std::fs::write(
@@ -97,15 +132,28 @@ fn bad_inputs_get_distinct_exit_codes_and_one_line() {
     let out = brushfire(&["complex", d.join("missing.mesh").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(3));
 
-    let out = brushfire(&["complex", &staircase(&d), "-o", d.join("out.obj").to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(4), "an unknown output format is refused up front");
+    let out = brushfire(&[
+        "complex",
+        &staircase(&d),
+        "-o",
+        d.join("out.obj").to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(4),
+        "an unknown output format is refused up front"
+    );
 }
 
 #[test]
 fn stats_goes_on_past_failures() {
     let d = dir("stats");
     staircase(&d);
-    std::fs::write(d.join("broken.vtk"), "# vtk DataFile Version 3.0\nx\nBINARY\n").unwrap();
+    std::fs::write(
+        d.join("broken.vtk"),
+        "# vtk DataFile Version 3.0\nx\nBINARY\n",
+    )
+    .unwrap();
     let csv = d.join("out.csv");
     let out = brushfire(&["stats", d.to_str().unwrap(), "--csv", csv.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
@@ -122,7 +170,12 @@ fn validate_reports_every_complex() {
     let d = dir("validate");
     let out = brushfire(&["validate", &staircase(&d)]);
     assert!(out.status.success());
-    assert_eq!(text(&out.stdout).matches(": valid (").count(), 5, "{}", text(&out.stdout));
+    assert_eq!(
+        text(&out.stdout).matches(": valid (").count(),
+        5,
+        "{}",
+        text(&out.stdout)
+    );
 }
 
 #[test]
@@ -130,7 +183,13 @@ fn demo_writes_its_files() {
     let d = dir("demo");
     let out = brushfire(&["demo", d.to_str().unwrap()]);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    for f in ["bracket.mc.vtu", "bracket.bc.vtu", "bracket.stats.json", "wedges-5.mc.vtu", "torus-12-1.mc.vtu"] {
+    for f in [
+        "bracket.mc.vtu",
+        "bracket.bc.vtu",
+        "bracket.stats.json",
+        "wedges-5.mc.vtu",
+        "torus-12-1.mc.vtu",
+    ] {
         assert!(d.join(f).is_file(), "{f}");
     }
     assert!(text(&out.stdout).contains("all complexes validated"));

@@ -22,7 +22,10 @@ fn data_dir() -> Option<PathBuf> {
 }
 
 fn inputs() -> Vec<(String, HexMesh)> {
-    let mut out = vec![("wedges-5 26620 hexes".to_string(), generate::wedges(5, 4).hex_mesh(11).unwrap())];
+    let mut out = vec![(
+        "wedges-5 26620 hexes".to_string(),
+        generate::wedges(5, 4).hex_mesh(11).unwrap(),
+    )];
     match data_dir() {
         Some(data) => {
             for f in [
@@ -44,8 +47,14 @@ fn pipeline(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     for (name, mesh) in inputs() {
         for (label, search) in [("search", true), ("one order", false)] {
-            let options = Options { base_complex: true, validate: true, search };
-            g.bench_with_input(BenchmarkId::new(label, &name), &mesh, |b, m| b.iter(|| hex::run(m, &options).unwrap()));
+            let options = Options {
+                base_complex: true,
+                validate: true,
+                search,
+            };
+            g.bench_with_input(BenchmarkId::new(label, &name), &mesh, |b, m| {
+                b.iter(|| hex::run(m, &options).unwrap())
+            });
         }
     }
     g.finish();

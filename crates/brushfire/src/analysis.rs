@@ -69,7 +69,10 @@ impl Analysis {
             Which::BcReduced => c.bc_reduced.as_ref(),
         }
         .ok_or_else(|| {
-            Error::Internal(crate::error::InternalError::new("output", "the base complex was not computed"))
+            Error::Internal(crate::error::InternalError::new(
+                "output",
+                "the base complex was not computed",
+            ))
         })?;
         match &self.input {
             Input::Hex(mesh) => write_complex(mesh, complex, path),
@@ -90,5 +93,9 @@ pub fn analyze(path: &Path, options: &Options) -> Result<Analysis, Error> {
             (c, s)
         }
     };
-    Ok(Analysis { input, complexes, statistics })
+    Ok(Analysis {
+        input,
+        complexes,
+        statistics,
+    })
 }

@@ -63,6 +63,12 @@ pub(crate) fn group_by_key<K: Ord + Copy>(mut keyed: Vec<(K, u32)>) -> Groups<K>
     }
     runs.sort_unstable();
     let keys = runs.iter().map(|&(_, s, _)| keyed[s].0).collect();
-    let pairs = runs.iter().enumerate().flat_map(|(g, &(_, s, e))| keyed[s..e].iter().map(move |k| (g, k.1)));
-    Groups { keys, slots: Csr::build(runs.len(), pairs) }
+    let pairs = runs
+        .iter()
+        .enumerate()
+        .flat_map(|(g, &(_, s, e))| keyed[s..e].iter().map(move |k| (g, k.1)));
+    Groups {
+        keys,
+        slots: Csr::build(runs.len(), pairs),
+    }
 }

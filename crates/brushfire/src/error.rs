@@ -99,7 +99,9 @@ pub enum InputErrorKind {
     #[error("not aligned: {0}")]
     NotAligned(String),
     /// Cells whose orientations cannot be made consistent.
-    #[error("the cells cannot be oriented consistently (non-orientable or inconsistent face order)")]
+    #[error(
+        "the cells cannot be oriented consistently (non-orientable or inconsistent face order)"
+    )]
     NonOrientable,
     /// No cells at all.
     #[error("the mesh has no cells")]
@@ -135,7 +137,11 @@ pub struct InputError {
 impl InputError {
     /// An error at `location` of `file`.
     pub fn new(file: &Path, location: Location, kind: InputErrorKind) -> InputError {
-        InputError { file: file.to_path_buf(), location, kind }
+        InputError {
+            file: file.to_path_buf(),
+            location,
+            kind,
+        }
     }
 }
 
@@ -143,7 +149,13 @@ impl fmt::Display for InputError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.location {
             Location::File => write!(f, "{}: {}", self.file.display(), self.kind),
-            _ => write!(f, "{}: {}: {}", self.file.display(), self.location, self.kind),
+            _ => write!(
+                f,
+                "{}: {}: {}",
+                self.file.display(),
+                self.location,
+                self.kind
+            ),
         }
     }
 }
@@ -163,7 +175,10 @@ pub struct InternalError {
 impl InternalError {
     /// An internal error found in `stage`.
     pub fn new(stage: &'static str, message: impl Into<String>) -> InternalError {
-        InternalError { stage, message: message.into() }
+        InternalError {
+            stage,
+            message: message.into(),
+        }
     }
 }
 
@@ -201,7 +216,10 @@ pub enum Error {
 impl Error {
     /// An I/O error on `path`.
     pub fn io(path: &Path, source: std::io::Error) -> Error {
-        Error::Io { path: path.to_path_buf(), source }
+        Error::Io {
+            path: path.to_path_buf(),
+            source,
+        }
     }
 }
 

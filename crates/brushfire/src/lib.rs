@@ -23,7 +23,6 @@ pub mod analysis;
 pub mod cells;
 pub mod complex;
 mod csr;
-mod topology;
 pub mod error;
 pub mod exact;
 pub mod frame;
@@ -35,6 +34,7 @@ pub mod param;
 pub mod pipeline;
 pub mod reduce;
 pub mod stats;
+mod topology;
 pub mod validate;
 pub mod walls;
 

@@ -23,7 +23,11 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { base_complex: false, validate: true, search: true }
+        Options {
+            base_complex: false,
+            validate: true,
+            search: true,
+        }
     }
 }
 

@@ -48,8 +48,12 @@ impl TieBreak {
     /// All orders, in the order they are tried. (Measured on the dev hex
     /// meshes, these four find all but a handful of the blocks that larger
     /// sets of orders save.)
-    pub const ALL: [TieBreak; 4] =
-        [TieBreak::ReachLowId, TieBreak::ReachHighId, TieBreak::LowId, TieBreak::SmallArea];
+    pub const ALL: [TieBreak; 4] = [
+        TieBreak::ReachLowId,
+        TieBreak::ReachHighId,
+        TieBreak::LowId,
+        TieBreak::SmallArea,
+    ];
 }
 
 /// Marks the gap outside the mesh in a boundary arc's cyclic list.
@@ -67,6 +71,8 @@ struct Retraction {
     /// Union-find over wall pieces; the root holds the merged wall's data.
     parent: Vec<u32>,
     protected: Vec<bool>,
+    /// Per wall root: true when it holds feature facets (never removed).
+    fixed: Vec<bool>,
     /// Per wall root: the rank of its distance among all facet distances
     /// (ranks order like the distances and make keys cheap to compare).
     distance: Vec<u32>,
@@ -112,7 +118,9 @@ fn ranks<'a>(values: impl Iterator<Item = &'a Rational> + Clone) -> Vec<u32> {
     let mut sorted: Vec<&Rational> = values.clone().collect();
     sorted.sort_unstable();
     sorted.dedup();
-    values.map(|v| sorted.binary_search(&v).expect("present") as u32).collect()
+    values
+        .map(|v| sorted.binary_search(&v).expect("present") as u32)
+        .collect()
 }
 
 impl Retraction {
@@ -134,7 +142,12 @@ impl Retraction {
             rotation: complex.walls.iter().map(|w| w.side_rotation).collect(),
             alive: vec![true; complex.walls.len()],
             parent: (0..complex.walls.len() as u32).collect(),
-            protected: complex.walls.iter().map(|w| w.touches_singularity).collect(),
+            protected: complex
+                .walls
+                .iter()
+                .map(|w| w.touches_singularity)
+                .collect(),
+            fixed: complex.walls.iter().map(|w| w.feature).collect(),
             distance: ranks(complex.walls.iter().map(|w| &w.distance)),
             reach: ranks(complex.walls.iter().map(|w| &w.reach)),
             area: complex.walls.iter().map(|w| w.area.clone()).collect(),
@@ -180,7 +193,9 @@ impl Retraction {
         if far.block == b {
             return None;
         }
-        if self.rule == ReductionRule::KeepSingularWalls && self.protected[root.index()] {
+        if self.fixed[root.index()]
+            || (self.rule == ReductionRule::KeepSingularWalls && self.protected[root.index()])
+        {
             return None;
         }
         let far_list = &self.faces[far.block.index()][far.face.index()];
@@ -192,7 +207,11 @@ impl Retraction {
             return None;
         }
         let walls = list.iter().map(|ws| ws.wall).collect();
-        Some(Group { walls, near: BlockFace { block: b, face: d }, far })
+        Some(Group {
+            walls,
+            near: BlockFace { block: b, face: d },
+            far,
+        })
     }
 
     fn key(&self, g: &Group) -> Key {
@@ -205,7 +224,11 @@ impl Retraction {
             TieBreak::LowId => (Second::Rank(0), low),
             TieBreak::SmallArea => (Second::Area(-&self.area[r]), low),
         };
-        Key { distance: self.distance[r], second, id }
+        Key {
+            distance: self.distance[r],
+            second,
+            id,
+        }
     }
 
     /// Queue the removable wall on face `d` of `b`, if any, unless the same
@@ -216,7 +239,11 @@ impl Retraction {
             self.pending[b.index()][d.index()] = None;
             return;
         };
-        let (b, d) = if (g.far.block, g.far.face) < (b, d) { (g.far.block, g.far.face) } else { (b, d) };
+        let (b, d) = if (g.far.block, g.far.face) < (b, d) {
+            (g.far.block, g.far.face)
+        } else {
+            (b, d)
+        };
         let key = self.key(&g);
         let slot = &mut self.pending[b.index()][d.index()];
         if slot.as_ref() != Some(&key) {
@@ -228,7 +255,11 @@ impl Retraction {
     /// Remove a wall, merging the higher-numbered block into the lower.
     /// Returns the blocks whose faces changed.
     fn remove(&mut self, g: &Group) -> Vec<BlockId> {
-        let (keep, gone) = if g.near.block < g.far.block { (g.near, g.far) } else { (g.far, g.near) };
+        let (keep, gone) = if g.near.block < g.far.block {
+            (g.near, g.far)
+        } else {
+            (g.far, g.near)
+        };
         let w = g.walls[0];
         // Q maps the chart of `gone` to the chart of `keep`.
         let q = match self.sides[w.index()][0] {
@@ -247,7 +278,10 @@ impl Retraction {
             let d_keep = q.apply_dir(d);
             for ws in &moved[d.index()] {
                 let (x, s) = (ws.wall.index(), ws.side as usize);
-                self.sides[x][s] = Some(BlockFace { block: keep.block, face: d_keep });
+                self.sides[x][s] = Some(BlockFace {
+                    block: keep.block,
+                    face: d_keep,
+                });
                 self.rotation[x] = if s == 0 {
                     self.rotation[x].then(q)
                 } else {
@@ -277,7 +311,11 @@ impl Retraction {
         while let Some(i) = list.iter().position(|&(w, _)| self.find(w) == root) {
             let prev = (i + list.len() - 1) % list.len();
             let q = list[i].1;
-            list[prev].1 = if q == OUTSIDE || list[prev].1 == OUTSIDE { OUTSIDE } else { list[prev].1 + q };
+            list[prev].1 = if q == OUTSIDE || list[prev].1 == OUTSIDE {
+                OUTSIDE
+            } else {
+                list[prev].1 + q
+            };
             list.remove(i);
             if list.is_empty() {
                 break;
@@ -291,6 +329,7 @@ impl Retraction {
             if x != y {
                 self.parent[y.index()] = x.0;
                 self.protected[x.index()] |= self.protected[y.index()];
+                self.fixed[x.index()] |= self.fixed[y.index()];
                 self.distance[x.index()] = self.distance[x.index()].min(self.distance[y.index()]);
                 self.reach[x.index()] = self.reach[x.index()].max(self.reach[y.index()]);
                 self.area[x.index()] = &self.area[x.index()] + &self.area[y.index()];
@@ -359,7 +398,10 @@ struct Plan {
 fn plan(complex: &Complex, rule: ReductionRule, tie: TieBreak) -> Plan {
     let mut game = Retraction::new(complex, rule, tie);
     let blocks = game.run();
-    Plan { blocks, alive: game.alive }
+    Plan {
+        blocks,
+        alive: game.alive,
+    }
 }
 
 /// Rediscover the complex of the walls a plan keeps.

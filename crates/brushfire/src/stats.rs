@@ -180,7 +180,11 @@ impl Statistics {
             .count();
         Statistics {
             input: input.to_string(),
-            kind: if M::KIND == "hex" { "hex".into() } else { "param".into() },
+            kind: if M::KIND == "hex" {
+                "hex".into()
+            } else {
+                "param".into()
+            },
             vertices: mesh.vertex_count(),
             cells: mesh.cell_count(),
             singular_edges,

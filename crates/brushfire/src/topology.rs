@@ -100,7 +100,10 @@ impl Connectivity {
             if slots.len() > 2 {
                 return Err(InputError::new(
                     path,
-                    Location::Element { kind: "cell", index: slots[0] as usize / fpc },
+                    Location::Element {
+                        kind: "cell",
+                        index: slots[0] as usize / fpc,
+                    },
                     InputErrorKind::NonManifoldFacet {
                         vertices: groups.keys[f]
                             .iter()
@@ -116,14 +119,20 @@ impl Connectivity {
             }
             let first = slots[0] as usize;
             let corners = &cells[(first / fpc) * shape.corners..];
-            self.facet_vertices.extend(shape.facets[first % fpc].iter().map(|&i| corners[i]));
-            self.facet_halves.push([slots[0], slots.get(1).copied().unwrap_or(NO_CELL)]);
+            self.facet_vertices
+                .extend(shape.facets[first % fpc].iter().map(|&i| corners[i]));
+            self.facet_halves
+                .push([slots[0], slots.get(1).copied().unwrap_or(NO_CELL)]);
         }
         Ok(())
     }
 
     fn build_edges(&mut self, shape: &Shape, cells: &[VertexId]) {
-        let (nc, epc, fpc) = (cells.len() / shape.corners, shape.edges.len(), shape.facets.len());
+        let (nc, epc, fpc) = (
+            cells.len() / shape.corners,
+            shape.edges.len(),
+            shape.facets.len(),
+        );
         let mut keyed: Vec<([u32; 2], u32)> = Vec::with_capacity(nc * epc);
         for c in 0..nc {
             let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
@@ -134,7 +143,11 @@ impl Connectivity {
         }
         let groups = group_by_key(keyed);
         self.cell_edges = vec![EdgeId(0); nc * epc];
-        self.edge_vertices = groups.keys.iter().map(|k| [VertexId(k[0]), VertexId(k[1])]).collect();
+        self.edge_vertices = groups
+            .keys
+            .iter()
+            .map(|k| [VertexId(k[0]), VertexId(k[1])])
+            .collect();
         for id in 0..groups.slots.rows() {
             for &s in groups.slots.row(id) {
                 self.cell_edges[s as usize] = EdgeId::new(id);
@@ -160,8 +173,18 @@ impl Connectivity {
         path: &Path,
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<(), InputError> {
-        let (ne, epc, fpc) = (self.edge_vertices.len(), shape.edges.len(), shape.facets.len());
-        let slots = Csr::build(ne, self.cell_edges.iter().enumerate().map(|(s, e)| (e.index(), s as u32)));
+        let (ne, epc, fpc) = (
+            self.edge_vertices.len(),
+            shape.edges.len(),
+            shape.facets.len(),
+        );
+        let slots = Csr::build(
+            ne,
+            self.cell_edges
+                .iter()
+                .enumerate()
+                .map(|(s, e)| (e.index(), s as u32)),
+        );
         self.fan_offsets = vec![0];
         self.fan_facet_offsets = vec![0];
         self.edge_boundary = vec![false; ne];
@@ -169,7 +192,14 @@ impl Connectivity {
         let mut order: Vec<usize> = Vec::new();
         let non_manifold = |e: usize| {
             let [a, b] = self.edge_vertices[e];
-            InputError::new(path, Location::File, InputErrorKind::NonManifoldEdge { a: file_vertex(a), b: file_vertex(b) })
+            InputError::new(
+                path,
+                Location::File,
+                InputErrorKind::NonManifoldEdge {
+                    a: file_vertex(a),
+                    b: file_vertex(b),
+                },
+            )
         };
         for e in 0..ne {
             let [lo, _] = self.edge_vertices[e];
@@ -179,11 +209,17 @@ impl Connectivity {
                 let forward = cells[c * shape.corners + shape.edges[l][0]] == lo;
                 let [a, b] = shape.edge_facets[l];
                 let (entry, exit) = if forward { (a, b) } else { (b, a) };
-                items.push((self.cell_facets[c * fpc + entry], CellId::new(c), self.cell_facets[c * fpc + exit]));
+                items.push((
+                    self.cell_facets[c * fpc + entry],
+                    CellId::new(c),
+                    self.cell_facets[c * fpc + exit],
+                ));
             }
             let k = items.len();
             let next = |i: usize| items.iter().position(|it| it.0 == items[i].2);
-            let starts: Vec<usize> = (0..k).filter(|&i| !items.iter().any(|it| it.2 == items[i].0)).collect();
+            let starts: Vec<usize> = (0..k)
+                .filter(|&i| !items.iter().any(|it| it.2 == items[i].0))
+                .collect();
             let start = match starts.len() {
                 0 => 0,
                 1 => starts[0],
@@ -235,12 +271,17 @@ impl Connectivity {
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<(), InputError> {
         let (nc, fpc) = (cells.len() / shape.corners, shape.facets.len());
-        let corners = Csr::build(vertex_count, cells.iter().enumerate().map(|(s, v)| (v.index(), s as u32)));
+        let corners = Csr::build(
+            vertex_count,
+            cells.iter().enumerate().map(|(s, v)| (v.index(), s as u32)),
+        );
         let mut stamp = vec![u32::MAX; nc];
         let mut stack = Vec::new();
         for v in 0..vertex_count {
             let around = corners.row(v);
-            let Some(&first) = around.first() else { continue };
+            let Some(&first) = around.first() else {
+                continue;
+            };
             let first = first as usize / shape.corners;
             stamp[first] = v as u32;
             stack.push(first);
@@ -267,7 +308,10 @@ impl Connectivity {
                 let fv = file_vertex(VertexId::new(v));
                 return Err(InputError::new(
                     path,
-                    Location::Element { kind: "vertex", index: fv },
+                    Location::Element {
+                        kind: "vertex",
+                        index: fv,
+                    },
                     InputErrorKind::NonManifoldVertex(fv),
                 ));
             }
@@ -280,6 +324,9 @@ impl Connectivity {
         let i = e.index();
         let cells = self.fan_offsets[i] as usize..self.fan_offsets[i + 1] as usize;
         let facets = self.fan_facet_offsets[i] as usize..self.fan_facet_offsets[i + 1] as usize;
-        EdgeFan { facets: &self.fan_facets[facets], cells: &self.fan_cells[cells] }
+        EdgeFan {
+            facets: &self.fan_facets[facets],
+            cells: &self.fan_cells[cells],
+        }
     }
 }

@@ -9,6 +9,8 @@ use crate::ids::FacetId;
 #[derive(Clone, Debug)]
 pub struct Walls {
     tagged: Vec<bool>,
+    /// Feature facets: walls before any fire, never removed.
+    feature: Vec<bool>,
     distance: Vec<Rational>,
     burnt: usize,
 }
@@ -16,7 +18,12 @@ pub struct Walls {
 impl Walls {
     /// No facet tagged, on a mesh with `facets` facets.
     pub fn new(facets: usize) -> Walls {
-        Walls { tagged: vec![false; facets], distance: vec![Rational::ZERO; facets], burnt: 0 }
+        Walls {
+            tagged: vec![false; facets],
+            feature: vec![false; facets],
+            distance: vec![Rational::ZERO; facets],
+            burnt: 0,
+        }
     }
 
     /// Tag `f` as burnt by the fire at `distance`.
@@ -26,6 +33,17 @@ impl Walls {
             self.distance[f.index()] = distance;
             self.burnt += 1;
         }
+    }
+
+    /// Tag `f` as a feature facet (a wall at distance zero that stays).
+    pub fn mark_feature(&mut self, f: FacetId) {
+        self.tagged[f.index()] = true;
+        self.feature[f.index()] = true;
+    }
+
+    /// True when `f` is a feature facet.
+    pub fn is_feature(&self, f: FacetId) -> bool {
+        self.feature[f.index()]
     }
 
     /// Tag every boundary facet of `mesh` as a wall (distance zero); these do

@@ -20,12 +20,18 @@ const REFUSED: &[(&str, &str)] = &[
 ];
 
 fn hex_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
     entries.sort();
     for p in entries {
         if p.is_dir() {
             hex_files(&p, out);
-        } else if matches!(p.extension().and_then(|e| e.to_str()), Some("mesh" | "vtk" | "ovm")) {
+        } else if matches!(
+            p.extension().and_then(|e| e.to_str()),
+            Some("mesh" | "vtk" | "ovm")
+        ) {
             out.push(p);
         }
     }
@@ -38,12 +44,20 @@ fn run(path: &Path) -> Complexes {
 
 #[test]
 fn refused_files_get_typed_errors() {
-    let Some(data) = common::data_dir("refused_files_get_typed_errors") else { return };
+    let Some(data) = common::data_dir("refused_files_get_typed_errors") else {
+        return;
+    };
     for (file, reason) in REFUSED {
         match load(&data.join(file)) {
             Err(Error::Input(e)) => {
-                assert!(matches!(e.kind, InputErrorKind::NonHexCell(_)), "{file}: {e}");
-                assert!(matches!(e.location, Location::Element { kind: "cell", .. }), "{file}: {e}");
+                assert!(
+                    matches!(e.kind, InputErrorKind::NonHexCell(_)),
+                    "{file}: {e}"
+                );
+                assert!(
+                    matches!(e.location, Location::Element { kind: "cell", .. }),
+                    "{file}: {e}"
+                );
                 assert!(e.to_string().contains(reason), "{file}: {e}");
             }
             other => panic!("{file}: expected an input error, got {other:?}"),
@@ -53,14 +67,18 @@ fn refused_files_get_typed_errors() {
 
 #[test]
 fn example_5_is_one_block_everywhere() {
-    let Some(data) = common::data_dir("example_5_is_one_block_everywhere") else { return };
+    let Some(data) = common::data_dir("example_5_is_one_block_everywhere") else {
+        return;
+    };
     let c = run(&data.join("hex/hexalab/2018_wu_fuzzy/Example_5.mesh"));
     assert_eq!(common::counts(&c), [1; 5]);
 }
 
 #[test]
 fn impeller_stresstest_against_the_paper() {
-    let Some(data) = common::data_dir("impeller_stresstest_against_the_paper") else { return };
+    let Some(data) = common::data_dir("impeller_stresstest_against_the_paper") else {
+        return;
+    };
     let c = run(&data.join("hex/hexalab/2015_livesu_ecr/impeller_stresstest_out.mesh"));
     let [bc, bcr, raw, plus, mc] = common::counts(&c);
     // Paper Table 1: 878 / 176 / 184 / 124 / 37. The base complex is unique;
@@ -73,7 +91,9 @@ fn impeller_stresstest_against_the_paper() {
 
 #[test]
 fn dev_mesh_statistics_are_deterministic() {
-    let Some(data) = common::data_dir("dev_mesh_statistics_are_deterministic") else { return };
+    let Some(data) = common::data_dir("dev_mesh_statistics_are_deterministic") else {
+        return;
+    };
     let path = data.join("hex/hexalab/2019_takayama_dualsheet/hanger.vtk");
     let json = || {
         let Input::Hex(mesh) = load(&path).unwrap();
@@ -91,12 +111,23 @@ fn dev_mesh_statistics_are_deterministic() {
 #[test]
 #[ignore = "dataset sweep; run by .ci/run"]
 fn every_dev_hex_mesh() {
-    let Some(data) = common::data_dir("every_dev_hex_mesh") else { return };
+    let Some(data) = common::data_dir("every_dev_hex_mesh") else {
+        return;
+    };
     let mut files = Vec::new();
     hex_files(&data.join("hex"), &mut files);
-    assert!(files.len() > 100, "the dev data has {} hex files", files.len());
+    assert!(
+        files.len() > 100,
+        "the dev data has {} hex files",
+        files.len()
+    );
     for path in &files {
-        let rel = path.strip_prefix(&data).unwrap().to_str().unwrap().to_string();
+        let rel = path
+            .strip_prefix(&data)
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .to_string();
         if REFUSED.iter().any(|(f, _)| *f == rel) {
             assert!(load(path).is_err(), "{rel} must be refused");
             continue;
@@ -111,12 +142,20 @@ fn every_dev_hex_mesh() {
 #[test]
 #[ignore = "dataset sweep; run by .ci/run"]
 fn against_the_reference_implementation() {
-    let Some(data) = common::data_dir("against_the_reference_implementation") else { return };
+    let Some(data) = common::data_dir("against_the_reference_implementation") else {
+        return;
+    };
     let table = std::fs::read_to_string(data.join("../reference/mc3d_hex.csv")).unwrap();
     let mut lines = table.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
-    let (file, bc, raw, plus, mc) = (col("file"), col("bc_blocks"), col("raw_blocks"), col("mc_plus_blocks"), col("mc_blocks"));
+    let (file, bc, raw, plus, mc) = (
+        col("file"),
+        col("bc_blocks"),
+        col("raw_blocks"),
+        col("mc_plus_blocks"),
+        col("mc_blocks"),
+    );
     let mut checked = 0;
     for line in lines {
         let f: Vec<&str> = line.split(',').collect();
@@ -126,9 +165,16 @@ fn against_the_reference_implementation() {
             .collect();
         let c = run(&data.join(f[file]));
         let [b, _, r, p, m] = common::counts(&c);
-        eprintln!("{}: BC {b}/{} raw {r}/{} MC+ {p}/{} MC {m}/{}", f[file], want["bc"], want["raw"], want["mc+"], want["mc"]);
+        eprintln!(
+            "{}: BC {b}/{} raw {r}/{} MC+ {p}/{} MC {m}/{}",
+            f[file], want["bc"], want["raw"], want["mc+"], want["mc"]
+        );
         assert_eq!(b, want["bc"], "{}: base complex", f[file]);
-        assert!(r <= want["raw"] && p <= want["mc+"] && m <= want["mc"], "{}: more blocks than MC3D", f[file]);
+        assert!(
+            r <= want["raw"] && p <= want["mc+"] && m <= want["mc"],
+            "{}: more blocks than MC3D",
+            f[file]
+        );
         checked += 1;
     }
     assert_eq!(checked, 40);

@@ -25,7 +25,12 @@ fn points() -> Vec<[f64; 3]> {
 }
 
 fn build(hexes: Vec<[u32; 8]>) -> Result<HexMesh, brushfire::error::InputError> {
-    HexMesh::build(RawHexMesh { path: PathBuf::from("t.mesh"), positions: points(), hexes, notes: vec![] })
+    HexMesh::build(RawHexMesh {
+        path: PathBuf::from("t.mesh"),
+        positions: points(),
+        hexes,
+        notes: vec![],
+    })
 }
 
 const CUBE: [u32; 8] = [0, 1, 2, 3, 4, 5, 6, 7];
@@ -35,26 +40,41 @@ const ABOVE: [u32; 8] = [4, 5, 6, 7, 8, 9, 10, 11];
 fn repeated_corners_are_degenerate() {
     let e = build(vec![[0, 1, 2, 3, 4, 5, 6, 6]]).unwrap_err();
     assert!(matches!(e.kind, InputErrorKind::DegenerateCell(_)), "{e}");
-    assert_eq!(e.location, Location::Element { kind: "cell", index: 0 });
+    assert_eq!(
+        e.location,
+        Location::Element {
+            kind: "cell",
+            index: 0
+        }
+    );
 }
 
 #[test]
 fn a_face_of_three_hexes_is_non_manifold() {
     let e = build(vec![CUBE, ABOVE, [4, 5, 6, 7, 12, 13, 14, 15]]).unwrap_err();
-    assert!(matches!(e.kind, InputErrorKind::NonManifoldFacet { cells: 3, .. }), "{e}");
+    assert!(
+        matches!(e.kind, InputErrorKind::NonManifoldFacet { cells: 3, .. }),
+        "{e}"
+    );
 }
 
 #[test]
 fn hexes_sharing_only_an_edge_are_non_manifold() {
     // The second hex shares the edge (6, 7) of the first and nothing else.
     let e = build(vec![CUBE, [7, 6, 12, 13, 14, 15, 16, 17]]).unwrap_err();
-    assert!(matches!(e.kind, InputErrorKind::NonManifoldEdge { .. }), "{e}");
+    assert!(
+        matches!(e.kind, InputErrorKind::NonManifoldEdge { .. }),
+        "{e}"
+    );
 }
 
 #[test]
 fn hexes_sharing_only_a_vertex_are_non_manifold() {
     let e = build(vec![CUBE, [6, 12, 13, 14, 15, 16, 17, 18]]).unwrap_err();
-    assert!(matches!(e.kind, InputErrorKind::NonManifoldVertex(6)), "{e}");
+    assert!(
+        matches!(e.kind, InputErrorKind::NonManifoldVertex(6)),
+        "{e}"
+    );
 }
 
 #[test]
@@ -92,26 +112,49 @@ fn input_error(e: Error) -> brushfire::error::InputError {
     }
 }
 
-const MEDIT: &str = "MeshVersionFormatted 1\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n\
+const MEDIT: &str =
+    "MeshVersionFormatted 1\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n\
 0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\nHexahedra\n1\n1 2 3 4 5 6 7 8 0\nEnd\n";
 
 #[test]
 fn medit_errors_name_file_and_line() {
     let e = input_error(read("garbage.mesh", &MEDIT.replace("1 1 1 0", "1 1 one 0")));
-    assert!(e.to_string().contains("garbage.mesh: line 11: expected a vertex coordinate, found `one`"), "{e}");
-    let e = input_error(read("range.mesh", &MEDIT.replace("5 6 7 8 0", "5 6 7 80 0")));
-    assert_eq!(e.kind, InputErrorKind::IndexOutOfRange { index: 80, count: 8 });
+    assert!(
+        e.to_string()
+            .contains("garbage.mesh: line 11: expected a vertex coordinate, found `one`"),
+        "{e}"
+    );
+    let e = input_error(read(
+        "range.mesh",
+        &MEDIT.replace("5 6 7 8 0", "5 6 7 80 0"),
+    ));
+    assert_eq!(
+        e.kind,
+        InputErrorKind::IndexOutOfRange {
+            index: 80,
+            count: 8
+        }
+    );
     let e = input_error(read("cut.mesh", &MEDIT[..MEDIT.len() - 15]));
     assert!(matches!(e.kind, InputErrorKind::Truncated { .. }), "{e}");
-    let e = input_error(read("word.mesh", &MEDIT.replace("Hexahedra", "Hexahedrons")));
+    let e = input_error(read(
+        "word.mesh",
+        &MEDIT.replace("Hexahedra", "Hexahedrons"),
+    ));
     assert_eq!(e.kind, InputErrorKind::UnknownKeyword("Hexahedrons".into()));
-    let e = input_error(read("degenerate.mesh", &MEDIT.replace("1 2 3 4 5 6 7 8 0", "1 2 3 4 5 6 7 7 0")));
+    let e = input_error(read(
+        "degenerate.mesh",
+        &MEDIT.replace("1 2 3 4 5 6 7 8 0", "1 2 3 4 5 6 7 7 0"),
+    ));
     assert!(matches!(e.kind, InputErrorKind::DegenerateCell(_)));
 }
 
 #[test]
 fn binary_content_is_refused() {
-    let e = input_error(read("binary.vtk", "# vtk DataFile Version 3.0\n\u{0}\u{ff}"));
+    let e = input_error(read(
+        "binary.vtk",
+        "# vtk DataFile Version 3.0\n\u{0}\u{ff}",
+    ));
     assert!(e.kind.is_format(), "{e}");
 }
 

@@ -20,7 +20,11 @@ fn cube_is_one_block() {
         assert_eq!(c.mc.walls.len(), 6);
         assert_eq!(c.mc.arcs.len(), 12);
         assert_eq!(c.mc.nodes.len(), 8);
-        assert_eq!(c.mc.singular_arc_count(), 12, "the cube's edges are convex, hence singular");
+        assert_eq!(
+            c.mc.singular_arc_count(),
+            12,
+            "the cube's edges are convex, hence singular"
+        );
         assert_eq!(c.mc.blocks[0].dims, [n as i64; 3].map(Rational::from_int));
     }
 }
@@ -32,8 +36,16 @@ fn three_wedges() {
     // 180° block and the third cannot join.
     let c = run(&generate::wedges(3, 2), 2);
     assert_eq!(common::counts(&c), [3, 2, 3, 3, 2]);
-    let central = c.raw.arcs.iter().filter(|a| a.singular && a.walls.len() == 3).count();
-    assert_eq!(central, 1, "one singular arc with three walls around the centre");
+    let central = c
+        .raw
+        .arcs
+        .iter()
+        .filter(|a| a.singular && a.walls.len() == 3)
+        .count();
+    assert_eq!(
+        central, 1,
+        "one singular arc with three walls around the centre"
+    );
 }
 
 #[test]
@@ -60,7 +72,11 @@ fn staircase_has_a_t_junction() {
     let c = run(&generate::staircase(), 2);
     let [bc, _, raw, plus, mc] = common::counts(&c);
     assert_eq!([bc, raw, plus, mc], [6, 5, 5, 3]);
-    assert_eq!(c.bc.as_ref().unwrap().t_arc_count(), 0, "the base complex is conforming");
+    assert_eq!(
+        c.bc.as_ref().unwrap().t_arc_count(),
+        0,
+        "the base complex is conforming"
+    );
     assert!(c.raw.t_arc_count() >= 1);
 }
 
@@ -74,7 +90,11 @@ fn torus_is_cut_once() {
         let dims = &c.raw.blocks[0].dims;
         let mut sorted: Vec<i64> = dims.iter().map(|d| d.to_i64().unwrap()).collect();
         sorted.sort();
-        assert_eq!(sorted, vec![2, 2, 16], "twist {twist}: the ring cut open is 2 × 2 × 16");
+        assert_eq!(
+            sorted,
+            vec![2, 2, 16],
+            "twist {twist}: the ring cut open is 2 × 2 × 16"
+        );
     }
 }
 
@@ -82,7 +102,11 @@ fn torus_is_cut_once() {
 fn demo_model_reduces() {
     let c = run(&generate::bracket(), 2);
     let [bc, bcr, raw, plus, mc] = common::counts(&c);
-    assert!(mc < plus && plus <= raw && raw < bc && bcr < bc, "{:?}", common::counts(&c));
+    assert!(
+        mc < plus && plus <= raw && raw < bc && bcr < bc,
+        "{:?}",
+        common::counts(&c)
+    );
 }
 
 #[test]
@@ -93,7 +117,10 @@ fn same_input_same_json() {
         let mut s = Statistics::of("bracket", &mesh, &c, 0.0, 0.0);
         s.seconds = Default::default();
         s.peak_rss_bytes = None;
-        (s.to_json(), brushfire::io::write::render(&mesh, &c.mc, brushfire::io::write::Format::Vtu))
+        (
+            s.to_json(),
+            brushfire::io::write::render(&mesh, &c.mc, brushfire::io::write::Format::Vtu),
+        )
     };
     let (a, b) = (stats(), stats());
     assert_eq!(a.0, b.0);

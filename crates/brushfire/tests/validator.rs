@@ -27,7 +27,10 @@ fn notices_a_cell_in_the_wrong_block() {
     let (mesh, mut c) = staircase();
     c.cell_block[0] = BlockId(c.cell_block[0].0 ^ 1);
     let v = violations(&mesh, &c);
-    assert!(v.contains("claims") || v.contains("different blocks"), "{v}");
+    assert!(
+        v.contains("claims") || v.contains("different blocks"),
+        "{v}"
+    );
 }
 
 #[test]
@@ -58,7 +61,11 @@ fn notices_an_edge_missing_from_its_arc() {
 #[test]
 fn notices_a_wall_missing_from_a_block_face() {
     let (mesh, mut c) = staircase();
-    let face = c.blocks[1].faces.iter_mut().find(|f| !f.is_empty()).unwrap();
+    let face = c.blocks[1]
+        .faces
+        .iter_mut()
+        .find(|f| !f.is_empty())
+        .unwrap();
     face.pop();
     let v = violations(&mesh, &c);
     assert!(v.contains("listed 0 times"), "{v}");

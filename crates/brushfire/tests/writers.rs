@@ -24,7 +24,11 @@ fn mesh_and_vtk_read_back_with_the_same_complex() {
         assert_eq!(back.hex_count(), mesh.hex_count(), "{ext}");
         assert_eq!(back.vertex_count(), mesh.vertex_count(), "{ext}");
         let again = hex::run(&back, &Options::default()).unwrap();
-        assert_eq!(again.mc.blocks.len(), c.mc.blocks.len(), "{ext}: the same complex");
+        assert_eq!(
+            again.mc.blocks.len(),
+            c.mc.blocks.len(),
+            "{ext}: the same complex"
+        );
         std::fs::remove_file(path).unwrap();
     }
 }
@@ -39,9 +43,22 @@ fn vtu_counts_are_consistent() {
     let facets: usize = c.mc.walls.iter().map(|w| w.facets.len()).sum();
     let edges: usize = c.mc.arcs.iter().map(|a| a.edges.len()).sum();
     let cells = mesh.hex_count() + facets + edges;
-    assert!(text.contains(&format!("NumberOfPoints=\"{}\" NumberOfCells=\"{cells}\"", mesh.vertex_count())));
-    let blocks = text.split("Name=\"block\"").nth(1).unwrap().split("</DataArray>").next().unwrap();
-    let ids: Vec<i64> = blocks.split_whitespace().skip(1).map(|t| t.parse().unwrap()).collect();
+    assert!(text.contains(&format!(
+        "NumberOfPoints=\"{}\" NumberOfCells=\"{cells}\"",
+        mesh.vertex_count()
+    )));
+    let blocks = text
+        .split("Name=\"block\"")
+        .nth(1)
+        .unwrap()
+        .split("</DataArray>")
+        .next()
+        .unwrap();
+    let ids: Vec<i64> = blocks
+        .split_whitespace()
+        .skip(1)
+        .map(|t| t.parse().unwrap())
+        .collect();
     assert_eq!(ids.len(), cells);
     assert_eq!(ids.iter().filter(|&&b| b >= 0).count(), mesh.hex_count());
     assert_eq!(*ids.iter().max().unwrap() as usize + 1, c.mc.blocks.len());

@@ -14,13 +14,20 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
     if let Some(out) = &args.output {
         brushfire::io::write::Format::of(out)?;
     }
-    let options = Options { base_complex: args.base_complex, ..Options::default() };
+    let options = Options {
+        base_complex: args.base_complex,
+        ..Options::default()
+    };
     let a = analyze(&args.input, &options)?;
     super::print_notes(&args.input, a.input.notes());
     println!("{}", table::header());
     println!("{}", table::row(&a.statistics));
     if let Some(out) = &args.output {
-        let which = if args.keep_singular_walls { Which::McPlus } else { Which::Mc };
+        let which = if args.keep_singular_walls {
+            Which::McPlus
+        } else {
+            Which::Mc
+        };
         a.write(which, out)?;
         eprintln!("wrote {}", out.display());
     }

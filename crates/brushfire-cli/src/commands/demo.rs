@@ -14,14 +14,24 @@ use crate::{exit, table, DemoArgs};
 /// Generate the built-in models, run the pipeline, write files, print the table.
 pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
     std::fs::create_dir_all(&args.dir).map_err(|e| Error::io(&args.dir, e))?;
-    let models = [(generate::bracket(), 3), (generate::wedges(5, 2), 3), (generate::torus(12, 1), 2)];
+    let models = [
+        (generate::bracket(), 3),
+        (generate::wedges(5, 2), 3),
+        (generate::torus(12, 1), 2),
+    ];
     println!("{}", table::header());
     let mut written = Vec::new();
     for (layout, n) in &models {
         let start = Instant::now();
         let mesh = layout.hex_mesh(*n)?;
         let read = start.elapsed().as_secs_f64();
-        let c = brushfire::hex::run(&mesh, &Options { base_complex: true, ..Options::default() })?;
+        let c = brushfire::hex::run(
+            &mesh,
+            &Options {
+                base_complex: true,
+                ..Options::default()
+            },
+        )?;
         let s = Statistics::of(&layout.name, &mesh, &c, read, start.elapsed().as_secs_f64());
         println!("{}", table::row(&s));
         let base = args.dir.join(&layout.name);

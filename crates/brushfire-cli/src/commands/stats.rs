@@ -35,7 +35,11 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), Error> {
     for p in entries {
         if p.is_dir() {
             walk(&p, out)?;
-        } else if p.extension().and_then(|e| e.to_str()).is_some_and(|e| HEX_EXTENSIONS.contains(&e)) {
+        } else if p
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| HEX_EXTENSIONS.contains(&e))
+        {
             out.push(p);
         }
     }
@@ -51,7 +55,10 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
     }
     let files = collect(&args.inputs)?;
     let progress = Progress::new(files.len());
-    let options = Options { base_complex: true, ..Options::default() };
+    let options = Options {
+        base_complex: true,
+        ..Options::default()
+    };
     let mut rows = vec![CSV_COLUMNS.join(",")];
     let mut lines = Vec::new();
     let mut failed = 0;
@@ -81,5 +88,9 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
         write_atomic(csv, (rows.join("\n") + "\n").as_bytes())?;
         eprintln!("wrote {}", csv.display());
     }
-    Ok(ExitCode::from(if failed == 0 { exit::OK } else { exit::SOME_INPUTS_FAILED }))
+    Ok(ExitCode::from(if failed == 0 {
+        exit::OK
+    } else {
+        exit::SOME_INPUTS_FAILED
+    }))
 }

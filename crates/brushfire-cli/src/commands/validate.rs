@@ -16,7 +16,14 @@ pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Error> {
     super::print_notes(&args.input, input.notes());
     let Input::Hex(mesh) = &input;
     // Validation is done here, complex by complex, so that every report is shown.
-    let c = brushfire::hex::run(mesh, &Options { base_complex: true, validate: false, ..Options::default() })?;
+    let c = brushfire::hex::run(
+        mesh,
+        &Options {
+            base_complex: true,
+            validate: false,
+            ..Options::default()
+        },
+    )?;
     let all = [
         ("base complex", c.bc.as_ref()),
         ("reduced base complex", c.bc_reduced.as_ref()),
@@ -38,5 +45,9 @@ pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Error> {
             }
         }
     }
-    Ok(ExitCode::from(if valid { exit::OK } else { exit::INTERNAL }))
+    Ok(ExitCode::from(if valid {
+        exit::OK
+    } else {
+        exit::INTERNAL
+    }))
 }

@@ -28,9 +28,14 @@ pub(super) fn chain<M: CellMesh>(
 ) -> Result<ArcParts, InternalError> {
     let nv = mesh.vertex_count();
     let arc_edges = || {
-        is_arc.iter().enumerate().filter(|(_, &a)| a).flat_map(|(e, _)| {
-            mesh.edge_vertices(EdgeId::new(e)).map(|v| (v.index(), e as u32))
-        })
+        is_arc
+            .iter()
+            .enumerate()
+            .filter(|(_, &a)| a)
+            .flat_map(|(e, _)| {
+                mesh.edge_vertices(EdgeId::new(e))
+                    .map(|v| (v.index(), e as u32))
+            })
     };
     let incident = Csr::build(nv, arc_edges());
     let mut vertex_node = vec![None; nv];
@@ -40,11 +45,18 @@ pub(super) fn chain<M: CellMesh>(
         match incident.row(v).len() {
             0 | 2 => {}
             1 => {
-                return Err(InternalError::new("discovery", format!("an arc ends without a node at vertex {vid}")))
+                return Err(InternalError::new(
+                    "discovery",
+                    format!("an arc ends without a node at vertex {vid}"),
+                ))
             }
             _ => {
                 vertex_node[v] = Some(NodeId::new(nodes.len()));
-                nodes.push(Node { vertex: vid, arcs: Vec::new(), singular: singular_vertex[v] });
+                nodes.push(Node {
+                    vertex: vid,
+                    arcs: Vec::new(),
+                    singular: singular_vertex[v],
+                });
             }
         }
     }
@@ -76,8 +88,19 @@ pub(super) fn chain<M: CellMesh>(
             chains.walk(mesh.edge_vertices(e)[0], e);
         }
     }
-    let Chains { arcs, nodes, edge_arc, vertex_node, .. } = chains;
-    Ok(ArcParts { arcs, nodes, edge_arc, vertex_node })
+    let Chains {
+        arcs,
+        nodes,
+        edge_arc,
+        vertex_node,
+        ..
+    } = chains;
+    Ok(ArcParts {
+        arcs,
+        nodes,
+        edge_arc,
+        vertex_node,
+    })
 }
 
 /// The state of chaining arc edges into arcs.
@@ -104,7 +127,11 @@ impl<M: CellMesh> Chains<'_, M> {
             return n;
         }
         let n = NodeId::new(self.nodes.len());
-        self.nodes.push(Node { vertex: v, arcs: Vec::new(), singular: self.singular_vertex[v.index()] });
+        self.nodes.push(Node {
+            vertex: v,
+            arcs: Vec::new(),
+            singular: self.singular_vertex[v.index()],
+        });
         self.vertex_node[v.index()] = Some(n);
         n
     }
@@ -132,7 +159,14 @@ impl<M: CellMesh> Chains<'_, M> {
         if end != begin || edges.len() > 1 {
             self.nodes[end.index()].arcs.push(id);
         }
-        let arc = describe(self.mesh, self.walls, edges, [begin, end], self.facet_wall, self.cell_block);
+        let arc = describe(
+            self.mesh,
+            self.walls,
+            edges,
+            [begin, end],
+            self.facet_wall,
+            self.cell_block,
+        );
         self.arcs.push(arc);
     }
 }

@@ -83,15 +83,31 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
                     format!("block {b} has a holonomy {h:?} that is not a torus's"),
                 )
             })?;
-            let charts = members.iter().map(|c| cell_chart[c.index()].clone()).collect();
-            tori.push(ToroidalBlock { block: b, cells: members.clone(), charts, axis });
-            shapes.push(([Rational::ZERO, Rational::ZERO, Rational::ZERO], members.len()));
+            let charts = members
+                .iter()
+                .map(|c| cell_chart[c.index()].clone())
+                .collect();
+            tori.push(ToroidalBlock {
+                block: b,
+                cells: members.clone(),
+                charts,
+                axis,
+            });
+            shapes.push((
+                [Rational::ZERO, Rational::ZERO, Rational::ZERO],
+                members.len(),
+            ));
             continue;
         }
         let dims = normalize(mesh, &members, &mut cell_chart, b)?;
         shapes.push((dims, members.len()));
     }
-    Ok(BlockCharts { cell_block, cell_chart, shapes, tori })
+    Ok(BlockCharts {
+        cell_block,
+        cell_chart,
+        shapes,
+        tori,
+    })
 }
 
 /// Shift a block's charts so that its box starts at the origin; check that
@@ -104,12 +120,15 @@ fn normalize<M: CellMesh>(
 ) -> Result<[Rational; 3], InternalError> {
     let mut lo: Option<[Rational; 3]> = None;
     let mut hi: Option<[Rational; 3]> = None;
-    let mut volume = Rational::ZERO;
+    let mut volume = crate::exact::Sum::default();
     for &c in members {
         let chart = &cell_chart[c.index()];
         // The image of an axis-aligned box is the box of its two corners' images.
         let [a, b] = mesh.cell_box(c).map(|p| chart.apply(&p));
-        let (l, h) = (lo.get_or_insert_with(|| a.clone()), hi.get_or_insert_with(|| a.clone()));
+        let (l, h) = (
+            lo.get_or_insert_with(|| a.clone()),
+            hi.get_or_insert_with(|| a.clone()),
+        );
         for p in [a, b] {
             for i in 0..3 {
                 if p[i] < l[i] {
@@ -120,12 +139,13 @@ fn normalize<M: CellMesh>(
                 }
             }
         }
-        volume = &volume + &mesh.cell_volume(c);
+        volume.add(&mesh.cell_volume(c));
     }
     let (lo, hi) = (lo.expect("non-empty block"), hi.expect("non-empty block"));
     let dims: [Rational; 3] = std::array::from_fn(|i| &hi[i] - &lo[i]);
     let box_volume = &(&dims[0] * &dims[1]) * &dims[2];
-    if box_volume != volume {
+    if !volume.equals(&box_volume) {
+        let volume = volume.value();
         return Err(InternalError::new(
             "discovery",
             format!(

@@ -80,13 +80,19 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
     let mut block_list: Vec<Block> = charts
         .shapes
         .into_iter()
-        .map(|(dims, cell_count)| Block { dims, cell_count, faces: Default::default() })
+        .map(|(dims, cell_count)| Block {
+            dims,
+            cell_count,
+            faces: Default::default(),
+        })
         .collect();
     for (w, wall) in wall_list.iter().enumerate() {
         for (s, side) in wall.sides.iter().enumerate() {
             if let Some(bf) = side {
-                block_list[bf.block.index()].faces[bf.face.index()]
-                    .push(super::WallSide { wall: WallId::new(w), side: s as u8 });
+                block_list[bf.block.index()].faces[bf.face.index()].push(super::WallSide {
+                    wall: WallId::new(w),
+                    side: s as u8,
+                });
             }
         }
     }

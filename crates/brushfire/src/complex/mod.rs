@@ -78,6 +78,8 @@ pub struct Wall {
     /// True when it touches a singular arc or a singular node (a node where
     /// other than 0 or 2 singular edges meet): such walls stay in the MC⁺.
     pub touches_singularity: bool,
+    /// True when it holds a feature facet: such walls are never removed.
+    pub feature: bool,
     /// The arcs on its boundary.
     pub arcs: Vec<ArcId>,
 }
@@ -175,7 +177,10 @@ impl Complex {
 
     /// The number of self-adjacent blocks.
     pub fn self_adjacent_block_count(&self) -> usize {
-        self.blocks.iter().filter(|b| b.is_self_adjacent(&self.walls)).count()
+        self.blocks
+            .iter()
+            .filter(|b| b.is_self_adjacent(&self.walls))
+            .count()
     }
 
     /// The wall facets, as a tagging of all facets.

@@ -10,7 +10,9 @@ use crate::walls::Walls;
 
 /// The positions (indices into `fan.facets`) of the tagged facets around an edge.
 pub(super) fn tagged_positions(fan: &EdgeFan, walls: &Walls) -> Vec<usize> {
-    (0..fan.facets.len()).filter(|&i| walls.is_tagged(fan.facets[i])).collect()
+    (0..fan.facets.len())
+        .filter(|&i| walls.is_tagged(fan.facets[i]))
+        .collect()
 }
 
 /// The sectors between consecutive tagged facets: (first cell index, cell
@@ -32,7 +34,10 @@ pub(super) fn sectors(fan: &EdgeFan, tagged: &[usize]) -> Vec<(usize, usize)> {
 /// Classify every edge: an arc edge is singular, or has three or more wall
 /// facets, or has two that meet at an angle. An edge with a single wall facet
 /// would be an open wall end, which no fire leaves.
-pub(super) fn classify_edges<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Vec<bool>, InternalError> {
+pub(super) fn classify_edges<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+) -> Result<Vec<bool>, InternalError> {
     let mut is_arc = vec![false; mesh.edge_count()];
     for (e, arc) in is_arc.iter_mut().enumerate() {
         let e = EdgeId::new(e);
@@ -40,10 +45,18 @@ pub(super) fn classify_edges<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Vec
         let tagged = tagged_positions(&fan, walls);
         match tagged.len() {
             0 if mesh.is_singular(e) => {
-                return Err(InternalError::new("discovery", format!("singular edge {e} lies inside a block")))
+                return Err(InternalError::new(
+                    "discovery",
+                    format!("singular edge {e} lies inside a block"),
+                ))
             }
             0 => {}
-            1 => return Err(InternalError::new("discovery", format!("edge {e} is an open wall end"))),
+            1 => {
+                return Err(InternalError::new(
+                    "discovery",
+                    format!("edge {e} is an open wall end"),
+                ))
+            }
             t => {
                 let bent = sectors(&fan, &tagged)
                     .iter()
@@ -100,8 +113,11 @@ pub(super) fn components<M: CellMesh>(
                 let n = fan.cells.len();
                 let h_p = mesh.half_facet_of(fan.facets[p], fan.cells[p]);
                 let h_q = mesh.half_facet_of(fan.facets[q], fan.cells[(q + n - 1) % n]);
-                let (mine, theirs, g) =
-                    if fan.facets[p] == f { (h_p, h_q, fan.facets[q]) } else { (h_q, h_p, fan.facets[p]) };
+                let (mine, theirs, g) = if fan.facets[p] == f {
+                    (h_p, h_q, fan.facets[q])
+                } else {
+                    (h_q, h_p, fan.facets[p])
+                };
                 let side = side_of(mesh, mine, facet_flip[f.index()]);
                 let g_first = mesh.facet_half_facets(g)[0] == Some(theirs);
                 let g_flip = (side == 1) == g_first;
@@ -125,7 +141,11 @@ pub(super) fn components<M: CellMesh>(
         members.sort_unstable();
         wall_facets.push(members);
     }
-    Ok(WallParts { facet_wall, facet_flip, wall_facets })
+    Ok(WallParts {
+        facet_wall,
+        facet_flip,
+        wall_facets,
+    })
 }
 
 /// Build each wall: its block faces, the rotation between the charts of its
@@ -144,7 +164,7 @@ pub(super) fn assemble<M: CellMesh>(
         let mut side_rotation = Rotation::IDENTITY;
         let mut distance: Option<Rational> = None;
         let mut reach = Rational::ZERO;
-        let mut area = Rational::ZERO;
+        let mut area = crate::exact::Sum::default();
         let mut touches = false;
         for (k, &f) in facets.iter().enumerate() {
             let flip = parts.facet_flip[f.index()];
@@ -173,7 +193,11 @@ pub(super) fn assemble<M: CellMesh>(
             if k == 0 {
                 if let [Some(a), Some(b)] = halves {
                     // Order the halves as side 0, side 1.
-                    let (s0, s1) = if side_of(mesh, a, flip) == 0 { (a, b) } else { (b, a) };
+                    let (s0, s1) = if side_of(mesh, a, flip) == 0 {
+                        (a, b)
+                    } else {
+                        (b, a)
+                    };
                     let (c0, c1) = (mesh.half_facet_cell(s0), mesh.half_facet_cell(s1));
                     side_rotation = cell_chart[c1.index()]
                         .rotation
@@ -189,13 +213,19 @@ pub(super) fn assemble<M: CellMesh>(
             if *d > reach {
                 reach = d.clone();
             }
-            area = &area + &mesh.facet_area(halves[0].expect("a facet has a first half"));
+            area.add(&mesh.facet_area(halves[0].expect("a facet has a first half")));
             touches = touches
                 || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e))
-                || mesh.facet_vertices(f).iter().any(|v| singular_vertex[v.index()]);
+                || mesh
+                    .facet_vertices(f)
+                    .iter()
+                    .any(|v| singular_vertex[v.index()]);
         }
         if sides[0].is_none() {
-            return Err(InternalError::new("discovery", format!("wall {w} has no side 0")));
+            return Err(InternalError::new(
+                "discovery",
+                format!("wall {w} has no side 0"),
+            ));
         }
         out.push(Wall {
             facets: facets.clone(),
@@ -203,8 +233,9 @@ pub(super) fn assemble<M: CellMesh>(
             side_rotation,
             distance: distance.unwrap_or_default(),
             reach,
-            area,
+            area: area.value(),
             touches_singularity: touches,
+            feature: facets.iter().any(|&f| walls.is_feature(f)),
             arcs: Vec::new(),
         });
     }

@@ -28,15 +28,24 @@ impl Approx {
         }
         let value = r.to_f64();
         if !value.is_finite() {
-            return Approx { value: 0.0, error: f64::INFINITY };
+            return Approx {
+                value: 0.0,
+                error: f64::INFINITY,
+            };
         }
         // Conversion of a big rational may be off by a few ulps, and tiny
         // values may lose precision entirely: cover both.
-        Approx { value, error: value.abs() * 4.0 * EPS + f64::MIN_POSITIVE }
+        Approx {
+            value,
+            error: value.abs() * 4.0 * EPS + f64::MIN_POSITIVE,
+        }
     }
 
     /// An exact zero.
-    pub const ZERO: Approx = Approx { value: 0.0, error: 0.0 };
+    pub const ZERO: Approx = Approx {
+        value: 0.0,
+        error: 0.0,
+    };
 
     /// The sign of the exact value, when the filter can tell (zero only for
     /// an exact zero).
@@ -52,9 +61,15 @@ impl Approx {
 
     fn rounded(value: f64, error: f64) -> Approx {
         if !value.is_finite() || !error.is_finite() {
-            return Approx { value: 0.0, error: f64::INFINITY };
+            return Approx {
+                value: 0.0,
+                error: f64::INFINITY,
+            };
         }
-        Approx { value, error: error + value.abs() * EPS }
+        Approx {
+            value,
+            error: error + value.abs() * EPS,
+        }
     }
 }
 
@@ -83,7 +98,10 @@ impl Mul for Approx {
 impl Neg for Approx {
     type Output = Approx;
     fn neg(self) -> Approx {
-        Approx { value: -self.value, error: self.error }
+        Approx {
+            value: -self.value,
+            error: self.error,
+        }
     }
 }
 
@@ -149,7 +167,12 @@ mod tests {
         let p = a * a - Approx::of(&Rational::new(1, 10).unwrap());
         assert_eq!(p.sign(), Some(1));
         let big = Rational::parse("1/100000000000000000000000000000000000001").unwrap();
-        let tiny = Approx::of(&big) - Approx::of(&Rational::parse("1/100000000000000000000000000000000000000").unwrap());
-        assert_eq!(tiny.sign(), None, "a difference below the resolution is left to exact arithmetic");
+        let tiny = Approx::of(&big)
+            - Approx::of(&Rational::parse("1/100000000000000000000000000000000000000").unwrap());
+        assert_eq!(
+            tiny.sign(),
+            None,
+            "a difference below the resolution is left to exact arithmetic"
+        );
     }
 }

@@ -59,7 +59,10 @@ fn decimal(s: &str) -> Result<Rational, ParseError> {
         Some(i) => (&mantissa[..i], &mantissa[i + 1..]),
         None => (mantissa, ""),
     };
-    if (int.is_empty() && frac.is_empty()) || !(int.is_empty() || digits(int)) || !(frac.is_empty() || digits(frac)) {
+    if (int.is_empty() && frac.is_empty())
+        || !(int.is_empty() || digits(int))
+        || !(frac.is_empty() || digits(frac))
+    {
         return Err(ParseError);
     }
     let all = format!("{int}{frac}");
@@ -88,7 +91,10 @@ impl Rational {
                 }
                 let v = match (n.parse::<i64>(), d.parse::<i64>()) {
                     (Ok(n), Ok(d)) => Rational::new(n, d),
-                    _ => Rational::from_big(n.parse().map_err(|_| ParseError)?, d.parse().map_err(|_| ParseError)?),
+                    _ => Rational::from_big(
+                        n.parse().map_err(|_| ParseError)?,
+                        d.parse().map_err(|_| ParseError)?,
+                    ),
                 };
                 let v = v.ok_or(ParseError)?;
                 if dneg {
@@ -117,7 +123,10 @@ mod tests {
         assert_eq!(p("-0.25"), Rational::new(-1, 4).unwrap());
         assert_eq!(p("+1.5e-3"), Rational::new(3, 2000).unwrap());
         assert_eq!(p("2E2"), Rational::from_int(200));
-        assert_eq!(p("-377453767/8388608"), Rational::new(-377453767, 8388608).unwrap());
+        assert_eq!(
+            p("-377453767/8388608"),
+            Rational::new(-377453767, 8388608).unwrap()
+        );
         assert_eq!(p("+3/-6"), Rational::new(-1, 2).unwrap());
         assert_eq!(p(".5"), Rational::new(1, 2).unwrap());
         assert_eq!(p("5."), Rational::from_int(5));
@@ -131,7 +140,20 @@ mod tests {
 
     #[test]
     fn refuses_garbage() {
-        for s in ["", "-", "1/0", "1.2.3", "e5", "1e", "0x10", "1/2/3", "abc", "1e99999999", "--1", "1/ 2"] {
+        for s in [
+            "",
+            "-",
+            "1/0",
+            "1.2.3",
+            "e5",
+            "1e",
+            "0x10",
+            "1/2/3",
+            "abc",
+            "1e99999999",
+            "--1",
+            "1/ 2",
+        ] {
             assert!(Rational::parse(s).is_err(), "{s:?} must not parse");
         }
     }

@@ -25,26 +25,7 @@ enum Repr {
     Big(Box<BigRational>),
 }
 
-fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
-}
+use super::gcd::{gcd, gcd_u128};
 
 impl Rational {
     /// Zero.
@@ -70,7 +51,7 @@ impl Rational {
         if den.is_zero() {
             return None;
         }
-        Some(Self::from_big_ratio(BigRational::new(num, den)))
+        Some(Self::from_big_parts(num, den))
     }
 
     /// Reduce `num / den` (with `den != 0`) into canonical form.
@@ -81,10 +62,21 @@ impl Rational {
             num = -num;
             den = -den;
         }
-        let g = gcd_u128(num.unsigned_abs(), den as u128) as i128;
-        if g > 1 {
-            num /= g;
-            den /= g;
+        if num == 0 {
+            return Rational::ZERO;
+        }
+        // Shift out common twos; then only odd parts can share a factor, and
+        // a power-of-two denominator (the dyadic case) has none left.
+        let twos = num.trailing_zeros().min(den.trailing_zeros());
+        num >>= twos;
+        den >>= twos;
+        let den_odd = den >> den.trailing_zeros();
+        if den_odd > 1 {
+            let g = gcd_u128(num.unsigned_abs() >> num.trailing_zeros(), den_odd as u128) as i128;
+            if g > 1 {
+                num /= g;
+                den /= g;
+            }
         }
         match (i64::try_from(num), i64::try_from(den)) {
             (Ok(num), Ok(den)) => Rational(Repr::Small { num, den }),
@@ -95,12 +87,68 @@ impl Rational {
         }
     }
 
+    /// Reduce `num / den` (with `den != 0`) given as big integers. Common
+    /// factors of two are shifted out first; the remaining gcd is of odd
+    /// parts, and is skipped when the denominator is a power of two (the
+    /// common case: decimal files written from doubles are dyadic).
+    fn from_big_parts(mut num: BigInt, mut den: BigInt) -> Rational {
+        debug_assert!(!den.is_zero());
+        if num.is_zero() {
+            return Rational::ZERO;
+        }
+        if den.is_negative() {
+            num = -num;
+            den = -den;
+        }
+        let twos = num
+            .trailing_zeros()
+            .unwrap_or(0)
+            .min(den.trailing_zeros().unwrap_or(0));
+        if twos > 0 {
+            num >>= twos;
+            den >>= twos;
+        }
+        let den_odd = &den >> den.trailing_zeros().unwrap_or(0);
+        if !den_odd.is_one() {
+            let num_odd = &num >> num.trailing_zeros().unwrap_or(0);
+            let g = BigInt::from(gcd(num_odd.magnitude(), den_odd.magnitude()));
+            if !g.is_one() {
+                num /= &g;
+                den /= &g;
+            }
+        }
+        Self::from_big_ratio(BigRational::new_raw(num, den))
+    }
+
     /// Canonicalize a (reduced) big ratio: demote to inline when it fits.
     fn from_big_ratio(r: BigRational) -> Rational {
         if let (Some(num), Some(den)) = (r.numer().to_i64(), r.denom().to_i64()) {
             return Rational(Repr::Small { num, den });
         }
         Rational(Repr::Big(Box::new(r)))
+    }
+
+    /// `(m, k)` with `self == m / (3 · 2^k)`, when the denominator is a
+    /// power of two or three times one (as volumes of dyadic tets are).
+    pub(super) fn third_dyadic_parts(&self) -> Option<(BigInt, u64)> {
+        let (num, den) = self.big_parts();
+        let k = den.trailing_zeros().unwrap_or(0);
+        let odd = den >> k;
+        if odd.is_one() {
+            Some((num * 3, k))
+        } else if odd == BigInt::from(3) {
+            Some((num, k))
+        } else {
+            None
+        }
+    }
+
+    /// Numerator and (positive) denominator as big integers.
+    pub(super) fn big_parts(&self) -> (BigInt, BigInt) {
+        match &self.0 {
+            Repr::Small { num, den } => (BigInt::from(*num), BigInt::from(*den)),
+            Repr::Big(b) => (b.numer().clone(), b.denom().clone()),
+        }
     }
 
     fn to_big(&self) -> BigRational {
@@ -169,7 +217,7 @@ impl Rational {
     pub fn to_f64(&self) -> f64 {
         match &self.0 {
             Repr::Small { num, den } => *num as f64 / *den as f64,
-            Repr::Big(b) => b.to_f64().unwrap_or(f64::NAN),
+            Repr::Big(b) => big_to_f64(b),
         }
     }
 
@@ -199,7 +247,7 @@ impl Rational {
         }
         Some(match &self.0 {
             Repr::Small { num, den } => Self::from_i128(*den as i128, *num as i128),
-            Repr::Big(b) => Self::from_big_ratio(b.recip()),
+            Repr::Big(b) => Self::from_big_parts(b.denom().clone(), b.numer().clone()),
         })
     }
 
@@ -231,7 +279,10 @@ impl Clone for Rational {
     #[inline]
     fn clone(&self) -> Self {
         match &self.0 {
-            Repr::Small { num, den } => Rational(Repr::Small { num: *num, den: *den }),
+            Repr::Small { num, den } => Rational(Repr::Small {
+                num: *num,
+                den: *den,
+            }),
             Repr::Big(b) => Rational(Repr::Big(b.clone())),
         }
     }
@@ -296,7 +347,13 @@ impl Ord for Rational {
                     (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
                 }
             }
-            _ => self.to_big().cmp(&other.to_big()),
+            _ => {
+                let ((a, b), (c, d)) = (self.big_parts(), other.big_parts());
+                match self.signum().cmp(&other.signum()) {
+                    Ordering::Equal => (a * d).cmp(&(c * b)),
+                    unequal => unequal,
+                }
+            }
         }
     }
 }
@@ -345,6 +402,46 @@ impl Neg for Rational {
     }
 }
 
+/// The top 64 bits of `x` as `(bits, shift)` with `x ≈ bits · 2^shift`
+/// (relative error below 2⁻⁶³).
+fn top_bits(x: &num_bigint::BigUint) -> (u64, i64) {
+    let shift = x.bits().saturating_sub(64);
+    let top = (x >> shift).iter_u64_digits().next().unwrap_or(0);
+    (top, shift as i64)
+}
+
+/// A big ratio as an `f64`, from the top 64 bits of each part: within two
+/// ulps (the filter allows four), and without a big division.
+fn big_to_f64(b: &BigRational) -> f64 {
+    let ((n, sn), (d, sd)) = (
+        top_bits(b.numer().magnitude()),
+        top_bits(b.denom().magnitude()),
+    );
+    let exponent = sn - sd;
+    if exponent.abs() > 900 {
+        return b.to_f64().unwrap_or(f64::NAN);
+    }
+    let magnitude = (n as f64 / d as f64) * 2f64.powi(exponent as i32);
+    if b.is_negative() {
+        -magnitude
+    } else {
+        magnitude
+    }
+}
+
+/// `x + y` (or `x - y`) through big integers, sharing a common denominator.
+fn big_sum(x: &Rational, y: &Rational, subtract: bool) -> Rational {
+    let ((a, b), (mut c, d)) = (x.big_parts(), y.big_parts());
+    if subtract {
+        c = -c;
+    }
+    if b == d {
+        Rational::from_big_parts(a + c, b)
+    } else {
+        Rational::from_big_parts(a * &d + c * &b, b * d)
+    }
+}
+
 impl Add for &Rational {
     type Output = Rational;
     #[inline]
@@ -359,7 +456,7 @@ impl Add for &Rational {
             let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
             return Rational::from_i128(a * d + c * b, b * d);
         }
-        Rational::from_big_ratio(self.to_big() + rhs.to_big())
+        big_sum(self, rhs, false)
     }
 }
 
@@ -377,7 +474,7 @@ impl Sub for &Rational {
             let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
             return Rational::from_i128(a * d - c * b, b * d);
         }
-        Rational::from_big_ratio(self.to_big() - rhs.to_big())
+        big_sum(self, rhs, true)
     }
 }
 
@@ -395,7 +492,10 @@ impl Mul for &Rational {
             let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
             return Rational::from_i128(a * c, b * d);
         }
-        Rational::from_big_ratio(self.to_big() * rhs.to_big())
+        {
+            let ((a, b), (c, d)) = (self.big_parts(), rhs.big_parts());
+            Rational::from_big_parts(a * c, b * d)
+        }
     }
 }
 
@@ -404,7 +504,8 @@ impl Div for &Rational {
     /// Panics on division by zero, like integer division; use
     /// [`Rational::checked_div`] where the divisor comes from input.
     fn div(self, rhs: &Rational) -> Rational {
-        self.checked_div(rhs).expect("division of a rational by zero")
+        self.checked_div(rhs)
+            .expect("division of a rational by zero")
     }
 }
 
@@ -438,13 +539,17 @@ forward_owned!(Div, div);
 
 impl std::iter::Sum for Rational {
     fn sum<I: Iterator<Item = Rational>>(iter: I) -> Rational {
-        iter.fold(Rational::ZERO, |acc, x| &acc + &x)
+        let mut total = super::Sum::default();
+        iter.for_each(|x| total.add(&x));
+        total.value()
     }
 }
 
 impl<'a> std::iter::Sum<&'a Rational> for Rational {
     fn sum<I: Iterator<Item = &'a Rational>>(iter: I) -> Rational {
-        iter.fold(Rational::ZERO, |acc, x| &acc + x)
+        let mut total = super::Sum::default();
+        iter.for_each(|x| total.add(x));
+        total.value()
     }
 }
 
@@ -482,7 +587,14 @@ mod tests {
 
     #[test]
     fn arithmetic_matches_big_rationals() {
-        let values = [r(1, 3), r(-7, 2), r(5, 1), r(i64::MAX, 3), r(-3, i64::MAX), r(0, 1)];
+        let values = [
+            r(1, 3),
+            r(-7, 2),
+            r(5, 1),
+            r(i64::MAX, 3),
+            r(-3, i64::MAX),
+            r(0, 1),
+        ];
         for a in &values {
             for b in &values {
                 let (ba, bb) = (a.to_big(), b.to_big());

@@ -51,7 +51,14 @@ pub enum Dir {
 
 impl Dir {
     /// All six directions, in index order.
-    pub const ALL: [Dir; 6] = [Dir::PosU, Dir::NegU, Dir::PosV, Dir::NegV, Dir::PosW, Dir::NegW];
+    pub const ALL: [Dir; 6] = [
+        Dir::PosU,
+        Dir::NegU,
+        Dir::PosV,
+        Dir::NegV,
+        Dir::PosW,
+        Dir::NegW,
+    ];
 
     /// The direction along `axis`, positive or negative.
     pub fn new(axis: Axis, positive: bool) -> Dir {
@@ -173,6 +180,9 @@ mod tests {
         assert_eq!(corner.len(), 3);
         assert!(corner.is_cuboid_element());
         assert!(!Dir::PosU.set().with(Dir::NegU).is_cuboid_element());
-        assert_eq!(corner.iter().collect::<Vec<_>>(), vec![Dir::PosU, Dir::NegV, Dir::PosW]);
+        assert_eq!(
+            corner.iter().collect::<Vec<_>>(),
+            vec![Dir::PosU, Dir::NegV, Dir::PosW]
+        );
     }
 }

@@ -34,10 +34,20 @@ const fn perm_parity(p: [u8; 3]) -> i8 {
     }
 }
 
-const PERMS: [[u8; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+const PERMS: [[u8; 3]; 6] = [
+    [0, 1, 2],
+    [0, 2, 1],
+    [1, 0, 2],
+    [1, 2, 0],
+    [2, 0, 1],
+    [2, 1, 0],
+];
 
 const fn build_table() -> [SignedPerm; 24] {
-    let mut out = [SignedPerm { perm: [0, 1, 2], sign: [1, 1, 1] }; 24];
+    let mut out = [SignedPerm {
+        perm: [0, 1, 2],
+        sign: [1, 1, 1],
+    }; 24];
     let mut n = 0;
     let mut p = 0;
     while p < 6 {
@@ -49,7 +59,10 @@ const fn build_table() -> [SignedPerm; 24] {
                 if bits & 4 != 0 { -1 } else { 1 },
             ];
             if perm_parity(PERMS[p]) * sign[0] * sign[1] * sign[2] == 1 {
-                out[n] = SignedPerm { perm: PERMS[p], sign };
+                out[n] = SignedPerm {
+                    perm: PERMS[p],
+                    sign,
+                };
                 n += 1;
             }
             bits += 1;
@@ -226,7 +239,13 @@ mod tests {
 
     #[test]
     fn group_axioms_hold() {
-        assert_eq!(TABLE[0], SignedPerm { perm: [0, 1, 2], sign: [1, 1, 1] });
+        assert_eq!(
+            TABLE[0],
+            SignedPerm {
+                perm: [0, 1, 2],
+                sign: [1, 1, 1]
+            }
+        );
         for a in Rotation::all() {
             assert_eq!(a.then(a.inverse()), Rotation::IDENTITY);
             assert_eq!(a.inverse().then(a), Rotation::IDENTITY);
@@ -258,11 +277,17 @@ mod tests {
             let from = [Dir::PosU, Dir::PosV, Dir::PosW];
             let to = from.map(|d| r.apply_dir(d));
             assert_eq!(Rotation::from_dir_map(from, to), Some(r));
-            assert_eq!(r.apply_int(Dir::NegV.vector()), r.apply_dir(Dir::NegV).vector());
+            assert_eq!(
+                r.apply_int(Dir::NegV.vector()),
+                r.apply_dir(Dir::NegV).vector()
+            );
         }
         // A reflection is not in the group.
         assert_eq!(
-            Rotation::from_dir_map([Dir::PosU, Dir::PosV, Dir::PosW], [Dir::NegU, Dir::PosV, Dir::PosW]),
+            Rotation::from_dir_map(
+                [Dir::PosU, Dir::PosV, Dir::PosW],
+                [Dir::NegU, Dir::PosV, Dir::PosW]
+            ),
             None
         );
     }

@@ -29,7 +29,10 @@ impl Transition {
 
     /// A transition with an integer translation.
     pub fn from_int(rotation: Rotation, shift: [i64; 3]) -> Transition {
-        Transition { rotation, shift: shift.map(Rational::from_int) }
+        Transition {
+            rotation,
+            shift: shift.map(Rational::from_int),
+        }
     }
 
     /// True for the identity map.
@@ -67,7 +70,10 @@ impl Transition {
     pub fn inverse(&self) -> Transition {
         let inv = self.rotation.inverse();
         let back = inv.apply(&self.shift);
-        Transition { rotation: inv, shift: back.map(|c| -c) }
+        Transition {
+            rotation: inv,
+            shift: back.map(|c| -c),
+        }
     }
 
     /// The same map followed by a translation by `delta`.
@@ -86,7 +92,10 @@ mod tests {
     fn sample(i: u8) -> Transition {
         let r = Rotation::from_index(i % 24).unwrap();
         let s = [i as i64, -(i as i64) / 2, 3].map(Rational::from_int);
-        Transition::new(r, [s[0].clone(), &s[1] / &Rational::from_int(3), s[2].clone()])
+        Transition::new(
+            r,
+            [s[0].clone(), &s[1] / &Rational::from_int(3), s[2].clone()],
+        )
     }
 
     #[test]

@@ -34,7 +34,10 @@ fn weight(c: usize, [i, j, k]: [u32; 3], n: u32) -> u32 {
 impl Layout {
     /// An empty layout called `name`.
     pub fn new(name: &str) -> Layout {
-        Layout { name: name.to_string(), ..Layout::default() }
+        Layout {
+            name: name.to_string(),
+            ..Layout::default()
+        }
     }
 
     /// Add a coarse vertex; returns its index.
@@ -124,8 +127,26 @@ mod tests {
             .map(|i| l.vertex([(i % 3) as f64, ((i / 3) % 2) as f64, (i / 6) as f64]))
             .collect();
         let v = |x: usize, y: usize, z: usize| p[x + 3 * y + 6 * z];
-        l.hex([v(0, 0, 0), v(1, 0, 0), v(1, 1, 0), v(0, 1, 0), v(0, 0, 1), v(1, 0, 1), v(1, 1, 1), v(0, 1, 1)]);
-        l.hex([v(1, 1, 0), v(1, 0, 0), v(2, 0, 0), v(2, 1, 0), v(1, 1, 1), v(1, 0, 1), v(2, 0, 1), v(2, 1, 1)]);
+        l.hex([
+            v(0, 0, 0),
+            v(1, 0, 0),
+            v(1, 1, 0),
+            v(0, 1, 0),
+            v(0, 0, 1),
+            v(1, 0, 1),
+            v(1, 1, 1),
+            v(0, 1, 1),
+        ]);
+        l.hex([
+            v(1, 1, 0),
+            v(1, 0, 0),
+            v(2, 0, 0),
+            v(2, 1, 0),
+            v(1, 1, 1),
+            v(1, 0, 1),
+            v(2, 0, 1),
+            v(2, 1, 1),
+        ]);
         let raw = l.refine(3);
         assert_eq!(raw.hexes.len(), 54);
         assert_eq!(raw.positions.len(), 7 * 4 * 4);

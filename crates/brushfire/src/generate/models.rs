@@ -38,7 +38,14 @@ pub fn l_shape() -> Layout {
 pub fn staircase() -> Layout {
     polycube(
         "staircase",
-        &[[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0], [1, 1, 0], [0, 2, 0]],
+        &[
+            [0, 0, 0],
+            [1, 0, 0],
+            [2, 0, 0],
+            [0, 1, 0],
+            [1, 1, 0],
+            [0, 2, 0],
+        ],
     )
 }
 
@@ -59,7 +66,11 @@ pub fn wedges(k: usize, layers: usize) -> Layout {
     for z in 0..=layers {
         let h = z as f64;
         center.push(l.vertex([0.0, 0.0, h]));
-        rays.push((0..k).map(|i| l.vertex([ray(i)[0], ray(i)[1], h])).collect::<Vec<_>>());
+        rays.push(
+            (0..k)
+                .map(|i| l.vertex([ray(i)[0], ray(i)[1], h]))
+                .collect::<Vec<_>>(),
+        );
         corners.push(
             (0..k)
                 .map(|i| {
@@ -113,7 +124,9 @@ pub fn torus(segments: usize, quarter_twists: usize) -> Layout {
         } else {
             std::array::from_fn(|q| ring[0][(q + quarter_twists) % 4])
         };
-        l.hex([here[0], here[3], here[2], here[1], next[0], next[3], next[2], next[1]]);
+        l.hex([
+            here[0], here[3], here[2], here[1], next[0], next[3], next[2], next[1],
+        ]);
     }
     l
 }

@@ -90,7 +90,10 @@ impl CellMesh for HexMesh {
     }
 
     fn cell_box(&self, _c: CellId) -> [[Rational; 3]; 2] {
-        [[Rational::ZERO, Rational::ZERO, Rational::ZERO], [Rational::ONE, Rational::ONE, Rational::ONE]]
+        [
+            [Rational::ZERO, Rational::ZERO, Rational::ZERO],
+            [Rational::ONE, Rational::ONE, Rational::ONE],
+        ]
     }
 
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {

@@ -38,7 +38,11 @@ impl HexMesh {
     /// The facet across regular interior edge `e` from `f`, in the same sheet.
     fn opposite_facet(&self, e: EdgeId, f: FacetId) -> FacetId {
         let fan = self.edge_fan(e);
-        let i = fan.facets.iter().position(|&g| g == f).expect("facet at edge");
+        let i = fan
+            .facets
+            .iter()
+            .position(|&g| g == f)
+            .expect("facet at edge");
         fan.facets[(i + 2) % 4]
     }
 
@@ -95,7 +99,12 @@ impl HexMesh {
     /// on its faces. Where the plane meets a flat wall (an edge with two
     /// opposite wall facets) and `may_cross` accepts the facet beyond, the
     /// cut goes on through the wall. Returns the facets burnt.
-    pub fn burn_cut(&self, walls: &mut Walls, seed: FacetId, may_cross: impl Fn(FacetId) -> bool) -> Vec<FacetId> {
+    pub fn burn_cut(
+        &self,
+        walls: &mut Walls,
+        seed: FacetId,
+        may_cross: impl Fn(FacetId) -> bool,
+    ) -> Vec<FacetId> {
         // Edges are judged against the walls before the cut, so the cut's
         // own facets do not stop it.
         let mut queue = VecDeque::from([seed]);
@@ -108,7 +117,11 @@ impl HexMesh {
                     continue;
                 }
                 let fan = self.edge_fan(e);
-                let i = fan.facets.iter().position(|&g| g == f).expect("facet at edge");
+                let i = fan
+                    .facets
+                    .iter()
+                    .position(|&g| g == f)
+                    .expect("facet at edge");
                 let opp = fan.facets[(i + 2) % 4];
                 let wall_count = fan.facets.iter().filter(|&&g| walls.is_tagged(g)).count();
                 let flat_wall = wall_count == 2

@@ -36,9 +36,23 @@ pub struct HexMesh {
 /// The hexahedron's local topology, for the shared connectivity builder.
 pub(crate) static SHAPE: Shape = Shape {
     corners: 8,
-    facets: &[&HEX_FACES[0], &HEX_FACES[1], &HEX_FACES[2], &HEX_FACES[3], &HEX_FACES[4], &HEX_FACES[5]],
+    facets: &[
+        &HEX_FACES[0],
+        &HEX_FACES[1],
+        &HEX_FACES[2],
+        &HEX_FACES[3],
+        &HEX_FACES[4],
+        &HEX_FACES[5],
+    ],
     edges: &HEX_EDGES,
-    facet_edges: &[&FACE_EDGES[0], &FACE_EDGES[1], &FACE_EDGES[2], &FACE_EDGES[3], &FACE_EDGES[4], &FACE_EDGES[5]],
+    facet_edges: &[
+        &FACE_EDGES[0],
+        &FACE_EDGES[1],
+        &FACE_EDGES[2],
+        &FACE_EDGES[3],
+        &FACE_EDGES[4],
+        &FACE_EDGES[5],
+    ],
     edge_facets: &EDGE_FACES,
 };
 
@@ -47,9 +61,18 @@ impl HexMesh {
     /// faces shared by more than two hexes, non-manifold edges and vertices,
     /// and non-orientable meshes.
     pub fn build(raw: RawHexMesh) -> Result<HexMesh, InputError> {
-        let RawHexMesh { path, positions: file_positions, mut hexes, mut notes } = raw;
+        let RawHexMesh {
+            path,
+            positions: file_positions,
+            mut hexes,
+            mut notes,
+        } = raw;
         if hexes.is_empty() {
-            return Err(InputError::new(&path, Location::File, InputErrorKind::Empty));
+            return Err(InputError::new(
+                &path,
+                Location::File,
+                InputErrorKind::Empty,
+            ));
         }
         if hexes.len() > (u32::MAX / 12) as usize {
             return Err(InputError::new(
@@ -62,7 +85,10 @@ impl HexMesh {
         let (positions, file_vertex) = compact_vertices(&mut hexes, &file_positions, &mut notes);
         let orientation = orient(&mut hexes, &positions, &path)?;
         if orientation.flipped > 0 {
-            notes.push(format!("{} hexahedra had their corner order reversed", orientation.flipped));
+            notes.push(format!(
+                "{} hexahedra had their corner order reversed",
+                orientation.flipped
+            ));
         }
         if orientation.tangled > 0 {
             notes.push(format!(
@@ -78,7 +104,11 @@ impl HexMesh {
         let edge_singular = (0..conn.edge_vertices.len())
             .map(|e| {
                 let fan = conn.fan(EdgeId::new(e));
-                if fan.is_boundary() { fan.cells.len() != 2 } else { fan.cells.len() != 4 }
+                if fan.is_boundary() {
+                    fan.cells.len() != 2
+                } else {
+                    fan.cells.len() != 4
+                }
             })
             .collect();
         let mut mesh = HexMesh {
@@ -139,7 +169,10 @@ impl HexMesh {
                 let (hb, fb) = (b as usize / 6, b as usize % 6);
                 let first_corner = self.conn.facet_vertices[4 * f];
                 let b_cycle = HEX_FACES[fb].map(|i| self.hex(hb)[i]);
-                let j = b_cycle.iter().position(|v| *v == first_corner).expect("shared corner");
+                let j = b_cycle
+                    .iter()
+                    .position(|v| *v == first_corner)
+                    .expect("shared corner");
                 let (rot, shift) = table[a as usize % 6][fb][j];
                 let inv = rot.inverse();
                 let back = inv.apply_int(shift.map(i64::from)).map(|x| -x as i8);
@@ -156,7 +189,10 @@ fn check_distinct_corners(hexes: &[[u32; 8]], path: &Path) -> Result<(), InputEr
         if let Some(w) = s.windows(2).find(|w| w[0] == w[1]) {
             return Err(InputError::new(
                 path,
-                Location::Element { kind: "cell", index: h },
+                Location::Element {
+                    kind: "cell",
+                    index: h,
+                },
                 InputErrorKind::DegenerateCell(format!("vertex {} appears twice", w[0])),
             ));
         }

@@ -34,7 +34,10 @@ pub fn group_faces(hexes: &[[u32; 8]], path: &Path) -> Result<Groups<[u32; 4]>, 
         if slots.len() > 2 {
             return Err(InputError::new(
                 path,
-                Location::Element { kind: "cell", index: slots[0] as usize / 6 },
+                Location::Element {
+                    kind: "cell",
+                    index: slots[0] as usize / 6,
+                },
                 InputErrorKind::NonManifoldFacet {
                     vertices: groups.keys[g].iter().map(|&v| v as usize).collect(),
                     cells: slots.len(),
@@ -128,7 +131,10 @@ pub fn orient(
                 let agree = opposite_cycles(hexes, (6 * h + f) as u32, other).ok_or_else(|| {
                     InputError::new(
                         path,
-                        Location::Element { kind: "cell", index: g },
+                        Location::Element {
+                            kind: "cell",
+                            index: g,
+                        },
                         InputErrorKind::DegenerateCell(format!(
                             "shares the corners of a face with cell {h} in a different cyclic order"
                         )),
@@ -137,7 +143,11 @@ pub fn orient(
                 let want = flip[h] ^ !agree;
                 if seen[g] {
                     if flip[g] != want {
-                        return Err(InputError::new(path, Location::File, InputErrorKind::NonOrientable));
+                        return Err(InputError::new(
+                            path,
+                            Location::File,
+                            InputErrorKind::NonOrientable,
+                        ));
                     }
                 } else {
                     seen[g] = true;

@@ -18,7 +18,11 @@ use crate::walls::Walls;
 /// axis. A cut that reaches another torus of the same round through a flat
 /// wall goes on through it, so that nested tori are cut in one plane and the
 /// walls between them stay whole. Returns how many tori were cut.
-fn cut_tori(mesh: &HexMesh, walls: &mut Walls, tori: &[ToroidalBlock]) -> Result<usize, InternalError> {
+fn cut_tori(
+    mesh: &HexMesh,
+    walls: &mut Walls,
+    tori: &[ToroidalBlock],
+) -> Result<usize, InternalError> {
     // Per cell: which torus it belongs to, and its chart there.
     let mut owner: HashMap<CellId, (usize, &Transition)> = HashMap::new();
     for (t, torus) in tori.iter().enumerate() {
@@ -38,12 +42,18 @@ fn cut_tori(mesh: &HexMesh, walls: &mut Walls, tori: &[ToroidalBlock]) -> Result
             continue;
         }
         let seed = tori[t].cells.iter().find_map(|&c| {
-            mesh.cell_facets(c).iter().copied().find(|&f| !walls.is_tagged(f) && across_axis(c, f) == Some(t))
+            mesh.cell_facets(c)
+                .iter()
+                .copied()
+                .find(|&f| !walls.is_tagged(f) && across_axis(c, f) == Some(t))
         });
         let seed = seed.ok_or_else(|| {
             InternalError::new(
                 "torus splitting",
-                format!("toroidal block {} has no facet across its axis", tori[t].block),
+                format!(
+                    "toroidal block {} has no facet across its axis",
+                    tori[t].block
+                ),
             )
         })?;
         let into_uncut_torus = |f: FacetId| {
@@ -103,23 +113,43 @@ fn reduced(
 /// different raw complexes).
 pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError> {
     let mut stages = Stages::default();
-    let ignitions: &[Ignition] =
-        if options.search { &[Ignition::Forward, Ignition::Reverse] } else { &[Ignition::Forward] };
-    let ties: &[TieBreak] = if options.search { &TieBreak::ALL } else { &[TieBreak::ReachLowId] };
+    let ignitions: &[Ignition] = if options.search {
+        &[Ignition::Forward, Ignition::Reverse]
+    } else {
+        &[Ignition::Forward]
+    };
+    let ties: &[TieBreak] = if options.search {
+        &TieBreak::ALL
+    } else {
+        &[TieBreak::ReachLowId]
+    };
     let mut raws = Vec::with_capacity(ignitions.len());
     for &ignition in ignitions {
         let raw = complex_of(mesh, FireRule::Motorcycle, ignition, &mut stages)?;
         check(mesh, &raw.0, "raw motorcycle complex", options, &mut stages)?;
         raws.push(raw);
     }
-    let mc_plus = reduced(mesh, &raws, ReductionRule::KeepSingularWalls, ties, &mut stages)?;
+    let mc_plus = reduced(
+        mesh,
+        &raws,
+        ReductionRule::KeepSingularWalls,
+        ties,
+        &mut stages,
+    )?;
     check(mesh, &mc_plus, "MC+", options, &mut stages)?;
     let mc = reduced(mesh, &raws, ReductionRule::Full, ties, &mut stages)?;
     check(mesh, &mc, "MC", options, &mut stages)?;
-    let smallest = (0..raws.len()).min_by_key(|&i| raws[i].0.blocks.len()).expect("one fire at least");
+    let smallest = (0..raws.len())
+        .min_by_key(|&i| raws[i].0.blocks.len())
+        .expect("one fire at least");
     let (raw, fire) = raws.swap_remove(smallest);
     let (bc, bc_reduced) = if options.base_complex {
-        let bc = [complex_of(mesh, FireRule::BaseComplex, Ignition::Forward, &mut stages)?];
+        let bc = [complex_of(
+            mesh,
+            FireRule::BaseComplex,
+            Ignition::Forward,
+            &mut stages,
+        )?];
         check(mesh, &bc[0].0, "base complex", options, &mut stages)?;
         let bcr = reduced(mesh, &bc, ReductionRule::Full, ties, &mut stages)?;
         check(mesh, &bcr, "reduced base complex", options, &mut stages)?;
@@ -128,5 +158,13 @@ pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError
     } else {
         (None, None)
     };
-    Ok(Complexes { raw, mc_plus, mc, bc, bc_reduced, facets_tagged: fire.burnt_count(), stages })
+    Ok(Complexes {
+        raw,
+        mc_plus,
+        mc,
+        bc,
+        bc_reduced,
+        facets_tagged: fire.burnt_count(),
+        stages,
+    })
 }

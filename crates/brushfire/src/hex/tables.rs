@@ -31,7 +31,14 @@ pub const HEX_FACES: [[usize; 4]; 6] = [
 ];
 
 /// The outward normal of each face in the hex's chart.
-pub const FACE_DIRS: [Dir; 6] = [Dir::NegW, Dir::PosW, Dir::NegV, Dir::PosU, Dir::PosV, Dir::NegU];
+pub const FACE_DIRS: [Dir; 6] = [
+    Dir::NegW,
+    Dir::PosW,
+    Dir::NegV,
+    Dir::PosU,
+    Dir::PosV,
+    Dir::NegU,
+];
 
 /// The twelve edges as corner pairs.
 pub const HEX_EDGES: [[usize; 2]; 12] = [
@@ -120,7 +127,11 @@ mod tests {
     }
 
     fn cross(a: [i64; 3], b: [i64; 3]) -> [i64; 3] {
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
     }
 
     #[test]

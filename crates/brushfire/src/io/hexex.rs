@@ -50,7 +50,10 @@ impl RawParamMesh {
     pub fn tet_location(&self, t: usize) -> Location {
         match self.tet_lines.get(t) {
             Some(&l) => Location::Line(l),
-            None => Location::Element { kind: "tet", index: t },
+            None => Location::Element {
+                kind: "tet",
+                index: t,
+            },
         }
     }
 }
@@ -63,17 +66,26 @@ fn coordinate(lx: &mut Lexer) -> Result<f64, InputError> {
             return Ok(x);
         }
     }
-    Rational::parse(t).map(|r| r.to_f64()).map_err(|_| lx.syntax("a vertex coordinate", t))
+    Rational::parse(t)
+        .map(|r| r.to_f64())
+        .map_err(|_| lx.syntax("a vertex coordinate", t))
 }
 
 /// Parse a `.hexex` file's text.
 pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
     let mut lx = Lexer::new(text, path, Some(b'#'));
-    let mut m = RawParamMesh { path: path.to_path_buf(), ..RawParamMesh::default() };
+    let mut m = RawParamMesh {
+        path: path.to_path_buf(),
+        ..RawParamMesh::default()
+    };
     let nv = lx.expect_count("the number of vertices")?;
     m.positions.reserve(nv);
     for _ in 0..nv {
-        m.positions.push([coordinate(&mut lx)?, coordinate(&mut lx)?, coordinate(&mut lx)?]);
+        m.positions.push([
+            coordinate(&mut lx)?,
+            coordinate(&mut lx)?,
+            coordinate(&mut lx)?,
+        ]);
     }
     let nt = lx.expect_count("the number of tets")?;
     m.tets.reserve(nt);
@@ -88,7 +100,8 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
         for corner in &mut p {
             for x in corner.iter_mut() {
                 let t = lx.expect_token("a parameter value")?;
-                *x = Rational::parse(t).map_err(|_| lx.syntax("a parameter value (integer, decimal or n/d)", t))?;
+                *x = Rational::parse(t)
+                    .map_err(|_| lx.syntax("a parameter value (integer, decimal or n/d)", t))?;
             }
         }
         m.tets.push(tet);
@@ -103,7 +116,12 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
 }
 
 /// The optional wall and feature lists, told apart by how many tokens remain.
-fn read_tail(rest: &[(&str, usize)], nv: usize, m: &mut RawParamMesh, lx: &Lexer) -> Result<(), InputError> {
+fn read_tail(
+    rest: &[(&str, usize)],
+    nv: usize,
+    m: &mut RawParamMesh,
+    lx: &Lexer,
+) -> Result<(), InputError> {
     if rest.is_empty() {
         return Ok(());
     }
@@ -112,7 +130,9 @@ fn read_tail(rest: &[(&str, usize)], nv: usize, m: &mut RawParamMesh, lx: &Lexer
         (Some(v), Some(e), Some(f)) => rest.len() - at == 3 + v + 2 * e + 3 * f,
         _ => false,
     };
-    let walls_end = count(0).map(|nw| 1 + 4 * nw).filter(|&end| end <= rest.len());
+    let walls_end = count(0)
+        .map(|nw| 1 + 4 * nw)
+        .filter(|&end| end <= rest.len());
     let (walls, features_at) = match walls_end {
         Some(end) if end == rest.len() => (true, None),
         Some(end) if features_fit(end) => (true, Some(end)),
@@ -132,13 +152,24 @@ fn read_tail(rest: &[(&str, usize)], nv: usize, m: &mut RawParamMesh, lx: &Lexer
     };
     let index = |i: usize| -> Result<u32, InputError> {
         let (t, line) = rest[i];
-        let at = InputError::new(lx.file(), Location::Line(line), InputErrorKind::Syntax {
-            expected: "a vertex index".into(),
-            found: t.into(),
-        });
+        let at = InputError::new(
+            lx.file(),
+            Location::Line(line),
+            InputErrorKind::Syntax {
+                expected: "a vertex index".into(),
+                found: t.into(),
+            },
+        );
         let v: i64 = t.parse().map_err(|_| at.clone())?;
         if v < 0 || v as usize >= nv {
-            return Err(InputError::new(lx.file(), Location::Line(line), InputErrorKind::IndexOutOfRange { index: v, count: nv }));
+            return Err(InputError::new(
+                lx.file(),
+                Location::Line(line),
+                InputErrorKind::IndexOutOfRange {
+                    index: v,
+                    count: nv,
+                },
+            ));
         }
         Ok(v as u32)
     };
@@ -149,17 +180,25 @@ fn read_tail(rest: &[(&str, usize)], nv: usize, m: &mut RawParamMesh, lx: &Lexer
             let i = 1 + 4 * w;
             let (t, line) = rest[i + 3];
             let d = Rational::parse(t).map_err(|_| {
-                InputError::new(lx.file(), Location::Line(line), InputErrorKind::Syntax {
-                    expected: "a wall distance".into(),
-                    found: t.into(),
-                })
+                InputError::new(
+                    lx.file(),
+                    Location::Line(line),
+                    InputErrorKind::Syntax {
+                        expected: "a wall distance".into(),
+                        found: t.into(),
+                    },
+                )
             })?;
             list.push(([index(i)?, index(i + 1)?, index(i + 2)?], d));
         }
         m.walls = Some(list);
     }
     if let Some(at) = features_at {
-        let (v, e, f) = (count(at).expect("fit"), count(at + 1).expect("fit"), count(at + 2).expect("fit"));
+        let (v, e, f) = (
+            count(at).expect("fit"),
+            count(at + 1).expect("fit"),
+            count(at + 2).expect("fit"),
+        );
         let mut i = at + 3;
         let mut feats = Features::default();
         for _ in 0..v {
@@ -225,7 +264,13 @@ pub fn render(
         }
     }
     if let Some(f) = features {
-        let _ = writeln!(s, "{} {} {}", f.vertices.len(), f.edges.len(), f.faces.len());
+        let _ = writeln!(
+            s,
+            "{} {} {}",
+            f.vertices.len(),
+            f.edges.len(),
+            f.faces.len()
+        );
         for v in &f.vertices {
             let _ = writeln!(s, "{v}");
         }
@@ -243,7 +288,8 @@ pub fn render(
 mod tests {
     use super::*;
 
-    const MINIMAL: &str = "4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1\n0 1 2 3 0 0 0 1/2 0 0 0 0.5 0 0 0 5e-1\n";
+    const MINIMAL: &str =
+        "4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1\n0 1 2 3 0 0 0 1/2 0 0 0 0.5 0 0 0 5e-1\n";
 
     #[test]
     fn reads_exact_parameters() {

@@ -18,7 +18,13 @@ impl<'a> Lexer<'a> {
     /// A lexer over `text`, which came from `file`. Tokens starting with
     /// `comment` run to the end of their line and are skipped.
     pub fn new(text: &'a str, file: &'a Path, comment: Option<u8>) -> Lexer<'a> {
-        Lexer { text, pos: 0, line: 1, file, comment }
+        Lexer {
+            text,
+            pos: 0,
+            line: 1,
+            file,
+            comment,
+        }
     }
 
     /// The 1-based line of the last token returned (or of the current position).
@@ -105,13 +111,19 @@ impl<'a> Lexer<'a> {
 
     /// A syntax error: `expected` was needed, `found` was there.
     pub fn syntax(&self, expected: &str, found: &str) -> InputError {
-        self.error(InputErrorKind::Syntax { expected: expected.into(), found: found.into() })
+        self.error(InputErrorKind::Syntax {
+            expected: expected.into(),
+            found: found.into(),
+        })
     }
 
     /// The next token, or a truncation error naming what was `expected`.
     pub fn expect_token(&mut self, expected: &str) -> Result<&'a str, InputError> {
-        self.next_token()
-            .ok_or_else(|| self.error(InputErrorKind::Truncated { expected: expected.into() }))
+        self.next_token().ok_or_else(|| {
+            self.error(InputErrorKind::Truncated {
+                expected: expected.into(),
+            })
+        })
     }
 
     /// The next token as a non-negative count.
@@ -137,7 +149,11 @@ impl<'a> Lexer<'a> {
 
     /// The next three tokens as a point.
     pub fn expect_point(&mut self, what: &str) -> Result<[f64; 3], InputError> {
-        Ok([self.expect_float(what)?, self.expect_float(what)?, self.expect_float(what)?])
+        Ok([
+            self.expect_float(what)?,
+            self.expect_float(what)?,
+            self.expect_float(what)?,
+        ])
     }
 
     /// The next token as an index into `count` elements, `base`-based.

@@ -38,7 +38,10 @@ const INDEX_LISTS: &[&str] = &[
 /// Parse a MEDIT file's text.
 pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
     let mut lx = Lexer::new(text, path, Some(b'#'));
-    let mut mesh = RawHexMesh { path: path.to_path_buf(), ..RawHexMesh::default() };
+    let mut mesh = RawHexMesh {
+        path: path.to_path_buf(),
+        ..RawHexMesh::default()
+    };
     let mut have_vertices = false;
     let mut have_hexes = false;
     while let Some(keyword) = lx.next_token() {
@@ -96,7 +99,9 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
         }
     }
     if !have_hexes {
-        return Err(lx.error(InputErrorKind::Truncated { expected: "a Hexahedra section".into() }));
+        return Err(lx.error(InputErrorKind::Truncated {
+            expected: "a Hexahedra section".into(),
+        }));
     }
     Ok(mesh)
 }
@@ -156,7 +161,10 @@ mod tests {
     fn refuses_out_of_range_index_with_line() {
         let bad = CUBE.replace("1 2 3 4 5 6 7 8 0", "1 2 3 4 5 6 7 9 0");
         let e = parse(&bad, Path::new("bad.mesh")).unwrap_err();
-        assert_eq!(e.kind, InputErrorKind::IndexOutOfRange { index: 9, count: 8 });
+        assert_eq!(
+            e.kind,
+            InputErrorKind::IndexOutOfRange { index: 9, count: 8 }
+        );
         assert_eq!(e.location, Location::Line(18));
     }
 

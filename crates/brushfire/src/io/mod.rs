@@ -22,7 +22,10 @@ pub const HEX_EXTENSIONS: &[&str] = &["mesh", "vtk", "ovm"];
 pub fn read_text(path: &Path) -> Result<String, Error> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     String::from_utf8(bytes).map_err(|e| {
-        let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()].iter().filter(|&&b| b == b'\n').count();
+        let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
         Error::Input(InputError::new(
             path,
             Location::Line(line),
@@ -33,7 +36,12 @@ pub fn read_text(path: &Path) -> Result<String, Error> {
 
 /// Parse hexahedra from `text`, choosing the format by `path`'s extension.
 pub fn parse_hex_mesh(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
-    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
         Some("mesh") => medit::parse(text, path),
         Some("vtk") => vtk::parse(text, path),
         Some("ovm") => ovm::parse(text, path),

@@ -18,7 +18,10 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
     if header != "OVM ASCII" && header != "OVM" {
         return Err(lx.syntax("the header `OVM ASCII`", header));
     }
-    let mut mesh = RawHexMesh { path: path.to_path_buf(), ..RawHexMesh::default() };
+    let mut mesh = RawHexMesh {
+        path: path.to_path_buf(),
+        ..RawHexMesh::default()
+    };
 
     section(&mut lx, "Vertices")?;
     let n = lx.expect_count("the number of vertices")?;
@@ -53,7 +56,10 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
         if (0..k).any(|i| ends[i] != cycle[(i + 1) % k]) {
             return Err(InputError::new(
                 path,
-                Location::Element { kind: "face", index: fi },
+                Location::Element {
+                    kind: "face",
+                    index: fi,
+                },
                 InputErrorKind::Syntax {
                     expected: "half-edges that form a closed loop".into(),
                     found: "an open chain".into(),
@@ -80,7 +86,10 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
         let hex = hexahedron_from_faces(&cycles).map_err(|why| {
             InputError::new(
                 path,
-                Location::Element { kind: "cell", index: ci },
+                Location::Element {
+                    kind: "cell",
+                    index: ci,
+                },
                 InputErrorKind::NonHexCell(why),
             )
         })?;
@@ -101,7 +110,10 @@ fn section(lx: &mut Lexer, name: &str) -> Result<(), InputError> {
 fn hexahedron_from_faces(cycles: &[Vec<u32>]) -> Result<[u32; 8], String> {
     if cycles.len() != 6 || cycles.iter().any(|c| c.len() != 4) {
         let sizes: Vec<usize> = cycles.iter().map(Vec::len).collect();
-        return Err(format!("a polyhedron with {} faces of sizes {sizes:?}", cycles.len()));
+        return Err(format!(
+            "a polyhedron with {} faces of sizes {sizes:?}",
+            cycles.len()
+        ));
     }
     // The outward bottom cycle, reversed, runs as VTK's 0-1-2-3.
     let bottom = [cycles[0][0], cycles[0][3], cycles[0][2], cycles[0][1]];
@@ -110,17 +122,27 @@ fn hexahedron_from_faces(cycles: &[Vec<u32>]) -> Result<[u32; 8], String> {
         for c in cycles {
             for i in 0..4 {
                 let (a, b) = (c[i], c[(i + 1) % 4]);
-                let other = if a == q { b } else if b == q { a } else { continue };
+                let other = if a == q {
+                    b
+                } else if b == q {
+                    a
+                } else {
+                    continue;
+                };
                 if !bottom.contains(&other) {
                     if top[k] != u32::MAX && top[k] != other {
-                        return Err(format!("vertex {q} has more than one edge off the first face"));
+                        return Err(format!(
+                            "vertex {q} has more than one edge off the first face"
+                        ));
                     }
                     top[k] = other;
                 }
             }
         }
     }
-    let hex = [bottom[0], bottom[1], bottom[2], bottom[3], top[0], top[1], top[2], top[3]];
+    let hex = [
+        bottom[0], bottom[1], bottom[2], bottom[3], top[0], top[1], top[2], top[3],
+    ];
     let mut sorted = hex;
     sorted.sort_unstable();
     if top.contains(&u32::MAX) || sorted.windows(2).any(|w| w[0] == w[1]) {
@@ -177,6 +199,12 @@ mod tests {
     fn refuses_a_polyhedron_that_is_not_a_hexahedron() {
         let bad = CUBE.replace("6 1 2 5 6 9 10", "5 1 2 5 6 9");
         let e = parse(&bad, Path::new("c.ovm")).unwrap_err();
-        assert_eq!(e.location, Location::Element { kind: "cell", index: 0 });
+        assert_eq!(
+            e.location,
+            Location::Element {
+                kind: "cell",
+                index: 0
+            }
+        );
     }
 }

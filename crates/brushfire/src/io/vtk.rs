@@ -50,7 +50,10 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
         return Err(lx.error(InputErrorKind::Unsupported(format!("VTK dataset {kind}"))));
     }
 
-    let mut mesh = RawHexMesh { path: path.to_path_buf(), ..RawHexMesh::default() };
+    let mut mesh = RawHexMesh {
+        path: path.to_path_buf(),
+        ..RawHexMesh::default()
+    };
     let mut cells: Option<CellList> = None;
     let mut types: Option<Vec<i64>> = None;
     while let Some(keyword) = lx.next_token() {
@@ -80,9 +83,16 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
             _ => return Err(lx.error(InputErrorKind::UnknownKeyword(keyword.to_string()))),
         }
     }
-    let cells = cells.ok_or_else(|| lx.error(InputErrorKind::Truncated { expected: "CELLS".into() }))?;
-    let types =
-        types.ok_or_else(|| lx.error(InputErrorKind::Truncated { expected: "CELL_TYPES".into() }))?;
+    let cells = cells.ok_or_else(|| {
+        lx.error(InputErrorKind::Truncated {
+            expected: "CELLS".into(),
+        })
+    })?;
+    let types = types.ok_or_else(|| {
+        lx.error(InputErrorKind::Truncated {
+            expected: "CELL_TYPES".into(),
+        })
+    })?;
     let n = cells.offsets.len() - 1;
     if types.len() != n {
         return Err(InputError::new(
@@ -98,7 +108,10 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
     let mut skipped = 0usize;
     for (i, &ty) in types.iter().enumerate() {
         let idx = &cells.indices[cells.offsets[i]..cells.offsets[i + 1]];
-        let element = Location::Element { kind: "cell", index: i };
+        let element = Location::Element {
+            kind: "cell",
+            index: i,
+        };
         match (ty, idx.len()) {
             (VTK_HEXAHEDRON, 8) => {}
             (VTK_TETRA, 8) => relabelled += 1,
@@ -121,7 +134,9 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
         mesh.hexes.push(std::array::from_fn(|k| idx[k]));
     }
     if skipped > 0 {
-        mesh.notes.push(format!("{skipped} cells of lower dimension (points, lines, faces) skipped"));
+        mesh.notes.push(format!(
+            "{skipped} cells of lower dimension (points, lines, faces) skipped"
+        ));
     }
     if relabelled > 0 {
         mesh.notes.push(format!(
@@ -156,7 +171,10 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
             || offsets.windows(2).any(|w| w[0] > w[1])
             || offsets.last() != Some(&size)
         {
-            return Err(lx.syntax("increasing offsets from 0 to the connectivity size", "others"));
+            return Err(lx.syntax(
+                "increasing offsets from 0 to the connectivity size",
+                "others",
+            ));
         }
         return Ok(CellList { offsets, indices });
     }
@@ -173,7 +191,10 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
         offsets.push(indices.len());
     }
     if read != size {
-        return Err(lx.syntax(&format!("a cell list of size {size}"), &format!("size {read}")));
+        return Err(lx.syntax(
+            &format!("a cell list of size {size}"),
+            &format!("size {read}"),
+        ));
     }
     Ok(CellList { offsets, indices })
 }
@@ -182,7 +203,10 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
 fn skip_metadata(lx: &mut Lexer) {
     lx.rest_of_line();
     while let Some(t) = lx.peek_token() {
-        if matches!(t, "POINTS" | "CELLS" | "CELL_TYPES" | "CELL_DATA" | "POINT_DATA") {
+        if matches!(
+            t,
+            "POINTS" | "CELLS" | "CELL_TYPES" | "CELL_DATA" | "POINT_DATA"
+        ) {
             break;
         }
         lx.rest_of_line();
@@ -208,7 +232,8 @@ fn cell_type_name(ty: i64) -> String {
 mod tests {
     use super::*;
 
-    const HEAD: &str = "# vtk DataFile Version 3.0\nany title\nASCII\n\nDATASET UNSTRUCTURED_GRID\n\
+    const HEAD: &str =
+        "# vtk DataFile Version 3.0\nany title\nASCII\n\nDATASET UNSTRUCTURED_GRID\n\
         POINTS 8 double\n0 0 0 1 0 0 1 1 0 0 1 0\n0 0 1 1 0 1 1 1 1 0 1 1\n";
 
     #[test]
@@ -230,9 +255,16 @@ mod tests {
 
     #[test]
     fn names_the_non_hex_cell() {
-        let text = format!("{HEAD}CELLS 2 14\n8 0 1 2 3 4 5 6 7\n4 0 1 2 4\nCELL_TYPES 2\n12\n10\n");
+        let text =
+            format!("{HEAD}CELLS 2 14\n8 0 1 2 3 4 5 6 7\n4 0 1 2 4\nCELL_TYPES 2\n12\n10\n");
         let e = parse(&text, Path::new("a.vtk")).unwrap_err();
-        assert_eq!(e.location, Location::Element { kind: "cell", index: 1 });
+        assert_eq!(
+            e.location,
+            Location::Element {
+                kind: "cell",
+                index: 1
+            }
+        );
         assert!(e.to_string().contains("tetrahedron"), "{e}");
     }
 
@@ -242,6 +274,9 @@ mod tests {
         assert!(parse(&text, Path::new("a.vtk")).is_err());
         let text = format!("{HEAD}CELLS 1 9\n8 0 1 2 3 4 5 6 8\nCELL_TYPES 1\n12\n");
         let e = parse(&text, Path::new("a.vtk")).unwrap_err();
-        assert!(matches!(e.kind, InputErrorKind::IndexOutOfRange { index: 8, count: 8 }));
+        assert!(matches!(
+            e.kind,
+            InputErrorKind::IndexOutOfRange { index: 8, count: 8 }
+        ));
     }
 }

@@ -28,7 +28,10 @@ pub fn cross(a: &P3, b: &P3) -> P3 {
 
 /// Six times the signed volume of the tet `p`.
 pub fn volume6(p: &[P3; 4]) -> Rational {
-    dot(&sub(&p[1], &p[0]), &cross(&sub(&p[2], &p[0]), &sub(&p[3], &p[0])))
+    dot(
+        &sub(&p[1], &p[0]),
+        &cross(&sub(&p[2], &p[0]), &sub(&p[3], &p[0])),
+    )
 }
 
 /// The transition that maps the triangle `a` onto the triangle `b` corner by
@@ -87,7 +90,13 @@ pub fn lift<T: Field>(p: &P3) -> V3<T> {
 /// `x × y` pointing along `t` (not normalized; only signs are used).
 /// `least` is the coordinate axis least aligned with `t`.
 pub fn frame<T: Field>(t: &V3<T>, least: usize) -> (V3<T>, V3<T>) {
-    let e: V3<T> = std::array::from_fn(|i| T::of(if i == least { &Rational::ONE } else { &Rational::ZERO }));
+    let e: V3<T> = std::array::from_fn(|i| {
+        T::of(if i == least {
+            &Rational::ONE
+        } else {
+            &Rational::ZERO
+        })
+    });
     let x = vcross(t, &e);
     let y = vcross(t, &x);
     (x, y)
@@ -113,7 +122,11 @@ pub fn orientation(p: &[P3; 4]) -> i32 {
             Some(volume6(p).signum())
         } else {
             let q: [V3<Approx>; 4] = std::array::from_fn(|k| lift(&p[k]));
-            vdot(&vsub(&q[1], &q[0]), &vcross(&vsub(&q[2], &q[0]), &vsub(&q[3], &q[0]))).sign_of()
+            vdot(
+                &vsub(&q[1], &q[0]),
+                &vcross(&vsub(&q[2], &q[0]), &vsub(&q[3], &q[0])),
+            )
+            .sign_of()
         }
     })
 }
@@ -135,7 +148,11 @@ mod tests {
             assert_eq!(&t.apply(x), y);
         }
         let sheared = [p(0, 0, 0), p(1, 0, 0), p(1, 1, 0)];
-        assert!(fit([&a[0], &a[1], &a[2]], [&sheared[0], &sheared[1], &sheared[2]]).is_none());
+        assert!(fit(
+            [&a[0], &a[1], &a[2]],
+            [&sheared[0], &sheared[1], &sheared[2]]
+        )
+        .is_none());
     }
 
     #[test]
@@ -143,7 +160,16 @@ mod tests {
         // Eight directions counter-clockwise about +w: a full turn crosses
         // four quadrant boundaries, each step at most one.
         let f = frame::<Rational>(&p(0, 0, 1), 0);
-        let ring = [p(1, 0, 0), p(1, 1, 0), p(0, 1, 0), p(-1, 1, 0), p(-1, 0, 0), p(-1, -1, 0), p(0, -1, 0), p(1, -1, 0)];
+        let ring = [
+            p(1, 0, 0),
+            p(1, 1, 0),
+            p(0, 1, 0),
+            p(-1, 1, 0),
+            p(-1, 0, 0),
+            p(-1, -1, 0),
+            p(0, -1, 0),
+            p(1, -1, 0),
+        ];
         let q: Vec<u32> = ring.iter().map(|d| quadrant(d, &f).unwrap()).collect();
         let steps: Vec<u32> = (0..8).map(|i| (q[(i + 1) % 8] + 4 - q[i]) % 4).collect();
         assert!(steps.iter().all(|&s| s <= 1), "{q:?}");

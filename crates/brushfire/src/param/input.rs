@@ -54,7 +54,12 @@ impl ParamInput {
         if unused > 0 {
             notes.push(format!("{unused} vertices are in no tet"));
         }
-        let edges: HashSet<[u32; 2]> = mesh.conn.edge_vertices.iter().map(|[a, b]| [a.0, b.0]).collect();
+        let edges: HashSet<[u32; 2]> = mesh
+            .conn
+            .edge_vertices
+            .iter()
+            .map(|[a, b]| [a.0, b.0])
+            .collect();
         let faces: HashSet<[u32; 3]> = (0..mesh.facet_count())
             .map(|f| {
                 let v = mesh.facet_vertices(FacetId::new(f));
@@ -67,14 +72,20 @@ impl ParamInput {
             for &[a, b] in &f.edges {
                 let e = [a.min(b), a.max(b)];
                 if !edges.contains(&e) {
-                    return Err(not_in_mesh(&raw.path, format!("feature edge ({a}, {b}) is not an edge of the mesh")));
+                    return Err(not_in_mesh(
+                        &raw.path,
+                        format!("feature edge ({a}, {b}) is not an edge of the mesh"),
+                    ));
                 }
                 feature_edges.insert(e);
             }
             for &t in &f.faces {
                 let s = sorted3(t);
                 if !faces.contains(&s) {
-                    return Err(not_in_mesh(&raw.path, format!("feature face {t:?} is not a face of the mesh")));
+                    return Err(not_in_mesh(
+                        &raw.path,
+                        format!("feature face {t:?} is not a face of the mesh"),
+                    ));
                 }
                 feature_faces.insert(s);
             }
@@ -85,7 +96,10 @@ impl ParamInput {
                 for (t, d) in list {
                     let s = sorted3(t);
                     if !faces.contains(&s) {
-                        return Err(not_in_mesh(&raw.path, format!("wall triangle {t:?} is not a face of the mesh")));
+                        return Err(not_in_mesh(
+                            &raw.path,
+                            format!("wall triangle {t:?} is not a face of the mesh"),
+                        ));
                     }
                     out.push((s, d));
                 }
@@ -93,7 +107,14 @@ impl ParamInput {
             }
             None => None,
         };
-        Ok(ParamInput { mesh, feature_edges, feature_faces, features: raw.features, walls, notes })
+        Ok(ParamInput {
+            mesh,
+            feature_edges,
+            feature_faces,
+            features: raw.features,
+            walls,
+            notes,
+        })
     }
 
     /// The path of the input.
@@ -103,7 +124,9 @@ impl ParamInput {
 
     /// The number of singular edges.
     pub fn singular_edge_count(&self) -> usize {
-        (0..self.mesh.edge_count()).filter(|&e| self.mesh.is_singular(EdgeId::new(e))).count()
+        (0..self.mesh.edge_count())
+            .filter(|&e| self.mesh.is_singular(EdgeId::new(e)))
+            .count()
     }
 }
 
@@ -116,7 +139,14 @@ fn used_vertices(mesh: &TetMesh) -> usize {
 }
 
 fn not_in_mesh(path: &Path, what: String) -> InputError {
-    InputError::new(path, Location::File, InputErrorKind::Syntax { expected: "elements of the tet mesh".into(), found: what })
+    InputError::new(
+        path,
+        Location::File,
+        InputErrorKind::Syntax {
+            expected: "elements of the tet mesh".into(),
+            found: what,
+        },
+    )
 }
 
 /// Read and check a `.hexex` file.

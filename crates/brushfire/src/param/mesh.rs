@@ -42,6 +42,8 @@ pub struct TetMesh {
     /// second's and back (identity on the boundary).
     pub(crate) transitions: Vec<[Transition; 2]>,
     pub(crate) edge_singular: Vec<bool>,
+    /// Per tet, its parametric volume, computed when first asked for.
+    volumes: std::sync::OnceLock<Vec<Rational>>,
 }
 
 fn error(path: &Path, location: Location, kind: InputErrorKind) -> InputError {
@@ -69,14 +71,20 @@ impl TetMesh {
         for t in 0..nt {
             let c = &tets[4 * t..4 * t + 4];
             if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
-                return Err(error(path, locate(t), InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex"))));
+                return Err(error(
+                    path,
+                    locate(t),
+                    InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex")),
+                ));
             }
             if orientation(&params[t]) <= 0 {
                 let v = &volume6(&params[t]) / &Rational::from_int(6);
                 return Err(error(
                     path,
                     locate(t),
-                    InputErrorKind::InvertedChart(format!("tet {t} has parametric volume {v} (inverted or degenerate chart)")),
+                    InputErrorKind::InvertedChart(format!(
+                        "tet {t} has parametric volume {v} (inverted or degenerate chart)"
+                    )),
                 ));
             }
         }
@@ -90,6 +98,7 @@ impl TetMesh {
             conn,
             transitions: Vec::new(),
             edge_singular: Vec::new(),
+            volumes: std::sync::OnceLock::new(),
         };
         mesh.fit_transitions(locate)?;
         mesh.check_boundary_alignment(locate)?;
@@ -107,7 +116,10 @@ impl TetMesh {
 
     /// The corner of tet `t` holding vertex `v`.
     fn corner(&self, t: usize, v: VertexId) -> usize {
-        self.tets[4 * t..4 * t + 4].iter().position(|&x| x == v).expect("vertex of tet")
+        self.tets[4 * t..4 * t + 4]
+            .iter()
+            .position(|&x| x == v)
+            .expect("vertex of tet")
     }
 
     /// The parameters of facet `f`'s corners in the chart of tet `t`.
@@ -150,7 +162,10 @@ impl TetMesh {
         Ok(())
     }
 
-    fn check_boundary_alignment(&self, locate: &dyn Fn(usize) -> Location) -> Result<(), InputError> {
+    fn check_boundary_alignment(
+        &self,
+        locate: &dyn Fn(usize) -> Location,
+    ) -> Result<(), InputError> {
         for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
             if b != NO_CELL {
                 continue;
@@ -160,7 +175,10 @@ impl TetMesh {
                 return Err(error(
                     &self.path,
                     locate(t),
-                    InputErrorKind::NotAligned(format!("boundary face {} of tet {t} is not aligned with an iso-plane", self.facet_text(f))),
+                    InputErrorKind::NotAligned(format!(
+                        "boundary face {} of tet {t} is not aligned with an iso-plane",
+                        self.facet_text(f)
+                    )),
                 ));
             }
         }
@@ -169,19 +187,29 @@ impl TetMesh {
 
     /// Singular edges: those around which the parametric angle is not a full
     /// (interior) or half (boundary) turn, or the charts do not come back.
-    fn find_singular_edges(&self, locate: &dyn Fn(usize) -> Location) -> Result<Vec<bool>, InputError> {
+    fn find_singular_edges(
+        &self,
+        locate: &dyn Fn(usize) -> Location,
+    ) -> Result<Vec<bool>, InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
         for (e, flag) in out.iter_mut().enumerate() {
             let id = EdgeId::new(e);
             let fan = self.conn.fan(id);
             let s = sweep(self, id, 0, fan.cells.len());
-            let singular = if fan.is_boundary() { s.turns != 2 } else { s.turns != 4 || s.rotation != Rotation::IDENTITY };
+            let singular = if fan.is_boundary() {
+                s.turns != 2
+            } else {
+                s.turns != 4 || s.rotation != Rotation::IDENTITY
+            };
             if !singular {
                 continue;
             }
             let t0 = fan.cells[0].index();
             let [v0, v1] = self.conn.edge_vertices[e];
-            let dir = sub(&self.params[t0][self.corner(t0, v1)], &self.params[t0][self.corner(t0, v0)]);
+            let dir = sub(
+                &self.params[t0][self.corner(t0, v1)],
+                &self.params[t0][self.corner(t0, v0)],
+            );
             let zeros = dir.iter().filter(|x| x.is_zero()).count();
             if zeros != 2 {
                 return Err(error(
@@ -195,8 +223,10 @@ impl TetMesh {
             }
             if !fan.is_boundary() {
                 // The charts must come back turned by the swept angle about the edge.
-                let axis = Axis::from_index(dir.iter().position(|x| !x.is_zero()).expect("one non-zero"));
-                let expected = quarter_turns_about(Dir::new(axis, dir[axis.index()].signum() > 0), s.turns);
+                let axis =
+                    Axis::from_index(dir.iter().position(|x| !x.is_zero()).expect("one non-zero"));
+                let expected =
+                    quarter_turns_about(Dir::new(axis, dir[axis.index()].signum() > 0), s.turns);
                 if s.rotation != expected {
                     return Err(error(
                         &self.path,
@@ -218,9 +248,20 @@ impl TetMesh {
         self.params.len()
     }
 
-    /// The total parametric volume.
-    pub fn volume(&self) -> Rational {
-        (0..self.tet_count()).map(|t| self.cell_volume(CellId::new(t))).sum()
+    /// The input tet each tet lies in.
+    pub fn original(&self, t: usize) -> u32 {
+        self.original[t]
+    }
+
+    /// The first input tet whose pieces here do not add up exactly to
+    /// its parametric volume in `input` (which this mesh refines).
+    pub fn volume_mismatch(&self, input: &TetMesh) -> Option<usize> {
+        let mut sums = vec![crate::exact::Sum::default(); input.tet_count()];
+        for t in 0..self.tet_count() {
+            let o = self.original[t] as usize;
+            sums[o].add(&self.cell_volume(CellId::new(t)));
+        }
+        (0..input.tet_count()).find(|&o| !sums[o].equals(&input.cell_volume(CellId::new(o))))
     }
 }
 
@@ -314,7 +355,11 @@ impl CellMesh for TetMesh {
     }
 
     fn cell_volume(&self, c: CellId) -> Rational {
-        &volume6(&self.params[c.index()]) / &Rational::from_int(6)
+        let volumes = self.volumes.get_or_init(|| {
+            let sixth = Rational::new(1, 6).expect("nonzero");
+            self.params.iter().map(|p| &volume6(p) * &sixth).collect()
+        });
+        volumes[c.index()].clone()
     }
 
     fn facet_area(&self, h: HalfFacetId) -> Rational {

@@ -1,8 +1,11 @@
 //! Seamless parametrizations on tet meshes: the input checks, the refinable
 //! tet arena, the exact brush fire of paper Alg. 2, and the param pipeline.
 
+pub mod arena;
+pub mod fire;
 pub mod geom;
-pub(crate) mod tables;
-pub mod mesh;
-pub mod turns;
 pub mod input;
+pub mod mesh;
+pub mod pipeline;
+pub(crate) mod tables;
+pub mod turns;

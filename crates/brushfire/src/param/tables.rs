@@ -25,7 +25,11 @@ const fn build_facet_edges() -> [[usize; 3]; 4] {
     let mut f = 0;
     while f < 4 {
         let c = TET_FACETS[f];
-        out[f] = [local_edge(c[0], c[1]), local_edge(c[1], c[2]), local_edge(c[0], c[2])];
+        out[f] = [
+            local_edge(c[0], c[1]),
+            local_edge(c[1], c[2]),
+            local_edge(c[0], c[2]),
+        ];
         f += 1;
     }
     out
@@ -85,9 +89,19 @@ pub const TET_EDGE_FACETS: [[usize; 2]; 6] = build_edge_facets();
 /// The tetrahedron's local topology, for the shared connectivity builder.
 pub(crate) static SHAPE: Shape = Shape {
     corners: 4,
-    facets: &[&TET_FACETS[0], &TET_FACETS[1], &TET_FACETS[2], &TET_FACETS[3]],
+    facets: &[
+        &TET_FACETS[0],
+        &TET_FACETS[1],
+        &TET_FACETS[2],
+        &TET_FACETS[3],
+    ],
     edges: &TET_EDGES,
-    facet_edges: &[&TET_FACET_EDGES[0], &TET_FACET_EDGES[1], &TET_FACET_EDGES[2], &TET_FACET_EDGES[3]],
+    facet_edges: &[
+        &TET_FACET_EDGES[0],
+        &TET_FACET_EDGES[1],
+        &TET_FACET_EDGES[2],
+        &TET_FACET_EDGES[3],
+    ],
     edge_facets: &TET_EDGE_FACETS,
 };
 
@@ -102,7 +116,8 @@ mod tests {
     }
 
     fn det(a: [i64; 3], b: [i64; 3], c: [i64; 3]) -> i64 {
-        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])
+        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0])
     }
 
     #[test]
@@ -115,7 +130,10 @@ mod tests {
             assert_eq!(third(exit), entry);
             let t = sub(P[*b], P[*a]);
             let (c, d) = (sub(P[third(entry)], P[*a]), sub(P[third(exit)], P[*a]));
-            assert!(det(t, c, d) > 0, "edge {e}: from the entry corner to the exit corner is counter-clockwise");
+            assert!(
+                det(t, c, d) > 0,
+                "edge {e}: from the entry corner to the exit corner is counter-clockwise"
+            );
         }
     }
 

@@ -2,8 +2,8 @@
 //! turns, and the rotation accumulated on the way.
 
 use super::geom::{difference, frame, quadrant, V3};
-use crate::exact::{decide, Approx, Field, Rational};
 use crate::cells::CellMesh;
+use crate::exact::{decide, Approx, Field, Rational};
 use crate::frame::{Axis, Dir, Rotation};
 use crate::ids::{CellId, EdgeId, FacetId, VertexId};
 
@@ -19,14 +19,24 @@ pub struct Sweep {
 }
 
 fn corner_of<M: CellMesh>(mesh: &M, c: CellId, v: VertexId) -> usize {
-    mesh.cell_vertices(c).iter().position(|&x| x == v).expect("vertex of cell")
+    mesh.cell_vertices(c)
+        .iter()
+        .position(|&x| x == v)
+        .expect("vertex of cell")
 }
 
 /// The direction from `v0` to the third corner of facet `f` (which contains
 /// the edge `v0 v1`), in the chart of cell `c`.
 fn spoke<M: CellMesh, T: Field>(mesh: &M, c: CellId, f: FacetId, [v0, v1]: [VertexId; 2]) -> V3<T> {
-    let w = *mesh.facet_vertices(f).iter().find(|&&x| x != v0 && x != v1).expect("a facet has a third corner");
-    difference(&mesh.corner_param(c, corner_of(mesh, c, w)), &mesh.corner_param(c, corner_of(mesh, c, v0)))
+    let w = *mesh
+        .facet_vertices(f)
+        .iter()
+        .find(|&&x| x != v0 && x != v1)
+        .expect("a facet has a third corner");
+    difference(
+        &mesh.corner_param(c, corner_of(mesh, c, w)),
+        &mesh.corner_param(c, corner_of(mesh, c, v0)),
+    )
 }
 
 /// Sweep `count` consecutive cells of `e`'s fan from `cells[first]`,
@@ -38,19 +48,35 @@ fn spoke<M: CellMesh, T: Field>(mesh: &M, c: CellId, f: FacetId, [v0, v1]: [Vert
 /// counts add up to the swept angle exactly. Signs go through the
 /// floating-point filter first.
 pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sweep {
-    decide(|exact| if exact { sweep_in::<M, Rational>(mesh, e, first, count) } else { sweep_in::<M, Approx>(mesh, e, first, count) })
+    decide(|exact| {
+        if exact {
+            sweep_in::<M, Rational>(mesh, e, first, count)
+        } else {
+            sweep_in::<M, Approx>(mesh, e, first, count)
+        }
+    })
 }
 
-fn sweep_in<M: CellMesh, T: Field>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Option<Sweep> {
+fn sweep_in<M: CellMesh, T: Field>(
+    mesh: &M,
+    e: EdgeId,
+    first: usize,
+    count: usize,
+) -> Option<Sweep> {
     let fan = mesh.edge_fan(e);
     let (n, nf) = (fan.cells.len(), fan.facets.len());
     let ends = mesh.edge_vertices(e);
     let c0 = fan.cells[first % n];
-    let (p0, p1) = (mesh.corner_param(c0, corner_of(mesh, c0, ends[0])), mesh.corner_param(c0, corner_of(mesh, c0, ends[1])));
+    let (p0, p1) = (
+        mesh.corner_param(c0, corner_of(mesh, c0, ends[0])),
+        mesh.corner_param(c0, corner_of(mesh, c0, ends[1])),
+    );
     // Any axis not along the edge gives a frame; the least aligned one, by
     // magnitude in floating point (a choice, not a decision).
     let size = |i: usize| (p1[i].to_f64() - p0[i].to_f64()).abs();
-    let least = (0..3).min_by(|&i, &j| size(i).total_cmp(&size(j))).expect("three axes");
+    let least = (0..3)
+        .min_by(|&i, &j| size(i).total_cmp(&size(j)))
+        .expect("three axes");
     let axes = frame(&difference::<T>(&p1, &p0), least);
     let mut to_first = Rotation::IDENTITY;
     let mut turns = 0;
@@ -58,8 +84,14 @@ fn sweep_in<M: CellMesh, T: Field>(mesh: &M, e: EdgeId, first: usize, count: usi
         let j = (first + i) % n;
         let c = fan.cells[j];
         let (entry, exit) = (fan.facets[j], fan.facets[(j + 1) % nf]);
-        let q_in = quadrant(&to_first.apply_to(&spoke::<M, T>(mesh, c, entry, ends)), &axes)?;
-        let q_out = quadrant(&to_first.apply_to(&spoke::<M, T>(mesh, c, exit, ends)), &axes)?;
+        let q_in = quadrant(
+            &to_first.apply_to(&spoke::<M, T>(mesh, c, entry, ends)),
+            &axes,
+        )?;
+        let q_out = quadrant(
+            &to_first.apply_to(&spoke::<M, T>(mesh, c, exit, ends)),
+            &axes,
+        )?;
         turns += (q_out + 4 - q_in) % 4;
         let wraps = !fan.is_boundary() && i + 1 == n;
         if i + 1 < count || wraps {
@@ -68,18 +100,25 @@ fn sweep_in<M: CellMesh, T: Field>(mesh: &M, e: EdgeId, first: usize, count: usi
             to_first = mesh.transition(h).rotation.then(to_first);
         }
     }
-    Some(Sweep { turns, rotation: to_first })
+    Some(Sweep {
+        turns,
+        rotation: to_first,
+    })
 }
 
 /// The rotation by `turns` quarter turns counter-clockwise about `d`: the
 /// rotation a full sweep around an edge along `d` brings back.
 pub fn quarter_turns_about(d: Dir, turns: u32) -> Rotation {
     let a = d.axis().index();
-    let (mut x, mut y) = (Dir::new(Axis::from_index((a + 1) % 3), true), Dir::new(Axis::from_index((a + 2) % 3), true));
+    let (mut x, mut y) = (
+        Dir::new(Axis::from_index((a + 1) % 3), true),
+        Dir::new(Axis::from_index((a + 2) % 3), true),
+    );
     if !d.is_positive() {
         std::mem::swap(&mut x, &mut y);
     }
-    let quarter = Rotation::from_dir_map([x, y, d], [y, x.opposite(), d]).expect("a quarter turn is a rotation");
+    let quarter = Rotation::from_dir_map([x, y, d], [y, x.opposite(), d])
+        .expect("a quarter turn is a rotation");
     (0..turns % 4).fold(Rotation::IDENTITY, |r, _| r.then(quarter))
 }
 
@@ -93,7 +132,12 @@ mod tests {
     fn sweeps_count_hexes_on_hex_meshes() {
         // On a hex mesh every hex spans a quarter turn at its edges; the
         // exact sweep must agree with counting them.
-        for layout in [generate::wedges(3, 1), generate::wedges(5, 1), generate::torus(6, 1), generate::staircase()] {
+        for layout in [
+            generate::wedges(3, 1),
+            generate::wedges(5, 1),
+            generate::torus(6, 1),
+            generate::staircase(),
+        ] {
             let mesh = layout.hex_mesh(2).unwrap();
             for e in 0..mesh.edge_count() {
                 let e = EdgeId::new(e);
@@ -103,10 +147,18 @@ mod tests {
                 if !mesh.edge_fan(e).is_boundary() {
                     let c = mesh.edge_fan(e).cells[0];
                     let [v0, v1] = mesh.edge_vertices(e);
-                    let d = sub(&mesh.corner_param(c, corner_of(&mesh, c, v1)), &mesh.corner_param(c, corner_of(&mesh, c, v0)));
+                    let d = sub(
+                        &mesh.corner_param(c, corner_of(&mesh, c, v1)),
+                        &mesh.corner_param(c, corner_of(&mesh, c, v0)),
+                    );
                     let a = d.iter().position(|x| !x.is_zero()).unwrap();
                     let dir = Dir::new(Axis::from_index(a), d[a].signum() > 0);
-                    assert_eq!(s.rotation, quarter_turns_about(dir, s.turns), "{}: edge {e}", layout.name);
+                    assert_eq!(
+                        s.rotation,
+                        quarter_turns_about(dir, s.turns),
+                        "{}: edge {e}",
+                        layout.name
+                    );
                 }
             }
         }

@@ -10,16 +10,28 @@ use crate::ids::{ArcId, BlockId, CellId, EdgeId, NodeId, VertexId, WallId};
 /// (block, quarter turns), from the complex's facet map.
 fn around<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId) -> (Vec<WallId>, Vec<(BlockId, u32)>) {
     let fan = mesh.edge_fan(e);
-    let tagged: Vec<usize> =
-        (0..fan.facets.len()).filter(|&i| c.facet_wall[fan.facets[i].index()].is_some()).collect();
-    let walls = tagged.iter().map(|&i| c.facet_wall[fan.facets[i].index()].expect("tagged")).collect();
+    let tagged: Vec<usize> = (0..fan.facets.len())
+        .filter(|&i| c.facet_wall[fan.facets[i].index()].is_some())
+        .collect();
+    let walls = tagged
+        .iter()
+        .map(|&i| c.facet_wall[fan.facets[i].index()].expect("tagged"))
+        .collect();
     let n = fan.cells.len();
     let mut sectors = Vec::new();
-    let count = if fan.is_boundary() { tagged.len().saturating_sub(1) } else { tagged.len() };
+    let count = if fan.is_boundary() {
+        tagged.len().saturating_sub(1)
+    } else {
+        tagged.len()
+    };
     for i in 0..count {
         let a = tagged[i];
         let b = tagged[(i + 1) % tagged.len()];
-        let cells = if fan.is_boundary() { b - a } else { (b + n - a - 1) % n + 1 };
+        let cells = if fan.is_boundary() {
+            b - a
+        } else {
+            (b + n - a - 1) % n + 1
+        };
         let block = c.cell_block[fan.cells[a].index()];
         sectors.push((block, mesh.sector_quarter_turns(e, a, cells)));
     }
@@ -43,7 +55,9 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         let expected = !walls.is_empty() && (singular || walls.len() >= 3 || bent);
         let arc = c.edge_arc[e.index()];
         if expected != arc.is_some() {
-            r.fail(format!("edge {e}: arc membership {arc:?}, expected {expected}"));
+            r.fail(format!(
+                "edge {e}: arc membership {arc:?}, expected {expected}"
+            ));
         }
         if singular {
             if let Some(a) = arc {
@@ -73,16 +87,24 @@ pub(super) fn check_cell_on_box<M: CellMesh>(
     });
     for (k, &v) in mesh.cell_vertices(id).iter().enumerate() {
         if at_bound[k].iter().all(|&b| b) && c.vertex_node[v.index()].is_none() {
-            r.fail(format!("vertex {v} is a corner of block {block} but no node"));
+            r.fail(format!(
+                "vertex {v} is a corner of block {block} but no node"
+            ));
         }
     }
     for (l, &e) in mesh.cell_edges(id).iter().enumerate() {
         let [a, b] = mesh.local_edge_corners(l);
-        let (Some(pa), Some(pb)) = (&corners[a], &corners[b]) else { continue };
+        let (Some(pa), Some(pb)) = (&corners[a], &corners[b]) else {
+            continue;
+        };
         // On a box edge: two coordinates fixed at bounds, the same for both ends.
-        let fixed = (0..3).filter(|&i| at_bound[a][i] && at_bound[b][i] && pa[i] == pb[i]).count();
+        let fixed = (0..3)
+            .filter(|&i| at_bound[a][i] && at_bound[b][i] && pa[i] == pb[i])
+            .count();
         if fixed >= 2 && c.edge_arc[e.index()].is_none() {
-            r.fail(format!("edge {e} lies on an edge of block {block} but on no arc"));
+            r.fail(format!(
+                "edge {e} lies on an edge of block {block} but on no arc"
+            ));
         }
     }
 }
@@ -109,7 +131,10 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         let mut at = c.nodes[arc.nodes[0].index()].vertex;
         for (i, &e) in arc.edges.iter().enumerate() {
             if c.edge_arc[e.index()] != Some(aid) {
-                r.fail(format!("edge {e} of arc {aid} is mapped to {:?}", c.edge_arc[e.index()]));
+                r.fail(format!(
+                    "edge {e} of arc {aid} is mapped to {:?}",
+                    c.edge_arc[e.index()]
+                ));
             }
             let Some(next) = other_end(mesh.edge_vertices(e), at) else {
                 r.fail(format!("arc {aid} is not a chain at edge {e}"));
@@ -121,10 +146,17 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             }
         }
         if at != c.nodes[arc.nodes[1].index()].vertex {
-            r.fail(format!("arc {aid} does not end at its node {}", arc.nodes[1]));
+            r.fail(format!(
+                "arc {aid} does not end at its node {}",
+                arc.nodes[1]
+            ));
         }
         let mut walls = arc.walls.clone();
-        let mut sectors: Vec<(BlockId, u32)> = arc.sectors.iter().map(|s| (s.block, s.quarter_turns)).collect();
+        let mut sectors: Vec<(BlockId, u32)> = arc
+            .sectors
+            .iter()
+            .map(|s| (s.block, s.quarter_turns))
+            .collect();
         walls.sort_unstable();
         sectors.sort_unstable();
         for &e in &arc.edges {
@@ -132,7 +164,9 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             w.sort_unstable();
             s.sort_unstable();
             if w != walls || s != sectors {
-                r.fail(format!("arc {aid} changes its walls or sectors at edge {e}"));
+                r.fail(format!(
+                    "arc {aid} changes its walls or sectors at edge {e}"
+                ));
                 break;
             }
         }
@@ -153,14 +187,19 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         if c.vertex_node[node.vertex.index()] != Some(nid) {
             r.fail(format!("node {nid} at {} is not mapped back", node.vertex));
         }
-        let closed = node.arcs.iter().any(|a| c.arcs[a.index()].nodes == [nid, nid]);
+        let closed = node
+            .arcs
+            .iter()
+            .any(|a| c.arcs[a.index()].nodes == [nid, nid]);
         if arc_edges_at[node.vertex.index()] == 2 && !closed {
             r.fail(format!("node {nid} has only two arc edges"));
         }
     }
     for (v, &count) in arc_edges_at.iter().enumerate() {
         if count != 0 && count != 2 && c.vertex_node[v].is_none() {
-            r.fail(format!("vertex v{v} joins {count} arc edges but is no node"));
+            r.fail(format!(
+                "vertex v{v} joins {count} arc edges but is no node"
+            ));
         }
     }
 }

@@ -11,7 +11,7 @@ use crate::ids::{CellId, FacetId, WallId};
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     let nb = c.blocks.len();
     let mut count = vec![0usize; nb];
-    let mut volume = vec![Rational::ZERO; nb];
+    let mut volume = vec![crate::exact::Sum::default(); nb];
     for cell in 0..mesh.cell_count() {
         let id = CellId::new(cell);
         let b = c.cell_block[cell];
@@ -22,9 +22,11 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         count[b.index()] += 1;
         let v = mesh.cell_volume(id);
         if v.signum() <= 0 {
-            r.fail(format!("cell {id} is not positively oriented in the parametrization"));
+            r.fail(format!(
+                "cell {id} is not positively oriented in the parametrization"
+            ));
         }
-        volume[b.index()] = &volume[b.index()] + &v;
+        volume[b.index()].add(&v);
         let dims = &c.blocks[b.index()].dims;
         let chart = &c.cell_chart[cell];
         let corners: [Option<[Rational; 3]>; 8] = std::array::from_fn(|k| {
@@ -33,7 +35,9 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         let corners = &corners[..M::CORNERS_PER_CELL];
         for (k, p) in corners.iter().flatten().enumerate() {
             if (0..3).any(|i| p[i].signum() < 0 || p[i] > dims[i]) {
-                r.fail(format!("cell {id} corner {k} at {p:?} lies outside block {b} of size {dims:?}"));
+                r.fail(format!(
+                    "cell {id} corner {k} at {p:?} lies outside block {b} of size {dims:?}"
+                ));
                 break;
             }
         }
@@ -41,15 +45,21 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     }
     for (b, block) in c.blocks.iter().enumerate() {
         if block.cell_count != count[b] || count[b] == 0 {
-            r.fail(format!("block b{b} claims {} cells and has {}", block.cell_count, count[b]));
+            r.fail(format!(
+                "block b{b} claims {} cells and has {}",
+                block.cell_count, count[b]
+            ));
         }
         let d = &block.dims;
         if d.iter().any(|x| x.signum() <= 0) {
             r.fail(format!("block b{b} has a degenerate size {d:?}"));
         }
         let box_volume = &(&d[0] * &d[1]) * &d[2];
-        if box_volume != volume[b] {
-            r.fail(format!("block b{b}: its cells' volume {} differs from its box's {box_volume}", volume[b]));
+        if !volume[b].equals(&box_volume) {
+            let volume = volume[b].value();
+            r.fail(format!(
+                "block b{b}: its cells' volume {volume} differs from its box's {box_volume}",
+            ));
         }
     }
     for f in 0..mesh.facet_count() {
@@ -66,9 +76,15 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 }
                 let (ca, cb) = (mesh.half_facet_cell(a), mesh.half_facet_cell(b));
                 if c.cell_block[ca.index()] != c.cell_block[cb.index()] {
-                    r.fail(format!("cells {ca} and {cb} of different blocks meet at non-wall facet {f}"));
-                } else if mesh.transition(b).then(&c.cell_chart[ca.index()]) != c.cell_chart[cb.index()] {
-                    r.fail(format!("the charts of cells {ca} and {cb} disagree across facet {f}"));
+                    r.fail(format!(
+                        "cells {ca} and {cb} of different blocks meet at non-wall facet {f}"
+                    ));
+                } else if mesh.transition(b).then(&c.cell_chart[ca.index()])
+                    != c.cell_chart[cb.index()]
+                {
+                    r.fail(format!(
+                        "the charts of cells {ca} and {cb} disagree across facet {f}"
+                    ));
                 }
             }
             _ => r.fail(format!("facet {f} has no cells")),
@@ -79,7 +95,7 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
 /// Walls: membership, sides, block faces and their coverage.
 pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     let nb = c.blocks.len();
-    let mut area: Vec<[Rational; 6]> = vec![Default::default(); nb];
+    let mut area: Vec<[crate::exact::Sum; 6]> = vec![Default::default(); nb];
     for (w, wall) in c.walls.iter().enumerate() {
         let wid = WallId::new(w);
         if wall.facets.is_empty() {
@@ -87,7 +103,10 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         }
         for &f in &wall.facets {
             if c.facet_wall[f.index()] != Some(wid) {
-                r.fail(format!("facet {f} of wall {wid} is mapped to {:?}", c.facet_wall[f.index()]));
+                r.fail(format!(
+                    "facet {f} of wall {wid} is mapped to {:?}",
+                    c.facet_wall[f.index()]
+                ));
             }
             let flip = c.facet_flip[f.index()];
             for (k, h) in mesh.facet_half_facets(f).into_iter().enumerate() {
@@ -105,24 +124,37 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 };
                 let block = c.cell_block[cell.index()];
                 let chart = &c.cell_chart[cell.index()];
-                let here = BlockFace { block, face: chart.apply_dir(normal) };
+                let here = BlockFace {
+                    block,
+                    face: chart.apply_dir(normal),
+                };
                 if wall.sides[side] != Some(here) {
-                    r.fail(format!("facet {f} of wall {wid} lies on {here:?}, its side {side} says {:?}", wall.sides[side]));
+                    r.fail(format!(
+                        "facet {f} of wall {wid} lies on {here:?}, its side {side} says {:?}",
+                        wall.sides[side]
+                    ));
                     continue;
                 }
                 let dims = &c.blocks[block.index()].dims;
                 let axis = here.face.axis().index();
-                let level = if here.face.is_positive() { dims[axis].clone() } else { Rational::ZERO };
+                let level = if here.face.is_positive() {
+                    dims[axis].clone()
+                } else {
+                    Rational::ZERO
+                };
                 let corners = mesh.local_facet_corners(mesh.half_facet_local(h));
                 let local_axis = normal.axis().index();
-                let flat = corners
-                    .iter()
-                    .all(|&k| mesh.corner_param(cell, k)[local_axis] == mesh.corner_param(cell, corners[0])[local_axis]);
+                let flat = corners.iter().all(|&k| {
+                    mesh.corner_param(cell, k)[local_axis]
+                        == mesh.corner_param(cell, corners[0])[local_axis]
+                });
                 if !flat || chart.apply(&mesh.corner_param(cell, corners[0]))[axis] != level {
-                    r.fail(format!("facet {f} of wall {wid} is not on face {} of block {block}", here.face));
+                    r.fail(format!(
+                        "facet {f} of wall {wid} is not on face {} of block {block}",
+                        here.face
+                    ));
                 }
-                let a = &mut area[block.index()][here.face.index()];
-                *a = &*a + &mesh.facet_area(h);
+                area[block.index()][here.face.index()].add(&mesh.facet_area(h));
             }
         }
         for (s, side) in wall.sides.iter().enumerate() {
@@ -130,10 +162,17 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 let listed = c.blocks[bf.block.index()]
                     .face(bf.face)
                     .iter()
-                    .filter(|x| **x == WallSide { wall: wid, side: s as u8 })
+                    .filter(|x| {
+                        **x == WallSide {
+                            wall: wid,
+                            side: s as u8,
+                        }
+                    })
                     .count();
                 if listed != 1 {
-                    r.fail(format!("wall {wid} side {s} is listed {listed} times on {bf:?}"));
+                    r.fail(format!(
+                        "wall {wid} side {s} is listed {listed} times on {bf:?}"
+                    ));
                 }
             }
         }
@@ -143,16 +182,26 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         for face in Dir::ALL {
             let others: Vec<usize> = (0..3).filter(|&i| i != face.axis().index()).collect();
             let full = &d[others[0]] * &d[others[1]];
-            if area[b][face.index()] != full {
+            if !area[b][face.index()].equals(&full) {
                 r.fail(format!(
                     "face {face} of block b{b} is covered by walls of area {}, it has area {full}",
-                    area[b][face.index()]
+                    area[b][face.index()].value()
                 ));
             }
             for ws in block.face(face) {
-                let listed = c.walls.get(ws.wall.index()).and_then(|w| w.sides[ws.side as usize]);
-                if listed != Some(BlockFace { block: crate::ids::BlockId::new(b), face }) {
-                    r.fail(format!("face {face} of block b{b} lists {ws:?}, which lies on {listed:?}"));
+                let listed = c
+                    .walls
+                    .get(ws.wall.index())
+                    .and_then(|w| w.sides[ws.side as usize]);
+                if listed
+                    != Some(BlockFace {
+                        block: crate::ids::BlockId::new(b),
+                        face,
+                    })
+                {
+                    r.fail(format!(
+                        "face {face} of block b{b} lists {ws:?}, which lies on {listed:?}"
+                    ));
                 }
             }
         }

@@ -17,7 +17,10 @@ pub fn data_dir(test: &str) -> Option<PathBuf> {
     if dir.join("MANIFEST.tsv").is_file() {
         Some(dir)
     } else {
-        eprintln!("{test}: skipped, no dev data at {} (set BRUSHFIRE_DATA)", dir.display());
+        eprintln!(
+            "{test}: skipped, no dev data at {} (set BRUSHFIRE_DATA)",
+            dir.display()
+        );
         None
     }
 }
@@ -25,8 +28,14 @@ pub fn data_dir(test: &str) -> Option<PathBuf> {
 /// Run all five complexes (validated by the pipeline) and check the
 /// invariants every run must keep.
 pub fn run_checked(mesh: &HexMesh) -> Complexes {
-    let out = hex::run(mesh, &Options { base_complex: true, ..Options::default() })
-        .unwrap_or_else(|e| panic!("{}: {e}", mesh.path().display()));
+    let out = hex::run(
+        mesh,
+        &Options {
+            base_complex: true,
+            ..Options::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("{}: {e}", mesh.path().display()));
     check_invariants(&out, &mesh.path().display().to_string());
     out
 }
@@ -36,15 +45,23 @@ pub fn run_checked(mesh: &HexMesh) -> Complexes {
 pub fn check_invariants(c: &Complexes, name: &str) {
     let bc = c.bc.as_ref().expect("base complex");
     let bcr = c.bc_reduced.as_ref().expect("reduced base complex");
-    let [b, br, raw, plus, mc] =
-        [bc, bcr, &c.raw, &c.mc_plus, &c.mc].map(|x| x.blocks.len());
-    assert!(mc <= plus && plus <= raw, "{name}: MC {mc} ≤ MC+ {plus} ≤ raw {raw}");
+    let [b, br, raw, plus, mc] = [bc, bcr, &c.raw, &c.mc_plus, &c.mc].map(|x| x.blocks.len());
+    assert!(
+        mc <= plus && plus <= raw,
+        "{name}: MC {mc} ≤ MC+ {plus} ≤ raw {raw}"
+    );
     assert!(br <= b, "{name}: BC- {br} ≤ BC {b}");
     if c.raw.torus_splits == 0 && bc.torus_splits == 0 {
         assert!(raw <= b, "{name}: raw {raw} ≤ BC {b}");
     }
-    assert!(removable_walls(&c.mc, ReductionRule::Full).is_empty(), "{name}: MC irreducible");
-    assert!(removable_walls(bcr, ReductionRule::Full).is_empty(), "{name}: BC- irreducible");
+    assert!(
+        removable_walls(&c.mc, ReductionRule::Full).is_empty(),
+        "{name}: MC irreducible"
+    );
+    assert!(
+        removable_walls(bcr, ReductionRule::Full).is_empty(),
+        "{name}: BC- irreducible"
+    );
     assert!(
         removable_walls(&c.mc_plus, ReductionRule::KeepSingularWalls).is_empty(),
         "{name}: MC+ irreducible"
@@ -55,7 +72,11 @@ pub fn check_invariants(c: &Complexes, name: &str) {
 pub fn counts(c: &Complexes) -> [usize; 5] {
     [
         c.bc.as_ref().expect("base complex").blocks.len(),
-        c.bc_reduced.as_ref().expect("reduced base complex").blocks.len(),
+        c.bc_reduced
+            .as_ref()
+            .expect("reduced base complex")
+            .blocks
+            .len(),
         c.raw.blocks.len(),
         c.mc_plus.blocks.len(),
         c.mc.blocks.len(),

@@ -15,8 +15,15 @@ pub fn render(scene: &Scene) -> String {
     }
     let [cells, facets, edges] = scene.counts;
     let items = &scene.items;
-    let cell_kw = if scene.cell_corners == 8 { "Hexahedra" } else { "Tetrahedra" };
-    let section = |s: &mut String, keyword: &str, range: std::ops::Range<usize>, reference: &dyn Fn(usize) -> i64| {
+    let cell_kw = if scene.cell_corners == 8 {
+        "Hexahedra"
+    } else {
+        "Tetrahedra"
+    };
+    let section = |s: &mut String,
+                   keyword: &str,
+                   range: std::ops::Range<usize>,
+                   reference: &dyn Fn(usize) -> i64| {
         let _ = writeln!(s, "{keyword}\n{}", range.len());
         for i in range {
             for v in &items[i].vertices {
@@ -26,9 +33,18 @@ pub fn render(scene: &Scene) -> String {
         }
     };
     section(&mut s, cell_kw, 0..cells, &|i| items[i].block);
-    let facet_kw = if scene.cell_corners == 8 { "Quadrilaterals" } else { "Triangles" };
+    let facet_kw = if scene.cell_corners == 8 {
+        "Quadrilaterals"
+    } else {
+        "Triangles"
+    };
     section(&mut s, facet_kw, cells..cells + facets, &|i| items[i].wall);
-    section(&mut s, "Edges", cells + facets..cells + facets + edges, &|i| items[i].arc);
+    section(
+        &mut s,
+        "Edges",
+        cells + facets..cells + facets + edges,
+        &|i| items[i].arc,
+    );
     s.push_str("End\n");
     s
 }

@@ -18,7 +18,10 @@ pub use scene::Scene;
 
 /// Write `bytes` to `path` atomically (temporary file, then rename).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
     let result = std::fs::File::create(&tmp)
         .and_then(|mut f| {
@@ -47,7 +50,12 @@ pub enum Format {
 impl Format {
     /// The format named by `path`'s extension.
     pub fn of(path: &Path) -> Result<Format, Error> {
-        match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        match path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase)
+            .as_deref()
+        {
             Some("vtu") => Ok(Format::Vtu),
             Some("vtk") => Ok(Format::Vtk),
             Some("mesh") => Ok(Format::Medit),

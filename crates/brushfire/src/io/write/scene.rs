@@ -44,8 +44,14 @@ const VTK_HEXAHEDRON: u8 = 12;
 impl Scene {
     /// Flatten `complex` over `mesh`.
     pub fn new<M: CellMesh>(mesh: &M, complex: &Complex) -> Scene {
-        let points = (0..mesh.vertex_count()).map(|v| mesh.position(VertexId::new(v))).collect();
-        let cell_type = if M::CORNERS_PER_CELL == 8 { VTK_HEXAHEDRON } else { VTK_TETRA };
+        let points = (0..mesh.vertex_count())
+            .map(|v| mesh.position(VertexId::new(v)))
+            .collect();
+        let cell_type = if M::CORNERS_PER_CELL == 8 {
+            VTK_HEXAHEDRON
+        } else {
+            VTK_TETRA
+        };
         let mut items = Vec::new();
         for c in 0..mesh.cell_count() {
             let c = CellId::new(c);
@@ -63,7 +69,11 @@ impl Scene {
             for &f in &wall.facets {
                 let vs: Vec<u32> = mesh.facet_vertices(f).iter().map(|v| v.0).collect();
                 items.push(Item {
-                    vtk_type: if vs.len() == 4 { VTK_QUAD } else { VTK_TRIANGLE },
+                    vtk_type: if vs.len() == 4 {
+                        VTK_QUAD
+                    } else {
+                        VTK_TRIANGLE
+                    },
                     vertices: vs,
                     block: -1,
                     wall: w as i64,
@@ -88,7 +98,12 @@ impl Scene {
             }
         }
         let edges = items.len() - mesh.cell_count() - facets;
-        Scene { points, items, counts: [mesh.cell_count(), facets, edges], cell_corners: M::CORNERS_PER_CELL }
+        Scene {
+            points,
+            items,
+            counts: [mesh.cell_count(), facets, edges],
+            cell_corners: M::CORNERS_PER_CELL,
+        }
     }
 
     /// The integer fields per item, by name.

@@ -7,7 +7,9 @@ use super::scene::Scene;
 /// Render a scene as legacy VTK text.
 pub fn render(scene: &Scene) -> String {
     let mut s = String::new();
-    s.push_str("# vtk DataFile Version 3.0\nbrushfire block complex\nASCII\nDATASET UNSTRUCTURED_GRID\n");
+    s.push_str(
+        "# vtk DataFile Version 3.0\nbrushfire block complex\nASCII\nDATASET UNSTRUCTURED_GRID\n",
+    );
     let _ = writeln!(s, "POINTS {} double", scene.points.len());
     for p in &scene.points {
         let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);

@@ -12,7 +12,10 @@ pub fn render(scene: &Scene) -> String {
     s.push_str("<?xml version=\"1.0\"?>\n");
     s.push_str("<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
     s.push_str("  <UnstructuredGrid>\n");
-    let _ = writeln!(s, "    <Piece NumberOfPoints=\"{n_points}\" NumberOfCells=\"{n_cells}\">");
+    let _ = writeln!(
+        s,
+        "    <Piece NumberOfPoints=\"{n_points}\" NumberOfCells=\"{n_cells}\">"
+    );
     s.push_str("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
     for p in &scene.points {
         let _ = writeln!(s, "          {} {} {}", p[0], p[1], p[2]);
@@ -37,7 +40,10 @@ pub fn render(scene: &Scene) -> String {
     }
     s.push_str("        </DataArray>\n      </Cells>\n      <CellData Scalars=\"block\">\n");
     for (name, values) in scene.int_fields() {
-        let _ = writeln!(s, "        <DataArray type=\"Int64\" Name=\"{name}\" format=\"ascii\">");
+        let _ = writeln!(
+            s,
+            "        <DataArray type=\"Int64\" Name=\"{name}\" format=\"ascii\">"
+        );
         for v in values {
             let _ = writeln!(s, "          {v}");
         }

@@ -1,0 +1,451 @@
+//! The refinable tet mesh the fire works on: a flat arena of tets with
+//! half-face adjacency, split in place.
+//!
+//! Splitting an edge at an exact point splits every tet around it in two:
+//! the first child keeps the parent's slot, the second is appended, so no
+//! slot ever dies. Every tet keeps its input tet's chart (its corners'
+//! parameters are in that chart) and remembers that input tet. Splits are
+//! recorded per edge, so that anything that named a split edge or face can
+//! be resolved to its live pieces later.
+
+use std::collections::{HashMap, HashSet};
+
+use super::geom::P3;
+use super::input::ParamInput;
+use super::tables::TET_FACETS;
+use crate::cells::CellMesh;
+use crate::exact::Rational;
+use crate::ids::{CellId, EdgeId, VertexId};
+use crate::topology::NO_CELL;
+
+/// A vertex pair, lower id first.
+pub type Edge = [u32; 2];
+/// A vertex triple, sorted.
+pub type Face = [u32; 3];
+
+/// The edge between two vertices.
+pub fn edge(a: u32, b: u32) -> Edge {
+    [a.min(b), a.max(b)]
+}
+
+/// The face of three vertices.
+pub fn face(a: u32, b: u32, c: u32) -> Face {
+    let mut f = [a, b, c];
+    f.sort_unstable();
+    f
+}
+
+/// The tets around an edge, in order.
+pub struct Fan {
+    /// Tets, each sharing a face with the next.
+    pub tets: Vec<u32>,
+    /// True when the last tet shares a face with the first (an interior edge).
+    pub closed: bool,
+}
+
+/// The arena.
+#[derive(Clone, Debug)]
+pub struct Arena {
+    /// Vertex positions.
+    pub positions: Vec<[f64; 3]>,
+    /// Corners of each tet.
+    pub tets: Vec<[u32; 4]>,
+    /// Per tet, its corners' parameters in its input tet's chart.
+    pub params: Vec<[P3; 4]>,
+    /// Per tet, its input tet.
+    pub original: Vec<u32>,
+    /// Per tet, the tet it was split off from (itself for the input's tets
+    /// and for first children, which keep their slot).
+    pub split_from: Vec<u32>,
+    /// Per half-face (`4 · tet + local`), the opposite half-face or `NO_CELL`.
+    pub opposite: Vec<u32>,
+    /// Per vertex, some tet that has it.
+    pub vertex_tet: Vec<u32>,
+    /// Per half-face, true when its face is a wall (both halves agree).
+    pub tagged: Vec<bool>,
+    /// Per half-face, the fire distance of its face (meaningful when tagged).
+    pub distance: Vec<Rational>,
+    /// Per half-face, true when its face is (a piece of) a feature face.
+    pub feature: Vec<bool>,
+    /// Singular edges.
+    pub singular: HashSet<Edge>,
+    /// Feature edges.
+    pub feature_edges: HashSet<Edge>,
+    /// Per split edge, the vertex it was split at.
+    pub split_at: HashMap<Edge, u32>,
+}
+
+impl Arena {
+    /// The arena of an input, nothing tagged.
+    pub fn new(input: &ParamInput) -> Arena {
+        let m = &input.mesh;
+        let nt = m.tet_count();
+        let mut opposite = vec![NO_CELL; 4 * nt];
+        for f in 0..m.facet_count() {
+            let [a, b] = m.conn.facet_halves[f];
+            if b != NO_CELL {
+                opposite[a as usize] = b;
+                opposite[b as usize] = a;
+            }
+        }
+        let tets: Vec<[u32; 4]> = (0..nt)
+            .map(|t| std::array::from_fn(|k| m.tets[4 * t + k].0))
+            .collect();
+        let mut vertex_tet = vec![NO_CELL; m.positions.len()];
+        for (t, tet) in tets.iter().enumerate() {
+            for &v in tet {
+                vertex_tet[v as usize] = t as u32;
+            }
+        }
+        let singular = (0..m.edge_count())
+            .filter(|&e| m.is_singular(EdgeId::new(e)))
+            .map(|e| {
+                let [a, b] = m.edge_vertices(EdgeId::new(e));
+                [a.0, b.0]
+            })
+            .collect();
+        Arena {
+            positions: m.positions.clone(),
+            params: m.params.clone(),
+            original: (0..nt as u32).collect(),
+            split_from: (0..nt as u32).collect(),
+            tagged: vec![false; 4 * nt],
+            distance: vec![Rational::ZERO; 4 * nt],
+            feature: vec![false; 4 * nt],
+            opposite,
+            vertex_tet,
+            tets,
+            singular,
+            feature_edges: input.feature_edges.clone(),
+            split_at: HashMap::new(),
+        }
+    }
+
+    /// Number of tets.
+    pub fn tet_count(&self) -> usize {
+        self.tets.len()
+    }
+
+    /// The local index of vertex `v` in tet `t`.
+    pub fn corner(&self, t: u32, v: u32) -> Option<usize> {
+        self.tets[t as usize].iter().position(|&x| x == v)
+    }
+
+    /// The parameters of vertex `v` in tet `t`'s chart.
+    pub fn param(&self, t: u32, v: u32) -> &P3 {
+        &self.params[t as usize][self.corner(t, v).expect("vertex of tet")]
+    }
+
+    /// The half-face of tet `t` that is opposite its corner `local`.
+    fn half(t: u32, local: usize) -> u32 {
+        4 * t + local as u32
+    }
+
+    /// The half-face of tet `t` holding `f`, if `t` has that face.
+    pub fn half_of(&self, t: u32, f: &Face) -> Option<u32> {
+        let tet = self.tets[t as usize];
+        let missing = (0..4).find(|&k| !f.contains(&tet[k]))?;
+        f.iter()
+            .all(|v| tet.contains(v))
+            .then(|| Arena::half(t, missing))
+    }
+
+    /// A tet having all of `vertices`, searching the star of the first one
+    /// from `hint` (which may be stale).
+    pub fn tet_with(&self, vertices: &[u32], hint: u32) -> Option<u32> {
+        let has = |t: u32| vertices.iter().all(|v| self.tets[t as usize].contains(v));
+        if (hint as usize) < self.tets.len() && has(hint) {
+            return Some(hint);
+        }
+        let v = vertices[0];
+        let start = self.vertex_tet[v as usize];
+        let mut seen = HashSet::from([start]);
+        let mut stack = vec![start];
+        while let Some(t) = stack.pop() {
+            if has(t) {
+                return Some(t);
+            }
+            for local in 0..4 {
+                if self.tets[t as usize][local] == v {
+                    continue;
+                }
+                let o = self.opposite[Arena::half(t, local) as usize];
+                if o != NO_CELL && seen.insert(o / 4) {
+                    stack.push(o / 4);
+                }
+            }
+        }
+        None
+    }
+
+    /// From tet `t` around edge `(a, b)`, cross the face that lacks corner
+    /// `lacking`: the tet beyond, and the corner its next face on the edge
+    /// lacks (t's corner on the crossed face that is not on the edge).
+    fn step(&self, t: u32, [a, b]: Edge, lacking: u32) -> Option<(u32, u32)> {
+        let local = self.corner(t, lacking).expect("corner");
+        let o = self.opposite[Arena::half(t, local) as usize];
+        if o == NO_CELL {
+            return None;
+        }
+        let next = *self.tets[t as usize]
+            .iter()
+            .find(|&&x| x != a && x != b && x != lacking)
+            .expect("fourth corner");
+        Some((o / 4, next))
+    }
+
+    /// The tets around edge `e`, starting at `start` (which has it).
+    pub fn fan(&self, e: Edge, start: u32) -> Fan {
+        let others: Vec<u32> = self.tets[start as usize]
+            .iter()
+            .copied()
+            .filter(|x| !e.contains(x))
+            .collect();
+        let mut tets = vec![start];
+        let (mut t, mut lacking) = (start, others[0]);
+        while let Some((n, next)) = self.step(t, e, lacking) {
+            if n == start {
+                return Fan { tets, closed: true };
+            }
+            tets.push(n);
+            (t, lacking) = (n, next);
+        }
+        // An open fan: collect the other side from the start, then join.
+        let mut back = Vec::new();
+        let (mut t, mut lacking) = (start, others[1]);
+        while let Some((n, next)) = self.step(t, e, lacking) {
+            back.push(n);
+            (t, lacking) = (n, next);
+        }
+        back.reverse();
+        back.extend(tets);
+        Fan {
+            tets: back,
+            closed: false,
+        }
+    }
+
+    /// The live faces a face named before some splits has become.
+    pub fn pieces(&self, f: Face) -> Vec<Face> {
+        let [a, b, c] = f;
+        for (p, q, r) in [(a, b, c), (b, c, a), (a, c, b)] {
+            if let Some(&m) = self.split_at.get(&edge(p, q)) {
+                let mut out = self.pieces(face(p, m, r));
+                out.extend(self.pieces(face(m, q, r)));
+                return out;
+            }
+        }
+        vec![f]
+    }
+
+    /// True when edge `e` is singular or a feature edge: fire starts there
+    /// and always crosses it.
+    pub fn is_special(&self, e: &Edge) -> bool {
+        self.singular.contains(e) || self.feature_edges.contains(e)
+    }
+
+    /// The faces around edge `e` (one per fan step), as half-faces of the fan's tets.
+    pub fn faces_around(&self, e: Edge, fan: &Fan) -> Vec<u32> {
+        let mut out = Vec::new();
+        for &t in &fan.tets {
+            for local in 0..4 {
+                let v = self.tets[t as usize][local];
+                if v == e[0] || v == e[1] {
+                    continue;
+                }
+                let h = Arena::half(t, local);
+                let o = self.opposite[h as usize];
+                // Count each face once: from its lower half-face, or its only one.
+                if o == NO_CELL || h < o {
+                    out.push(h);
+                }
+            }
+        }
+        out
+    }
+
+    /// Tag the face of half-face `h` (and its opposite) with `distance`.
+    pub fn tag(&mut self, h: u32, distance: Rational) {
+        let o = self.opposite[h as usize];
+        self.tagged[h as usize] = true;
+        self.distance[h as usize] = distance.clone();
+        if o != NO_CELL {
+            self.tagged[o as usize] = true;
+            self.distance[o as usize] = distance;
+        }
+    }
+
+    /// Tag the face of half-face `h` (and its opposite) as a feature face.
+    pub fn tag_feature(&mut self, h: u32) {
+        self.tag(h, Rational::ZERO);
+        self.feature[h as usize] = true;
+        let o = self.opposite[h as usize];
+        if o != NO_CELL {
+            self.feature[o as usize] = true;
+        }
+    }
+
+    /// Give half-face `to` the tag of half-face `from`.
+    fn copy_tag(&mut self, from: u32, to: u32) {
+        let (from, to) = (from as usize, to as usize);
+        self.tagged[to] = self.tagged[from];
+        self.distance[to] = self.distance[from].clone();
+        self.feature[to] = self.feature[from];
+    }
+
+    /// Tag every boundary face (distance zero).
+    pub fn tag_boundary(&mut self) {
+        for h in 0..self.opposite.len() {
+            if self.opposite[h] == NO_CELL {
+                self.tagged[h] = true;
+            }
+        }
+    }
+
+    /// Split edge `(x, y)` at `x + λ (y − x)` (0 < λ < 1), splitting every tet
+    /// around it. Returns the new vertex.
+    pub fn split(&mut self, [x, y]: Edge, lambda: &Rational, hint: u32) -> u32 {
+        let start = self
+            .tet_with(&[x, y], hint)
+            .expect("the edge to split exists");
+        let fan = self.fan([x, y], start);
+        let m = self.positions.len() as u32;
+        let (px, py) = (self.positions[x as usize], self.positions[y as usize]);
+        let l = lambda.to_f64();
+        self.positions
+            .push(std::array::from_fn(|i| px[i] + l * (py[i] - px[i])));
+        // Second children, appended in fan order.
+        let first_new = self.tets.len() as u32;
+        let second: HashMap<u32, u32> = fan
+            .tets
+            .iter()
+            .enumerate()
+            .map(|(i, &t)| (t, first_new + i as u32))
+            .collect();
+        for &t in &fan.tets {
+            let (ix, iy) = (self.corner(t, x).expect("x"), self.corner(t, y).expect("y"));
+            let px = self.params[t as usize][ix].clone();
+            let py = self.params[t as usize][iy].clone();
+            let pm: P3 = std::array::from_fn(|i| &px[i] + &(lambda * &(&py[i] - &px[i])));
+            let mut tet2 = self.tets[t as usize];
+            tet2[iy] = m;
+            let mut par2 = self.params[t as usize].clone();
+            par2[iy] = pm.clone();
+            self.tets.push(tet2);
+            self.params.push(par2);
+            self.original.push(self.original[t as usize]);
+            self.split_from.push(t);
+            self.tets[t as usize][ix] = m;
+            self.params[t as usize][ix] = pm;
+            // Half-faces of the second child, filled below.
+            self.opposite.extend([NO_CELL; 4]);
+            self.tagged.extend([false; 4]);
+            self.distance.extend(std::iter::repeat_n(Rational::ZERO, 4));
+            self.feature.extend([false; 4]);
+        }
+        for &t in &fan.tets {
+            let t2 = second[&t];
+            let (ix, iy) = (
+                self.corner(t, m).expect("m in first child"),
+                self.corner(t2, m).expect("m in second"),
+            );
+            // The first child is t with x → m (local ix), the second t with y → m (local iy).
+            let (h1, h2) = (|k: usize| Arena::half(t, k), |k: usize| Arena::half(t2, k));
+            // The face lacking y (local iy) now belongs to the second child.
+            let outer = self.opposite[h1(iy) as usize];
+            self.opposite[h2(iy) as usize] = outer;
+            if outer != NO_CELL {
+                self.opposite[outer as usize] = h2(iy);
+            }
+            self.copy_tag(h1(iy), h2(iy));
+            // The new inner face between the children.
+            self.opposite[h1(iy) as usize] = h2(ix);
+            self.opposite[h2(ix) as usize] = h1(iy);
+            for h in [h1(iy), h2(ix)] {
+                self.tagged[h as usize] = false;
+                self.feature[h as usize] = false;
+            }
+            // Faces holding the edge split in two: the first child keeps its
+            // neighbour's first child (same slots); the second child meets
+            // the neighbour's second child.
+            for k in 0..4 {
+                if k == ix || k == iy {
+                    continue;
+                }
+                self.copy_tag(h1(k), h2(k));
+                let o = self.opposite[h1(k) as usize];
+                self.opposite[h2(k) as usize] = if o == NO_CELL {
+                    NO_CELL
+                } else {
+                    let n2 = second[&(o / 4)];
+                    Arena::half(n2, (o % 4) as usize)
+                };
+            }
+        }
+        // Every vertex keeps a tet that has it.
+        let any = fan.tets[0];
+        self.vertex_tet[x as usize] = second[&any];
+        self.vertex_tet[y as usize] = any;
+        self.vertex_tet.push(any);
+        for set in [&mut self.singular, &mut self.feature_edges] {
+            if set.remove(&[x, y]) {
+                set.insert(edge(x, m));
+                set.insert(edge(m, y));
+            }
+        }
+        self.split_at.insert([x, y], m);
+        m
+    }
+
+    /// Check the arena's adjacency and orientation (for tests and debugging
+    /// of the arena itself): opposite half-faces are mutual and share their
+    /// three vertices; every tet is positive in its chart.
+    pub fn check(&self) -> Result<(), String> {
+        for (h, &o) in self.opposite.iter().enumerate() {
+            if o == NO_CELL {
+                continue;
+            }
+            if self.opposite[o as usize] != h as u32 {
+                return Err(format!("half-face {h} → {o} is not mutual"));
+            }
+            let verts = |h: usize| {
+                let t = self.tets[h / 4];
+                face(
+                    t[TET_FACETS[h % 4][0]],
+                    t[TET_FACETS[h % 4][1]],
+                    t[TET_FACETS[h % 4][2]],
+                )
+            };
+            if verts(h) != verts(o as usize) {
+                return Err(format!("half-faces {h} and {o} have different vertices"));
+            }
+            if self.tagged[h] != self.tagged[o as usize] {
+                return Err(format!("half-faces {h} and {o} disagree on the tag"));
+            }
+        }
+        for (t, p) in self.params.iter().enumerate() {
+            if super::geom::orientation(p) <= 0 {
+                return Err(format!("tet {t} is not positive"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The tet among the first `count` that `t` was split off from.
+    pub fn ancestor(&self, mut t: u32, count: usize) -> u32 {
+        while t as usize >= count {
+            t = self.split_from[t as usize];
+        }
+        t
+    }
+
+    /// The vertex ids as typed ids (for building meshes).
+    pub fn flat_tets(&self) -> Vec<VertexId> {
+        self.tets.iter().flatten().map(|&v| VertexId(v)).collect()
+    }
+
+    /// The tet of a cell id (the arena and its snapshots number tets alike).
+    pub fn cell(t: u32) -> CellId {
+        CellId(t)
+    }
+}

@@ -1,0 +1,460 @@
+//! The brush fire in a seamless parametrization (paper Alg. 2), refining the
+//! tet mesh on the fly so that every wall is made of mesh faces.
+//!
+//! A front is a queue entry: an edge, the face it burns next, the distance
+//! travelled, the direction of travel, and the iso-plane it burns in (axis
+//! and value, in one input tet's chart). Entries whose edge lies inside one
+//! input tet come first, so that a front crosses an input tet at once; then
+//! nearer ones; ties go by insertion order. An entry naming an edge or face
+//! that has since been split is replaced by its live pieces when it is taken.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use super::arena::{edge, face, Arena, Edge, Face, Fan};
+use super::input::ParamInput;
+use crate::exact::Rational;
+use crate::frame::{Axis, Dir, Rotation};
+use crate::hex::{FireRule, Ignition};
+use crate::topology::NO_CELL;
+
+/// An iso-plane: coordinate `axis` equals `value`, in the chart of input tet `chart`.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Plane {
+    /// The constant coordinate.
+    pub axis: Axis,
+    /// Its value.
+    pub value: Rational,
+    /// The input tet in whose chart the plane is given.
+    pub chart: u32,
+}
+
+/// A front waiting in the queue.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct Entry {
+    /// 0 when the edge lies inside one input tet, else 1.
+    rank: u8,
+    distance: Rational,
+    seq: u64,
+    edge: Edge,
+    face: Face,
+    /// The direction of travel, in the plane's chart.
+    dir: Dir,
+    plane: Plane,
+    /// A tet that had the face when the entry was made.
+    hint: u32,
+}
+
+/// The fire's state: the arena and the queue.
+pub struct Fire<'a> {
+    /// The refining mesh.
+    pub arena: Arena,
+    input: &'a ParamInput,
+    rule: FireRule,
+    queue: BinaryHeap<Reverse<Entry>>,
+    seq: u64,
+    /// Edge splits made.
+    pub splits: usize,
+}
+
+impl<'a> Fire<'a> {
+    /// A fire over `input` (nothing burnt yet; feature faces pre-tagged).
+    pub fn new(input: &'a ParamInput, rule: FireRule) -> Fire<'a> {
+        let mut arena = Arena::new(input);
+        for f in &input.feature_faces {
+            let t = arena.tet_with(f, 0).expect("feature faces are mesh faces");
+            let h = arena.half_of(t, f).expect("face of tet");
+            arena.tag_feature(h);
+        }
+        Fire {
+            arena,
+            input,
+            rule,
+            queue: BinaryHeap::new(),
+            seq: 0,
+            splits: 0,
+        }
+    }
+
+    /// The rotation from chart `a` to chart `b` of input tets sharing a face
+    /// (identity for the same tet).
+    fn chart_rotation(&self, a: u32, b: u32) -> Rotation {
+        if a == b {
+            return Rotation::IDENTITY;
+        }
+        let m = &self.input.mesh;
+        for local in 0..4 {
+            let h = 4 * a + local;
+            let f = m.conn.cell_facets[h as usize];
+            let [x, y] = m.conn.facet_halves[f.index()];
+            let other = if x == h { y } else { x };
+            if other != NO_CELL && other / 4 == b {
+                let side = usize::from(x != h);
+                return m.transitions[f.index()][side].rotation;
+            }
+        }
+        panic!("input tets {a} and {b} share no face")
+    }
+
+    /// True when all tets around the edge come from one input tet.
+    fn inside_one_tet(&self, fan: &Fan) -> bool {
+        let o = self.arena.original[fan.tets[0] as usize];
+        fan.tets
+            .iter()
+            .all(|&t| self.arena.original[t as usize] == o)
+    }
+
+    fn push(
+        &mut self,
+        edge: Edge,
+        face: Face,
+        distance: Rational,
+        dir: Dir,
+        plane: Plane,
+        hint: u32,
+    ) {
+        let fan = self
+            .arena
+            .fan(edge, self.arena.tet_with(&edge, hint).expect("edge exists"));
+        let rank = u8::from(!self.inside_one_tet(&fan));
+        self.seq += 1;
+        self.queue.push(Reverse(Entry {
+            rank,
+            distance,
+            seq: self.seq,
+            edge,
+            face,
+            dir,
+            plane,
+            hint,
+        }));
+    }
+
+    /// In tet `t`, the face on edge `(a, b)` that lies in the plane
+    /// `axis = value` of `t`'s chart, splitting the opposite edge where the
+    /// plane crosses it. `None` when the plane misses the tet's interior and
+    /// holds no face of it on the edge.
+    pub(crate) fn iso_face(
+        &mut self,
+        t: u32,
+        [a, b]: Edge,
+        axis: Axis,
+        value: &Rational,
+    ) -> Option<(Face, u32)> {
+        let k = axis.index();
+        let tet = self.arena.tets[t as usize];
+        let others: Vec<u32> = tet.iter().copied().filter(|&v| v != a && v != b).collect();
+        let (x, y) = (others[0], others[1]);
+        let (px, py) = (
+            self.arena.param(t, x)[k].clone(),
+            self.arena.param(t, y)[k].clone(),
+        );
+        let (sx, sy) = ((&px - value).signum(), (&py - value).signum());
+        match (sx, sy) {
+            (0, 0) => None,
+            (0, _) => Some((face(a, b, x), t)),
+            (_, 0) => Some((face(a, b, y), t)),
+            _ if sx != sy => {
+                let lambda = &(value - &px) / &(&py - &px);
+                let (lambda, e) = if x < y {
+                    (lambda, [x, y])
+                } else {
+                    (&Rational::ONE - &lambda, [y, x])
+                };
+                let m = self.arena.split(e, &lambda, t);
+                self.splits += 1;
+                Some((face(a, b, m), t))
+            }
+            _ => None,
+        }
+    }
+
+    /// Start fronts at every singular and feature edge: in each tet around
+    /// it, along each iso-plane that holds the edge.
+    fn ignite(&mut self, ignition: Ignition) {
+        let mut sources: Vec<Edge> = self
+            .arena
+            .singular
+            .iter()
+            .chain(&self.arena.feature_edges)
+            .copied()
+            .collect();
+        sources.sort_unstable();
+        sources.dedup();
+        if ignition == Ignition::Reverse {
+            sources.reverse();
+        }
+        for e in sources {
+            // A plane may split a tet around the edge, which the other plane
+            // must then see in both pieces: go round again until nothing splits.
+            let mut lit = std::collections::HashSet::new();
+            loop {
+                let before = self.splits;
+                let start = self.arena.tet_with(&e, 0).expect("edge exists");
+                for t in self.arena.fan(e, start).tets {
+                    self.ignite_in(e, t, &mut lit);
+                }
+                if self.splits == before {
+                    break;
+                }
+            }
+        }
+    }
+
+    fn ignite_in(&mut self, e: Edge, t: u32, lit: &mut std::collections::HashSet<Face>) {
+        let (pa, pb) = (
+            self.arena.param(t, e[0]).clone(),
+            self.arena.param(t, e[1]).clone(),
+        );
+        for axis in Axis::ALL {
+            let k = axis.index();
+            if pa[k] != pb[k] {
+                continue;
+            }
+            let Some(t) = self.arena.tet_with(&e, t) else {
+                continue;
+            };
+            let Some((f, t)) = self.iso_face(t, e, axis, &pa[k]) else {
+                continue;
+            };
+            let h = self.arena.half_of(t, &f).expect("face of tet");
+            if self.arena.opposite[h as usize] == NO_CELL || !lit.insert(f) {
+                continue;
+            }
+            let w = *f.iter().find(|v| !e.contains(v)).expect("third corner");
+            let pw = self.arena.param(t, w).clone();
+            // Travel across the edge within the plane: along the remaining axis
+            // the edge runs least along (for an aligned edge, the one across it).
+            let j = (0..3)
+                .filter(|&j| j != k)
+                .min_by(|&i, &j| (&pb[i] - &pa[i]).abs().cmp(&(&pb[j] - &pa[j]).abs()))
+                .expect("two axes");
+            let dir = Dir::new(Axis::from_index(j), pw[j] > pa[j]);
+            let plane = Plane {
+                axis,
+                value: pa[k].clone(),
+                chart: self.arena.original[t as usize],
+            };
+            self.push(e, f, Rational::ZERO, dir, plane, t);
+        }
+    }
+
+    /// Replace an entry whose edge or face was split by its live pieces: an
+    /// entry per piece of the edge, and then the piece of the face that
+    /// holds the edge. Returns true when the entry is live as it is.
+    fn resolve(&mut self, e: &Entry) -> bool {
+        let [u, v] = e.edge;
+        if let Some(&m) = self.arena.split_at.get(&e.edge) {
+            for piece in [edge(u, m), edge(m, v)] {
+                let mut child = e.clone();
+                child.edge = piece;
+                self.requeue(child);
+            }
+            return false;
+        }
+        let pieces = self.arena.pieces(e.face);
+        if pieces.len() == 1 {
+            return true;
+        }
+        if let Some(f) = pieces
+            .into_iter()
+            .find(|f| f.contains(&u) && f.contains(&v))
+        {
+            let mut child = e.clone();
+            child.face = f;
+            self.requeue(child);
+        }
+        false
+    }
+
+    fn requeue(&mut self, mut e: Entry) {
+        self.seq += 1;
+        e.seq = self.seq;
+        self.queue.push(Reverse(e));
+    }
+
+    /// The number of wall faces around an interior edge.
+    fn walls_around(&self, e: Edge, fan: &Fan) -> usize {
+        self.arena
+            .faces_around(e, fan)
+            .into_iter()
+            .filter(|&h| self.arena.tagged[h as usize])
+            .count()
+    }
+
+    /// Burn until the queue is empty; then tag the boundary.
+    pub fn run(&mut self, ignition: Ignition) {
+        self.ignite(ignition);
+        while let Some(Reverse(entry)) = self.queue.pop() {
+            if !self.resolve(&entry) {
+                continue;
+            }
+            let Some(t) = self.arena.tet_with(&entry.face, entry.hint) else {
+                continue;
+            };
+            let h = self.arena.half_of(t, &entry.face).expect("face of tet");
+            if self.arena.tagged[h as usize] {
+                continue;
+            }
+            if self.rule == FireRule::Motorcycle && !self.arena.is_special(&entry.edge) {
+                let fan = self.arena.fan(entry.edge, t);
+                if self.walls_around(entry.edge, &fan) > 2 {
+                    continue;
+                }
+            }
+            self.arena.tag(h, entry.distance.clone());
+            self.spread(&entry, t);
+        }
+        self.arena.tag_boundary();
+    }
+
+    /// The faces that continue face `f`'s plane across edge `e` (an
+    /// interior edge of `f`), found tet by tet around `e` with the plane
+    /// carried from chart to chart; the rotation each was carried by.
+    fn across(
+        &mut self,
+        e: Edge,
+        f: Face,
+        plane: &Plane,
+        near: u32,
+    ) -> Vec<(Face, u32, Plane, Rotation)> {
+        let mut out = Vec::new();
+        let Some(first) = self.arena.tet_with(&[f[0], f[1], f[2]], near) else {
+            return out;
+        };
+        let fan = self.arena.fan(e, first);
+        if !fan.closed {
+            return out;
+        }
+        let mut rotation = Rotation::IDENTITY;
+        let mut chart = plane.chart;
+        for &u in &fan.tets {
+            let o = self.arena.original[u as usize];
+            rotation = rotation.then(self.chart_rotation(chart, o));
+            chart = o;
+            let axis = rotation.apply_dir(Dir::new(plane.axis, true)).axis();
+            let value = self.arena.param(u, e[0])[axis.index()].clone();
+            let Some((g, holder)) = self.iso_face(u, e, axis, &value) else {
+                continue;
+            };
+            if g != f {
+                out.push((
+                    g,
+                    holder,
+                    Plane {
+                        axis,
+                        value,
+                        chart: o,
+                    },
+                    rotation,
+                ));
+            }
+        }
+        out
+    }
+
+    /// From a burnt face, push the fronts across its other regular interior edges.
+    fn spread(&mut self, from: &Entry, t: u32) {
+        let f = from.face;
+        let edges = [edge(f[0], f[1]), edge(f[1], f[2]), edge(f[0], f[2])];
+        // Parameters of the face's corners in the plane's chart (a tet of that
+        // input tet has the face, since the face was found in it).
+        let chart_tet = if self.arena.original[t as usize] == from.plane.chart {
+            t
+        } else {
+            self.arena.opposite[self.arena.half_of(t, &f).expect("face") as usize] / 4
+        };
+        let n = from.dir;
+        let along = |arena: &Arena, v: u32| -> Rational {
+            let p = &arena.param(chart_tet, v)[n.axis().index()];
+            if n.is_positive() {
+                p.clone()
+            } else {
+                -p
+            }
+        };
+        let rear = |arena: &Arena, e: Edge| along(arena, e[0]).min(along(arena, e[1]));
+        let start = rear(&self.arena, from.edge);
+        let reach: Vec<(Edge, Rational)> = edges
+            .into_iter()
+            .filter(|e| *e != from.edge)
+            .map(|e| {
+                let extent = &rear(&self.arena, e) - &start;
+                (e, &from.distance + &extent.max(Rational::ZERO))
+            })
+            .collect();
+        for (e, d) in reach {
+            if self.arena.is_special(&e) {
+                continue;
+            }
+            for (g, holder, plane, rotation) in self.across(e, f, &from.plane, chart_tet) {
+                let hg = self.arena.half_of(holder, &g).expect("face of tet");
+                if !self.arena.tagged[hg as usize] {
+                    self.push(e, g, d.clone(), rotation.apply_dir(n), plane, holder);
+                }
+            }
+        }
+    }
+
+    /// Burn a cut: the plane `plane` from the face `seed`, spreading across
+    /// edges that touch no wall, and across flat walls where `may_cross`
+    /// accepts the face beyond. Returns the faces burnt.
+    pub fn cut(
+        &mut self,
+        seed: Face,
+        plane: Plane,
+        may_cross: &dyn Fn(&Arena, u32) -> bool,
+    ) -> Vec<Face> {
+        // Faces are kept by name; a name split by a later split is resolved
+        // to its pieces when used.
+        let mut burnt: std::collections::HashSet<Face> = std::collections::HashSet::from([seed]);
+        let mut order = vec![seed];
+        let mut queue = std::collections::VecDeque::from([(seed, plane, 0u32)]);
+        while let Some((named, plane, hint)) = queue.pop_front() {
+            for f in self.arena.pieces(named) {
+                let Some(t) = self.arena.tet_with(&f, hint) else {
+                    continue;
+                };
+                for e in [edge(f[0], f[1]), edge(f[1], f[2]), edge(f[0], f[2])] {
+                    if self.arena.is_special(&e) {
+                        continue;
+                    }
+                    let fan = self.arena.fan(e, t);
+                    if !fan.closed {
+                        continue;
+                    }
+                    let walls = self
+                        .arena
+                        .faces_around(e, &fan)
+                        .into_iter()
+                        .filter(|&h| self.arena.tagged[h as usize])
+                        .count();
+                    for (g, holder, next, _) in self.across(e, f, &plane, t) {
+                        if burnt.contains(&g) {
+                            continue;
+                        }
+                        let h = self.arena.half_of(holder, &g).expect("face of tet");
+                        if self.arena.tagged[h as usize]
+                            || (walls > 0 && !(walls == 2 && may_cross(&self.arena, holder)))
+                        {
+                            continue;
+                        }
+                        burnt.insert(g);
+                        order.push(g);
+                        queue.push_back((g, next, holder));
+                    }
+                }
+            }
+        }
+        let live: Vec<Face> = order
+            .into_iter()
+            .flat_map(|g| self.arena.pieces(g))
+            .collect();
+        for g in &live {
+            let t = self.arena.tet_with(g, 0).expect("cut face exists");
+            let h = self.arena.half_of(t, g).expect("face of tet");
+            self.arena.tag(h, Rational::ZERO);
+        }
+        live
+    }
+}

@@ -1,0 +1,329 @@
+//! The param pipeline: exact fires on refining tet meshes, torus cuts,
+//! discovery and reduction, through the shared complex.
+
+use std::collections::HashMap;
+use std::time::Instant;
+
+use super::arena::{face, Arena};
+use super::fire::{Fire, Plane};
+use super::input::ParamInput;
+use super::mesh::{Singularities, TetMesh};
+use crate::cells::CellMesh;
+use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
+use crate::error::{InternalError, Location};
+use crate::exact::Rational;
+use crate::frame::{Axis, Dir};
+use crate::hex::{FireRule, Ignition};
+use crate::ids::FacetId;
+use crate::pipeline::{check, Complexes, Options, Stages};
+use crate::reduce::{reduce_best, ReductionRule, TieBreak};
+use crate::walls::Walls;
+
+/// The outcome of the param pipeline.
+#[derive(Debug)]
+pub struct ParamRun {
+    /// The refined mesh the raw complex, MC⁺ and MC live on.
+    pub mesh: TetMesh,
+    /// The refined mesh of the base complex, when computed.
+    pub bc_mesh: Option<TetMesh>,
+    /// The complexes.
+    pub complexes: Complexes,
+    /// Edge splits the motorcycle fire (and its torus cuts) made.
+    pub edge_splits: usize,
+}
+
+/// The static mesh and walls of an arena's current state.
+pub fn snapshot(arena: &Arena, path: &std::path::Path) -> Result<(TetMesh, Walls), InternalError> {
+    let mesh = TetMesh::build(
+        path,
+        arena.positions.clone(),
+        arena.flat_tets(),
+        arena.params.clone(),
+        arena.original.clone(),
+        Singularities::Given(&arena.singular),
+        &|t| Location::Element {
+            kind: "tet",
+            index: t,
+        },
+    )
+    .map_err(|e| InternalError::new("refinement", format!("the refined mesh is invalid: {e}")))?;
+    let mut walls = Walls::new(mesh.facet_count());
+    for f in 0..mesh.facet_count() {
+        let [h, other] = mesh.conn.facet_halves[f];
+        if arena.feature[h as usize] {
+            walls.mark_feature(FacetId::new(f));
+        } else if other != crate::topology::NO_CELL && arena.tagged[h as usize] {
+            walls.burn(FacetId::new(f), arena.distance[h as usize].clone());
+        }
+    }
+    walls.tag_boundary(&mesh);
+    Ok((mesh, walls))
+}
+
+/// Cut every toroidal block by an iso-plane across its winding axis, through
+/// a corner of its first tet that the plane can pass through: the pieces of
+/// that tet's opposite face the plane crosses are split off to give a seed
+/// face. Cuts go on through flat walls into other tori of the same round.
+fn cut_tori(fire: &mut Fire, tori: &[ToroidalBlock]) -> Result<usize, InternalError> {
+    // Per tet: its torus and the axis (in its own chart) the torus winds along.
+    let mut owner: HashMap<u32, (usize, Axis)> = HashMap::new();
+    for (i, t) in tori.iter().enumerate() {
+        for (c, chart) in t.cells.iter().zip(&t.charts) {
+            let local = chart
+                .rotation
+                .inverse()
+                .apply_dir(Dir::new(t.axis, true))
+                .axis();
+            owner.insert(c.0, (i, local));
+        }
+    }
+    let known = fire.arena.tet_count();
+    let mut cut = vec![false; tori.len()];
+    for (i, torus) in tori.iter().enumerate() {
+        if cut[i] {
+            continue;
+        }
+        let (seed, plane) = seed(fire, torus, owner[&torus.cells[0].0].1)?;
+        let owner_now = owner.clone();
+        let cut_now = cut.clone();
+        // Tets split off since discovery belong where their ancestor did.
+        let may_cross = move |arena: &Arena, t: u32| {
+            owner_now
+                .get(&arena.ancestor(t, known))
+                .is_some_and(|&(u, _)| !cut_now[u])
+        };
+        for f in fire.cut(seed, plane, &may_cross) {
+            let t = fire.arena.tet_with(&f, 0).expect("cut face");
+            let o = fire.arena.opposite[fire.arena.half_of(t, &f).expect("face") as usize];
+            for u in [
+                t,
+                if o == crate::topology::NO_CELL {
+                    t
+                } else {
+                    o / 4
+                },
+            ] {
+                if let Some(&(j, _)) = owner.get(&fire.arena.ancestor(u, known)) {
+                    cut[j] = true;
+                }
+            }
+        }
+        cut[i] = true;
+    }
+    Ok(tori.len())
+}
+
+/// A seed face for cutting `torus`: in its first tet that the plane through
+/// one of its corners crosses, that corner and the points where the plane
+/// crosses the opposite face.
+fn seed(
+    fire: &mut Fire,
+    torus: &ToroidalBlock,
+    _axis: Axis,
+) -> Result<(super::arena::Face, Plane), InternalError> {
+    for (c, chart) in torus.cells.iter().zip(&torus.charts) {
+        let t = c.0;
+        let axis = chart
+            .rotation
+            .inverse()
+            .apply_dir(Dir::new(torus.axis, true))
+            .axis();
+        let k = axis.index();
+        let tet = fire.arena.tets[t as usize];
+        for v in tet {
+            let value = fire.arena.param(t, v)[k].clone();
+            let others: Vec<u32> = tet.iter().copied().filter(|&x| x != v).collect();
+            let sign = |arena: &Arena, x: u32| (&arena.param(t, x)[k] - &value).signum();
+            let signs: Vec<i32> = others.iter().map(|&x| sign(&fire.arena, x)).collect();
+            if !(signs.contains(&1) && signs.contains(&-1))
+                && signs.iter().filter(|&&s| s == 0).count() < 2
+            {
+                continue;
+            }
+            // Split the opposite face's edges that the plane crosses.
+            let mut corners = vec![v];
+            let mut crossing = Vec::new();
+            for i in 0..3 {
+                for j in i + 1..3 {
+                    if signs[i] * signs[j] < 0 {
+                        crossing.push((others[i], others[j]));
+                    }
+                }
+                if signs[i] == 0 {
+                    corners.push(others[i]);
+                }
+            }
+            for (x, y) in crossing {
+                let u = fire.arena.tet_with(&[x, y], t).expect("edge");
+                let (px, py) = (
+                    fire.arena.param(u, x)[k].clone(),
+                    fire.arena.param(u, y)[k].clone(),
+                );
+                let lambda = &(&value - &px) / &(&py - &px);
+                let (lambda, e) = if x < y {
+                    (lambda, [x, y])
+                } else {
+                    (&Rational::ONE - &lambda, [y, x])
+                };
+                corners.push(fire.arena.split(e, &lambda, u));
+                fire.splits += 1;
+            }
+            let f = face(corners[0], corners[1], corners[2]);
+            let holder = fire.arena.tet_with(&f, t).expect("the seed face exists");
+            let plane = Plane {
+                axis,
+                value,
+                chart: fire.arena.original[holder as usize],
+            };
+            return Ok((f, plane));
+        }
+    }
+    Err(InternalError::new(
+        "torus splitting",
+        format!(
+            "no plane across toroidal block {} passes through its tets",
+            torus.block
+        ),
+    ))
+}
+
+/// Burn, then discover, cutting tori until every block is a cuboid.
+fn complex_of(
+    input: &ParamInput,
+    rule: FireRule,
+    stages: &mut Stages,
+) -> Result<(TetMesh, Complex, Walls, usize), InternalError> {
+    let t = Instant::now();
+    let mut fire = Fire::new(input, rule);
+    fire.run(Ignition::Forward);
+    stages.trace += t.elapsed();
+    let t = Instant::now();
+    let mut splits = 0;
+    for _ in 0..8 {
+        let (mesh, walls) = snapshot(&fire.arena, input.path())?;
+        match discover(&mesh, &walls)? {
+            Discovered::Complex(mut c) => {
+                c.torus_splits = splits;
+                stages.build += t.elapsed();
+                return Ok((mesh, *c, walls, fire.splits));
+            }
+            Discovered::Tori(tori) => splits += cut_tori(&mut fire, &tori)?,
+        }
+    }
+    Err(InternalError::new(
+        "discovery",
+        "toroidal blocks remain after 8 rounds of cutting",
+    ))
+}
+
+/// The complex of the walls given in the file (MC3D's `--input-has-walls`).
+fn given_walls(
+    input: &ParamInput,
+    stages: &mut Stages,
+) -> Result<(TetMesh, Complex, Walls), InternalError> {
+    let t = Instant::now();
+    let mut arena = Arena::new(input);
+    for (f, d) in input.walls.as_deref().unwrap_or_default() {
+        let tet = arena.tet_with(f, 0).expect("wall triangles are faces");
+        let h = arena.half_of(tet, f).expect("face of tet");
+        arena.tag(h, d.clone());
+    }
+    for f in &input.feature_faces {
+        let tet = arena.tet_with(f, 0).expect("feature faces are faces");
+        let h = arena.half_of(tet, f).expect("face of tet");
+        arena.tag_feature(h);
+    }
+    arena.tag_boundary();
+    let (mesh, walls) = snapshot(&arena, input.path())?;
+    let c = match discover(&mesh, &walls)? {
+        Discovered::Complex(c) => *c,
+        Discovered::Tori(t) => {
+            return Err(InternalError::new(
+                "discovery",
+                format!(
+                    "the walls given in the file leave {} toroidal blocks",
+                    t.len()
+                ),
+            ))
+        }
+    };
+    stages.build += t.elapsed();
+    Ok((mesh, c, walls))
+}
+
+/// The exact volume must survive refinement.
+fn check_volume(
+    input: &TetMesh,
+    refined: &TetMesh,
+    options: &Options,
+) -> Result<(), InternalError> {
+    if !options.validate {
+        return Ok(());
+    }
+    if let Some(t) = refined.volume_mismatch(input) {
+        return Err(InternalError::new(
+            "refinement",
+            format!("the pieces of input tet {t} do not add up to its parametric volume"),
+        ));
+    }
+    Ok(())
+}
+
+/// Compute the raw motorcycle complex of a checked parametrization, its
+/// reductions MC⁺ and MC, and (when asked) the base complex and its
+/// reduction; validate each. With `input_walls`, the raw complex is that of
+/// the walls given in the file instead of a fire's.
+pub fn run(
+    input: &ParamInput,
+    options: &Options,
+    input_walls: bool,
+) -> Result<ParamRun, InternalError> {
+    let mut stages = Stages::default();
+    let ties: &[TieBreak] = if options.search {
+        &TieBreak::ALL
+    } else {
+        &[TieBreak::ReachLowId]
+    };
+    let (mesh, raw, fire, splits) = if input_walls {
+        let (m, c, w) = given_walls(input, &mut stages)?;
+        (m, c, w, 0)
+    } else {
+        complex_of(input, FireRule::Motorcycle, &mut stages)?
+    };
+    check_volume(&input.mesh, &mesh, options)?;
+    check(&mesh, &raw, "raw motorcycle complex", options, &mut stages)?;
+    let t = Instant::now();
+    let candidates = [(&raw, &fire)];
+    let mc_plus = reduce_best(&mesh, &candidates, ReductionRule::KeepSingularWalls, ties)?;
+    let mc = reduce_best(&mesh, &candidates, ReductionRule::Full, ties)?;
+    stages.reduce += t.elapsed();
+    check(&mesh, &mc_plus, "MC+", options, &mut stages)?;
+    check(&mesh, &mc, "MC", options, &mut stages)?;
+    let (bc_mesh, bc, bc_reduced) = if options.base_complex {
+        let (bm, bc, bw, _) = complex_of(input, FireRule::BaseComplex, &mut stages)?;
+        check_volume(&input.mesh, &bm, options)?;
+        check(&bm, &bc, "base complex", options, &mut stages)?;
+        let t = Instant::now();
+        let bcr = reduce_best(&bm, &[(&bc, &bw)], ReductionRule::Full, ties)?;
+        stages.reduce += t.elapsed();
+        check(&bm, &bcr, "reduced base complex", options, &mut stages)?;
+        (Some(bm), Some(bc), Some(bcr))
+    } else {
+        (None, None, None)
+    };
+    let complexes = Complexes {
+        raw,
+        mc_plus,
+        mc,
+        bc,
+        bc_reduced,
+        facets_tagged: fire.burnt_count(),
+        stages,
+    };
+    Ok(ParamRun {
+        mesh,
+        bc_mesh,
+        complexes,
+        edge_splits: splits,
+    })
+}
