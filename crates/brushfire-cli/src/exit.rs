@@ -12,12 +12,14 @@ pub const IO: u8 = 3;
 pub const BAD_FORMAT: u8 = 4;
 /// The input is well-formed but not a valid mesh for this tool.
 pub const BAD_MESH: u8 = 5;
+/// The work would exceed a limit (e.g. the tets a fire may make).
+pub const LIMIT: u8 = 6;
 /// A bug: an invariant broke inside brushfire.
 pub const INTERNAL: u8 = 70;
 
 /// The text shown under `--help`.
 pub const EXIT_CODES_HELP: &str = "Exit codes: 0 success, 1 some inputs failed (stats), 2 usage error, \
-3 file not readable or writable, 4 malformed input, 5 invalid mesh, 70 internal error (please report).";
+3 file not readable or writable, 4 malformed input, 5 invalid mesh, 6 limit reached (--max-tets), 70 internal error (please report).";
 
 /// The exit code for an error.
 pub fn code(e: &Error) -> u8 {
@@ -25,6 +27,7 @@ pub fn code(e: &Error) -> u8 {
         Error::Io { .. } => IO,
         Error::Input(i) if i.kind.is_format() => BAD_FORMAT,
         Error::Input(_) => BAD_MESH,
+        Error::Limit { .. } => LIMIT,
         Error::Internal(_) => INTERNAL,
     }
 }

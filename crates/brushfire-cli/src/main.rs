@@ -38,9 +38,10 @@ enum Command {
 /// Arguments of `brushfire complex`.
 #[derive(Args)]
 pub struct ComplexArgs {
-    /// The input: a hex mesh (.mesh, .vtk, .ovm).
+    /// The input: a hex mesh (.mesh, .vtk, .ovm) or a seamless parametrization (.hexex).
     pub input: PathBuf,
-    /// Write the MC (or the MC⁺ with --keep-singular-walls) here (.vtu, .vtk or .mesh).
+    /// Write the MC (or the MC⁺ with --keep-singular-walls) here (.vtu, .vtk,
+    /// .mesh; for a parametrization also .hexex, with the walls).
     #[arg(short, long, value_name = "OUT")]
     pub output: Option<PathBuf>,
     /// Write the statistics as JSON here.
@@ -52,23 +53,38 @@ pub struct ComplexArgs {
     /// Write the MC⁺ (walls at singularities kept) instead of the MC.
     #[arg(long)]
     pub keep_singular_walls: bool,
+    /// Build the raw complex from the wall list stored in the .hexex file
+    /// (as MC3D's --input-has-walls) instead of running the fire.
+    #[arg(long)]
+    pub input_walls: bool,
+    /// Write parameters in a .hexex output as the nearest doubles instead of
+    /// exact rationals.
+    #[arg(long)]
+    pub float: bool,
+    /// For a parametrization: the most tets a fire may refine the mesh to.
+    #[arg(long, value_name = "N", default_value_t = 4_000_000)]
+    pub max_tets: usize,
 }
 
 /// Arguments of `brushfire stats`.
 #[derive(Args)]
 pub struct StatsArgs {
-    /// Input files or folders (walked recursively for .mesh, .vtk, .ovm).
+    /// Input files or folders (walked recursively for .mesh, .vtk, .ovm, .hexex).
     #[arg(required = true)]
     pub inputs: Vec<PathBuf>,
     /// Write one CSV row per input here.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
+    /// For parametrizations: the most tets a fire may refine the mesh to (a
+    /// base complex that needs more is left out with a warning).
+    #[arg(long, value_name = "N", default_value_t = 4_000_000)]
+    pub max_tets: usize,
 }
 
 /// Arguments of `brushfire validate`.
 #[derive(Args)]
 pub struct ValidateArgs {
-    /// The input: a hex mesh (.mesh, .vtk, .ovm).
+    /// The input: a hex mesh (.mesh, .vtk, .ovm) or a parametrization (.hexex).
     pub input: PathBuf,
 }
 

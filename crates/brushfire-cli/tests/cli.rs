@@ -160,7 +160,9 @@ fn stats_goes_on_past_failures() {
     let table = std::fs::read_to_string(&csv).unwrap();
     let rows: Vec<&str> = table.lines().collect();
     assert_eq!(rows.len(), 3, "{table}");
-    assert!(rows[0].starts_with("input,error,kind,vertices,cells,singular_edges,blocks_bc,"));
+    assert!(rows[0].starts_with(
+        "input,error,kind,vertices,cells,singular_edges,tets,tets_after_trace,tet_splits,features,blocks_bc,"
+    ));
     assert!(rows[1].contains("broken.vtk") && rows[1].contains("unsupported"));
     assert!(rows[2].contains("staircase.mesh,,hex,"), "{}", rows[2]);
 }
@@ -189,8 +191,53 @@ fn demo_writes_its_files() {
         "bracket.stats.json",
         "wedges-5.mc.vtu",
         "torus-12-1.mc.vtu",
+        "wedges-5-tets.hexex",
+        "wedges-5-tets.mc.hexex",
+        "wedges-5-tets.mc.vtu",
     ] {
         assert!(d.join(f).is_file(), "{f}");
     }
     assert!(text(&out.stdout).contains("all complexes validated"));
+}
+
+#[test]
+fn parametrizations_run_and_their_walls_read_back() {
+    let d = dir("param");
+    assert!(brushfire(&["demo", d.to_str().unwrap()]).status.success());
+    let input = d.join("wedges-5-tets.hexex");
+    let json = d.join("stats.json");
+    let out = brushfire(&[
+        "complex",
+        input.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+        "-o",
+        d.join("again.mc.hexex").to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let stats: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(stats["kind"], "param");
+    assert_eq!(stats["tets"], 24 * 5 * 8);
+    let mc = stats["blocks"]["mc"].as_u64().unwrap();
+    // The MC written with its walls is its own raw complex when read back.
+    let back = d.join("back.json");
+    let out = brushfire(&[
+        "complex",
+        d.join("again.mc.hexex").to_str().unwrap(),
+        "--input-walls",
+        "--json",
+        back.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let back: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&back).unwrap()).unwrap();
+    assert_eq!(back["blocks"]["raw"].as_u64().unwrap(), mc);
+    // Without a wall list, --input-walls is refused.
+    let out = brushfire(&["complex", input.to_str().unwrap(), "--input-walls"]);
+    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("lists no walls"));
+    let out = brushfire(&["validate", input.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stdout));
+    assert!(text(&out.stdout).contains("keeps every tet's exact parametric volume"));
 }

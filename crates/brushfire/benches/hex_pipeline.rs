@@ -33,8 +33,10 @@ fn inputs() -> Vec<(String, HexMesh)> {
                 "hex/hexalab/2019_xu_singsimp/toy1_input.mesh",
                 "hex/hexalab/2016_livesu_skeleton/rocker_arm.mesh",
             ] {
-                let Input::Hex(m) = load(&data.join(f)).unwrap();
-                out.push((f.rsplit('/').next().unwrap().to_string(), m));
+                let Input::Hex(m) = load(&data.join(f)).unwrap() else {
+                    unreachable!("a hex mesh")
+                };
+                out.push((f.rsplit('/').next().unwrap().to_string(), *m));
             }
         }
         None => eprintln!("hex_pipeline: dev data absent, benchmarking generated input only"),
@@ -51,6 +53,7 @@ fn pipeline(c: &mut Criterion) {
                 base_complex: true,
                 validate: true,
                 search,
+                ..Options::default()
             };
             g.bench_with_input(BenchmarkId::new(label, &name), &mesh, |b, m| {
                 b.iter(|| hex::run(m, &options).unwrap())

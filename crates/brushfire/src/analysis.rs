@@ -3,9 +3,12 @@
 use std::path::Path;
 use std::time::Instant;
 
-use crate::error::Error;
+use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::hex::HexMesh;
+use crate::io::hexex::Numbers;
 use crate::io::write::write_complex;
+use crate::param::input::ParamInput;
+use crate::param::mesh::TetMesh;
 use crate::pipeline::{Complexes, Options};
 use crate::stats::Statistics;
 
@@ -13,7 +16,9 @@ use crate::stats::Statistics;
 #[derive(Debug)]
 pub enum Input {
     /// A hexahedral mesh.
-    Hex(HexMesh),
+    Hex(Box<HexMesh>),
+    /// A tet mesh with a seamless parametrization.
+    Param(Box<ParamInput>),
 }
 
 impl Input {
@@ -21,14 +26,35 @@ impl Input {
     pub fn notes(&self) -> &[String] {
         match self {
             Input::Hex(m) => &m.notes,
+            Input::Param(p) => &p.notes,
         }
     }
 }
 
+/// True when `path` names a `.hexex` parametrization.
+fn is_param(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("hexex"))
+}
+
 /// Load an input file, choosing the reader by extension.
 pub fn load(path: &Path) -> Result<Input, Error> {
+    if is_param(path) {
+        return Ok(Input::Param(Box::new(crate::param::input::read(path)?)));
+    }
     let raw = crate::io::read_hex_mesh(path)?;
-    Ok(Input::Hex(HexMesh::build(raw)?))
+    Ok(Input::Hex(Box::new(HexMesh::build(raw)?)))
+}
+
+/// The refined tet meshes a param run leaves: the motorcycle complexes'
+/// and the base complex's.
+#[derive(Debug)]
+pub struct Refined {
+    /// The mesh of the raw complex, MC⁺ and MC.
+    pub mc: TetMesh,
+    /// The mesh of the base complex and BC⁻, when computed.
+    pub bc: Option<TetMesh>,
 }
 
 /// An input with its complexes and statistics.
@@ -36,6 +62,8 @@ pub fn load(path: &Path) -> Result<Input, Error> {
 pub struct Analysis {
     /// The input.
     pub input: Input,
+    /// For parametrizations, the refined meshes the complexes live on.
+    pub refined: Option<Refined>,
     /// Its complexes.
     pub complexes: Complexes,
     /// Its statistics.
@@ -58,8 +86,10 @@ pub enum Which {
 }
 
 impl Analysis {
-    /// Write one of the complexes to `path` (format by extension).
-    pub fn write(&self, which: Which, path: &Path) -> Result<(), Error> {
+    /// Write one of the complexes to `path` (format by extension: `.vtu`,
+    /// `.vtk`, `.mesh`, and for parametrizations `.hexex` with the walls,
+    /// its parameters written as `numbers` say).
+    pub fn write(&self, which: Which, path: &Path, numbers: Numbers) -> Result<(), Error> {
         let c = &self.complexes;
         let complex = match which {
             Which::Raw => Some(&c.raw),
@@ -68,14 +98,23 @@ impl Analysis {
             Which::Bc => c.bc.as_ref(),
             Which::BcReduced => c.bc_reduced.as_ref(),
         }
-        .ok_or_else(|| {
-            Error::Internal(crate::error::InternalError::new(
-                "output",
-                "the base complex was not computed",
-            ))
-        })?;
-        match &self.input {
-            Input::Hex(mesh) => write_complex(mesh, complex, path),
+        .ok_or_else(|| InternalError::new("output", "the base complex was not computed"))?;
+        match (&self.input, &self.refined) {
+            (Input::Hex(mesh), _) => write_complex(mesh.as_ref(), complex, path),
+            (Input::Param(input), Some(refined)) => {
+                let mesh = match which {
+                    Which::Bc | Which::BcReduced => refined.bc.as_ref().unwrap_or(&refined.mc),
+                    _ => &refined.mc,
+                };
+                if is_param(path) {
+                    crate::param::output::write_hexex(mesh, complex, input, numbers, path)
+                } else {
+                    write_complex(mesh, complex, path)
+                }
+            }
+            (Input::Param(_), None) => {
+                Err(InternalError::new("output", "the refined mesh is missing").into())
+            }
         }
     }
 }
@@ -86,16 +125,55 @@ pub fn analyze(path: &Path, options: &Options) -> Result<Analysis, Error> {
     let input = load(path)?;
     let read = start.elapsed().as_secs_f64();
     let name = path.display().to_string();
-    let (complexes, statistics) = match &input {
+    match input {
         Input::Hex(mesh) => {
-            let c = crate::hex::run(mesh, options)?;
-            let s = Statistics::of(&name, mesh, &c, read, start.elapsed().as_secs_f64());
-            (c, s)
+            let c = crate::hex::run(&mesh, options)?;
+            let s = Statistics::of(
+                &name,
+                mesh.as_ref(),
+                &c,
+                read,
+                start.elapsed().as_secs_f64(),
+            );
+            Ok(Analysis {
+                input: Input::Hex(mesh),
+                refined: None,
+                complexes: c,
+                statistics: s,
+            })
         }
-    };
-    Ok(Analysis {
-        input,
-        complexes,
-        statistics,
-    })
+        Input::Param(input) => {
+            if options.input_walls && input.walls.is_none() {
+                return Err(InputError::new(
+                    path,
+                    Location::File,
+                    InputErrorKind::Unsupported("--input-walls: the file lists no walls".into()),
+                )
+                .into());
+            }
+            let run = crate::param::pipeline::run(&input, options)?;
+            let mut s = Statistics::of(
+                &name,
+                &input.mesh,
+                &run.complexes,
+                read,
+                start.elapsed().as_secs_f64(),
+            );
+            s.tets = Some(input.mesh.tet_count());
+            s.tets_after_trace = Some(run.mesh.tet_count());
+            s.tet_splits = Some(run.edge_splits);
+            s.features = Some(input.feature_count());
+            s.seconds.sanitize = Some(0.0);
+            s.warnings = run.warnings.clone();
+            Ok(Analysis {
+                input: Input::Param(input),
+                refined: Some(Refined {
+                    mc: run.mesh,
+                    bc: run.bc_mesh,
+                }),
+                complexes: run.complexes,
+                statistics: s,
+            })
+        }
+    }
 }

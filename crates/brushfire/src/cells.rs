@@ -104,6 +104,10 @@ pub trait CellMesh {
     /// True for a singular edge (interior with other than 360°, boundary with
     /// other than 180° of parametric angle around it).
     fn is_singular(&self, e: EdgeId) -> bool;
+    /// True for a feature edge: an arc of every complex, whose walls stay.
+    fn is_feature_edge(&self, _e: EdgeId) -> bool {
+        false
+    }
     /// A vertex's position in space.
     fn position(&self, v: VertexId) -> [f64; 3];
 

@@ -211,6 +211,14 @@ pub enum Error {
     /// An invariant broke inside the engine.
     #[error(transparent)]
     Internal(#[from] InternalError),
+    /// The work would exceed a limit set in the options (the message says which).
+    #[error("{}: {message}", path.display())]
+    Limit {
+        /// The input.
+        path: PathBuf,
+        /// What grew too large.
+        message: String,
+    },
 }
 
 impl Error {

@@ -19,6 +19,14 @@ pub struct Options {
     /// keep the smallest complexes (on by default). Off: one fire, one order,
     /// as the paper states the algorithms.
     pub search: bool,
+    /// For parametrizations: build the raw complex from the walls the file
+    /// lists instead of a fire (MC3D's `--input-has-walls`).
+    pub input_walls: bool,
+    /// For parametrizations: the most tets a fire may refine the mesh to.
+    /// A base-complex fire that needs more is dropped with a warning (in a
+    /// parametrization that is not integer-grid, its walls need not close);
+    /// a motorcycle fire that needs more is an error.
+    pub max_tets: usize,
 }
 
 impl Default for Options {
@@ -27,6 +35,8 @@ impl Default for Options {
             base_complex: false,
             validate: true,
             search: true,
+            input_walls: false,
+            max_tets: 4_000_000,
         }
     }
 }

@@ -86,7 +86,8 @@ struct Retraction {
     /// Per arc, its walls in cyclic order, each with the quarter turns of
     /// the sector after it (`OUTSIDE` for the gap of a boundary arc).
     arcs: Vec<Vec<(WallId, u32)>>,
-    arc_singular: Vec<bool>,
+    /// Per arc: true when it never becomes trivial (singular or feature).
+    arc_kept: Vec<bool>,
     blocks: usize,
     rule: ReductionRule,
 }
@@ -155,7 +156,11 @@ impl Retraction {
             tie,
             wall_arcs: complex.walls.iter().map(|w| w.arcs.clone()).collect(),
             arcs,
-            arc_singular: complex.arcs.iter().map(|a| a.singular).collect(),
+            arc_kept: complex
+                .arcs
+                .iter()
+                .map(|a| a.singular || a.feature)
+                .collect(),
             blocks: complex.blocks.len(),
             rule,
         }
@@ -321,7 +326,7 @@ impl Retraction {
                 break;
             }
         }
-        let trivial = !self.arc_singular[a.index()]
+        let trivial = !self.arc_kept[a.index()]
             && list.len() == 2
             && matches!((list[0].1, list[1].1), (2, 2) | (2, OUTSIDE) | (OUTSIDE, 2));
         let merged = if trivial {

@@ -21,8 +21,12 @@ pub struct BlockCounts {
 /// Seconds per stage.
 #[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct Seconds {
-    /// Reading and building the mesh.
+    /// Reading and building the mesh (for parametrizations: parsing and
+    /// the exact checks).
     pub read: f64,
+    /// Making a float parametrization exactly seamless (`None` for hex
+    /// meshes; zero when the input needed nothing).
+    pub sanitize: Option<f64>,
     /// The fires.
     pub trace: f64,
     /// Discovery, including torus cuts.
@@ -47,6 +51,14 @@ pub struct Statistics {
     pub cells: usize,
     /// Singular edges.
     pub singular_edges: usize,
+    /// Parametrizations: tets of the input (`None` for hex meshes).
+    pub tets: Option<usize>,
+    /// Parametrizations: tets after the motorcycle fire's splits.
+    pub tets_after_trace: Option<usize>,
+    /// Parametrizations: edge splits made by the motorcycle fire and its torus cuts.
+    pub tet_splits: Option<usize>,
+    /// Parametrizations: feature faces and edges given in the file.
+    pub features: Option<usize>,
     /// Blocks per complex.
     pub blocks: BlockCounts,
     /// Walls of the MC (boundary walls included).
@@ -67,6 +79,8 @@ pub struct Statistics {
     pub seconds: Seconds,
     /// Peak resident memory of the process, where the system reports it.
     pub peak_rss_bytes: Option<u64>,
+    /// What could not be computed, and why (e.g. a base complex too large).
+    pub warnings: Vec<String>,
 }
 
 /// The CSV columns, in order: `input`, `error`, then the statistics with
@@ -78,6 +92,10 @@ pub const CSV_COLUMNS: &[&str] = &[
     "vertices",
     "cells",
     "singular_edges",
+    "tets",
+    "tets_after_trace",
+    "tet_splits",
+    "features",
     "blocks_bc",
     "blocks_bc_reduced",
     "blocks_raw",
@@ -91,11 +109,13 @@ pub const CSV_COLUMNS: &[&str] = &[
     "torus_splits",
     "facets_tagged",
     "seconds_read",
+    "seconds_sanitize",
     "seconds_trace",
     "seconds_build",
     "seconds_reduce",
     "seconds_total",
     "peak_rss_bytes",
+    "warnings",
 ];
 
 fn csv_field(s: &str) -> String {
@@ -122,6 +142,10 @@ impl Statistics {
             self.vertices.to_string(),
             self.cells.to_string(),
             self.singular_edges.to_string(),
+            opt(&self.tets),
+            opt(&self.tets_after_trace),
+            opt(&self.tet_splits),
+            opt(&self.features),
             opt(&b.bc),
             opt(&b.bc_reduced),
             b.raw.to_string(),
@@ -135,11 +159,13 @@ impl Statistics {
             self.torus_splits.to_string(),
             self.facets_tagged.to_string(),
             format!("{:.6}", s.read),
+            s.sanitize.map(|x| format!("{x:.6}")).unwrap_or_default(),
             format!("{:.6}", s.trace),
             format!("{:.6}", s.build),
             format!("{:.6}", s.reduce),
             format!("{:.6}", s.total),
             opt(&self.peak_rss_bytes),
+            csv_field(&self.warnings.join("; ")),
         ];
         fields.join(",")
     }
@@ -188,6 +214,10 @@ impl Statistics {
             vertices: mesh.vertex_count(),
             cells: mesh.cell_count(),
             singular_edges,
+            tets: None,
+            tets_after_trace: None,
+            tet_splits: None,
+            features: None,
             blocks: BlockCounts {
                 bc: c.bc.as_ref().map(|b| b.blocks.len()),
                 bc_reduced: c.bc_reduced.as_ref().map(|b| b.blocks.len()),
@@ -204,12 +234,14 @@ impl Statistics {
             facets_tagged: c.facets_tagged,
             seconds: Seconds {
                 read: read_seconds,
+                sanitize: None,
                 trace: c.stages.trace.as_secs_f64(),
                 build: c.stages.build.as_secs_f64(),
                 reduce: c.stages.reduce.as_secs_f64(),
                 total: total_seconds,
             },
             peak_rss_bytes: peak_rss_bytes(),
+            warnings: Vec::new(),
         }
     }
 

@@ -38,7 +38,9 @@ fn hex_files(dir: &Path, out: &mut Vec<PathBuf>) {
 }
 
 fn run(path: &Path) -> Complexes {
-    let Input::Hex(mesh) = load(path).unwrap_or_else(|e| panic!("{e}"));
+    let Input::Hex(mesh) = load(path).unwrap_or_else(|e| panic!("{e}")) else {
+        panic!("a hex mesh")
+    };
     common::run_checked(&mesh)
 }
 
@@ -96,9 +98,11 @@ fn dev_mesh_statistics_are_deterministic() {
     };
     let path = data.join("hex/hexalab/2019_takayama_dualsheet/hanger.vtk");
     let json = || {
-        let Input::Hex(mesh) = load(&path).unwrap();
+        let Input::Hex(mesh) = load(&path).unwrap() else {
+            panic!("a hex mesh")
+        };
         let c = common::run_checked(&mesh);
-        let mut s = Statistics::of("hanger", &mesh, &c, 0.0, 0.0);
+        let mut s = Statistics::of("hanger", mesh.as_ref(), &c, 0.0, 0.0);
         s.seconds = Default::default();
         s.peak_rss_bytes = None;
         s.to_json()

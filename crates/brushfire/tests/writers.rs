@@ -20,7 +20,9 @@ fn mesh_and_vtk_read_back_with_the_same_complex() {
     for ext in ["mesh", "vtk"] {
         let path = temp(&format!("staircase.{ext}"));
         write_complex(&mesh, &c.mc, &path).unwrap();
-        let Input::Hex(back) = load(&path).unwrap();
+        let Input::Hex(back) = load(&path).unwrap() else {
+            panic!("a hex mesh")
+        };
         assert_eq!(back.hex_count(), mesh.hex_count(), "{ext}");
         assert_eq!(back.vertex_count(), mesh.vertex_count(), "{ext}");
         let again = hex::run(&back, &Options::default()).unwrap();

@@ -3,6 +3,7 @@
 use std::process::ExitCode;
 
 use brushfire::analysis::{analyze, Which};
+use brushfire::io::hexex::Numbers;
 use brushfire::io::write::write_atomic;
 use brushfire::pipeline::Options;
 use brushfire::Error;
@@ -12,14 +13,28 @@ use crate::{exit, table, ComplexArgs};
 /// Compute the complexes of one input; print, and write what was asked for.
 pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
     if let Some(out) = &args.output {
-        brushfire::io::write::Format::of(out)?;
+        let hexex = out
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("hexex"));
+        let param = args
+            .input
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("hexex"));
+        if !(hexex && param) {
+            brushfire::io::write::Format::of(out)?;
+        }
     }
     let options = Options {
         base_complex: args.base_complex,
+        input_walls: args.input_walls,
+        max_tets: args.max_tets,
         ..Options::default()
     };
     let a = analyze(&args.input, &options)?;
     super::print_notes(&args.input, a.input.notes());
+    for w in &a.statistics.warnings {
+        eprintln!("warning: {}: {w}", args.input.display());
+    }
     println!("{}", table::header());
     println!("{}", table::row(&a.statistics));
     if let Some(out) = &args.output {
@@ -28,7 +43,12 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
         } else {
             Which::Mc
         };
-        a.write(which, out)?;
+        let numbers = if args.float {
+            Numbers::Float
+        } else {
+            Numbers::Exact
+        };
+        a.write(which, out, numbers)?;
         eprintln!("wrote {}", out.display());
     }
     if let Some(json) = &args.json {

@@ -1,15 +1,47 @@
 //! `brushfire demo`.
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+use brushfire::analysis::{analyze, Which};
 use brushfire::generate;
+use brushfire::io::hexex::Numbers;
 use brushfire::io::write::{write_atomic, write_complex};
 use brushfire::pipeline::Options;
 use brushfire::stats::Statistics;
 use brushfire::Error;
 
 use crate::{exit, table, DemoArgs};
+
+/// The parametrization pipeline (paper Alg. 2) on the valence-5 wedges as a
+/// 24-tet integer-grid parametrization: write it as `.hexex`, read it back,
+/// compute and write its complexes (the MC with its walls as `.hexex`).
+fn param_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
+    let hex = generate::wedges(5, 1).hex_mesh(2)?;
+    let input = dir.join("wedges-5-tets.hexex");
+    let raw = generate::tetrahedralize(&hex, input.clone());
+    let text = brushfire::io::hexex::render(
+        &raw.positions,
+        &raw.tets,
+        &raw.params,
+        None,
+        None,
+        Numbers::Exact,
+    );
+    write_atomic(&input, text.as_bytes())?;
+    let options = Options {
+        base_complex: true,
+        ..Options::default()
+    };
+    let a = analyze(&input, &options)?;
+    println!("{}", table::row(&a.statistics));
+    let mc = dir.join("wedges-5-tets.mc.hexex");
+    let vtu = dir.join("wedges-5-tets.mc.vtu");
+    a.write(Which::Mc, &mc, Numbers::Exact)?;
+    a.write(Which::Mc, &vtu, Numbers::Exact)?;
+    Ok(vec![input, mc, vtu])
+}
 
 /// Generate the built-in models, run the pipeline, write files, print the table.
 pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
@@ -43,6 +75,7 @@ pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
         write_atomic(&json, (s.to_json() + "\n").as_bytes())?;
         written.extend([mc, bc, json]);
     }
+    written.extend(param_demo(&args.dir)?);
     println!("all complexes validated");
     for w in written {
         println!("wrote {}", w.display());

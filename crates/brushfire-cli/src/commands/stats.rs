@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use brushfire::analysis::analyze;
 use brushfire::io::write::write_atomic;
-use brushfire::io::HEX_EXTENSIONS;
+use brushfire::io::INPUT_EXTENSIONS;
 use brushfire::pipeline::Options;
 use brushfire::stats::{reset_peak_rss, Statistics, CSV_COLUMNS};
 use brushfire::Error;
@@ -38,7 +38,7 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), Error> {
         } else if p
             .extension()
             .and_then(|e| e.to_str())
-            .is_some_and(|e| HEX_EXTENSIONS.contains(&e))
+            .is_some_and(|e| INPUT_EXTENSIONS.contains(&e))
         {
             out.push(p);
         }
@@ -57,6 +57,7 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
     let progress = Progress::new(files.len());
     let options = Options {
         base_complex: true,
+        max_tets: args.max_tets,
         ..Options::default()
     };
     let mut rows = vec![CSV_COLUMNS.join(",")];

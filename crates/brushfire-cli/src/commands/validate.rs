@@ -4,45 +4,75 @@ use std::process::ExitCode;
 
 use brushfire::analysis::load;
 use brushfire::analysis::Input;
+use brushfire::cells::CellMesh;
+use brushfire::complex::Complex;
 use brushfire::pipeline::Options;
 use brushfire::validate::validate as check;
 use brushfire::Error;
 
 use crate::{exit, ValidateArgs};
 
+/// Print the validator's report on one complex; true when it is valid.
+fn report<M: CellMesh>(name: &str, mesh: &M, complex: &Complex) -> bool {
+    let report = check(mesh, complex);
+    if report.is_valid() {
+        println!("{name}: valid ({} blocks)", complex.blocks.len());
+    } else {
+        println!("{name}: INVALID, {} violations", report.count);
+        for v in &report.violations {
+            println!("  {v}");
+        }
+    }
+    report.is_valid()
+}
+
 /// Build all five complexes of an input and validate each.
 pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Error> {
     let input = load(&args.input)?;
     super::print_notes(&args.input, input.notes());
-    let Input::Hex(mesh) = &input;
     // Validation is done here, complex by complex, so that every report is shown.
-    let c = brushfire::hex::run(
-        mesh,
-        &Options {
-            base_complex: true,
-            validate: false,
-            ..Options::default()
-        },
-    )?;
-    let all = [
-        ("base complex", c.bc.as_ref()),
-        ("reduced base complex", c.bc_reduced.as_ref()),
-        ("raw motorcycle complex", Some(&c.raw)),
-        ("MC+", Some(&c.mc_plus)),
-        ("MC", Some(&c.mc)),
-    ];
+    let options = Options {
+        base_complex: true,
+        validate: false,
+        ..Options::default()
+    };
     let mut valid = true;
-    for (name, complex) in all {
-        let Some(complex) = complex else { continue };
-        let report = check(mesh, complex);
-        if report.is_valid() {
-            println!("{name}: valid ({} blocks)", complex.blocks.len());
-        } else {
-            valid = false;
-            println!("{name}: INVALID, {} violations", report.count);
-            for v in &report.violations {
-                println!("  {v}");
+    match &input {
+        Input::Hex(mesh) => {
+            let mesh = mesh.as_ref();
+            let c = brushfire::hex::run(mesh, &options)?;
+            let bc = c.bc.as_ref().expect("computed");
+            let bcr = c.bc_reduced.as_ref().expect("computed");
+            valid &= report("base complex", mesh, bc);
+            valid &= report("reduced base complex", mesh, bcr);
+            valid &= report("raw motorcycle complex", mesh, &c.raw);
+            valid &= report("MC+", mesh, &c.mc_plus);
+            valid &= report("MC", mesh, &c.mc);
+        }
+        Input::Param(input) => {
+            let run = brushfire::param::pipeline::run(input, &options)?;
+            let c = &run.complexes;
+            let bm = run.bc_mesh.as_ref().expect("computed");
+            for (name, mesh) in [("motorcycle fire", &run.mesh), ("base-complex fire", bm)] {
+                match mesh.volume_mismatch(&input.mesh) {
+                    None => {
+                        println!("{name}: refined mesh keeps every tet's exact parametric volume")
+                    }
+                    Some(t) => {
+                        valid = false;
+                        println!("{name}: INVALID, the pieces of input tet {t} change its volume");
+                    }
+                }
             }
+            valid &= report("base complex", bm, c.bc.as_ref().expect("computed"));
+            valid &= report(
+                "reduced base complex",
+                bm,
+                c.bc_reduced.as_ref().expect("computed"),
+            );
+            valid &= report("raw motorcycle complex", &run.mesh, &c.raw);
+            valid &= report("MC+", &run.mesh, &c.mc_plus);
+            valid &= report("MC", &run.mesh, &c.mc);
         }
     }
     Ok(ExitCode::from(if valid {

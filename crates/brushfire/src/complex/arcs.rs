@@ -205,6 +205,7 @@ fn describe<M: CellMesh>(
         .collect();
     Arc {
         singular: edges.iter().any(|&e| mesh.is_singular(e)),
+        feature: edges.iter().any(|&e| mesh.is_feature_edge(e)),
         boundary: fan.is_boundary(),
         edges,
         nodes,

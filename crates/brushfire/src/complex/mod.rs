@@ -78,7 +78,8 @@ pub struct Wall {
     /// True when it touches a singular arc or a singular node (a node where
     /// other than 0 or 2 singular edges meet): such walls stay in the MC⁺.
     pub touches_singularity: bool,
-    /// True when it holds a feature facet: such walls are never removed.
+    /// True when it holds a feature facet or touches a feature edge: such
+    /// walls are never removed.
     pub feature: bool,
     /// The arcs on its boundary.
     pub arcs: Vec<ArcId>,
@@ -114,6 +115,8 @@ pub struct Arc {
     pub sectors: Vec<Sector>,
     /// True when it contains singular edges.
     pub singular: bool,
+    /// True when it contains feature edges (it never disappears in reduction).
+    pub feature: bool,
     /// True when it lies on the mesh boundary.
     pub boundary: bool,
 }

@@ -31,7 +31,7 @@ pub(super) fn sectors(fan: &EdgeFan, tagged: &[usize]) -> Vec<(usize, usize)> {
     }
 }
 
-/// Classify every edge: an arc edge is singular, or has three or more wall
+/// Classify every edge: an arc edge is singular or a feature edge, or has three or more wall
 /// facets, or has two that meet at an angle. An edge with a single wall facet
 /// would be an open wall end, which no fire leaves.
 pub(super) fn classify_edges<M: CellMesh>(
@@ -44,10 +44,10 @@ pub(super) fn classify_edges<M: CellMesh>(
         let fan = mesh.edge_fan(e);
         let tagged = tagged_positions(&fan, walls);
         match tagged.len() {
-            0 if mesh.is_singular(e) => {
+            0 if mesh.is_singular(e) || mesh.is_feature_edge(e) => {
                 return Err(InternalError::new(
                     "discovery",
-                    format!("singular edge {e} lies inside a block"),
+                    format!("singular or feature edge {e} lies inside a block"),
                 ))
             }
             0 => {}
@@ -61,7 +61,7 @@ pub(super) fn classify_edges<M: CellMesh>(
                 let bent = sectors(&fan, &tagged)
                     .iter()
                     .any(|&(first, count)| mesh.sector_quarter_turns(e, first, count) != 2);
-                *arc = mesh.is_singular(e) || t >= 3 || bent;
+                *arc = mesh.is_singular(e) || mesh.is_feature_edge(e) || t >= 3 || bent;
             }
         }
     }
@@ -235,7 +235,9 @@ pub(super) fn assemble<M: CellMesh>(
             reach,
             area: area.value(),
             touches_singularity: touches,
-            feature: facets.iter().any(|&f| walls.is_feature(f)),
+            feature: facets.iter().any(|&f| {
+                walls.is_feature(f) || mesh.facet_edges(f).iter().any(|&e| mesh.is_feature_edge(e))
+            }),
             arcs: Vec::new(),
         });
     }

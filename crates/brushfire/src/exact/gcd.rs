@@ -61,10 +61,10 @@ fn compare(x: &[u64], y: &[u64]) -> Ordering {
 /// `x -= y` in place, for `x ≥ y`.
 fn subtract(x: &mut Vec<u64>, y: &[u64]) {
     let mut borrow = false;
-    for i in 0..x.len() {
-        let (d, b1) = x[i].overflowing_sub(y.get(i).copied().unwrap_or(0));
+    for (i, w) in x.iter_mut().enumerate() {
+        let (d, b1) = w.overflowing_sub(y.get(i).copied().unwrap_or(0));
         let (d, b2) = d.overflowing_sub(u64::from(borrow));
-        x[i] = d;
+        *w = d;
         borrow = b1 || b2;
     }
     trim(x);
@@ -76,8 +76,14 @@ fn to_u128(x: &[u64]) -> u128 {
         .fold(0, |acc, &w| (acc << 64) | u128::from(w))
 }
 
-/// `gcd(a, b)` of big unsigned integers.
+/// `gcd(a, b)` of big unsigned integers. Operands of very different sizes
+/// are first brought together by one division (the binary steps would
+/// otherwise shave the larger one bit by bit).
 pub(super) fn gcd(a: &BigUint, b: &BigUint) -> BigUint {
+    let (small, large) = if a.bits() <= b.bits() { (a, b) } else { (b, a) };
+    if small.bits() > 0 && large.bits() > small.bits() + 64 {
+        return gcd(small, &(large % small));
+    }
     let (mut u, mut v) = (a.to_u64_digits(), b.to_u64_digits());
     if u.is_empty() {
         return b.clone();

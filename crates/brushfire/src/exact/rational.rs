@@ -120,6 +120,12 @@ impl Rational {
         Self::from_big_ratio(BigRational::new_raw(num, den))
     }
 
+    /// `num / den`, already reduced, with `den > 0`.
+    fn from_reduced_parts(num: BigInt, den: BigInt) -> Rational {
+        debug_assert!(den.is_positive());
+        Self::from_big_ratio(BigRational::new_raw(num, den))
+    }
+
     /// Canonicalize a (reduced) big ratio: demote to inline when it fits.
     fn from_big_ratio(r: BigRational) -> Rational {
         if let (Some(num), Some(den)) = (r.numer().to_i64(), r.denom().to_i64()) {
@@ -429,17 +435,65 @@ fn big_to_f64(b: &BigRational) -> f64 {
     }
 }
 
-/// `x + y` (or `x - y`) through big integers, sharing a common denominator.
+/// `gcd(|a|, |b|)` for nonzero `a` and `b`; a power of two needs no search.
+fn big_gcd(a: &BigInt, b: &BigInt) -> BigInt {
+    let (ta, tb) = (
+        a.trailing_zeros().unwrap_or(0),
+        b.trailing_zeros().unwrap_or(0),
+    );
+    if a.magnitude().bits() == ta + 1 || b.magnitude().bits() == tb + 1 {
+        return BigInt::one() << ta.min(tb);
+    }
+    BigInt::from(gcd(a.magnitude(), b.magnitude()))
+}
+
+/// `x + y` (or `x - y`) through big integers by Knuth's method: with
+/// `g = gcd(b, d)` only the small `g` can share factors with the sum's
+/// numerator, so no gcd of the large numerator is taken.
 fn big_sum(x: &Rational, y: &Rational, subtract: bool) -> Rational {
     let ((a, b), (mut c, d)) = (x.big_parts(), y.big_parts());
     if subtract {
         c = -c;
     }
     if b == d {
-        Rational::from_big_parts(a + c, b)
-    } else {
-        Rational::from_big_parts(a * &d + c * &b, b * d)
+        return Rational::from_big_parts(a + c, b);
     }
+    let g = big_gcd(&b, &d);
+    if g.is_one() {
+        return Rational::from_reduced_parts(a * &d + c * &b, b * d);
+    }
+    let (b1, d1) = (&b / &g, &d / &g);
+    let t = a * &d1 + c * &b1;
+    if t.is_zero() {
+        return Rational::ZERO;
+    }
+    let g2 = big_gcd(&t, &g);
+    if g2.is_one() {
+        Rational::from_reduced_parts(t, b1 * d)
+    } else {
+        Rational::from_reduced_parts(t / &g2, b1 * (d / g2))
+    }
+}
+
+/// `x · y` through big integers, cancelling across (`gcd(a, d)` and
+/// `gcd(c, b)`) so that the product needs no gcd.
+fn big_product(x: &Rational, y: &Rational) -> Rational {
+    let ((a, b), (c, d)) = (x.big_parts(), y.big_parts());
+    if a.is_zero() || c.is_zero() {
+        return Rational::ZERO;
+    }
+    let (g1, g2) = (big_gcd(&a, &d), big_gcd(&c, &b));
+    let (a, d) = if g1.is_one() {
+        (a, d)
+    } else {
+        (a / &g1, d / &g1)
+    };
+    let (c, b) = if g2.is_one() {
+        (c, b)
+    } else {
+        (c / &g2, b / &g2)
+    };
+    Rational::from_reduced_parts(a * c, b * d)
 }
 
 impl Add for &Rational {
@@ -492,10 +546,7 @@ impl Mul for &Rational {
             let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
             return Rational::from_i128(a * c, b * d);
         }
-        {
-            let ((a, b), (c, d)) = (self.big_parts(), rhs.big_parts());
-            Rational::from_big_parts(a * c, b * d)
-        }
+        big_product(self, rhs)
     }
 }
 

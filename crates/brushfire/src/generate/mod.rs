@@ -3,6 +3,8 @@
 
 mod layout;
 mod models;
+mod tets;
 
 pub use layout::Layout;
 pub use models::{bracket, cube, l_shape, polycube, staircase, torus, wedges};
+pub use tets::tetrahedralize;

@@ -18,6 +18,10 @@ use crate::hex::RawHexMesh;
 /// The hex mesh formats the readers know, by file extension.
 pub const HEX_EXTENSIONS: &[&str] = &["mesh", "vtk", "ovm"];
 
+/// Every input format, by file extension: hex meshes and `.hexex`
+/// parametrizations.
+pub const INPUT_EXTENSIONS: &[&str] = &["mesh", "vtk", "ovm", "hexex"];
+
 /// Read a text file, refusing content that is not UTF-8.
 pub fn read_text(path: &Path) -> Result<String, Error> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;

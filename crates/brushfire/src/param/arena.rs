@@ -285,6 +285,18 @@ impl Arena {
         }
     }
 
+    /// The faces that are (pieces of) feature faces.
+    pub fn feature_faces(&self) -> HashSet<Face> {
+        (0..self.feature.len())
+            .filter(|&h| self.feature[h])
+            .map(|h| {
+                let t = self.tets[h / 4];
+                let k = TET_FACETS[h % 4];
+                face(t[k[0]], t[k[1]], t[k[2]])
+            })
+            .collect()
+    }
+
     /// Give half-face `to` the tag of half-face `from`.
     fn copy_tag(&mut self, from: u32, to: u32) {
         let (from, to) = (from as usize, to as usize);

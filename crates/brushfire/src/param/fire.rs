@@ -282,10 +282,15 @@ impl<'a> Fire<'a> {
             .count()
     }
 
-    /// Burn until the queue is empty; then tag the boundary.
-    pub fn run(&mut self, ignition: Ignition) {
+    /// Burn until the queue is empty; then tag the boundary. Returns false
+    /// (leaving the fire unfinished) when the mesh would grow beyond
+    /// `max_tets` tets.
+    pub fn run(&mut self, ignition: Ignition, max_tets: usize) -> bool {
         self.ignite(ignition);
         while let Some(Reverse(entry)) = self.queue.pop() {
+            if self.arena.tet_count() > max_tets {
+                return false;
+            }
             if !self.resolve(&entry) {
                 continue;
             }
@@ -306,6 +311,7 @@ impl<'a> Fire<'a> {
             self.spread(&entry, t);
         }
         self.arena.tag_boundary();
+        true
     }
 
     /// The faces that continue face `f`'s plane across edge `e` (an

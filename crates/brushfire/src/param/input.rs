@@ -107,6 +107,9 @@ impl ParamInput {
             }
             None => None,
         };
+        let mut mesh = mesh;
+        mesh.mark_feature_edges(&feature_edges);
+        mesh.mark_feature_faces(&feature_faces);
         Ok(ParamInput {
             mesh,
             feature_edges,
@@ -115,6 +118,11 @@ impl ParamInput {
             walls,
             notes,
         })
+    }
+
+    /// The number of feature faces and edges given.
+    pub fn feature_count(&self) -> usize {
+        self.feature_faces.len() + self.feature_edges.len()
     }
 
     /// The path of the input.

@@ -42,8 +42,16 @@ pub struct TetMesh {
     /// second's and back (identity on the boundary).
     pub(crate) transitions: Vec<[Transition; 2]>,
     pub(crate) edge_singular: Vec<bool>,
+    /// Per edge, true for a feature edge.
+    edge_feature: Vec<bool>,
+    /// Per facet, true for (a piece of) a feature face.
+    facet_feature: Vec<bool>,
     /// Per tet, its parametric volume, computed when first asked for.
     volumes: std::sync::OnceLock<Vec<Rational>>,
+    /// Per facet, its parametric area, computed when first asked for.
+    areas: std::sync::OnceLock<Vec<Rational>>,
+    /// Quarter turns of sectors around edges, as asked for.
+    sector_turns: std::sync::Mutex<std::collections::HashMap<(u32, u32, u32), u32>>,
 }
 
 fn error(path: &Path, location: Location, kind: InputErrorKind) -> InputError {
@@ -98,7 +106,11 @@ impl TetMesh {
             conn,
             transitions: Vec::new(),
             edge_singular: Vec::new(),
+            edge_feature: Vec::new(),
+            facet_feature: Vec::new(),
             volumes: std::sync::OnceLock::new(),
+            areas: std::sync::OnceLock::new(),
+            sector_turns: Default::default(),
         };
         mesh.fit_transitions(locate)?;
         mesh.check_boundary_alignment(locate)?;
@@ -248,17 +260,89 @@ impl TetMesh {
         self.params.len()
     }
 
+    /// Mark the feature edges (vertex pairs, lower id first).
+    pub fn mark_feature_edges(&mut self, features: &std::collections::HashSet<[u32; 2]>) {
+        self.edge_feature = self
+            .conn
+            .edge_vertices
+            .iter()
+            .map(|[a, b]| features.contains(&[a.0, b.0]))
+            .collect();
+    }
+
+    /// Mark the feature faces (sorted vertex triples).
+    pub fn mark_feature_faces(&mut self, features: &std::collections::HashSet<[u32; 3]>) {
+        self.facet_feature = (0..self.facet_count())
+            .map(|f| {
+                let v = &self.conn.facet_vertices[3 * f..3 * f + 3];
+                let mut key = [v[0].0, v[1].0, v[2].0];
+                key.sort_unstable();
+                features.contains(&key)
+            })
+            .collect();
+    }
+
+    /// True when facet `f` is (a piece of) a feature face.
+    pub fn is_feature_facet(&self, f: FacetId) -> bool {
+        self.facet_feature.get(f.index()).copied().unwrap_or(false)
+    }
+
     /// The input tet each tet lies in.
     pub fn original(&self, t: usize) -> u32 {
         self.original[t]
     }
 
+    /// The parametric area of half-facet `h`'s facet, in its cell's chart
+    /// (the same in either chart: transitions are rigid).
+    fn half_facet_area(&self, h: HalfFacetId) -> Rational {
+        let (t, local) = (h.index() / 4, h.index() % 4);
+        let p = &self.params[t];
+        let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
+        let k = aligned_axis(&[a, b, c]).unwrap_or(0);
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (u, v) = (sub(b, a), sub(c, a));
+        let twice = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
+        &twice.abs() / &Rational::from_int(2)
+    }
+
+    /// True when tet `t` is input tet `t` unchanged (same corners and parameters).
+    fn unchanged_from(&self, input: &TetMesh, t: usize) -> bool {
+        t < input.tet_count()
+            && self.tets[4 * t..4 * t + 4] == input.tets[4 * t..4 * t + 4]
+            && self.params[t] == input.params[t]
+    }
+
+    /// Take the volumes of tets that `input` (which this mesh refines) has
+    /// unchanged from it, computing only the others.
+    pub fn inherit_volumes(&mut self, input: &TetMesh) {
+        let sixth = Rational::new(1, 6).expect("nonzero");
+        let volumes = (0..self.tet_count())
+            .map(|t| {
+                if self.unchanged_from(input, t) {
+                    input.cell_volume(CellId::new(t))
+                } else {
+                    &volume6(&self.params[t]) * &sixth
+                }
+            })
+            .collect();
+        let _ = self.volumes.set(volumes);
+    }
+
     /// The first input tet whose pieces here do not add up exactly to
-    /// its parametric volume in `input` (which this mesh refines).
+    /// its parametric volume in `input` (which this mesh refines). An input
+    /// tet kept whole, with the same parameters, keeps its volume.
     pub fn volume_mismatch(&self, input: &TetMesh) -> Option<usize> {
         let mut sums = vec![crate::exact::Sum::default(); input.tet_count()];
+        let mut pieces = vec![0usize; input.tet_count()];
+        for t in 0..self.tet_count() {
+            pieces[self.original[t] as usize] += 1;
+        }
         for t in 0..self.tet_count() {
             let o = self.original[t] as usize;
+            if pieces[o] == 1 && o == t && self.unchanged_from(input, t) {
+                sums[o].add(&input.cell_volume(CellId::new(o)));
+                continue;
+            }
             sums[o].add(&self.cell_volume(CellId::new(t)));
         }
         (0..input.tet_count()).find(|&o| !sums[o].equals(&input.cell_volume(CellId::new(o))))
@@ -330,6 +414,10 @@ impl CellMesh for TetMesh {
         self.edge_singular[e.index()]
     }
 
+    fn is_feature_edge(&self, e: EdgeId) -> bool {
+        self.edge_feature.get(e.index()).copied().unwrap_or(false)
+    }
+
     fn position(&self, v: VertexId) -> [f64; 3] {
         self.positions[v.index()]
     }
@@ -363,17 +451,23 @@ impl CellMesh for TetMesh {
     }
 
     fn facet_area(&self, h: HalfFacetId) -> Rational {
-        let (t, local) = (h.index() / 4, h.index() % 4);
-        let p = &self.params[t];
-        let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
-        let k = aligned_axis(&[a, b, c]).unwrap_or(0);
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let (u, v) = (sub(b, a), sub(c, a));
-        let twice = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
-        &twice.abs() / &Rational::from_int(2)
+        let f = self.conn.cell_facets[h.index()].index();
+        let areas = self.areas.get_or_init(|| {
+            (0..self.facet_count())
+                .map(|f| {
+                    self.half_facet_area(HalfFacetId::new(self.conn.facet_halves[f][0] as usize))
+                })
+                .collect()
+        });
+        areas[f].clone()
     }
 
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {
-        sweep(self, e, first, count).turns
+        // Discovery and validation ask about the same sectors again and again.
+        let key = (e.0, first as u32, count as u32);
+        let mut memo = self.sector_turns.lock().expect("no panic holds the lock");
+        *memo
+            .entry(key)
+            .or_insert_with(|| sweep(self, e, first, count).turns)
     }
 }

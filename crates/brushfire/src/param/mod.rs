@@ -6,6 +6,7 @@ pub mod fire;
 pub mod geom;
 pub mod input;
 pub mod mesh;
+pub mod output;
 pub mod pipeline;
 pub(crate) mod tables;
 pub mod turns;

@@ -10,9 +10,9 @@ use super::input::ParamInput;
 use super::mesh::{Singularities, TetMesh};
 use crate::cells::CellMesh;
 use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
-use crate::error::{InternalError, Location};
+use crate::error::{Error, InternalError, Location};
 use crate::exact::Rational;
-use crate::frame::{Axis, Dir};
+use crate::frame::Dir;
 use crate::hex::{FireRule, Ignition};
 use crate::ids::FacetId;
 use crate::pipeline::{check, Complexes, Options, Stages};
@@ -30,10 +30,13 @@ pub struct ParamRun {
     pub complexes: Complexes,
     /// Edge splits the motorcycle fire (and its torus cuts) made.
     pub edge_splits: usize,
+    /// What could not be computed, and why.
+    pub warnings: Vec<String>,
 }
 
-/// The static mesh and walls of an arena's current state.
-pub fn snapshot(arena: &Arena, path: &std::path::Path) -> Result<(TetMesh, Walls), InternalError> {
+/// The static mesh and walls of an arena's current state (which refines `input`).
+pub fn snapshot(arena: &Arena, input: &TetMesh) -> Result<(TetMesh, Walls), InternalError> {
+    let path = &input.path;
     let mesh = TetMesh::build(
         path,
         arena.positions.clone(),
@@ -47,6 +50,10 @@ pub fn snapshot(arena: &Arena, path: &std::path::Path) -> Result<(TetMesh, Walls
         },
     )
     .map_err(|e| InternalError::new("refinement", format!("the refined mesh is invalid: {e}")))?;
+    let mut mesh = mesh;
+    mesh.inherit_volumes(input);
+    mesh.mark_feature_edges(&arena.feature_edges);
+    mesh.mark_feature_faces(&arena.feature_faces());
     let mut walls = Walls::new(mesh.facet_count());
     for f in 0..mesh.facet_count() {
         let [h, other] = mesh.conn.facet_halves[f];
@@ -60,21 +67,15 @@ pub fn snapshot(arena: &Arena, path: &std::path::Path) -> Result<(TetMesh, Walls
     Ok((mesh, walls))
 }
 
-/// Cut every toroidal block by an iso-plane across its winding axis, through
-/// a corner of its first tet that the plane can pass through: the pieces of
-/// that tet's opposite face the plane crosses are split off to give a seed
-/// face. Cuts go on through flat walls into other tori of the same round.
+/// Cut every toroidal block by an iso-plane across its winding axis, from a
+/// seed face (see [`seed`]). Cuts go on through flat walls into other tori
+/// of the same round.
 fn cut_tori(fire: &mut Fire, tori: &[ToroidalBlock]) -> Result<usize, InternalError> {
-    // Per tet: its torus and the axis (in its own chart) the torus winds along.
-    let mut owner: HashMap<u32, (usize, Axis)> = HashMap::new();
+    // Per tet: the torus it lies in.
+    let mut owner: HashMap<u32, usize> = HashMap::new();
     for (i, t) in tori.iter().enumerate() {
-        for (c, chart) in t.cells.iter().zip(&t.charts) {
-            let local = chart
-                .rotation
-                .inverse()
-                .apply_dir(Dir::new(t.axis, true))
-                .axis();
-            owner.insert(c.0, (i, local));
+        for c in &t.cells {
+            owner.insert(c.0, i);
         }
     }
     let known = fire.arena.tet_count();
@@ -83,14 +84,14 @@ fn cut_tori(fire: &mut Fire, tori: &[ToroidalBlock]) -> Result<usize, InternalEr
         if cut[i] {
             continue;
         }
-        let (seed, plane) = seed(fire, torus, owner[&torus.cells[0].0].1)?;
+        let (seed, plane) = seed(fire, torus)?;
         let owner_now = owner.clone();
         let cut_now = cut.clone();
         // Tets split off since discovery belong where their ancestor did.
         let may_cross = move |arena: &Arena, t: u32| {
             owner_now
                 .get(&arena.ancestor(t, known))
-                .is_some_and(|&(u, _)| !cut_now[u])
+                .is_some_and(|&u| !cut_now[u])
         };
         for f in fire.cut(seed, plane, &may_cross) {
             let t = fire.arena.tet_with(&f, 0).expect("cut face");
@@ -103,7 +104,7 @@ fn cut_tori(fire: &mut Fire, tori: &[ToroidalBlock]) -> Result<usize, InternalEr
                     o / 4
                 },
             ] {
-                if let Some(&(j, _)) = owner.get(&fire.arena.ancestor(u, known)) {
+                if let Some(&j) = owner.get(&fire.arena.ancestor(u, known)) {
                     cut[j] = true;
                 }
             }
@@ -113,14 +114,35 @@ fn cut_tori(fire: &mut Fire, tori: &[ToroidalBlock]) -> Result<usize, InternalEr
     Ok(tori.len())
 }
 
-/// A seed face for cutting `torus`: in its first tet that the plane through
-/// one of its corners crosses, that corner and the points where the plane
-/// crosses the opposite face.
+/// A seed face for cutting `torus`: a face of its tets that lies in a plane
+/// across the winding axis, when one does (no split needed, as in an
+/// integer-grid map); else, in its first tet that the plane through one of
+/// its corners crosses, that corner and the points where the plane crosses
+/// the opposite face.
 fn seed(
     fire: &mut Fire,
     torus: &ToroidalBlock,
-    _axis: Axis,
 ) -> Result<(super::arena::Face, Plane), InternalError> {
+    for may_split in [false, true] {
+        if let Some(found) = seed_with(fire, torus, may_split) {
+            return Ok(found);
+        }
+    }
+    Err(InternalError::new(
+        "torus splitting",
+        format!(
+            "no plane across toroidal block {} passes through its tets",
+            torus.block
+        ),
+    ))
+}
+
+/// [`seed`]'s search, splitting edges only when `may_split`.
+fn seed_with(
+    fire: &mut Fire,
+    torus: &ToroidalBlock,
+    may_split: bool,
+) -> Option<(super::arena::Face, Plane)> {
     for (c, chart) in torus.cells.iter().zip(&torus.charts) {
         let t = c.0;
         let axis = chart
@@ -135,9 +157,9 @@ fn seed(
             let others: Vec<u32> = tet.iter().copied().filter(|&x| x != v).collect();
             let sign = |arena: &Arena, x: u32| (&arena.param(t, x)[k] - &value).signum();
             let signs: Vec<i32> = others.iter().map(|&x| sign(&fire.arena, x)).collect();
-            if !(signs.contains(&1) && signs.contains(&-1))
-                && signs.iter().filter(|&&s| s == 0).count() < 2
-            {
+            let in_plane = signs.iter().filter(|&&s| s == 0).count() == 2;
+            let crosses = signs.contains(&1) && signs.contains(&-1);
+            if !(in_plane || may_split && crosses) {
                 continue;
             }
             // Split the opposite face's edges that the plane crosses.
@@ -175,37 +197,39 @@ fn seed(
                 value,
                 chart: fire.arena.original[holder as usize],
             };
-            return Ok((f, plane));
+            return Some((f, plane));
         }
     }
-    Err(InternalError::new(
-        "torus splitting",
-        format!(
-            "no plane across toroidal block {} passes through its tets",
-            torus.block
-        ),
-    ))
+    None
 }
 
-/// Burn, then discover, cutting tori until every block is a cuboid.
+/// A complex on its refined mesh, with its walls and the edge splits made.
+type Refined = (TetMesh, Complex, Walls, usize);
+
+/// Burn, then discover, cutting tori until every block is a cuboid. `None`
+/// when the fire would refine the mesh beyond `max_tets` tets.
 fn complex_of(
     input: &ParamInput,
     rule: FireRule,
+    max_tets: usize,
     stages: &mut Stages,
-) -> Result<(TetMesh, Complex, Walls, usize), InternalError> {
+) -> Result<Option<Refined>, InternalError> {
     let t = Instant::now();
     let mut fire = Fire::new(input, rule);
-    fire.run(Ignition::Forward);
+    let finished = fire.run(Ignition::Forward, max_tets);
     stages.trace += t.elapsed();
+    if !finished {
+        return Ok(None);
+    }
     let t = Instant::now();
     let mut splits = 0;
     for _ in 0..8 {
-        let (mesh, walls) = snapshot(&fire.arena, input.path())?;
+        let (mesh, walls) = snapshot(&fire.arena, &input.mesh)?;
         match discover(&mesh, &walls)? {
             Discovered::Complex(mut c) => {
                 c.torus_splits = splits;
                 stages.build += t.elapsed();
-                return Ok((mesh, *c, walls, fire.splits));
+                return Ok(Some((mesh, *c, walls, fire.splits)));
             }
             Discovered::Tori(tori) => splits += cut_tori(&mut fire, &tori)?,
         }
@@ -234,7 +258,7 @@ fn given_walls(
         arena.tag_feature(h);
     }
     arena.tag_boundary();
-    let (mesh, walls) = snapshot(&arena, input.path())?;
+    let (mesh, walls) = snapshot(&arena, &input.mesh)?;
     let c = match discover(&mesh, &walls)? {
         Discovered::Complex(c) => *c,
         Discovered::Tori(t) => {
@@ -271,24 +295,28 @@ fn check_volume(
 
 /// Compute the raw motorcycle complex of a checked parametrization, its
 /// reductions MC⁺ and MC, and (when asked) the base complex and its
-/// reduction; validate each. With `input_walls`, the raw complex is that of
-/// the walls given in the file instead of a fire's.
-pub fn run(
-    input: &ParamInput,
-    options: &Options,
-    input_walls: bool,
-) -> Result<ParamRun, InternalError> {
+/// reduction; validate each. With `options.input_walls`, the raw complex is
+/// that of the walls given in the file instead of a fire's.
+pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
     let mut stages = Stages::default();
     let ties: &[TieBreak] = if options.search {
         &TieBreak::ALL
     } else {
         &[TieBreak::ReachLowId]
     };
-    let (mesh, raw, fire, splits) = if input_walls {
+    let (mesh, raw, fire, splits) = if options.input_walls {
         let (m, c, w) = given_walls(input, &mut stages)?;
         (m, c, w, 0)
     } else {
-        complex_of(input, FireRule::Motorcycle, &mut stages)?
+        complex_of(input, FireRule::Motorcycle, options.max_tets, &mut stages)?.ok_or_else(
+            || Error::Limit {
+                path: input.path().to_path_buf(),
+                message: format!(
+                    "the motorcycle fire would refine the mesh beyond {} tets (--max-tets)",
+                    options.max_tets
+                ),
+            },
+        )?
     };
     check_volume(&input.mesh, &mesh, options)?;
     check(&mesh, &raw, "raw motorcycle complex", options, &mut stages)?;
@@ -299,8 +327,20 @@ pub fn run(
     stages.reduce += t.elapsed();
     check(&mesh, &mc_plus, "MC+", options, &mut stages)?;
     check(&mesh, &mc, "MC", options, &mut stages)?;
-    let (bc_mesh, bc, bc_reduced) = if options.base_complex {
-        let (bm, bc, bw, _) = complex_of(input, FireRule::BaseComplex, &mut stages)?;
+    let mut warnings = Vec::new();
+    let base = if options.base_complex {
+        complex_of(input, FireRule::BaseComplex, options.max_tets, &mut stages)?
+    } else {
+        None
+    };
+    if options.base_complex && base.is_none() {
+        warnings.push(format!(
+            "base complex not computed: its fire would refine the mesh beyond {} tets \
+             (walls of a parametrization that is not integer-grid need not close)",
+            options.max_tets
+        ));
+    }
+    let (bc_mesh, bc, bc_reduced) = if let Some((bm, bc, bw, _)) = base {
         check_volume(&input.mesh, &bm, options)?;
         check(&bm, &bc, "base complex", options, &mut stages)?;
         let t = Instant::now();
@@ -325,5 +365,6 @@ pub fn run(
         bc_mesh,
         complexes,
         edge_splits: splits,
+        warnings,
     })
 }

@@ -43,24 +43,35 @@ pub fn run_checked(mesh: &HexMesh) -> Complexes {
 /// MC ≤ MC⁺ ≤ raw, BC⁻ ≤ BC, raw ≤ BC without torus cuts, and the reduced
 /// complexes irreducible under their rules.
 pub fn check_invariants(c: &Complexes, name: &str) {
-    let bc = c.bc.as_ref().expect("base complex");
-    let bcr = c.bc_reduced.as_ref().expect("reduced base complex");
-    let [b, br, raw, plus, mc] = [bc, bcr, &c.raw, &c.mc_plus, &c.mc].map(|x| x.blocks.len());
+    assert!(
+        c.bc.is_some() && c.bc_reduced.is_some(),
+        "{name}: base complex computed"
+    );
+    check_invariants_param(c, name);
+}
+
+/// As [`check_invariants`], where the base complex may be missing (a
+/// parametrization's base-complex fire may exceed the tet limit).
+pub fn check_invariants_param(c: &Complexes, name: &str) {
+    let [raw, plus, mc] = [&c.raw, &c.mc_plus, &c.mc].map(|x| x.blocks.len());
     assert!(
         mc <= plus && plus <= raw,
         "{name}: MC {mc} ≤ MC+ {plus} ≤ raw {raw}"
     );
-    assert!(br <= b, "{name}: BC- {br} ≤ BC {b}");
-    if c.raw.torus_splits == 0 && bc.torus_splits == 0 {
-        assert!(raw <= b, "{name}: raw {raw} ≤ BC {b}");
+    if let (Some(bc), Some(bcr)) = (&c.bc, &c.bc_reduced) {
+        let (b, br) = (bc.blocks.len(), bcr.blocks.len());
+        assert!(br <= b, "{name}: BC- {br} ≤ BC {b}");
+        if c.raw.torus_splits == 0 && bc.torus_splits == 0 {
+            assert!(raw <= b, "{name}: raw {raw} ≤ BC {b}");
+        }
+        assert!(
+            removable_walls(bcr, ReductionRule::Full).is_empty(),
+            "{name}: BC- irreducible"
+        );
     }
     assert!(
         removable_walls(&c.mc, ReductionRule::Full).is_empty(),
         "{name}: MC irreducible"
-    );
-    assert!(
-        removable_walls(bcr, ReductionRule::Full).is_empty(),
-        "{name}: BC- irreducible"
     );
     assert!(
         removable_walls(&c.mc_plus, ReductionRule::KeepSingularWalls).is_empty(),

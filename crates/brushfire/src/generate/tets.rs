@@ -1,0 +1,83 @@
+//! A hex mesh as a tet mesh with an exact integer-grid parametrization:
+//! every hex becomes 24 tets through its face centres and its centre, with
+//! the hex's own unit-cube chart. The walls of its complexes run along hex
+//! faces, so the tet fire (paper Alg. 2) must find what the hex fire finds.
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use crate::cells::CellMesh;
+use crate::exact::Rational;
+use crate::hex::tables::{CORNER_PARAMS, HEX_FACES};
+use crate::hex::HexMesh;
+use crate::ids::CellId;
+use crate::io::hexex::RawParamMesh;
+use crate::param::geom::{orientation, P3};
+
+/// The mean of some points.
+fn mean<const N: usize>(points: [[f64; 3]; N]) -> [f64; 3] {
+    std::array::from_fn(|i| points.iter().map(|p| p[i]).sum::<f64>() / N as f64)
+}
+
+/// The mean of some parameters, exactly.
+fn mean_param<const N: usize>(points: [&P3; N]) -> P3 {
+    let n = Rational::from_int(N as i64);
+    std::array::from_fn(|i| &points.iter().map(|p| &p[i]).sum::<Rational>() / &n)
+}
+
+/// The 24-tet parametrized mesh of `mesh`, named `path`.
+pub fn tetrahedralize(mesh: &HexMesh, path: PathBuf) -> RawParamMesh {
+    let mut positions: Vec<[f64; 3]> = (0..mesh.vertex_count())
+        .map(|v| mesh.position(crate::ids::VertexId::new(v)))
+        .collect();
+    let mut face_centre: HashMap<[u32; 4], u32> = HashMap::new();
+    let mut tets = Vec::with_capacity(24 * mesh.cell_count());
+    let mut params = Vec::with_capacity(24 * mesh.cell_count());
+    for c in 0..mesh.cell_count() {
+        let cell = CellId::new(c);
+        let corners: Vec<u32> = mesh.cell_vertices(cell).iter().map(|v| v.0).collect();
+        let corner_param: Vec<P3> = CORNER_PARAMS
+            .iter()
+            .map(|p| p.map(Rational::from_int))
+            .collect();
+        let at = |k: usize| positions[corners[k] as usize];
+        let centre = positions.len() as u32;
+        positions.push(mean(std::array::from_fn::<_, 8, _>(at)));
+        let half = Rational::new(1, 2).expect("nonzero");
+        let centre_param: P3 = [half.clone(), half.clone(), half];
+        for face in HEX_FACES {
+            let mut key = face.map(|k| corners[k]);
+            key.sort_unstable();
+            let fc = *face_centre.entry(key).or_insert_with(|| {
+                positions.push(mean(face.map(|k| positions[corners[k] as usize])));
+                (positions.len() - 1) as u32
+            });
+            let fc_param = mean_param(face.map(|k| &corner_param[k]));
+            for i in 0..4 {
+                let (a, b) = (face[i], face[(i + 1) % 4]);
+                let mut tet = [corners[a], corners[b], fc, centre];
+                let mut p = [
+                    corner_param[a].clone(),
+                    corner_param[b].clone(),
+                    fc_param.clone(),
+                    centre_param.clone(),
+                ];
+                if orientation(&p) < 0 {
+                    tet.swap(0, 1);
+                    p.swap(0, 1);
+                }
+                tets.push(tet);
+                params.push(p);
+            }
+        }
+    }
+    RawParamMesh {
+        path,
+        positions,
+        tets,
+        params,
+        tet_lines: Vec::new(),
+        walls: None,
+        features: None,
+    }
+}

@@ -1,0 +1,168 @@
+//! The dev parametrizations in `../shared/data/param` (or
+//! `$BRUSHFIRE_DATA/param`), against MC3D's numbers in
+//! `../shared/reference/mc3d_param.csv`. The sweeps are `#[ignore]`d and run
+//! by `.ci/run`; the refusals run with the normal tests when the data is there.
+
+mod common;
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use brushfire::analysis::{analyze, load, Input};
+use brushfire::error::{Error, InputErrorKind, Location};
+use brushfire::generate::tetrahedralize;
+use brushfire::param::input::ParamInput;
+use brushfire::pipeline::Options;
+
+/// Negative files, the line the error must name, and words of its reason.
+const REFUSED: &[(&str, Option<usize>, &str)] = &[
+    (
+        "param/negative/minimal_invalid_charts.hexex",
+        Some(11),
+        "parametric volume",
+    ),
+    (
+        "param/negative/minimal_missing_tets.hexex",
+        None,
+        "ends early",
+    ),
+    ("param/negative/minimal_missing_uvw.hexex", None, ""),
+    ("param/negative/minimal_missing_vertices.hexex", None, ""),
+    ("param/libhexex/sphere.hexex", None, "parametric volume 0"),
+];
+
+#[test]
+fn broken_parametrizations_get_typed_errors() {
+    let Some(data) = common::data_dir("broken_parametrizations_get_typed_errors") else {
+        return;
+    };
+    for (file, line, reason) in REFUSED {
+        match load(&data.join(file)) {
+            Err(Error::Input(e)) => {
+                let msg = e.to_string();
+                assert!(
+                    msg.contains(file.rsplit('/').next().unwrap()),
+                    "{file}: {msg}"
+                );
+                assert!(msg.contains(reason), "{file}: {msg}");
+                if let Some(l) = line {
+                    assert_eq!(e.location, Location::Line(*l), "{file}: {msg}");
+                }
+                if file.contains("sphere") {
+                    assert!(matches!(e.kind, InputErrorKind::InvertedChart(_)), "{msg}");
+                }
+            }
+            other => panic!("{file}: expected an input error, got {other:?}"),
+        }
+    }
+}
+
+/// One reference row: column name to value.
+fn reference(data: &Path) -> Vec<HashMap<String, String>> {
+    let table = std::fs::read_to_string(data.join("../reference/mc3d_param.csv")).unwrap();
+    let mut lines = table.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    lines
+        .map(|l| {
+            header
+                .iter()
+                .cloned()
+                .zip(l.split(',').map(String::from))
+                .collect()
+        })
+        .collect()
+}
+
+fn options(input_walls: bool) -> Options {
+    Options {
+        base_complex: !input_walls,
+        input_walls,
+        max_tets: 1_000_000,
+        ..Options::default()
+    }
+}
+
+/// Every exact parametrization runs with the validator passing on every
+/// complex; our MC⁺ and MC are no larger than MC3D's, our base complex (where
+/// both finished) is the same, and the walls stored in each MC3D-samples file
+/// give the block count MC3D reports for them.
+#[test]
+#[ignore = "dataset sweep; run by .ci/run"]
+fn against_the_reference_implementation() {
+    let Some(data) = common::data_dir("param: against_the_reference_implementation") else {
+        return;
+    };
+    let mut checked = 0;
+    for row in reference(&data) {
+        let file = &row["file"];
+        // The float files are heavy (hundreds of thousands of tets after the
+        // fire); they run in the benchmark sweep, not here.
+        if file.ends_with("/hand.hexex") || file.ends_with("/fancy_ring.hexex") {
+            continue;
+        }
+        let path = data.join(file);
+        let a = analyze(&path, &options(false)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let b = &a.statistics.blocks;
+        let n = |k: &str| row[k].parse::<usize>().ok();
+        eprintln!(
+            "{file}: raw {}/{} MC+ {}/{} MC {}/{} BC {:?}/{}",
+            b.raw,
+            row["raw_blocks"],
+            b.mc_plus,
+            row["mc_plus_blocks"],
+            b.mc,
+            row["mc_blocks"],
+            b.bc,
+            row["bc_blocks"]
+        );
+        common::check_invariants_param(&a.complexes, file);
+        assert!(
+            b.mc_plus <= n("mc_plus_blocks").unwrap(),
+            "{file}: MC+ above MC3D's"
+        );
+        assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
+        if let (Some(ours), Some(theirs)) = (b.bc, n("bc_blocks")) {
+            assert_eq!(ours, theirs, "{file}: the base complex is unique");
+        }
+        if let Some(given) = n("input_walls_blocks") {
+            let w = analyze(&path, &options(true)).unwrap_or_else(|e| panic!("{file}: {e}"));
+            assert_eq!(
+                w.statistics.blocks.raw, given,
+                "{file}: complex of the stored walls"
+            );
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 22);
+}
+
+/// Dev hex meshes as 24-tet integer-grid parametrizations: the tet fire's
+/// base complex is the hex fire's, and its reductions agree.
+#[test]
+#[ignore = "dataset sweep; run by .ci/run"]
+fn tet_fire_agrees_with_the_hex_fire_on_dev_meshes() {
+    let Some(data) = common::data_dir("tet_fire_agrees_with_the_hex_fire_on_dev_meshes") else {
+        return;
+    };
+    let files = [
+        "hex/hexalab/2018_wu_fuzzy/Example_5.mesh",
+        "hex/hexalab/2016_cherchi_pcsimp/rockerarm_polycube_out.mesh",
+        "hex/hexalab/2015_livesu_ecr/impeller_stresstest_out.mesh",
+    ];
+    for file in files {
+        let Ok(Input::Hex(mesh)) = load(&data.join(file)) else {
+            panic!("{file}: a hex mesh")
+        };
+        let hex = common::run_checked(&mesh);
+        let input = ParamInput::build(tetrahedralize(&mesh, data.join(file))).unwrap();
+        let tets = brushfire::param::pipeline::run(&input, &options(false)).unwrap();
+        let (h, t) = (common::counts(&hex), common::counts(&tets.complexes));
+        eprintln!("{file}: hex {h:?} tet {t:?}");
+        assert_eq!(t[0], h[0], "{file}: the base complex is unique");
+        assert_eq!(
+            tets.mesh.tet_count(),
+            input.mesh.tet_count(),
+            "{file}: no splits"
+        );
+    }
+}

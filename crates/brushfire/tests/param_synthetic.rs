@@ -1,0 +1,151 @@
+//! Parametrized tet meshes built in code: the tet fire (paper Alg. 2) against
+//! the hex fire on the same models, fires that must split tets, and inputs
+//! that must be refused.
+
+mod common;
+
+use std::path::PathBuf;
+
+use brushfire::exact::Rational;
+use brushfire::generate::{self, tetrahedralize, Layout};
+use brushfire::io::hexex::RawParamMesh;
+use brushfire::param::input::ParamInput;
+use brushfire::param::pipeline::{run, ParamRun};
+use brushfire::pipeline::Options;
+
+fn all_five() -> Options {
+    Options {
+        base_complex: true,
+        ..Options::default()
+    }
+}
+
+fn param_of(layout: &Layout, n: u32) -> RawParamMesh {
+    let mesh = layout.hex_mesh(n).expect("generated meshes are valid");
+    tetrahedralize(&mesh, PathBuf::from(format!("{}.hexex", layout.name)))
+}
+
+fn run_param(raw: RawParamMesh) -> (ParamInput, ParamRun) {
+    let input = ParamInput::build(raw).expect("seamless by construction");
+    let out = run(&input, &all_five()).unwrap_or_else(|e| panic!("{e}"));
+    common::check_invariants(&out.complexes, &input.path().display().to_string());
+    (input, out)
+}
+
+#[test]
+fn tet_fire_finds_what_the_hex_fire_finds() {
+    let models = [
+        (generate::cube(), 2),
+        (generate::wedges(3, 2), 2),
+        (generate::wedges(5, 1), 2),
+        (generate::l_shape(), 2),
+        (generate::staircase(), 2),
+        (generate::bracket(), 1),
+    ];
+    for (layout, n) in models {
+        let hex = common::run_checked(&layout.hex_mesh(n).unwrap());
+        let (input, tets) = run_param(param_of(&layout, n));
+        let c = &tets.complexes;
+        let ([bc, bcr, raw, plus, mc], [hbc, hbcr, hraw, hplus, hmc]) =
+            (common::counts(c), common::counts(&hex));
+        eprintln!("{}: raw {raw} (hex fire {hraw})", layout.name);
+        assert_eq!(bc, hbc, "{}: the base complex is unique", layout.name);
+        // The raw complex depends on how ties are broken (the hex pipeline
+        // also tries a second ignition order); the reductions agree here.
+        assert_eq!([bcr, plus, mc], [hbcr, hplus, hmc], "{}", layout.name);
+        assert_eq!(
+            tets.mesh.tet_count(),
+            input.mesh.tet_count(),
+            "walls run along hex faces: no splits"
+        );
+    }
+}
+
+#[test]
+fn solid_torus_is_cut_and_valid() {
+    for twist in 0..4 {
+        let (_, out) = run_param(param_of(&generate::torus(8, twist), 1));
+        let c = &out.complexes;
+        assert_eq!(common::counts(c), [1; 5], "twist {twist}");
+        assert_eq!(
+            c.raw.torus_splits, 1,
+            "twist {twist}: one cut opens the ring"
+        );
+        assert_eq!(c.raw.self_adjacent_block_count(), 1);
+    }
+}
+
+/// Exact parameters of the positions (the generated positions are
+/// multiples of ½, and a polycube's positions are a seamless global chart).
+fn global_chart(raw: &mut RawParamMesh, moved: &dyn Fn([f64; 3]) -> Option<[Rational; 3]>) {
+    let exact = |x: f64| Rational::new((2.0 * x) as i64, 2).expect("nonzero");
+    for t in 0..raw.tets.len() {
+        raw.params[t] = raw.tets[t].map(|v| {
+            let p = raw.positions[v as usize];
+            moved(p).unwrap_or_else(|| p.map(exact))
+        });
+    }
+}
+
+#[test]
+fn an_iso_plane_through_tets_splits_them_exactly() {
+    // The L-shape's concave edge (x = y = 1) sends the plane x = 1 through
+    // the face between the first two voxels. Moving that face's centre to
+    // x = 6/5 in the parametrization keeps it seamless (one global chart)
+    // but puts the plane through the interior of eight tets.
+    let mut plain = param_of(&generate::l_shape(), 1);
+    global_chart(&mut plain, &|_| None);
+    let mut bent = plain.clone();
+    global_chart(&mut bent, &|p| {
+        (p == [1.0, 0.5, 0.5]).then(|| {
+            let half = Rational::new(1, 2).unwrap();
+            [Rational::new(6, 5).unwrap(), half.clone(), half]
+        })
+    });
+    let (_, flat) = run_param(plain);
+    let (input, split) = run_param(bent);
+    assert_eq!(flat.edge_splits, 0);
+    assert!(split.edge_splits > 0, "the plane must split edges");
+    assert!(split.mesh.tet_count() > input.mesh.tet_count());
+    assert_eq!(
+        split.mesh.volume_mismatch(&input.mesh),
+        None,
+        "exact volume kept"
+    );
+    assert_eq!(
+        common::counts(&split.complexes),
+        common::counts(&flat.complexes)
+    );
+    assert_eq!(common::counts(&flat.complexes), [3, 2, 3, 3, 2]);
+    // The split points lie exactly on the plane: the block boxes are exact.
+    let mut dims: Vec<Vec<Rational>> = split
+        .complexes
+        .raw
+        .blocks
+        .iter()
+        .map(|b| b.dims.to_vec())
+        .collect();
+    dims.sort();
+    assert!(
+        dims.iter().all(|d| d.iter().all(|x| x.is_integer())),
+        "{dims:?}"
+    );
+}
+
+#[test]
+fn a_face_that_is_not_seamless_is_named() {
+    // Move the cube's centre in the chart of its first tet only: the faces
+    // of that tet at the centre no longer fit their neighbours' charts.
+    let mut raw = param_of(&generate::cube(), 1);
+    ParamInput::build(raw.clone()).expect("the tetrahedralized cube is seamless");
+    let half = Rational::new(1, 2).unwrap();
+    assert_eq!(raw.params[0][3], [half.clone(), half.clone(), half.clone()]);
+    raw.params[0][3] = [half.clone(), half, Rational::new(3, 5).unwrap()];
+    let e = ParamInput::build(raw).expect_err("not seamless");
+    let msg = e.to_string();
+    assert!(msg.contains("cube.hexex"), "{msg}");
+    assert!(
+        msg.contains("not exactly seamless") && msg.contains("face (v"),
+        "{msg}"
+    );
+}
