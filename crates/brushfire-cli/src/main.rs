@@ -64,6 +64,10 @@ pub struct ComplexArgs {
     /// For a parametrization: the most tets a fire may refine the mesh to.
     #[arg(long, value_name = "N", default_value_t = 4_000_000)]
     pub max_tets: usize,
+    /// Skip the validator (it runs on every complex by default; about a
+    /// third of the time).
+    #[arg(long)]
+    pub no_validate: bool,
 }
 
 /// Arguments of `brushfire stats`.

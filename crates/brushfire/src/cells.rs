@@ -113,7 +113,7 @@ pub trait CellMesh {
 
     /// The transition from the chart of `h`'s cell to the chart of the cell
     /// on the other side of its facet. Not defined for boundary half-facets.
-    fn transition(&self, h: HalfFacetId) -> Transition;
+    fn transition(&self, h: HalfFacetId) -> std::borrow::Cow<'_, Transition>;
     /// The parameters of a cell's corner, in the cell's chart.
     fn corner_param(&self, c: CellId, local_corner: usize) -> [Rational; 3];
     /// The smallest box containing a cell in its own chart: `[low, high]`.

@@ -29,7 +29,7 @@ pub(crate) struct Shape {
 }
 
 /// The connectivity arrays.
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub(crate) struct Connectivity {
     /// Per cell (stride: facets per cell), its facets.
     pub cell_facets: Vec<FacetId>,

@@ -28,6 +28,7 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
         base_complex: args.base_complex,
         input_walls: args.input_walls,
         max_tets: args.max_tets,
+        validate: !args.no_validate,
         ..Options::default()
     };
     let a = analyze(&args.input, &options)?;

@@ -64,12 +64,23 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
                 let other = if h0 == Some(h) { h1 } else { h0 };
                 let Some(other) = other else { continue };
                 let d = mesh.half_facet_cell(other);
-                let via = mesh.transition(other).then(&cell_chart[c.index()]);
+                let step = mesh.transition(other);
                 if cell_block[d.index()] == b {
-                    if holonomy.is_none() && via != cell_chart[d.index()] {
+                    if holonomy.is_some() {
+                        continue;
+                    }
+                    // Most steps are the identity: compare without composing.
+                    let consistent = if step.is_identity() {
+                        cell_chart[c.index()] == cell_chart[d.index()]
+                    } else {
+                        step.then(&cell_chart[c.index()]) == cell_chart[d.index()]
+                    };
+                    if !consistent {
+                        let via = step.then(&cell_chart[c.index()]);
                         holonomy = Some(cell_chart[d.index()].inverse().then(&via));
                     }
                 } else {
+                    let via = step.then(&cell_chart[c.index()]);
                     cell_block[d.index()] = b;
                     cell_chart[d.index()] = via;
                     members.push(d);

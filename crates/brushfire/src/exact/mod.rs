@@ -8,5 +8,5 @@ mod sum;
 
 pub use filter::{decide, Approx, Field};
 pub use parse::ParseError;
-pub use rational::Rational;
+pub use rational::{over_common_denominator, Rational};
 pub use sum::Sum;

@@ -447,6 +447,26 @@ fn big_gcd(a: &BigInt, b: &BigInt) -> BigInt {
     BigInt::from(gcd(a.magnitude(), b.magnitude()))
 }
 
+/// `values` as integers over one common denominator (the least common
+/// multiple of theirs): `(numerators, denominator)`. Polynomials of the
+/// values (volumes, areas) are then evaluated in integers, with one
+/// reduction at the end instead of one per operation.
+pub fn over_common_denominator(values: &[&Rational]) -> (Vec<BigInt>, BigInt) {
+    let parts: Vec<(BigInt, BigInt)> = values.iter().map(|v| v.big_parts()).collect();
+    let mut den = BigInt::one();
+    for (_, d) in &parts {
+        if *d != den && !d.is_one() {
+            let g = big_gcd(&den, d);
+            den = &den / &g * d;
+        }
+    }
+    let nums = parts
+        .into_iter()
+        .map(|(n, d)| if d == den { n } else { n * (&den / d) })
+        .collect();
+    (nums, den)
+}
+
 /// `x + y` (or `x - y`) through big integers by Knuth's method: with
 /// `g = gcd(b, d)` only the small `g` can share factors with the sum's
 /// numerator, so no gcd of the large numerator is taken.
@@ -500,6 +520,12 @@ impl Add for &Rational {
     type Output = Rational;
     #[inline]
     fn add(self, rhs: &Rational) -> Rational {
+        if rhs.is_zero() {
+            return self.clone();
+        }
+        if self.is_zero() {
+            return rhs.clone();
+        }
         if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
         {
             if *b == 1 && *d == 1 {
@@ -518,6 +544,12 @@ impl Sub for &Rational {
     type Output = Rational;
     #[inline]
     fn sub(self, rhs: &Rational) -> Rational {
+        if rhs.is_zero() {
+            return self.clone();
+        }
+        if self.is_zero() {
+            return -rhs;
+        }
         if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
         {
             if *b == 1 && *d == 1 {
@@ -536,6 +568,9 @@ impl Mul for &Rational {
     type Output = Rational;
     #[inline]
     fn mul(self, rhs: &Rational) -> Rational {
+        if self.is_zero() || rhs.is_zero() {
+            return Rational::ZERO;
+        }
         if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
         {
             if *b == 1 && *d == 1 {

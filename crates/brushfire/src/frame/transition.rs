@@ -59,6 +59,12 @@ impl Transition {
 
     /// `self` first, then `next`: `x ↦ next(self(x))`.
     pub fn then(&self, next: &Transition) -> Transition {
+        if next.is_identity() {
+            return self.clone();
+        }
+        if self.is_identity() {
+            return next.clone();
+        }
         let moved = next.rotation.apply(&self.shift);
         Transition {
             rotation: self.rotation.then(next.rotation),

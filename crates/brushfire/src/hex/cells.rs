@@ -78,11 +78,11 @@ impl CellMesh for HexMesh {
         self.positions[v.index()]
     }
 
-    fn transition(&self, h: HalfFacetId) -> Transition {
+    fn transition(&self, h: HalfFacetId) -> std::borrow::Cow<'_, Transition> {
         let f = self.half_facet_facet(h);
         let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
         let (rot, shift) = self.facet_transition[f.index()][side];
-        Transition::from_int(rot, shift.map(i64::from))
+        std::borrow::Cow::Owned(Transition::from_int(rot, shift.map(i64::from)))
     }
 
     fn corner_param(&self, _c: CellId, local_corner: usize) -> [Rational; 3] {

@@ -1,7 +1,9 @@
 //! Exact vector arithmetic on parameters, chart fitting, and the parametric
 //! angle around an edge counted in quarter turns.
 
-use crate::exact::{decide, Approx, Field, Rational};
+use num_bigint::BigInt;
+
+use crate::exact::{decide, over_common_denominator, Approx, Field, Rational};
 use crate::frame::{Rotation, Transition};
 
 /// A point or vector in a chart.
@@ -26,12 +28,38 @@ pub fn cross(a: &P3, b: &P3) -> P3 {
     ]
 }
 
-/// Six times the signed volume of the tet `p`.
+/// Six times the signed volume of the tet `p`. Wide parameters are brought
+/// to one denominator and the determinant taken in integers.
 pub fn volume6(p: &[P3; 4]) -> Rational {
-    dot(
-        &sub(&p[1], &p[0]),
-        &cross(&sub(&p[2], &p[0]), &sub(&p[3], &p[0])),
-    )
+    if p.iter().flatten().all(Rational::is_inline) {
+        return dot(
+            &sub(&p[1], &p[0]),
+            &cross(&sub(&p[2], &p[0]), &sub(&p[3], &p[0])),
+        );
+    }
+    let values: Vec<&Rational> = p.iter().flatten().collect();
+    let (n, den) = over_common_denominator(&values);
+    let at = |k: usize, i: usize| &n[3 * k + i];
+    let e: [[BigInt; 3]; 3] =
+        std::array::from_fn(|k| std::array::from_fn(|i| at(k + 1, i) - at(0, i)));
+    let c = |i: usize, j: usize| &e[1][i] * &e[2][j] - &e[1][j] * &e[2][i];
+    let det = &e[0][0] * c(1, 2) + &e[0][1] * c(2, 0) + &e[0][2] * c(0, 1);
+    Rational::from_big(det, den.pow(3)).expect("nonzero denominator")
+}
+
+/// Twice the signed area of the triangle `[a, b, c]` projected on the plane
+/// of axes `i` and `j`.
+pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
+    if [a, b, c]
+        .iter()
+        .all(|p| p[i].is_inline() && p[j].is_inline())
+    {
+        let (u, v) = (sub(b, a), sub(c, a));
+        return &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
+    }
+    let (n, den) = over_common_denominator(&[&a[i], &a[j], &b[i], &b[j], &c[i], &c[j]]);
+    let (ui, uj, vi, vj) = (&n[2] - &n[0], &n[3] - &n[1], &n[4] - &n[0], &n[5] - &n[1]);
+    Rational::from_big(ui * vj - uj * vi, den.pow(2)).expect("nonzero denominator")
 }
 
 /// The transition that maps the triangle `a` onto the triangle `b` corner by
@@ -137,6 +165,32 @@ mod tests {
 
     fn p(x: i64, y: i64, z: i64) -> P3 {
         [x, y, z].map(Rational::from_int)
+    }
+
+    #[test]
+    fn wide_volumes_and_areas_match_term_by_term_arithmetic() {
+        let w = |s: &str| Rational::parse(s).unwrap();
+        let tet: [P3; 4] = [
+            [w("1/3"), w("-7/5"), w("2")],
+            [
+                w("123456789012345678901/98765432109876543"),
+                w("1/7"),
+                w("3/8"),
+            ],
+            [w("5"), w("-2/9"), w("1234567890123456789/1099511627776")],
+            [w("-1/11"), w("17/4"), w("-3")],
+        ];
+        let plain = dot(
+            &sub(&tet[1], &tet[0]),
+            &cross(&sub(&tet[2], &tet[0]), &sub(&tet[3], &tet[0])),
+        );
+        assert!(!tet[1][0].is_inline());
+        assert_eq!(volume6(&tet), plain);
+        let (u, v) = (sub(&tet[1], &tet[0]), sub(&tet[2], &tet[0]));
+        assert_eq!(
+            area2(&tet[0], &tet[1], &tet[2], 0, 2),
+            &(&u[0] * &v[2]) - &(&u[2] * &v[0])
+        );
     }
 
     #[test]

@@ -7,7 +7,7 @@
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
-use super::geom::{aligned_axis, fit, orientation, sub, volume6, P3};
+use super::geom::{aligned_axis, area2, fit, orientation, sub, volume6, P3};
 use super::tables::{SHAPE, TET_EDGES, TET_FACETS};
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{CellMesh, EdgeFan};
@@ -17,13 +17,15 @@ use crate::frame::{Axis, Dir, Rotation, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 use crate::topology::{Connectivity, NO_CELL};
 
-/// Where the singular edges come from.
+/// Where a mesh's singular edges and transitions come from.
 pub enum Singularities<'a> {
-    /// Count the parametric angle around every edge (the input).
+    /// The input: count the parametric angle around every edge, and fit a
+    /// transition to every interior facet.
     Compute,
-    /// These vertex pairs (lower id first) are singular (a refinement, which
-    /// inherits them from the input).
-    Given(&'a HashSet<[u32; 2]>),
+    /// A refinement of `input`: these vertex pairs (lower id first) are
+    /// singular, and the transition across a facet between pieces of two
+    /// input tets is the input's between them (checked on the facet).
+    Given(&'a HashSet<[u32; 2]>, &'a TetMesh),
 }
 
 /// A tet mesh with per-tet charts and exact transitions across its facets.
@@ -50,6 +52,8 @@ pub struct TetMesh {
     volumes: std::sync::OnceLock<Vec<Rational>>,
     /// Per facet, its parametric area, computed when first asked for.
     areas: std::sync::OnceLock<Vec<Rational>>,
+    /// Per tet, the box of its corners in its chart, computed when first asked for.
+    boxes: std::sync::OnceLock<Vec<[P3; 2]>>,
     /// Quarter turns of sectors around edges, as asked for.
     sector_turns: std::sync::Mutex<std::collections::HashMap<(u32, u32, u32), u32>>,
 }
@@ -110,13 +114,18 @@ impl TetMesh {
             facet_feature: Vec::new(),
             volumes: std::sync::OnceLock::new(),
             areas: std::sync::OnceLock::new(),
+            boxes: std::sync::OnceLock::new(),
             sector_turns: Default::default(),
         };
-        mesh.fit_transitions(locate)?;
+        let input = match singularities {
+            Singularities::Compute => None,
+            Singularities::Given(_, input) => Some(input),
+        };
+        mesh.fit_transitions(input, locate)?;
         mesh.check_boundary_alignment(locate)?;
         mesh.edge_singular = match singularities {
             Singularities::Compute => mesh.find_singular_edges(locate)?,
-            Singularities::Given(set) => mesh
+            Singularities::Given(set, _) => mesh
                 .conn
                 .edge_vertices
                 .iter()
@@ -145,7 +154,23 @@ impl TetMesh {
         format!("({}, {}, {})", vs[0], vs[1], vs[2])
     }
 
-    fn fit_transitions(&mut self, locate: &dyn Fn(usize) -> Location) -> Result<(), InputError> {
+    /// The transition from input tet `a`'s chart to the chart of input tet
+    /// `b`, a neighbour across a facet.
+    fn input_transition(&self, a: u32, b: u32) -> Option<&Transition> {
+        (0..4).find_map(|local| {
+            let h = 4 * a + local;
+            let f = self.conn.cell_facets[h as usize].index();
+            let [x, y] = self.conn.facet_halves[f];
+            let other = if x == h { y } else { x };
+            (other != NO_CELL && other / 4 == b).then(|| &self.transitions[f][usize::from(x != h)])
+        })
+    }
+
+    fn fit_transitions(
+        &mut self,
+        input: Option<&TetMesh>,
+        locate: &dyn Fn(usize) -> Location,
+    ) -> Result<(), InputError> {
         let mut out = Vec::with_capacity(self.conn.facet_halves.len());
         for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
             if b == NO_CELL {
@@ -153,8 +178,15 @@ impl TetMesh {
                 continue;
             }
             let (ta, tb) = (a as usize / 4, b as usize / 4);
-            let there = if self.original[ta] == self.original[tb] {
+            let (oa, ob) = (self.original[ta], self.original[tb]);
+            let inherited = input.and_then(|i| i.input_transition(oa, ob)).filter(|t| {
+                let (p, q) = (self.facet_params(f, ta), self.facet_params(f, tb));
+                (0..3).all(|k| t.apply(p[k]) == *q[k])
+            });
+            let there = if oa == ob {
                 Transition::identity()
+            } else if let Some(t) = inherited {
+                t.clone()
             } else {
                 fit(self.facet_params(f, ta), self.facet_params(f, tb)).ok_or_else(|| {
                     error(
@@ -300,9 +332,32 @@ impl TetMesh {
         let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
         let k = aligned_axis(&[a, b, c]).unwrap_or(0);
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let (u, v) = (sub(b, a), sub(c, a));
-        let twice = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
-        &twice.abs() / &Rational::from_int(2)
+        &area2(a, b, c, i, j).abs() / &Rational::from_int(2)
+    }
+
+    /// A copy, caches included (for a refinement that split nothing).
+    pub fn duplicate(&self) -> TetMesh {
+        let memo = self
+            .sector_turns
+            .lock()
+            .expect("no panic holds the lock")
+            .clone();
+        TetMesh {
+            path: self.path.clone(),
+            positions: self.positions.clone(),
+            tets: self.tets.clone(),
+            params: self.params.clone(),
+            original: self.original.clone(),
+            conn: self.conn.clone(),
+            transitions: self.transitions.clone(),
+            edge_singular: self.edge_singular.clone(),
+            edge_feature: self.edge_feature.clone(),
+            facet_feature: self.facet_feature.clone(),
+            volumes: self.volumes.clone(),
+            areas: self.areas.clone(),
+            boxes: self.boxes.clone(),
+            sector_turns: std::sync::Mutex::new(memo),
+        }
     }
 
     /// True when tet `t` is input tet `t` unchanged (same corners and parameters).
@@ -422,14 +477,32 @@ impl CellMesh for TetMesh {
         self.positions[v.index()]
     }
 
-    fn transition(&self, h: HalfFacetId) -> Transition {
+    fn transition(&self, h: HalfFacetId) -> std::borrow::Cow<'_, Transition> {
         let f = self.half_facet_facet(h);
         let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
-        self.transitions[f.index()][side].clone()
+        std::borrow::Cow::Borrowed(&self.transitions[f.index()][side])
     }
 
     fn corner_param(&self, c: CellId, local_corner: usize) -> [Rational; 3] {
         self.params[c.index()][local_corner].clone()
+    }
+
+    fn cell_box(&self, c: CellId) -> [[Rational; 3]; 2] {
+        let boxes = self.boxes.get_or_init(|| {
+            self.params
+                .iter()
+                .map(|p| {
+                    let low = std::array::from_fn(|i| {
+                        p.iter().map(|q| &q[i]).min().expect("4 corners").clone()
+                    });
+                    let high = std::array::from_fn(|i| {
+                        p.iter().map(|q| &q[i]).max().expect("4 corners").clone()
+                    });
+                    [low, high]
+                })
+                .collect()
+        });
+        boxes[c.index()].clone()
     }
 
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {

@@ -36,24 +36,12 @@ pub struct ParamRun {
 
 /// The static mesh and walls of an arena's current state (which refines `input`).
 pub fn snapshot(arena: &Arena, input: &TetMesh) -> Result<(TetMesh, Walls), InternalError> {
-    let path = &input.path;
-    let mesh = TetMesh::build(
-        path,
-        arena.positions.clone(),
-        arena.flat_tets(),
-        arena.params.clone(),
-        arena.original.clone(),
-        Singularities::Given(&arena.singular),
-        &|t| Location::Element {
-            kind: "tet",
-            index: t,
-        },
-    )
-    .map_err(|e| InternalError::new("refinement", format!("the refined mesh is invalid: {e}")))?;
-    let mut mesh = mesh;
-    mesh.inherit_volumes(input);
-    mesh.mark_feature_edges(&arena.feature_edges);
-    mesh.mark_feature_faces(&arena.feature_faces());
+    let mesh = if arena.tet_count() == input.tet_count() {
+        // Nothing was split: the input mesh as it is.
+        input.duplicate()
+    } else {
+        refined_mesh(arena, input)?
+    };
     let mut walls = Walls::new(mesh.facet_count());
     for f in 0..mesh.facet_count() {
         let [h, other] = mesh.conn.facet_halves[f];
@@ -65,6 +53,29 @@ pub fn snapshot(arena: &Arena, input: &TetMesh) -> Result<(TetMesh, Walls), Inte
     }
     walls.tag_boundary(&mesh);
     Ok((mesh, walls))
+}
+
+/// The checked tet mesh of an arena that split some tets of `input`, with
+/// the features carried over and the volumes of unchanged tets inherited.
+fn refined_mesh(arena: &Arena, input: &TetMesh) -> Result<TetMesh, InternalError> {
+    let mesh = TetMesh::build(
+        &input.path,
+        arena.positions.clone(),
+        arena.flat_tets(),
+        arena.params.clone(),
+        arena.original.clone(),
+        Singularities::Given(&arena.singular, input),
+        &|t| Location::Element {
+            kind: "tet",
+            index: t,
+        },
+    )
+    .map_err(|e| InternalError::new("refinement", format!("the refined mesh is invalid: {e}")))?;
+    let mut mesh = mesh;
+    mesh.inherit_volumes(input);
+    mesh.mark_feature_edges(&arena.feature_edges);
+    mesh.mark_feature_faces(&arena.feature_faces());
+    Ok(mesh)
 }
 
 /// Cut every toroidal block by an iso-plane across its winding axis, from a
