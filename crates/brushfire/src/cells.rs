@@ -108,6 +108,10 @@ pub trait CellMesh {
     fn is_feature_edge(&self, _e: EdgeId) -> bool {
         false
     }
+    /// True for a feature vertex: walls through it stay.
+    fn is_feature_vertex(&self, _v: VertexId) -> bool {
+        false
+    }
     /// A vertex's position in space.
     fn position(&self, v: VertexId) -> [f64; 3];
 

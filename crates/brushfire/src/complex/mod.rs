@@ -78,8 +78,8 @@ pub struct Wall {
     /// True when it touches a singular arc or a singular node (a node where
     /// other than 0 or 2 singular edges meet): such walls stay in the MC⁺.
     pub touches_singularity: bool,
-    /// True when it holds a feature facet or touches a feature edge: such
-    /// walls are never removed.
+    /// True when it holds a feature facet or touches a feature edge or
+    /// vertex: such walls are never removed (as MC3D preserves features).
     pub feature: bool,
     /// The arcs on its boundary.
     pub arcs: Vec<ArcId>,

@@ -236,7 +236,12 @@ pub(super) fn assemble<M: CellMesh>(
             area: area.value(),
             touches_singularity: touches,
             feature: facets.iter().any(|&f| {
-                walls.is_feature(f) || mesh.facet_edges(f).iter().any(|&e| mesh.is_feature_edge(e))
+                walls.is_feature(f)
+                    || mesh.facet_edges(f).iter().any(|&e| mesh.is_feature_edge(e))
+                    || mesh
+                        .facet_vertices(f)
+                        .iter()
+                        .any(|&v| mesh.is_feature_vertex(v))
             }),
             arcs: Vec::new(),
         });

@@ -71,6 +71,8 @@ pub struct Arena {
     pub singular: HashSet<Edge>,
     /// Feature edges.
     pub feature_edges: HashSet<Edge>,
+    /// Feature vertices.
+    pub feature_vertices: HashSet<u32>,
     /// Per split edge, the vertex it was split at.
     pub split_at: HashMap<Edge, u32>,
 }
@@ -117,6 +119,7 @@ impl Arena {
             tets,
             singular,
             feature_edges: input.feature_edges.clone(),
+            feature_vertices: input.feature_vertices.clone(),
             split_at: HashMap::new(),
         }
     }

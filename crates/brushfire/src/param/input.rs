@@ -20,6 +20,8 @@ pub struct ParamInput {
     pub feature_edges: HashSet<[u32; 2]>,
     /// Feature faces (sorted vertex triples).
     pub feature_faces: HashSet<[u32; 3]>,
+    /// Feature vertices.
+    pub feature_vertices: HashSet<u32>,
     /// The features as read (for writing them back).
     pub features: Option<Features>,
     /// Wall triangles given in the file (sorted vertex triples) with their distances.
@@ -68,6 +70,7 @@ impl ParamInput {
             .collect();
         let mut feature_edges = HashSet::new();
         let mut feature_faces = HashSet::new();
+        let mut feature_vertices = HashSet::new();
         if let Some(f) = &raw.features {
             for &[a, b] in &f.edges {
                 let e = [a.min(b), a.max(b)];
@@ -88,6 +91,15 @@ impl ParamInput {
                     ));
                 }
                 feature_faces.insert(s);
+            }
+            for &v in &f.vertices {
+                if v as usize >= mesh.vertex_count() {
+                    return Err(not_in_mesh(
+                        &raw.path,
+                        format!("feature vertex {v} is not a vertex of the mesh"),
+                    ));
+                }
+                feature_vertices.insert(v);
             }
         }
         let walls = match raw.walls {
@@ -110,19 +122,21 @@ impl ParamInput {
         let mut mesh = mesh;
         mesh.mark_feature_edges(&feature_edges);
         mesh.mark_feature_faces(&feature_faces);
+        mesh.mark_feature_vertices(&feature_vertices);
         Ok(ParamInput {
             mesh,
             feature_edges,
             feature_faces,
+            feature_vertices,
             features: raw.features,
             walls,
             notes,
         })
     }
 
-    /// The number of feature faces and edges given.
+    /// The number of feature faces, edges and vertices given.
     pub fn feature_count(&self) -> usize {
-        self.feature_faces.len() + self.feature_edges.len()
+        self.feature_faces.len() + self.feature_edges.len() + self.feature_vertices.len()
     }
 
     /// The path of the input.

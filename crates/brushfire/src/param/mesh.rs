@@ -48,6 +48,8 @@ pub struct TetMesh {
     edge_feature: Vec<bool>,
     /// Per facet, true for (a piece of) a feature face.
     facet_feature: Vec<bool>,
+    /// Per vertex, true for a feature vertex.
+    vertex_feature: Vec<bool>,
     /// Per tet, its parametric volume, computed when first asked for.
     volumes: std::sync::OnceLock<Vec<Rational>>,
     /// Per facet, its parametric area, computed when first asked for.
@@ -112,6 +114,7 @@ impl TetMesh {
             edge_singular: Vec::new(),
             edge_feature: Vec::new(),
             facet_feature: Vec::new(),
+            vertex_feature: Vec::new(),
             volumes: std::sync::OnceLock::new(),
             areas: std::sync::OnceLock::new(),
             boxes: std::sync::OnceLock::new(),
@@ -314,6 +317,13 @@ impl TetMesh {
             .collect();
     }
 
+    /// Mark the feature vertices.
+    pub fn mark_feature_vertices(&mut self, features: &std::collections::HashSet<u32>) {
+        self.vertex_feature = (0..self.positions.len() as u32)
+            .map(|v| features.contains(&v))
+            .collect();
+    }
+
     /// True when facet `f` is (a piece of) a feature face.
     pub fn is_feature_facet(&self, f: FacetId) -> bool {
         self.facet_feature.get(f.index()).copied().unwrap_or(false)
@@ -353,6 +363,7 @@ impl TetMesh {
             edge_singular: self.edge_singular.clone(),
             edge_feature: self.edge_feature.clone(),
             facet_feature: self.facet_feature.clone(),
+            vertex_feature: self.vertex_feature.clone(),
             volumes: self.volumes.clone(),
             areas: self.areas.clone(),
             boxes: self.boxes.clone(),
@@ -471,6 +482,10 @@ impl CellMesh for TetMesh {
 
     fn is_feature_edge(&self, e: EdgeId) -> bool {
         self.edge_feature.get(e.index()).copied().unwrap_or(false)
+    }
+
+    fn is_feature_vertex(&self, v: VertexId) -> bool {
+        self.vertex_feature.get(v.index()).copied().unwrap_or(false)
     }
 
     fn position(&self, v: VertexId) -> [f64; 3] {

@@ -75,6 +75,7 @@ fn refined_mesh(arena: &Arena, input: &TetMesh) -> Result<TetMesh, InternalError
     mesh.inherit_volumes(input);
     mesh.mark_feature_edges(&arena.feature_edges);
     mesh.mark_feature_faces(&arena.feature_faces());
+    mesh.mark_feature_vertices(&arena.feature_vertices);
     Ok(mesh)
 }
 
