@@ -6,6 +6,7 @@ use std::time::Duration;
 use crate::cells::CellMesh;
 use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
 use crate::error::InternalError;
+use crate::reduce::{reduce_best, ReductionRule, TieBreak};
 use crate::walls::Walls;
 
 /// What to compute.
@@ -98,6 +99,38 @@ pub fn build_cutting_tori<M: CellMesh>(
         "discovery",
         format!("toroidal blocks remain after {MAX_CUT_ROUNDS} rounds of cutting"),
     ))
+}
+
+/// The MC⁺ and the MC of the candidates (raw complexes with their fires),
+/// each the smallest over the tie orders, each validated; the two run on
+/// two threads (they share nothing but the read-only mesh, so the result
+/// is the same as one after the other). Stage times add up both threads.
+pub fn reduce_both<M: CellMesh + Sync>(
+    mesh: &M,
+    candidates: &[(&Complex, &Walls)],
+    ties: &[TieBreak],
+    options: &Options,
+    stages: &mut Stages,
+) -> Result<(Complex, Complex), InternalError> {
+    let one = |rule: ReductionRule, what: &str| {
+        let mut own = Stages::default();
+        let t = std::time::Instant::now();
+        let c = reduce_best(mesh, candidates, rule, ties)?;
+        own.reduce += t.elapsed();
+        check(mesh, &c, what, options, &mut own)?;
+        Ok::<_, InternalError>((c, own))
+    };
+    let (plus, full) = std::thread::scope(|s| {
+        let plus = s.spawn(|| one(ReductionRule::KeepSingularWalls, "MC+"));
+        let full = one(ReductionRule::Full, "MC");
+        (plus.join().expect("the MC+ thread does not panic"), full)
+    });
+    let ((mc_plus, a), (mc, b)) = (plus?, full?);
+    for s in [a, b] {
+        stages.reduce += s.reduce;
+        stages.validate += s.validate;
+    }
+    Ok((mc_plus, mc))
 }
 
 /// Validate `complex` when `options` ask for it, adding the time to `stages`.

@@ -10,7 +10,7 @@ use crate::complex::{Complex, ToroidalBlock};
 use crate::error::InternalError;
 use crate::frame::Transition;
 use crate::ids::{CellId, FacetId};
-use crate::pipeline::{build_cutting_tori, check, Complexes, Options, Stages};
+use crate::pipeline::{build_cutting_tori, check, reduce_both, Complexes, Options, Stages};
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
 use crate::walls::Walls;
 
@@ -129,16 +129,8 @@ pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError
         check(mesh, &raw.0, "raw motorcycle complex", options, &mut stages)?;
         raws.push(raw);
     }
-    let mc_plus = reduced(
-        mesh,
-        &raws,
-        ReductionRule::KeepSingularWalls,
-        ties,
-        &mut stages,
-    )?;
-    check(mesh, &mc_plus, "MC+", options, &mut stages)?;
-    let mc = reduced(mesh, &raws, ReductionRule::Full, ties, &mut stages)?;
-    check(mesh, &mc, "MC", options, &mut stages)?;
+    let refs: Vec<(&Complex, &Walls)> = raws.iter().map(|(c, w)| (c, w)).collect();
+    let (mc_plus, mc) = reduce_both(mesh, &refs, ties, options, &mut stages)?;
     let smallest = (0..raws.len())
         .min_by_key(|&i| raws[i].0.blocks.len())
         .expect("one fire at least");

@@ -15,7 +15,7 @@ use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::hex::{FireRule, Ignition};
 use crate::ids::FacetId;
-use crate::pipeline::{check, Complexes, Options, Stages};
+use crate::pipeline::{check, reduce_both, Complexes, Options, Stages};
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
 use crate::walls::Walls;
 
@@ -332,13 +332,7 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
     };
     check_volume(&input.mesh, &mesh, options)?;
     check(&mesh, &raw, "raw motorcycle complex", options, &mut stages)?;
-    let t = Instant::now();
-    let candidates = [(&raw, &fire)];
-    let mc_plus = reduce_best(&mesh, &candidates, ReductionRule::KeepSingularWalls, ties)?;
-    let mc = reduce_best(&mesh, &candidates, ReductionRule::Full, ties)?;
-    stages.reduce += t.elapsed();
-    check(&mesh, &mc_plus, "MC+", options, &mut stages)?;
-    check(&mesh, &mc, "MC", options, &mut stages)?;
+    let (mc_plus, mc) = reduce_both(&mesh, &[(&raw, &fire)], ties, options, &mut stages)?;
     let mut warnings = Vec::new();
     let base = if options.base_complex {
         complex_of(input, FireRule::BaseComplex, options.max_tets, &mut stages)?
