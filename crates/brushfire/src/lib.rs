@@ -30,6 +30,7 @@ pub mod generate;
 pub mod hex;
 pub mod ids;
 pub mod io;
+mod parallel;
 pub mod param;
 pub mod pipeline;
 pub mod reduce;

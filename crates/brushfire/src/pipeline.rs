@@ -101,10 +101,11 @@ pub fn build_cutting_tori<M: CellMesh>(
     ))
 }
 
-/// The MC⁺ and the MC of the candidates (raw complexes with their fires),
-/// each the smallest over the tie orders, each validated; the two run on
-/// two threads (they share nothing but the read-only mesh, so the result
-/// is the same as one after the other). Stage times add up both threads.
+/// Validate the candidates (raw complexes with their fires) and compute
+/// their MC⁺ and MC, each the smallest over the tie orders, each validated.
+/// The MC⁺ (after the candidates' validation) and the MC run on two threads:
+/// they share nothing but read-only data, so the result is the same as one
+/// after the other. Stage times add up both threads.
 pub fn reduce_both<M: CellMesh + Sync>(
     mesh: &M,
     candidates: &[(&Complex, &Walls)],
@@ -121,7 +122,16 @@ pub fn reduce_both<M: CellMesh + Sync>(
         Ok::<_, InternalError>((c, own))
     };
     let (plus, full) = std::thread::scope(|s| {
-        let plus = s.spawn(|| one(ReductionRule::KeepSingularWalls, "MC+"));
+        let plus = s.spawn(|| {
+            let mut own = Stages::default();
+            for (raw, _) in candidates {
+                check(mesh, raw, "raw motorcycle complex", options, &mut own)?;
+            }
+            let (c, more) = one(ReductionRule::KeepSingularWalls, "MC+")?;
+            own.reduce += more.reduce;
+            own.validate += more.validate;
+            Ok((c, own))
+        });
         let full = one(ReductionRule::Full, "MC");
         (plus.join().expect("the MC+ thread does not panic"), full)
     });

@@ -125,9 +125,12 @@ pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError
     };
     let mut raws = Vec::with_capacity(ignitions.len());
     for &ignition in ignitions {
-        let raw = complex_of(mesh, FireRule::Motorcycle, ignition, &mut stages)?;
-        check(mesh, &raw.0, "raw motorcycle complex", options, &mut stages)?;
-        raws.push(raw);
+        raws.push(complex_of(
+            mesh,
+            FireRule::Motorcycle,
+            ignition,
+            &mut stages,
+        )?);
     }
     let refs: Vec<(&Complex, &Walls)> = raws.iter().map(|(c, w)| (c, w)).collect();
     let (mc_plus, mc) = reduce_both(mesh, &refs, ties, options, &mut stages)?;

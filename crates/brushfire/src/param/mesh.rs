@@ -174,39 +174,55 @@ impl TetMesh {
         input: Option<&TetMesh>,
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<(), InputError> {
-        let mut out = Vec::with_capacity(self.conn.facet_halves.len());
-        for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
-            if b == NO_CELL {
-                out.push([Transition::identity(), Transition::identity()]);
-                continue;
-            }
-            let (ta, tb) = (a as usize / 4, b as usize / 4);
-            let (oa, ob) = (self.original[ta], self.original[tb]);
-            let inherited = input.and_then(|i| i.input_transition(oa, ob)).filter(|t| {
-                let (p, q) = (self.facet_params(f, ta), self.facet_params(f, tb));
-                (0..3).all(|k| t.apply(p[k]) == *q[k])
-            });
-            let there = if oa == ob {
-                Transition::identity()
-            } else if let Some(t) = inherited {
-                t.clone()
-            } else {
-                fit(self.facet_params(f, ta), self.facet_params(f, tb)).ok_or_else(|| {
-                    error(
-                        &self.path,
-                        locate(ta),
-                        InputErrorKind::NotSeamless(format!(
-                            "no rotation and translation maps the charts of tets {ta} and {tb} onto each other across face {}",
-                            self.facet_text(f)
-                        )),
-                    )
-                })?
+        let facets: Vec<usize> = (0..self.conn.facet_halves.len()).collect();
+        let this = &*self;
+        let fitted = crate::parallel::map(&facets, |&f| {
+            this.facet_transition(f, input).map(|t| {
+                let back = t.inverse();
+                [t, back]
+            })
+        });
+        let mut out = Vec::with_capacity(fitted.len());
+        for (f, pair) in fitted.into_iter().enumerate() {
+            let Some(pair) = pair else {
+                let [a, b] = self.conn.facet_halves[f];
+                let (ta, tb) = (a as usize / 4, b as usize / 4);
+                return Err(error(
+                    &self.path,
+                    locate(ta),
+                    InputErrorKind::NotSeamless(format!(
+                        "no rotation and translation maps the charts of tets {ta} and {tb} onto each other across face {}",
+                        self.facet_text(f)
+                    )),
+                ));
             };
-            let back = there.inverse();
-            out.push([there, back]);
+            out.push(pair);
         }
         self.transitions = out;
         Ok(())
+    }
+
+    /// The transition across facet `f` from its first tet's chart to its
+    /// second's (identity on the boundary and between pieces of one input
+    /// tet; the input's, checked, for a refinement), or `None` when no cube
+    /// rotation and translation fits.
+    fn facet_transition(&self, f: usize, input: Option<&TetMesh>) -> Option<Transition> {
+        let [a, b] = self.conn.facet_halves[f];
+        if b == NO_CELL {
+            return Some(Transition::identity());
+        }
+        let (ta, tb) = (a as usize / 4, b as usize / 4);
+        let (oa, ob) = (self.original[ta], self.original[tb]);
+        if oa == ob {
+            return Some(Transition::identity());
+        }
+        let (p, q) = (self.facet_params(f, ta), self.facet_params(f, tb));
+        if let Some(t) = input.and_then(|i| i.input_transition(oa, ob)) {
+            if (0..3).all(|k| t.apply(p[k]) == *q[k]) {
+                return Some(t.clone());
+            }
+        }
+        fit(p, q)
     }
 
     fn check_boundary_alignment(
@@ -239,10 +255,14 @@ impl TetMesh {
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<Vec<bool>, InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
-        for (e, flag) in out.iter_mut().enumerate() {
+        let edges: Vec<usize> = (0..out.len()).collect();
+        let sweeps = crate::parallel::map(&edges, |&e| {
+            let id = EdgeId::new(e);
+            sweep(self, id, 0, self.conn.fan(id).cells.len())
+        });
+        for ((e, flag), s) in out.iter_mut().enumerate().zip(sweeps) {
             let id = EdgeId::new(e);
             let fan = self.conn.fan(id);
-            let s = sweep(self, id, 0, fan.cells.len());
             let singular = if fan.is_boundary() {
                 s.turns != 2
             } else {
@@ -382,15 +402,16 @@ impl TetMesh {
     /// unchanged from it, computing only the others.
     pub fn inherit_volumes(&mut self, input: &TetMesh) {
         let sixth = Rational::new(1, 6).expect("nonzero");
-        let volumes = (0..self.tet_count())
-            .map(|t| {
-                if self.unchanged_from(input, t) {
-                    input.cell_volume(CellId::new(t))
-                } else {
-                    &volume6(&self.params[t]) * &sixth
-                }
-            })
-            .collect();
+        // The input's volumes first (computed once, in parallel), then ours.
+        input.cell_volume(CellId::new(0));
+        let tets: Vec<usize> = (0..self.tet_count()).collect();
+        let volumes = crate::parallel::map(&tets, |&t| {
+            if self.unchanged_from(input, t) {
+                input.cell_volume(CellId::new(t))
+            } else {
+                &volume6(&self.params[t]) * &sixth
+            }
+        });
         let _ = self.volumes.set(volumes);
     }
 
@@ -533,7 +554,7 @@ impl CellMesh for TetMesh {
     fn cell_volume(&self, c: CellId) -> Rational {
         let volumes = self.volumes.get_or_init(|| {
             let sixth = Rational::new(1, 6).expect("nonzero");
-            self.params.iter().map(|p| &volume6(p) * &sixth).collect()
+            crate::parallel::map(&self.params, |p| &volume6(p) * &sixth)
         });
         volumes[c.index()].clone()
     }
@@ -541,11 +562,9 @@ impl CellMesh for TetMesh {
     fn facet_area(&self, h: HalfFacetId) -> Rational {
         let f = self.conn.cell_facets[h.index()].index();
         let areas = self.areas.get_or_init(|| {
-            (0..self.facet_count())
-                .map(|f| {
-                    self.half_facet_area(HalfFacetId::new(self.conn.facet_halves[f][0] as usize))
-                })
-                .collect()
+            crate::parallel::map(&self.conn.facet_halves, |&[first, _]| {
+                self.half_facet_area(HalfFacetId::new(first as usize))
+            })
         });
         areas[f].clone()
     }

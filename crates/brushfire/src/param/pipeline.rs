@@ -331,7 +331,6 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
         )?
     };
     check_volume(&input.mesh, &mesh, options)?;
-    check(&mesh, &raw, "raw motorcycle complex", options, &mut stages)?;
     let (mc_plus, mc) = reduce_both(&mesh, &[(&raw, &fire)], ties, options, &mut stages)?;
     let mut warnings = Vec::new();
     let base = if options.base_complex {
