@@ -149,3 +149,26 @@ fn a_face_that_is_not_seamless_is_named() {
         "{msg}"
     );
 }
+
+#[test]
+fn the_same_input_gives_the_same_complexes() {
+    let layout = generate::wedges(5, 1);
+    let shape = |out: &ParamRun| {
+        let c = &out.complexes;
+        [&c.raw, &c.mc_plus, &c.mc]
+            .map(|x| {
+                let walls: Vec<_> = x
+                    .walls
+                    .iter()
+                    .map(|w| (w.facets.clone(), w.distance.clone()))
+                    .collect();
+                let dims: Vec<_> = x.blocks.iter().map(|b| b.dims.clone()).collect();
+                (walls, dims, x.cell_block.clone())
+            })
+            .to_vec()
+    };
+    let (_, first) = run_param(param_of(&layout, 2));
+    let (_, second) = run_param(param_of(&layout, 2));
+    assert_eq!(first.mesh.tet_count(), second.mesh.tet_count());
+    assert!(shape(&first) == shape(&second), "two runs differ");
+}
