@@ -68,6 +68,10 @@ pub struct ComplexArgs {
     /// third of the time).
     #[arg(long)]
     pub no_validate: bool,
+    /// Leave no block adjacent to itself: halve the blocks a torus cut
+    /// leaves self-adjacent, and keep walls whose removal would make one.
+    #[arg(long)]
+    pub split_self_adjacent: bool,
 }
 
 /// Arguments of `brushfire stats`.
@@ -83,6 +87,9 @@ pub struct StatsArgs {
     /// base complex that needs more is left out with a warning).
     #[arg(long, value_name = "N", default_value_t = 4_000_000)]
     pub max_tets: usize,
+    /// Leave no block adjacent to itself (see `complex --help`).
+    #[arg(long)]
+    pub split_self_adjacent: bool,
 }
 
 /// Arguments of `brushfire validate`.

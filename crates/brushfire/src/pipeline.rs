@@ -6,6 +6,8 @@ use std::time::Duration;
 use crate::cells::CellMesh;
 use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
 use crate::error::InternalError;
+use crate::exact::Rational;
+use crate::ids::CellId;
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
 use crate::walls::Walls;
 
@@ -28,6 +30,10 @@ pub struct Options {
     /// parametrization that is not integer-grid, its walls need not close);
     /// a motorcycle fire that needs more is an error.
     pub max_tets: usize,
+    /// Leave no block adjacent to itself: cut each block a torus cut left
+    /// self-adjacent once more (halving it), and never remove a wall whose
+    /// removal would make a block meet itself.
+    pub split_self_adjacent: bool,
 }
 
 impl Default for Options {
@@ -38,6 +44,7 @@ impl Default for Options {
             search: true,
             input_walls: false,
             max_tets: 4_000_000,
+            split_self_adjacent: false,
         }
     }
 }
@@ -78,19 +85,29 @@ pub struct Complexes {
 const MAX_CUT_ROUNDS: usize = 8;
 
 /// Discover the complex of `walls`, cutting toroidal blocks with `cut` and
-/// discovering again until every block is a cuboid. `cut` returns how many
-/// tori it cut.
+/// discovering again until every block is a cuboid (and, with
+/// `split_self_adjacent`, until no block meets itself). `cut` returns how
+/// many blocks it cut.
 pub fn build_cutting_tori<M: CellMesh>(
     mesh: &M,
     walls: &mut Walls,
+    split_self_adjacent: bool,
     mut cut: impl FnMut(&mut Walls, &[ToroidalBlock]) -> Result<usize, InternalError>,
 ) -> Result<Complex, InternalError> {
     let mut splits = 0;
     for _ in 0..MAX_CUT_ROUNDS {
         match discover(mesh, walls)? {
             Discovered::Complex(mut c) => {
-                c.torus_splits = splits;
-                return Ok(*c);
+                let halve = if split_self_adjacent {
+                    self_adjacent_blocks(mesh, &c)
+                } else {
+                    Vec::new()
+                };
+                if halve.is_empty() {
+                    c.torus_splits = splits;
+                    return Ok(*c);
+                }
+                splits += cut(walls, &halve)?;
             }
             Discovered::Tori(tori) => splits += cut(walls, &tori)?,
         }
@@ -99,6 +116,49 @@ pub fn build_cutting_tori<M: CellMesh>(
         "discovery",
         format!("toroidal blocks remain after {MAX_CUT_ROUNDS} rounds of cutting"),
     ))
+}
+
+/// The blocks of `c` that meet themselves across a wall, described for a
+/// torus cut across that wall's normal, their middle cell first so that the
+/// cut halves them.
+pub fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<ToroidalBlock> {
+    let mut out: Vec<ToroidalBlock> = Vec::new();
+    for w in &c.walls {
+        let [Some(a), Some(b)] = w.sides else {
+            continue;
+        };
+        if a.block != b.block || out.iter().any(|t| t.block == a.block) {
+            continue;
+        }
+        let axis = a.face.axis();
+        let mid = &c.blocks[a.block.index()].dims[axis.index()] / &Rational::from_int(2);
+        let mut cells: Vec<CellId> = (0..mesh.cell_count())
+            .map(CellId::new)
+            .filter(|x| c.cell_block[x.index()] == a.block)
+            .collect();
+        let spans_mid = |x: &CellId| {
+            let [p, q] = mesh.cell_box(*x).map(|p| c.cell_chart[x.index()].apply(&p));
+            let (lo, hi) = (
+                p[axis.index()].clone().min(q[axis.index()].clone()),
+                p[axis.index()].clone().max(q[axis.index()].clone()),
+            );
+            lo <= mid && mid <= hi
+        };
+        if let Some(i) = cells.iter().position(spans_mid) {
+            cells.swap(0, i);
+        }
+        let charts = cells
+            .iter()
+            .map(|x| c.cell_chart[x.index()].clone())
+            .collect();
+        out.push(ToroidalBlock {
+            block: a.block,
+            cells,
+            charts,
+            axis,
+        });
+    }
+    out
 }
 
 /// Validate the candidates (raw complexes with their fires) and compute
@@ -116,7 +176,7 @@ pub fn reduce_both<M: CellMesh + Sync>(
     let one = |rule: ReductionRule, what: &str| {
         let mut own = Stages::default();
         let t = std::time::Instant::now();
-        let c = reduce_best(mesh, candidates, rule, ties)?;
+        let c = reduce_best(mesh, candidates, rule, ties, options.split_self_adjacent)?;
         own.reduce += t.elapsed();
         check(mesh, &c, what, options, &mut own)?;
         Ok::<_, InternalError>((c, own))

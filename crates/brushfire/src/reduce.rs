@@ -73,6 +73,8 @@ struct Retraction {
     protected: Vec<bool>,
     /// Per wall root: true when it holds feature facets (never removed).
     fixed: Vec<bool>,
+    /// Never remove a wall whose removal would leave a block meeting itself.
+    keep_apart: bool,
     /// Per wall root: the rank of its distance among all facet distances
     /// (ranks order like the distances and make keys cheap to compare).
     distance: Vec<u32>,
@@ -149,6 +151,7 @@ impl Retraction {
                 .map(|w| w.touches_singularity)
                 .collect(),
             fixed: complex.walls.iter().map(|w| w.feature).collect(),
+            keep_apart: false,
             distance: ranks(complex.walls.iter().map(|w| &w.distance)),
             reach: ranks(complex.walls.iter().map(|w| &w.reach)),
             area: complex.walls.iter().map(|w| w.area.clone()).collect(),
@@ -211,11 +214,23 @@ impl Retraction {
         if !one_wall(list) || !one_wall(far_list) {
             return None;
         }
+        if self.keep_apart && self.meet_elsewhere(b, far.block, root) {
+            return None;
+        }
         let walls = list.iter().map(|ws| ws.wall).collect();
         Some(Group {
             walls,
             near: BlockFace { block: b, face: d },
             far,
+        })
+    }
+
+    /// True when blocks `a` and `b` also meet across a wall other than `root`
+    /// (merging them would make the union meet itself there).
+    fn meet_elsewhere(&self, a: BlockId, b: BlockId, root: WallId) -> bool {
+        self.faces[a.index()].iter().flatten().any(|ws| {
+            self.find(ws.wall) != root
+                && self.sides[ws.wall.index()][1 - ws.side as usize].is_some_and(|s| s.block == b)
         })
     }
 
@@ -378,9 +393,11 @@ impl Retraction {
 }
 
 /// The walls that could be removed now under `rule` (empty for an
-/// irreducible complex).
-pub fn removable_walls(complex: &Complex, rule: ReductionRule) -> Vec<WallId> {
-    let r = Retraction::new(complex, rule, TieBreak::ReachLowId);
+/// irreducible complex); with `keep_apart`, not those whose removal would
+/// make a block meet itself.
+pub fn removable_walls(complex: &Complex, rule: ReductionRule, keep_apart: bool) -> Vec<WallId> {
+    let mut r = Retraction::new(complex, rule, TieBreak::ReachLowId);
+    r.keep_apart = keep_apart;
     let mut out = Vec::new();
     for b in 0..complex.blocks.len() {
         for d in Dir::ALL {
@@ -400,8 +417,9 @@ struct Plan {
     alive: Vec<bool>,
 }
 
-fn plan(complex: &Complex, rule: ReductionRule, tie: TieBreak) -> Plan {
+fn plan(complex: &Complex, rule: ReductionRule, tie: TieBreak, keep_apart: bool) -> Plan {
     let mut game = Retraction::new(complex, rule, tie);
+    game.keep_apart = keep_apart;
     let blocks = game.run();
     Plan {
         blocks,
@@ -457,7 +475,7 @@ pub fn reduce<M: CellMesh>(
     rule: ReductionRule,
     tie: TieBreak,
 ) -> Result<Complex, InternalError> {
-    realize(mesh, complex, fire, &plan(complex, rule, tie))
+    realize(mesh, complex, fire, &plan(complex, rule, tie, false))
 }
 
 /// Reduce each candidate (a complex with the fire that made it) under
@@ -469,11 +487,12 @@ pub fn reduce_best<M: CellMesh>(
     candidates: &[(&Complex, &Walls)],
     rule: ReductionRule,
     ties: &[TieBreak],
+    keep_apart: bool,
 ) -> Result<Complex, InternalError> {
     let mut best: Option<(usize, Plan)> = None;
     for (i, (complex, _)) in candidates.iter().enumerate() {
         for &tie in ties {
-            let p = plan(complex, rule, tie);
+            let p = plan(complex, rule, tie, keep_apart);
             if best.as_ref().is_none_or(|(_, b)| p.blocks < b.blocks) {
                 best = Some((i, p));
             }

@@ -172,3 +172,17 @@ fn the_same_input_gives_the_same_complexes() {
     assert_eq!(first.mesh.tet_count(), second.mesh.tet_count());
     assert!(shape(&first) == shape(&second), "two runs differ");
 }
+
+#[test]
+fn split_self_adjacent_halves_the_cut_torus_of_tets() {
+    let input = ParamInput::build(param_of(&generate::torus(8, 1), 1)).unwrap();
+    let options = Options {
+        split_self_adjacent: true,
+        ..all_five()
+    };
+    let out = run(&input, &options).unwrap();
+    common::check_invariants_kept_apart(&out.complexes, "tet torus, split");
+    assert_eq!(common::counts(&out.complexes), [2; 5]);
+    assert_eq!(out.complexes.raw.self_adjacent_block_count(), 0);
+    assert_eq!(out.complexes.mc.self_adjacent_block_count(), 0);
+}

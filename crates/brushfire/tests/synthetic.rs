@@ -126,3 +126,31 @@ fn same_input_same_json() {
     assert_eq!(a.0, b.0);
     assert_eq!(a.1, b.1, "the written complex is identical too");
 }
+
+#[test]
+fn split_self_adjacent_halves_the_cut_torus() {
+    let mesh = generate::torus(8, 1).hex_mesh(2).unwrap();
+    let c = brushfire::hex::run(
+        &mesh,
+        &brushfire::pipeline::Options {
+            base_complex: true,
+            split_self_adjacent: true,
+            ..brushfire::pipeline::Options::default()
+        },
+    )
+    .unwrap();
+    common::check_invariants_kept_apart(&c, "torus, split");
+    // Two cuts make two blocks; merging them again would make one block
+    // meet itself, so every complex keeps both.
+    assert_eq!(common::counts(&c), [2; 5]);
+    assert_eq!(c.raw.torus_splits, 2);
+    for x in [
+        &c.raw,
+        &c.mc_plus,
+        &c.mc,
+        c.bc.as_ref().unwrap(),
+        c.bc_reduced.as_ref().unwrap(),
+    ] {
+        assert_eq!(x.self_adjacent_block_count(), 0);
+    }
+}

@@ -29,6 +29,7 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
         input_walls: args.input_walls,
         max_tets: args.max_tets,
         validate: !args.no_validate,
+        split_self_adjacent: args.split_self_adjacent,
         ..Options::default()
     };
     let a = analyze(&args.input, &options)?;

@@ -58,6 +58,7 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
     let options = Options {
         base_complex: true,
         max_tets: args.max_tets,
+        split_self_adjacent: args.split_self_adjacent,
         ..Options::default()
     };
     let mut rows = vec![CSV_COLUMNS.join(",")];

@@ -79,13 +79,16 @@ fn complex_of(
     mesh: &HexMesh,
     rule: FireRule,
     ignition: Ignition,
+    split_self_adjacent: bool,
     stages: &mut Stages,
 ) -> Result<(Complex, Walls), InternalError> {
     let t = Instant::now();
     let mut walls = mesh.burn(rule, ignition);
     stages.trace += t.elapsed();
     let t = Instant::now();
-    let complex = build_cutting_tori(mesh, &mut walls, |w, tori| cut_tori(mesh, w, tori))?;
+    let complex = build_cutting_tori(mesh, &mut walls, split_self_adjacent, |w, tori| {
+        cut_tori(mesh, w, tori)
+    })?;
     stages.build += t.elapsed();
     Ok((complex, walls))
 }
@@ -95,11 +98,12 @@ fn reduced(
     candidates: &[(Complex, Walls)],
     rule: ReductionRule,
     ties: &[TieBreak],
+    keep_apart: bool,
     stages: &mut Stages,
 ) -> Result<Complex, InternalError> {
     let t = Instant::now();
     let refs: Vec<(&Complex, &Walls)> = candidates.iter().map(|(c, w)| (c, w)).collect();
-    let r = reduce_best(mesh, &refs, rule, ties);
+    let r = reduce_best(mesh, &refs, rule, ties, keep_apart);
     stages.reduce += t.elapsed();
     r
 }
@@ -129,6 +133,7 @@ pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError
             mesh,
             FireRule::Motorcycle,
             ignition,
+            options.split_self_adjacent,
             &mut stages,
         )?);
     }
@@ -143,10 +148,18 @@ pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError
             mesh,
             FireRule::BaseComplex,
             Ignition::Forward,
+            options.split_self_adjacent,
             &mut stages,
         )?];
         check(mesh, &bc[0].0, "base complex", options, &mut stages)?;
-        let bcr = reduced(mesh, &bc, ReductionRule::Full, ties, &mut stages)?;
+        let bcr = reduced(
+            mesh,
+            &bc,
+            ReductionRule::Full,
+            ties,
+            options.split_self_adjacent,
+            &mut stages,
+        )?;
         check(mesh, &bcr, "reduced base complex", options, &mut stages)?;
         let [(bc, _)] = bc;
         (Some(bc), Some(bcr))

@@ -15,7 +15,7 @@ use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::hex::{FireRule, Ignition};
 use crate::ids::FacetId;
-use crate::pipeline::{check, reduce_both, Complexes, Options, Stages};
+use crate::pipeline::{check, reduce_both, self_adjacent_blocks, Complexes, Options, Stages};
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
 use crate::walls::Walls;
 
@@ -174,6 +174,19 @@ fn seed_with(
             if !(in_plane || may_split && crosses) {
                 continue;
             }
+            if in_plane {
+                // The face in the plane must not be a wall already (the wall
+                // a block meets itself across, when halving one).
+                let zeros: Vec<u32> = (0..3)
+                    .filter(|&i| signs[i] == 0)
+                    .map(|i| others[i])
+                    .collect();
+                let f = face(v, zeros[0], zeros[1]);
+                let h = fire.arena.half_of(t, &f).expect("a face of the tet");
+                if fire.arena.tagged[h as usize] {
+                    continue;
+                }
+            }
             // Split the opposite face's edges that the plane crosses.
             let mut corners = vec![v];
             let mut crossing = Vec::new();
@@ -223,9 +236,10 @@ type Refined = (TetMesh, Complex, Walls, usize);
 fn complex_of(
     input: &ParamInput,
     rule: FireRule,
-    max_tets: usize,
+    options: &Options,
     stages: &mut Stages,
 ) -> Result<Option<Refined>, InternalError> {
+    let max_tets = options.max_tets;
     let t = Instant::now();
     let mut fire = Fire::new(input, rule);
     let finished = fire.run(Ignition::Forward, max_tets);
@@ -239,9 +253,17 @@ fn complex_of(
         let (mesh, walls) = snapshot(&fire.arena, &input.mesh)?;
         match discover(&mesh, &walls)? {
             Discovered::Complex(mut c) => {
-                c.torus_splits = splits;
-                stages.build += t.elapsed();
-                return Ok(Some((mesh, *c, walls, fire.splits)));
+                let halve = if options.split_self_adjacent {
+                    self_adjacent_blocks(&mesh, &c)
+                } else {
+                    Vec::new()
+                };
+                if halve.is_empty() {
+                    c.torus_splits = splits;
+                    stages.build += t.elapsed();
+                    return Ok(Some((mesh, *c, walls, fire.splits)));
+                }
+                splits += cut_tori(&mut fire, &halve)?;
             }
             Discovered::Tori(tori) => splits += cut_tori(&mut fire, &tori)?,
         }
@@ -320,21 +342,21 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
         let (m, c, w) = given_walls(input, &mut stages)?;
         (m, c, w, 0)
     } else {
-        complex_of(input, FireRule::Motorcycle, options.max_tets, &mut stages)?.ok_or_else(
-            || Error::Limit {
+        complex_of(input, FireRule::Motorcycle, options, &mut stages)?.ok_or_else(|| {
+            Error::Limit {
                 path: input.path().to_path_buf(),
                 message: format!(
                     "the motorcycle fire would refine the mesh beyond {} tets (--max-tets)",
                     options.max_tets
                 ),
-            },
-        )?
+            }
+        })?
     };
     check_volume(&input.mesh, &mesh, options)?;
     let (mc_plus, mc) = reduce_both(&mesh, &[(&raw, &fire)], ties, options, &mut stages)?;
     let mut warnings = Vec::new();
     let base = if options.base_complex {
-        complex_of(input, FireRule::BaseComplex, options.max_tets, &mut stages)?
+        complex_of(input, FireRule::BaseComplex, options, &mut stages)?
     } else {
         None
     };
@@ -349,7 +371,13 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
         check_volume(&input.mesh, &bm, options)?;
         check(&bm, &bc, "base complex", options, &mut stages)?;
         let t = Instant::now();
-        let bcr = reduce_best(&bm, &[(&bc, &bw)], ReductionRule::Full, ties)?;
+        let bcr = reduce_best(
+            &bm,
+            &[(&bc, &bw)],
+            ReductionRule::Full,
+            ties,
+            options.split_self_adjacent,
+        )?;
         stages.reduce += t.elapsed();
         check(&bm, &bcr, "reduced base complex", options, &mut stages)?;
         (Some(bm), Some(bc), Some(bcr))

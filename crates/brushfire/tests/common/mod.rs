@@ -53,6 +53,20 @@ pub fn check_invariants(c: &Complexes, name: &str) {
 /// As [`check_invariants`], where the base complex may be missing (a
 /// parametrization's base-complex fire may exceed the tet limit).
 pub fn check_invariants_param(c: &Complexes, name: &str) {
+    check_invariants_with(c, name, false);
+}
+
+/// As [`check_invariants`], for complexes reduced without making any block
+/// meet itself (`Options::split_self_adjacent`).
+pub fn check_invariants_kept_apart(c: &Complexes, name: &str) {
+    assert!(
+        c.bc.is_some() && c.bc_reduced.is_some(),
+        "{name}: base complex computed"
+    );
+    check_invariants_with(c, name, true);
+}
+
+fn check_invariants_with(c: &Complexes, name: &str, keep_apart: bool) {
     let [raw, plus, mc] = [&c.raw, &c.mc_plus, &c.mc].map(|x| x.blocks.len());
     assert!(
         mc <= plus && plus <= raw,
@@ -65,16 +79,16 @@ pub fn check_invariants_param(c: &Complexes, name: &str) {
             assert!(raw <= b, "{name}: raw {raw} ≤ BC {b}");
         }
         assert!(
-            removable_walls(bcr, ReductionRule::Full).is_empty(),
+            removable_walls(bcr, ReductionRule::Full, keep_apart).is_empty(),
             "{name}: BC- irreducible"
         );
     }
     assert!(
-        removable_walls(&c.mc, ReductionRule::Full).is_empty(),
+        removable_walls(&c.mc, ReductionRule::Full, keep_apart).is_empty(),
         "{name}: MC irreducible"
     );
     assert!(
-        removable_walls(&c.mc_plus, ReductionRule::KeepSingularWalls).is_empty(),
+        removable_walls(&c.mc_plus, ReductionRule::KeepSingularWalls, keep_apart).is_empty(),
         "{name}: MC+ irreducible"
     );
 }
