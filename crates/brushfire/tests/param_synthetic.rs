@@ -186,3 +186,74 @@ fn split_self_adjacent_halves_the_cut_torus_of_tets() {
     assert_eq!(out.complexes.raw.self_adjacent_block_count(), 0);
     assert_eq!(out.complexes.mc.self_adjacent_block_count(), 0);
 }
+
+/// The tetrahedralized cube as `.hexex` text, one line per element.
+fn cube_text() -> Vec<String> {
+    let raw = param_of(&generate::cube(), 1);
+    let text = brushfire::io::hexex::render(
+        &raw.positions,
+        &raw.tets,
+        &raw.params,
+        None,
+        None,
+        brushfire::io::hexex::Numbers::Exact,
+    );
+    text.lines().map(String::from).collect()
+}
+
+fn refused(lines: &[String]) -> brushfire::error::InputError {
+    let path = std::path::Path::new("broken.hexex");
+    let text = lines.join("\n") + "\n";
+    match brushfire::io::hexex::parse(&text, path) {
+        Err(e) => e,
+        Ok(raw) => ParamInput::build(raw).expect_err("the file must be refused"),
+    }
+}
+
+#[test]
+fn broken_hexex_files_name_the_line_and_the_fault() {
+    use brushfire::error::{InputErrorKind, Location};
+    let good = cube_text();
+    let first_tet = good
+        .iter()
+        .position(|l| l.split_whitespace().count() == 16)
+        .unwrap();
+    let line = first_tet + 1;
+    let with = |f: &dyn Fn(&mut Vec<String>)| {
+        let mut l = good.clone();
+        f(&mut l);
+        refused(&l)
+    };
+    let retoken = |l: &mut Vec<String>, k: usize, token: &str| {
+        let mut t: Vec<String> = l[first_tet].split_whitespace().map(String::from).collect();
+        t[k] = token.to_string();
+        l[first_tet] = t.join(" ");
+    };
+    let e = with(&|l| retoken(l, 0, "9999"));
+    assert!(
+        matches!(e.kind, InputErrorKind::IndexOutOfRange { .. }),
+        "{e}"
+    );
+    assert_eq!(e.location, Location::Line(line), "{e}");
+    let e = with(&|l| {
+        let v = l[first_tet].split_whitespace().next().unwrap().to_string();
+        retoken(l, 1, &v)
+    });
+    assert!(matches!(e.kind, InputErrorKind::DegenerateCell(_)), "{e}");
+    assert_eq!(e.location, Location::Line(line), "{e}");
+    // The fourth corner's parameters made equal to the first's: volume zero.
+    let e = with(&|l| {
+        let t: Vec<String> = l[first_tet].split_whitespace().map(String::from).collect();
+        for k in 0..3 {
+            retoken(l, 13 + k, &t[4 + k]);
+        }
+    });
+    assert!(matches!(e.kind, InputErrorKind::InvertedChart(_)), "{e}");
+    assert_eq!(e.location, Location::Line(line), "{e}");
+    let e = with(&|l| retoken(l, 5, "zero"));
+    assert!(matches!(e.kind, InputErrorKind::Syntax { .. }), "{e}");
+    assert_eq!(e.location, Location::Line(line), "{e}");
+    let e = with(&|l| l.truncate(first_tet + 3));
+    assert!(matches!(e.kind, InputErrorKind::Truncated { .. }), "{e}");
+    assert!(e.to_string().contains("broken.hexex"), "{e}");
+}
