@@ -6,6 +6,8 @@
 //! transitions across interior facets. Everything the complex needs from a
 //! mesh goes through this trait, so the same code serves both kinds of input.
 
+use std::borrow::Cow;
+
 use crate::exact::Rational;
 use crate::frame::{Dir, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
@@ -117,12 +119,12 @@ pub trait CellMesh {
 
     /// The transition from the chart of `h`'s cell to the chart of the cell
     /// on the other side of its facet. Not defined for boundary half-facets.
-    fn transition(&self, h: HalfFacetId) -> std::borrow::Cow<'_, Transition>;
+    fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition>;
     /// The parameters of a cell's corner, in the cell's chart.
-    fn corner_param(&self, c: CellId, local_corner: usize) -> [Rational; 3];
+    fn corner_param(&self, c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]>;
     /// The smallest box containing a cell in its own chart: `[low, high]`.
-    fn cell_box(&self, c: CellId) -> [[Rational; 3]; 2] {
-        let mut lo = self.corner_param(c, 0);
+    fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
+        let mut lo = self.corner_param(c, 0).into_owned();
         let mut hi = lo.clone();
         for k in 1..Self::CORNERS_PER_CELL {
             let p = self.corner_param(c, k);
@@ -135,15 +137,15 @@ pub trait CellMesh {
                 }
             }
         }
-        [lo, hi]
+        Cow::Owned([lo, hi])
     }
     /// The outward normal of a half-facet in its cell's chart, when the
     /// facet is aligned with an iso-plane.
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir>;
     /// The parametric volume of a cell in its own chart.
-    fn cell_volume(&self, c: CellId) -> Rational;
+    fn cell_volume(&self, c: CellId) -> Cow<'_, Rational>;
     /// The parametric area of an aligned facet.
-    fn facet_area(&self, h: HalfFacetId) -> Rational;
+    fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational>;
     /// The parametric angle, in quarter turns, spanned by `count` consecutive
     /// cells of `e`'s fan starting at `cells[first]`.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;

@@ -137,7 +137,9 @@ pub fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<ToroidalB
             .filter(|x| c.cell_block[x.index()] == a.block)
             .collect();
         let spans_mid = |x: &CellId| {
-            let [p, q] = mesh.cell_box(*x).map(|p| c.cell_chart[x.index()].apply(&p));
+            let cell = mesh.cell_box(*x);
+            let chart = &c.cell_chart[x.index()];
+            let [p, q] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
             let (lo, hi) = (
                 p[axis.index()].clone().min(q[axis.index()].clone()),
                 p[axis.index()].clone().max(q[axis.index()].clone()),

@@ -135,7 +135,8 @@ fn normalize<M: CellMesh>(
     for &c in members {
         let chart = &cell_chart[c.index()];
         // The image of an axis-aligned box is the box of its two corners' images.
-        let [a, b] = mesh.cell_box(c).map(|p| chart.apply(&p));
+        let cell = mesh.cell_box(c);
+        let [a, b] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
         let (l, h) = (
             lo.get_or_insert_with(|| a.clone()),
             hi.get_or_insert_with(|| a.clone()),

@@ -1,6 +1,8 @@
 //! [`CellMesh`] for hexahedral meshes: every hex is the unit cube in its own
 //! chart.
 
+use std::borrow::Cow;
+
 use super::mesh::{split_half, HexMesh};
 use super::tables::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
 use crate::cells::{CellMesh, EdgeFan};
@@ -78,34 +80,34 @@ impl CellMesh for HexMesh {
         self.positions[v.index()]
     }
 
-    fn transition(&self, h: HalfFacetId) -> std::borrow::Cow<'_, Transition> {
+    fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {
         let f = self.half_facet_facet(h);
         let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
         let (rot, shift) = self.facet_transition[f.index()][side];
-        std::borrow::Cow::Owned(Transition::from_int(rot, shift.map(i64::from)))
+        Cow::Owned(Transition::from_int(rot, shift.map(i64::from)))
     }
 
-    fn corner_param(&self, _c: CellId, local_corner: usize) -> [Rational; 3] {
-        CORNER_PARAMS[local_corner].map(Rational::from_int)
+    fn corner_param(&self, _c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]> {
+        Cow::Owned(CORNER_PARAMS[local_corner].map(Rational::from_int))
     }
 
-    fn cell_box(&self, _c: CellId) -> [[Rational; 3]; 2] {
-        [
+    fn cell_box(&self, _c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
+        Cow::Owned([
             [Rational::ZERO, Rational::ZERO, Rational::ZERO],
             [Rational::ONE, Rational::ONE, Rational::ONE],
-        ]
+        ])
     }
 
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {
         Some(FACE_DIRS[split_half(h).1])
     }
 
-    fn cell_volume(&self, _c: CellId) -> Rational {
-        Rational::ONE
+    fn cell_volume(&self, _c: CellId) -> Cow<'_, Rational> {
+        Cow::Owned(Rational::ONE)
     }
 
-    fn facet_area(&self, _h: HalfFacetId) -> Rational {
-        Rational::ONE
+    fn facet_area(&self, _h: HalfFacetId) -> Cow<'_, Rational> {
+        Cow::Owned(Rational::ONE)
     }
 
     fn sector_quarter_turns(&self, _e: EdgeId, _first: usize, count: usize) -> u32 {

@@ -4,6 +4,8 @@
 //! The same type holds the input (where it checks that the parametrization
 //! is valid and exactly seamless) and every refinement the fire makes.
 
+use std::borrow::Cow;
+
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
@@ -407,7 +409,7 @@ impl TetMesh {
         let tets: Vec<usize> = (0..self.tet_count()).collect();
         let volumes = crate::parallel::map(&tets, |&t| {
             if self.unchanged_from(input, t) {
-                input.cell_volume(CellId::new(t))
+                input.cell_volume(CellId::new(t)).into_owned()
             } else {
                 &volume6(&self.params[t]) * &sixth
             }
@@ -513,17 +515,17 @@ impl CellMesh for TetMesh {
         self.positions[v.index()]
     }
 
-    fn transition(&self, h: HalfFacetId) -> std::borrow::Cow<'_, Transition> {
+    fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {
         let f = self.half_facet_facet(h);
         let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
-        std::borrow::Cow::Borrowed(&self.transitions[f.index()][side])
+        Cow::Borrowed(&self.transitions[f.index()][side])
     }
 
-    fn corner_param(&self, c: CellId, local_corner: usize) -> [Rational; 3] {
-        self.params[c.index()][local_corner].clone()
+    fn corner_param(&self, c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]> {
+        Cow::Borrowed(&self.params[c.index()][local_corner])
     }
 
-    fn cell_box(&self, c: CellId) -> [[Rational; 3]; 2] {
+    fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
         let boxes = self.boxes.get_or_init(|| {
             self.params
                 .iter()
@@ -538,7 +540,7 @@ impl CellMesh for TetMesh {
                 })
                 .collect()
         });
-        boxes[c.index()].clone()
+        Cow::Borrowed(&boxes[c.index()])
     }
 
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {
@@ -551,22 +553,22 @@ impl CellMesh for TetMesh {
         Some(Dir::new(Axis::from_index(k), !inside_above))
     }
 
-    fn cell_volume(&self, c: CellId) -> Rational {
+    fn cell_volume(&self, c: CellId) -> Cow<'_, Rational> {
         let volumes = self.volumes.get_or_init(|| {
             let sixth = Rational::new(1, 6).expect("nonzero");
             crate::parallel::map(&self.params, |p| &volume6(p) * &sixth)
         });
-        volumes[c.index()].clone()
+        Cow::Borrowed(&volumes[c.index()])
     }
 
-    fn facet_area(&self, h: HalfFacetId) -> Rational {
+    fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational> {
         let f = self.conn.cell_facets[h.index()].index();
         let areas = self.areas.get_or_init(|| {
             crate::parallel::map(&self.conn.facet_halves, |&[first, _]| {
                 self.half_facet_area(HalfFacetId::new(first as usize))
             })
         });
-        areas[f].clone()
+        Cow::Borrowed(&areas[f])
     }
 
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {

@@ -32,7 +32,7 @@ pub fn hexex_text(
         })
         .collect();
     let params: Vec<[[Rational; 3]; 4]> = (0..mesh.cell_count())
-        .map(|c| std::array::from_fn(|k| mesh.corner_param(CellId::new(c), k)))
+        .map(|c| std::array::from_fn(|k| mesh.corner_param(CellId::new(c), k).into_owned()))
         .collect();
     let triangle = |f: FacetId| {
         let v = mesh.facet_vertices(f);
