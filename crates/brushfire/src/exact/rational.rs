@@ -137,15 +137,26 @@ impl Rational {
     /// `(m, k)` with `self == m / (3 · 2^k)`, when the denominator is a
     /// power of two or three times one (as volumes of dyadic tets are).
     pub(super) fn third_dyadic_parts(&self) -> Option<(BigInt, u64)> {
-        let (num, den) = self.big_parts();
-        let k = den.trailing_zeros().unwrap_or(0);
-        let odd = den >> k;
-        if odd.is_one() {
-            Some((num * 3, k))
-        } else if odd == BigInt::from(3) {
-            Some((num, k))
-        } else {
-            None
+        match &self.0 {
+            Repr::Small { num, den } => {
+                let k = den.trailing_zeros();
+                match den >> k {
+                    1 => Some((BigInt::from(*num) * 3, u64::from(k))),
+                    3 => Some((BigInt::from(*num), u64::from(k))),
+                    _ => None,
+                }
+            }
+            Repr::Big(b) => {
+                let d = b.denom();
+                let k = d.trailing_zeros().unwrap_or(0);
+                if d.bits() == k + 1 {
+                    Some((b.numer() * 3, k))
+                } else if d.bits() == k + 2 && (d >> k) == BigInt::from(3) {
+                    Some((b.numer().clone(), k))
+                } else {
+                    None
+                }
+            }
         }
     }
 

@@ -23,12 +23,18 @@ pub struct Sum {
     exponent: u64,
     /// The other terms.
     rest: Vec<Rational>,
+    /// Terms small enough to add inline, while their sum stays so.
+    inline: Rational,
 }
 
 impl Sum {
     /// Add `x`.
     pub fn add(&mut self, x: &Rational) {
         if x.is_zero() {
+            return;
+        }
+        if x.is_inline() && self.inline.is_inline() {
+            self.inline = &self.inline + x;
             return;
         }
         let Some((num, k)) = x.third_dyadic_parts() else {
@@ -46,7 +52,12 @@ impl Sum {
 
     /// The sum so far as an unreduced fraction `(numerator, denominator > 0)`.
     fn fraction(&self) -> (BigInt, BigInt) {
-        let mut terms: Vec<(BigInt, BigInt)> = self.rest.iter().map(Rational::big_parts).collect();
+        let mut terms: Vec<(BigInt, BigInt)> = self
+            .rest
+            .iter()
+            .chain([&self.inline])
+            .map(Rational::big_parts)
+            .collect();
         terms.push((self.dyadic.clone(), BigInt::from(3) << self.exponent));
         while terms.len() > 1 {
             let mut next = Vec::with_capacity(terms.len().div_ceil(2));

@@ -220,6 +220,19 @@ impl Rotation {
         })
     }
 
+    /// `self.apply(x) + shift`, without the intermediate point.
+    pub fn apply_shifted(self, x: &[Rational; 3], shift: &[Rational; 3]) -> [Rational; 3] {
+        let m = TABLE[self.0 as usize];
+        std::array::from_fn(|i| {
+            let c = &x[m.perm[i] as usize];
+            if m.sign[i] > 0 {
+                c + &shift[i]
+            } else {
+                &shift[i] - c
+            }
+        })
+    }
+
     /// The axis this rotation turns about, for a rotation other than the
     /// identity that fixes one axis direction; `None` otherwise.
     pub fn fixed_axis(self) -> Option<Axis> {

@@ -43,8 +43,7 @@ impl Transition {
     /// The image of a point.
     #[inline]
     pub fn apply(&self, x: &[Rational; 3]) -> [Rational; 3] {
-        let r = self.rotation.apply(x);
-        std::array::from_fn(|i| &r[i] + &self.shift[i])
+        self.rotation.apply_shifted(x, &self.shift)
     }
 
     /// The image of a point with integer coordinates.
@@ -65,10 +64,9 @@ impl Transition {
         if self.is_identity() {
             return next.clone();
         }
-        let moved = next.rotation.apply(&self.shift);
         Transition {
             rotation: self.rotation.then(next.rotation),
-            shift: std::array::from_fn(|i| &moved[i] + &next.shift[i]),
+            shift: next.rotation.apply_shifted(&self.shift, &next.shift),
         }
     }
 
