@@ -54,8 +54,9 @@ pub struct TetMesh {
     vertex_feature: Vec<bool>,
     /// Per tet, its parametric volume, computed when first asked for.
     volumes: std::sync::OnceLock<Vec<Rational>>,
-    /// Per facet, its parametric area, computed when first asked for.
-    areas: std::sync::OnceLock<Vec<Rational>>,
+    /// Per facet, its parametric area, computed when first asked for (only
+    /// wall facets are).
+    areas: std::sync::OnceLock<Vec<std::sync::OnceLock<Rational>>>,
     /// Per tet, the box of its corners in its chart, computed when first asked for.
     boxes: std::sync::OnceLock<Vec<[P3; 2]>>,
     /// Quarter turns of sectors around edges, as asked for.
@@ -564,11 +565,13 @@ impl CellMesh for TetMesh {
     fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational> {
         let f = self.conn.cell_facets[h.index()].index();
         let areas = self.areas.get_or_init(|| {
-            crate::parallel::map(&self.conn.facet_halves, |&[first, _]| {
-                self.half_facet_area(HalfFacetId::new(first as usize))
-            })
+            (0..self.facet_count())
+                .map(|_| std::sync::OnceLock::new())
+                .collect()
         });
-        Cow::Borrowed(&areas[f])
+        Cow::Borrowed(areas[f].get_or_init(|| {
+            self.half_facet_area(HalfFacetId::new(self.conn.facet_halves[f][0] as usize))
+        }))
     }
 
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {
