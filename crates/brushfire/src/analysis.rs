@@ -32,7 +32,7 @@ impl Input {
 }
 
 /// True when `path` names a `.hexex` parametrization.
-fn is_param(path: &Path) -> bool {
+pub fn is_param(path: &Path) -> bool {
     path.extension()
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("hexex"))

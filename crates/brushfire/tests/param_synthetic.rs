@@ -189,15 +189,7 @@ fn split_self_adjacent_halves_the_cut_torus_of_tets() {
 
 /// The tetrahedralized cube as `.hexex` text, one line per element.
 fn cube_text() -> Vec<String> {
-    let raw = param_of(&generate::cube(), 1);
-    let text = brushfire::io::hexex::render(
-        &raw.positions,
-        &raw.tets,
-        &raw.params,
-        None,
-        None,
-        brushfire::io::hexex::Numbers::Exact,
-    );
+    let text = param_of(&generate::cube(), 1).render(brushfire::io::hexex::Numbers::Exact);
     text.lines().map(String::from).collect()
 }
 

@@ -2,7 +2,7 @@
 
 use std::process::ExitCode;
 
-use brushfire::analysis::{analyze, Which};
+use brushfire::analysis::{analyze, is_param, Which};
 use brushfire::io::hexex::Numbers;
 use brushfire::io::write::write_atomic;
 use brushfire::pipeline::Options;
@@ -13,14 +13,7 @@ use crate::{exit, table, ComplexArgs};
 /// Compute the complexes of one input; print, and write what was asked for.
 pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
     if let Some(out) = &args.output {
-        let hexex = out
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("hexex"));
-        let param = args
-            .input
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("hexex"));
-        if !(hexex && param) {
+        if !(is_param(out) && is_param(&args.input)) {
             brushfire::io::write::Format::of(out)?;
         }
     }

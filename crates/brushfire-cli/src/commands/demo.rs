@@ -21,15 +21,7 @@ fn param_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     let hex = generate::wedges(5, 1).hex_mesh(2)?;
     let input = dir.join("wedges-5-tets.hexex");
     let raw = generate::tetrahedralize(&hex, input.clone());
-    let text = brushfire::io::hexex::render(
-        &raw.positions,
-        &raw.tets,
-        &raw.params,
-        None,
-        None,
-        Numbers::Exact,
-    );
-    write_atomic(&input, text.as_bytes())?;
+    write_atomic(&input, raw.render(Numbers::Exact).as_bytes())?;
     let options = Options {
         base_complex: true,
         ..Options::default()

@@ -69,13 +69,7 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
                     if holonomy.is_some() {
                         continue;
                     }
-                    // Most steps are the identity: compare without composing.
-                    let consistent = if step.is_identity() {
-                        cell_chart[c.index()] == cell_chart[d.index()]
-                    } else {
-                        step.then(&cell_chart[c.index()]) == cell_chart[d.index()]
-                    };
-                    if !consistent {
+                    if !step.then_is(&cell_chart[c.index()], &cell_chart[d.index()]) {
                         let via = step.then(&cell_chart[c.index()]);
                         holonomy = Some(cell_chart[d.index()].inverse().then(&via));
                     }

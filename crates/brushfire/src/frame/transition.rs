@@ -70,6 +70,16 @@ impl Transition {
         }
     }
 
+    /// True when `self.then(next) == *target`; the identity (most facet
+    /// steps are) needs no composition.
+    pub fn then_is(&self, next: &Transition, target: &Transition) -> bool {
+        if self.is_identity() {
+            next == target
+        } else {
+            self.then(next) == *target
+        }
+    }
+
     /// The inverse map.
     pub fn inverse(&self) -> Transition {
         let inv = self.rotation.inverse();

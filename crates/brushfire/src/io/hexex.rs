@@ -46,6 +46,18 @@ pub struct RawParamMesh {
 }
 
 impl RawParamMesh {
+    /// The `.hexex` text of this mesh, with its walls and features.
+    pub fn render(&self, numbers: Numbers) -> String {
+        render(
+            &self.positions,
+            &self.tets,
+            &self.params,
+            self.walls.as_deref(),
+            self.features.as_ref(),
+            numbers,
+        )
+    }
+
     /// The location of tet `t` for messages: its line, when known.
     pub fn tet_location(&self, t: usize) -> Location {
         match self.tet_lines.get(t) {

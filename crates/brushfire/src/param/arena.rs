@@ -71,14 +71,12 @@ pub struct Arena {
     pub singular: HashSet<Edge>,
     /// Feature edges.
     pub feature_edges: HashSet<Edge>,
-    /// Feature vertices.
-    pub feature_vertices: HashSet<u32>,
     /// Per split edge, the vertex it was split at.
     pub split_at: HashMap<Edge, u32>,
 }
 
 impl Arena {
-    /// The arena of an input, nothing tagged.
+    /// The arena of an input, its feature faces tagged (walls before any fire).
     pub fn new(input: &ParamInput) -> Arena {
         let m = &input.mesh;
         let nt = m.tet_count();
@@ -106,7 +104,7 @@ impl Arena {
                 [a.0, b.0]
             })
             .collect();
-        Arena {
+        let mut arena = Arena {
             positions: m.positions.clone(),
             params: m.params.clone(),
             original: (0..nt as u32).collect(),
@@ -119,9 +117,13 @@ impl Arena {
             tets,
             singular,
             feature_edges: input.feature_edges.clone(),
-            feature_vertices: input.feature_vertices.clone(),
             split_at: HashMap::new(),
+        };
+        for f in &input.feature_faces {
+            let h = arena.half_face(f, 0).expect("feature faces are mesh faces");
+            arena.tag_feature(h);
         }
+        arena
     }
 
     /// Number of tets.
@@ -265,6 +267,12 @@ impl Arena {
             }
         }
         out
+    }
+
+    /// A half-face holding face `f`, searching from `hint` (see [`Arena::tet_with`]).
+    pub fn half_face(&self, f: &Face, hint: u32) -> Option<u32> {
+        let t = self.tet_with(f, hint)?;
+        self.half_of(t, f)
     }
 
     /// Tag the face of half-face `h` (and its opposite) with `distance`.

@@ -60,14 +60,8 @@ pub struct Fire<'a> {
 impl<'a> Fire<'a> {
     /// A fire over `input` (nothing burnt yet; feature faces pre-tagged).
     pub fn new(input: &'a ParamInput, rule: FireRule) -> Fire<'a> {
-        let mut arena = Arena::new(input);
-        for f in &input.feature_faces {
-            let t = arena.tet_with(f, 0).expect("feature faces are mesh faces");
-            let h = arena.half_of(t, f).expect("face of tet");
-            arena.tag_feature(h);
-        }
         Fire {
-            arena,
+            arena: Arena::new(input),
             input,
             rule,
             queue: BinaryHeap::new(),
@@ -82,18 +76,11 @@ impl<'a> Fire<'a> {
         if a == b {
             return Rotation::IDENTITY;
         }
-        let m = &self.input.mesh;
-        for local in 0..4 {
-            let h = 4 * a + local;
-            let f = m.conn.cell_facets[h as usize];
-            let [x, y] = m.conn.facet_halves[f.index()];
-            let other = if x == h { y } else { x };
-            if other != NO_CELL && other / 4 == b {
-                let side = usize::from(x != h);
-                return m.transitions[f.index()][side].rotation;
-            }
-        }
-        panic!("input tets {a} and {b} share no face")
+        self.input
+            .mesh
+            .input_transition(a, b)
+            .unwrap_or_else(|| panic!("input tets {a} and {b} share no face"))
+            .rotation
     }
 
     /// True when all tets around the edge come from one input tet.
@@ -457,8 +444,7 @@ impl<'a> Fire<'a> {
             .flat_map(|g| self.arena.pieces(g))
             .collect();
         for g in &live {
-            let t = self.arena.tet_with(g, 0).expect("cut face exists");
-            let h = self.arena.half_of(t, g).expect("face of tet");
+            let h = self.arena.half_face(g, 0).expect("cut face exists");
             self.arena.tag(h, Rational::ZERO);
         }
         live

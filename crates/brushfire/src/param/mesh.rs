@@ -162,7 +162,7 @@ impl TetMesh {
 
     /// The transition from input tet `a`'s chart to the chart of input tet
     /// `b`, a neighbour across a facet.
-    fn input_transition(&self, a: u32, b: u32) -> Option<&Transition> {
+    pub(crate) fn input_transition(&self, a: u32, b: u32) -> Option<&Transition> {
         (0..4).find_map(|local| {
             let h = 4 * a + local;
             let f = self.conn.cell_facets[h as usize].index();
@@ -344,6 +344,15 @@ impl TetMesh {
     pub fn mark_feature_vertices(&mut self, features: &std::collections::HashSet<u32>) {
         self.vertex_feature = (0..self.positions.len() as u32)
             .map(|v| features.contains(&v))
+            .collect();
+    }
+
+    /// Take the feature vertices of `input`, which this mesh refines (its
+    /// vertices keep their ids; new ones are never feature vertices).
+    pub fn inherit_feature_vertices(&mut self, input: &TetMesh) {
+        let n = self.positions.len();
+        self.vertex_feature = (0..n)
+            .map(|v| input.vertex_feature.get(v).copied().unwrap_or(false))
             .collect();
     }
 

@@ -75,7 +75,7 @@ fn refined_mesh(arena: &Arena, input: &TetMesh) -> Result<TetMesh, InternalError
     mesh.inherit_volumes(input);
     mesh.mark_feature_edges(&arena.feature_edges);
     mesh.mark_feature_faces(&arena.feature_faces());
-    mesh.mark_feature_vertices(&arena.feature_vertices);
+    mesh.inherit_feature_vertices(input);
     Ok(mesh)
 }
 
@@ -282,14 +282,8 @@ fn given_walls(
     let t = Instant::now();
     let mut arena = Arena::new(input);
     for (f, d) in input.walls.as_deref().unwrap_or_default() {
-        let tet = arena.tet_with(f, 0).expect("wall triangles are faces");
-        let h = arena.half_of(tet, f).expect("face of tet");
+        let h = arena.half_face(f, 0).expect("wall triangles are faces");
         arena.tag(h, d.clone());
-    }
-    for f in &input.feature_faces {
-        let tet = arena.tet_with(f, 0).expect("feature faces are faces");
-        let h = arena.half_of(tet, f).expect("face of tet");
-        arena.tag_feature(h);
     }
     arena.tag_boundary();
     let (mesh, walls) = snapshot(&arena, &input.mesh)?;

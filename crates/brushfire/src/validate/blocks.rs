@@ -4,7 +4,7 @@ use super::Report;
 use crate::cells::CellMesh;
 use crate::complex::{BlockFace, Complex, WallSide};
 use crate::exact::Rational;
-use crate::frame::{Dir, Transition};
+use crate::frame::Dir;
 use crate::ids::{CellId, FacetId, WallId};
 
 /// Cells, charts and boxes.
@@ -79,11 +79,10 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     r.fail(format!(
                         "cells {ca} and {cb} of different blocks meet at non-wall facet {f}"
                     ));
-                } else if !charts_agree(
-                    &mesh.transition(b),
-                    &c.cell_chart[ca.index()],
-                    &c.cell_chart[cb.index()],
-                ) {
+                } else if !mesh
+                    .transition(b)
+                    .then_is(&c.cell_chart[ca.index()], &c.cell_chart[cb.index()])
+                {
                     r.fail(format!(
                         "the charts of cells {ca} and {cb} disagree across facet {f}"
                     ));
@@ -91,16 +90,6 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             }
             _ => r.fail(format!("facet {f} has no cells")),
         }
-    }
-}
-
-/// True when `step` carries chart `from` to chart `to` (most steps are the
-/// identity: then no composition is needed).
-fn charts_agree(step: &Transition, from: &Transition, to: &Transition) -> bool {
-    if step.is_identity() {
-        from == to
-    } else {
-        step.then(from) == *to
     }
 }
 
