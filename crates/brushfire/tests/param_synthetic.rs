@@ -9,6 +9,7 @@ use std::path::PathBuf;
 use brushfire::exact::Rational;
 use brushfire::generate::{self, tetrahedralize, Layout};
 use brushfire::io::hexex::RawParamMesh;
+use brushfire::param::arena::{edge, face, Arena};
 use brushfire::param::input::ParamInput;
 use brushfire::param::pipeline::{run, ParamRun};
 use brushfire::pipeline::Options;
@@ -130,6 +131,33 @@ fn an_iso_plane_through_tets_splits_them_exactly() {
         dims.iter().all(|d| d.iter().all(|x| x.is_integer())),
         "{dims:?}"
     );
+}
+
+#[test]
+fn a_face_split_on_two_edges_resolves_to_its_live_pieces() {
+    // Which triangulation a face ends up with depends on which of its edges
+    // was split first; the pieces a stale name resolves to must be faces
+    // that exist, whichever order the splits came in.
+    let input = ParamInput::build(param_of(&generate::cube(), 1)).expect("seamless");
+    let half = Rational::new(1, 2).expect("nonzero");
+    for order in [[0, 1], [1, 0]] {
+        let mut arena = Arena::new(&input);
+        let [a, b, c, _] = arena.tets[0];
+        let named = face(a, b, c);
+        let edges = [edge(a, b), edge(a, c)];
+        for i in order {
+            arena.split(edges[i], &half, 0);
+        }
+        let pieces = arena.pieces(named);
+        assert_eq!(pieces.len(), 3, "{pieces:?}");
+        for f in pieces {
+            assert!(
+                arena.tet_with(&f, 0).is_some(),
+                "order {order:?}: {f:?} is no face"
+            );
+        }
+        arena.check().expect("a consistent arena");
+    }
 }
 
 #[test]

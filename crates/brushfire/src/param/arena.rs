@@ -231,16 +231,24 @@ impl Arena {
     }
 
     /// The live faces a face named before some splits has become.
+    ///
+    /// When several of its edges were split, the first split (the one with
+    /// the oldest, i.e. smallest, new vertex) is the one that cut the face
+    /// itself; later ones cut its pieces.
     pub fn pieces(&self, f: Face) -> Vec<Face> {
         let [a, b, c] = f;
-        for (p, q, r) in [(a, b, c), (b, c, a), (a, c, b)] {
-            if let Some(&m) = self.split_at.get(&edge(p, q)) {
+        let first = [(a, b, c), (b, c, a), (a, c, b)]
+            .into_iter()
+            .filter_map(|(p, q, r)| Some((*self.split_at.get(&edge(p, q))?, p, q, r)))
+            .min();
+        match first {
+            Some((m, p, q, r)) => {
                 let mut out = self.pieces(face(p, m, r));
                 out.extend(self.pieces(face(m, q, r)));
-                return out;
+                out
             }
+            None => vec![f],
         }
-        vec![f]
     }
 
     /// True when edge `e` is singular or a feature edge: fire starts there
