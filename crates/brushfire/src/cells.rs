@@ -144,6 +144,8 @@ pub trait CellMesh {
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir>;
     /// The parametric volume of a cell in its own chart.
     fn cell_volume(&self, c: CellId) -> Cow<'_, Rational>;
+    /// The parametric volume of the whole mesh.
+    fn total_volume(&self) -> Cow<'_, Rational>;
     /// The parametric area of an aligned facet.
     fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational>;
     /// The parametric angle, in quarter turns, spanned by `count` consecutive

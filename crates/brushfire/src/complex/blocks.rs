@@ -104,7 +104,7 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
             ));
             continue;
         }
-        let dims = normalize(mesh, &members, &mut cell_chart, b)?;
+        let dims = normalize(mesh, walls, &members, &mut cell_chart, b)?;
         shapes.push((dims, members.len()));
     }
     Ok(BlockCharts {
@@ -116,16 +116,24 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
 }
 
 /// Shift a block's charts so that its box starts at the origin; check that
-/// the cells fill the box exactly; return the box's extent.
+/// the cells fill the box; return the box's extent.
+///
+/// The cells fill their bounding box exactly when every facet on the
+/// block's boundary (a wall or the mesh boundary) lies on a face of the box,
+/// on the side its outward normal points to: the development is then a
+/// local homeomorphism of the block onto the box that maps boundary to
+/// boundary, hence a covering of the box, hence one-to-one. This costs one
+/// exact coordinate per boundary facet instead of an exact sum of all the
+/// cells' volumes (which the validator still checks).
 fn normalize<M: CellMesh>(
     mesh: &M,
+    walls: &Walls,
     members: &[CellId],
     cell_chart: &mut [Transition],
     b: BlockId,
 ) -> Result<[Rational; 3], InternalError> {
     let mut lo: Option<[Rational; 3]> = None;
     let mut hi: Option<[Rational; 3]> = None;
-    let mut volume = crate::exact::Sum::default();
     for &c in members {
         let chart = &cell_chart[c.index()];
         // The image of an axis-aligned box is the box of its two corners' images.
@@ -145,23 +153,53 @@ fn normalize<M: CellMesh>(
                 }
             }
         }
-        volume.add(&mesh.cell_volume(c));
     }
     let (lo, hi) = (lo.expect("non-empty block"), hi.expect("non-empty block"));
-    let dims: [Rational; 3] = std::array::from_fn(|i| &hi[i] - &lo[i]);
-    let box_volume = &(&dims[0] * &dims[1]) * &dims[2];
-    if !volume.equals(&box_volume) {
-        let volume = volume.value();
-        return Err(InternalError::new(
-            "discovery",
-            format!(
-                "block {b} is not a cuboid: its cells have volume {volume}, its bounding box {dims:?} has {box_volume}"
-            ),
-        ));
+    for &c in members {
+        check_boundary_facets(mesh, walls, c, &cell_chart[c.index()], [&lo, &hi], b)?;
     }
+    let dims: [Rational; 3] = std::array::from_fn(|i| &hi[i] - &lo[i]);
     let shift = lo.map(|x| -x);
     for &c in members {
         cell_chart[c.index()] = cell_chart[c.index()].shifted(&shift);
     }
     Ok(dims)
+}
+
+/// Check that each boundary facet of cell `c` (developed by `chart`) lies on
+/// the face of the box `[lo, hi]` its outward normal points to.
+fn check_boundary_facets<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    c: CellId,
+    chart: &Transition,
+    [lo, hi]: [&[Rational; 3]; 2],
+    b: BlockId,
+) -> Result<(), InternalError> {
+    for local in 0..M::FACETS_PER_CELL {
+        let f = mesh.cell_facets(c)[local];
+        if !walls.is_tagged(f) {
+            continue;
+        }
+        let fail = |what: &str| {
+            InternalError::new(
+                "discovery",
+                format!("block {b} is not a cuboid: its boundary facet {f} {what}"),
+            )
+        };
+        let normal = mesh
+            .half_facet_normal(mesh.half_facet(c, local))
+            .ok_or_else(|| fail("is not an iso-facet"))?;
+        let d = chart.apply_dir(normal);
+        let i = d.axis().index();
+        let corner = mesh.local_facet_corners(local)[0];
+        let x = chart.apply_coordinate(&mesh.corner_param(c, corner), i);
+        let face = if d.is_positive() { &hi[i] } else { &lo[i] };
+        if x != *face {
+            return Err(fail(&format!(
+                "lies inside its box (at {x} on axis {i}, the box's face is at {face})"
+            )));
+        }
+    }
+    Ok(())
 }

@@ -222,15 +222,18 @@ impl Rotation {
 
     /// `self.apply(x) + shift`, without the intermediate point.
     pub fn apply_shifted(self, x: &[Rational; 3], shift: &[Rational; 3]) -> [Rational; 3] {
+        std::array::from_fn(|i| self.apply_shifted_coordinate(x, shift, i))
+    }
+
+    /// Coordinate `i` of `self.apply(x) + shift`.
+    pub fn apply_shifted_coordinate(self, x: &[Rational; 3], shift: &[Rational; 3], i: usize) -> Rational {
         let m = TABLE[self.0 as usize];
-        std::array::from_fn(|i| {
-            let c = &x[m.perm[i] as usize];
-            if m.sign[i] > 0 {
-                c + &shift[i]
-            } else {
-                &shift[i] - c
-            }
-        })
+        let c = &x[m.perm[i] as usize];
+        if m.sign[i] > 0 {
+            c + &shift[i]
+        } else {
+            &shift[i] - c
+        }
     }
 
     /// The axis this rotation turns about, for a rotation other than the

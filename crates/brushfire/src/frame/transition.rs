@@ -46,6 +46,11 @@ impl Transition {
         self.rotation.apply_shifted(x, &self.shift)
     }
 
+    /// Coordinate `i` of the image of a point.
+    pub fn apply_coordinate(&self, x: &[Rational; 3], i: usize) -> Rational {
+        self.rotation.apply_shifted_coordinate(x, &self.shift, i)
+    }
+
     /// The image of a point with integer coordinates.
     pub fn apply_int(&self, x: [i64; 3]) -> [Rational; 3] {
         self.apply(&x.map(Rational::from_int))

@@ -106,6 +106,10 @@ impl CellMesh for HexMesh {
         Cow::Owned(Rational::ONE)
     }
 
+    fn total_volume(&self) -> Cow<'_, Rational> {
+        Cow::Owned(Rational::from_int(self.cell_count() as i64))
+    }
+
     fn facet_area(&self, _h: HalfFacetId) -> Cow<'_, Rational> {
         Cow::Owned(Rational::ONE)
     }

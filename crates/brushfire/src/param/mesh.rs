@@ -54,6 +54,9 @@ pub struct TetMesh {
     vertex_feature: Vec<bool>,
     /// Per tet, its parametric volume, computed when first asked for.
     volumes: std::sync::OnceLock<Vec<Rational>>,
+    /// The parametric volume of the whole mesh (a refined mesh's is its
+    /// input's: [`TetMesh::volume_mismatch`] checks that its pieces add up).
+    total_volume: std::sync::OnceLock<Rational>,
     /// Per facet, its parametric area, computed when first asked for (only
     /// wall facets are).
     areas: std::sync::OnceLock<Vec<std::sync::OnceLock<Rational>>>,
@@ -119,6 +122,7 @@ impl TetMesh {
             facet_feature: Vec::new(),
             vertex_feature: Vec::new(),
             volumes: std::sync::OnceLock::new(),
+            total_volume: std::sync::OnceLock::new(),
             areas: std::sync::OnceLock::new(),
             boxes: std::sync::OnceLock::new(),
             sector_turns: Default::default(),
@@ -397,6 +401,7 @@ impl TetMesh {
             facet_feature: self.facet_feature.clone(),
             vertex_feature: self.vertex_feature.clone(),
             volumes: self.volumes.clone(),
+            total_volume: self.total_volume.clone(),
             areas: self.areas.clone(),
             boxes: self.boxes.clone(),
             sector_turns: std::sync::Mutex::new(memo),
@@ -425,6 +430,7 @@ impl TetMesh {
             }
         });
         let _ = self.volumes.set(volumes);
+        let _ = self.total_volume.set(input.total_volume().into_owned());
     }
 
     /// The first input tet whose pieces here do not add up exactly to
@@ -569,6 +575,16 @@ impl CellMesh for TetMesh {
             crate::parallel::map(&self.params, |p| &volume6(p) * &sixth)
         });
         Cow::Borrowed(&volumes[c.index()])
+    }
+
+    fn total_volume(&self) -> Cow<'_, Rational> {
+        Cow::Borrowed(self.total_volume.get_or_init(|| {
+            let mut sum = crate::exact::Sum::default();
+            for c in 0..self.tet_count() {
+                sum.add(&self.cell_volume(CellId::new(c)));
+            }
+            sum.value()
+        }))
     }
 
     fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational> {

@@ -11,7 +11,6 @@ use crate::ids::{CellId, FacetId, WallId};
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     let nb = c.blocks.len();
     let mut count = vec![0usize; nb];
-    let mut volume = vec![crate::exact::Sum::default(); nb];
     for cell in 0..mesh.cell_count() {
         let id = CellId::new(cell);
         let b = c.cell_block[cell];
@@ -26,7 +25,6 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 "cell {id} is not positively oriented in the parametrization"
             ));
         }
-        volume[b.index()].add(&v);
         let dims = &c.blocks[b.index()].dims;
         let chart = &c.cell_chart[cell];
         let corners: [Option<[Rational; 3]>; 8] = std::array::from_fn(|k| {
@@ -43,6 +41,7 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         }
         super::arcs::check_cell_on_box(mesh, c, id, corners, r);
     }
+    let mut boxes = crate::exact::Sum::default();
     for (b, block) in c.blocks.iter().enumerate() {
         if block.cell_count != count[b] || count[b] == 0 {
             r.fail(format!(
@@ -54,13 +53,17 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         if d.iter().any(|x| x.signum() <= 0) {
             r.fail(format!("block b{b} has a degenerate size {d:?}"));
         }
-        let box_volume = &(&d[0] * &d[1]) * &d[2];
-        if !volume[b].equals(&box_volume) {
-            let volume = volume[b].value();
-            r.fail(format!(
-                "block b{b}: its cells' volume {volume} differs from its box's {box_volume}",
-            ));
-        }
+        boxes.add(&(&(&d[0] * &d[1]) * &d[2]));
+    }
+    // With every cell inside its block's box, positive, and every boundary
+    // facet on its box's face (checked with the walls), each block covers its
+    // box once; the boxes must then add up to the mesh's volume.
+    let total = mesh.total_volume();
+    if !boxes.equals(&total) {
+        r.fail(format!(
+            "the blocks' boxes add up to volume {}, the mesh has {total}",
+            boxes.value()
+        ));
     }
     for f in 0..mesh.facet_count() {
         let f = FacetId::new(f);
