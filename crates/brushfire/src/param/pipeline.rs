@@ -72,7 +72,6 @@ fn refined_mesh(arena: &Arena, input: &TetMesh) -> Result<TetMesh, InternalError
     )
     .map_err(|e| InternalError::new("refinement", format!("the refined mesh is invalid: {e}")))?;
     let mut mesh = mesh;
-    mesh.inherit_volumes(input);
     mesh.mark_feature_edges(&arena.feature_edges);
     mesh.mark_feature_faces(&arena.feature_faces());
     mesh.inherit_feature_vertices(input);
@@ -303,15 +302,18 @@ fn given_walls(
     Ok((mesh, c, walls))
 }
 
-/// The exact volume must survive refinement.
+/// The exact volume must survive refinement. Only the validator needs the
+/// refined tets' volumes: they are computed here (those of unchanged tets
+/// taken from the input).
 fn check_volume(
     input: &TetMesh,
-    refined: &TetMesh,
+    refined: &mut TetMesh,
     options: &Options,
 ) -> Result<(), InternalError> {
     if !options.validate {
         return Ok(());
     }
+    refined.inherit_volumes(input);
     if let Some(t) = refined.volume_mismatch(input) {
         return Err(InternalError::new(
             "refinement",
@@ -332,7 +334,7 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
     } else {
         &[TieBreak::ReachLowId]
     };
-    let (mesh, raw, fire, splits) = if options.input_walls {
+    let (mut mesh, raw, fire, splits) = if options.input_walls {
         let (m, c, w) = given_walls(input, &mut stages)?;
         (m, c, w, 0)
     } else {
@@ -346,7 +348,7 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
             }
         })?
     };
-    check_volume(&input.mesh, &mesh, options)?;
+    check_volume(&input.mesh, &mut mesh, options)?;
     let (mc_plus, mc) = reduce_both(&mesh, &[(&raw, &fire)], ties, options, &mut stages)?;
     let mut warnings = Vec::new();
     let base = if options.base_complex {
@@ -361,8 +363,8 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
             options.max_tets
         ));
     }
-    let (bc_mesh, bc, bc_reduced) = if let Some((bm, bc, bw, _)) = base {
-        check_volume(&input.mesh, &bm, options)?;
+    let (bc_mesh, bc, bc_reduced) = if let Some((mut bm, bc, bw, _)) = base {
+        check_volume(&input.mesh, &mut bm, options)?;
         check(&bm, &bc, "base complex", options, &mut stages)?;
         let t = Instant::now();
         let bcr = reduce_best(
