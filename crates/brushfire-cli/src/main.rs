@@ -33,6 +33,48 @@ enum Command {
     /// Run the pipeline on a built-in model and write its files.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Demo(DemoArgs),
+    /// Make a nearly seamless parametrization exactly seamless (paper Sec. 6).
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Sanitize(SanitizeArgs),
+}
+
+/// When to sanitize a parametrization, for the commands that read one.
+#[derive(Args)]
+pub struct SanitizeFlags {
+    /// Sanitize a parametrization even when it is exactly seamless as read
+    /// (by default only one that is not is sanitized).
+    #[arg(long, conflicts_with = "no_sanitize")]
+    pub sanitize: bool,
+    /// Refuse a parametrization that is not exactly seamless instead of
+    /// sanitizing it.
+    #[arg(long)]
+    pub no_sanitize: bool,
+}
+
+impl SanitizeFlags {
+    /// The mode these flags ask for.
+    pub fn mode(&self) -> brushfire::param::input::Sanitize {
+        use brushfire::param::input::Sanitize;
+        match (self.sanitize, self.no_sanitize) {
+            (true, _) => Sanitize::Always,
+            (_, true) => Sanitize::Never,
+            _ => Sanitize::Auto,
+        }
+    }
+}
+
+/// Arguments of `brushfire sanitize`.
+#[derive(Args)]
+pub struct SanitizeArgs {
+    /// The parametrization (.hexex).
+    pub input: PathBuf,
+    /// Where to write the exactly seamless parametrization (.hexex).
+    #[arg(short, long, value_name = "OUT.hexex")]
+    pub output: PathBuf,
+    /// Write doubles instead of exact rationals (refused when a sanitized
+    /// value is not a double).
+    #[arg(long)]
+    pub float: bool,
 }
 
 /// Arguments of `brushfire complex`.
@@ -72,6 +114,8 @@ pub struct ComplexArgs {
     /// leaves self-adjacent, and keep walls whose removal would make one.
     #[arg(long)]
     pub split_self_adjacent: bool,
+    #[command(flatten)]
+    pub sanitize: SanitizeFlags,
 }
 
 /// Arguments of `brushfire stats`.
@@ -90,6 +134,8 @@ pub struct StatsArgs {
     /// Leave no block adjacent to itself (see `complex --help`).
     #[arg(long)]
     pub split_self_adjacent: bool,
+    #[command(flatten)]
+    pub sanitize: SanitizeFlags,
 }
 
 /// Arguments of `brushfire validate`.
@@ -114,6 +160,7 @@ fn main() -> ExitCode {
         Command::Stats(a) => commands::stats(&a),
         Command::Validate(a) => commands::validate(&a),
         Command::Demo(a) => commands::demo(&a),
+        Command::Sanitize(a) => commands::sanitize(&a),
     };
     match result {
         Ok(code) => code,

@@ -7,7 +7,7 @@ use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::hex::HexMesh;
 use crate::io::hexex::Numbers;
 use crate::io::write::write_complex;
-use crate::param::input::ParamInput;
+use crate::param::input::{ParamInput, Sanitize};
 use crate::param::mesh::TetMesh;
 use crate::pipeline::{Complexes, Options};
 use crate::stats::Statistics;
@@ -38,13 +38,21 @@ pub fn is_param(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("hexex"))
 }
 
-/// Load an input file, choosing the reader by extension.
+/// Load an input file, choosing the reader by extension (a parametrization
+/// that is not exactly seamless is sanitized).
 pub fn load(path: &Path) -> Result<Input, Error> {
+    Ok(load_with(path, Sanitize::Auto)?.0)
+}
+
+/// Load an input file, sanitizing a parametrization as `when` says; with the
+/// seconds sanitization took, if it ran.
+pub fn load_with(path: &Path, when: Sanitize) -> Result<(Input, Option<f64>), Error> {
     if is_param(path) {
-        return Ok(Input::Param(Box::new(crate::param::input::read(path)?)));
+        let (input, report) = crate::param::input::read_with(path, when)?;
+        return Ok((Input::Param(Box::new(input)), report.map(|r| r.seconds)));
     }
     let raw = crate::io::read_hex_mesh(path)?;
-    Ok(Input::Hex(Box::new(HexMesh::build(raw)?)))
+    Ok((Input::Hex(Box::new(HexMesh::build(raw)?)), None))
 }
 
 /// The refined tet meshes a param run leaves: the motorcycle complexes'
@@ -122,8 +130,8 @@ impl Analysis {
 /// Run `path` through the pipeline.
 pub fn analyze(path: &Path, options: &Options) -> Result<Analysis, Error> {
     let start = Instant::now();
-    let input = load(path)?;
-    let read = start.elapsed().as_secs_f64();
+    let (input, sanitize) = load_with(path, options.sanitize)?;
+    let read = start.elapsed().as_secs_f64() - sanitize.unwrap_or(0.0);
     let name = path.display().to_string();
     match input {
         Input::Hex(mesh) => {
@@ -163,7 +171,7 @@ pub fn analyze(path: &Path, options: &Options) -> Result<Analysis, Error> {
             s.tets_after_trace = Some(run.mesh.tet_count());
             s.tet_splits = Some(run.edge_splits);
             s.features = Some(input.feature_count());
-            s.seconds.sanitize = Some(0.0);
+            s.seconds.sanitize = Some(sanitize.unwrap_or(0.0));
             s.warnings = run.warnings.clone();
             Ok(Analysis {
                 input: Input::Param(input),

@@ -109,6 +109,27 @@ pub enum InputErrorKind {
 }
 
 impl InputErrorKind {
+    /// True for a parametrization that sanitization may repair: not exactly
+    /// seamless, not exactly aligned, or with a degenerate chart.
+    pub fn is_sanitizable(&self) -> bool {
+        matches!(
+            self,
+            InputErrorKind::NotSeamless(_)
+                | InputErrorKind::NotAligned(_)
+                | InputErrorKind::InvertedChart(_)
+        )
+    }
+
+    /// Append to the message of a kind that carries one.
+    pub fn append(&mut self, more: &str) {
+        if let InputErrorKind::NotSeamless(m)
+        | InputErrorKind::NotAligned(m)
+        | InputErrorKind::InvertedChart(m) = self
+        {
+            m.push_str(more);
+        }
+    }
+
     /// True for problems with the file's syntax, false for a well-formed file
     /// that describes an invalid mesh.
     pub fn is_format(&self) -> bool {

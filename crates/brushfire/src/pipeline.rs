@@ -34,6 +34,8 @@ pub struct Options {
     /// self-adjacent once more (halving it), and never remove a wall whose
     /// removal would make a block meet itself.
     pub split_self_adjacent: bool,
+    /// For parametrizations: when to sanitize (paper Sec. 6) before the fire.
+    pub sanitize: crate::param::input::Sanitize,
 }
 
 impl Default for Options {
@@ -45,6 +47,7 @@ impl Default for Options {
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
+            sanitize: crate::param::input::Sanitize::Auto,
         }
     }
 }

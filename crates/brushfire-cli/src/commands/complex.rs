@@ -23,6 +23,7 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
         max_tets: args.max_tets,
         validate: !args.no_validate,
         split_self_adjacent: args.split_self_adjacent,
+        sanitize: args.sanitize.mode(),
         ..Options::default()
     };
     let a = analyze(&args.input, &options)?;

@@ -2,11 +2,13 @@
 
 mod complex;
 mod demo;
+mod sanitize;
 mod stats;
 mod validate;
 
 pub use complex::complex;
 pub use demo::demo;
+pub use sanitize::sanitize;
 pub use stats::stats;
 pub use validate::validate;
 

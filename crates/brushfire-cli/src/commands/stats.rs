@@ -59,6 +59,7 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
         base_complex: true,
         max_tets: args.max_tets,
         split_self_adjacent: args.split_self_adjacent,
+        sanitize: args.sanitize.mode(),
         ..Options::default()
     };
     let mut rows = vec![CSV_COLUMNS.join(",")];

@@ -226,7 +226,12 @@ impl Rotation {
     }
 
     /// Coordinate `i` of `self.apply(x) + shift`.
-    pub fn apply_shifted_coordinate(self, x: &[Rational; 3], shift: &[Rational; 3], i: usize) -> Rational {
+    pub fn apply_shifted_coordinate(
+        self,
+        x: &[Rational; 3],
+        shift: &[Rational; 3],
+        i: usize,
+    ) -> Rational {
         let m = TABLE[self.0 as usize];
         let c = &x[m.perm[i] as usize];
         if m.sign[i] > 0 {

@@ -8,5 +8,6 @@ pub mod input;
 pub mod mesh;
 pub mod output;
 pub mod pipeline;
+pub mod sanitize;
 pub(crate) mod tables;
 pub mod turns;

@@ -1,0 +1,262 @@
+//! Exact linear algebra of the sanitizer: sparse linear forms over the
+//! global unknowns (sheet translations and alignment values), a union-find
+//! of scalar unknowns related by `x = ±y + form`, and the small core system
+//! of the constraints the union-find cannot absorb, kept in reduced row
+//! echelon form.
+
+use crate::exact::Rational;
+
+/// A sparse linear form `Σ coefficient · g` over global unknowns, sorted by
+/// unknown, without zero coefficients.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Form(pub Vec<(u32, Rational)>);
+
+impl Form {
+    /// The form of one unknown.
+    pub fn unknown(g: u32) -> Form {
+        Form(vec![(g, Rational::ONE)])
+    }
+
+    /// `a · self + b · other`.
+    pub fn combine(&self, a: &Rational, other: &Form, b: &Rational) -> Form {
+        let (x, y) = (&self.0, &other.0);
+        let (mut i, mut j) = (0, 0);
+        let mut out = Vec::with_capacity(x.len() + y.len());
+        while i < x.len() || j < y.len() {
+            let (g, c) = match (x.get(i), y.get(j)) {
+                (Some((gx, cx)), Some((gy, _))) if gx < gy => {
+                    i += 1;
+                    (*gx, a * cx)
+                }
+                (Some((gx, _)), Some((gy, cy))) if gy < gx => {
+                    j += 1;
+                    (*gy, b * cy)
+                }
+                (Some((gx, cx)), Some((_, cy))) => {
+                    i += 1;
+                    j += 1;
+                    (*gx, &(a * cx) + &(b * cy))
+                }
+                (Some((gx, cx)), None) => {
+                    i += 1;
+                    (*gx, a * cx)
+                }
+                (None, Some((gy, cy))) => {
+                    j += 1;
+                    (*gy, b * cy)
+                }
+                (None, None) => unreachable!("loop condition"),
+            };
+            if !c.is_zero() {
+                out.push((g, c));
+            }
+        }
+        Form(out)
+    }
+
+    /// `self + s · other` for a sign `s`.
+    pub fn plus_signed(&self, s: i8, other: &Form) -> Form {
+        self.combine(&Rational::ONE, other, &Rational::from_int(s.into()))
+    }
+
+    /// `s · self` for a sign `s`.
+    pub fn signed(&self, s: i8) -> Form {
+        if s > 0 {
+            self.clone()
+        } else {
+            Form(self.0.iter().map(|(g, c)| (*g, -c)).collect())
+        }
+    }
+
+    /// The value at `values`.
+    pub fn eval(&self, values: &[Rational]) -> Rational {
+        let mut sum = crate::exact::Sum::default();
+        for (g, c) in &self.0 {
+            sum.add(&(c * &values[*g as usize]));
+        }
+        sum.value()
+    }
+
+    /// The value at approximate `values`.
+    pub fn eval_f64(&self, values: &[f64]) -> f64 {
+        self.0
+            .iter()
+            .map(|(g, c)| c.to_f64() * values[*g as usize])
+            .sum()
+    }
+}
+
+/// The constraints `form = 0` among the global unknowns, in reduced row
+/// echelon form: each row has a pivot unknown that no other row mentions.
+#[derive(Default)]
+pub struct Core {
+    rows: Vec<(u32, Form)>,
+}
+
+impl Core {
+    /// Add the constraint `form = 0`.
+    pub fn add(&mut self, form: Form) {
+        let mut f = form;
+        for (p, row) in &self.rows {
+            if let Some((_, c)) = f.0.iter().find(|(g, _)| g == p) {
+                let c = -c;
+                f = f.combine(&Rational::ONE, row, &c);
+            }
+        }
+        let Some((p, c)) = f.0.last().cloned() else {
+            return;
+        };
+        let inv = c.recip().expect("nonzero coefficient");
+        let f = f.combine(&inv, &Form::default(), &Rational::ZERO);
+        for (_, row) in &mut self.rows {
+            if let Some((_, c)) = row.0.iter().find(|(g, _)| *g == p) {
+                let c = -c;
+                *row = row.combine(&Rational::ONE, &f, &c);
+            }
+        }
+        self.rows.push((p, f));
+    }
+
+    /// Number of independent constraints.
+    pub fn rank(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Exact values of all unknowns: the free ones as `free` gives them, the
+    /// pivots as the constraints imply.
+    pub fn solve(&self, n: usize, free: &dyn Fn(usize) -> Rational) -> Vec<Rational> {
+        let mut is_pivot = vec![false; n];
+        for (p, _) in &self.rows {
+            is_pivot[*p as usize] = true;
+        }
+        let mut values: Vec<Rational> = (0..n)
+            .map(|g| if is_pivot[g] { Rational::ZERO } else { free(g) })
+            .collect();
+        for (p, row) in &self.rows {
+            // row = p + Σ others = 0, and the others are all free.
+            let rest = Form(row.0.iter().filter(|(g, _)| g != p).cloned().collect());
+            values[*p as usize] = -rest.eval(&values);
+        }
+        values
+    }
+}
+
+/// Scalar unknowns related by `x = sign · parent + offset`; a class's root may
+/// be bound to a form. Relations that close a cycle become core constraints.
+pub struct Classes {
+    parent: Vec<u32>,
+    sign: Vec<i8>,
+    offset: Vec<Form>,
+    binding: Vec<Option<Form>>,
+    /// The constraints found.
+    pub core: Core,
+}
+
+impl Classes {
+    /// `n` unrelated unknowns.
+    pub fn new(n: usize) -> Classes {
+        Classes {
+            parent: (0..n as u32).collect(),
+            sign: vec![1; n],
+            offset: vec![Form::default(); n],
+            binding: vec![None; n],
+            core: Core::default(),
+        }
+    }
+
+    /// `(root, s, o)` with `x = s · root + o`.
+    pub fn find(&mut self, x: usize) -> (usize, i8, Form) {
+        let p = self.parent[x] as usize;
+        if p == x {
+            return (x, 1, Form::default());
+        }
+        let (root, s, o) = self.find(p);
+        // x = sx · p + ox = sx · (s · root + o) + ox
+        let sx = self.sign[x];
+        let ox = self.offset[x].plus_signed(sx, &o);
+        self.parent[x] = root as u32;
+        self.sign[x] = sx * s;
+        self.offset[x] = ox.clone();
+        (root, sx * s, ox)
+    }
+
+    /// Impose `root = form` on a root.
+    fn bind_root(&mut self, root: usize, form: Form) {
+        match &self.binding[root] {
+            Some(old) => {
+                let gap = old.plus_signed(-1, &form);
+                self.core.add(gap);
+            }
+            None => self.binding[root] = Some(form),
+        }
+    }
+
+    /// Impose `a = s · b + off`.
+    pub fn relate(&mut self, a: usize, s: i8, b: usize, off: &Form) {
+        let (ra, sa, oa) = self.find(a);
+        let (rb, sb, ob) = self.find(b);
+        // sa · ra + oa = s · (sb · rb + ob) + off
+        // ra = (sa · s · sb) · rb + sa · (s · ob + off − oa)
+        let sigma = sa * s * sb;
+        let o = ob
+            .signed(s)
+            .plus_signed(1, off)
+            .plus_signed(-1, &oa)
+            .signed(sa);
+        if ra == rb {
+            if sigma > 0 {
+                self.core.add(o);
+            } else {
+                // ra = −ra + o: a fixpoint.
+                let half = Rational::new(1, 2).expect("nonzero");
+                self.bind_root(ra, o.combine(&half, &Form::default(), &Rational::ZERO));
+            }
+            return;
+        }
+        if let Some(bound) = self.binding[ra].take() {
+            // rb = sigma · (ra − o)
+            self.bind_root(rb, bound.plus_signed(-1, &o).signed(sigma));
+        }
+        self.parent[ra] = rb as u32;
+        self.sign[ra] = sigma;
+        self.offset[ra] = o;
+    }
+
+    /// Impose `a = form`.
+    pub fn bind(&mut self, a: usize, form: &Form) {
+        let (r, s, o) = self.find(a);
+        // s · r + o = form  →  r = s · (form − o)
+        self.bind_root(r, form.plus_signed(-1, &o).signed(s));
+    }
+
+    /// The binding of a root, when it has one.
+    pub fn binding(&self, root: usize) -> Option<&Form> {
+        self.binding[root].as_ref()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn r(n: i64) -> Rational {
+        Rational::from_int(n)
+    }
+
+    #[test]
+    fn a_cycle_becomes_a_constraint_and_a_flip_a_fixpoint() {
+        // x0 = x1 + g0, x1 = x0 + g1 → g0 + g1 = 0.
+        let mut c = Classes::new(2);
+        c.relate(0, 1, 1, &Form::unknown(0));
+        c.relate(1, 1, 0, &Form::unknown(1));
+        assert_eq!(c.core.rank(), 1);
+        let v = c.core.solve(2, &|_| r(3));
+        assert_eq!(&v[0] + &v[1], r(0));
+        // y = −y + g → y = g / 2.
+        let mut c = Classes::new(1);
+        c.relate(0, -1, 0, &Form::unknown(0));
+        let (root, _, _) = c.find(0);
+        let b = c.binding(root).expect("bound");
+        assert_eq!(b.eval(&[r(4)]), r(2));
+    }
+}
