@@ -245,7 +245,18 @@ impl Rational {
             Repr::Small { num, den } if num.unsigned_abs() <= 1 << 53 && den.count_ones() == 1 => {
                 Some(*num as f64 / *den as f64)
             }
-            _ => None,
+            Repr::Small { .. } => None,
+            Repr::Big(b) => {
+                let (num, den) = (b.numer(), b.denom());
+                let k = den.trailing_zeros()?;
+                if den.bits() != k + 1 || num.bits() > 53 {
+                    return None;
+                }
+                // A 53-bit integer times a power of two: exact while normal.
+                let x = num.to_f64()? * 2f64.powi(-(k.min(1000) as i32))
+                    * 2f64.powi(-((k - k.min(1000)) as i32));
+                (x.abs() >= f64::MIN_POSITIVE).then_some(x)
+            }
         }
     }
 

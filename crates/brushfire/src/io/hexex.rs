@@ -235,8 +235,41 @@ fn read_tail(
 pub enum Numbers {
     /// Exact rationals (`n/d`).
     Exact,
-    /// The nearest doubles.
+    /// The nearest doubles, each written as its exact decimal expansion (so
+    /// that reading it back, exactly or as a double, gives the same number).
     Float,
+}
+
+/// The exact decimal expansion of a finite double (every one is finite:
+/// `m · 2^-k = m · 5^k / 10^k`).
+pub fn exact_decimal(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x:?}");
+    }
+    let bits = x.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as i64;
+    let fraction = bits & ((1u64 << 52) - 1);
+    let (mantissa, exponent) = if exponent == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | (1u64 << 52), exponent - 1075)
+    };
+    let sign = if x < 0.0 { "-" } else { "" };
+    let m = num_bigint::BigUint::from(mantissa);
+    if exponent >= 0 {
+        return format!("{sign}{}", m << exponent as usize);
+    }
+    let k = (-exponent) as u32;
+    let digits = (m * num_bigint::BigUint::from(5u32).pow(k)).to_string();
+    let k = k as usize;
+    let padded = format!("{digits:0>width$}", width = k + 1);
+    let (int, frac) = padded.split_at(padded.len() - k);
+    let frac = frac.trim_end_matches('0');
+    if frac.is_empty() {
+        format!("{sign}{int}")
+    } else {
+        format!("{sign}{int}.{frac}")
+    }
 }
 
 /// Render a `.hexex` text: positions, tets with parameters, and optionally
@@ -263,7 +296,7 @@ pub fn render(
                     let _ = write!(s, " {x}");
                 }
                 Numbers::Float => {
-                    let _ = write!(s, " {:?}", x.to_f64());
+                    let _ = write!(s, " {}", exact_decimal(x.to_f64()));
                 }
             }
         }
@@ -302,6 +335,17 @@ mod tests {
 
     const MINIMAL: &str =
         "4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1\n0 1 2 3 0 0 0 1/2 0 0 0 0.5 0 0 0 5e-1\n";
+
+    #[test]
+    fn doubles_are_written_as_their_exact_expansions() {
+        for x in [0.1, -2.5, 3.0, 9.094_947_017_729_282e-13, -0.000123, 123_456_789.125] {
+            let text = exact_decimal(x);
+            let back = Rational::parse(&text).unwrap();
+            assert_eq!(back.exact_f64(), Some(x), "{x} as {text}");
+        }
+        assert_eq!(exact_decimal(0.5), "0.5");
+        assert_eq!(exact_decimal(-3.0), "-3");
+    }
 
     #[test]
     fn reads_exact_parameters() {
