@@ -253,7 +253,8 @@ impl Rational {
                     return None;
                 }
                 // A 53-bit integer times a power of two: exact while normal.
-                let x = num.to_f64()? * 2f64.powi(-(k.min(1000) as i32))
+                let x = num.to_f64()?
+                    * 2f64.powi(-(k.min(1000) as i32))
                     * 2f64.powi(-((k - k.min(1000)) as i32));
                 (x.abs() >= f64::MIN_POSITIVE).then_some(x)
             }

@@ -338,7 +338,14 @@ mod tests {
 
     #[test]
     fn doubles_are_written_as_their_exact_expansions() {
-        for x in [0.1, -2.5, 3.0, 9.094_947_017_729_282e-13, -0.000123, 123_456_789.125] {
+        for x in [
+            0.1,
+            -2.5,
+            3.0,
+            9.094_947_017_729_282e-13,
+            -0.000123,
+            123_456_789.125,
+        ] {
             let text = exact_decimal(x);
             let back = Rational::parse(&text).unwrap();
             assert_eq!(back.exact_f64(), Some(x), "{x} as {text}");

@@ -71,12 +71,7 @@ fn sweep_in<M: CellMesh, T: Field>(
         mesh.corner_param(c0, corner_of(mesh, c0, ends[0])),
         mesh.corner_param(c0, corner_of(mesh, c0, ends[1])),
     );
-    // Any axis not along the edge gives a frame; the least aligned one, by
-    // magnitude in floating point (a choice, not a decision).
-    let size = |i: usize| (p1[i].to_f64() - p0[i].to_f64()).abs();
-    let least = (0..3)
-        .min_by(|&i, &j| size(i).total_cmp(&size(j)))
-        .expect("three axes");
+    let least = least_aligned_axis(&p0, &p1);
     let axes = frame(&difference::<T>(&p1, &p0), least);
     let mut to_first = Rotation::IDENTITY;
     let mut turns = 0;
@@ -106,6 +101,23 @@ fn sweep_in<M: CellMesh, T: Field>(
     })
 }
 
+/// An axis the edge `p0 p1` does not run along, for a frame: the one it runs
+/// least along, by magnitude in floating point (a choice, not a decision),
+/// or exactly when the edge is too short for doubles to tell its direction.
+fn least_aligned_axis(p0: &[Rational; 3], p1: &[Rational; 3]) -> usize {
+    let size = |i: usize| (p1[i].to_f64() - p0[i].to_f64()).abs();
+    let scale = p0.iter().fold(1f64, |m, x| m.max(x.to_f64().abs()));
+    if (0..3).map(size).fold(0f64, f64::max) > 1e-9 * scale {
+        return (0..3)
+            .min_by(|&i, &j| size(i).total_cmp(&size(j)))
+            .expect("three axes");
+    }
+    let exact: [Rational; 3] = std::array::from_fn(|i| (&p1[i] - &p0[i]).abs());
+    (0..3)
+        .min_by(|&i, &j| exact[i].cmp(&exact[j]))
+        .expect("three axes")
+}
+
 /// The rotation by `turns` quarter turns counter-clockwise about `d`: the
 /// rotation a full sweep around an edge along `d` brings back.
 pub fn quarter_turns_about(d: Dir, turns: u32) -> Rotation {
@@ -127,6 +139,16 @@ mod tests {
     use super::*;
     use crate::generate;
     use crate::param::geom::sub;
+
+    #[test]
+    fn a_frame_axis_is_found_for_edges_too_short_for_doubles() {
+        // Along u by 10^-30: doubles see no direction at all.
+        let one = Rational::ONE;
+        let tiny = Rational::from_big(1.into(), num_bigint::BigInt::from(10).pow(30)).unwrap();
+        let p0 = [one.clone(), one.clone(), one.clone()];
+        let p1 = [&one + &tiny, one.clone(), one];
+        assert_ne!(least_aligned_axis(&p0, &p1), 0);
+    }
 
     #[test]
     fn sweeps_count_hexes_on_hex_meshes() {
