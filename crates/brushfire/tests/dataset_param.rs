@@ -11,7 +11,7 @@ use std::path::Path;
 use brushfire::analysis::{analyze, load, Input};
 use brushfire::error::{Error, InputErrorKind, Location};
 use brushfire::generate::tetrahedralize;
-use brushfire::param::input::ParamInput;
+use brushfire::param::input::{ParamInput, Sanitize};
 use brushfire::pipeline::Options;
 
 /// Negative files, the line the error must name, and words of its reason.
@@ -97,8 +97,7 @@ fn against_the_reference_implementation() {
     let mut checked = 0;
     for row in reference(&data) {
         let file = &row["file"];
-        // The float files are heavy (hundreds of thousands of tets after the
-        // fire); they run in the benchmark sweep, not here.
+        // The float files run sanitized, in the next test.
         if file.ends_with("/hand.hexex") || file.ends_with("/fancy_ring.hexex") {
             continue;
         }
@@ -134,6 +133,51 @@ fn against_the_reference_implementation() {
         checked += 1;
     }
     assert_eq!(checked, 22);
+}
+
+/// The float files, sanitized first (as MC3D does), through the whole
+/// pipeline with the validator on: raw, MC⁺ and MC. FANCY_RING matches
+/// MC3D's counts; HAND does not (see the assertion below).
+#[test]
+#[ignore = "dataset sweep; run by .ci/run"]
+fn sanitized_float_files_against_the_reference() {
+    let Some(data) = common::data_dir("sanitized_float_files_against_the_reference") else {
+        return;
+    };
+    let rows = reference(&data);
+    for file in ["param/mc3d-tests/fancy_ring.hexex", "param/mc3d-tests/hand.hexex"] {
+        let row = rows.iter().find(|r| r["file"] == file).expect("a reference row");
+        let options = Options {
+            sanitize: Sanitize::Always,
+            max_tets: 1_000_000,
+            ..Options::default()
+        };
+        let a = analyze(&data.join(file), &options).unwrap_or_else(|e| panic!("{file}: {e}"));
+        common::check_invariants_param(&a.complexes, file);
+        let b = &a.statistics.blocks;
+        let n = |k: &str| row[k].parse::<usize>().unwrap();
+        eprintln!(
+            "{file} sanitized: raw {}/{} MC+ {}/{} MC {}/{}, tets after the fire {}/{}, sanitize {:.3} s",
+            b.raw,
+            n("raw_blocks"),
+            b.mc_plus,
+            n("mc_plus_blocks"),
+            b.mc,
+            n("mc_blocks"),
+            a.statistics.tets_after_trace.unwrap_or(0),
+            n("tets_after_trace"),
+            a.statistics.seconds.sanitize.unwrap_or(0.0),
+        );
+        assert!(a.statistics.seconds.sanitize.is_some_and(|s| s > 0.0));
+        if file.ends_with("fancy_ring.hexex") {
+            assert_eq!([b.raw, b.mc_plus, b.mc], [10, 9, 5], "{file}: MC3D's counts");
+        } else {
+            // Known gap: our sanitization keeps the file's own values (it is
+            // exactly seamless as written), MC3D's moves them; on its values
+            // MC3D finds 111 / 70 / 14, on ours we find 133 / 72 / 22.
+            assert!(b.mc <= 22, "{file}: MC grew");
+        }
+    }
 }
 
 /// Dev hex meshes as 24-tet integer-grid parametrizations: the tet fire's

@@ -215,7 +215,11 @@ pub fn read_with(
         }
         None => e,
     })?;
-    let mut input = ParamInput::build(report.raw.clone())?;
+    let mut input = ParamInput::build(report.raw.clone()).map_err(|mut e| {
+        e.kind
+            .append(" (after sanitizing, which keeps every boundary face on its plane)");
+        e
+    })?;
     input.notes.push(format!(
         "sanitized in {:.3} s: parameters moved by at most {:.3e}; {} cut sheets, {} boundary sheets, {} core constraints",
         report.seconds, report.max_change, report.cut_sheets, report.align_sheets, report.core_rank
