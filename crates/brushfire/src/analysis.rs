@@ -172,6 +172,7 @@ pub fn analyze(path: &Path, options: &Options) -> Result<Analysis, Error> {
             s.tet_splits = Some(run.edge_splits);
             s.features = Some(input.feature_count());
             s.seconds.sanitize = Some(sanitize.unwrap_or(0.0));
+            s.sanitized = Some(sanitize.is_some());
             s.warnings = run.warnings.clone();
             Ok(Analysis {
                 input: Input::Param(input),

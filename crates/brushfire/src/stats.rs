@@ -59,6 +59,9 @@ pub struct Statistics {
     pub tet_splits: Option<usize>,
     /// Parametrizations: feature faces and edges given in the file.
     pub features: Option<usize>,
+    /// Parametrizations: true when the input was sanitized (paper Sec. 6)
+    /// before the fire.
+    pub sanitized: Option<bool>,
     /// Blocks per complex.
     pub blocks: BlockCounts,
     /// Walls of the MC (boundary walls included).
@@ -96,6 +99,7 @@ pub const CSV_COLUMNS: &[&str] = &[
     "tets_after_trace",
     "tet_splits",
     "features",
+    "sanitized",
     "blocks_bc",
     "blocks_bc_reduced",
     "blocks_raw",
@@ -146,6 +150,7 @@ impl Statistics {
             opt(&self.tets_after_trace),
             opt(&self.tet_splits),
             opt(&self.features),
+            opt(&self.sanitized),
             opt(&b.bc),
             opt(&b.bc_reduced),
             b.raw.to_string(),
@@ -218,6 +223,7 @@ impl Statistics {
             tets_after_trace: None,
             tet_splits: None,
             features: None,
+            sanitized: None,
             blocks: BlockCounts {
                 bc: c.bc.as_ref().map(|b| b.blocks.len()),
                 bc_reduced: c.bc_reduced.as_ref().map(|b| b.blocks.len()),
