@@ -161,7 +161,7 @@ fn stats_goes_on_past_failures() {
     let rows: Vec<&str> = table.lines().collect();
     assert_eq!(rows.len(), 3, "{table}");
     assert!(rows[0].starts_with(
-        "input,error,kind,vertices,cells,singular_edges,tets,tets_after_trace,tet_splits,features,blocks_bc,"
+        "input,error,kind,vertices,cells,singular_edges,tets,tets_after_trace,tet_splits,features,sanitized,blocks_bc,"
     ));
     assert!(rows[1].contains("broken.vtk") && rows[1].contains("unsupported"));
     assert!(rows[2].contains("staircase.mesh,,hex,"), "{}", rows[2]);
