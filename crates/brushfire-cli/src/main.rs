@@ -33,6 +33,9 @@ enum Command {
     /// Run the pipeline on a built-in model and write its files.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Demo(DemoArgs),
+    /// Render a picture (PNG) of the complex of one input.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Render(commands::RenderArgs),
 }
 
 /// Arguments of `brushfire complex`.
@@ -114,6 +117,7 @@ fn main() -> ExitCode {
         Command::Stats(a) => commands::stats(&a),
         Command::Validate(a) => commands::validate(&a),
         Command::Demo(a) => commands::demo(&a),
+        Command::Render(a) => commands::render(&a),
     };
     match result {
         Ok(code) => code,

@@ -3,6 +3,7 @@
 use std::path::Path;
 use std::time::Instant;
 
+use crate::complex::Complex;
 use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::hex::HexMesh;
 use crate::io::hexex::Numbers;
@@ -10,6 +11,7 @@ use crate::io::write::write_complex;
 use crate::param::input::ParamInput;
 use crate::param::mesh::TetMesh;
 use crate::pipeline::{Complexes, Options};
+use crate::render::Geometry;
 use crate::stats::Statistics;
 
 /// A loaded input.
@@ -70,6 +72,15 @@ pub struct Analysis {
     pub statistics: Statistics,
 }
 
+/// The mesh a complex lives on: the input hex mesh, or a refined tet mesh.
+#[derive(Clone, Copy, Debug)]
+pub enum MeshOf<'a> {
+    /// A hex mesh.
+    Hex(&'a HexMesh),
+    /// A (refined) tet mesh.
+    Tet(&'a TetMesh),
+}
+
 /// Which complex to write.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Which {
@@ -90,32 +101,53 @@ impl Analysis {
     /// `.vtk`, `.mesh`, and for parametrizations `.hexex` with the walls,
     /// its parameters written as `numbers` say).
     pub fn write(&self, which: Which, path: &Path, numbers: Numbers) -> Result<(), Error> {
+        let complex = self.complex(which)?;
+        match self.mesh(which)? {
+            MeshOf::Hex(mesh) => write_complex(mesh, complex, path),
+            MeshOf::Tet(mesh) => {
+                if let (Input::Param(input), true) = (&self.input, is_param(path)) {
+                    crate::param::output::write_hexex(mesh, complex, input, numbers, path)
+                } else {
+                    write_complex(mesh, complex, path)
+                }
+            }
+        }
+    }
+
+    /// One of the complexes; the base complexes only when computed.
+    pub fn complex(&self, which: Which) -> Result<&Complex, Error> {
         let c = &self.complexes;
-        let complex = match which {
+        match which {
             Which::Raw => Some(&c.raw),
             Which::McPlus => Some(&c.mc_plus),
             Which::Mc => Some(&c.mc),
             Which::Bc => c.bc.as_ref(),
             Which::BcReduced => c.bc_reduced.as_ref(),
         }
-        .ok_or_else(|| InternalError::new("output", "the base complex was not computed"))?;
+        .ok_or_else(|| InternalError::new("output", "the base complex was not computed").into())
+    }
+
+    /// The mesh a complex lives on.
+    pub fn mesh(&self, which: Which) -> Result<MeshOf<'_>, Error> {
         match (&self.input, &self.refined) {
-            (Input::Hex(mesh), _) => write_complex(mesh.as_ref(), complex, path),
-            (Input::Param(input), Some(refined)) => {
-                let mesh = match which {
-                    Which::Bc | Which::BcReduced => refined.bc.as_ref().unwrap_or(&refined.mc),
-                    _ => &refined.mc,
-                };
-                if is_param(path) {
-                    crate::param::output::write_hexex(mesh, complex, input, numbers, path)
-                } else {
-                    write_complex(mesh, complex, path)
-                }
-            }
+            (Input::Hex(mesh), _) => Ok(MeshOf::Hex(mesh)),
+            (Input::Param(_), Some(refined)) => Ok(MeshOf::Tet(match which {
+                Which::Bc | Which::BcReduced => refined.bc.as_ref().unwrap_or(&refined.mc),
+                _ => &refined.mc,
+            })),
             (Input::Param(_), None) => {
                 Err(InternalError::new("output", "the refined mesh is missing").into())
             }
         }
+    }
+
+    /// One of the complexes flattened for pictures.
+    pub fn geometry(&self, which: Which) -> Result<Geometry, Error> {
+        let complex = self.complex(which)?;
+        Ok(match self.mesh(which)? {
+            MeshOf::Hex(mesh) => Geometry::new(mesh, complex),
+            MeshOf::Tet(mesh) => Geometry::new(mesh, complex),
+        })
     }
 }
 

@@ -34,6 +34,7 @@ mod parallel;
 pub mod param;
 pub mod pipeline;
 pub mod reduce;
+pub mod render;
 pub mod stats;
 mod topology;
 pub mod validate;

@@ -6,9 +6,11 @@ use std::time::Instant;
 
 use brushfire::analysis::{analyze, Which};
 use brushfire::generate;
+use brushfire::hex::HexMesh;
 use brushfire::io::hexex::Numbers;
 use brushfire::io::write::{write_atomic, write_complex};
-use brushfire::pipeline::Options;
+use brushfire::pipeline::{Complexes, Options};
+use brushfire::render::{self, Geometry, Panel, Style};
 use brushfire::stats::Statistics;
 use brushfire::Error;
 
@@ -33,6 +35,37 @@ fn param_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     a.write(Which::Mc, &mc, Numbers::Exact)?;
     a.write(Which::Mc, &vtu, Numbers::Exact)?;
     Ok(vec![input, mc, vtu])
+}
+
+/// The bracket's pictures: its MC exploded, and its BC next to its MC.
+fn pictures(mesh: &HexMesh, c: &Complexes, base: &Path) -> Result<Vec<PathBuf>, Error> {
+    let mc = Geometry::new(mesh, &c.mc);
+    let bc = Geometry::new(mesh, c.bc.as_ref().expect("computed"));
+    let style = Style {
+        explode: 0.5,
+        ..Style::default()
+    };
+    let exploded = base.with_extension("mc.png");
+    write_atomic(&exploded, &render::render(&mc, &style).to_png())?;
+    let pair = base.with_extension("bc-mc.png");
+    let panels = [
+        Panel {
+            geometry: &bc,
+            caption: super::render::caption("BC", bc.blocks.len()),
+        },
+        Panel {
+            geometry: &mc,
+            caption: super::render::caption("MC", mc.blocks.len()),
+        },
+    ];
+    let wide = Style {
+        width: 1400,
+        height: 600,
+        explode: 0.3,
+        ..Style::default()
+    };
+    write_atomic(&pair, &render::side_by_side(&panels, &wide).to_png())?;
+    Ok(vec![exploded, pair])
 }
 
 /// Generate the built-in models, run the pipeline, write files, print the table.
@@ -66,6 +99,9 @@ pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
         write_complex(&mesh, c.bc.as_ref().expect("computed"), &bc)?;
         write_atomic(&json, (s.to_json() + "\n").as_bytes())?;
         written.extend([mc, bc, json]);
+        if layout.name == "bracket" {
+            written.extend(pictures(&mesh, &c, &base)?);
+        }
     }
     written.extend(param_demo(&args.dir)?);
     println!("all complexes validated");

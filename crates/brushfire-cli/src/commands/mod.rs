@@ -2,11 +2,13 @@
 
 mod complex;
 mod demo;
+mod render;
 mod stats;
 mod validate;
 
 pub use complex::complex;
 pub use demo::demo;
+pub use render::{render, RenderArgs};
 pub use stats::stats;
 pub use validate::validate;
 

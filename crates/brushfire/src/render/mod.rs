@@ -1,0 +1,217 @@
+//! Pictures of a complex, rendered on the CPU: flat-shaded blocks with
+//! their outlines, optionally exploded from the model's centre, walls
+//! coloured by fire distance, singular arcs in bold black; z-buffered and
+//! anti-aliased by supersampling, encoded as PNG. Deterministic: the same
+//! geometry and style give the same bytes.
+//!
+//! ```
+//! use brushfire::{generate, hex, pipeline::Options, render};
+//!
+//! let mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
+//! let c = hex::run(&mesh, &Options::default()).unwrap();
+//! let g = render::Geometry::new(&mesh, &c.mc);
+//! let style = render::Style { width: 160, height: 120, ..render::Style::default() };
+//! let png = render::render(&g, &style).to_png();
+//! assert_eq!(&png[1..4], b"PNG");
+//! ```
+
+mod camera;
+mod font;
+mod geometry;
+mod image;
+mod palette;
+mod raster;
+
+pub use camera::{Camera, View};
+pub use geometry::{BlockInfo, Face, Geometry, Segment};
+pub use image::{Image, Rgb};
+pub use palette::{block_colours, distance_colour, shade, BACKGROUND, SINGULAR};
+
+use palette::{pale, wall_colour};
+use raster::Canvas;
+
+/// What a picture shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Show {
+    /// Blocks in distinct colours with their outlines, inner singular arcs
+    /// bold (singular arcs on the boundary, its sharp edges, dark).
+    #[default]
+    Blocks,
+    /// The inner walls, one colour each, with the arcs.
+    Walls,
+    /// Every arc over the pale model, hidden ones lighter.
+    Arcs,
+    /// The singular arcs over the pale model, hidden ones lighter.
+    Singularities,
+    /// The inner walls coloured by fire distance (blue at the fire's
+    /// origin, orange farthest), with the arcs.
+    Distance,
+}
+
+/// How to draw a picture.
+#[derive(Clone, Copy, Debug)]
+pub struct Style {
+    /// What to show.
+    pub show: Show,
+    /// The explosion factor: each block moves by this times the vector
+    /// from the model's centre to its own.
+    pub explode: f64,
+    /// Where the camera looks from.
+    pub view: View,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+impl Default for Style {
+    fn default() -> Self {
+        Style {
+            show: Show::Blocks,
+            explode: 0.0,
+            view: View::default(),
+            width: 1024,
+            height: 768,
+        }
+    }
+}
+
+/// Samples per pixel along each axis.
+const SUPERSAMPLING: u32 = 3;
+/// Free border around the model, as a share of the picture.
+const MARGIN: f64 = 0.04;
+
+/// The camera that fits `g`, exploded as `style` says, into the picture.
+pub fn fit(g: &Geometry, style: &Style) -> Camera {
+    Camera::fit(
+        style.view,
+        g.exploded_corners(style.explode),
+        style.width,
+        style.height,
+        MARGIN,
+    )
+}
+
+/// Render `g` as `style` says, framed to fit.
+pub fn render(g: &Geometry, style: &Style) -> Image {
+    render_with(g, style, &fit(g, style))
+}
+
+/// Newell's normal of a polygon, normalized (zero for a degenerate one).
+fn normal(p: &[[f64; 3]]) -> [f64; 3] {
+    let mut n = [0.0; 3];
+    for (i, a) in p.iter().enumerate() {
+        let b = p[(i + 1) % p.len()];
+        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    if len > 0.0 {
+        n.map(|v| v / len)
+    } else {
+        n
+    }
+}
+
+/// How a segment is drawn: colour, width in pixels, colour where hidden.
+type Pen = (Rgb, f64, Option<Rgb>);
+
+/// Render `g` as `style` says through `camera`.
+pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
+    let mut canvas = Canvas::new(style.width, style.height, SUPERSAMPLING, BACKGROUND);
+    let colours = block_colours(g);
+    let light = camera.light();
+    let f = style.explode;
+    for face in &g.faces {
+        let base = match style.show {
+            Show::Blocks => colours[face.block as usize],
+            Show::Walls if !face.boundary => wall_colour(face.wall),
+            Show::Distance if !face.boundary => distance_colour(face.distance / g.max_distance),
+            Show::Arcs | Show::Singularities => [228, 228, 228],
+            Show::Walls | Show::Distance => continue,
+        };
+        let world: Vec<[f64; 3]> = face
+            .corners()
+            .iter()
+            .map(|&p| g.exploded(p, face.block, f))
+            .collect();
+        let n = normal(&world);
+        let lit = (n[0] * light[0] + n[1] * light[1] + n[2] * light[2]).abs();
+        let colour = shade(base, 0.45 + 0.55 * lit);
+        let screen: Vec<[f64; 3]> = world.iter().map(|&p| camera.project(p)).collect();
+        for k in 1..screen.len() - 1 {
+            canvas.triangle([screen[0], screen[k], screen[k + 1]], colour);
+        }
+    }
+    let scale = (f64::from(style.width.min(style.height)) / 600.0).max(0.5);
+    let pen = |s: &Segment| -> Pen {
+        let block = colours[s.block as usize];
+        let bold = s.singular && !s.boundary;
+        match (style.show, bold) {
+            (Show::Blocks, false) if s.singular => ([25, 25, 25], 1.6, None),
+            (Show::Blocks, false) => (shade(block, 0.4), 1.2, None),
+            (Show::Walls | Show::Distance, false) => ([70, 70, 70], 1.0, Some([190, 190, 190])),
+            (Show::Arcs, false) => (shade(block, 0.6), 1.5, Some(pale(block, 0.55))),
+            (Show::Singularities, false) if s.singular => {
+                ([60, 60, 60], 2.0, Some([170, 170, 170]))
+            }
+            (Show::Singularities, false) => ([160, 160, 160], 1.0, None),
+            (Show::Blocks, true) => (SINGULAR, 4.0, None),
+            (_, true) => (SINGULAR, 4.0, Some([120, 120, 120])),
+        }
+    };
+    // Thin lines first, bold (inner singular) lines over them.
+    for bold in [false, true] {
+        for s in g
+            .segments
+            .iter()
+            .filter(|s| (s.singular && !s.boundary) == bold)
+        {
+            let (colour, width, hidden) = pen(s);
+            let [a, b] = s.ends.map(|p| camera.project(g.exploded(p, s.block, f)));
+            canvas.line(a, b, width * scale, 3.0 * scale, colour, hidden);
+        }
+    }
+    canvas.resolve()
+}
+
+/// One panel of a side-by-side picture: what to draw and its caption.
+pub struct Panel<'a> {
+    /// The complex.
+    pub geometry: &'a Geometry,
+    /// The caption above it.
+    pub caption: String,
+}
+
+/// The panels next to each other, each with its caption above it, all
+/// through cameras of the same scale (so the same model has the same size).
+pub fn side_by_side(panels: &[Panel<'_>], style: &Style) -> Image {
+    let n = panels.len().max(1) as u32;
+    let text_scale = (style.height / 240).max(2);
+    let band = 7 * text_scale + 4 * text_scale;
+    let panel_style = Style {
+        width: style.width / n,
+        height: style.height.saturating_sub(band).max(1),
+        ..*style
+    };
+    let cameras: Vec<Camera> = panels
+        .iter()
+        .map(|p| fit(p.geometry, &panel_style))
+        .collect();
+    let smallest = cameras
+        .iter()
+        .map(Camera::pixels_per_unit)
+        .fold(f64::INFINITY, f64::min);
+    let mut out = Image::filled(style.width, style.height, BACKGROUND);
+    for (i, (p, cam)) in panels.iter().zip(&cameras).enumerate() {
+        let same = cam.with_pixels_per_unit(smallest);
+        let picture = render_with(p.geometry, &panel_style, &same);
+        let x = i as u32 * panel_style.width;
+        out.paste(&picture, x, band);
+        let w = Image::text_width(&p.caption, text_scale);
+        let tx = x + panel_style.width.saturating_sub(w) / 2;
+        out.text(&p.caption, tx, 2 * text_scale, text_scale, [40, 40, 40]);
+    }
+    out
+}
