@@ -36,6 +36,9 @@ enum Command {
     /// Render a picture (PNG) of the complex of one input.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Render(commands::RenderArgs),
+    /// Write a self-contained HTML page to look at the complexes of one input.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    View(commands::ViewArgs),
 }
 
 /// Arguments of `brushfire complex`.
@@ -118,6 +121,7 @@ fn main() -> ExitCode {
         Command::Validate(a) => commands::validate(&a),
         Command::Demo(a) => commands::demo(&a),
         Command::Render(a) => commands::render(&a),
+        Command::View(a) => commands::view(&a),
     };
     match result {
         Ok(code) => code,

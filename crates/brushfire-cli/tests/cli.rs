@@ -194,6 +194,9 @@ fn demo_writes_its_files() {
         "wedges-5-tets.hexex",
         "wedges-5-tets.mc.hexex",
         "wedges-5-tets.mc.vtu",
+        "bracket.mc.png",
+        "bracket.bc-mc.png",
+        "bracket.html",
     ] {
         assert!(d.join(f).is_file(), "{f}");
     }
@@ -240,4 +243,74 @@ fn parametrizations_run_and_their_walls_read_back() {
     let out = brushfire(&["validate", input.to_str().unwrap()]);
     assert!(out.status.success(), "{}", text(&out.stdout));
     assert!(text(&out.stdout).contains("keeps every tet's exact parametric volume"));
+}
+
+#[test]
+fn render_writes_a_png_and_refuses_bad_options() {
+    let d = dir("render");
+    let input = staircase(&d);
+    let png = d.join("staircase.png");
+    let out = brushfire(&[
+        "render",
+        &input,
+        "-o",
+        png.to_str().unwrap(),
+        "--exploded",
+        "0.4",
+        "--view",
+        "20,30",
+        "--size",
+        "200x150",
+        "--show",
+        "distance",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    // Width and height in the IHDR chunk.
+    assert_eq!(&bytes[16..24], &[0, 0, 0, 200, 0, 0, 0, 150]);
+    let pair = d.join("pair.png");
+    let out = brushfire(&[
+        "render",
+        &input,
+        "-o",
+        pair.to_str().unwrap(),
+        "--side-by-side",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    for bad in [
+        ["--size", "10x10"],
+        ["--view", "north"],
+        ["--exploded", "-1"],
+        ["--show", "all"],
+    ] {
+        let out = brushfire(&[
+            "render",
+            &input,
+            "-o",
+            png.to_str().unwrap(),
+            bad[0],
+            bad[1],
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+    }
+}
+
+#[test]
+fn view_writes_one_self_contained_page() {
+    let d = dir("view");
+    let input = staircase(&d);
+    let html = d.join("staircase.html");
+    let out = brushfire(&["view", &input, "-o", html.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.starts_with("<!DOCTYPE html>"));
+    assert!(!page.contains("/*BRUSHFIRE-DATA*/"));
+    // Nothing fetched from elsewhere: no external scripts, styles or URLs.
+    for external in ["src=", "href=", "http:", "https:", "@import"] {
+        assert!(!page.contains(external), "{external}");
+    }
+    for name in ["\"MC\"", "\"BC\""] {
+        assert!(page.contains(name), "{name}");
+    }
 }

@@ -38,6 +38,7 @@ pub mod render;
 pub mod stats;
 mod topology;
 pub mod validate;
+pub mod view;
 pub mod walls;
 
 pub use error::{Error, Result};

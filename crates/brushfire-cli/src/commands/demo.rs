@@ -12,6 +12,7 @@ use brushfire::io::write::{write_atomic, write_complex};
 use brushfire::pipeline::{Complexes, Options};
 use brushfire::render::{self, Geometry, Panel, Style};
 use brushfire::stats::Statistics;
+use brushfire::view::{self, Shown};
 use brushfire::Error;
 
 use crate::{exit, table, DemoArgs};
@@ -37,7 +38,8 @@ fn param_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     Ok(vec![input, mc, vtu])
 }
 
-/// The bracket's pictures: its MC exploded, and its BC next to its MC.
+/// The bracket's pictures and page: its MC exploded, its BC next to its MC,
+/// and the viewer with its MC, MC⁺ and BC.
 fn pictures(mesh: &HexMesh, c: &Complexes, base: &Path) -> Result<Vec<PathBuf>, Error> {
     let mc = Geometry::new(mesh, &c.mc);
     let bc = Geometry::new(mesh, c.bc.as_ref().expect("computed"));
@@ -65,7 +67,24 @@ fn pictures(mesh: &HexMesh, c: &Complexes, base: &Path) -> Result<Vec<PathBuf>, 
         ..Style::default()
     };
     write_atomic(&pair, &render::side_by_side(&panels, &wide).to_png())?;
-    Ok(vec![exploded, pair])
+    let plus = Geometry::new(mesh, &c.mc_plus);
+    let shown = [
+        Shown {
+            name: "MC",
+            geometry: &mc,
+        },
+        Shown {
+            name: "MC⁺",
+            geometry: &plus,
+        },
+        Shown {
+            name: "BC",
+            geometry: &bc,
+        },
+    ];
+    let html = base.with_extension("html");
+    write_atomic(&html, view::page("bracket", &shown).as_bytes())?;
+    Ok(vec![exploded, pair, html])
 }
 
 /// Generate the built-in models, run the pipeline, write files, print the table.

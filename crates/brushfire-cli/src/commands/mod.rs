@@ -5,12 +5,14 @@ mod demo;
 mod render;
 mod stats;
 mod validate;
+mod view;
 
 pub use complex::complex;
 pub use demo::demo;
 pub use render::{render, RenderArgs};
 pub use stats::stats;
 pub use validate::validate;
+pub use view::{view, ViewArgs};
 
 /// Print an input's notes on standard error.
 fn print_notes(input: &std::path::Path, notes: &[String]) {

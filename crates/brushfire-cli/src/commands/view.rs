@@ -1,0 +1,52 @@
+//! `brushfire view`: one self-contained HTML page to look at the complexes.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use brushfire::analysis::Which;
+use brushfire::io::write::write_atomic;
+use brushfire::view::{page, Shown};
+use brushfire::Error;
+use clap::Args;
+
+use super::render::InputArgs;
+use crate::exit;
+
+/// Arguments of `brushfire view`.
+#[derive(Args)]
+pub struct ViewArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// The page to write (HTML; opens by double-click, needs no network).
+    #[arg(short, long, value_name = "PAGE.html")]
+    pub output: PathBuf,
+    /// Leave out the base complex (faster on large parametrizations).
+    #[arg(long)]
+    pub no_base_complex: bool,
+}
+
+/// Write the viewer page of one input: its MC, MC⁺ and (when computed) BC.
+pub fn view(args: &ViewArgs) -> Result<ExitCode, Error> {
+    let a = args.input.analyze(!args.no_base_complex)?;
+    let mut shown = vec![("MC", Which::Mc), ("MC⁺", Which::McPlus)];
+    if a.complexes.bc.is_some() {
+        shown.push(("BC", Which::Bc));
+    }
+    let geometries = shown
+        .iter()
+        .map(|&(name, which)| Ok((name, a.geometry(which)?)))
+        .collect::<Result<Vec<_>, Error>>()?;
+    let complexes: Vec<Shown<'_>> = geometries
+        .iter()
+        .map(|(name, geometry)| Shown { name, geometry })
+        .collect();
+    let name = args
+        .input
+        .input
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    write_atomic(&args.output, page(&name, &complexes).as_bytes())?;
+    eprintln!("wrote {}", args.output.display());
+    Ok(ExitCode::from(exit::OK))
+}

@@ -1,0 +1,151 @@
+//! The viewer: one self-contained HTML page (no network, no external
+//! scripts) with a small WebGL program to orbit, zoom and explode the
+//! complexes of one input, toggle blocks, inner walls, arcs and singular
+//! arcs, pick a block for its dimensions and neighbours, and switch between
+//! complexes (MC, BC, …). The geometry is embedded as JSON with base64
+//! arrays; the page's script is `viewer.html` beside this file.
+//!
+//! For tests the page reads `#explode=F&az=A&el=E&complex=I&zoom=Z` from its
+//! URL and reports in its title: `brushfire view ok drawn=N` (N pixels
+//! differ from the background) or `brushfire view error: …`.
+
+use serde_json::{json, Value};
+
+use crate::render::{block_colours, Geometry};
+
+const TEMPLATE: &str = include_str!("viewer.html");
+const SLOT: &str = "/*BRUSHFIRE-DATA*/";
+
+/// One complex shown by the page.
+pub struct Shown<'a> {
+    /// Its name in the page ("MC", "BC", …).
+    pub name: &'a str,
+    /// Its geometry.
+    pub geometry: &'a Geometry,
+}
+
+/// Base64 of `bytes` (standard alphabet, padded).
+fn base64(bytes: &[u8]) -> String {
+    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for i in 0..4 {
+            if i <= chunk.len() {
+                out.push(char::from(ALPHABET[(n >> (18 - 6 * i)) as usize & 63]));
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+fn f32s(values: &[f32]) -> String {
+    base64(
+        &values
+            .iter()
+            .flat_map(|v| v.to_le_bytes())
+            .collect::<Vec<u8>>(),
+    )
+}
+
+fn u32s(values: &[u32]) -> String {
+    base64(
+        &values
+            .iter()
+            .flat_map(|v| v.to_le_bytes())
+            .collect::<Vec<u8>>(),
+    )
+}
+
+/// One complex as the page's JSON: coordinates centred on the model and
+/// scaled to radius 1.
+fn complex_json(s: &Shown<'_>) -> Value {
+    let g = s.geometry;
+    let c = g.centroid;
+    let radius = g
+        .exploded_corners(0.0)
+        .map(|p| ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) + (p[2] - c[2]).powi(2)).sqrt())
+        .fold(1e-12, f64::max);
+    let local = |p: [f64; 3]| [0, 1, 2].map(|k| ((p[k] - c[k]) / radius) as f32);
+    let (mut tri, mut tri_block, mut tri_dist, mut tri_inner) = (vec![], vec![], vec![], vec![]);
+    for f in &g.faces {
+        let corners = f.corners();
+        for k in 1..corners.len() - 1 {
+            for v in [corners[0], corners[k], corners[k + 1]] {
+                tri.extend(local(g.points[v as usize]));
+            }
+            tri_block.push(f.block);
+            tri_dist.push((f.distance / g.max_distance) as f32);
+            tri_inner.push(u8::from(!f.boundary));
+        }
+    }
+    let (mut seg, mut seg_block, mut seg_kind) = (vec![], vec![], vec![]);
+    for s in &g.segments {
+        for v in s.ends {
+            seg.extend(local(g.points[v as usize]));
+        }
+        seg_block.push(s.block);
+        seg_kind.push(match (s.singular, s.boundary) {
+            (false, _) => 0u8,
+            (true, true) => 1,
+            (true, false) => 2,
+        });
+    }
+    let info: Vec<Value> = g
+        .blocks
+        .iter()
+        .map(|b| {
+            let offset = [0, 1, 2].map(|k| (b.centroid[k] - c[k]) / radius);
+            json!({
+                "c": offset,
+                "d": b.dims,
+                "n": b.cells,
+                "nb": b.neighbours,
+            })
+        })
+        .collect();
+    json!({
+        "name": s.name,
+        "tri": f32s(&tri),
+        "triBlock": u32s(&tri_block),
+        "triDist": f32s(&tri_dist),
+        "triInner": base64(&tri_inner),
+        "seg": f32s(&seg),
+        "segBlock": u32s(&seg_block),
+        "segKind": base64(&seg_kind),
+        "info": info,
+        "colours": block_colours(g),
+    })
+}
+
+/// The page showing `complexes` of the input called `name`.
+pub fn page(name: &str, complexes: &[Shown<'_>]) -> String {
+    let data = json!({
+        "name": name,
+        "complexes": complexes.iter().map(complex_json).collect::<Vec<_>>(),
+    });
+    // `</` would end the script element early; `<\/` is the same JSON.
+    let text = data.to_string().replace("</", "<\\/");
+    TEMPLATE.replacen(SLOT, &text, 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::base64;
+
+    #[test]
+    fn base64_pads_and_matches_known_values() {
+        assert_eq!(base64(b""), "");
+        assert_eq!(base64(b"f"), "Zg==");
+        assert_eq!(base64(b"fo"), "Zm8=");
+        assert_eq!(base64(b"foo"), "Zm9v");
+        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
+    }
+}
