@@ -63,6 +63,10 @@ pub struct ComplexArgs {
     /// (as MC3D's --input-has-walls) instead of running the fire.
     #[arg(long)]
     pub input_walls: bool,
+    /// Write the .vtu/.vtk/.mesh output in an exploded view: each block moved
+    /// by F times the vector from the model's centre to its own.
+    #[arg(long, value_name = "F", value_parser = commands::parse_factor)]
+    pub exploded: Option<f64>,
     /// Write parameters in a .hexex output as the nearest doubles instead of
     /// exact rationals.
     #[arg(long)]

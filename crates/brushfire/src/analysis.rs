@@ -7,7 +7,7 @@ use crate::complex::Complex;
 use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::hex::HexMesh;
 use crate::io::hexex::Numbers;
-use crate::io::write::write_complex;
+use crate::io::write::{write_complex, write_exploded};
 use crate::param::input::ParamInput;
 use crate::param::mesh::TetMesh;
 use crate::pipeline::{Complexes, Options};
@@ -111,6 +111,17 @@ impl Analysis {
                     write_complex(mesh, complex, path)
                 }
             }
+        }
+    }
+
+    /// Write one of the complexes to `path` (`.vtu`, `.vtk`, `.mesh`) in an
+    /// exploded view: each block moved by `factor` times the vector from the
+    /// model's centre to its own.
+    pub fn write_exploded(&self, which: Which, path: &Path, factor: f64) -> Result<(), Error> {
+        let complex = self.complex(which)?;
+        match self.mesh(which)? {
+            MeshOf::Hex(mesh) => write_exploded(mesh, complex, factor, path),
+            MeshOf::Tet(mesh) => write_exploded(mesh, complex, factor, path),
         }
     }
 

@@ -4,7 +4,7 @@
 use brushfire::analysis::{load, Input};
 use brushfire::generate;
 use brushfire::hex;
-use brushfire::io::write::write_complex;
+use brushfire::io::write::{write_complex, write_exploded};
 use brushfire::pipeline::Options;
 
 fn temp(name: &str) -> std::path::PathBuf {
@@ -74,4 +74,73 @@ fn unknown_output_extension_is_refused_before_writing() {
     let path = temp("cube.obj");
     assert!(write_complex(&mesh, &c.mc, &path).is_err());
     assert!(!path.exists());
+}
+
+/// The numbers of a named `.vtu` array.
+fn vtu_array(text: &str, name: &str) -> Vec<f64> {
+    text.split(&format!("Name=\"{name}\""))
+        .nth(1)
+        .unwrap()
+        .split("</DataArray>")
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .skip_while(|t| !t.ends_with('>'))
+        .skip(1)
+        .map(|t| t.parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn exploded_vtu_moves_blocks_apart_with_their_fields() {
+    let mesh = generate::bracket().hex_mesh(2).unwrap();
+    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let plain = temp("bracket.vtu");
+    let apart = temp("bracket-exploded.vtu");
+    write_complex(&mesh, &c.mc, &plain).unwrap();
+    write_exploded(&mesh, &c.mc, 0.5, &apart).unwrap();
+    let (plain, apart) = (
+        std::fs::read_to_string(&plain).unwrap(),
+        std::fs::read_to_string(&apart).unwrap(),
+    );
+    let extent = |text: &str| {
+        let p = text
+            .split("NumberOfComponents=\"3\" format=\"ascii\">")
+            .nth(1)
+            .unwrap()
+            .split("</DataArray>")
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .map(|t| t.parse::<f64>().unwrap())
+            .collect::<Vec<_>>();
+        (0..3)
+            .map(|k| {
+                let axis = p.iter().skip(k).step_by(3);
+                axis.clone().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+                    - axis.fold(f64::INFINITY, |a, &b| a.min(b))
+            })
+            .collect::<Vec<_>>()
+    };
+    let (e0, e1) = (extent(&plain), extent(&apart));
+    assert!((0..3).all(|k| e1[k] >= e0[k] - 1e-9) && (0..3).any(|k| e1[k] > e0[k] + 1e-6));
+    // Every cell keeps its block and carries its block's dimensions.
+    let blocks = vtu_array(&apart, "block");
+    let dims = vtu_array(&apart, "block_dims");
+    assert_eq!(dims.len(), 3 * blocks.len());
+    for (i, &b) in blocks.iter().enumerate().take(mesh.hex_count()) {
+        let want: Vec<f64> = c.mc.blocks[b as usize]
+            .dims
+            .iter()
+            .map(|d| d.to_f64())
+            .collect();
+        assert_eq!(&dims[3 * i..3 * i + 3], &want[..], "cell {i}");
+    }
+    assert_eq!(
+        blocks.iter().filter(|&&b| b >= 0.0).count(),
+        mesh.hex_count()
+    );
+    for field in ["wall", "arc", "singular", "distance"] {
+        assert_eq!(vtu_array(&apart, field).len(), blocks.len(), "{field}");
+    }
 }

@@ -13,7 +13,7 @@ use crate::{exit, table, ComplexArgs};
 /// Compute the complexes of one input; print, and write what was asked for.
 pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
     if let Some(out) = &args.output {
-        if !(is_param(out) && is_param(&args.input)) {
+        if !(is_param(out) && is_param(&args.input)) || args.exploded.is_some() {
             brushfire::io::write::Format::of(out)?;
         }
     }
@@ -43,7 +43,10 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
         } else {
             Numbers::Exact
         };
-        a.write(which, out, numbers)?;
+        match args.exploded {
+            Some(f) => a.write_exploded(which, out, f)?,
+            None => a.write(which, out, numbers)?,
+        }
         eprintln!("wrote {}", out.display());
     }
     if let Some(json) = &args.json {

@@ -9,7 +9,7 @@ mod view;
 
 pub use complex::complex;
 pub use demo::demo;
-pub use render::{render, RenderArgs};
+pub use render::{parse_factor, render, RenderArgs};
 pub use stats::stats;
 pub use validate::validate;
 pub use view::{view, ViewArgs};

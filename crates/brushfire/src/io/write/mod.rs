@@ -70,11 +70,15 @@ impl Format {
 
 /// Render `complex` over `mesh` in `format`.
 pub fn render<M: CellMesh>(mesh: &M, complex: &Complex, format: Format) -> String {
-    let scene = Scene::new(mesh, complex);
+    render_scene(&Scene::new(mesh, complex), format)
+}
+
+/// Render a scene in `format`.
+pub fn render_scene(scene: &Scene, format: Format) -> String {
     match format {
-        Format::Vtu => vtu::render(&scene),
-        Format::Vtk => vtk::render(&scene),
-        Format::Medit => medit::render(&scene),
+        Format::Vtu => vtu::render(scene),
+        Format::Vtk => vtk::render(scene),
+        Format::Medit => medit::render(scene),
     }
 }
 
@@ -82,4 +86,17 @@ pub fn render<M: CellMesh>(mesh: &M, complex: &Complex, format: Format) -> Strin
 pub fn write_complex<M: CellMesh>(mesh: &M, complex: &Complex, path: &Path) -> Result<(), Error> {
     let format = Format::of(path)?;
     write_atomic(path, render(mesh, complex, format).as_bytes())
+}
+
+/// Write `complex` over `mesh` to `path` exploded by `factor` (see
+/// [`Scene::exploded`]), in the format its extension names.
+pub fn write_exploded<M: CellMesh>(
+    mesh: &M,
+    complex: &Complex,
+    factor: f64,
+    path: &Path,
+) -> Result<(), Error> {
+    let format = Format::of(path)?;
+    let scene = Scene::exploded(mesh, complex, factor);
+    write_atomic(path, render_scene(&scene, format).as_bytes())
 }

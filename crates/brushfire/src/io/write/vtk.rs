@@ -38,5 +38,10 @@ pub fn render(scene: &Scene) -> String {
     for item in &scene.items {
         let _ = writeln!(s, "{}", item.distance);
     }
+    s.push_str("VECTORS block_dims double\n");
+    for item in &scene.items {
+        let [u, v, w] = item.dims;
+        let _ = writeln!(s, "{u} {v} {w}");
+    }
     s
 }

@@ -53,6 +53,11 @@ pub fn render(scene: &Scene) -> String {
     for item in &scene.items {
         let _ = writeln!(s, "          {}", item.distance);
     }
+    s.push_str("        </DataArray>\n        <DataArray type=\"Float64\" Name=\"block_dims\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+    for item in &scene.items {
+        let [u, v, w] = item.dims;
+        let _ = writeln!(s, "          {u} {v} {w}");
+    }
     s.push_str("        </DataArray>\n      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
     s
 }
