@@ -51,17 +51,43 @@ impl Canvas {
         let xb = ((x1 - 0.5).floor() + 1.0).clamp(0.0, self.width as f64) as usize;
         let yb = ((y1 - 0.5).floor() + 1.0).clamp(0.0, self.height as f64) as usize;
         let inv = 1.0 / area;
+        // Barycentric weight i at sample (x, y) is dx[i]·x + dy[i]·y + c[i].
+        let mut dx = [0.0; 3];
+        let mut dy = [0.0; 3];
+        let mut c = [0.0; 3];
+        for i in 0..3 {
+            let (a, b) = (t[(i + 1) % 3], t[(i + 2) % 3]);
+            dx[i] = -(b[1] - a[1]) * inv;
+            dy[i] = (b[0] - a[0]) * inv;
+            c[i] = ((b[1] - a[1]) * a[0] - (b[0] - a[0]) * a[1]) * inv;
+        }
         for y in ya..yb {
             let py = y as f64 + 0.5;
-            for x in xa..xb {
-                let p = [x as f64 + 0.5, py];
-                let w0 = edge(t[1], t[2], p) * inv;
-                let w1 = edge(t[2], t[0], p) * inv;
-                let w2 = 1.0 - w0 - w1;
-                if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
+            // The span of sample centres where every weight is ≥ 0.
+            let (mut lo, mut hi) = (xa as f64 + 0.5, xb as f64 - 0.5);
+            let mut empty = false;
+            for i in 0..3 {
+                let b = dy[i] * py + c[i];
+                if dx[i] > 0.0 {
+                    lo = lo.max(-b / dx[i]);
+                } else if dx[i] < 0.0 {
+                    hi = hi.min(-b / dx[i]);
+                } else if b < 0.0 {
+                    empty = true;
+                }
+            }
+            if empty || lo > hi {
+                continue;
+            }
+            let from = ((lo - 0.5).floor().max(0.0) as usize).max(xa);
+            let to = (((hi - 0.5).ceil() + 1.0).max(0.0) as usize).min(xb);
+            for x in from..to {
+                let px = x as f64 + 0.5;
+                let w = [0, 1, 2].map(|i| dx[i] * px + dy[i] * py + c[i]);
+                if w[0] < 0.0 || w[1] < 0.0 || w[2] < 0.0 {
                     continue;
                 }
-                let z = (w0 * t[0][2] + w1 * t[1][2] + w2 * t[2][2]) as f32;
+                let z = (w[0] * t[0][2] + w[1] * t[1][2] + w[2] * t[2][2]) as f32;
                 let i = y * self.width + x;
                 if z <= self.depth[i] {
                     self.colour[i] = colour;
