@@ -19,8 +19,10 @@ pub struct Face {
     pub wall: u32,
     /// True when it lies on the model's boundary.
     pub boundary: bool,
-    /// Its wall's fire distance.
+    /// Its wall's fire distance (the smallest over its facets).
     pub distance: f64,
+    /// How far its wall's fire spread (the largest distance over its facets).
+    pub reach: f64,
 }
 
 impl Face {
@@ -71,7 +73,7 @@ pub struct Geometry {
     pub blocks: Vec<BlockInfo>,
     /// The mean of all cells' centres: the centre of the explosion.
     pub centroid: [f64; 3],
-    /// The largest wall fire distance (at least 1).
+    /// The largest wall fire distance or reach (at least 1).
     pub max_distance: f64,
 }
 
@@ -107,7 +109,8 @@ impl Geometry {
         let mut max_distance: f64 = 1.0;
         for (w, wall) in complex.walls.iter().enumerate() {
             let distance = wall.distance.to_f64();
-            max_distance = max_distance.max(distance);
+            let reach = wall.reach.to_f64();
+            max_distance = max_distance.max(reach).max(distance);
             if let [Some(a), Some(b)] = wall.sides {
                 if a.block != b.block {
                     neighbours[a.block.index()].push(b.block.0);
@@ -137,6 +140,7 @@ impl Geometry {
                         wall: w as u32,
                         boundary: wall.is_boundary(),
                         distance,
+                        reach,
                     });
                     for &e in mesh.facet_edges(f) {
                         if let Some(a) = complex.edge_arc[e.index()] {

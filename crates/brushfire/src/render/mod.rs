@@ -43,8 +43,8 @@ pub enum Show {
     Arcs,
     /// The singular arcs over the pale model, hidden ones lighter.
     Singularities,
-    /// The inner walls coloured by fire distance (blue at the fire's
-    /// origin, orange farthest), with the arcs.
+    /// The inner walls coloured by how far their fire spread (their reach:
+    /// blue near the fire's origin, orange farthest), with the arcs.
     Distance,
 }
 
@@ -127,7 +127,7 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
         let base = match style.show {
             Show::Blocks => colours[face.block as usize],
             Show::Walls if !face.boundary => wall_colour(face.wall),
-            Show::Distance if !face.boundary => distance_colour(face.distance / g.max_distance),
+            Show::Distance if !face.boundary => distance_colour(face.reach / g.max_distance),
             Show::Arcs | Show::Singularities => [228, 228, 228],
             Show::Walls | Show::Distance => continue,
         };
@@ -188,7 +188,7 @@ pub struct Panel<'a> {
 /// through cameras of the same scale (so the same model has the same size).
 pub fn side_by_side(panels: &[Panel<'_>], style: &Style) -> Image {
     let n = panels.len().max(1) as u32;
-    let text_scale = (style.height / 240).max(2);
+    let text_scale = (style.height / 200).max(2);
     let band = 7 * text_scale + 4 * text_scale;
     let panel_style = Style {
         width: style.width / n,

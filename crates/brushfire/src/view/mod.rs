@@ -82,7 +82,7 @@ fn complex_json(s: &Shown<'_>) -> Value {
                 tri.extend(local(g.points[v as usize]));
             }
             tri_block.push(f.block);
-            tri_dist.push((f.distance / g.max_distance) as f32);
+            tri_dist.push((f.reach / g.max_distance) as f32);
             tri_inner.push(u8::from(!f.boundary));
         }
     }
