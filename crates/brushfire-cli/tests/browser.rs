@@ -97,7 +97,12 @@ fn the_viewer_loads_draws_and_explodes_in_chromium() {
     std::fs::write(&html, page("bracket", &shown)).unwrap();
     let url = format!("file://{}", html.display());
 
-    for (i, hash) in ["#explode=0", "#complex=1&explode=0.5"].iter().enumerate() {
+    // The MC with a click in the middle of the window (a block is there),
+    // and the BC exploded.
+    for (i, hash) in ["#explode=0&pick=320,240", "#complex=1&explode=0.5"]
+        .iter()
+        .enumerate()
+    {
         let dom = run(
             &chromium,
             &dir.join(format!("profile-dom-{i}")),
@@ -105,11 +110,28 @@ fn the_viewer_loads_draws_and_explodes_in_chromium() {
             &["--dump-dom"],
         );
         let t = title(&dom);
-        let drawn: usize = t
+        let report = t
             .strip_prefix("brushfire view ok drawn=")
-            .and_then(|n| n.parse().ok())
             .unwrap_or_else(|| panic!("{hash}: the page reports `{t}`"));
+        let mut words = report.split(' ');
+        let drawn: usize = words.next().and_then(|n| n.parse().ok()).unwrap();
         assert!(drawn > 10_000, "{hash}: only {drawn} pixels drawn");
+        if hash.contains("pick") {
+            let picked: i64 = words
+                .next()
+                .and_then(|w| w.strip_prefix("picked="))
+                .and_then(|n| n.parse().ok())
+                .unwrap_or_else(|| panic!("{hash}: no pick reported in `{t}`"));
+            assert!(
+                (0..mc.blocks.len() as i64).contains(&picked),
+                "{hash}: picked {picked}"
+            );
+            let info = dom.split("<div id=\"info\">").nth(1).unwrap_or("");
+            assert!(
+                info.starts_with(&format!("Block {picked}: ")),
+                "{hash}: {info:.80}"
+            );
+        }
     }
 
     let shot = |name: &str, hash: &str| {

@@ -97,11 +97,6 @@ impl Camera {
         ]
     }
 
-    /// The direction the camera looks along.
-    pub fn forward(&self) -> [f64; 3] {
-        self.forward
-    }
-
     /// The direction light comes from: over the viewer's left shoulder.
     pub fn light(&self) -> [f64; 3] {
         let l =

@@ -5,9 +5,11 @@
 //! complexes (MC, BC, …). The geometry is embedded as JSON with base64
 //! arrays; the page's script is `viewer.html` beside this file.
 //!
-//! For tests the page reads `#explode=F&az=A&el=E&complex=I&zoom=Z` from its
-//! URL and reports in its title: `brushfire view ok drawn=N` (N pixels
-//! differ from the background) or `brushfire view error: …`.
+//! For tests the page reads `#explode=F&az=A&el=E&complex=I&zoom=Z&pick=X,Y`
+//! from its URL (`pick` clicks at that point once drawn) and reports in its
+//! title: `brushfire view ok drawn=N` (N pixels differ from the background),
+//! followed by ` picked=B` (the block clicked, or −1) after a pick, or
+//! `brushfire view error: …`.
 
 use serde_json::{json, Value};
 
