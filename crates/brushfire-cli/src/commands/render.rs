@@ -165,7 +165,18 @@ pub fn caption(name: &str, blocks: usize) -> String {
 
 /// Render the complex of one input and write the PNG.
 pub fn render(args: &RenderArgs) -> Result<ExitCode, Error> {
-    let a = args.input.analyze(args.side_by_side)?;
+    let which = args.complex.which();
+    let base = args.side_by_side || matches!(which, Which::Bc | Which::BcReduced);
+    let a = args.input.analyze(base)?;
+    if base && a.complexes.bc.is_none() {
+        return Err(Error::Limit {
+            path: args.input.input.clone(),
+            message: format!(
+                "the base complex needs more than {} tets (raise --max-tets)",
+                args.input.max_tets
+            ),
+        });
+    }
     let style = Style {
         show: match args.show {
             ShowArg::Blocks => Show::Blocks,
@@ -197,7 +208,7 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode, Error> {
             &style,
         )
     } else {
-        render::render(&a.geometry(args.complex.which())?, &style)
+        render::render(&a.geometry(which)?, &style)
     };
     let png = image.to_png();
     let seconds = start.elapsed().as_secs_f64();

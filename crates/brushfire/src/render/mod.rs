@@ -114,8 +114,9 @@ fn normal(p: &[[f64; 3]]) -> [f64; 3] {
     }
 }
 
-/// How a segment is drawn: colour, width in pixels, colour where hidden.
-type Pen = (Rgb, f64, Option<Rgb>);
+/// How a segment is drawn: colour and width in pixels where visible, and
+/// where hidden (when drawn there).
+type Pen = ((Rgb, f64), Option<(Rgb, f64)>);
 
 /// Render `g` as `style` says through `camera`.
 pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
@@ -128,7 +129,7 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
             Show::Blocks => colours[face.block as usize],
             Show::Walls if !face.boundary => wall_colour(face.wall),
             Show::Distance if !face.boundary => distance_colour(face.reach / g.max_distance),
-            Show::Arcs | Show::Singularities => [228, 228, 228],
+            Show::Arcs | Show::Singularities => [244, 244, 244],
             Show::Walls | Show::Distance => continue,
         };
         let world: Vec<[f64; 3]> = face
@@ -138,7 +139,11 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
             .collect();
         let n = normal(&world);
         let lit = (n[0] * light[0] + n[1] * light[1] + n[2] * light[2]).abs();
-        let colour = shade(base, 0.45 + 0.55 * lit);
+        let dark = match style.show {
+            Show::Arcs | Show::Singularities => 0.8,
+            _ => 0.45,
+        };
+        let colour = shade(base, dark + (1.0 - dark) * lit);
         let screen: Vec<[f64; 3]> = world.iter().map(|&p| camera.project(p)).collect();
         for k in 1..screen.len() - 1 {
             canvas.triangle([screen[0], screen[k], screen[k + 1]], colour);
@@ -149,28 +154,36 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
         let block = colours[s.block as usize];
         let bold = s.singular && !s.boundary;
         match (style.show, bold) {
-            (Show::Blocks, false) if s.singular => ([25, 25, 25], 1.6, None),
-            (Show::Blocks, false) => (shade(block, 0.4), 1.2, None),
-            (Show::Walls | Show::Distance, false) => ([70, 70, 70], 1.0, Some([190, 190, 190])),
-            (Show::Arcs, false) => (shade(block, 0.6), 1.5, Some(pale(block, 0.55))),
-            (Show::Singularities, false) if s.singular => {
-                ([60, 60, 60], 2.0, Some([170, 170, 170]))
+            (Show::Blocks, false) if s.singular => (([25, 25, 25], 1.6), None),
+            (Show::Blocks, false) => ((shade(block, 0.4), 1.2), None),
+            (Show::Blocks, true) => ((SINGULAR, 4.0), None),
+            (Show::Walls | Show::Distance, false) => {
+                (([70, 70, 70], 1.0), Some(([190, 190, 190], 1.0)))
             }
-            (Show::Singularities, false) => ([160, 160, 160], 1.0, None),
-            (Show::Blocks, true) => (SINGULAR, 4.0, None),
-            (_, true) => (SINGULAR, 4.0, Some([120, 120, 120])),
+            (Show::Arcs, false) => ((shade(block, 0.6), 1.5), Some((pale(block, 0.5), 1.0))),
+            (Show::Singularities, false) if s.singular => (([60, 60, 60], 2.0), None),
+            (Show::Singularities, false) => (([175, 175, 175], 1.0), None),
+            (_, true) => ((SINGULAR, 4.0), Some(([90, 90, 90], 2.0))),
         }
     };
-    // Thin lines first, bold (inner singular) lines over them.
+    let ends = |s: &Segment| s.ends.map(|p| camera.project(g.exploded(p, s.block, f)));
+    // Hidden parts first (thin, x-ray), then visible ones, bold (inner
+    // singular) over thin.
+    for s in &g.segments {
+        if let (_, Some((colour, width))) = pen(s) {
+            let [a, b] = ends(s);
+            canvas.line(a, b, width * scale, 3.0 * scale, None, Some(colour));
+        }
+    }
     for bold in [false, true] {
         for s in g
             .segments
             .iter()
             .filter(|s| (s.singular && !s.boundary) == bold)
         {
-            let (colour, width, hidden) = pen(s);
-            let [a, b] = s.ends.map(|p| camera.project(g.exploded(p, s.block, f)));
-            canvas.line(a, b, width * scale, 3.0 * scale, colour, hidden);
+            let ((colour, width), _) = pen(s);
+            let [a, b] = ends(s);
+            canvas.line(a, b, width * scale, 3.0 * scale, Some(colour), None);
         }
     }
     canvas.resolve()

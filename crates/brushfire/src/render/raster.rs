@@ -34,10 +34,16 @@ impl Canvas {
     }
 
     /// Fill the triangle with corners in sample coordinates and depth;
-    /// a sample takes `colour` where the triangle is at least as near as
-    /// what is there (and its depth when `write_depth`), else `hidden` when
-    /// given.
-    fn fill(&mut self, t: [[f64; 3]; 3], colour: Rgb, write_depth: bool, hidden: Option<Rgb>) {
+    /// a sample takes `colour` (when given) where the triangle is at least
+    /// as near as what is there (and its depth when `write_depth`), else
+    /// `hidden` (when given).
+    fn fill(
+        &mut self,
+        t: [[f64; 3]; 3],
+        colour: Option<Rgb>,
+        write_depth: bool,
+        hidden: Option<Rgb>,
+    ) {
         let area = edge(t[0], t[1], [t[2][0], t[2][1]]);
         if area.abs() < 1e-12 {
             return;
@@ -90,9 +96,11 @@ impl Canvas {
                 let z = (w[0] * t[0][2] + w[1] * t[1][2] + w[2] * t[2][2]) as f32;
                 let i = y * self.width + x;
                 if z <= self.depth[i] {
-                    self.colour[i] = colour;
-                    if write_depth {
-                        self.depth[i] = z;
+                    if let Some(c) = colour {
+                        self.colour[i] = c;
+                        if write_depth {
+                            self.depth[i] = z;
+                        }
                     }
                 } else if let Some(h) = hidden {
                     self.colour[i] = h;
@@ -106,7 +114,7 @@ impl Canvas {
         let s = self.samples as f64;
         self.fill(
             t.map(|p| [p[0] * s, p[1] * s, p[2] * s]),
-            colour,
+            Some(colour),
             true,
             None,
         );
@@ -115,14 +123,15 @@ impl Canvas {
     /// Draw a line `width` pixels wide between two points in pixel
     /// coordinates and depth, pulled `bias` towards the viewer so that it
     /// shows over the faces it lies on. Lines leave the depth buffer alone;
-    /// where a line is hidden it takes `hidden` when given.
+    /// they paint `colour` where visible and `hidden` where hidden (either
+    /// may be left out).
     pub fn line(
         &mut self,
         a: [f64; 3],
         b: [f64; 3],
         width: f64,
         bias: f64,
-        colour: Rgb,
+        colour: Option<Rgb>,
         hidden: Option<Rgb>,
     ) {
         let s = self.samples as f64;

@@ -5,8 +5,9 @@
 //! complexes (MC, BC, …). The geometry is embedded as JSON with base64
 //! arrays; the page's script is `viewer.html` beside this file.
 //!
-//! For tests the page reads `#explode=F&az=A&el=E&complex=I&zoom=Z&pick=X,Y`
-//! from its URL (`pick` clicks at that point once drawn) and reports in its
+//! For tests (and links to a view) the page reads
+//! `#explode=F&az=A&el=E&complex=I&zoom=Z&blocks=1&walls=0&arcs=1&singular=1&pick=X,Y`
+//! from its URL, any part of it (`pick` clicks at that point once drawn), and reports in its
 //! title: `brushfire view ok drawn=N` (N pixels differ from the background),
 //! followed by ` picked=B` (the block clicked, or −1) after a pick, or
 //! `brushfire view error: …`.
@@ -76,8 +77,11 @@ fn complex_json(s: &Shown<'_>) -> Value {
         .map(|p| ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) + (p[2] - c[2]).powi(2)).sqrt())
         .fold(1e-12, f64::max);
     let local = |p: [f64; 3]| [0, 1, 2].map(|k| ((p[k] - c[k]) / radius) as f32);
-    let (mut tri, mut tri_block, mut tri_dist, mut tri_inner) = (vec![], vec![], vec![], vec![]);
-    for f in &g.faces {
+    let (mut tri, mut tri_block, mut tri_dist) = (vec![], vec![], vec![]);
+    // Inner walls first, then the boundary: two ranges for the page to draw.
+    let inner = g.faces.iter().filter(|f| !f.boundary);
+    let mut inner_triangles = 0;
+    for f in inner.chain(g.faces.iter().filter(|f| f.boundary)) {
         let corners = f.corners();
         for k in 1..corners.len() - 1 {
             for v in [corners[0], corners[k], corners[k + 1]] {
@@ -85,7 +89,7 @@ fn complex_json(s: &Shown<'_>) -> Value {
             }
             tri_block.push(f.block);
             tri_dist.push((f.reach / g.max_distance) as f32);
-            tri_inner.push(u8::from(!f.boundary));
+            inner_triangles += usize::from(!f.boundary);
         }
     }
     let (mut seg, mut seg_block, mut seg_kind) = (vec![], vec![], vec![]);
@@ -118,7 +122,7 @@ fn complex_json(s: &Shown<'_>) -> Value {
         "tri": f32s(&tri),
         "triBlock": u32s(&tri_block),
         "triDist": f32s(&tri_dist),
-        "triInner": base64(&tri_inner),
+        "innerTriangles": inner_triangles,
         "seg": f32s(&seg),
         "segBlock": u32s(&seg_block),
         "segKind": base64(&seg_kind),
