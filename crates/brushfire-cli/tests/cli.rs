@@ -314,3 +314,49 @@ fn view_writes_one_self_contained_page() {
         assert!(page.contains(name), "{name}");
     }
 }
+
+#[test]
+fn saved_complexes_render_and_view_and_explode_in_vtu() {
+    let d = dir("saved");
+    assert!(brushfire(&["demo", d.to_str().unwrap()]).status.success());
+    let saved = d.join("wedges-5-tets.mc.hexex");
+    let saved = saved.to_str().unwrap();
+    let png = d.join("saved.png");
+    let out = brushfire(&[
+        "render",
+        saved,
+        "--input-walls",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+    let html = d.join("saved.html");
+    let out = brushfire(&["view", saved, "--input-walls", "-o", html.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    // The complex as an exploded .vtu, with the block dimensions.
+    let vtu = d.join("exploded.vtu");
+    let out = brushfire(&[
+        "complex",
+        saved,
+        "--input-walls",
+        "--exploded",
+        "0.5",
+        "-o",
+        vtu.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let text_vtu = std::fs::read_to_string(&vtu).unwrap();
+    assert!(text_vtu.contains("Name=\"block_dims\""));
+    // An exploded view is not a parametrization: .hexex is refused.
+    let out = brushfire(&[
+        "complex",
+        saved,
+        "--input-walls",
+        "--exploded",
+        "0.5",
+        "-o",
+        d.join("x.hexex").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
+}
