@@ -32,6 +32,8 @@ impl Image {
     }
 
     /// The PNG encoding (8-bit RGB; the same picture gives the same bytes).
+    /// Panics on a picture without pixels (width or height 0), which PNG
+    /// cannot hold; the renderers make at least 1 × 1.
     pub fn to_png(&self) -> Vec<u8> {
         let mut out = Vec::new();
         let mut encoder = png::Encoder::new(&mut out, self.width, self.height);

@@ -120,7 +120,8 @@ type Pen = ((Rgb, f64), Option<(Rgb, f64)>);
 
 /// Render `g` as `style` says through `camera`.
 pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
-    let mut canvas = Canvas::new(style.width, style.height, SUPERSAMPLING, BACKGROUND);
+    let (width, height) = (style.width.max(1), style.height.max(1));
+    let mut canvas = Canvas::new(width, height, SUPERSAMPLING, BACKGROUND);
     let colours = block_colours(g);
     let light = camera.light();
     let f = style.explode;
@@ -149,7 +150,7 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
             canvas.triangle([screen[0], screen[k], screen[k + 1]], colour);
         }
     }
-    let scale = (f64::from(style.width.min(style.height)) / 600.0).max(0.5);
+    let scale = (f64::from(width.min(height)) / 600.0).max(0.5);
     let pen = |s: &Segment| -> Pen {
         let block = colours[s.block as usize];
         let bold = s.singular && !s.boundary;
@@ -204,7 +205,7 @@ pub fn side_by_side(panels: &[Panel<'_>], style: &Style) -> Image {
     let text_scale = (style.height / 200).max(2);
     let band = 7 * text_scale + 4 * text_scale;
     let panel_style = Style {
-        width: style.width / n,
+        width: (style.width / n).max(1),
         height: style.height.saturating_sub(band).max(1),
         ..*style
     };
@@ -216,7 +217,7 @@ pub fn side_by_side(panels: &[Panel<'_>], style: &Style) -> Image {
         .iter()
         .map(Camera::pixels_per_unit)
         .fold(f64::INFINITY, f64::min);
-    let mut out = Image::filled(style.width, style.height, BACKGROUND);
+    let mut out = Image::filled(style.width.max(1), style.height.max(1), BACKGROUND);
     for (i, (p, cam)) in panels.iter().zip(&cameras).enumerate() {
         let same = cam.with_pixels_per_unit(smallest);
         let picture = render_with(p.geometry, &panel_style, &same);
