@@ -143,7 +143,7 @@ fn parse_view(s: &str) -> Result<View, String> {
     })
 }
 
-/// `WxH` in pixels, each within 16..=8192.
+/// `WxH` in pixels, each within 16..=4096.
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s
         .split_once(['x', 'X'])
@@ -152,8 +152,8 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         t.trim()
             .parse::<u32>()
             .ok()
-            .filter(|v| (16..=8192).contains(v))
-            .ok_or_else(|| format!("not a size in pixels (16 to 8192): `{t}`"))
+            .filter(|v| (16..=4096).contains(v))
+            .ok_or_else(|| format!("not a size in pixels (16 to 4096): `{t}`"))
     };
     Ok((num(w)?, num(h)?))
 }

@@ -76,8 +76,20 @@ impl Default for Style {
     }
 }
 
-/// Samples per pixel along each axis.
+/// Samples per pixel along each axis, at most.
 const SUPERSAMPLING: u32 = 3;
+/// The most samples a picture takes (7 bytes each): large pictures get
+/// fewer samples per pixel.
+const MAX_SAMPLES: u64 = 40_000_000;
+
+/// Samples per pixel along each axis for a `width` × `height` picture.
+fn supersampling(width: u32, height: u32) -> u32 {
+    let pixels = u64::from(width) * u64::from(height);
+    (1..=SUPERSAMPLING)
+        .rev()
+        .find(|&s| pixels * u64::from(s * s) <= MAX_SAMPLES)
+        .unwrap_or(1)
+}
 /// Free border around the model, as a share of the picture.
 const MARGIN: f64 = 0.04;
 
@@ -121,7 +133,8 @@ type Pen = ((Rgb, f64), Option<(Rgb, f64)>);
 /// Render `g` as `style` says through `camera`.
 pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
     let (width, height) = (style.width.max(1), style.height.max(1));
-    let mut canvas = Canvas::new(width, height, SUPERSAMPLING, BACKGROUND);
+    let samples = supersampling(width, height);
+    let mut canvas = Canvas::new(width, height, samples, BACKGROUND);
     let colours = block_colours(g);
     let light = camera.light();
     let f = style.explode;
