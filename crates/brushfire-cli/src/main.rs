@@ -39,6 +39,48 @@ enum Command {
     /// Write a self-contained HTML page to look at the complexes of one input.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     View(commands::ViewArgs),
+    /// Make a nearly seamless parametrization exactly seamless (paper Sec. 6).
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Sanitize(SanitizeArgs),
+}
+
+/// When to sanitize a parametrization, for the commands that read one.
+#[derive(Args)]
+pub struct SanitizeFlags {
+    /// Sanitize a parametrization even when it is exactly seamless as read
+    /// (by default only one that is not is sanitized).
+    #[arg(long, conflicts_with = "no_sanitize")]
+    pub sanitize: bool,
+    /// Refuse a parametrization that is not exactly seamless instead of
+    /// sanitizing it.
+    #[arg(long)]
+    pub no_sanitize: bool,
+}
+
+impl SanitizeFlags {
+    /// The mode these flags ask for.
+    pub fn mode(&self) -> brushfire::param::input::Sanitize {
+        use brushfire::param::input::Sanitize;
+        match (self.sanitize, self.no_sanitize) {
+            (true, _) => Sanitize::Always,
+            (_, true) => Sanitize::Never,
+            _ => Sanitize::Auto,
+        }
+    }
+}
+
+/// Arguments of `brushfire sanitize`.
+#[derive(Args)]
+pub struct SanitizeArgs {
+    /// The parametrization (.hexex).
+    pub input: PathBuf,
+    /// Where to write the exactly seamless parametrization (.hexex).
+    #[arg(short, long, value_name = "OUT.hexex")]
+    pub output: PathBuf,
+    /// Write doubles instead of exact rationals (refused when a sanitized
+    /// value is not a double).
+    #[arg(long)]
+    pub float: bool,
 }
 
 /// Arguments of `brushfire complex`.
@@ -82,6 +124,8 @@ pub struct ComplexArgs {
     /// leaves self-adjacent, and keep walls whose removal would make one.
     #[arg(long)]
     pub split_self_adjacent: bool,
+    #[command(flatten)]
+    pub sanitize: SanitizeFlags,
 }
 
 /// Arguments of `brushfire stats`.
@@ -100,6 +144,8 @@ pub struct StatsArgs {
     /// Leave no block adjacent to itself (see `complex --help`).
     #[arg(long)]
     pub split_self_adjacent: bool,
+    #[command(flatten)]
+    pub sanitize: SanitizeFlags,
 }
 
 /// Arguments of `brushfire validate`.
@@ -126,6 +172,7 @@ fn main() -> ExitCode {
         Command::Demo(a) => commands::demo(&a),
         Command::Render(a) => commands::render(&a),
         Command::View(a) => commands::view(&a),
+        Command::Sanitize(a) => commands::sanitize(&a),
     };
     match result {
         Ok(code) => code,

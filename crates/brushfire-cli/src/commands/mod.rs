@@ -3,6 +3,7 @@
 mod complex;
 mod demo;
 mod render;
+mod sanitize;
 mod stats;
 mod validate;
 mod view;
@@ -10,6 +11,7 @@ mod view;
 pub use complex::complex;
 pub use demo::demo;
 pub use render::{parse_factor, render, RenderArgs};
+pub use sanitize::sanitize;
 pub use stats::stats;
 pub use validate::validate;
 pub use view::{view, ViewArgs};

@@ -11,7 +11,7 @@ use brushfire::render::{self, Panel, Show, Style, View};
 use brushfire::Error;
 use clap::{Args, ValueEnum};
 
-use crate::exit;
+use crate::{exit, SanitizeFlags};
 
 /// What the picture shows.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -68,6 +68,8 @@ pub struct InputArgs {
     /// For a parametrization: the most tets a fire may refine the mesh to.
     #[arg(long, value_name = "N", default_value_t = 4_000_000)]
     pub max_tets: usize,
+    #[command(flatten)]
+    pub sanitize: SanitizeFlags,
 }
 
 impl InputArgs {
@@ -77,6 +79,7 @@ impl InputArgs {
             base_complex,
             input_walls: self.input_walls,
             max_tets: self.max_tets,
+            sanitize: self.sanitize.mode(),
             ..Options::default()
         };
         let a = analyze(&self.input, &options)?;
