@@ -98,10 +98,13 @@ fn the_viewer_loads_draws_and_explodes_in_chromium() {
     let url = format!("file://{}", html.display());
 
     // The MC with a click in the middle of the window (a block is there),
-    // and the BC exploded.
-    for (i, hash) in ["#explode=0&pick=320,240", "#complex=1&explode=0.5"]
-        .iter()
-        .enumerate()
+    // and the BC exploded beside the MC.
+    for (i, hash) in [
+        "#explode=0&pick=320,240",
+        "#complex=1&explode=0.5&compare=1&other=0",
+    ]
+    .iter()
+    .enumerate()
     {
         let dom = run(
             &chromium,
@@ -128,7 +131,7 @@ fn the_viewer_loads_draws_and_explodes_in_chromium() {
             );
             let info = dom.split("<div id=\"info\">").nth(1).unwrap_or("");
             assert!(
-                info.starts_with(&format!("Block {picked}: ")),
+                info.starts_with(&format!("MC block {picked}: ")),
                 "{hash}: {info:.80}"
             );
         }
