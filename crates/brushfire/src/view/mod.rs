@@ -2,13 +2,15 @@
 //! scripts) with a small WebGL program to orbit, zoom and explode the
 //! complexes of one input, toggle blocks, inner walls, arcs and singular
 //! arcs, pick a block for its dimensions and neighbours, and switch between
-//! complexes (MC, BC, …) or show two of them side by side with one camera. The geometry is embedded as JSON with base64
-//! arrays; the page's script is `viewer.html` beside this file.
+//! complexes (MC, BC, …) or show two of them side by side with one camera.
+//! The geometry is embedded as JSON with base64 arrays; the page's script
+//! is `viewer.html` beside this file.
 //!
-//! For tests (and links to a view) the page reads
-//! `#explode=F&az=A&el=E&complex=I&other=J&compare=1&zoom=Z&blocks=1&walls=0&arcs=1&singular=1&pick=X,Y`
-//! from its URL, any part of it (`pick` clicks at that point once drawn), and reports in its
-//! title: `brushfire view ok drawn=N` (N pixels differ from the background),
+//! For tests (and links to a view) the page reads any part of
+//! `#explode=F&az=A&el=E&zoom=Z&complex=I&other=J&compare=1`
+//! `&blocks=1&walls=0&arcs=1&singular=1&pick=X,Y` from its URL (`pick`
+//! clicks at that point once drawn) and reports in its title:
+//! `brushfire view ok drawn=N` (N pixels differ from the background),
 //! followed by ` picked=B` (the block clicked, or −1) after a pick, or
 //! `brushfire view error: …`.
 
