@@ -136,8 +136,19 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
     let samples = supersampling(width, height);
     let mut canvas = Canvas::new(width, height, samples, BACKGROUND);
     let colours = block_colours(g);
+    draw_faces(&mut canvas, g, style, camera, &colours);
+    let scale = (f64::from(width.min(height)) / 600.0).max(0.5);
+    draw_segments(&mut canvas, g, style, camera, &colours, scale);
+    canvas.resolve()
+}
+
+/// The faces, flat-shaded, coloured as `style.show` says.
+fn draw_faces(canvas: &mut Canvas, g: &Geometry, style: &Style, camera: &Camera, colours: &[Rgb]) {
     let light = camera.light();
-    let f = style.explode;
+    let dark = match style.show {
+        Show::Arcs | Show::Singularities => 0.8,
+        _ => 0.45,
+    };
     for face in &g.faces {
         let base = match style.show {
             Show::Blocks => colours[face.block as usize],
@@ -149,21 +160,29 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
         let world: Vec<[f64; 3]> = face
             .corners()
             .iter()
-            .map(|&p| g.exploded(p, face.block, f))
+            .map(|&p| g.exploded(p, face.block, style.explode))
             .collect();
         let n = normal(&world);
         let lit = (n[0] * light[0] + n[1] * light[1] + n[2] * light[2]).abs();
-        let dark = match style.show {
-            Show::Arcs | Show::Singularities => 0.8,
-            _ => 0.45,
-        };
         let colour = shade(base, dark + (1.0 - dark) * lit);
         let screen: Vec<[f64; 3]> = world.iter().map(|&p| camera.project(p)).collect();
         for k in 1..screen.len() - 1 {
             canvas.triangle([screen[0], screen[k], screen[k + 1]], colour);
         }
     }
-    let scale = (f64::from(width.min(height)) / 600.0).max(0.5);
+}
+
+/// The arc edges: hidden parts first (thin, x-ray, where the style shows
+/// them), then visible ones, bold (inner singular) over thin; widths times
+/// `scale`.
+fn draw_segments(
+    canvas: &mut Canvas,
+    g: &Geometry,
+    style: &Style,
+    camera: &Camera,
+    colours: &[Rgb],
+    scale: f64,
+) {
     let pen = |s: &Segment| -> Pen {
         let block = colours[s.block as usize];
         let bold = s.singular && !s.boundary;
@@ -180,13 +199,15 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
             (_, true) => ((SINGULAR, 4.0), Some(([90, 90, 90], 2.0))),
         }
     };
-    let ends = |s: &Segment| s.ends.map(|p| camera.project(g.exploded(p, s.block, f)));
-    // Hidden parts first (thin, x-ray), then visible ones, bold (inner
-    // singular) over thin.
+    let ends = |s: &Segment| {
+        s.ends
+            .map(|p| camera.project(g.exploded(p, s.block, style.explode)))
+    };
+    let bias = 3.0 * scale;
     for s in &g.segments {
         if let (_, Some((colour, width))) = pen(s) {
             let [a, b] = ends(s);
-            canvas.line(a, b, width * scale, 3.0 * scale, None, Some(colour));
+            canvas.line(a, b, width * scale, bias, None, Some(colour));
         }
     }
     for bold in [false, true] {
@@ -197,10 +218,9 @@ pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
         {
             let ((colour, width), _) = pen(s);
             let [a, b] = ends(s);
-            canvas.line(a, b, width * scale, 3.0 * scale, Some(colour), None);
+            canvas.line(a, b, width * scale, bias, Some(colour), None);
         }
     }
-    canvas.resolve()
 }
 
 /// One panel of a side-by-side picture: what to draw and its caption.
