@@ -24,7 +24,7 @@ pub enum ShowArg {
     Arcs,
     /// The singular arcs, hidden ones lighter.
     Singularities,
-    /// Inner walls coloured by fire distance.
+    /// Inner walls coloured by how far their fire spread.
     Distance,
 }
 
