@@ -73,7 +73,10 @@ fn u32s(values: &[u32]) -> String {
 /// scaled to radius 1.
 fn complex_json(s: &Shown<'_>) -> Value {
     let g = s.geometry;
-    let c = g.centroid;
+    // Centred on the middle of the bounding box (explosions still push
+    // away from the centroid: the offsets are differences).
+    let [lo, hi] = g.bounds(0.0);
+    let c = [0, 1, 2].map(|k| (lo[k] + hi[k]) / 2.0);
     let radius = g
         .exploded_corners(0.0)
         .map(|p| ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) + (p[2] - c[2]).powi(2)).sqrt())
@@ -110,7 +113,7 @@ fn complex_json(s: &Shown<'_>) -> Value {
         .blocks
         .iter()
         .map(|b| {
-            let offset = [0, 1, 2].map(|k| (b.centroid[k] - c[k]) / radius);
+            let offset = [0, 1, 2].map(|k| (b.centroid[k] - g.centroid[k]) / radius);
             json!({
                 "c": offset,
                 "d": b.dims,
