@@ -2,10 +2,11 @@
 //! blank background around the model, every block's colour, an exploded
 //! view that spreads out, the same bytes every time.
 
+use brushfire::param::input::ParamInput;
 use brushfire::render::{
     self, block_colours, Camera, Geometry, Image, Panel, Rgb, Style, BACKGROUND,
 };
-use brushfire::{generate, hex, pipeline::Options};
+use brushfire::{generate, hex, param, pipeline::Options};
 
 fn bracket() -> Geometry {
     let mesh = generate::bracket().hex_mesh(2).unwrap();
@@ -159,4 +160,20 @@ fn side_by_side_puts_captions_over_both_complexes() {
             .count();
         assert!(drawn > 1000, "{drawn}");
     }
+}
+
+#[test]
+fn a_parametrization_renders_its_blocks_from_triangles() {
+    let hex_mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
+    let raw = generate::tetrahedralize(&hex_mesh, "wedges.hexex".into());
+    let input = ParamInput::build(raw).expect("seamless by construction");
+    let run = param::pipeline::run(&input, &Options::default()).unwrap();
+    let g = Geometry::new(&run.mesh, &run.complexes.mc);
+    assert!(g.faces.iter().all(|f| f.len == 3));
+    let image = render::render(&g, &style(0.8));
+    for (b, &c) in block_colours(&g).iter().enumerate() {
+        let hits = image.pixels.iter().filter(|&&p| is_shade_of(p, c)).count();
+        assert!(hits > 20, "block {b}: colour {c:?} on {hits} pixels");
+    }
+    assert_eq!(image.get(0, 0), BACKGROUND);
 }
