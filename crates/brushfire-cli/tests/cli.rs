@@ -201,6 +201,7 @@ fn demo_writes_its_files() {
         assert!(d.join(f).is_file(), "{f}");
     }
     assert!(text(&out.stdout).contains("all complexes validated"));
+    assert!(text(&out.stdout).contains("bracket.html in a browser"));
 }
 
 #[test]

@@ -124,8 +124,15 @@ pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
     }
     written.extend(param_demo(&args.dir)?);
     println!("all complexes validated");
-    for w in written {
+    for w in &written {
         println!("wrote {}", w.display());
     }
+    let bracket = args.dir.join("bracket");
+    println!(
+        "pictures: {} and {}; viewer: open {} in a browser",
+        bracket.with_extension("mc.png").display(),
+        bracket.with_extension("bc-mc.png").display(),
+        bracket.with_extension("html").display()
+    );
     Ok(ExitCode::from(exit::OK))
 }
