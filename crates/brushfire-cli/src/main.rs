@@ -33,6 +33,12 @@ enum Command {
     /// Run the pipeline on a built-in model and write its files.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Demo(DemoArgs),
+    /// Render a picture (PNG) of the complex of one input.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Render(commands::RenderArgs),
+    /// Write a self-contained HTML page to look at the complexes of one input.
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    View(commands::ViewArgs),
     /// Make a nearly seamless parametrization exactly seamless (paper Sec. 6).
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Sanitize(SanitizeArgs),
@@ -99,6 +105,10 @@ pub struct ComplexArgs {
     /// (as MC3D's --input-has-walls) instead of running the fire.
     #[arg(long)]
     pub input_walls: bool,
+    /// Write the .vtu/.vtk/.mesh output in an exploded view: each block moved
+    /// by F times the vector from the model's centre to its own.
+    #[arg(long, value_name = "F", value_parser = commands::parse_factor)]
+    pub exploded: Option<f64>,
     /// Write parameters in a .hexex output as the nearest doubles instead of
     /// exact rationals.
     #[arg(long)]
@@ -160,6 +170,8 @@ fn main() -> ExitCode {
         Command::Stats(a) => commands::stats(&a),
         Command::Validate(a) => commands::validate(&a),
         Command::Demo(a) => commands::demo(&a),
+        Command::Render(a) => commands::render(&a),
+        Command::View(a) => commands::view(&a),
         Command::Sanitize(a) => commands::sanitize(&a),
     };
     match result {

@@ -194,10 +194,14 @@ fn demo_writes_its_files() {
         "wedges-5-tets.hexex",
         "wedges-5-tets.mc.hexex",
         "wedges-5-tets.mc.vtu",
+        "bracket.mc.png",
+        "bracket.bc-mc.png",
+        "bracket.html",
     ] {
         assert!(d.join(f).is_file(), "{f}");
     }
     assert!(text(&out.stdout).contains("all complexes validated"));
+    assert!(text(&out.stdout).contains("bracket.html in a browser"));
 }
 
 #[test]
@@ -240,4 +244,120 @@ fn parametrizations_run_and_their_walls_read_back() {
     let out = brushfire(&["validate", input.to_str().unwrap()]);
     assert!(out.status.success(), "{}", text(&out.stdout));
     assert!(text(&out.stdout).contains("keeps every tet's exact parametric volume"));
+}
+
+#[test]
+fn render_writes_a_png_and_refuses_bad_options() {
+    let d = dir("render");
+    let input = staircase(&d);
+    let png = d.join("staircase.png");
+    let out = brushfire(&[
+        "render",
+        &input,
+        "-o",
+        png.to_str().unwrap(),
+        "--exploded",
+        "0.4",
+        "--view",
+        "20,30",
+        "--size",
+        "200x150",
+        "--show",
+        "distance",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    // Width and height in the IHDR chunk.
+    assert_eq!(&bytes[16..24], &[0, 0, 0, 200, 0, 0, 0, 150]);
+    let pair = d.join("pair.png");
+    let out = brushfire(&[
+        "render",
+        &input,
+        "-o",
+        pair.to_str().unwrap(),
+        "--side-by-side",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    for bad in [
+        ["--size", "10x10"],
+        ["--view", "north"],
+        ["--exploded", "-1"],
+        ["--show", "all"],
+    ] {
+        let out = brushfire(&[
+            "render",
+            &input,
+            "-o",
+            png.to_str().unwrap(),
+            bad[0],
+            bad[1],
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+    }
+}
+
+#[test]
+fn view_writes_one_self_contained_page() {
+    let d = dir("view");
+    let input = staircase(&d);
+    let html = d.join("staircase.html");
+    let out = brushfire(&["view", &input, "-o", html.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.starts_with("<!DOCTYPE html>"));
+    assert!(!page.contains("/*BRUSHFIRE-DATA*/"));
+    // Nothing fetched from elsewhere: no external scripts, styles or URLs.
+    for external in ["src=", "href=", "http:", "https:", "@import"] {
+        assert!(!page.contains(external), "{external}");
+    }
+    for name in ["\"MC\"", "\"BC\""] {
+        assert!(page.contains(name), "{name}");
+    }
+}
+
+#[test]
+fn saved_complexes_render_and_view_and_explode_in_vtu() {
+    let d = dir("saved");
+    assert!(brushfire(&["demo", d.to_str().unwrap()]).status.success());
+    let saved = d.join("wedges-5-tets.mc.hexex");
+    let saved = saved.to_str().unwrap();
+    let png = d.join("saved.png");
+    let out = brushfire(&[
+        "render",
+        saved,
+        "--input-walls",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+    let html = d.join("saved.html");
+    let out = brushfire(&["view", saved, "--input-walls", "-o", html.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    // The complex as an exploded .vtu, with the block dimensions.
+    let vtu = d.join("exploded.vtu");
+    let out = brushfire(&[
+        "complex",
+        saved,
+        "--input-walls",
+        "--exploded",
+        "0.5",
+        "-o",
+        vtu.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let text_vtu = std::fs::read_to_string(&vtu).unwrap();
+    assert!(text_vtu.contains("Name=\"block_dims\""));
+    // An exploded view is not a parametrization: .hexex is refused.
+    let out = brushfire(&[
+        "complex",
+        saved,
+        "--input-walls",
+        "--exploded",
+        "0.5",
+        "-o",
+        d.join("x.hexex").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
 }

@@ -34,9 +34,11 @@ mod parallel;
 pub mod param;
 pub mod pipeline;
 pub mod reduce;
+pub mod render;
 pub mod stats;
 mod topology;
 pub mod validate;
+pub mod view;
 pub mod walls;
 
 pub use error::{Error, Result};

@@ -6,10 +6,13 @@ use std::time::Instant;
 
 use brushfire::analysis::{analyze, Which};
 use brushfire::generate;
+use brushfire::hex::HexMesh;
 use brushfire::io::hexex::Numbers;
 use brushfire::io::write::{write_atomic, write_complex};
-use brushfire::pipeline::Options;
+use brushfire::pipeline::{Complexes, Options};
+use brushfire::render::{self, Geometry, Panel, Style};
 use brushfire::stats::Statistics;
+use brushfire::view::{self, Shown};
 use brushfire::Error;
 
 use crate::{exit, table, DemoArgs};
@@ -33,6 +36,55 @@ fn param_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     a.write(Which::Mc, &mc, Numbers::Exact)?;
     a.write(Which::Mc, &vtu, Numbers::Exact)?;
     Ok(vec![input, mc, vtu])
+}
+
+/// The bracket's pictures and page: its MC exploded, its BC next to its MC,
+/// and the viewer with its MC, MC⁺ and BC.
+fn pictures(mesh: &HexMesh, c: &Complexes, base: &Path) -> Result<Vec<PathBuf>, Error> {
+    let mc = Geometry::new(mesh, &c.mc);
+    let bc = Geometry::new(mesh, c.bc.as_ref().expect("computed"));
+    let style = Style {
+        explode: 0.5,
+        ..Style::default()
+    };
+    let exploded = base.with_extension("mc.png");
+    write_atomic(&exploded, &render::render(&mc, &style).to_png())?;
+    let pair = base.with_extension("bc-mc.png");
+    let panels = [
+        Panel {
+            geometry: &bc,
+            caption: super::render::caption("BC", bc.blocks.len()),
+        },
+        Panel {
+            geometry: &mc,
+            caption: super::render::caption("MC", mc.blocks.len()),
+        },
+    ];
+    let wide = Style {
+        width: 1400,
+        height: 600,
+        explode: 0.3,
+        ..Style::default()
+    };
+    write_atomic(&pair, &render::side_by_side(&panels, &wide).to_png())?;
+    let plus = Geometry::new(mesh, &c.mc_plus);
+    let shown = [
+        Shown {
+            name: "MC",
+            geometry: &mc,
+        },
+        Shown {
+            name: "MC⁺",
+            geometry: &plus,
+        },
+        Shown {
+            name: "BC",
+            geometry: &bc,
+        },
+    ];
+    let html = base.with_extension("html");
+    write_atomic(&html, view::page("bracket", &shown).as_bytes())?;
+    Ok(vec![exploded, pair, html])
 }
 
 /// Generate the built-in models, run the pipeline, write files, print the table.
@@ -66,11 +118,21 @@ pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
         write_complex(&mesh, c.bc.as_ref().expect("computed"), &bc)?;
         write_atomic(&json, (s.to_json() + "\n").as_bytes())?;
         written.extend([mc, bc, json]);
+        if layout.name == "bracket" {
+            written.extend(pictures(&mesh, &c, &base)?);
+        }
     }
     written.extend(param_demo(&args.dir)?);
     println!("all complexes validated");
-    for w in written {
+    for w in &written {
         println!("wrote {}", w.display());
     }
+    let bracket = args.dir.join("bracket");
+    println!(
+        "pictures: {} and {}; viewer: open {} in a browser",
+        bracket.with_extension("mc.png").display(),
+        bracket.with_extension("bc-mc.png").display(),
+        bracket.with_extension("html").display()
+    );
     Ok(ExitCode::from(exit::OK))
 }

@@ -2,15 +2,19 @@
 
 mod complex;
 mod demo;
+mod render;
 mod sanitize;
 mod stats;
 mod validate;
+mod view;
 
 pub use complex::complex;
 pub use demo::demo;
+pub use render::{parse_factor, render, RenderArgs};
 pub use sanitize::sanitize;
 pub use stats::stats;
 pub use validate::validate;
+pub use view::{view, ViewArgs};
 
 /// Print an input's notes on standard error.
 fn print_notes(input: &std::path::Path, notes: &[String]) {
