@@ -145,8 +145,14 @@ fn sanitized_float_files_against_the_reference() {
         return;
     };
     let rows = reference(&data);
-    for file in ["param/mc3d-tests/fancy_ring.hexex", "param/mc3d-tests/hand.hexex"] {
-        let row = rows.iter().find(|r| r["file"] == file).expect("a reference row");
+    for file in [
+        "param/mc3d-tests/fancy_ring.hexex",
+        "param/mc3d-tests/hand.hexex",
+    ] {
+        let row = rows
+            .iter()
+            .find(|r| r["file"] == file)
+            .expect("a reference row");
         let options = Options {
             sanitize: Sanitize::Always,
             max_tets: 1_000_000,
@@ -170,7 +176,11 @@ fn sanitized_float_files_against_the_reference() {
         );
         assert!(a.statistics.seconds.sanitize.is_some_and(|s| s > 0.0));
         if file.ends_with("fancy_ring.hexex") {
-            assert_eq!([b.raw, b.mc_plus, b.mc], [10, 9, 5], "{file}: MC3D's counts");
+            assert_eq!(
+                [b.raw, b.mc_plus, b.mc],
+                [10, 9, 5],
+                "{file}: MC3D's counts"
+            );
         } else {
             // Known gap: our sanitization keeps the file's own values (it is
             // exactly seamless as written), MC3D's moves them; on its values

@@ -78,7 +78,12 @@ fn unknown_output_extension_is_refused_before_writing() {
 
 /// The numbers of a named `.vtu` array.
 fn vtu_array(text: &str, name: &str) -> Vec<f64> {
-    text.split(&format!("Name=\"{name}\""))
+    array_after(text, &format!("Name=\"{name}\""))
+}
+
+/// The numbers of the first `.vtu` array whose tag holds `marker`.
+fn array_after(text: &str, marker: &str) -> Vec<f64> {
+    text.split(marker)
         .nth(1)
         .unwrap()
         .split("</DataArray>")
@@ -104,16 +109,7 @@ fn exploded_vtu_moves_blocks_apart_with_their_fields() {
         std::fs::read_to_string(&apart).unwrap(),
     );
     let extent = |text: &str| {
-        let p = text
-            .split("NumberOfComponents=\"3\" format=\"ascii\">")
-            .nth(1)
-            .unwrap()
-            .split("</DataArray>")
-            .next()
-            .unwrap()
-            .split_whitespace()
-            .map(|t| t.parse::<f64>().unwrap())
-            .collect::<Vec<_>>();
+        let p = array_after(text, "NumberOfComponents=\"3\"");
         (0..3)
             .map(|k| {
                 let axis = p.iter().skip(k).step_by(3);
