@@ -150,6 +150,38 @@ fn a_boundary_face_off_its_plane_is_refused() {
 }
 
 #[test]
+fn noise_on_exact_dev_parametrizations_is_removed_keeping_their_complexes() {
+    let Some(data) = common::data_dir("noise_on_exact_dev_parametrizations_is_removed") else {
+        return;
+    };
+    for file in [
+        "param/mc3d-samples/hex-me/s02c_prism.hexex",
+        "param/mc3d-samples/metamesh-guided-hexalab/2017_livesu_cylmaps__femur_shell0.hexex",
+        "param/mc3d-samples/metamesh-guided-hexalab/2019_takayama_dualsheet__double-torus.hexex",
+    ] {
+        let path = data.join(file);
+        let text = std::fs::read_to_string(&path).expect("readable");
+        let mut exact = brushfire::io::hexex::parse(&text, &path).expect("well-formed");
+        exact.walls = None;
+        let plain = ParamInput::build(exact.clone()).expect("exactly seamless");
+        let s = sanitize(&perturbed(&exact, 1e-9, 3)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let clean = ParamInput::build(s.raw.clone()).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert_eq!(
+            clean.singular_edge_count(),
+            plain.singular_edge_count(),
+            "{file}"
+        );
+        let (after, before) = (counts(&clean), counts(&plain));
+        eprintln!(
+            "{file}: max change {:.2e}; BC, BC-, raw, MC+, MC {after:?} after, {before:?} before",
+            s.max_change
+        );
+        assert!(s.max_change < 1e-6, "{file}: moved by {}", s.max_change);
+        assert_eq!(after[4], before[4], "{file}: MC");
+    }
+}
+
+#[test]
 fn the_float_files_of_the_dev_data_are_made_exactly_seamless() {
     let Some(data) = common::data_dir("the_float_files_of_the_dev_data_are_made_exactly_seamless")
     else {
