@@ -168,9 +168,10 @@ pub fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<ToroidalB
 
 /// Validate the candidates (raw complexes with their fires) and compute
 /// their MC⁺ and MC, each the smallest over the tie orders, each validated.
-/// The MC⁺ (after the candidates' validation) and the MC run on two threads:
-/// they share nothing but read-only data, so the result is the same as one
-/// after the other. Stage times add up both threads.
+/// The three jobs (the candidates' validation, the MC⁺, the MC) run on
+/// their own threads: they share nothing but read-only data (and the mesh's
+/// caches, which hold the same values whoever fills them), so the result
+/// is the same as one after the other. Stage times add up the threads.
 pub fn reduce_both<M: CellMesh + Sync>(
     mesh: &M,
     candidates: &[(&Complex, &Walls)],
@@ -186,22 +187,19 @@ pub fn reduce_both<M: CellMesh + Sync>(
         check(mesh, &c, what, options, &mut own)?;
         Ok::<_, InternalError>((c, own))
     };
-    let (plus, full) = std::thread::scope(|s| {
-        let plus = s.spawn(|| {
-            let mut own = Stages::default();
-            for (raw, _) in candidates {
-                check(mesh, raw, "raw motorcycle complex", options, &mut own)?;
-            }
-            let (c, more) = one(ReductionRule::KeepSingularWalls, "MC+")?;
-            own.reduce += more.reduce;
-            own.validate += more.validate;
-            Ok((c, own))
-        });
-        let full = one(ReductionRule::Full, "MC");
-        (plus.join().expect("the MC+ thread does not panic"), full)
+    let (raw, plus, full) = std::thread::scope(|s| {
+        let plus = s.spawn(|| one(ReductionRule::KeepSingularWalls, "MC+"));
+        let full = s.spawn(|| one(ReductionRule::Full, "MC"));
+        let mut own = Stages::default();
+        let raw = candidates
+            .iter()
+            .try_for_each(|(raw, _)| check(mesh, raw, "raw motorcycle complex", options, &mut own))
+            .map(|()| own);
+        let join = "reduction threads do not panic";
+        (raw, plus.join().expect(join), full.join().expect(join))
     });
-    let ((mc_plus, a), (mc, b)) = (plus?, full?);
-    for s in [a, b] {
+    let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
+    for s in [raw, a, b] {
         stages.reduce += s.reduce;
         stages.validate += s.validate;
     }

@@ -33,6 +33,8 @@ pub struct Seconds {
     pub build: f64,
     /// Reduction.
     pub reduce: f64,
+    /// Validation (stages on two threads add up).
+    pub validate: f64,
     /// Everything, validation included.
     pub total: f64,
 }
@@ -117,6 +119,7 @@ pub const CSV_COLUMNS: &[&str] = &[
     "seconds_trace",
     "seconds_build",
     "seconds_reduce",
+    "seconds_validate",
     "seconds_total",
     "peak_rss_bytes",
     "warnings",
@@ -168,6 +171,7 @@ impl Statistics {
             format!("{:.6}", s.trace),
             format!("{:.6}", s.build),
             format!("{:.6}", s.reduce),
+            format!("{:.6}", s.validate),
             format!("{:.6}", s.total),
             opt(&self.peak_rss_bytes),
             csv_field(&self.warnings.join("; ")),
@@ -244,6 +248,7 @@ impl Statistics {
                 trace: c.stages.trace.as_secs_f64(),
                 build: c.stages.build.as_secs_f64(),
                 reduce: c.stages.reduce.as_secs_f64(),
+                validate: c.stages.validate.as_secs_f64(),
                 total: total_seconds,
             },
             peak_rss_bytes: peak_rss_bytes(),

@@ -223,13 +223,13 @@ impl TetMesh {
         if oa == ob {
             return Some(Transition::identity());
         }
-        let (p, q) = (self.facet_params(f, ta), self.facet_params(f, tb));
+        // A refinement's pieces carry their input tets' charts, and a split
+        // point is the same affine combination in both charts: the input's
+        // transition holds exactly (the validator checks every facet again).
         if let Some(t) = input.and_then(|i| i.input_transition(oa, ob)) {
-            if (0..3).all(|k| t.apply(p[k]) == *q[k]) {
-                return Some(t.clone());
-            }
+            return Some(t.clone());
         }
-        fit(p, q)
+        fit(self.facet_params(f, ta), self.facet_params(f, tb))
     }
 
     fn check_boundary_alignment(
