@@ -122,6 +122,12 @@ pub trait CellMesh {
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition>;
     /// The parameters of a cell's corner, in the cell's chart.
     fn corner_param(&self, c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]>;
+    /// [`CellMesh::corner_param`] rounded to doubles, for filters.
+    fn corner_param_f64(&self, c: CellId, local_corner: usize) -> [f64; 3] {
+        self.corner_param(c, local_corner)
+            .each_ref()
+            .map(Rational::to_f64)
+    }
     /// The smallest box containing a cell in its own chart: `[low, high]`.
     fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
         let mut lo = self.corner_param(c, 0).into_owned();

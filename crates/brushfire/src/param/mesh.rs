@@ -62,6 +62,9 @@ pub struct TetMesh {
     areas: std::sync::OnceLock<Vec<std::sync::OnceLock<Rational>>>,
     /// Per tet, the box of its corners in its chart, computed when first asked for.
     boxes: std::sync::OnceLock<Vec<[P3; 2]>>,
+    /// Per tet, its corners' parameters rounded to doubles, computed when
+    /// first asked for (the validator's filters ask for every corner).
+    params_f64: std::sync::OnceLock<Vec<[[f64; 3]; 4]>>,
     /// Quarter turns of sectors around edges, as asked for.
     sector_turns: std::sync::Mutex<std::collections::HashMap<(u32, u32, u32), u32>>,
 }
@@ -125,6 +128,7 @@ impl TetMesh {
             total_volume: std::sync::OnceLock::new(),
             areas: std::sync::OnceLock::new(),
             boxes: std::sync::OnceLock::new(),
+            params_f64: std::sync::OnceLock::new(),
             sector_turns: Default::default(),
         };
         let input = match singularities {
@@ -404,6 +408,7 @@ impl TetMesh {
             total_volume: self.total_volume.clone(),
             areas: self.areas.clone(),
             boxes: self.boxes.clone(),
+            params_f64: self.params_f64.clone(),
             sector_turns: std::sync::Mutex::new(memo),
         }
     }
@@ -539,6 +544,15 @@ impl CellMesh for TetMesh {
 
     fn corner_param(&self, c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]> {
         Cow::Borrowed(&self.params[c.index()][local_corner])
+    }
+
+    fn corner_param_f64(&self, c: CellId, local_corner: usize) -> [f64; 3] {
+        let rounded = self.params_f64.get_or_init(|| {
+            crate::parallel::map(&self.params, |p| {
+                p.each_ref().map(|x| x.each_ref().map(Rational::to_f64))
+            })
+        });
+        rounded[c.index()][local_corner]
     }
 
     fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {

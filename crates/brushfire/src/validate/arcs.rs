@@ -1,9 +1,9 @@
 //! Validation of arc edges, block edges and corners, arcs and nodes.
 
+use super::blocks::Bound;
 use super::Report;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::exact::Rational;
 use crate::ids::{ArcId, BlockId, CellId, EdgeId, NodeId, VertexId, WallId};
 
 /// What is around an edge: its walls (in fan order) and sectors
@@ -70,23 +70,19 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
 }
 
 /// Corners of a cell on corners of its block's box must be nodes, and its
-/// edges along the box's edges must lie on arcs. `corners` are the cell's
-/// corner parameters in the block's chart.
+/// edges along the box's edges must lie on arcs. `bounds` say where each
+/// corner's coordinates lie in the block's extent.
 pub(super) fn check_cell_on_box<M: CellMesh>(
     mesh: &M,
     c: &Complex,
     id: CellId,
-    corners: &[Option<[Rational; 3]>],
+    bounds: &[[Bound; 3]],
     r: &mut Report,
 ) {
     let block = c.cell_block[id.index()];
-    let dims = &c.blocks[block.index()].dims;
-    let at_bound: [[bool; 3]; 8] = std::array::from_fn(|k| match corners.get(k) {
-        Some(Some(p)) => std::array::from_fn(|i| p[i].is_zero() || p[i] == dims[i]),
-        _ => [false; 3],
-    });
+    let at_bound = |k: usize, i: usize| bounds[k][i] != Bound::Inside;
     for (k, &v) in mesh.cell_vertices(id).iter().enumerate() {
-        if at_bound[k].iter().all(|&b| b) && c.vertex_node[v.index()].is_none() {
+        if (0..3).all(|i| at_bound(k, i)) && c.vertex_node[v.index()].is_none() {
             r.fail(format!(
                 "vertex {v} is a corner of block {block} but no node"
             ));
@@ -94,12 +90,9 @@ pub(super) fn check_cell_on_box<M: CellMesh>(
     }
     for (l, &e) in mesh.cell_edges(id).iter().enumerate() {
         let [a, b] = mesh.local_edge_corners(l);
-        let (Some(pa), Some(pb)) = (&corners[a], &corners[b]) else {
-            continue;
-        };
-        // On a box edge: two coordinates fixed at bounds, the same for both ends.
+        // On a box edge: two coordinates at the same bound at both ends.
         let fixed = (0..3)
-            .filter(|&i| at_bound[a][i] && at_bound[b][i] && pa[i] == pb[i])
+            .filter(|&i| at_bound(a, i) && bounds[a][i] == bounds[b][i])
             .count();
         if fixed >= 2 && c.edge_arc[e.index()].is_none() {
             r.fail(format!(

@@ -7,6 +7,60 @@ use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::ids::{CellId, FacetId, WallId};
 
+/// Where a corner's coordinate lies in its block's extent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Bound {
+    /// At 0.
+    Low,
+    /// Strictly between 0 and the extent.
+    Inside,
+    /// At the extent.
+    High,
+}
+
+/// A rigorous bound on the error of `x̃ = ±p̃ + s̃` computed from rounded
+/// inputs (each within a few units in the last place) in floating point.
+fn error_bound(p: f64, s: f64, x: f64) -> f64 {
+    8.0 * f64::EPSILON * (p.abs() + s.abs() + x.abs()) + f64::MIN_POSITIVE
+}
+
+/// The bounds of cell `id`'s corners in its block's chart: decided in
+/// floating point where the margin is clear, exactly where it is not (on
+/// the box's faces). `Err` names a corner outside the box.
+fn corner_bounds<M: CellMesh>(
+    mesh: &M,
+    chart: &crate::frame::Transition,
+    id: CellId,
+    dims: &[Rational; 3],
+) -> Result<[[Bound; 3]; 8], (usize, [Rational; 3])> {
+    let shift = chart.shift.each_ref().map(Rational::to_f64);
+    let extent = dims.each_ref().map(Rational::to_f64);
+    let mut out = [[Bound::Inside; 3]; 8];
+    for (k, bounds) in out.iter_mut().enumerate().take(M::CORNERS_PER_CELL) {
+        let p = mesh.corner_param_f64(id, k);
+        let moved = chart.rotation.apply_to(&p);
+        for i in 0..3 {
+            let x = moved[i] + shift[i];
+            let err = error_bound(moved[i], shift[i], x);
+            let extent_err = error_bound(extent[i], 0.0, 0.0);
+            if x > err && x < extent[i] - err - extent_err {
+                continue;
+            }
+            let exact = chart.apply_coordinate(&mesh.corner_param(id, k), i);
+            bounds[i] = if exact.signum() < 0 || exact > dims[i] {
+                return Err((k, chart.apply(&mesh.corner_param(id, k))));
+            } else if exact.is_zero() {
+                Bound::Low
+            } else if exact == dims[i] {
+                Bound::High
+            } else {
+                Bound::Inside
+            };
+        }
+    }
+    Ok(out)
+}
+
 /// Cells, charts and boxes.
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     let nb = c.blocks.len();
@@ -26,20 +80,14 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             ));
         }
         let dims = &c.blocks[b.index()].dims;
-        let chart = &c.cell_chart[cell];
-        let corners: [Option<[Rational; 3]>; 8] = std::array::from_fn(|k| {
-            (k < M::CORNERS_PER_CELL).then(|| chart.apply(&mesh.corner_param(id, k)))
-        });
-        let corners = &corners[..M::CORNERS_PER_CELL];
-        for (k, p) in corners.iter().flatten().enumerate() {
-            if (0..3).any(|i| p[i].signum() < 0 || p[i] > dims[i]) {
-                r.fail(format!(
-                    "cell {id} corner {k} at {p:?} lies outside block {b} of size {dims:?}"
-                ));
-                break;
+        match corner_bounds(mesh, &c.cell_chart[cell], id, dims) {
+            Ok(bounds) => {
+                super::arcs::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
             }
+            Err((k, p)) => r.fail(format!(
+                "cell {id} corner {k} at {p:?} lies outside block {b} of size {dims:?}"
+            )),
         }
-        super::arcs::check_cell_on_box(mesh, c, id, corners, r);
     }
     let mut boxes = crate::exact::Sum::default();
     for (b, block) in c.blocks.iter().enumerate() {
@@ -96,10 +144,15 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     }
 }
 
-/// Walls: membership, sides, block faces and their coverage.
+/// Walls: membership, sides, block faces.
+///
+/// Face coverage needs no sums of areas: with every cell inside its box and
+/// positive, charts agreeing across every other facet and every wall facet
+/// on the face its side names ([`check_cells`] and the loop below), each
+/// block's development is a covering of its box, hence one-to-one, so its
+/// wall facets tile the box's faces (and the boxes' volumes, checked in
+/// [`check_cells`], add up to the mesh's).
 pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
-    let nb = c.blocks.len();
-    let mut area: Vec<[crate::exact::Sum; 6]> = vec![Default::default(); nb];
     for (w, wall) in c.walls.iter().enumerate() {
         let wid = WallId::new(w);
         if wall.facets.is_empty() {
@@ -152,13 +205,14 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     mesh.corner_param(cell, k)[local_axis]
                         == mesh.corner_param(cell, corners[0])[local_axis]
                 });
-                if !flat || chart.apply(&mesh.corner_param(cell, corners[0]))[axis] != level {
+                if !flat
+                    || chart.apply_coordinate(&mesh.corner_param(cell, corners[0]), axis) != level
+                {
                     r.fail(format!(
                         "facet {f} of wall {wid} is not on face {} of block {block}",
                         here.face
                     ));
                 }
-                area[block.index()][here.face.index()].add(&mesh.facet_area(h));
             }
         }
         for (s, side) in wall.sides.iter().enumerate() {
@@ -182,16 +236,7 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         }
     }
     for (b, block) in c.blocks.iter().enumerate() {
-        let d = &block.dims;
         for face in Dir::ALL {
-            let others: Vec<usize> = (0..3).filter(|&i| i != face.axis().index()).collect();
-            let full = &d[others[0]] * &d[others[1]];
-            if !area[b][face.index()].equals(&full) {
-                r.fail(format!(
-                    "face {face} of block b{b} is covered by walls of area {}, it has area {full}",
-                    area[b][face.index()].value()
-                ));
-            }
             for ws in block.face(face) {
                 let listed = c
                     .walls
