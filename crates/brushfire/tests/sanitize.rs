@@ -120,6 +120,51 @@ fn sanitizing_twice_gives_the_same_bytes() {
     assert_eq!(render(&a.raw), render(&b.raw));
 }
 
+/// The raw mesh with every corner at vertex `v` moved by `delta` (the same
+/// in every chart).
+fn moved_vertex(raw: &RawParamMesh, v: u32, delta: f64) -> RawParamMesh {
+    let d = Rational::parse(&format!("{delta:e}")).expect("a decimal");
+    let mut out = raw.clone();
+    for (t, tet) in raw.tets.iter().enumerate() {
+        for (k, &x) in tet.iter().enumerate() {
+            if x == v {
+                for c in &mut out.params[t][k] {
+                    *c = &*c + &d;
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn a_singular_vertex_off_its_axis_is_put_back_or_refused() {
+    use brushfire::cells::CellMesh;
+    use brushfire::ids::EdgeId;
+    let exact = param_of(&generate::wedges(5, 1), 1);
+    let plain = ParamInput::build(exact.clone()).expect("seamless");
+    let e = (0..plain.mesh.edge_count())
+        .map(EdgeId::new)
+        .find(|&e| plain.mesh.is_singular(e) && !plain.mesh.edge_fan(e).is_boundary())
+        .expect("an interior singular edge");
+    let v = plain.mesh.edge_vertices(e)[0].0;
+    // Slightly off: the fixpoint of the rotations around the edge puts it back.
+    let s = sanitize(&moved_vertex(&exact, v, 1e-7)).expect("sanitizable");
+    let clean = ParamInput::build(s.raw.clone()).expect("exactly seamless");
+    assert_eq!(clean.singular_edge_count(), plain.singular_edge_count());
+    assert!(s.max_change < 1e-6, "moved by {}", s.max_change);
+    // Far off: refused, naming the tet.
+    let e = sanitize(&moved_vertex(&exact, v, 0.3)).expect_err("far off its axis");
+    assert!(
+        matches!(
+            e.kind,
+            InputErrorKind::NotSeamless(_) | InputErrorKind::NotAligned(_)
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("tet"), "{e}");
+}
+
 #[test]
 fn an_inverted_tet_is_refused() {
     let mut raw = param_of(&generate::cube(), 1);
