@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use brushfire::error::InputErrorKind;
 use brushfire::exact::Rational;
-use brushfire::generate::{self, tetrahedralize, Layout};
+use brushfire::generate::{self, perturbed, tetrahedralize, Layout};
 use brushfire::io::hexex::RawParamMesh;
 use brushfire::param::input::ParamInput;
 use brushfire::param::pipeline::run;
@@ -18,33 +18,6 @@ use brushfire::pipeline::Options;
 fn param_of(layout: &Layout, n: u32) -> RawParamMesh {
     let mesh = layout.hex_mesh(n).expect("generated meshes are valid");
     tetrahedralize(&mesh, PathBuf::from(format!("{}.hexex", layout.name)))
-}
-
-/// A deterministic stream of numbers in [−1, 1].
-struct Noise(u64);
-
-impl Noise {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-}
-
-/// Every parameter of every corner moved by up to `relative` of its size
-/// (at least 1), independently: no face is seamless any more.
-fn perturbed(raw: &RawParamMesh, relative: f64, seed: u64) -> RawParamMesh {
-    let mut noise = Noise(seed);
-    let mut out = raw.clone();
-    for corners in &mut out.params {
-        for x in corners.iter_mut().flatten() {
-            let v = x.to_f64();
-            let moved = v + relative * v.abs().max(1.0) * noise.next();
-            *x = Rational::parse(&format!("{moved:e}")).expect("a decimal");
-        }
-    }
-    out
 }
 
 fn counts(input: &ParamInput) -> [usize; 5] {

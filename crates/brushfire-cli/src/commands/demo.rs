@@ -19,7 +19,8 @@ use crate::{exit, table, DemoArgs};
 
 /// The parametrization pipeline (paper Alg. 2) on the valence-5 wedges as a
 /// 24-tet integer-grid parametrization: write it as `.hexex`, read it back,
-/// compute and write its complexes (the MC with its walls as `.hexex`).
+/// compute and write its complexes (the MC with its walls as `.hexex`); then
+/// the same with solver-like noise, sanitized on reading.
 fn param_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     let hex = generate::wedges(5, 1).hex_mesh(2)?;
     let input = dir.join("wedges-5-tets.hexex");
@@ -35,7 +36,15 @@ fn param_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     let vtu = dir.join("wedges-5-tets.mc.vtu");
     a.write(Which::Mc, &mc, Numbers::Exact)?;
     a.write(Which::Mc, &vtu, Numbers::Exact)?;
-    Ok(vec![input, mc, vtu])
+    // As a solver would write it: doubles with noise of 1e-9, no face
+    // exactly seamless. Reading it sanitizes it (paper Sec. 6).
+    let noisy = dir.join("wedges-5-noisy.hexex");
+    let perturbed = generate::perturbed(&raw, 1e-9, 1);
+    write_atomic(&noisy, perturbed.render(Numbers::Float).as_bytes())?;
+    let b = analyze(&noisy, &options)?;
+    super::print_notes(&noisy, b.input.notes());
+    println!("{}", table::row(&b.statistics));
+    Ok(vec![input, mc, vtu, noisy])
 }
 
 /// The bracket's pictures and page: its MC exploded, its BC next to its MC,

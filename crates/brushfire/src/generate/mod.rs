@@ -3,8 +3,10 @@
 
 mod layout;
 mod models;
+mod noise;
 mod tets;
 
 pub use layout::Layout;
 pub use models::{bracket, cube, l_shape, polycube, staircase, torus, wedges};
+pub use noise::perturbed;
 pub use tets::tetrahedralize;
