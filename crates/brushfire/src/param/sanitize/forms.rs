@@ -148,6 +148,8 @@ pub struct Classes {
     sign: Vec<i8>,
     offset: Vec<Form>,
     binding: Vec<Option<Form>>,
+    /// Per root, the size of its class.
+    size: Vec<u32>,
     /// The constraints found.
     pub core: Core,
 }
@@ -160,6 +162,7 @@ impl Classes {
             sign: vec![1; n],
             offset: vec![Form::default(); n],
             binding: vec![None; n],
+            size: vec![1; n],
             core: Core::default(),
         }
     }
@@ -213,13 +216,26 @@ impl Classes {
             }
             return;
         }
-        if let Some(bound) = self.binding[ra].take() {
+        self.link(ra, sigma, rb, o);
+    }
+
+    /// Join the classes of roots `ra = sigma · rb + o`, the smaller class
+    /// under the larger (so that chains stay logarithmic).
+    fn link(&mut self, ra: usize, sigma: i8, rb: usize, o: Form) {
+        let (child, parent, o) = if self.size[ra] <= self.size[rb] {
+            (ra, rb, o)
+        } else {
             // rb = sigma · (ra − o)
-            self.bind_root(rb, bound.plus_signed(-1, &o).signed(sigma));
+            (rb, ra, o.signed(-sigma))
+        };
+        if let Some(bound) = self.binding[child].take() {
+            // parent = sigma · (child − o)
+            self.bind_root(parent, bound.plus_signed(-1, &o).signed(sigma));
         }
-        self.parent[ra] = rb as u32;
-        self.sign[ra] = sigma;
-        self.offset[ra] = o;
+        self.parent[child] = parent as u32;
+        self.sign[child] = sigma;
+        self.offset[child] = o;
+        self.size[parent] += self.size[child];
     }
 
     /// Impose `a = form`.
@@ -241,6 +257,24 @@ mod tests {
 
     fn r(n: i64) -> Rational {
         Rational::from_int(n)
+    }
+
+    #[test]
+    fn long_chains_stay_shallow() {
+        // x_i = x_{i+1} + g: linked one by one, a naive union-find would make
+        // a chain as long as the input (and recurse as deep).
+        let n = 300_000;
+        let mut c = Classes::new(n + 1);
+        for i in 0..n {
+            c.relate(i, 1, i + 1, &Form::unknown(0));
+        }
+        let (root, s0, o0) = c.find(0);
+        let (same, sn, on) = c.find(n);
+        assert_eq!(root, same);
+        // x_0 − x_n = n · g, and both are the root with the same sign.
+        assert_eq!(sn, s0);
+        let g = [r(1)];
+        assert_eq!(&o0.eval(&g) - &on.eval(&g), r(n as i64));
     }
 
     #[test]
