@@ -1,8 +1,8 @@
 //! Exact linear algebra of the sanitizer: sparse linear forms over the
 //! global unknowns (sheet translations and alignment values), a union-find
 //! of scalar unknowns related by `x = ±y + form`, and the small core system
-//! of the constraints the union-find cannot absorb, kept in reduced row
-//! echelon form.
+//! of the constraints the union-find cannot absorb, kept in row echelon
+//! form.
 
 use crate::exact::Rational;
 
@@ -86,34 +86,38 @@ impl Form {
     }
 }
 
-/// The constraints `form = 0` among the global unknowns, in reduced row
-/// echelon form: each row has a pivot unknown that no other row mentions.
+/// The constraints `form = 0` among the global unknowns, in echelon form:
+/// each row has a pivot unknown (coefficient 1) that no earlier row
+/// mentions, so that back substitution from the last row solves them.
+/// Adding a row costs its own fill-in, not a pass over all rows.
 #[derive(Default)]
 pub struct Core {
+    /// Rows in the order they were added: pivot and form.
     rows: Vec<(u32, Form)>,
+    /// Per pivot unknown, its row.
+    pivot_row: std::collections::HashMap<u32, usize>,
 }
 
 impl Core {
     /// Add the constraint `form = 0`.
     pub fn add(&mut self, form: Form) {
         let mut f = form;
-        for (p, row) in &self.rows {
-            if let Some((_, c)) = f.0.iter().find(|(g, _)| g == p) {
-                let c = -c;
-                f = f.combine(&Rational::ONE, row, &c);
-            }
+        // Eliminate pivots, earliest row first: a row holds only pivots of
+        // later rows, so this ends within one pass over the rows.
+        while let Some((r, c)) =
+            f.0.iter()
+                .filter_map(|(g, c)| self.pivot_row.get(g).map(|&r| (r, c)))
+                .min_by_key(|(r, _)| *r)
+        {
+            let c = -c;
+            f = f.combine(&Rational::ONE, &self.rows[r].1, &c);
         }
         let Some((p, c)) = f.0.last().cloned() else {
             return;
         };
         let inv = c.recip().expect("nonzero coefficient");
         let f = f.combine(&inv, &Form::default(), &Rational::ZERO);
-        for (_, row) in &mut self.rows {
-            if let Some((_, c)) = row.0.iter().find(|(g, _)| *g == p) {
-                let c = -c;
-                *row = row.combine(&Rational::ONE, &f, &c);
-            }
-        }
+        self.pivot_row.insert(p, self.rows.len());
         self.rows.push((p, f));
     }
 
@@ -125,15 +129,17 @@ impl Core {
     /// Exact values of all unknowns: the free ones as `free` gives them, the
     /// pivots as the constraints imply.
     pub fn solve(&self, n: usize, free: &dyn Fn(usize) -> Rational) -> Vec<Rational> {
-        let mut is_pivot = vec![false; n];
-        for (p, _) in &self.rows {
-            is_pivot[*p as usize] = true;
-        }
-        let mut values: Vec<Rational> = (0..n)
-            .map(|g| if is_pivot[g] { Rational::ZERO } else { free(g) })
+        let mut values: Vec<Rational> = (0..n as u32)
+            .map(|g| {
+                if self.pivot_row.contains_key(&g) {
+                    Rational::ZERO
+                } else {
+                    free(g as usize)
+                }
+            })
             .collect();
-        for (p, row) in &self.rows {
-            // row = p + Σ others = 0, and the others are all free.
+        for (p, row) in self.rows.iter().rev() {
+            // row = p + Σ others = 0; the others are free or pivots of later rows.
             let rest = Form(row.0.iter().filter(|(g, _)| g != p).cloned().collect());
             values[*p as usize] = -rest.eval(&values);
         }

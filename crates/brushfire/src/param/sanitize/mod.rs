@@ -11,10 +11,10 @@
 //! fixes one component of its sectors. The sector unknowns are eliminated
 //! with a union-find of signed offsets ([`forms::Classes`]); what remains is
 //! the small core system over the sheets' unknowns (cycle conditions at
-//! branches, fixpoints at singular edges), solved exactly in reduced row
-//! echelon form. Free unknowns take the input's values rounded to a dyadic
-//! grid, implied ones follow exactly, and each sector's value is the
-//! input's, rounded, wherever the constraints leave it free.
+//! branches, fixpoints at singular edges), solved exactly in row echelon
+//! form by back substitution. Free unknowns take the input's values rounded
+//! to a dyadic grid, implied ones follow exactly, and each sector's value is
+//! the input's, rounded, wherever the constraints leave it free.
 
 mod forms;
 mod structure;
