@@ -62,8 +62,6 @@ pub struct Structure {
     pub boundary_facets: Vec<BoundaryFacet>,
     /// Per align sheet, its value estimated from the input.
     pub align_sheets: Vec<f64>,
-    /// Interior edges around which the rotations do not compose to the identity.
-    pub singular_edges: usize,
 }
 
 /// A facet's fitted transition from its first tet's chart to its second's.
@@ -249,7 +247,6 @@ impl Structure {
             cut_sheets: Vec::new(),
             boundary_facets: Vec::new(),
             align_sheets: Vec::new(),
-            singular_edges: 0,
         };
         s.cut_sheets(raw, &conn, &fits, &p)?;
         s.align_sheets(raw, &conn, &p)?;
@@ -295,7 +292,6 @@ impl Structure {
                 .filter(|&i| fits[fan.facets[i].index()].is_some_and(|x| x.cut))
                 .collect();
             if around != Rotation::IDENTITY {
-                self.singular_edges += 1;
                 self.check_singular_edge(raw, conn, e, around, p, fan.cells[n - 1].index())?;
                 continue;
             }
