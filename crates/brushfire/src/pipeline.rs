@@ -206,6 +206,31 @@ pub fn reduce_both<M: CellMesh + Sync>(
     Ok((mc_plus, mc))
 }
 
+/// Validate a base complex (burnt into `walls`), reduce it fully (the
+/// smallest over the tie orders) and validate the result: its BC⁻.
+pub fn reduce_base<M: CellMesh>(
+    mesh: &M,
+    bc: &Complex,
+    walls: &Walls,
+    ties: &[TieBreak],
+    options: &Options,
+    stages: &mut Stages,
+) -> Result<Complex, InternalError> {
+    check(mesh, bc, "base complex", options, stages)?;
+    let t = std::time::Instant::now();
+    let reduced = reduce_best(
+        mesh,
+        &[(bc, walls)],
+        ReductionRule::Full,
+        ties,
+        options.split_self_adjacent,
+    );
+    stages.reduce += t.elapsed();
+    let reduced = reduced?;
+    check(mesh, &reduced, "reduced base complex", options, stages)?;
+    Ok(reduced)
+}
+
 /// Validate `complex` when `options` ask for it, adding the time to `stages`.
 pub fn check<M: CellMesh>(
     mesh: &M,

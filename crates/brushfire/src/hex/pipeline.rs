@@ -10,8 +10,8 @@ use crate::complex::{Complex, ToroidalBlock};
 use crate::error::InternalError;
 use crate::frame::Transition;
 use crate::ids::{CellId, FacetId};
-use crate::pipeline::{build_cutting_tori, check, reduce_both, Complexes, Options, Stages};
-use crate::reduce::{reduce_best, ReductionRule, TieBreak};
+use crate::pipeline::{build_cutting_tori, reduce_base, reduce_both, Complexes, Options, Stages};
+use crate::reduce::TieBreak;
 use crate::walls::Walls;
 
 /// Cut every toroidal block along a cross-section orthogonal to its winding
@@ -93,21 +93,6 @@ fn complex_of(
     Ok((complex, walls))
 }
 
-fn reduced(
-    mesh: &HexMesh,
-    candidates: &[(Complex, Walls)],
-    rule: ReductionRule,
-    ties: &[TieBreak],
-    keep_apart: bool,
-    stages: &mut Stages,
-) -> Result<Complex, InternalError> {
-    let t = Instant::now();
-    let refs: Vec<(&Complex, &Walls)> = candidates.iter().map(|(c, w)| (c, w)).collect();
-    let r = reduce_best(mesh, &refs, rule, ties, keep_apart);
-    stages.reduce += t.elapsed();
-    r
-}
-
 /// Compute the raw motorcycle complex, its reductions MC⁺ and MC, and (when
 /// asked) the base complex and its reduction, validating each.
 ///
@@ -144,24 +129,14 @@ pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError
         .expect("one fire at least");
     let (raw, fire) = raws.swap_remove(smallest);
     let (bc, bc_reduced) = if options.base_complex {
-        let bc = [complex_of(
+        let (bc, walls) = complex_of(
             mesh,
             FireRule::BaseComplex,
             Ignition::Forward,
             options.split_self_adjacent,
             &mut stages,
-        )?];
-        check(mesh, &bc[0].0, "base complex", options, &mut stages)?;
-        let bcr = reduced(
-            mesh,
-            &bc,
-            ReductionRule::Full,
-            ties,
-            options.split_self_adjacent,
-            &mut stages,
         )?;
-        check(mesh, &bcr, "reduced base complex", options, &mut stages)?;
-        let [(bc, _)] = bc;
+        let bcr = reduce_base(mesh, &bc, &walls, ties, options, &mut stages)?;
         (Some(bc), Some(bcr))
     } else {
         (None, None)

@@ -15,8 +15,8 @@ use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::hex::{FireRule, Ignition};
 use crate::ids::FacetId;
-use crate::pipeline::{check, reduce_both, self_adjacent_blocks, Complexes, Options, Stages};
-use crate::reduce::{reduce_best, ReductionRule, TieBreak};
+use crate::pipeline::{reduce_base, reduce_both, self_adjacent_blocks, Complexes, Options, Stages};
+use crate::reduce::TieBreak;
 use crate::walls::Walls;
 
 /// The outcome of the param pipeline.
@@ -365,17 +365,7 @@ pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
     }
     let (bc_mesh, bc, bc_reduced) = if let Some((mut bm, bc, bw, _)) = base {
         check_volume(&input.mesh, &mut bm, options)?;
-        check(&bm, &bc, "base complex", options, &mut stages)?;
-        let t = Instant::now();
-        let bcr = reduce_best(
-            &bm,
-            &[(&bc, &bw)],
-            ReductionRule::Full,
-            ties,
-            options.split_self_adjacent,
-        )?;
-        stages.reduce += t.elapsed();
-        check(&bm, &bcr, "reduced base complex", options, &mut stages)?;
+        let bcr = reduce_base(&bm, &bc, &bw, ties, options, &mut stages)?;
         (Some(bm), Some(bc), Some(bcr))
     } else {
         (None, None, None)
