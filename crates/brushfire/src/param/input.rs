@@ -39,6 +39,12 @@ fn sorted3(f: [u32; 3]) -> [u32; 3] {
 impl ParamInput {
     /// Check a parametrization as read.
     pub fn build(raw: RawParamMesh) -> Result<ParamInput, InputError> {
+        ParamInput::check(&raw)
+    }
+
+    /// Check a parametrization as read, leaving it to the caller (who may
+    /// sanitize it when the check fails).
+    pub fn check(raw: &RawParamMesh) -> Result<ParamInput, InputError> {
         let locate = |t: usize| raw.tet_location(t);
         let tets: Vec<VertexId> = raw.tets.iter().flatten().map(|&v| VertexId(v)).collect();
         let original: Vec<u32> = (0..raw.tets.len() as u32).collect();
@@ -102,18 +108,18 @@ impl ParamInput {
                 feature_vertices.insert(v);
             }
         }
-        let walls = match raw.walls {
+        let walls = match &raw.walls {
             Some(list) => {
                 let mut out = Vec::with_capacity(list.len());
                 for (t, d) in list {
-                    let s = sorted3(t);
+                    let s = sorted3(*t);
                     if !faces.contains(&s) {
                         return Err(not_in_mesh(
                             &raw.path,
                             format!("wall triangle {t:?} is not a face of the mesh"),
                         ));
                     }
-                    out.push((s, d));
+                    out.push((s, d.clone()));
                 }
                 Some(out)
             }
@@ -128,7 +134,7 @@ impl ParamInput {
             feature_edges,
             feature_faces,
             feature_vertices,
-            features: raw.features,
+            features: raw.features.clone(),
             walls,
             notes,
         })
@@ -199,7 +205,7 @@ pub fn read_with(
     let exact = match when {
         Sanitize::Always => None,
         Sanitize::Never => return Ok((ParamInput::build(raw)?, None)),
-        Sanitize::Auto => match ParamInput::build(raw.clone()) {
+        Sanitize::Auto => match ParamInput::check(&raw) {
             Ok(input) => return Ok((input, None)),
             Err(e) if e.kind.is_sanitizable() => Some(e),
             Err(e) => return Err(e.into()),
@@ -215,7 +221,7 @@ pub fn read_with(
         }
         None => e,
     })?;
-    let mut input = ParamInput::build(report.raw.clone()).map_err(|mut e| {
+    let mut input = ParamInput::check(&report.raw).map_err(|mut e| {
         e.kind
             .append(" (after sanitizing, which keeps every boundary face on its plane)");
         e
