@@ -92,8 +92,9 @@ pub(crate) struct Layout {
     pub block_tiles: Vec<Vec<Tile>>,
     /// Per wall, the indices of its side-0 tiles in its block's list.
     pub wall_tiles: Vec<Vec<usize>>,
-    /// Eq. 3 per tile and in-plane axis: the segments of opposite sides
-    /// add up to the same length.
+    /// Eq. 3 per side-0 tile (the side-1 tile of an inner wall is the same
+    /// rectangle) and in-plane axis: the segments of opposite sides add up
+    /// to the same length.
     pub equalities: Vec<[Vec<usize>; 2]>,
 }
 
@@ -174,7 +175,12 @@ impl Layout {
                 });
             }
         }
-        let equalities = block_tiles.iter().flatten().flat_map(tile_equalities).collect();
+        let equalities = block_tiles
+            .iter()
+            .flatten()
+            .filter(|t| t.side == 0)
+            .flat_map(tile_equalities)
+            .collect();
         Ok(Layout {
             segments,
             arc_segments,

@@ -5,6 +5,7 @@
 mod embed;
 mod extract;
 mod layout;
+mod parametric;
 mod sigma;
 mod tiles;
 
@@ -17,6 +18,7 @@ use crate::error::InternalError;
 pub(crate) use embed::Embedded;
 pub(crate) use extract::Extracted;
 pub(crate) use layout::Layout;
+pub use parametric::ParametricViolation;
 pub(crate) use sigma::BlockSigma;
 
 /// The hexes of `complex` over `mesh` when its arcs are `lengths` long
@@ -27,8 +29,12 @@ pub(crate) fn realize<M: Embedded>(
     layout: &Layout,
     lengths: &[u64],
 ) -> Result<Extracted, InternalError> {
+    let failed = |v: ParametricViolation| InternalError::new("hex meshing", v.to_string());
+    parametric::check_lengths(layout, lengths).map_err(failed)?;
     let sigmas = (0..complex.blocks.len())
         .map(|b| BlockSigma::new(complex, layout, b, lengths))
         .collect::<Result<Vec<_>, _>>()?;
-    extract::extract(mesh, complex, layout, &sigmas, lengths)
+    let out = extract::extract(mesh, complex, layout, &sigmas, lengths)?;
+    parametric::check_counts(complex, layout, &sigmas, lengths, &out).map_err(failed)?;
+    Ok(out)
 }
