@@ -1,0 +1,2 @@
+//! Quantization placeholder.
+fn main() {}
