@@ -100,7 +100,7 @@ fn propagate(terms: &Terms, lo: &mut [i64], hi: &mut [i64]) -> bool {
 /// The box outside which no point beats an incumbent of value `value`:
 /// `w_j·(x_j − m_j)² ≤ value − Σ_k min_ℝ(w_k x² + b_k x)`, widened for
 /// rounding.
-fn incumbent_box(terms: &Terms, value: &Rational) -> (Vec<i64>, Vec<i64>) {
+pub(crate) fn incumbent_box(terms: &Terms, value: &Rational) -> (Vec<i64>, Vec<i64>) {
     let minima: f64 = (0..terms.len())
         .map(|k| -(terms.weights[k] as f64) * terms.centre[k].powi(2))
         .sum();
@@ -159,7 +159,9 @@ pub(crate) fn branch_and_bound(
         {
             continue;
         }
-        let x = ascend(terms, &node.lo, &node.hi, &mut node.lambda, sweeps);
+        // Enough to prune, with a margin for the exact bound's rounding.
+        let enough = best_value.to_f64() - 0.5 * tolerance.unwrap_or(0.0);
+        let x = ascend(terms, &node.lo, &node.hi, &mut node.lambda, sweeps, enough);
         let (bound, argmin) =
             exact_bound(terms, &node.lo, &node.hi, &node.lambda).ok_or(QuantizeError::Overflow)?;
         // Never weaker than the parent's (both are valid for this box).

@@ -16,6 +16,8 @@ pub(crate) struct Lattice {
     forms: Vec<Row>,
     /// Per free value, its form over the variables.
     inverse: Vec<Row>,
+    /// The rows that were not combinations of earlier ones (indices).
+    pub independent: Vec<usize>,
 }
 
 /// `a + k·b` for sparse sorted rows, zeros dropped.
@@ -68,7 +70,8 @@ impl Lattice {
         // Per slot, the variables whose forms may hold it (a superset).
         let mut users: Vec<Vec<usize>> = (0..n).map(|i| vec![i]).collect();
         let mut eliminated = vec![false; n];
-        for row in rows {
+        let mut independent = Vec::new();
+        for (index, row) in rows.iter().enumerate() {
             let mut lrow: Row = Vec::new();
             for &(i, c) in row {
                 lrow = add_scaled(&lrow, c, &forms[i])?;
@@ -77,6 +80,7 @@ impl Lattice {
             if g == 0 {
                 continue; // dependent on earlier rows
             }
+            independent.push(index);
             lrow.iter_mut().for_each(|(_, c)| *c /= g);
             // Euclid on the coefficients until one is ±1: substitute
             // z_j = z_j' − Σ q_k z_k with j the smallest coefficient.
@@ -150,6 +154,7 @@ impl Lattice {
         Ok(Lattice {
             forms,
             inverse: kept_inverse,
+            independent,
         })
     }
 

@@ -23,6 +23,8 @@ mod bnb;
 mod integer;
 mod lattice;
 mod presolve;
+#[cfg(feature = "microlp")]
+mod pwl;
 mod relax;
 pub mod synthetic;
 
@@ -70,6 +72,8 @@ pub struct SolveOptions {
     /// Stop searching after this long and return the best solution found,
     /// with `optimal = false` when it is not proven. `None`: search to the end.
     pub time_limit: Option<Duration>,
+    /// Experiment: use microlp.
+    pub microlp: bool,
 }
 
 /// A solution of a [`Problem`].
@@ -201,39 +205,60 @@ struct Solved {
     nodes: usize,
 }
 
-/// A feasible start: the rounded targets through the lattice, lifted by the
-/// smallest multiple of the exact lengths' primitive vector that makes every
-/// value at least 1 (the exact lengths are positive and meet every row).
+/// A feasible start, the better of two: the continuous relaxation's optimum
+/// `x*` scaled by the first `k` of 1, 3/2, 2, 3, 4, 8, … that makes its
+/// rounding through the lattice at least 1 everywhere, and the rounded
+/// targets through the lattice lifted by the smallest multiple of the exact
+/// lengths' primitive vector that does (always feasible: the exact lengths
+/// are positive and meet every row).
 fn initial_point(
     terms: &Terms,
     lattice: &Lattice,
     rounded: &[i64],
     primitive: &[i64],
 ) -> Result<Vec<i64>, QuantizeError> {
+    let n = terms.len();
+    let mut lambda = vec![0.0; terms.rows.len()];
+    let relaxed = relax::ascend(
+        terms,
+        &vec![1; n],
+        &vec![i64::MAX / 4; n],
+        &mut lambda,
+        200 + 4 * n,
+        f64::INFINITY,
+    );
+    let scaled = [1.0, 1.5, 2.0, 3.0, 4.0, 8.0, 16.0, 64.0]
+        .into_iter()
+        .find_map(|k| {
+            let x: Vec<f64> = relaxed.iter().map(|v| v * k).collect();
+            lattice.round(&x).filter(|x| terms.feasible(x))
+        });
     let start: Vec<f64> = rounded.iter().map(|&v| v as f64).collect();
-    let Some(mut x) = lattice.round(&start) else {
-        return Ok(primitive.to_vec());
+    let lifted = match lattice.round(&start) {
+        None => primitive.to_vec(),
+        Some(mut x) => {
+            let lift = x
+                .iter()
+                .zip(primitive)
+                .filter(|(&v, _)| v < 1)
+                .map(|(&v, &p)| (1 - v + p - 1) / p)
+                .max()
+                .unwrap_or(0);
+            for (v, &p) in x.iter_mut().zip(primitive) {
+                *v = lift
+                    .checked_mul(p)
+                    .and_then(|d| v.checked_add(d))
+                    .ok_or(QuantizeError::Overflow)?;
+            }
+            x
+        }
     };
-    let lift = x
-        .iter()
-        .zip(primitive)
-        .filter(|(&v, _)| v < 1)
-        .map(|(&v, &p)| (1 - v + p - 1) / p)
-        .max()
-        .unwrap_or(0);
-    for (v, &p) in x.iter_mut().zip(primitive) {
-        *v = lift
-            .checked_mul(p)
-            .and_then(|d| v.checked_add(d))
-            .ok_or(QuantizeError::Overflow)?;
-    }
-    if !terms.feasible(&x) {
+    if !terms.feasible(&lifted) {
         return Err(QuantizeError::Internal("the lifted start is infeasible"));
     }
-    Ok(if terms.value(primitive) < terms.value(&x) {
-        primitive.to_vec()
-    } else {
-        x
+    Ok(match scaled {
+        Some(x) if terms.value(&x) <= terms.value(&lifted) => x,
+        _ => lifted,
     })
 }
 
@@ -243,6 +268,7 @@ fn solve_subproblem(
     classes: &[presolve::Class],
     constant: &Rational,
     deadline: Option<Instant>,
+    use_microlp: bool,
 ) -> Result<Solved, QuantizeError> {
     let weights: Vec<i64> = sub
         .classes
@@ -278,6 +304,20 @@ fn solve_subproblem(
     let lengths: Vec<&Rational> = sub.classes.iter().map(|&c| &classes[c].length).collect();
     let primitive = primitive_multiple(&lengths).ok_or(QuantizeError::Overflow)?;
     let start = initial_point(&terms, &lattice, &rounded, &primitive)?;
+    #[cfg(feature = "microlp")]
+    if use_microlp {
+        let (lo, hi) = bnb::incumbent_box(&terms, &terms.value(&start));
+        let width: i64 = lo.iter().zip(&hi).map(|(l, h)| h - l).max().unwrap_or(0);
+        eprintln!("pwl: {} vars, max width {width}", terms.len());
+        let (values, proven) = pwl::solve_pwl(&terms, &lo, &hi, &start, deadline);
+        let lower_bound = terms.value(&values);
+        return Ok(Solved {
+            values,
+            lower_bound,
+            optimal: proven,
+            nodes: 0,
+        });
+    }
     let outcome = bnb::branch_and_bound(&terms, &lattice, start, constant, deadline)?;
     Ok(Solved {
         values: outcome.values,
@@ -306,7 +346,13 @@ pub fn solve(problem: &Problem, options: &SolveOptions) -> Result<Quantization, 
             .flat_map(|&c| &presolved.classes[c].arcs)
             .map(|&a| &targets[a] * &targets[a])
             .sum();
-        let solved = solve_subproblem(sub, &presolved.classes, &constant, deadline)?;
+        let solved = solve_subproblem(
+            sub,
+            &presolved.classes,
+            &constant,
+            deadline,
+            options.microlp,
+        )?;
         sub.classes
             .iter()
             .zip(&solved.values)

@@ -33,37 +33,49 @@ struct Cuboid {
     hi: [Rational; 3],
 }
 
-/// Splits `[0, extent]^dims` by `splits` guillotine cuts (fewer when the
-/// grid runs out), each through a random tile along a random axis at a
-/// random position on the grid of `2^-bits`; returns the tiles.
-fn tiles(dims: usize, splits: usize, extent: i64, bits: u32, seed: u64) -> Vec<Cuboid> {
-    let mut stream = Stream(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
-    let unit = Rational::new(1, 1 << bits).expect("a power of two");
-    let full = |k: usize| {
-        if k < dims {
-            Rational::from_int(extent)
-        } else {
-            Rational::ZERO
-        }
-    };
+/// Splits the box spanned by per-axis grid lines by `splits` guillotine
+/// cuts (fewer when the grid runs out), each through the largest tile (one
+/// time in four a random one) along a random axis at a random grid line
+/// inside it; returns the tiles. The grid lines play the base complex's
+/// walls: every cut lies on one, as every motorcycle wall lies on a base
+/// complex wall.
+fn tiles(
+    dims: usize,
+    splits: usize,
+    grid: &[Vec<Rational>; 3],
+    stream: &mut Stream,
+) -> Vec<Cuboid> {
+    let index = |k: usize, x: &Rational| grid[k].binary_search(x).expect("on a grid line");
+    let last = |k: usize| grid[k].last().expect("a grid line").clone();
     let mut tiles = vec![Cuboid {
-        lo: Default::default(),
-        hi: [full(0), full(1), full(2)],
+        lo: [grid[0][0].clone(), grid[1][0].clone(), grid[2][0].clone()],
+        hi: [last(0), last(1), last(2)],
     }];
+    let volume = |c: &Cuboid| {
+        (0..dims)
+            .map(|k| (&c.hi[k] - &c.lo[k]).to_f64())
+            .product::<f64>()
+    };
     let mut attempts = 10 * splits;
     while tiles.len() <= splits && attempts > 0 {
         attempts -= 1;
-        let t = stream.below(tiles.len() as u64) as usize;
+        let t = if stream.below(4) == 0 {
+            stream.below(tiles.len() as u64) as usize
+        } else {
+            (0..tiles.len())
+                .max_by(|&a, &b| {
+                    volume(&tiles[a])
+                        .total_cmp(&volume(&tiles[b]))
+                        .then(b.cmp(&a))
+                })
+                .expect("a tile")
+        };
         let k = stream.below(dims as u64) as usize;
-        let (lo, hi) = (tiles[t].lo[k].clone(), tiles[t].hi[k].clone());
-        // Grid steps inside the tile along k, the cut in the middle 80%.
-        let steps = ((&hi - &lo).to_f64() / unit.to_f64()).round() as u64;
-        if steps < 2 {
+        let (lo, hi) = (index(k, &tiles[t].lo[k]), index(k, &tiles[t].hi[k]));
+        if hi - lo < 2 {
             continue;
         }
-        let margin = steps / 10;
-        let at = 1 + margin + stream.below(steps - 1 - 2 * margin);
-        let cut = &lo + &(&unit * &Rational::from_int(at as i64));
+        let cut = grid[k][lo + 1 + stream.below((hi - lo - 1) as u64) as usize].clone();
         let mut upper = tiles[t].clone();
         tiles[t].hi[k] = cut.clone();
         upper.lo[k] = cut;
@@ -73,13 +85,12 @@ fn tiles(dims: usize, splits: usize, extent: i64, bits: u32, seed: u64) -> Vec<C
 }
 
 /// The walls of a 3D tiling: the shared face pieces and the boundary faces.
-fn walls_3d(tiles: &[Cuboid], extent: i64) -> Vec<Cuboid> {
+fn walls_3d(tiles: &[Cuboid], ends: &[Rational; 3]) -> Vec<Cuboid> {
     let mut walls = Vec::new();
-    let (zero, end) = (Rational::ZERO, Rational::from_int(extent));
     for (i, a) in tiles.iter().enumerate() {
         for k in 0..3 {
             for face in [&a.lo[k], &a.hi[k]] {
-                if *face == zero || *face == end {
+                if face.is_zero() || *face == ends[k] {
                     let mut w = a.clone();
                     (w.lo[k], w.hi[k]) = (face.clone(), face.clone());
                     walls.push(w);
@@ -178,15 +189,37 @@ fn problem(walls: &[Cuboid]) -> Problem {
     }
 }
 
-/// A random guillotine tiling of `[0, extent]^dims` (`dims` 2 or 3) by
-/// `splits` cuts on the grid of `2^-bits`, as a problem with scale 1: the
-/// same problem for the same arguments.
-pub fn tiling(dims: usize, splits: usize, extent: i64, bits: u32, seed: u64) -> Problem {
+/// A random guillotine tiling (`dims` 2 or 3) by `splits` cuts on a grid of
+/// `lines` intervals per axis, each of a random length in `[1/2, 5/2]` on
+/// the dyadic grid of `2^-bits` (`bits ≥ 1`), as a problem with scale 1:
+/// the same problem for the same arguments. Setting every arc to its number
+/// of grid intervals is a feasible point with lengths at most `lines`.
+pub fn tiling(dims: usize, splits: usize, lines: usize, bits: u32, seed: u64) -> Problem {
     assert!(dims == 2 || dims == 3, "a tiling is 2D or 3D");
-    let tiles = tiles(dims, splits, extent, bits, seed);
+    assert!(bits >= 1, "the interval lengths need a half");
+    let mut stream = Stream(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+    let steps = 1u64 << bits;
+    let axis = |k: usize, stream: &mut Stream| -> Vec<Rational> {
+        let count = if k < dims { lines } else { 0 };
+        let mut at = Rational::ZERO;
+        let mut coordinates = vec![at.clone()];
+        for _ in 0..count {
+            let length = steps / 2 + stream.below(2 * steps + 1);
+            at = &at + &Rational::new(length as i64, steps as i64).expect("a power of two");
+            coordinates.push(at.clone());
+        }
+        coordinates
+    };
+    let grid = [
+        axis(0, &mut stream),
+        axis(1, &mut stream),
+        axis(2, &mut stream),
+    ];
+    let tiles = tiles(dims, splits, &grid, &mut stream);
     if dims == 2 {
         problem(&tiles)
     } else {
-        problem(&walls_3d(&tiles, extent))
+        let ends = [0, 1, 2].map(|k| grid[k].last().expect("a grid line").clone());
+        problem(&walls_3d(&tiles, &ends))
     }
 }
