@@ -8,22 +8,21 @@
 //! merges cancel) become one variable, trivial equalities go, and the rest
 //! splits into independent subproblems. A subproblem whose rounded targets
 //! (each variable's own best integer, at least 1) meet its equalities is
-//! solved: every term is at its minimum. Any other is solved by branch and
-//! bound with exact bounds (`bnb`, `relax`), started from the rounded
-//! targets made feasible through an exact integer parametrization of the
-//! equalities (`lattice`).
+//! solved: every term is at its minimum. Any other starts from a feasible
+//! point made from its continuous relaxation through an exact integer
+//! parametrization of its equalities (`lattice`, `relax`), with an exact
+//! lower bound from the same relaxation, and is solved by microlp as the
+//! exact piecewise-linear model of its objective (`pwl`).
 //!
-//! Ties between optima are broken by the search order (depth first, the
-//! child nearer the relaxation first, lower values on exact ties, then lower
-//! variable numbers): the answer is deterministic for a given input, and its
-//! objective does not depend on the numbering of arcs, but which of several
-//! equally good length vectors is returned can.
+//! Ties between optima are broken by microlp's search order over variables
+//! numbered by their smallest arc (and, on the fast path, exact halves of a
+//! target round down): the answer is deterministic for a given input, and
+//! its objective does not depend on the numbering of arcs, but which of
+//! several equally good length vectors is returned can.
 
-mod bnb;
 mod integer;
 mod lattice;
 mod presolve;
-#[cfg(feature = "microlp")]
 mod pwl;
 mod relax;
 pub mod synthetic;
@@ -36,9 +35,9 @@ use lattice::Lattice;
 use presolve::{presolve, Subproblem};
 use relax::Terms;
 
-/// The relative tolerance of `optimal`: a subproblem is proven optimal when its
-/// objective exceeds its proven lower bound by at most this times
-/// `max(1, its objective)`.
+/// The relative tolerance of `optimal` without microlp's proof: a subproblem
+/// is also optimal when its objective exceeds its exact lower bound by at
+/// most this times `max(1, its objective)`.
 pub const OPTIMALITY_TOLERANCE: f64 = 1e-6;
 
 /// The largest target `s·‖a‖` accepted (2⁴⁰): lengths, their squares and the
@@ -72,8 +71,6 @@ pub struct SolveOptions {
     /// Stop searching after this long and return the best solution found,
     /// with `optimal = false` when it is not proven. `None`: search to the end.
     pub time_limit: Option<Duration>,
-    /// Experiment: use microlp.
-    pub microlp: bool,
 }
 
 /// A solution of a [`Problem`].
@@ -83,16 +80,21 @@ pub struct Quantization {
     pub lengths: Vec<u64>,
     /// The exact objective `Σ_a (ℓ_a − s·‖a‖)²`.
     pub objective: Rational,
-    /// A proven lower bound on the optimal objective.
+    /// A lower bound on the optimal objective: per subproblem the larger of
+    /// the exact Lagrangian bound of its continuous relaxation and microlp's
+    /// final bound (floating point, as a dyadic rational).
     pub lower_bound: Rational,
-    /// True when every subproblem's objective is within
-    /// [`OPTIMALITY_TOLERANCE`] of its proven bound.
+    /// True when every subproblem is optimal: microlp proved it (a complete
+    /// search with no gap allowed, in floating point with its default
+    /// tolerances: 1e-6 on integrality; the values are then checked
+    /// exactly), or its objective is within [`OPTIMALITY_TOLERANCE`] of the
+    /// exact bound.
     pub optimal: bool,
     /// The number of independent subproblems after presolve.
     pub subproblems: usize,
     /// The number of variables after merging arcs forced equal.
     pub variables: usize,
-    /// Branch-and-bound nodes solved (0 when presolve and rounding sufficed).
+    /// microlp's branch-and-bound nodes (0 when presolve and rounding sufficed).
     pub nodes: usize,
     /// Wall-clock seconds spent.
     pub seconds: f64,
@@ -205,28 +207,26 @@ struct Solved {
     nodes: usize,
 }
 
-/// A feasible start, the better of two: the continuous relaxation's optimum
-/// `x*` scaled by the first `k` of 1, 3/2, 2, 3, 4, 8, … that makes its
+/// A feasible start and an exact lower bound from the continuous relaxation.
+///
+/// The start is the better of two: the relaxation's optimum `x*` (by dual
+/// ascent) scaled by the first `k` of 1, 3/2, 2, 3, 4, 8, … that makes its
 /// rounding through the lattice at least 1 everywhere, and the rounded
 /// targets through the lattice lifted by the smallest multiple of the exact
 /// lengths' primitive vector that does (always feasible: the exact lengths
-/// are positive and meet every row).
+/// are positive and meet every row). The bound is the exact Lagrangian
+/// bound at the relaxation's multipliers.
 fn initial_point(
     terms: &Terms,
     lattice: &Lattice,
     rounded: &[i64],
     primitive: &[i64],
-) -> Result<Vec<i64>, QuantizeError> {
+) -> Result<(Vec<i64>, Rational), QuantizeError> {
     let n = terms.len();
+    let (lo, hi) = (vec![1; n], vec![i64::MAX / 4; n]);
     let mut lambda = vec![0.0; terms.rows.len()];
-    let relaxed = relax::ascend(
-        terms,
-        &vec![1; n],
-        &vec![i64::MAX / 4; n],
-        &mut lambda,
-        200 + 4 * n,
-        f64::INFINITY,
-    );
+    let relaxed = relax::ascend(terms, &lo, &hi, &mut lambda, 200 + 4 * n);
+    let (bound, _) = relax::exact_bound(terms, &lo, &hi, &lambda).ok_or(QuantizeError::Overflow)?;
     let scaled = [1.0, 1.5, 2.0, 3.0, 4.0, 8.0, 16.0, 64.0]
         .into_iter()
         .find_map(|k| {
@@ -256,10 +256,11 @@ fn initial_point(
     if !terms.feasible(&lifted) {
         return Err(QuantizeError::Internal("the lifted start is infeasible"));
     }
-    Ok(match scaled {
+    let start = match scaled {
         Some(x) if terms.value(&x) <= terms.value(&lifted) => x,
         _ => lifted,
-    })
+    };
+    Ok((start, bound))
 }
 
 /// Solves one subproblem.
@@ -268,7 +269,6 @@ fn solve_subproblem(
     classes: &[presolve::Class],
     constant: &Rational,
     deadline: Option<Instant>,
-    use_microlp: bool,
 ) -> Result<Solved, QuantizeError> {
     let weights: Vec<i64> = sub
         .classes
@@ -290,9 +290,9 @@ fn solve_subproblem(
                 .ok_or(QuantizeError::Overflow)
         })
         .collect::<Result<_, _>>()?;
-    let terms = Terms::new(weights, linear, sub.rows.clone());
-    if terms.feasible(&rounded) {
-        let lower_bound = terms.value(&rounded);
+    let all_rows = Terms::new(weights.clone(), linear.clone(), sub.rows.clone());
+    if all_rows.feasible(&rounded) {
+        let lower_bound = all_rows.value(&rounded);
         return Ok(Solved {
             values: rounded,
             lower_bound,
@@ -300,30 +300,33 @@ fn solve_subproblem(
             nodes: 0,
         });
     }
-    let lattice = Lattice::new(terms.len(), &sub.rows)?;
+    // Rows that are combinations of others change no solution set, integer
+    // or real: only the independent ones go on.
+    let lattice = Lattice::new(weights.len(), &sub.rows)?;
+    let independent = lattice
+        .independent
+        .iter()
+        .map(|&r| sub.rows[r].clone())
+        .collect();
+    let terms = Terms::new(weights, linear, independent);
     let lengths: Vec<&Rational> = sub.classes.iter().map(|&c| &classes[c].length).collect();
     let primitive = primitive_multiple(&lengths).ok_or(QuantizeError::Overflow)?;
-    let start = initial_point(&terms, &lattice, &rounded, &primitive)?;
-    #[cfg(feature = "microlp")]
-    if use_microlp {
-        let (lo, hi) = bnb::incumbent_box(&terms, &terms.value(&start));
-        let width: i64 = lo.iter().zip(&hi).map(|(l, h)| h - l).max().unwrap_or(0);
-        eprintln!("pwl: {} vars, max width {width}", terms.len());
-        let (values, proven) = pwl::solve_pwl(&terms, &lo, &hi, &start, deadline);
-        let lower_bound = terms.value(&values);
-        return Ok(Solved {
-            values,
-            lower_bound,
-            optimal: proven,
-            nodes: 0,
-        });
-    }
-    let outcome = bnb::branch_and_bound(&terms, &lattice, start, constant, deadline)?;
+    let (start, root_bound) = initial_point(&terms, &lattice, &rounded, &primitive)?;
+    let (lo, hi) = relax::incumbent_box(&terms, &terms.value(&start));
+    let milp = pwl::solve(&terms, &lo, &hi, &start, deadline);
+    let value = terms.value(&milp.values);
+    let float_bound = milp
+        .bound
+        .map(|b| relax::dyadic(b.min(value.to_f64())))
+        .unwrap_or(root_bound.clone());
+    let lower_bound = root_bound.max(float_bound).min(value.clone());
+    let tolerance = OPTIMALITY_TOLERANCE * (&value + constant).to_f64().max(1.0);
+    let optimal = milp.proven || (&value - &lower_bound).to_f64() <= tolerance;
     Ok(Solved {
-        values: outcome.values,
-        lower_bound: outcome.lower_bound,
-        optimal: outcome.finished,
-        nodes: outcome.nodes,
+        values: milp.values,
+        lower_bound,
+        optimal,
+        nodes: milp.nodes,
     })
 }
 
@@ -346,13 +349,7 @@ pub fn solve(problem: &Problem, options: &SolveOptions) -> Result<Quantization, 
             .flat_map(|&c| &presolved.classes[c].arcs)
             .map(|&a| &targets[a] * &targets[a])
             .sum();
-        let solved = solve_subproblem(
-            sub,
-            &presolved.classes,
-            &constant,
-            deadline,
-            options.microlp,
-        )?;
+        let solved = solve_subproblem(sub, &presolved.classes, &constant, deadline)?;
         sub.classes
             .iter()
             .zip(&solved.values)

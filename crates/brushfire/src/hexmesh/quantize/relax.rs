@@ -97,8 +97,7 @@ fn prices(terms: &Terms, lambda: &[f64]) -> Vec<f64> {
 
 /// Runs at most `sweeps` sweeps of dual coordinate ascent from `lambda` (kept
 /// up to date) on the box `[lo, hi]`, and returns the continuous primal point
-/// `x(λ)`, stopping early once `g(λ)` reaches `enough` (the node will be
-/// pruned). Each step sets one row's residual to zero exactly along its
+/// `x(λ)`. Each step sets one row's residual to zero exactly along its
 /// multiplier (a monotone piecewise-linear equation).
 pub(crate) fn ascend(
     terms: &Terms,
@@ -106,15 +105,11 @@ pub(crate) fn ascend(
     hi: &[i64],
     lambda: &mut [f64],
     sweeps: usize,
-    enough: f64,
 ) -> Vec<f64> {
     let mut c = prices(terms, lambda);
     let scale = 1.0 + terms.centre.iter().fold(0.0f64, |m, &v| m.max(v.abs()));
     let mut points: Vec<f64> = Vec::new();
-    for sweep in 0..sweeps {
-        if sweep % 16 == 15 && float_bound(terms, lo, hi, &c) >= enough {
-            break;
-        }
+    for _ in 0..sweeps {
         let mut worst = 0.0f64;
         for (r, row) in terms.rows.iter().enumerate() {
             // h(δ) = Σ a_j x_j(c_j + a_j δ), nonincreasing in δ.
@@ -172,22 +167,30 @@ pub(crate) fn ascend(
         .collect()
 }
 
-/// `g(λ)` in floating point from the prices `c = Aᵀλ`: to stop early.
-fn float_bound(terms: &Terms, lo: &[i64], hi: &[i64], c: &[f64]) -> f64 {
+/// The box outside which no point beats an incumbent of value `value`:
+/// `w_j·(x_j − m_j)² ≤ value − Σ_k min_ℝ(w_k x² + b_k x)`, widened for
+/// rounding.
+pub(crate) fn incumbent_box(terms: &Terms, value: &Rational) -> (Vec<i64>, Vec<i64>) {
+    let minima: f64 = (0..terms.len())
+        .map(|k| -(terms.weights[k] as f64) * terms.centre[k].powi(2))
+        .sum();
+    let value = value.to_f64();
+    let excess = (value - minima).max(0.0) + 1e-9 * (value.abs() + minima.abs());
+    let limit = 4.0e18;
     (0..terms.len())
         .map(|j| {
-            let w = terms.weights[j] as f64;
-            let b = terms.linear_f64[j] + c[j];
-            let x = (-b / (2.0 * w)).floor().clamp(lo[j] as f64, hi[j] as f64);
-            let y = (x + 1.0).min(hi[j] as f64);
-            (w * x * x + b * x).min(w * y * y + b * y)
+            let r = (excess / terms.weights[j] as f64).sqrt() * (1.0 + 1e-9) + 1.0;
+            let m = terms.centre[j];
+            let lo = (m - r).floor().clamp(1.0, limit) as i64;
+            let hi = (m + r).ceil().clamp(1.0, limit) as i64;
+            (lo, hi)
         })
-        .sum()
+        .unzip()
 }
 
 /// `x` rounded to a dyadic rational with at most 40 fractional bits (fewer
 /// when the value is large).
-fn dyadic(x: f64) -> Rational {
+pub(crate) fn dyadic(x: f64) -> Rational {
     let mut bits = 40;
     while bits > 0 && (x * (1u64 << bits) as f64).abs() >= 4.0e18 {
         bits -= 4;
