@@ -226,7 +226,7 @@ fn initial_point(
     let (lo, hi) = (vec![1; n], vec![i64::MAX / 4; n]);
     let mut lambda = vec![0.0; terms.rows.len()];
     let relaxed = relax::ascend(terms, &lo, &hi, &mut lambda, 200 + 4 * n);
-    let (bound, _) = relax::exact_bound(terms, &lo, &hi, &lambda).ok_or(QuantizeError::Overflow)?;
+    let bound = relax::exact_bound(terms, &lo, &hi, &lambda).ok_or(QuantizeError::Overflow)?;
     let scaled = [1.0, 1.5, 2.0, 3.0, 4.0, 8.0, 16.0, 64.0]
         .into_iter()
         .find_map(|k| {

@@ -1,5 +1,5 @@
-//! The Lagrangian relaxation of a node of the search: for multipliers λ of
-//! the rows, `g(λ) = Σ_i min_{x_i ∈ [lo_i, hi_i] ∩ ℤ} (w_i·x_i² + (b_i + (Aᵀλ)_i)·x_i)`
+//! The Lagrangian relaxation of a subproblem over an integer box: for
+//! multipliers λ of the rows, `g(λ) = Σ_i min_{x_i ∈ [lo_i, hi_i] ∩ ℤ} (w_i·x_i² + (b_i + (Aᵀλ)_i)·x_i)`
 //! is a lower bound on every integer point of the box that meets the rows,
 //! for *any* λ. The multipliers come from dual coordinate ascent on the
 //! continuous relaxation in floating point; the bound is then evaluated
@@ -203,23 +203,22 @@ pub(crate) fn dyadic(x: f64) -> Rational {
     Rational::new(num as i64, den).expect("a nonzero denominator")
 }
 
-/// The exact Lagrangian bound `g(λ)` on the box (λ rounded to dyadics) and
-/// the integer minimizer of each term; `None` on overflow.
+/// The exact Lagrangian bound `g(λ)` on the box (λ rounded to dyadics);
+/// `None` on overflow.
 pub(crate) fn exact_bound(
     terms: &Terms,
     lo: &[i64],
     hi: &[i64],
     lambda: &[f64],
-) -> Option<(Rational, Vec<i64>)> {
+) -> Option<Rational> {
     let lambda: Vec<Rational> = lambda.iter().map(|&l| dyadic(l)).collect();
     let mut total = Rational::ZERO;
-    let mut argmin = Vec::with_capacity(terms.len());
     for j in 0..terms.len() {
         let price: Rational = terms.columns[j]
             .iter()
             .map(|&(r, a)| &int(a) * &lambda[r])
             .sum();
-        let (x, value) = integer_argmin(
+        let (_, value) = integer_argmin(
             terms.weights[j],
             &(&terms.linear[j] + &price),
             lo[j],
@@ -227,7 +226,6 @@ pub(crate) fn exact_bound(
         )?;
         // g(λ) = Σ_j (w x² + (b + price) x): the prices' part sums to λᵀA·x.
         total = &total + &value;
-        argmin.push(x);
     }
-    Some((total, argmin))
+    Some(total)
 }

@@ -143,24 +143,15 @@ fn ties_are_broken_the_same_way_every_time() {
 
 #[test]
 fn chains_merge_into_one_variable() {
-    // ℓ0 = ℓ1 = ℓ2 = ℓ3 with targets 1, 2, 2, 3 (scale 2): all 2, cost 2.
-    let problem = Problem {
-        lengths: vec![r(1, 2), r(1, 1), r(1, 1), r(3, 2)]
-            .into_iter()
-            .map(|_| r(1, 1))
-            .collect(),
-        scale: Rational::ONE,
-        equalities: vec![eq(&[0], &[1]), eq(&[2], &[1]), eq(&[3], &[2])],
-    };
+    // ℓ0 = ℓ1 = ℓ2 = ℓ3 (a chain of walls, listed out of order), all of
+    // length 1 at scale 5/2.
     let problem = Problem {
         lengths: vec![r(1, 1); 4],
-        ..problem
-    };
-    let q = solved(&Problem {
         scale: r(5, 2),
-        ..problem
-    });
-    // Targets 5/2 each: a tie between 2 and 3, broken low.
+        equalities: vec![eq(&[0], &[1]), eq(&[2], &[1]), eq(&[3], &[2])],
+    };
+    let q = solved(&problem);
+    // Targets 5/2 each: a tie between 2 and 3, broken low; 4 · 1/4.
     assert_eq!(q.lengths, vec![2; 4]);
     assert_eq!(q.variables, 1);
     assert_eq!(q.objective, Rational::ONE);
