@@ -6,6 +6,7 @@ mod embed;
 mod extract;
 mod layout;
 mod parametric;
+pub mod quantize;
 mod sigma;
 mod tiles;
 
