@@ -1,6 +1,7 @@
 //! Where a parametric point lies in space: φ⁻¹ per cell (barycentric in a
 //! tet, trilinear in a hex), and point location among a block's cells in
-//! the block's chart, decided exactly.
+//! the block's chart. Candidates are ranked in floating point; the cell
+//! taken is confirmed, and the point's weights in it computed, exactly.
 
 use crate::cells::CellMesh;
 use crate::complex::Complex;
@@ -16,6 +17,10 @@ pub(crate) trait Embedded: CellMesh + Sync {
     /// The position in space of the point with parameters `u` in cell `c`'s
     /// chart, when the closed cell holds it.
     fn place(&self, c: CellId, u: &P3) -> Option<[f64; 3]>;
+
+    /// How far inside cell `c` the point `u` (its chart, in doubles) lies:
+    /// the smallest of its weights there (negative outside), roughly.
+    fn depth(&self, c: CellId, u: [f64; 3]) -> f64;
 }
 
 /// `Σ w_k x_k` for exact weights, skipping zero weights so that a corner
@@ -32,6 +37,15 @@ fn combine(weights: impl Iterator<Item = (Rational, [f64; 3])>) -> [f64; 3] {
         }
     }
     out
+}
+
+fn det3(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
+    a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0])
+}
+
+fn minus(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 impl Embedded for TetMesh {
@@ -56,6 +70,17 @@ impl Embedded for TetMesh {
                 .map(|(k, w)| (w, self.position(vertices[k]))),
         ))
     }
+
+    fn depth(&self, c: CellId, u: [f64; 3]) -> f64 {
+        let p: [[f64; 3]; 4] = std::array::from_fn(|k| self.corner_param_f64(c, k));
+        let (a, b, d) = (minus(p[1], p[0]), minus(p[2], p[0]), minus(p[3], p[0]));
+        let whole = det3(a, b, d);
+        let x = minus(u, p[0]);
+        let w1 = det3(x, b, d) / whole;
+        let w2 = det3(a, x, d) / whole;
+        let w3 = det3(a, b, x) / whole;
+        (1.0 - w1 - w2 - w3).min(w1).min(w2).min(w3)
+    }
 }
 
 impl Embedded for HexMesh {
@@ -79,21 +104,42 @@ impl Embedded for HexMesh {
         });
         Some(combine(weights))
     }
+
+    fn depth(&self, _c: CellId, u: [f64; 3]) -> f64 {
+        u.iter().map(|&x| x.min(1.0 - x)).fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// A block's cell with the map from the block chart back to its own.
+struct Member {
+    cell: CellId,
+    back: Transition,
+    /// `back` in doubles: signed axis permutation and shift.
+    back_f64: ([(usize, f64); 3], [f64; 3]),
+}
+
+impl Member {
+    fn local_f64(&self, p: [f64; 3]) -> [f64; 3] {
+        let (m, s) = &self.back_f64;
+        std::array::from_fn(|i| m[i].1 * p[m[i].0] + s[i])
+    }
 }
 
 /// The cells of one block, binned by their boxes in the block's chart.
 pub(crate) struct BlockCells<'a, M> {
     mesh: &'a M,
-    charts: &'a [Transition],
-    /// The block's cells.
-    cells: Vec<CellId>,
+    members: Vec<Member>,
     /// Bins per axis.
     bins: [usize; 3],
     /// The block's extent, as doubles.
     extent: [f64; 3],
-    /// Per bin, indices into `cells`.
+    /// Per bin, indices into `members`.
     bin_cells: Vec<Vec<u32>>,
 }
+
+/// How far outside a cell the filter may place a point before the exact
+/// test is not even tried.
+const SLACK: f64 = 1e-6;
 
 impl<'a, M: Embedded> BlockCells<'a, M> {
     /// Bin the cells of every block of `complex`: one entry per block.
@@ -112,39 +158,50 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
             .collect()
     }
 
-    fn new(mesh: &'a M, charts: &'a [Transition], cells: Vec<CellId>, extent: [f64; 3]) -> Self {
+    fn new(mesh: &'a M, charts: &[Transition], cells: Vec<CellId>, extent: [f64; 3]) -> Self {
         let n = cells.len().max(1) as f64;
         let volume: f64 = extent.iter().product::<f64>().max(f64::MIN_POSITIVE);
         let side = (volume / n).cbrt();
         let bins = extent.map(|e| ((e / side).ceil() as usize).clamp(1, 256));
-        let mut bin_cells = vec![Vec::new(); bins.iter().product()];
+        let members = cells
+            .into_iter()
+            .map(|cell| {
+                let back = charts[cell.index()].inverse();
+                let image = back.rotation.apply_int([0, 1, 2].map(|i| 10 + i));
+                let m = image.map(|x| ((x.unsigned_abs() - 10) as usize, x.signum() as f64));
+                let s = back.shift.each_ref().map(Rational::to_f64);
+                Member { cell, back, back_f64: (m, s) }
+            })
+            .collect();
         let mut this = BlockCells {
             mesh,
-            charts,
-            cells,
+            members,
             bins,
             extent,
-            bin_cells: Vec::new(),
+            bin_cells: vec![Vec::new(); bins.iter().product()],
         };
-        for (k, &c) in this.cells.iter().enumerate() {
+        for k in 0..this.members.len() {
+            let c = this.members[k].cell;
             let chart = &charts[c.index()];
             let cell = mesh.cell_box(c);
             let [a, b] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
-            let lo: [usize; 3] = std::array::from_fn(|i| this.bin(i, a[i].to_f64().min(b[i].to_f64())));
-            let hi: [usize; 3] = std::array::from_fn(|i| this.bin(i, a[i].to_f64().max(b[i].to_f64())));
+            let lo: [usize; 3] =
+                std::array::from_fn(|i| this.bin(i, a[i].to_f64().min(b[i].to_f64())));
+            let hi: [usize; 3] =
+                std::array::from_fn(|i| this.bin(i, a[i].to_f64().max(b[i].to_f64())));
             for x in lo[0]..=hi[0] {
                 for y in lo[1]..=hi[1] {
                     for z in lo[2]..=hi[2] {
-                        bin_cells[this.bin_index([x, y, z])].push(k as u32);
+                        let i = this.bin_index([x, y, z]);
+                        this.bin_cells[i].push(k as u32);
                     }
                 }
             }
         }
-        this.bin_cells = bin_cells;
         this
     }
 
-    /// The bin along axis `i` of coordinate `x`, widened by a rounding margin.
+    /// The bin along axis `i` of coordinate `x`.
     fn bin(&self, i: usize, x: f64) -> usize {
         let t = x / self.extent[i].max(f64::MIN_POSITIVE) * self.bins[i] as f64;
         (t.floor().max(0.0) as usize).min(self.bins[i] - 1)
@@ -154,32 +211,37 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
         (x * self.bins[1] + y) * self.bins[2] + z
     }
 
-    /// Where in space the point `p` of the block's chart lies: the first
-    /// cell (in id order among its bin, then its neighbours, then all) that
-    /// holds it.
+    /// The exact position of `p` if member `k` holds it.
+    fn exact(&self, k: u32, p: &P3) -> Option<[f64; 3]> {
+        let m = &self.members[k as usize];
+        self.mesh.place(m.cell, &m.back.apply(p))
+    }
+
+    /// Where in space the point `p` of the block's chart lies: the cell of
+    /// its bin (or the bins around it) that holds it deepest in floating
+    /// point, confirmed exactly; every cell exactly when that fails.
     pub fn place(&self, p: &P3) -> Option<[f64; 3]> {
-        let at: [usize; 3] = std::array::from_fn(|i| self.bin(i, p[i].to_f64()));
-        let try_cell = |k: u32| {
-            let c = self.cells[k as usize];
-            let u = self.charts[c.index()].inverse().apply(p);
-            self.mesh.place(c, &u)
-        };
-        if let Some(x) = self.bin_cells[self.bin_index(at)].iter().find_map(|&k| try_cell(k)) {
-            return Some(x);
-        }
+        let pf = p.each_ref().map(Rational::to_f64);
+        let at: [usize; 3] = std::array::from_fn(|i| self.bin(i, pf[i]));
         let near = |i: usize| at[i].saturating_sub(1)..=(at[i] + 1).min(self.bins[i] - 1);
+        let mut ranked: Vec<(f64, u32)> = Vec::new();
         for x in near(0) {
             for y in near(1) {
                 for z in near(2) {
-                    let found = self.bin_cells[self.bin_index([x, y, z])]
-                        .iter()
-                        .find_map(|&k| try_cell(k));
-                    if found.is_some() {
-                        return found;
+                    for &k in &self.bin_cells[self.bin_index([x, y, z])] {
+                        let m = &self.members[k as usize];
+                        let d = self.mesh.depth(m.cell, m.local_f64(pf));
+                        if d >= -SLACK && !ranked.iter().any(|&(_, j)| j == k) {
+                            ranked.push((d, k));
+                        }
                     }
                 }
             }
         }
-        (0..self.cells.len() as u32).find_map(try_cell)
+        ranked.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        ranked
+            .iter()
+            .find_map(|&(_, k)| self.exact(k, p))
+            .or_else(|| (0..self.members.len() as u32).find_map(|k| self.exact(k, p)))
     }
 }
