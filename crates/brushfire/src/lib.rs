@@ -28,6 +28,7 @@ pub mod exact;
 pub mod frame;
 pub mod generate;
 pub mod hex;
+pub mod hexmesh;
 pub mod ids;
 pub mod io;
 mod parallel;

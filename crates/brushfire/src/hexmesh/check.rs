@@ -1,0 +1,857 @@
+//! The combinatorial checks of a block mesh (APPLICATIONS §1.9 C1–C5, plus
+//! the consistency of block ids and grid positions), all linear in the
+//! mesh size, and the Euler characteristics of any cell mesh to compare with.
+//!
+//! - **C1** every hex has 8 distinct vertices in range (so 6 distinct quads,
+//!   and no hex can meet itself across a quad), every vertex is in a hex,
+//!   every quad lies in one or two hexes, two hexes sharing a quad see it in
+//!   opposite orientations, no two hexes are the same.
+//! - **grid** every block is a full box of grid positions, each taken once;
+//!   hexes of one block that share a quad are grid neighbours with matching
+//!   corners (or both on the box's boundary: a self-adjacent block), and all
+//!   grid neighbours share a quad.
+//! - **C2** every boundary edge lies in exactly two boundary quads, the
+//!   boundary quads around each boundary vertex form one cycle, and the
+//!   boundary's Euler characteristic is the expected one.
+//! - **C3** the hexes around each edge form one fan (a cycle inside, a chain
+//!   on the boundary); the hexes around each vertex are connected through
+//!   quads, and its link has Euler characteristic 2 (a sphere) inside and 1
+//!   (a disk) on the boundary.
+//! - **C4** V − E + F − H is the expected volume Euler characteristic.
+//! - **C5** the irregular edges (valence other than 4 inside, 2 on the
+//!   boundary) are exactly the expected singular edges with their valences,
+//!   and a vertex is flagged singular exactly when it is on one.
+
+use std::fmt;
+
+use rustc_hash::FxHashMap;
+use serde::Serialize;
+
+use super::connectivity::{sorted_pair, vertex_corners, Connectivity, NONE};
+use super::mesh::BlockMesh;
+use crate::cells::CellMesh;
+use crate::hex::tables::{CORNER_PARAMS, EDGE_FACES, FACE_DIRS, FACE_EDGES, HEX_FACES};
+use crate::ids::{EdgeId, FacetId, VertexId};
+
+/// The valence of an edge and where it lies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+pub struct EdgeValence {
+    /// The number of hexes around it.
+    pub valence: u32,
+    /// True on the boundary.
+    pub boundary: bool,
+}
+
+impl fmt::Display for EdgeValence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let place = if self.boundary {
+            "on the boundary"
+        } else {
+            "inside"
+        };
+        write!(f, "valence {} {place}", self.valence)
+    }
+}
+
+/// What the checks compare the mesh with: the input's Euler characteristics
+/// and the hex edges that must be irregular.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Expected {
+    /// V − E + F − C of the volume.
+    pub euler_volume: i64,
+    /// V − E + F of the boundary surface (2 − 2g summed over components).
+    pub euler_boundary: i64,
+    /// The hex edges on singular arcs (vertex pairs, either order), each
+    /// with its arc's valence; every other edge must be regular.
+    pub singular_edges: Vec<([u32; 2], EdgeValence)>,
+}
+
+/// The check a failure belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Check {
+    /// Hexes, quads, orientation, duplicates.
+    C1,
+    /// Block ids and grid positions.
+    Grid,
+    /// The boundary is a closed 2-manifold with the expected Euler characteristic.
+    C2,
+    /// Edge fans and vertex links.
+    C3,
+    /// The volume Euler characteristic.
+    C4,
+    /// Irregular edges are exactly the singular ones.
+    C5,
+}
+
+impl fmt::Display for Check {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let name = match self {
+            Check::C1 => "C1",
+            Check::Grid => "grid",
+            Check::C2 => "C2",
+            Check::C3 => "C3",
+            Check::C4 => "C4",
+            Check::C5 => "C5",
+        };
+        f.write_str(name)
+    }
+}
+
+/// A failed check, naming the elements at fault (vertices and hexes by
+/// 0-based index, edges and quads by their vertices).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CheckFailure {
+    /// A per-hex or per-vertex field of the wrong length.
+    #[error("C1: {field} has {found} entries, expected {expected}")]
+    FieldLength {
+        /// The field.
+        field: &'static str,
+        /// Its length.
+        found: usize,
+        /// The number of hexes or vertices.
+        expected: usize,
+    },
+    /// More hexes or vertices than 32-bit ids can number.
+    #[error("C1: {hexes} hexes over {vertices} vertices are too many")]
+    TooLarge {
+        /// Hexes.
+        hexes: usize,
+        /// Vertices.
+        vertices: usize,
+    },
+    /// A corner naming a vertex that does not exist.
+    #[error("C1: hex {hex} names vertex {vertex}, but there are {vertices} vertices")]
+    VertexOutOfRange {
+        /// The hex.
+        hex: u32,
+        /// The vertex it names.
+        vertex: u32,
+        /// The number of vertices.
+        vertices: usize,
+    },
+    /// A hex with a vertex at two corners.
+    #[error("C1: hex {hex} has vertex {vertex} at two corners")]
+    RepeatedCorner {
+        /// The hex.
+        hex: u32,
+        /// The vertex.
+        vertex: u32,
+    },
+    /// A vertex in no hex.
+    #[error("C1: vertex {vertex} is in no hex")]
+    UnusedVertex {
+        /// The vertex.
+        vertex: u32,
+    },
+    /// A quad in more than two hexes.
+    #[error("C1: quad {quad:?} lies in {hexes} hexes")]
+    QuadInManyHexes {
+        /// The quad's vertices, as its first hex sees them.
+        quad: [u32; 4],
+        /// How many hexes (at least 3; 255 means 255 or more).
+        hexes: usize,
+    },
+    /// Two hexes with the same vertices.
+    #[error("C1: hexes {} and {} have the same vertices", hexes[0], hexes[1])]
+    DuplicateHex {
+        /// The two hexes.
+        hexes: [u32; 2],
+    },
+    /// Two hexes that see their common quad in the same orientation (or
+    /// with its corners in another cyclic order): one of them is inverted.
+    #[error(
+        "C1: hexes {} and {} do not see quad {quad:?} in opposite orientations",
+        hexes[0],
+        hexes[1]
+    )]
+    QuadOrientation {
+        /// The quad's vertices, as the first hex sees them.
+        quad: [u32; 4],
+        /// The two hexes.
+        hexes: [u32; 2],
+    },
+    /// A block whose grid positions do not fill a box.
+    #[error("grid: block {block} has {hexes} hexes but spans {extent:?} grid cells")]
+    GridNotBox {
+        /// The block.
+        block: u32,
+        /// Its number of hexes.
+        hexes: usize,
+        /// One more than its largest grid position along each axis.
+        extent: [u32; 3],
+    },
+    /// Two hexes at one grid position of a block.
+    #[error("grid: hexes {} and {} both sit at {grid:?} in block {block}", hexes[0], hexes[1])]
+    GridDuplicate {
+        /// The block.
+        block: u32,
+        /// The position.
+        grid: [u32; 3],
+        /// The two hexes.
+        hexes: [u32; 2],
+    },
+    /// Two hexes of a block that share a quad but are not grid neighbours
+    /// with matching corners.
+    #[error(
+        "grid: hexes {} and {} of block {block} share a quad but are not grid neighbours",
+        hexes[0],
+        hexes[1]
+    )]
+    GridAdjacency {
+        /// The block.
+        block: u32,
+        /// The two hexes.
+        hexes: [u32; 2],
+    },
+    /// A block some of whose grid neighbours share no quad.
+    #[error("grid: block {block} is cut inside: {shared} of its {expected} inner grid faces are shared quads")]
+    GridCut {
+        /// The block.
+        block: u32,
+        /// Inner grid faces that are quads between grid neighbours.
+        shared: u64,
+        /// Inner grid faces of its box.
+        expected: u64,
+    },
+    /// A boundary edge in other than two boundary quads.
+    #[error("C2: boundary edge {edge:?} lies in {quads} boundary quads (not a 2-manifold)")]
+    BoundaryEdge {
+        /// The edge.
+        edge: [u32; 2],
+        /// The number of boundary quads on it.
+        quads: u32,
+    },
+    /// A boundary vertex whose boundary quads form several cycles.
+    #[error("C2: the boundary is pinched at vertex {vertex}: its boundary quads form more than one disk")]
+    PinchedVertex {
+        /// The vertex.
+        vertex: u32,
+    },
+    /// The boundary's Euler characteristic is not the expected one.
+    #[error("C2: the boundary's Euler characteristic is {found}, expected {expected}")]
+    BoundaryEuler {
+        /// The mesh's.
+        found: i64,
+        /// The expected one.
+        expected: i64,
+    },
+    /// The hexes around an edge form more than one fan.
+    #[error("C3: the {hexes} hexes around edge {edge:?} do not form one fan ({reached} in the first)")]
+    EdgeFan {
+        /// The edge.
+        edge: [u32; 2],
+        /// Its valence.
+        hexes: u32,
+        /// How many hexes the first fan holds.
+        reached: u32,
+    },
+    /// The hexes around a vertex are not connected through quads.
+    #[error("C3: the hexes around vertex {vertex} are not connected through quads")]
+    VertexLinkDisconnected {
+        /// The vertex.
+        vertex: u32,
+    },
+    /// A vertex link that is not a sphere (inside) or a disk (on the boundary).
+    #[error(
+        "C3: the link of vertex {vertex} has Euler characteristic {euler}, expected {}",
+        if *boundary { "1 (a disk, on the boundary)" } else { "2 (a sphere, inside)" }
+    )]
+    VertexLink {
+        /// The vertex.
+        vertex: u32,
+        /// True for a boundary vertex.
+        boundary: bool,
+        /// The link's Euler characteristic.
+        euler: i64,
+    },
+    /// The volume Euler characteristic is not the expected one.
+    #[error("C4: the Euler characteristic V − E + F − H is {found}, expected {expected}")]
+    VolumeEuler {
+        /// The mesh's.
+        found: i64,
+        /// The expected one.
+        expected: i64,
+    },
+    /// An edge expected singular that is not (as expected), or an irregular
+    /// edge that is not expected.
+    #[error("C5: edge {edge:?} is {}, expected {}", describe(found), describe(expected))]
+    SingularEdge {
+        /// The edge.
+        edge: [u32; 2],
+        /// What was expected: `None` for a regular edge.
+        expected: Option<EdgeValence>,
+        /// What the mesh has: `None` for a regular edge, or no such edge.
+        found: Option<EdgeValence>,
+    },
+    /// The same edge expected singular twice.
+    #[error("C5: edge {edge:?} is listed twice among the expected singular edges")]
+    ExpectedTwice {
+        /// The edge.
+        edge: [u32; 2],
+    },
+    /// A vertex whose singular flag disagrees with its edges.
+    #[error(
+        "C5: vertex {vertex} is {} singular but {} on an irregular edge",
+        if *flagged { "flagged" } else { "not flagged" },
+        if *flagged { "not" } else { "is" }
+    )]
+    SingularFlag {
+        /// The vertex.
+        vertex: u32,
+        /// Its flag.
+        flagged: bool,
+    },
+}
+
+/// An edge's kind in a message.
+fn describe(v: &Option<EdgeValence>) -> String {
+    match v {
+        Some(v) => v.to_string(),
+        None => "regular (or absent)".into(),
+    }
+}
+
+impl CheckFailure {
+    /// The check that failed.
+    pub fn check(&self) -> Check {
+        use CheckFailure::*;
+        match self {
+            FieldLength { .. }
+            | TooLarge { .. }
+            | VertexOutOfRange { .. }
+            | RepeatedCorner { .. }
+            | UnusedVertex { .. }
+            | QuadInManyHexes { .. }
+            | DuplicateHex { .. }
+            | QuadOrientation { .. } => Check::C1,
+            GridNotBox { .. } | GridDuplicate { .. } | GridAdjacency { .. } | GridCut { .. } => {
+                Check::Grid
+            }
+            BoundaryEdge { .. } | PinchedVertex { .. } | BoundaryEuler { .. } => Check::C2,
+            EdgeFan { .. } | VertexLinkDisconnected { .. } | VertexLink { .. } => Check::C3,
+            VolumeEuler { .. } => Check::C4,
+            SingularEdge { .. } | ExpectedTwice { .. } | SingularFlag { .. } => Check::C5,
+        }
+    }
+}
+
+/// What a passing mesh is made of.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct CheckReport {
+    /// Vertices.
+    pub vertices: usize,
+    /// Edges.
+    pub edges: usize,
+    /// Quads.
+    pub quads: usize,
+    /// Hexes.
+    pub hexes: usize,
+    /// Quads on the boundary.
+    pub boundary_quads: usize,
+    /// Irregular edges.
+    pub irregular_edges: usize,
+    /// V − E + F − H.
+    pub euler_volume: i64,
+    /// The boundary's V − E + F.
+    pub euler_boundary: i64,
+}
+
+/// The Euler characteristics of a cell mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct EulerCharacteristics {
+    /// V − E + F − C.
+    pub volume: i64,
+    /// V − E + F of the boundary surface.
+    pub boundary: i64,
+}
+
+/// The Euler characteristics of any cell mesh (the input hex or tet mesh),
+/// for [`Expected`].
+pub fn euler_characteristics<M: CellMesh>(mesh: &M) -> EulerCharacteristics {
+    let volume = mesh.vertex_count() as i64 - mesh.edge_count() as i64
+        + mesh.facet_count() as i64
+        - mesh.cell_count() as i64;
+    let mut on_vertex = vec![false; mesh.vertex_count()];
+    let mut on_edge = vec![false; mesh.edge_count()];
+    let mut facets = 0i64;
+    for f in 0..mesh.facet_count() {
+        let f = FacetId::new(f);
+        if mesh.facet_half_facets(f)[1].is_some() {
+            continue;
+        }
+        facets += 1;
+        for v in mesh.facet_vertices(f) {
+            on_vertex[v.index()] = true;
+        }
+        for e in mesh.facet_edges(f) {
+            on_edge[e.index()] = true;
+        }
+    }
+    let count = |flags: &[bool]| flags.iter().filter(|&&b| b).count() as i64;
+    EulerCharacteristics {
+        volume,
+        boundary: count(&on_vertex) - count(&on_edge) + facets,
+    }
+}
+
+/// The singular edges of a cell mesh with their valences: what a block
+/// mesh made from it at scale 1 must have as irregular edges.
+pub fn singular_edges<M: CellMesh>(mesh: &M) -> Vec<([u32; 2], EdgeValence)> {
+    (0..mesh.edge_count())
+        .map(EdgeId::new)
+        .filter(|&e| mesh.is_singular(e))
+        .map(|e| {
+            let fan = mesh.edge_fan(e);
+            let [a, b] = mesh.edge_vertices(e).map(|v: VertexId| v.0);
+            (
+                [a, b],
+                EdgeValence {
+                    valence: fan.cells.len() as u32,
+                    boundary: fan.is_boundary(),
+                },
+            )
+        })
+        .collect()
+}
+
+/// Run every check on `mesh`; the first failure found, in the order C1,
+/// grid, C2, C3, C4, C5.
+pub fn check(mesh: &BlockMesh, expected: &Expected) -> Result<CheckReport, CheckFailure> {
+    let c = Connectivity::build(mesh)?;
+    let (offsets, corners) = vertex_corners(mesh);
+    check_hexes(mesh, &c, &offsets)?;
+    check_grid(mesh, &c)?;
+    let euler_boundary = check_boundary(mesh, &c, expected.euler_boundary)?;
+    let on_boundary = c.boundary_vertices(mesh.vertex_count());
+    check_fans(&c)?;
+    check_links(mesh, &c, &offsets, &corners, &on_boundary)?;
+    let euler_volume = mesh.vertex_count() as i64 - c.edges.len() as i64 + c.quads.len() as i64
+        - mesh.hex_count() as i64;
+    if euler_volume != expected.euler_volume {
+        return Err(CheckFailure::VolumeEuler {
+            found: euler_volume,
+            expected: expected.euler_volume,
+        });
+    }
+    let irregular_edges = check_singular(mesh, &c, &expected.singular_edges)?;
+    Ok(CheckReport {
+        vertices: mesh.vertex_count(),
+        edges: c.edges.len(),
+        quads: c.quads.len(),
+        hexes: mesh.hex_count(),
+        boundary_quads: (0..c.quads.len()).filter(|&q| c.is_boundary_quad(q)).count(),
+        irregular_edges,
+        euler_volume,
+        euler_boundary,
+    })
+}
+
+/// C1 after the shape: used vertices, quad multiplicity, duplicates, orientation.
+fn check_hexes(mesh: &BlockMesh, c: &Connectivity, offsets: &[u32]) -> Result<(), CheckFailure> {
+    if let Some(v) = (0..mesh.vertex_count()).find(|&v| offsets[v] == offsets[v + 1]) {
+        return Err(CheckFailure::UnusedVertex { vertex: v as u32 });
+    }
+    if let Some(q) = (0..c.quads.len()).find(|&q| c.quad_uses[q] > 2) {
+        return Err(CheckFailure::QuadInManyHexes {
+            quad: c.quads[q],
+            hexes: usize::from(c.quad_uses[q]),
+        });
+    }
+    // A second hex on both the bottom and the top has all eight vertices.
+    for h in 0..mesh.hex_count() {
+        if let (Some((a, _)), Some((b, _))) = (c.across(h, 0), c.across(h, 1)) {
+            if a == b {
+                return Err(CheckFailure::DuplicateHex {
+                    hexes: [h.min(a) as u32, h.max(a) as u32],
+                });
+            }
+        }
+    }
+    for q in 0..c.quads.len() {
+        let [first, second] = c.quad_halves[q];
+        if second == NONE {
+            continue;
+        }
+        let (g, fg) = super::connectivity::split_half(second);
+        let a = c.quads[q];
+        let b = HEX_FACES[fg].map(|k| mesh.hexes[g][k]);
+        let j = b.iter().position(|&v| v == a[0]).unwrap_or(0);
+        let opposite = (1..4).all(|i| b[(j + 4 - i) % 4] == a[i]);
+        if !opposite {
+            return Err(CheckFailure::QuadOrientation {
+                quad: a,
+                hexes: [first / 6, second / 6],
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The corner of a unit cube at `p`, if `p` is one.
+fn corner_at(p: [i64; 3]) -> Option<usize> {
+    CORNER_PARAMS.iter().position(|&c| c == p)
+}
+
+/// The grid check: boxes, unique positions, neighbours across shared quads.
+fn check_grid(mesh: &BlockMesh, c: &Connectivity) -> Result<(), CheckFailure> {
+    let blocks = mesh.block_count();
+    let mut extent = vec![[0u32; 3]; blocks];
+    let mut count = vec![0usize; blocks];
+    for (h, &b) in mesh.hex_block.iter().enumerate() {
+        let e = &mut extent[b as usize];
+        for i in 0..3 {
+            e[i] = e[i].max(mesh.hex_grid[h][i].saturating_add(1));
+        }
+        count[b as usize] += 1;
+    }
+    let mut start = vec![0usize; blocks + 1];
+    for b in 0..blocks {
+        let cells: u64 = extent[b].iter().map(|&x| u64::from(x)).product();
+        if cells != count[b] as u64 {
+            return Err(CheckFailure::GridNotBox {
+                block: b as u32,
+                hexes: count[b],
+                extent: extent[b],
+            });
+        }
+        start[b + 1] = start[b] + count[b];
+    }
+    let mut slot = vec![NONE; mesh.hex_count()];
+    for (h, &b) in mesh.hex_block.iter().enumerate() {
+        let [i, j, k] = mesh.hex_grid[h].map(|x| x as usize);
+        let [lu, lv, _] = extent[b as usize].map(|x| x as usize);
+        let s = &mut slot[start[b as usize] + i + lu * (j + lv * k)];
+        if *s != NONE {
+            return Err(CheckFailure::GridDuplicate {
+                block: b,
+                grid: mesh.hex_grid[h],
+                hexes: [*s, h as u32],
+            });
+        }
+        *s = h as u32;
+    }
+    let inside = |b: u32, p: [i64; 3]| {
+        (0..3).all(|i| p[i] >= 0 && p[i] < i64::from(extent[b as usize][i]))
+    };
+    let step = |h: usize, f: usize| -> [i64; 3] {
+        let d = FACE_DIRS[f].vector();
+        std::array::from_fn(|i| i64::from(mesh.hex_grid[h][i]) + d[i])
+    };
+    let mut shared = vec![0u64; blocks];
+    for q in 0..c.quads.len() {
+        let [first, second] = c.quad_halves[q];
+        if second == NONE {
+            continue;
+        }
+        let (h, f) = super::connectivity::split_half(first);
+        let (g, fg) = super::connectivity::split_half(second);
+        let b = mesh.hex_block[h];
+        if mesh.hex_block[g] != b {
+            continue;
+        }
+        let failure = CheckFailure::GridAdjacency {
+            block: b,
+            hexes: [h as u32, g as u32],
+        };
+        let p = step(h, f);
+        if !inside(b, p) {
+            // Both sides on the box's boundary: a block glued to itself.
+            if inside(b, step(g, fg)) {
+                return Err(failure);
+            }
+            continue;
+        }
+        let d = FACE_DIRS[f].vector();
+        let matches = p == mesh.hex_grid[g].map(i64::from)
+            && HEX_FACES[f].iter().all(|&k| {
+                let back = std::array::from_fn(|i| CORNER_PARAMS[k][i] - d[i]);
+                corner_at(back).is_some_and(|kg| mesh.hexes[g][kg] == mesh.hexes[h][k])
+            });
+        if !matches {
+            return Err(failure);
+        }
+        shared[b as usize] += 1;
+    }
+    for b in 0..blocks {
+        let [lu, lv, lw] = extent[b].map(u64::from);
+        let expected = (lu - 1) * lv * lw + lu * (lv - 1) * lw + lu * lv * (lw - 1);
+        if shared[b] != expected {
+            return Err(CheckFailure::GridCut {
+                block: b as u32,
+                shared: shared[b],
+                expected,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// C2: returns the boundary's Euler characteristic.
+fn check_boundary(mesh: &BlockMesh, c: &Connectivity, expected: i64) -> Result<i64, CheckFailure> {
+    let mut edges = 0i64;
+    for e in 0..c.edges.len() {
+        let quads = c.edge_boundary_quads[e];
+        if quads == 0 {
+            continue;
+        }
+        if quads != 2 {
+            return Err(CheckFailure::BoundaryEdge {
+                edge: c.edges[e],
+                quads,
+            });
+        }
+        edges += 1;
+    }
+    let boundary: Vec<u32> = (0..c.quads.len())
+        .filter(|&q| c.is_boundary_quad(q))
+        .map(|q| q as u32)
+        .collect();
+    // Each directed boundary edge, to the boundary quad (local index) and
+    // corner where it starts.
+    let mut by_edge: FxHashMap<[u32; 2], (u32, u8)> = FxHashMap::default();
+    by_edge.reserve(4 * boundary.len());
+    for (i, &q) in boundary.iter().enumerate() {
+        let cycle = c.quads[q as usize];
+        for k in 0..4 {
+            by_edge.insert([cycle[k], cycle[(k + 1) % 4]], (i as u32, k as u8));
+        }
+    }
+    let mut seen = vec![false; 4 * boundary.len()];
+    let mut cycles = vec![0u8; mesh.vertex_count()];
+    let mut vertices = 0i64;
+    for start in 0..seen.len() {
+        if seen[start] {
+            continue;
+        }
+        let v = c.quads[boundary[start / 4] as usize][start % 4];
+        if cycles[v as usize] > 0 {
+            return Err(CheckFailure::PinchedVertex { vertex: v });
+        }
+        cycles[v as usize] = 1;
+        vertices += 1;
+        // Turn about v: across the edge leaving v to the quad where it enters v.
+        let mut at = start;
+        while !seen[at] {
+            seen[at] = true;
+            let cycle = c.quads[boundary[at / 4] as usize];
+            let next = cycle[(at % 4 + 1) % 4];
+            let Some(&(i, k)) = by_edge.get(&[next, v]) else {
+                break;
+            };
+            at = 4 * i as usize + (usize::from(k) + 1) % 4;
+        }
+    }
+    let euler = vertices - edges + boundary.len() as i64;
+    if euler != expected {
+        return Err(CheckFailure::BoundaryEuler {
+            found: euler,
+            expected,
+        });
+    }
+    Ok(euler)
+}
+
+/// C3, edges: the hexes around every edge form one fan.
+fn check_fans(c: &Connectivity) -> Result<(), CheckFailure> {
+    // Per edge a hex incidence to start from: on the boundary, one entering
+    // from a boundary quad.
+    let mut start = vec![(NONE, 0u8, 0u8); c.edges.len()];
+    for (h, ids) in c.hex_edges.iter().enumerate() {
+        for (le, &e) in ids.iter().enumerate() {
+            if start[e as usize].0 == NONE {
+                start[e as usize] = (h as u32, le as u8, EDGE_FACES[le][0] as u8);
+            }
+        }
+    }
+    for q in 0..c.quads.len() {
+        if c.is_boundary_quad(q) {
+            let (h, f) = c.first_side(q);
+            for le in FACE_EDGES[f] {
+                start[c.hex_edges[h][le] as usize] = (h as u32, le as u8, f as u8);
+            }
+        }
+    }
+    for (e, &(h0, le0, entry0)) in start.iter().enumerate() {
+        let valence = c.edge_valence[e];
+        let (mut h, mut le, mut entry) = (h0 as usize, usize::from(le0), usize::from(entry0));
+        let mut reached = 0u32;
+        while reached <= valence {
+            reached += 1;
+            let [f1, f2] = EDGE_FACES[le];
+            let exit = if f1 == entry { f2 } else { f1 };
+            let Some((g, fg)) = c.across(h, exit) else {
+                break;
+            };
+            let Some(lg) = FACE_EDGES[fg]
+                .into_iter()
+                .find(|&x| c.hex_edges[g][x] as usize == e)
+            else {
+                break;
+            };
+            (h, le, entry) = (g, lg, fg);
+            if h == h0 as usize && le == usize::from(le0) {
+                break;
+            }
+        }
+        if reached != valence {
+            return Err(CheckFailure::EdgeFan {
+                edge: c.edges[e],
+                hexes: valence,
+                reached,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The three faces of a hex at each corner.
+const CORNER_FACES: [[usize; 3]; 8] = corner_faces();
+
+const fn corner_faces() -> [[usize; 3]; 8] {
+    let mut out = [[0; 3]; 8];
+    let mut k = 0;
+    while k < 8 {
+        let mut n = 0;
+        let mut f = 0;
+        while f < 6 {
+            let mut i = 0;
+            while i < 4 {
+                if HEX_FACES[f][i] == k {
+                    out[k][n] = f;
+                    n += 1;
+                }
+                i += 1;
+            }
+            f += 1;
+        }
+        k += 1;
+    }
+    out
+}
+
+/// C3, vertices: connected stars, links of the right Euler characteristic.
+fn check_links(
+    mesh: &BlockMesh,
+    c: &Connectivity,
+    offsets: &[u32],
+    corners: &[u32],
+    on_boundary: &[bool],
+) -> Result<(), CheckFailure> {
+    let mut seen = vec![false; corners.len()];
+    let mut stack = Vec::new();
+    for v in 0..mesh.vertex_count() {
+        let mine = &corners[offsets[v] as usize..offsets[v + 1] as usize];
+        let first = mine[0] as usize;
+        seen[first] = true;
+        stack.push(first);
+        let mut reached = 1;
+        while let Some(corner) = stack.pop() {
+            let (h, k) = (corner / 8, corner % 8);
+            for f in CORNER_FACES[k] {
+                let Some((g, _)) = c.across(h, f) else {
+                    continue;
+                };
+                if let Some(kg) = mesh.hexes[g].iter().position(|&w| w as usize == v) {
+                    if !seen[8 * g + kg] {
+                        seen[8 * g + kg] = true;
+                        reached += 1;
+                        stack.push(8 * g + kg);
+                    }
+                }
+            }
+        }
+        if reached != mine.len() {
+            return Err(CheckFailure::VertexLinkDisconnected { vertex: v as u32 });
+        }
+    }
+    // The link of v: a vertex per edge at v, an edge per quad at v, a
+    // triangle per hex corner at v.
+    let mut euler: Vec<i64> = (0..mesh.vertex_count())
+        .map(|v| i64::from(offsets[v + 1] - offsets[v]))
+        .collect();
+    for e in &c.edges {
+        euler[e[0] as usize] += 1;
+        euler[e[1] as usize] += 1;
+    }
+    for quad in &c.quads {
+        for &v in quad {
+            euler[v as usize] -= 1;
+        }
+    }
+    for (v, &chi) in euler.iter().enumerate() {
+        let boundary = on_boundary[v];
+        if chi != if boundary { 1 } else { 2 } {
+            return Err(CheckFailure::VertexLink {
+                vertex: v as u32,
+                boundary,
+                euler: chi,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// C5: returns the number of irregular edges.
+fn check_singular(
+    mesh: &BlockMesh,
+    c: &Connectivity,
+    expected: &[([u32; 2], EdgeValence)],
+) -> Result<usize, CheckFailure> {
+    let mut wanted: FxHashMap<[u32; 2], EdgeValence> = FxHashMap::default();
+    for &([a, b], v) in expected {
+        let edge = sorted_pair(a, b);
+        if wanted.insert(edge, v).is_some() {
+            return Err(CheckFailure::ExpectedTwice { edge });
+        }
+    }
+    let mut on_irregular = vec![false; mesh.vertex_count()];
+    let mut irregular = 0;
+    let mut found_expected = 0;
+    for e in 0..c.edges.len() {
+        let edge = c.edges[e];
+        let here = EdgeValence {
+            valence: c.edge_valence[e],
+            boundary: c.is_boundary_edge(e),
+        };
+        let found = c.is_irregular(e).then_some(here);
+        let want = wanted.get(&edge).copied();
+        if found.is_some() {
+            irregular += 1;
+            on_irregular[edge[0] as usize] = true;
+            on_irregular[edge[1] as usize] = true;
+        }
+        if want.is_some() {
+            found_expected += 1;
+        }
+        if found != want {
+            return Err(CheckFailure::SingularEdge {
+                edge,
+                expected: want,
+                found,
+            });
+        }
+    }
+    if found_expected != wanted.len() {
+        // Some expected edge is not an edge of the mesh: name the first.
+        let edges: FxHashMap<[u32; 2], ()> = c.edges.iter().map(|&e| (e, ())).collect();
+        if let Some(&(pair, v)) = expected
+            .iter()
+            .find(|(p, _)| !edges.contains_key(&sorted_pair(p[0], p[1])))
+        {
+            return Err(CheckFailure::SingularEdge {
+                edge: sorted_pair(pair[0], pair[1]),
+                expected: Some(v),
+                found: None,
+            });
+        }
+    }
+    if let Some(v) = (0..mesh.vertex_count()).find(|&v| mesh.vertex_singular[v] != on_irregular[v])
+    {
+        return Err(CheckFailure::SingularFlag {
+            vertex: v as u32,
+            flagged: mesh.vertex_singular[v],
+        });
+    }
+    Ok(irregular)
+}

@@ -1,0 +1,223 @@
+//! The quads and edges of a block mesh, numbered by first appearance, found
+//! through hash maps keyed by sorted vertex tuples (linear time).
+
+use rustc_hash::FxHashMap;
+
+use super::check::CheckFailure;
+use super::mesh::BlockMesh;
+use crate::hex::tables::{FACE_EDGES, HEX_EDGES, HEX_FACES};
+
+/// No hex, quad or edge.
+pub(crate) const NONE: u32 = u32::MAX;
+
+/// Quads and edges with their incidences.
+pub(crate) struct Connectivity {
+    /// Per quad, its corner cycle as its first hex sees it (outward).
+    pub quads: Vec<[u32; 4]>,
+    /// Per quad, its first two half-quads (`6 · hex + local face`); the
+    /// second is [`NONE`] on the boundary.
+    pub quad_halves: Vec<[u32; 2]>,
+    /// Per quad, how many hex faces lie on it (saturating).
+    pub quad_uses: Vec<u8>,
+    /// Per hex, its six quads in local face order.
+    pub hex_quads: Vec<[u32; 6]>,
+    /// Per edge, its two vertices, lower first.
+    pub edges: Vec<[u32; 2]>,
+    /// Per edge, the number of hexes around it (its valence).
+    pub edge_valence: Vec<u32>,
+    /// Per edge, the number of boundary quads on it.
+    pub edge_boundary_quads: Vec<u32>,
+    /// Per hex, its twelve edges in local edge order.
+    pub hex_edges: Vec<[u32; 12]>,
+}
+
+impl Connectivity {
+    /// The quads and edges of `mesh`, after checking that its fields agree
+    /// in length and that every hex has eight distinct vertices in range.
+    pub fn build(mesh: &BlockMesh) -> Result<Connectivity, CheckFailure> {
+        check_shape(mesh)?;
+        let n = mesh.hexes.len();
+        let mut quad_ids: FxHashMap<[u32; 4], u32> = FxHashMap::default();
+        quad_ids.reserve(3 * n + 64);
+        let mut c = Connectivity {
+            quads: Vec::with_capacity(3 * n + 64),
+            quad_halves: Vec::with_capacity(3 * n + 64),
+            quad_uses: Vec::with_capacity(3 * n + 64),
+            hex_quads: Vec::with_capacity(n),
+            edges: Vec::with_capacity(3 * n + 64),
+            edge_valence: Vec::with_capacity(3 * n + 64),
+            edge_boundary_quads: Vec::new(),
+            hex_edges: Vec::with_capacity(n),
+        };
+        for (h, hex) in mesh.hexes.iter().enumerate() {
+            let mut ids = [0u32; 6];
+            for (f, face) in HEX_FACES.iter().enumerate() {
+                let cycle = face.map(|k| hex[k]);
+                let mut key = cycle;
+                key.sort_unstable();
+                let next = c.quads.len() as u32;
+                let q = *quad_ids.entry(key).or_insert(next);
+                let half = (6 * h + f) as u32;
+                if q == next {
+                    c.quads.push(cycle);
+                    c.quad_halves.push([half, NONE]);
+                    c.quad_uses.push(1);
+                } else {
+                    let uses = &mut c.quad_uses[q as usize];
+                    if *uses == 1 {
+                        c.quad_halves[q as usize][1] = half;
+                    }
+                    *uses = uses.saturating_add(1);
+                }
+                ids[f] = q;
+            }
+            c.hex_quads.push(ids);
+        }
+        drop(quad_ids);
+        let mut edge_ids: FxHashMap<[u32; 2], u32> = FxHashMap::default();
+        edge_ids.reserve(3 * n + 64);
+        for hex in &mesh.hexes {
+            let mut ids = [0u32; 12];
+            for (le, [a, b]) in HEX_EDGES.iter().enumerate() {
+                let key = sorted_pair(hex[*a], hex[*b]);
+                let next = c.edges.len() as u32;
+                let e = *edge_ids.entry(key).or_insert(next);
+                if e == next {
+                    c.edges.push(key);
+                    c.edge_valence.push(0);
+                }
+                c.edge_valence[e as usize] += 1;
+                ids[le] = e;
+            }
+            c.hex_edges.push(ids);
+        }
+        c.edge_boundary_quads = vec![0; c.edges.len()];
+        for q in 0..c.quads.len() {
+            if c.is_boundary_quad(q) {
+                let (h, f) = c.first_side(q);
+                for le in FACE_EDGES[f] {
+                    c.edge_boundary_quads[c.hex_edges[h][le] as usize] += 1;
+                }
+            }
+        }
+        Ok(c)
+    }
+
+    /// True for a quad in exactly one hex.
+    pub fn is_boundary_quad(&self, q: usize) -> bool {
+        self.quad_uses[q] == 1
+    }
+
+    /// The hex and local face of a quad's first side.
+    pub fn first_side(&self, q: usize) -> (usize, usize) {
+        split_half(self.quad_halves[q][0])
+    }
+
+    /// The hex and local face on the other side of hex `h`'s face `f`, if any.
+    pub fn across(&self, h: usize, f: usize) -> Option<(usize, usize)> {
+        let q = self.hex_quads[h][f] as usize;
+        let [a, b] = self.quad_halves[q];
+        let other = if a == (6 * h + f) as u32 { b } else { a };
+        (other != NONE).then(|| split_half(other))
+    }
+
+    /// True for an edge on the boundary.
+    pub fn is_boundary_edge(&self, e: usize) -> bool {
+        self.edge_boundary_quads[e] > 0
+    }
+
+    /// True for an irregular edge: valence other than 4 inside, 2 on the boundary.
+    pub fn is_irregular(&self, e: usize) -> bool {
+        let regular = if self.is_boundary_edge(e) { 2 } else { 4 };
+        self.edge_valence[e] != regular
+    }
+
+    /// Per vertex, true when it lies on a boundary quad.
+    pub fn boundary_vertices(&self, vertex_count: usize) -> Vec<bool> {
+        let mut on = vec![false; vertex_count];
+        for (q, cycle) in self.quads.iter().enumerate() {
+            if self.is_boundary_quad(q) {
+                for &v in cycle {
+                    on[v as usize] = true;
+                }
+            }
+        }
+        on
+    }
+}
+
+/// A half-quad's hex and local face.
+pub(crate) fn split_half(half: u32) -> (usize, usize) {
+    (half as usize / 6, half as usize % 6)
+}
+
+/// Two vertices, lower first.
+pub(crate) fn sorted_pair(a: u32, b: u32) -> [u32; 2] {
+    if a < b {
+        [a, b]
+    } else {
+        [b, a]
+    }
+}
+
+/// Per vertex, the hex corners at it (`8 · hex + corner`), in hex order.
+pub(crate) fn vertex_corners(mesh: &BlockMesh) -> (Vec<u32>, Vec<u32>) {
+    let mut offsets = vec![0u32; mesh.positions.len() + 1];
+    for hex in &mesh.hexes {
+        for &v in hex {
+            offsets[v as usize + 1] += 1;
+        }
+    }
+    for i in 0..mesh.positions.len() {
+        offsets[i + 1] += offsets[i];
+    }
+    let mut fill = offsets.clone();
+    let mut corners = vec![0u32; 8 * mesh.hexes.len()];
+    for (h, hex) in mesh.hexes.iter().enumerate() {
+        for (k, &v) in hex.iter().enumerate() {
+            corners[fill[v as usize] as usize] = (8 * h + k) as u32;
+            fill[v as usize] += 1;
+        }
+    }
+    (offsets, corners)
+}
+
+/// Field lengths, vertex ranges and distinct corners (check C1's first part).
+fn check_shape(mesh: &BlockMesh) -> Result<(), CheckFailure> {
+    let hexes = mesh.hexes.len();
+    let vertices = mesh.positions.len();
+    for (field, found, expected) in [
+        ("hex_block", mesh.hex_block.len(), hexes),
+        ("hex_grid", mesh.hex_grid.len(), hexes),
+        ("vertex_singular", mesh.vertex_singular.len(), vertices),
+    ] {
+        if found != expected {
+            return Err(CheckFailure::FieldLength {
+                field,
+                found,
+                expected,
+            });
+        }
+    }
+    if hexes > (u32::MAX / 12) as usize || vertices >= u32::MAX as usize {
+        return Err(CheckFailure::TooLarge { hexes, vertices });
+    }
+    for (h, hex) in mesh.hexes.iter().enumerate() {
+        if let Some(&v) = hex.iter().find(|&&v| v as usize >= vertices) {
+            return Err(CheckFailure::VertexOutOfRange {
+                hex: h as u32,
+                vertex: v,
+                vertices,
+            });
+        }
+        let mut s = *hex;
+        s.sort_unstable();
+        if let Some(w) = s.windows(2).find(|w| w[0] == w[1]) {
+            return Err(CheckFailure::RepeatedCorner {
+                hex: h as u32,
+                vertex: w[0],
+            });
+        }
+    }
+    Ok(())
+}
