@@ -136,9 +136,19 @@ fn euler_characteristics_agree_between_hexes_and_their_tets() {
     ] {
         let mesh = layout.hex_mesh(1).unwrap();
         let e = euler_characteristics(&mesh);
-        assert_eq!((e.volume, e.boundary), (volume, boundary), "{}", layout.name);
+        assert_eq!(
+            (e.volume, e.boundary),
+            (volume, boundary),
+            "{}",
+            layout.name
+        );
         let tets = ParamInput::build(generate::tetrahedralize(&mesh, "t.hexex".into())).unwrap();
-        assert_eq!(euler_characteristics(&tets.mesh), e, "{} as tets", layout.name);
+        assert_eq!(
+            euler_characteristics(&tets.mesh),
+            e,
+            "{} as tets",
+            layout.name
+        );
     }
 }
 
@@ -156,32 +166,74 @@ fn a_valence_five_edge_is_expected_with_its_valence() {
     assert_eq!(inner.len(), 2, "two hex edges on the valence-5 arc");
     assert!(inner.iter().all(|(_, v)| v.valence == 5));
     // A wrong valence, a missing edge, an extra edge: each fails C5.
-    let i = e.singular_edges.iter().position(|(_, v)| !v.boundary).unwrap();
+    let i = e
+        .singular_edges
+        .iter()
+        .position(|(_, v)| !v.boundary)
+        .unwrap();
     e.singular_edges[i].1.valence = 3;
     let f = failure(&m, &e);
     assert_eq!(f.check(), Check::C5);
-    assert!(matches!(f, CheckFailure::SingularEdge { expected: Some(v), found: Some(w), .. }
-        if v.valence == 3 && w.valence == 5), "{f}");
+    assert!(
+        matches!(f, CheckFailure::SingularEdge { expected: Some(v), found: Some(w), .. }
+        if v.valence == 3 && w.valence == 5),
+        "{f}"
+    );
     e.singular_edges.remove(i);
     let f = failure(&m, &e);
-    assert!(matches!(f, CheckFailure::SingularEdge { expected: None, found: Some(_), .. }), "{f}");
+    assert!(
+        matches!(
+            f,
+            CheckFailure::SingularEdge {
+                expected: None,
+                found: Some(_),
+                ..
+            }
+        ),
+        "{f}"
+    );
     let mut e = expected_of(&mesh);
     let regular = m
         .hexes
         .iter()
         .flat_map(|h| [[h[0], h[1]], [h[1], h[2]], [h[0], h[4]]])
-        .find(|p| !e.singular_edges.iter().any(|(q, _)| q == p || [q[1], q[0]] == *p))
+        .find(|p| {
+            !e.singular_edges
+                .iter()
+                .any(|(q, _)| q == p || [q[1], q[0]] == *p)
+        })
         .unwrap();
-    e.singular_edges.push((regular, EdgeValence { valence: 4, boundary: false }));
+    e.singular_edges.push((
+        regular,
+        EdgeValence {
+            valence: 4,
+            boundary: false,
+        },
+    ));
     let f = failure(&m, &e);
-    assert!(matches!(f, CheckFailure::SingularEdge { found: None, .. }), "{f}");
+    assert!(
+        matches!(f, CheckFailure::SingularEdge { found: None, .. }),
+        "{f}"
+    );
     let mut e = expected_of(&mesh);
     e.singular_edges.push(e.singular_edges[0]);
-    assert!(matches!(failure(&m, &e), CheckFailure::ExpectedTwice { .. }));
+    assert!(matches!(
+        failure(&m, &e),
+        CheckFailure::ExpectedTwice { .. }
+    ));
     let mut e = expected_of(&mesh);
-    e.singular_edges.push(([0, 99_999], EdgeValence { valence: 3, boundary: false }));
+    e.singular_edges.push((
+        [0, 99_999],
+        EdgeValence {
+            valence: 3,
+            boundary: false,
+        },
+    ));
     let f = failure(&m, &e);
-    assert!(matches!(f, CheckFailure::SingularEdge { found: None, .. }), "{f}");
+    assert!(
+        matches!(f, CheckFailure::SingularEdge { found: None, .. }),
+        "{f}"
+    );
 }
 
 #[test]
@@ -191,7 +243,10 @@ fn a_wrong_singular_flag_fails_c5() {
     m.vertex_singular[0] = false;
     assert_eq!(
         failure(&m, &box_expected(dims)),
-        CheckFailure::SingularFlag { vertex: 0, flagged: false }
+        CheckFailure::SingularFlag {
+            vertex: 0,
+            flagged: false
+        }
     );
 }
 
@@ -202,13 +257,29 @@ fn shape_faults_fail_c1() {
     let good = BlockMesh::box_grid(dims);
     let mut m = good.clone();
     m.hex_grid.pop();
-    assert!(matches!(failure(&m, &e), CheckFailure::FieldLength { field: "hex_grid", .. }));
+    assert!(matches!(
+        failure(&m, &e),
+        CheckFailure::FieldLength {
+            field: "hex_grid",
+            ..
+        }
+    ));
     let mut m = good.clone();
     m.hexes[3][2] = 1000;
-    assert!(matches!(failure(&m, &e), CheckFailure::VertexOutOfRange { hex: 3, vertex: 1000, .. }));
+    assert!(matches!(
+        failure(&m, &e),
+        CheckFailure::VertexOutOfRange {
+            hex: 3,
+            vertex: 1000,
+            ..
+        }
+    ));
     let mut m = good.clone();
     m.hexes[3][2] = m.hexes[3][0];
-    assert!(matches!(failure(&m, &e), CheckFailure::RepeatedCorner { hex: 3, .. }));
+    assert!(matches!(
+        failure(&m, &e),
+        CheckFailure::RepeatedCorner { hex: 3, .. }
+    ));
     let mut m = good.clone();
     m.positions.push([9.0; 3]);
     m.vertex_singular.push(false);
@@ -220,7 +291,8 @@ fn a_duplicated_hex_fails_c1() {
     // Alone, a copy (mirrored so that orientations agree) is a duplicate.
     let mut m = BlockMesh::box_grid([1, 1, 1]);
     let h = m.hexes[0];
-    m.hexes.push([h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]]);
+    m.hexes
+        .push([h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]]);
     m.hex_block.push(1);
     m.hex_grid.push([0, 0, 0]);
     assert_eq!(
@@ -233,7 +305,10 @@ fn a_duplicated_hex_fails_c1() {
     m.hex_block.push(1);
     m.hex_grid.push([0, 0, 0]);
     let f = failure(&m, &Expected::default());
-    assert!(matches!(f, CheckFailure::QuadInManyHexes { hexes: 3, .. }), "{f}");
+    assert!(
+        matches!(f, CheckFailure::QuadInManyHexes { hexes: 3, .. }),
+        "{f}"
+    );
 }
 
 #[test]
@@ -243,7 +318,10 @@ fn an_inverted_hex_fails_c1() {
     let h = m.hexes[4];
     m.hexes[4] = [h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]];
     let f = failure(&m, &box_expected(dims));
-    assert!(matches!(f, CheckFailure::QuadOrientation { hexes, .. } if hexes.contains(&4)), "{f}");
+    assert!(
+        matches!(f, CheckFailure::QuadOrientation { hexes, .. } if hexes.contains(&4)),
+        "{f}"
+    );
 }
 
 #[test]
@@ -252,13 +330,22 @@ fn grid_faults_fail_the_grid_check() {
     let e = box_expected(dims);
     let mut m = BlockMesh::box_grid(dims);
     m.hex_grid.swap(0, 1);
-    assert!(matches!(failure(&m, &e), CheckFailure::GridAdjacency { block: 0, .. }));
+    assert!(matches!(
+        failure(&m, &e),
+        CheckFailure::GridAdjacency { block: 0, .. }
+    ));
     let mut m = BlockMesh::box_grid(dims);
     m.hex_grid[1] = m.hex_grid[0];
-    assert!(matches!(failure(&m, &e), CheckFailure::GridDuplicate { block: 0, .. }));
+    assert!(matches!(
+        failure(&m, &e),
+        CheckFailure::GridDuplicate { block: 0, .. }
+    ));
     let mut m = BlockMesh::box_grid(dims);
     m.hex_grid[1] = [7, 0, 0];
-    assert!(matches!(failure(&m, &e), CheckFailure::GridNotBox { block: 0, .. }));
+    assert!(matches!(
+        failure(&m, &e),
+        CheckFailure::GridNotBox { block: 0, .. }
+    ));
     // Two cubes side by side, each a 1×1×1 block, then claimed as one
     // 2×1×1 block without sharing a quad.
     let mut m = cubes(&[[0, 0, 0], [3, 0, 0]]);
@@ -266,7 +353,11 @@ fn grid_faults_fail_the_grid_check() {
     m.hex_grid = vec![[0, 0, 0], [1, 0, 0]];
     assert!(matches!(
         failure(&m, &Expected::default()),
-        CheckFailure::GridCut { block: 0, shared: 0, expected: 1 }
+        CheckFailure::GridCut {
+            block: 0,
+            shared: 0,
+            expected: 1
+        }
     ));
 }
 
@@ -274,7 +365,10 @@ fn grid_faults_fail_the_grid_check() {
 fn cubes_sharing_only_an_edge_fail_c2() {
     let m = cubes(&[[0, 0, 0], [1, 1, 0]]);
     let f = failure(&m, &Expected::default());
-    assert!(matches!(f, CheckFailure::BoundaryEdge { quads: 4, .. }), "{f}");
+    assert!(
+        matches!(f, CheckFailure::BoundaryEdge { quads: 4, .. }),
+        "{f}"
+    );
     assert_eq!(f.check(), Check::C2);
 }
 
@@ -299,7 +393,10 @@ fn a_missing_hex_leaving_a_cavity_fails_c2() {
     };
     assert_eq!(
         failure(&m, &expected),
-        CheckFailure::BoundaryEuler { found: 4, expected: 2 }
+        CheckFailure::BoundaryEuler {
+            found: 4,
+            expected: 2
+        }
     );
     // With the cavity's boundary expected, the volume count still differs.
     let expected = Expected {
@@ -308,7 +405,10 @@ fn a_missing_hex_leaving_a_cavity_fails_c2() {
     };
     assert_eq!(
         failure(&m, &expected),
-        CheckFailure::VolumeEuler { found: 2, expected: 1 }
+        CheckFailure::VolumeEuler {
+            found: 2,
+            expected: 1
+        }
     );
 }
 
@@ -323,7 +423,8 @@ fn glued(dims: [u32; 3], at: &[[f64; 3]]) -> BlockMesh {
             *v += n;
         }
     }
-    m.positions.extend(a.positions.iter().map(|p| [p[0] + 10.0, p[1], p[2]]));
+    m.positions
+        .extend(a.positions.iter().map(|p| [p[0] + 10.0, p[1], p[2]]));
     m.vertex_singular.extend(a.vertex_singular.iter());
     m.hexes.extend(b.hexes);
     m.hex_block.extend(b.hex_block.iter().map(|_| 1));
@@ -370,7 +471,10 @@ fn grids_glued_at_an_inner_vertex_fail_c3() {
         euler_boundary: 4,
         singular_edges: Vec::new(),
     };
-    assert_eq!(failure(&m, &e), CheckFailure::VertexLinkDisconnected { vertex: 13 });
+    assert_eq!(
+        failure(&m, &e),
+        CheckFailure::VertexLinkDisconnected { vertex: 13 }
+    );
 }
 
 #[test]
@@ -382,7 +486,17 @@ fn grids_glued_along_an_inner_edge_fail_c3() {
         singular_edges: Vec::new(),
     };
     let f = failure(&m, &e);
-    assert!(matches!(f, CheckFailure::EdgeFan { hexes: 8, reached: 4, .. }), "{f}");
+    assert!(
+        matches!(
+            f,
+            CheckFailure::EdgeFan {
+                hexes: 8,
+                reached: 4,
+                ..
+            }
+        ),
+        "{f}"
+    );
 }
 
 #[test]
@@ -394,10 +508,22 @@ fn a_torus_passes_only_with_its_own_euler_characteristics() {
     assert_eq!((e.euler_volume, e.euler_boundary), (0, 0));
     check(&m, &e).unwrap();
     e.euler_boundary = 2;
-    assert_eq!(failure(&m, &e), CheckFailure::BoundaryEuler { found: 0, expected: 2 });
+    assert_eq!(
+        failure(&m, &e),
+        CheckFailure::BoundaryEuler {
+            found: 0,
+            expected: 2
+        }
+    );
     e.euler_boundary = 0;
     e.euler_volume = 1;
-    assert_eq!(failure(&m, &e), CheckFailure::VolumeEuler { found: 0, expected: 1 });
+    assert_eq!(
+        failure(&m, &e),
+        CheckFailure::VolumeEuler {
+            found: 0,
+            expected: 1
+        }
+    );
 }
 
 #[test]

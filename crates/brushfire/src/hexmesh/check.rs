@@ -237,7 +237,9 @@ pub enum CheckFailure {
         expected: i64,
     },
     /// The hexes around an edge form more than one fan.
-    #[error("C3: the {hexes} hexes around edge {edge:?} do not form one fan ({reached} in the first)")]
+    #[error(
+        "C3: the {hexes} hexes around edge {edge:?} do not form one fan ({reached} in the first)"
+    )]
     EdgeFan {
         /// The edge.
         edge: [u32; 2],
@@ -275,7 +277,11 @@ pub enum CheckFailure {
     },
     /// An edge expected singular that is not (as expected), or an irregular
     /// edge that is not expected.
-    #[error("C5: edge {edge:?} is {}, expected {}", describe(found), describe(expected))]
+    #[error(
+        "C5: edge {edge:?} is {}, expected {}",
+        describe(found),
+        describe(expected)
+    )]
     SingularEdge {
         /// The edge.
         edge: [u32; 2],
@@ -369,8 +375,7 @@ pub struct EulerCharacteristics {
 /// The Euler characteristics of any cell mesh (the input hex or tet mesh),
 /// for [`Expected`].
 pub fn euler_characteristics<M: CellMesh>(mesh: &M) -> EulerCharacteristics {
-    let volume = mesh.vertex_count() as i64 - mesh.edge_count() as i64
-        + mesh.facet_count() as i64
+    let volume = mesh.vertex_count() as i64 - mesh.edge_count() as i64 + mesh.facet_count() as i64
         - mesh.cell_count() as i64;
     let mut on_vertex = vec![false; mesh.vertex_count()];
     let mut on_edge = vec![false; mesh.edge_count()];
@@ -440,7 +445,9 @@ pub fn check(mesh: &BlockMesh, expected: &Expected) -> Result<CheckReport, Check
         edges: c.edges.len(),
         quads: c.quads.len(),
         hexes: mesh.hex_count(),
-        boundary_quads: (0..c.quads.len()).filter(|&q| c.is_boundary_quad(q)).count(),
+        boundary_quads: (0..c.quads.len())
+            .filter(|&q| c.is_boundary_quad(q))
+            .count(),
         irregular_edges,
         euler_volume,
         euler_boundary,
@@ -531,9 +538,8 @@ fn check_grid(mesh: &BlockMesh, c: &Connectivity) -> Result<(), CheckFailure> {
         }
         *s = h as u32;
     }
-    let inside = |b: u32, p: [i64; 3]| {
-        (0..3).all(|i| p[i] >= 0 && p[i] < i64::from(extent[b as usize][i]))
-    };
+    let inside =
+        |b: u32, p: [i64; 3]| (0..3).all(|i| p[i] >= 0 && p[i] < i64::from(extent[b as usize][i]));
     let step = |h: usize, f: usize| -> [i64; 3] {
         let d = FACE_DIRS[f].vector();
         std::array::from_fn(|i| i64::from(mesh.hex_grid[h][i]) + d[i])

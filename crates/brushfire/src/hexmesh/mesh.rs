@@ -73,9 +73,10 @@ impl BlockMesh {
         for k in 0..nz {
             for j in 0..ny {
                 for i in 0..nx {
-                    out.hexes.push(CORNER_PARAMS.map(|d| {
-                        id(i + d[0] as usize, j + d[1] as usize, k + d[2] as usize)
-                    }));
+                    out.hexes.push(
+                        CORNER_PARAMS
+                            .map(|d| id(i + d[0] as usize, j + d[1] as usize, k + d[2] as usize)),
+                    );
                     out.hex_block.push(0);
                     out.hex_grid.push([i as u32, j as u32, k as u32]);
                 }
@@ -121,7 +122,10 @@ impl BlockMesh {
             }
             let grid = low.map(|x| u32::try_from(x).unwrap_or(u32::MAX));
             if grid.contains(&u32::MAX) {
-                return Err(InternalError::new(stage, format!("hex {c} lies outside its block")));
+                return Err(InternalError::new(
+                    stage,
+                    format!("hex {c} lies outside its block"),
+                ));
             }
             out.hexes.push(hex);
             out.hex_block.push(complex.cell_block[c].0);

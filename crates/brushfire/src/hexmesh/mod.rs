@@ -1,13 +1,19 @@
 //! Hex meshes made from a complex, as values: the block-structured mesh
-//! type, its combinatorial checks, its quality, smoothing, writers and
-//! drawing.
+//! type ([`BlockMesh`]), its combinatorial checks ([`check`]), its quality
+//! ([`QualityStats`]), smoothing ([`smooth`]), writers ([`write`]) and
+//! drawing ([`geometry`]).
 
 mod check;
 mod connectivity;
 mod mesh;
+mod nearest;
+mod quality;
+mod smooth;
 
 pub use check::{
     check, euler_characteristics, singular_edges, Check, CheckFailure, CheckReport, EdgeValence,
     EulerCharacteristics, Expected,
 };
 pub use mesh::BlockMesh;
+pub use quality::{scaled_jacobian, scaled_jacobians, QualityStats};
+pub use smooth::{smooth, BoundarySurface, SmoothReport};
