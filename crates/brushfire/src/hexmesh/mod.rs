@@ -9,6 +9,7 @@ mod mesh;
 mod nearest;
 mod quality;
 mod smooth;
+pub mod write;
 
 pub use check::{
     check, euler_characteristics, singular_edges, Check, CheckFailure, CheckReport, EdgeValence,
