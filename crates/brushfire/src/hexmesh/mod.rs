@@ -5,6 +5,7 @@
 
 mod check;
 mod connectivity;
+mod geometry;
 mod mesh;
 mod nearest;
 mod quality;
@@ -15,6 +16,7 @@ pub use check::{
     check, euler_characteristics, singular_edges, Check, CheckFailure, CheckReport, EdgeValence,
     EulerCharacteristics, Expected,
 };
+pub use geometry::geometry;
 pub use mesh::BlockMesh;
 pub use quality::{scaled_jacobian, scaled_jacobians, QualityStats};
 pub use smooth::{smooth, BoundarySurface, SmoothReport};

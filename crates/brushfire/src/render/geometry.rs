@@ -1,6 +1,7 @@
 //! What a picture is made of: the boundary of every block (its wall facets,
 //! each as seen from the block), the arc edges on each block's boundary, and
-//! per block its centre, dimensions and neighbours.
+//! per block its centre, dimensions and neighbours. A block mesh's geometry
+//! (`hexmesh::geometry`) adds the hex edges on block faces as fine lines.
 
 use crate::cells::CellMesh;
 use crate::complex::Complex;
@@ -45,6 +46,9 @@ pub struct Segment {
     pub singular: bool,
     /// True on an arc on the model's boundary.
     pub boundary: bool,
+    /// True for a hex edge inside a block's face (a block mesh's grid
+    /// lines, drawn thin), false for an arc edge.
+    pub fine: bool,
 }
 
 /// What the pictures say about a block.
@@ -152,6 +156,7 @@ impl Geometry {
                                 arc: a.0,
                                 singular: arc.singular,
                                 boundary: arc.boundary,
+                                fine: false,
                             });
                         }
                     }

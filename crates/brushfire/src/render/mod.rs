@@ -172,9 +172,9 @@ fn draw_faces(canvas: &mut Canvas, g: &Geometry, style: &Style, camera: &Camera,
     }
 }
 
-/// The arc edges: hidden parts first (thin, x-ray, where the style shows
-/// them), then visible ones, bold (inner singular) over thin; widths times
-/// `scale`.
+/// The arc edges: a block mesh's grid lines first (thin), hidden parts of
+/// arcs next (thin, x-ray, where the style shows them), then visible ones,
+/// bold (inner singular) over thin; widths times `scale`.
 fn draw_segments(
     canvas: &mut Canvas,
     g: &Geometry,
@@ -204,18 +204,24 @@ fn draw_segments(
             .map(|p| camera.project(g.exploded(p, s.block, style.explode)))
     };
     let bias = 3.0 * scale;
-    for s in &g.segments {
+    // A block mesh's grid lines, thin, under everything else (in pictures
+    // of blocks only).
+    if style.show == Show::Blocks {
+        for s in g.segments.iter().filter(|s| s.fine) {
+            let [a, b] = ends(s);
+            let colour = shade(colours[s.block as usize], 0.62);
+            canvas.line(a, b, 0.7 * scale, bias, Some(colour), None);
+        }
+    }
+    let arcs = || g.segments.iter().filter(|s| !s.fine);
+    for s in arcs() {
         if let (_, Some((colour, width))) = pen(s) {
             let [a, b] = ends(s);
             canvas.line(a, b, width * scale, bias, None, Some(colour));
         }
     }
     for bold in [false, true] {
-        for s in g
-            .segments
-            .iter()
-            .filter(|s| (s.singular && !s.boundary) == bold)
-        {
+        for s in arcs().filter(|s| (s.singular && !s.boundary) == bold) {
             let ((colour, width), _) = pen(s);
             let [a, b] = ends(s);
             canvas.line(a, b, width * scale, bias, Some(colour), None);

@@ -103,10 +103,11 @@ fn complex_json(s: &Shown<'_>) -> Value {
             seg.extend(local(g.points[v as usize]));
         }
         seg_block.push(s.block);
-        seg_kind.push(match (s.singular, s.boundary) {
-            (false, _) => 0u8,
-            (true, true) => 1,
-            (true, false) => 2,
+        seg_kind.push(match (s.fine, s.singular, s.boundary) {
+            (true, _, _) => 3,
+            (false, false, _) => 0u8,
+            (false, true, true) => 1,
+            (false, true, false) => 2,
         });
     }
     let info: Vec<Value> = g
