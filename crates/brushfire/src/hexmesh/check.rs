@@ -1,6 +1,6 @@
 //! The combinatorial checks of a block mesh (APPLICATIONS §1.9 C1–C5, plus
 //! the consistency of block ids and grid positions), all linear in the
-//! mesh size, and the Euler characteristics of any cell mesh to compare with.
+//! mesh size (no hashing of mesh elements), and the Euler characteristics of any cell mesh to compare with.
 //!
 //! - **C1** every hex has 8 distinct vertices in range (so 6 distinct quads,
 //!   and no hex can meet itself across a quad), every vertex is in a hex,
@@ -22,9 +22,9 @@
 //!   boundary) are exactly the expected singular edges with their valences,
 //!   and a vertex is flagged singular exactly when it is on one.
 
+use std::collections::HashMap;
 use std::fmt;
 
-use rustc_hash::FxHashMap;
 use serde::Serialize;
 
 use super::connectivity::{sorted_pair, vertex_corners, Connectivity, NONE};
@@ -613,39 +613,39 @@ fn check_boundary(mesh: &BlockMesh, c: &Connectivity, expected: i64) -> Result<i
         .filter(|&q| c.is_boundary_quad(q))
         .map(|q| q as u32)
         .collect();
-    // Each directed boundary edge, to the boundary quad (local index) and
-    // corner where it starts.
-    let mut by_edge: FxHashMap<[u32; 2], (u32, u8)> = FxHashMap::default();
-    by_edge.reserve(4 * boundary.len());
+    // Per boundary edge, its two boundary quads (local indices).
+    let mut edge_quads = vec![[NONE; 2]; c.edges.len()];
     for (i, &q) in boundary.iter().enumerate() {
-        let cycle = c.quads[q as usize];
         for k in 0..4 {
-            by_edge.insert([cycle[k], cycle[(k + 1) % 4]], (i as u32, k as u8));
+            let slot = &mut edge_quads[c.quad_edge(q as usize, k) as usize];
+            slot[usize::from(slot[0] != NONE)] = i as u32;
         }
     }
     let mut seen = vec![false; 4 * boundary.len()];
-    let mut cycles = vec![0u8; mesh.vertex_count()];
+    let mut cycles = vec![false; mesh.vertex_count()];
     let mut vertices = 0i64;
     for start in 0..seen.len() {
         if seen[start] {
             continue;
         }
         let v = c.quads[boundary[start / 4] as usize][start % 4];
-        if cycles[v as usize] > 0 {
+        if std::mem::replace(&mut cycles[v as usize], true) {
             return Err(CheckFailure::PinchedVertex { vertex: v });
         }
-        cycles[v as usize] = 1;
         vertices += 1;
-        // Turn about v: across the edge leaving v to the quad where it enters v.
+        // Turn about v: across the edge leaving v to the other boundary
+        // quad, where that edge enters v.
         let mut at = start;
         while !seen[at] {
             seen[at] = true;
-            let cycle = c.quads[boundary[at / 4] as usize];
-            let next = cycle[(at % 4 + 1) % 4];
-            let Some(&(i, k)) = by_edge.get(&[next, v]) else {
+            let (i, k) = (at / 4, at % 4);
+            let [x, y] = edge_quads[c.quad_edge(boundary[i] as usize, k) as usize];
+            let other = if x as usize == i { y } else { x } as usize;
+            let cycle = c.quads[boundary[other] as usize];
+            let Some(j) = cycle.iter().position(|&w| w == v) else {
                 break;
             };
-            at = 4 * i as usize + (usize::from(k) + 1) % 4;
+            at = 4 * other + j;
         }
     }
     let euler = vertices - edges + boundary.len() as i64;
@@ -804,16 +804,15 @@ fn check_singular(
     c: &Connectivity,
     expected: &[([u32; 2], EdgeValence)],
 ) -> Result<usize, CheckFailure> {
-    let mut wanted: FxHashMap<[u32; 2], EdgeValence> = FxHashMap::default();
+    let mut wanted: HashMap<[u32; 2], (EdgeValence, bool)> = HashMap::with_capacity(expected.len());
     for &([a, b], v) in expected {
         let edge = sorted_pair(a, b);
-        if wanted.insert(edge, v).is_some() {
+        if wanted.insert(edge, (v, false)).is_some() {
             return Err(CheckFailure::ExpectedTwice { edge });
         }
     }
     let mut on_irregular = vec![false; mesh.vertex_count()];
     let mut irregular = 0;
-    let mut found_expected = 0;
     for e in 0..c.edges.len() {
         let edge = c.edges[e];
         let here = EdgeValence {
@@ -821,15 +820,15 @@ fn check_singular(
             boundary: c.is_boundary_edge(e),
         };
         let found = c.is_irregular(e).then_some(here);
-        let want = wanted.get(&edge).copied();
         if found.is_some() {
             irregular += 1;
             on_irregular[edge[0] as usize] = true;
             on_irregular[edge[1] as usize] = true;
         }
-        if want.is_some() {
-            found_expected += 1;
-        }
+        let want = wanted.get_mut(&edge).map(|(v, matched)| {
+            *matched = true;
+            *v
+        });
         if found != want {
             return Err(CheckFailure::SingularEdge {
                 edge,
@@ -838,19 +837,16 @@ fn check_singular(
             });
         }
     }
-    if found_expected != wanted.len() {
-        // Some expected edge is not an edge of the mesh: name the first.
-        let edges: FxHashMap<[u32; 2], ()> = c.edges.iter().map(|&e| (e, ())).collect();
-        if let Some(&(pair, v)) = expected
-            .iter()
-            .find(|(p, _)| !edges.contains_key(&sorted_pair(p[0], p[1])))
-        {
-            return Err(CheckFailure::SingularEdge {
-                edge: sorted_pair(pair[0], pair[1]),
-                expected: Some(v),
-                found: None,
-            });
-        }
+    // An expected edge that is not an edge of the mesh: name the first.
+    if let Some(&([a, b], v)) = expected
+        .iter()
+        .find(|([a, b], _)| !wanted[&sorted_pair(*a, *b)].1)
+    {
+        return Err(CheckFailure::SingularEdge {
+            edge: sorted_pair(a, b),
+            expected: Some(v),
+            found: None,
+        });
     }
     if let Some(v) = (0..mesh.vertex_count()).find(|&v| mesh.vertex_singular[v] != on_irregular[v])
     {

@@ -1,7 +1,5 @@
-//! The quads and edges of a block mesh, numbered by first appearance, found
-//! through hash maps keyed by sorted vertex tuples (linear time).
-
-use rustc_hash::FxHashMap;
+//! The quads and edges of a block mesh: sorted vertex tuples numbered by
+//! bucketing at their lowest vertex (linear time).
 
 use super::check::CheckFailure;
 use super::mesh::BlockMesh;
@@ -37,62 +35,54 @@ impl Connectivity {
     pub fn build(mesh: &BlockMesh) -> Result<Connectivity, CheckFailure> {
         check_shape(mesh)?;
         let n = mesh.hexes.len();
-        let mut quad_ids: FxHashMap<[u32; 4], u32> = FxHashMap::default();
-        quad_ids.reserve(3 * n + 64);
-        let mut c = Connectivity {
-            quads: Vec::with_capacity(3 * n + 64),
-            quad_halves: Vec::with_capacity(3 * n + 64),
-            quad_uses: Vec::with_capacity(3 * n + 64),
-            hex_quads: Vec::with_capacity(n),
-            edges: Vec::with_capacity(3 * n + 64),
-            edge_valence: Vec::with_capacity(3 * n + 64),
-            edge_boundary_quads: Vec::new(),
-            hex_edges: Vec::with_capacity(n),
-        };
-        for (h, hex) in mesh.hexes.iter().enumerate() {
-            let mut ids = [0u32; 6];
-            for (f, face) in HEX_FACES.iter().enumerate() {
-                let cycle = face.map(|k| hex[k]);
-                let mut key = cycle;
+        let vertices = mesh.positions.len();
+        let mut hex_quads = vec![[0u32; 6]; n];
+        let quad_count =
+            number_by_lowest_vertex(6 * n, vertices, hex_quads.as_flattened_mut(), |i| {
+                let mut key = HEX_FACES[i % 6].map(|k| mesh.hexes[i / 6][k]);
                 key.sort_unstable();
-                let next = c.quads.len() as u32;
-                let q = *quad_ids.entry(key).or_insert(next);
-                let half = (6 * h + f) as u32;
-                if q == next {
-                    c.quads.push(cycle);
-                    c.quad_halves.push([half, NONE]);
-                    c.quad_uses.push(1);
-                } else {
-                    let uses = &mut c.quad_uses[q as usize];
-                    if *uses == 1 {
-                        c.quad_halves[q as usize][1] = half;
-                    }
-                    *uses = uses.saturating_add(1);
+                key
+            });
+        let mut c = Connectivity {
+            quads: vec![[0; 4]; quad_count],
+            quad_halves: vec![[NONE; 2]; quad_count],
+            quad_uses: vec![0; quad_count],
+            hex_quads,
+            edges: Vec::new(),
+            edge_valence: Vec::new(),
+            edge_boundary_quads: Vec::new(),
+            hex_edges: vec![[0u32; 12]; n],
+        };
+        for h in 0..n {
+            for f in 0..6 {
+                let q = c.hex_quads[h][f] as usize;
+                let uses = c.quad_uses[q];
+                if uses < 2 {
+                    c.quad_halves[q][usize::from(uses)] = (6 * h + f) as u32;
                 }
-                ids[f] = q;
+                if uses == 0 {
+                    c.quads[q] = HEX_FACES[f].map(|k| mesh.hexes[h][k]);
+                }
+                c.quad_uses[q] = uses.saturating_add(1);
             }
-            c.hex_quads.push(ids);
         }
-        drop(quad_ids);
-        let mut edge_ids: FxHashMap<[u32; 2], u32> = FxHashMap::default();
-        edge_ids.reserve(3 * n + 64);
-        for hex in &mesh.hexes {
-            let mut ids = [0u32; 12];
-            for (le, [a, b]) in HEX_EDGES.iter().enumerate() {
-                let key = sorted_pair(hex[*a], hex[*b]);
-                let next = c.edges.len() as u32;
-                let e = *edge_ids.entry(key).or_insert(next);
-                if e == next {
-                    c.edges.push(key);
-                    c.edge_valence.push(0);
-                }
+        let edge_count =
+            number_by_lowest_vertex(12 * n, vertices, c.hex_edges.as_flattened_mut(), |i| {
+                let [a, b] = HEX_EDGES[i % 12];
+                let hex = &mesh.hexes[i / 12];
+                sorted_pair(hex[a], hex[b])
+            });
+        c.edges = vec![[0; 2]; edge_count];
+        c.edge_valence = vec![0; edge_count];
+        for (hex, ids) in mesh.hexes.iter().zip(&c.hex_edges) {
+            for (le, &e) in ids.iter().enumerate() {
+                let [a, b] = HEX_EDGES[le];
+                c.edges[e as usize] = sorted_pair(hex[a], hex[b]);
                 c.edge_valence[e as usize] += 1;
-                ids[le] = e;
             }
-            c.hex_edges.push(ids);
         }
-        c.edge_boundary_quads = vec![0; c.edges.len()];
-        for q in 0..c.quads.len() {
+        c.edge_boundary_quads = vec![0; edge_count];
+        for q in 0..quad_count {
             if c.is_boundary_quad(q) {
                 let (h, f) = c.first_side(q);
                 for le in FACE_EDGES[f] {
@@ -101,6 +91,12 @@ impl Connectivity {
             }
         }
         Ok(c)
+    }
+
+    /// The edge from corner `i` to corner `i + 1` of quad `q`'s cycle.
+    pub fn quad_edge(&self, q: usize, i: usize) -> u32 {
+        let (h, f) = self.first_side(q);
+        self.hex_edges[h][FACE_EDGES[f][i]]
     }
 
     /// True for a quad in exactly one hex.
@@ -144,6 +140,52 @@ impl Connectivity {
         }
         on
     }
+}
+
+/// Number `count` items by their keys (sorted vertex tuples), equal keys
+/// alike, writing each item's number to `ids`; returns how many distinct
+/// keys there are. Items are bucketed by their key's lowest vertex and
+/// compared within the bucket, which holds only the items around one
+/// vertex: linear time, no hashing, numbers in order of lowest vertex and
+/// then of first item.
+fn number_by_lowest_vertex<const K: usize>(
+    count: usize,
+    vertices: usize,
+    ids: &mut [u32],
+    key: impl Fn(usize) -> [u32; K],
+) -> usize {
+    let mut offsets = vec![0u32; vertices + 1];
+    for i in 0..count {
+        offsets[key(i)[0] as usize + 1] += 1;
+    }
+    for v in 0..vertices {
+        offsets[v + 1] += offsets[v];
+    }
+    let mut fill = offsets.clone();
+    let mut bucket = vec![0u32; count];
+    for i in 0..count {
+        let v = key(i)[0] as usize;
+        bucket[fill[v] as usize] = i as u32;
+        fill[v] += 1;
+    }
+    drop(fill);
+    let mut next = 0u32;
+    let mut seen: Vec<([u32; K], u32)> = Vec::new();
+    for v in 0..vertices {
+        seen.clear();
+        for &i in &bucket[offsets[v] as usize..offsets[v + 1] as usize] {
+            let k = key(i as usize);
+            ids[i as usize] = match seen.iter().find(|(s, _)| *s == k) {
+                Some(&(_, id)) => id,
+                None => {
+                    seen.push((k, next));
+                    next += 1;
+                    next - 1
+                }
+            };
+        }
+    }
+    next as usize
 }
 
 /// A half-quad's hex and local face.

@@ -4,7 +4,7 @@
 //! surface, the block edges (the box's edges, and lines where the walls on a
 //! box face change) as arcs and the others as fine lines.
 
-use rustc_hash::FxHashMap;
+use std::collections::HashMap;
 
 use super::check::CheckFailure;
 use super::connectivity::{sorted_pair, Connectivity, NONE};
@@ -33,7 +33,7 @@ pub fn geometry(mesh: &BlockMesh) -> Result<Geometry, CheckFailure> {
             x < 0 || x >= i64::from(extent[b][i])
         })
     };
-    let mut walls: FxHashMap<[u32; 2], u32> = FxHashMap::default();
+    let mut walls: HashMap<[u32; 2], u32> = HashMap::new();
     let mut neighbours = vec![Vec::new(); blocks];
     let mut faces = Vec::new();
     let mut face_sides = Vec::new();
@@ -73,7 +73,7 @@ pub fn geometry(mesh: &BlockMesh) -> Result<Geometry, CheckFailure> {
     }
     // Per (block, edge) on a block's surface: its first wall, and whether
     // another wall meets it there.
-    let mut edge_walls: FxHashMap<[u32; 2], (u32, bool)> = FxHashMap::default();
+    let mut edge_walls: HashMap<[u32; 2], (u32, bool)> = HashMap::new();
     for (face, &(h, f)) in faces.iter().zip(&face_sides) {
         for le in FACE_EDGES[f] {
             let e = c.hex_edges[h][le];

@@ -7,7 +7,7 @@
 use std::fmt::Write;
 use std::path::Path;
 
-use super::connectivity::{sorted_pair, Connectivity};
+use super::connectivity::Connectivity;
 use super::mesh::BlockMesh;
 use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::io::write::write_atomic;
@@ -214,12 +214,6 @@ fn vtu(mesh: &BlockMesh) -> String {
 /// hexes as six outward half-faces, then the properties.
 fn ovm(mesh: &BlockMesh) -> Result<String, super::check::CheckFailure> {
     let c = Connectivity::build(mesh)?;
-    let edge_of: rustc_hash::FxHashMap<[u32; 2], u32> = c
-        .edges
-        .iter()
-        .enumerate()
-        .map(|(e, &pair)| (pair, e as u32))
-        .collect();
     let mut s = String::with_capacity(
         40 * mesh.vertex_count() + 12 * c.edges.len() + 24 * c.quads.len() + 40 * mesh.hex_count(),
     );
@@ -232,12 +226,11 @@ fn ovm(mesh: &BlockMesh) -> Result<String, super::check::CheckFailure> {
         let _ = writeln!(s, "{a} {b}");
     }
     let _ = writeln!(s, "Faces\n{}", c.quads.len());
-    for cycle in &c.quads {
+    for (q, cycle) in c.quads.iter().enumerate() {
         s.push('4');
         for i in 0..4 {
-            let (from, to) = (cycle[i], cycle[(i + 1) % 4]);
-            let e = edge_of[&sorted_pair(from, to)];
-            let _ = write!(s, " {}", 2 * e + u32::from(from > to));
+            let e = c.quad_edge(q, i);
+            let _ = write!(s, " {}", 2 * e + u32::from(cycle[i] > cycle[(i + 1) % 4]));
         }
         s.push('\n');
     }
