@@ -503,13 +503,9 @@ fn corner_at(p: [i64; 3]) -> Option<usize> {
 /// The grid check: boxes, unique positions, neighbours across shared quads.
 fn check_grid(mesh: &BlockMesh, c: &Connectivity) -> Result<(), CheckFailure> {
     let blocks = mesh.block_count();
-    let mut extent = vec![[0u32; 3]; blocks];
+    let extent = mesh.block_extents();
     let mut count = vec![0usize; blocks];
-    for (h, &b) in mesh.hex_block.iter().enumerate() {
-        let e = &mut extent[b as usize];
-        for i in 0..3 {
-            e[i] = e[i].max(mesh.hex_grid[h][i].saturating_add(1));
-        }
+    for &b in &mesh.hex_block {
         count[b as usize] += 1;
     }
     let mut start = vec![0usize; blocks + 1];

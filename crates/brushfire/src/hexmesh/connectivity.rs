@@ -53,15 +53,15 @@ impl Connectivity {
             edge_boundary_quads: Vec::new(),
             hex_edges: vec![[0u32; 12]; n],
         };
-        for h in 0..n {
-            for f in 0..6 {
+        for (h, hex) in mesh.hexes.iter().enumerate() {
+            for (f, face) in HEX_FACES.iter().enumerate() {
                 let q = c.hex_quads[h][f] as usize;
                 let uses = c.quad_uses[q];
                 if uses < 2 {
                     c.quad_halves[q][usize::from(uses)] = (6 * h + f) as u32;
                 }
                 if uses == 0 {
-                    c.quads[q] = HEX_FACES[f].map(|k| mesh.hexes[h][k]);
+                    c.quads[q] = face.map(|k| hex[k]);
                 }
                 c.quad_uses[q] = uses.saturating_add(1);
             }

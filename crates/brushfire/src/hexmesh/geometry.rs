@@ -18,12 +18,7 @@ use crate::render::{BlockInfo, Face, Geometry, Segment};
 pub fn geometry(mesh: &BlockMesh) -> Result<Geometry, CheckFailure> {
     let c = Connectivity::build(mesh)?;
     let blocks = mesh.block_count();
-    let mut extent = vec![[0u32; 3]; blocks];
-    for (h, &b) in mesh.hex_block.iter().enumerate() {
-        for i in 0..3 {
-            extent[b as usize][i] = extent[b as usize][i].max(mesh.hex_grid[h][i] + 1);
-        }
-    }
+    let extent = mesh.block_extents();
     // Hex `h`'s face `f` lies on its block's box surface.
     let on_surface = |h: usize, f: usize| {
         let d = FACE_DIRS[f].vector();

@@ -46,6 +46,18 @@ impl BlockMesh {
         self.hex_block.iter().max().map_or(0, |&b| b as usize + 1)
     }
 
+    /// Per block, one more than its hexes' largest grid position along
+    /// each axis: its box's extent, when its hexes fill a box.
+    pub fn block_extents(&self) -> Vec<[u32; 3]> {
+        let mut extent = vec![[0u32; 3]; self.block_count()];
+        for (&b, grid) in self.hex_block.iter().zip(&self.hex_grid) {
+            for (e, &x) in extent[b as usize].iter_mut().zip(grid) {
+                *e = (*e).max(x.saturating_add(1));
+            }
+        }
+        extent
+    }
+
     /// The positions of a hex's corners.
     pub fn corners(&self, h: usize) -> [[f64; 3]; 8] {
         self.hexes[h].map(|v| self.positions[v as usize])

@@ -156,7 +156,7 @@ impl<P: Primitive> NearestIndex<P> {
         let largest = span.iter().copied().fold(0.0, f64::max);
         let mut cell = (2.0 * mean).max(largest * 1e-6).max(f64::MIN_POSITIVE);
         let limit = 4 * items.len() + 64;
-        let count = |cell: f64| -> [usize; 3] { span.map(|s| ((s / cell) as usize).max(0) + 1) };
+        let count = |cell: f64| -> [usize; 3] { span.map(|s| (s / cell) as usize + 1) };
         while count(cell).iter().product::<usize>() > limit {
             cell *= 1.5;
         }

@@ -124,20 +124,20 @@ pub fn smooth(
     };
     let mut moves = 0;
     for _ in 0..rounds {
-        for v in 0..mesh.vertex_count() {
-            let project = |p: [f64; 3]| match constraint[v] {
+        for (v, &kind) in constraint.iter().enumerate() {
+            let project = |p: [f64; 3]| match kind {
                 Constraint::Curve(chain) => chains[chain as usize].nearest(p),
                 Constraint::Surface => surface.nearest(p),
                 Constraint::Free | Constraint::Fixed => p,
             };
             let around = &neighbours.1[neighbours.0[v] as usize..neighbours.0[v + 1] as usize];
-            if constraint[v] == Constraint::Fixed || around.is_empty() {
+            if kind == Constraint::Fixed || around.is_empty() {
                 continue;
             }
             let mut target = [0.0; 3];
             for &w in around {
-                for i in 0..3 {
-                    target[i] += mesh.positions[w as usize][i] / around.len() as f64;
+                for (t, x) in target.iter_mut().zip(mesh.positions[w as usize]) {
+                    *t += x / around.len() as f64;
                 }
             }
             let old = mesh.positions[v];
