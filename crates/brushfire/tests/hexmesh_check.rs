@@ -52,6 +52,23 @@ fn expected_of<M: CellMesh>(mesh: &M) -> Expected {
     }
 }
 
+/// `layout` refined `n` times, and its block mesh through its MC.
+fn through_mc(layout: generate::Layout, n: u32) -> (HexMesh, BlockMesh) {
+    let mesh = layout.hex_mesh(n).unwrap();
+    let out = hex::run(&mesh, &Options::default()).unwrap();
+    let m = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
+    (mesh, m)
+}
+
+/// Only Euler characteristics: no edge may be irregular.
+fn euler_only(volume: i64, boundary: i64) -> Expected {
+    Expected {
+        euler_volume: volume,
+        euler_boundary: boundary,
+        singular_edges: Vec::new(),
+    }
+}
+
 /// Unit cubes at integer positions, vertices shared where positions
 /// coincide, each cube its own block.
 fn cubes(cells: &[[u32; 3]]) -> BlockMesh {
@@ -154,9 +171,7 @@ fn euler_characteristics_agree_between_hexes_and_their_tets() {
 
 #[test]
 fn a_valence_five_edge_is_expected_with_its_valence() {
-    let mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
-    let out = hex::run(&mesh, &Options::default()).unwrap();
-    let m = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
+    let (mesh, m) = through_mc(generate::wedges(5, 1), 2);
     let mut e = expected_of(&mesh);
     let inner: Vec<_> = e
         .singular_edges
@@ -192,48 +207,36 @@ fn a_valence_five_edge_is_expected_with_its_valence() {
         ),
         "{f}"
     );
-    let mut e = expected_of(&mesh);
+    // Expecting a regular edge, or one that is not there, fails too.
+    let with_extra = |pair: [u32; 2]| {
+        let mut e = expected_of(&mesh);
+        let inner = EdgeValence {
+            valence: 3,
+            boundary: false,
+        };
+        e.singular_edges.push((pair, inner));
+        failure(&m, &e)
+    };
+    let singular = expected_of(&mesh).singular_edges;
     let regular = m
         .hexes
         .iter()
         .flat_map(|h| [[h[0], h[1]], [h[1], h[2]], [h[0], h[4]]])
-        .find(|p| {
-            !e.singular_edges
-                .iter()
-                .any(|(q, _)| q == p || [q[1], q[0]] == *p)
-        })
+        .find(|p| !singular.iter().any(|(q, _)| q == p || [q[1], q[0]] == *p))
         .unwrap();
-    e.singular_edges.push((
-        regular,
-        EdgeValence {
-            valence: 4,
-            boundary: false,
-        },
-    ));
-    let f = failure(&m, &e);
-    assert!(
-        matches!(f, CheckFailure::SingularEdge { found: None, .. }),
-        "{f}"
-    );
+    for pair in [regular, [0, 99_999]] {
+        let f = with_extra(pair);
+        assert!(
+            matches!(f, CheckFailure::SingularEdge { found: None, .. }),
+            "{f}"
+        );
+    }
     let mut e = expected_of(&mesh);
     e.singular_edges.push(e.singular_edges[0]);
     assert!(matches!(
         failure(&m, &e),
         CheckFailure::ExpectedTwice { .. }
     ));
-    let mut e = expected_of(&mesh);
-    e.singular_edges.push((
-        [0, 99_999],
-        EdgeValence {
-            valence: 3,
-            boundary: false,
-        },
-    ));
-    let f = failure(&m, &e);
-    assert!(
-        matches!(f, CheckFailure::SingularEdge { found: None, .. }),
-        "{f}"
-    );
 }
 
 #[test]
@@ -386,11 +389,7 @@ fn a_missing_hex_leaving_a_cavity_fails_c2() {
     m.hexes.remove(13);
     m.hex_block.pop();
     m.hex_grid.pop();
-    let expected = Expected {
-        euler_volume: 1,
-        euler_boundary: 2,
-        singular_edges: Vec::new(),
-    };
+    let expected = euler_only(1, 2);
     assert_eq!(
         failure(&m, &expected),
         CheckFailure::BoundaryEuler {
@@ -466,11 +465,7 @@ fn glued(dims: [u32; 3], at: &[[f64; 3]]) -> BlockMesh {
 #[test]
 fn grids_glued_at_an_inner_vertex_fail_c3() {
     let m = glued([2, 2, 2], &[[1.0, 1.0, 1.0]]);
-    let e = Expected {
-        euler_volume: 1,
-        euler_boundary: 4,
-        singular_edges: Vec::new(),
-    };
+    let e = euler_only(1, 4);
     assert_eq!(
         failure(&m, &e),
         CheckFailure::VertexLinkDisconnected { vertex: 13 }
@@ -480,11 +475,7 @@ fn grids_glued_at_an_inner_vertex_fail_c3() {
 #[test]
 fn grids_glued_along_an_inner_edge_fail_c3() {
     let m = glued([2, 2, 3], &[[1.0, 1.0, 1.0], [1.0, 1.0, 2.0]]);
-    let e = Expected {
-        euler_volume: 1,
-        euler_boundary: 4,
-        singular_edges: Vec::new(),
-    };
+    let e = euler_only(1, 4);
     let f = failure(&m, &e);
     assert!(
         matches!(
@@ -501,9 +492,7 @@ fn grids_glued_along_an_inner_edge_fail_c3() {
 
 #[test]
 fn a_torus_passes_only_with_its_own_euler_characteristics() {
-    let mesh = generate::torus(8, 0).hex_mesh(2).unwrap();
-    let out = hex::run(&mesh, &Options::default()).unwrap();
-    let m = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
+    let (mesh, m) = through_mc(generate::torus(8, 0), 2);
     let mut e = expected_of(&mesh);
     assert_eq!((e.euler_volume, e.euler_boundary), (0, 0));
     check(&m, &e).unwrap();
@@ -528,9 +517,7 @@ fn a_torus_passes_only_with_its_own_euler_characteristics() {
 
 #[test]
 fn the_check_does_not_depend_on_hex_or_vertex_order() {
-    let mesh: HexMesh = generate::staircase().hex_mesh(2).unwrap();
-    let out = hex::run(&mesh, &Options::default()).unwrap();
-    let m = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
+    let (mesh, m) = through_mc(generate::staircase(), 2);
     let e = expected_of(&mesh);
     let r = check(&m, &e).unwrap();
     // Reverse the hexes and renumber the vertices backwards.

@@ -1,11 +1,14 @@
 //! Pictures of a generated model, checked for what a person looks for:
 //! blank background around the model, every block's colour, an exploded
-//! view that spreads out, the same bytes every time.
+//! view that spreads out, the same bytes every time; and the same for a
+//! block mesh made from its complex, with its grid lines.
 
+use brushfire::hexmesh::{self, BlockMesh};
 use brushfire::param::input::ParamInput;
 use brushfire::render::{
     self, block_colours, Camera, Geometry, Image, Panel, Rgb, Style, BACKGROUND,
 };
+use brushfire::view;
 use brushfire::{generate, hex, param, pipeline::Options};
 
 fn bracket() -> Geometry {
@@ -176,4 +179,101 @@ fn a_parametrization_renders_its_blocks_from_triangles() {
         assert!(hits > 20, "block {b}: colour {c:?} on {hits} pixels");
     }
     assert_eq!(image.get(0, 0), BACKGROUND);
+}
+
+/// The bracket seen through its MC as a block mesh, each coarse hex
+/// refined 3×3×3.
+fn bracket_block_mesh() -> (BlockMesh, Geometry) {
+    let mesh = generate::bracket().hex_mesh(3).unwrap();
+    let out = hex::run(&mesh, &Options::default()).unwrap();
+    let m = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
+    let g = hexmesh::geometry(&m).unwrap();
+    (m, g)
+}
+
+#[test]
+fn a_block_mesh_draws_block_surfaces_once_per_block() {
+    let (m, g) = bracket_block_mesh();
+    assert_eq!(g.blocks.len(), m.block_count());
+    assert!(g.blocks.len() >= 3);
+    for (b, info) in g.blocks.iter().enumerate() {
+        let [u, v, w] = info.dims;
+        assert_eq!((u * v * w) as usize, info.cells, "block {b}");
+        // A box of u × v × w hexes has 2(uv + vw + wu) surface quads.
+        let surface = g.faces.iter().filter(|f| f.block == b as u32).count();
+        assert_eq!(surface as f64, 2.0 * (u * v + v * w + w * u), "block {b}");
+    }
+    assert!(g.faces.iter().any(|f| !f.boundary));
+    assert!(g.faces.iter().all(|f| f.len == 4));
+}
+
+#[test]
+fn a_block_mesh_tells_block_edges_from_grid_lines() {
+    let (_, g) = bracket_block_mesh();
+    let fine = g.segments.iter().filter(|s| s.fine).count();
+    let bold = g.segments.len() - fine;
+    assert!(fine > 0 && bold > 0, "{fine} fine, {bold} block edges");
+    // A singular (irregular) edge is never a grid line.
+    assert!(g.segments.iter().all(|s| !(s.fine && s.singular)));
+    // Each block's box edges: at least its 12 edges' worth of hex edges.
+    for (b, info) in g.blocks.iter().enumerate() {
+        let [u, v, w] = info.dims;
+        let edges = g
+            .segments
+            .iter()
+            .filter(|s| s.block == b as u32 && !s.fine)
+            .count();
+        assert!(edges as f64 >= 4.0 * (u + v + w), "block {b}: {edges}");
+    }
+}
+
+#[test]
+fn a_block_mesh_shows_every_block_colour_and_its_grid_lines() {
+    let (_, g) = bracket_block_mesh();
+    let image = render::render(&g, &style(0.8));
+    assert_eq!(image.get(0, 0), BACKGROUND);
+    for (b, &c) in block_colours(&g).iter().enumerate() {
+        let hits = image.pixels.iter().filter(|&&p| is_shade_of(p, c)).count();
+        assert!(hits > 20, "block {b}: colour {c:?} on {hits} pixels");
+    }
+    let mut plain = g.clone();
+    plain.segments.retain(|s| !s.fine);
+    let without = render::render(&plain, &style(0.8));
+    let differ = image
+        .pixels
+        .iter()
+        .zip(&without.pixels)
+        .filter(|(a, b)| a != b)
+        .count();
+    assert!(differ > 500, "grid lines change {differ} pixels");
+}
+
+#[test]
+fn a_block_mesh_gives_the_same_picture_and_page_bytes() {
+    let (_, g) = bracket_block_mesh();
+    let (_, h) = bracket_block_mesh();
+    for show in [
+        render::Show::Blocks,
+        render::Show::Walls,
+        render::Show::Arcs,
+    ] {
+        let s = Style { show, ..style(0.3) };
+        assert_eq!(
+            render::render(&g, &s).to_png(),
+            render::render(&h, &s).to_png(),
+            "{show:?}"
+        );
+    }
+    let page = |g: &Geometry| {
+        view::page(
+            "bracket",
+            &[view::Shown {
+                name: "hex",
+                geometry: g,
+            }],
+        )
+    };
+    let (a, b) = (page(&g), page(&h));
+    assert_eq!(a, b);
+    assert!(a.contains("\"name\":\"hex\""));
 }
