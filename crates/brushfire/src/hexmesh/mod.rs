@@ -1,22 +1,53 @@
-//! Hex meshes made from a complex, as values: the block-structured mesh
-//! type ([`BlockMesh`]), its combinatorial checks ([`check`]), its quality
-//! ([`QualityStats`]), smoothing ([`smooth`]), writers ([`write`]) and
-//! drawing ([`geometry`]).
+//! Hex meshes from the motorcycle complex (paper Sec. 7.1): one integer
+//! length per arc (quantization), a per-block reparametrization σ onto the
+//! quantized boxes, and the hexes extracted through φ⁻¹∘σ⁻¹; the result as a
+//! value, a block-structured mesh ([`BlockMesh`]) with its combinatorial
+//! checks ([`check`]), quality ([`QualityStats`]), smoothing ([`smooth`]),
+//! writers ([`write`]) and drawing ([`geometry`]).
 
 mod check;
 mod connectivity;
+mod embed;
+mod extract;
 mod geometry;
+mod layout;
 mod mesh;
 mod nearest;
 mod quality;
+mod sigma;
 mod smooth;
+mod tiles;
 pub mod write;
+
+#[cfg(test)]
+mod tests;
+
+use crate::complex::Complex;
+use crate::error::InternalError;
 
 pub use check::{
     check, euler_characteristics, singular_edges, Check, CheckFailure, CheckReport, EdgeValence,
     EulerCharacteristics, Expected,
 };
+pub(crate) use embed::Embedded;
+pub(crate) use extract::Extracted;
 pub use geometry::geometry;
+pub(crate) use layout::Layout;
 pub use mesh::BlockMesh;
 pub use quality::{scaled_jacobian, scaled_jacobians, QualityStats};
+pub(crate) use sigma::BlockSigma;
 pub use smooth::{smooth, BoundarySurface, SmoothReport};
+
+/// The hexes of `complex` over `mesh` when its arcs are `lengths` long
+/// (each at least 1, satisfying Eq. 3 on every wall).
+pub(crate) fn realize<M: Embedded>(
+    mesh: &M,
+    complex: &Complex,
+    layout: &Layout,
+    lengths: &[u64],
+) -> Result<Extracted, InternalError> {
+    let sigmas = (0..complex.blocks.len())
+        .map(|b| BlockSigma::new(complex, layout, b, lengths))
+        .collect::<Result<Vec<_>, _>>()?;
+    extract::extract(mesh, complex, layout, &sigmas, lengths)
+}
