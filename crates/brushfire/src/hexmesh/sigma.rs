@@ -162,13 +162,17 @@ impl BlockSigma {
 
     /// The meta-tets, each oriented positively in the continuous box.
     pub fn meta_tets(&self) -> Vec<MetaTet> {
+        self.faces.iter().flatten().flat_map(|fan| self.fan_meta_tets(fan)).collect()
+    }
+
+    /// The meta-tets over one tile's fan, in the order of its ring.
+    pub fn fan_meta_tets(&self, fan: &Fan) -> Vec<MetaTet> {
         let c = self.dims.each_ref().map(|d| d * &half());
         let c2: P3 = self.size.map(|l| &Rational::from_int(l) * &half());
-        let mut out = Vec::new();
-        for fan in self.faces.iter().flatten() {
-            let cq = mid(&to_rational(&fan.qlo), &to_rational(&fan.qhi));
-            let m = fan.ring.len();
-            for k in 0..m {
+        let cq = mid(&to_rational(&fan.qlo), &to_rational(&fan.qhi));
+        let m = fan.ring.len();
+        (0..m)
+            .map(|k| {
                 let (a, b) = (&fan.ring[k], &fan.ring[(k + 1) % m]);
                 let mut from = [c.clone(), fan.centre.clone(), a.0.clone(), b.0.clone()];
                 let mut to = [c2.clone(), cq.clone(), to_rational(&a.1), to_rational(&b.1)];
@@ -176,10 +180,9 @@ impl BlockSigma {
                     from.swap(2, 3);
                     to.swap(2, 3);
                 }
-                out.push(MetaTet { from, to });
-            }
-        }
-        out
+                MetaTet { from, to }
+            })
+            .collect()
     }
 }
 
