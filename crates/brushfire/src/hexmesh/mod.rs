@@ -1,7 +1,9 @@
 //! Hex meshes from the motorcycle complex (paper Sec. 7.1): one integer
 //! length per arc (quantization), a per-block reparametrization σ onto the
-//! quantized boxes, and the hexes extracted through φ⁻¹∘σ⁻¹.
+//! quantized boxes, and the hexes extracted through φ⁻¹∘σ⁻¹; or ψ = σ∘φ
+//! materialized on a refinement of the tet mesh as an exact integer-grid map.
 
+mod clip;
 mod embed;
 mod extract;
 mod layout;
