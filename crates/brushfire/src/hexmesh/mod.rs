@@ -4,8 +4,11 @@
 //! materialized on a refinement of the tet mesh as an exact integer-grid map.
 
 mod clip;
+mod cutting;
 mod embed;
 mod extract;
+mod igm;
+mod igm_check;
 mod layout;
 mod sigma;
 mod tiles;
@@ -18,6 +21,8 @@ use crate::error::InternalError;
 
 pub(crate) use embed::Embedded;
 pub(crate) use extract::Extracted;
+pub(crate) use igm::{materialize, write_igm, Igm};
+pub(crate) use igm_check::IgmDefect;
 pub(crate) use layout::Layout;
 pub(crate) use sigma::BlockSigma;
 
