@@ -14,6 +14,8 @@ mod sigma;
 mod tiles;
 
 #[cfg(test)]
+mod igm_tests;
+#[cfg(test)]
 mod tests;
 
 use crate::complex::Complex;

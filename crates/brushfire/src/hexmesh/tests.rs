@@ -22,7 +22,7 @@ fn options() -> Options {
 }
 
 /// The segments' exact lengths divided by `unit`, which must give integers.
-fn lengths(layout: &Layout, unit: i64) -> Vec<u64> {
+pub(super) fn lengths(layout: &Layout, unit: i64) -> Vec<u64> {
     layout
         .segments
         .iter()
