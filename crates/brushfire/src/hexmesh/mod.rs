@@ -16,6 +16,8 @@ mod tiles;
 #[cfg(test)]
 mod igm_tests;
 #[cfg(test)]
+mod igm_timing;
+#[cfg(test)]
 mod tests;
 
 use crate::complex::Complex;

@@ -1,0 +1,128 @@
+//! How long materializing ψ takes, and how much it refines, on dev
+//! parametrizations at their own unit and on generated models (halved, and
+//! stretched so that σ bends). Not part of the fast suite:
+//! `cargo test --release -p brushfire --lib hexmesh::igm_timing -- --ignored --nocapture`
+//! (needs the dev data: `$BRUSHFIRE_DATA`, else `../shared/data`).
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use super::igm::refine;
+use super::igm_check::verify;
+use super::igm_tests::{param_run, sigmas, stretched_lengths, BRACKET};
+use super::tests::lengths;
+use super::Layout;
+use crate::complex::Complex;
+use crate::generate;
+use crate::param::input::{read_with, Sanitize};
+use crate::param::mesh::TetMesh;
+use crate::param::pipeline::run;
+
+const RUNS: usize = 5;
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// Refine and verify `RUNS` times; print the counts and median times.
+fn time(name: &str, mesh: &TetMesh, complex: &Complex, lens: &[u64]) {
+    let layout = Layout::new(mesh, complex).unwrap();
+    let sig = sigmas(complex, &layout, lens);
+    let (mut cut, mut check) = (Vec::new(), Vec::new());
+    let mut last = None;
+    for _ in 0..RUNS {
+        let start = Instant::now();
+        let igm = refine(mesh, complex, &layout, &sig).unwrap();
+        cut.push(start.elapsed().as_secs_f64());
+        let start = Instant::now();
+        verify(&igm, mesh).unwrap();
+        check.push(start.elapsed().as_secs_f64());
+        last = Some(igm);
+    }
+    let igm = last.expect("ran");
+    println!(
+        "{name}: {} blocks ({} whole), {} hexes; tets {} -> {} ({:.2}x, {} split), vertices {} -> {}; refine {:.3} s, verify {:.3} s (medians of {RUNS})",
+        complex.blocks.len(),
+        igm.whole_blocks,
+        igm.hexes,
+        mesh.tet_count(),
+        igm.tets.len(),
+        igm.tets.len() as f64 / mesh.tet_count() as f64,
+        igm.split_tets,
+        crate::cells::CellMesh::vertex_count(mesh),
+        igm.positions.len(),
+        median(cut),
+        median(check),
+    );
+}
+
+fn data_dir() -> PathBuf {
+    let dir = std::env::var_os("BRUSHFIRE_DATA")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"));
+    assert!(
+        dir.join("MANIFEST.tsv").is_file(),
+        "no dev data at {} (set BRUSHFIRE_DATA)",
+        dir.display()
+    );
+    dir
+}
+
+#[test]
+#[ignore = "timing on the dev data"]
+fn materialize_on_quantized_dev_parametrizations() {
+    let options = crate::pipeline::Options {
+        split_self_adjacent: true,
+        ..Default::default()
+    };
+    for file in ["hand_q", "rockerarm_q", "fancy_ring_q"] {
+        let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
+        let (input, sanitized) = read_with(&path, Sanitize::Auto).unwrap();
+        let out = run(&input, &options).unwrap();
+        let complex = &out.complexes.mc_plus;
+        let layout = Layout::new(&out.mesh, complex).unwrap();
+        let integer = layout.segments.iter().all(|s| s.length.is_integer());
+        println!(
+            "{file}: {} tets in, sanitized {}, {} segments, integer lengths {integer}",
+            input.mesh.tet_count(),
+            sanitized.is_some(),
+            layout.segments.len()
+        );
+        assert!(integer, "{file}: arc lengths are not integers");
+        time(file, &out.mesh, complex, &lengths(&layout, 1));
+    }
+}
+
+#[test]
+#[ignore = "timing on generated models"]
+fn materialize_on_generated_models() {
+    let model = generate::bracket();
+    for n in [2, 4] {
+        let run = param_run(&model.hex_mesh(n).unwrap());
+        let complex = &run.complexes.mc_plus;
+        let layout = Layout::new(&run.mesh, complex).unwrap();
+        time(
+            &format!("bracket n={n} halved"),
+            &run.mesh,
+            complex,
+            &lengths(&layout, 2),
+        );
+        let stretched = stretched_lengths(&run, complex, n, BRACKET)(&layout);
+        time(
+            &format!("bracket n={n} stretched"),
+            &run.mesh,
+            complex,
+            &stretched,
+        );
+        let mc = &run.complexes.mc;
+        let layout = Layout::new(&run.mesh, mc).unwrap();
+        let stretched = stretched_lengths(&run, mc, n, BRACKET)(&layout);
+        time(
+            &format!("bracket n={n} stretched, MC"),
+            &run.mesh,
+            mc,
+            &stretched,
+        );
+    }
+}
