@@ -22,7 +22,7 @@ use super::igm_check::IgmDefect;
 use super::layout::{Layout, Owner};
 use super::sigma::{BlockSigma, MetaTet};
 use crate::complex::Complex;
-use crate::exact::Rational;
+use crate::exact::{Approx, Rational};
 use crate::param::geom::{cross, dot, sub, volume6, P3};
 
 /// An affine map `x ↦ M x + t` of a block's chart into its quantized box.
@@ -82,33 +82,50 @@ fn linear(m: &[P3; 3], x: &P3) -> P3 {
     std::array::from_fn(|i| dot(&m[i], x))
 }
 
-/// A plane, as the affine function `n·x + d` that is positive on the side of the cell it bounds.
+/// A plane, as the affine function `n·x + d` that is positive on the side
+/// of the cell it bounds.
 #[derive(Clone, Debug)]
 pub(crate) struct Plane {
     n: P3,
     d: Rational,
+    /// `n` and `d` through the floating-point filter.
+    fast: [Approx; 4],
 }
 
 impl Plane {
     /// The plane through `a`, `b`, `c`, positive at `inside` (`None` when
     /// `inside` lies on it).
     fn through(a: &P3, b: &P3, c: &P3, inside: &P3) -> Option<Plane> {
-        let n = cross(&sub(b, a), &sub(c, a));
-        let d = -dot(&n, a);
-        let plane = Plane { n, d };
-        match plane.at(inside).signum() {
-            0 => None,
-            1 => Some(plane),
-            _ => Some(Plane {
-                n: plane.n.map(|x| -x),
-                d: -plane.d,
-            }),
+        let mut n = cross(&sub(b, a), &sub(c, a));
+        let mut d = -dot(&n, a);
+        match (&dot(&n, inside) + &d).signum() {
+            0 => return None,
+            1 => {}
+            _ => {
+                n = n.map(|x| -x);
+                d = -d;
+            }
         }
+        let fast = [
+            Approx::of(&n[0]),
+            Approx::of(&n[1]),
+            Approx::of(&n[2]),
+            Approx::of(&d),
+        ];
+        Some(Plane { n, d, fast })
     }
 
     /// The function's value at `x`.
     pub fn at(&self, x: &P3) -> Rational {
         &dot(&self.n, x) + &self.d
+    }
+
+    /// The sign of the function at `x` (given also through the filter as
+    /// `fx`), exact.
+    pub fn sign_at(&self, x: &P3, fx: &[Approx; 3]) -> i32 {
+        let f = &self.fast;
+        let v = f[0] * fx[0] + f[1] * fx[1] + f[2] * fx[2] + f[3];
+        v.sign().unwrap_or_else(|| self.at(x).signum())
     }
 }
 

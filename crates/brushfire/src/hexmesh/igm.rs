@@ -24,7 +24,7 @@ use super::sigma::BlockSigma;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::error::{Error, InternalError};
-use crate::exact::{Rational, Sum};
+use crate::exact::{Approx, Rational, Sum};
 use crate::ids::{CellId, VertexId};
 use crate::io::hexex::{render, Numbers};
 use crate::param::geom::{volume6, P3};
@@ -284,30 +284,38 @@ fn cut<'a>(corners: &[P3; 4], cutting: &'a Cutting, c: usize) -> Result<Pieces<'
         Cutting::Cells(cells) => cells,
     };
     let (lo, hi) = widened_box(corners.iter());
+    let fast: [[Approx; 3]; 4] = corners.each_ref().map(|x| x.each_ref().map(Approx::of));
     let mut straddled = Vec::new();
     for cell in cells {
         if (0..3).any(|i| cell.hi[i] < lo[i] || hi[i] < cell.lo[i]) {
             continue;
         }
-        let values: Vec<[Rational; 4]> = cell
+        let signs: Vec<[i32; 4]> = cell
             .planes
             .iter()
-            .map(|p| std::array::from_fn(|k| p.at(&corners[k])))
+            .map(|p| std::array::from_fn(|k| p.sign_at(&corners[k], &fast[k])))
             .collect();
-        if values.iter().any(|h| h.iter().all(|x| x.signum() <= 0)) {
+        if signs.iter().any(|s| s.iter().all(|&x| x <= 0)) {
             continue;
         }
-        if values.iter().all(|h| h.iter().all(|x| x.signum() >= 0)) {
+        if signs.iter().all(|s| s.iter().all(|&x| x >= 0)) {
             return Ok(Pieces::Whole(&cell.map));
         }
-        straddled.push((cell, values));
+        straddled.push((cell, signs));
     }
     let mut parts = Vec::new();
-    'cells: for (cell, values) in straddled {
+    'cells: for (cell, signs) in straddled {
         let mut poly = Polytope::tet();
-        for h in &values {
+        // A plane the whole tet is on the inside of cuts nothing.
+        for (plane, _) in cell
+            .planes
+            .iter()
+            .zip(signs)
+            .filter(|(_, s)| s.iter().any(|&x| x < 0))
+        {
+            let h: [Rational; 4] = std::array::from_fn(|k| plane.at(&corners[k]));
             match poly
-                .clip(h)
+                .clip(&h)
                 .map_err(|m| IgmDefect::Clipping { tet: c, message: m })?
             {
                 Clipped::Whole => {}

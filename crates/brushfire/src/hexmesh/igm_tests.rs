@@ -1,13 +1,17 @@
 //! ψ = σ∘φ materialized on generated models: at the parametrization's unit
-//! nothing is cut, halving every arc keeps σ affine, and a T-junction block
-//! with unequal lengths bends σ and is cut. Every result is checked (P2–P4)
-//! and read back through the param pipeline, whose complex at the IGM's
-//! own unit must give the same hexes as the quantized extraction.
+//! nothing is cut, halving every arc keeps σ affine, and lengths derived by
+//! hand ([`super::test_lengths`]: stretched polycubes with T-junctions, a
+//! frame cut into rectangles, lengths moved around a singular edge) bend σ,
+//! and the tets are cut there. Every result is checked (P2–P4) and read
+//! back through the param pipeline, whose complex at the IGM's own unit
+//! must give the same hexes as the quantized extraction; planted defects
+//! must be named.
 
 use std::path::{Path, PathBuf};
 
 use super::igm::{igm_text, refine};
 use super::igm_check::verify;
+use super::test_lengths::{moved_lengths, stretched_hexes, stretched_lengths, Stretch};
 use super::tests::lengths;
 use super::{materialize, realize, BlockSigma, Igm, IgmDefect, Layout};
 use crate::cells::CellMesh;
@@ -16,7 +20,6 @@ use crate::exact::Rational;
 use crate::generate::{self, tetrahedralize};
 use crate::hex::HexMesh;
 use crate::io::hexex::{parse, Numbers};
-use crate::param::geom::P3;
 use crate::param::input::ParamInput;
 use crate::param::pipeline::{run, ParamRun};
 use crate::pipeline::Options;
@@ -50,7 +53,7 @@ fn hexes_at_unit(run: &ParamRun, complex: &Complex) -> usize {
 
 /// The IGM written as `.hexex`, read back, and its complex's hexes at its
 /// own unit.
-fn read_back_hexes(igm: &Igm) -> usize {
+pub(super) fn read_back_hexes(igm: &Igm) -> usize {
     let raw = parse(&igm_text(igm, Numbers::Exact), Path::new("igm.hexex")).unwrap();
     let run = run(&ParamInput::build(raw).unwrap(), &options()).unwrap();
     hexes_at_unit(&run, &run.complexes.mc_plus)
@@ -119,122 +122,6 @@ fn halving_every_arc_scales_psi_and_cuts_nothing() {
         .flatten()
         .flatten()
         .any(|x| !x.is_integer()));
-}
-
-/// A stretch of a polycube along space axes: `(axis, lo, hi, factor)`
-/// makes the slab `lo ≤ x_axis ≤ hi` `factor` times as long.
-pub(super) type Stretch = [(usize, f64, f64, u64)];
-
-/// Where the stretch moves coordinate `x` along `axis`.
-fn stretched(stretch: &Stretch, axis: usize, x: f64) -> f64 {
-    let extra: f64 = stretch
-        .iter()
-        .filter(|s| s.0 == axis)
-        .map(|&(_, lo, hi, f)| (f - 1) as f64 * (x - lo).clamp(0.0, hi - lo))
-        .sum();
-    x + extra
-}
-
-/// Per block, the map from its chart back into space (affine for a
-/// polycube, whose blocks are boxes along the space axes), from one of its tets.
-fn chart_to_space(run: &ParamRun, complex: &Complex, b: usize) -> impl Fn(&P3) -> [f64; 3] {
-    let c = complex
-        .cell_block
-        .iter()
-        .position(|x| x.index() == b)
-        .expect("blocks have cells");
-    let cell = crate::ids::CellId::new(c);
-    let x: [[f64; 3]; 4] =
-        std::array::from_fn(|k| run.mesh.position(run.mesh.cell_vertices(cell)[k]));
-    let u: [[f64; 3]; 4] = std::array::from_fn(|k| {
-        complex.cell_chart[c]
-            .apply(&run.mesh.corner_param(cell, k))
-            .map(|r| r.to_f64())
-    });
-    let d = |p: &[[f64; 3]; 4], k: usize| -> [f64; 3] {
-        std::array::from_fn(|i| p[k + 1][i] - p[0][i])
-    };
-    let (e, f) = (
-        [d(&x, 0), d(&x, 1), d(&x, 2)],
-        [d(&u, 0), d(&u, 1), d(&u, 2)],
-    );
-    let cross = |a: [f64; 3], b: [f64; 3]| {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    };
-    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    // F⁻¹ has rows (f1×f2, f2×f0, f0×f1) / det; space = x0 + E F⁻¹ (u − u0).
-    let rows = [cross(f[1], f[2]), cross(f[2], f[0]), cross(f[0], f[1])];
-    let det = dot(f[0], rows[0]);
-    move |p: &P3| {
-        let w: [f64; 3] = std::array::from_fn(|i| p[i].to_f64() - u[0][i]);
-        let coef: [f64; 3] = std::array::from_fn(|k| dot(rows[k], w) / det);
-        std::array::from_fn(|i| x[0][i] + (0..3).map(|k| coef[k] * e[k][i]).sum::<f64>())
-    }
-}
-
-/// Segment lengths of a polycube refined `n` times (each hex 1/n wide)
-/// stretched by `stretch`: every segment as long as its stretched extent
-/// in space. Opposite sides of a wall span the same interval, so Eq. 3
-/// holds on every wall; where a stretch ends inside a block, σ bends.
-pub(super) fn stretched_lengths<'a>(
-    run: &'a ParamRun,
-    complex: &'a Complex,
-    n: u32,
-    stretch: &'a Stretch,
-) -> impl Fn(&Layout) -> Vec<u64> + 'a {
-    move |layout: &Layout| {
-        let mut out: Vec<Option<u64>> = vec![None; layout.segments.len()];
-        for (b, tiles) in layout.block_tiles.iter().enumerate() {
-            let space = chart_to_space(run, complex, b);
-            for e in tiles.iter().flat_map(|t| &t.edges) {
-                let (p, q) = (space(&e.from), space(&e.to));
-                let moving: Vec<usize> = (0..3).filter(|&i| (p[i] - q[i]).abs() > 1e-9).collect();
-                let &[axis] = &moving[..] else {
-                    panic!("segment {} is not along a space axis", e.segment)
-                };
-                let extent = stretched(stretch, axis, p[axis]) - stretched(stretch, axis, q[axis]);
-                let l = (extent.abs() * f64::from(n)).round() as u64;
-                assert_eq!(
-                    *out[e.segment].get_or_insert(l),
-                    l,
-                    "segment {} in two blocks",
-                    e.segment
-                );
-            }
-        }
-        let out: Vec<u64> = out
-            .into_iter()
-            .map(|l| l.expect("every segment bounds a tile"))
-            .collect();
-        for [a, b] in &layout.equalities {
-            let sum = |side: &[usize]| side.iter().map(|&s| out[s]).sum::<u64>();
-            assert_eq!(sum(a), sum(b), "Eq. 3 on {a:?} and {b:?}");
-        }
-        out
-    }
-}
-
-/// The hexes of a polycube of voxels `mesh` refined `n` times and
-/// stretched: per voxel, the product of its stretched extents, n³ times.
-fn stretched_hexes(voxels: &HexMesh, n: u32, stretch: &Stretch) -> u64 {
-    (0..voxels.cell_count())
-        .map(|c| {
-            let vs = voxels.cell_vertices(crate::ids::CellId::new(c));
-            let low: [f64; 3] = std::array::from_fn(|i| {
-                vs.iter()
-                    .map(|&v| voxels.position(v)[i])
-                    .fold(f64::INFINITY, f64::min)
-            });
-            (0..3)
-                .map(|i| stretched(stretch, i, low[i] + 1.0) - stretched(stretch, i, low[i]))
-                .product::<f64>()
-        })
-        .sum::<f64>() as u64
-        * u64::from(n).pow(3)
 }
 
 /// The staircase's complex has a block two voxels long with a T-node on
@@ -379,4 +266,16 @@ fn the_written_igm_is_exact_and_the_same_on_every_run() {
         .flatten()
         .any(|x| x.exact_f64().is_none()));
     assert!(back.tets.len() > run.mesh.tet_count());
+}
+
+/// Around the valence-5 edge the fully reduced complex has T-nodes on
+/// walls between blocks turned against each other: lengths moved along the
+/// kernel of Eq. 3 bend σ there.
+#[test]
+fn lengths_moved_along_the_kernel_bend_sigma_around_a_singular_edge() {
+    let run = param_run(&generate::wedges(5, 1).hex_mesh(2).unwrap());
+    let complex = &run.complexes.mc;
+    let igm = materialized(&run, complex, &moved_lengths);
+    assert!(igm.whole_blocks < complex.blocks.len());
+    assert!(igm.split_tets > 0 && igm.tets.len() > run.mesh.tet_count());
 }

@@ -1,5 +1,6 @@
 //! How long materializing ψ takes, and how much it refines, on dev
-//! parametrizations at their own unit and on generated models (halved, and
+//! parametrizations at their own unit (cross-checked against the
+//! extraction and read back) and on generated models (halved, and
 //! stretched so that σ bends). Not part of the fast suite:
 //! `cargo test --release -p brushfire --lib hexmesh::igm_timing -- --ignored --nocapture`
 //! (needs the dev data: `$BRUSHFIRE_DATA`, else `../shared/data`).
@@ -9,9 +10,10 @@ use std::time::Instant;
 
 use super::igm::refine;
 use super::igm_check::verify;
-use super::igm_tests::{param_run, sigmas, stretched_lengths, BRACKET};
+use super::igm_tests::{param_run, read_back_hexes, sigmas, BRACKET};
+use super::test_lengths::{moved_lengths, stretched_lengths};
 use super::tests::lengths;
-use super::Layout;
+use super::{realize, Igm, Layout};
 use crate::complex::Complex;
 use crate::generate;
 use crate::param::input::{read_with, Sanitize};
@@ -26,7 +28,7 @@ fn median(mut xs: Vec<f64>) -> f64 {
 }
 
 /// Refine and verify `RUNS` times; print the counts and median times.
-fn time(name: &str, mesh: &TetMesh, complex: &Complex, lens: &[u64]) {
+fn time(name: &str, mesh: &TetMesh, complex: &Complex, lens: &[u64]) -> Igm {
     let layout = Layout::new(mesh, complex).unwrap();
     let sig = sigmas(complex, &layout, lens);
     let (mut cut, mut check) = (Vec::new(), Vec::new());
@@ -55,6 +57,7 @@ fn time(name: &str, mesh: &TetMesh, complex: &Complex, lens: &[u64]) {
         median(cut),
         median(check),
     );
+    igm
 }
 
 fn data_dir() -> PathBuf {
@@ -90,7 +93,41 @@ fn materialize_on_quantized_dev_parametrizations() {
             layout.segments.len()
         );
         assert!(integer, "{file}: arc lengths are not integers");
-        time(file, &out.mesh, complex, &lengths(&layout, 1));
+        let lens = lengths(&layout, 1);
+        let igm = time(file, &out.mesh, complex, &lens);
+        // The cross-check: the extraction and the IGM read back agree.
+        let extracted = realize(&out.mesh, complex, &layout, &lens).unwrap();
+        assert_eq!(
+            extracted.hexes.len() as u64,
+            igm.hexes,
+            "{file}: extraction"
+        );
+        assert_eq!(read_back_hexes(&igm) as u64, igm.hexes, "{file}: read back");
+    }
+}
+
+#[test]
+#[ignore = "timing on the dev data"]
+fn materialize_on_dev_parametrizations_with_other_lengths() {
+    let options = crate::pipeline::Options {
+        split_self_adjacent: true,
+        ..Default::default()
+    };
+    for file in ["hand_q", "rockerarm_q", "fancy_ring_q"] {
+        let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
+        let (input, _) = read_with(&path, Sanitize::Auto).unwrap();
+        let out = run(&input, &options).unwrap();
+        let complex = &out.complexes.mc_plus;
+        let layout = Layout::new(&out.mesh, complex).unwrap();
+        let lens = moved_lengths(&layout);
+        let igm = time(&format!("{file} moved"), &out.mesh, complex, &lens);
+        let extracted = realize(&out.mesh, complex, &layout, &lens).unwrap();
+        assert_eq!(
+            extracted.hexes.len() as u64,
+            igm.hexes,
+            "{file}: extraction"
+        );
+        assert_eq!(read_back_hexes(&igm) as u64, igm.hexes, "{file}: read back");
     }
 }
 

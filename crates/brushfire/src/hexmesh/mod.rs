@@ -18,6 +18,8 @@ mod igm_tests;
 #[cfg(test)]
 mod igm_timing;
 #[cfg(test)]
+mod test_lengths;
+#[cfg(test)]
 mod tests;
 
 use crate::complex::Complex;
