@@ -13,7 +13,7 @@ use crate::cells::CellMesh;
 use crate::error::Location;
 use crate::exact::{Rational, Sum};
 use crate::ids::{EdgeId, FacetId, HalfFacetId, VertexId};
-use crate::param::geom::{orientation, volume6};
+use crate::param::geom::volume6;
 use crate::param::mesh::{Singularities, TetMesh};
 use crate::topology::NO_CELL;
 
@@ -121,10 +121,11 @@ pub(crate) enum IgmDefect {
 pub(crate) fn verify(igm: &Igm, mesh: &TetMesh) -> Result<(), IgmDefect> {
     let mut volume = Sum::default();
     for (t, p) in igm.params.iter().enumerate() {
-        if orientation(p) <= 0 {
+        let v = volume6(p);
+        if v.signum() <= 0 {
             return Err(IgmDefect::Inverted { tet: t });
         }
-        volume.add(&volume6(p));
+        volume.add(&v);
     }
     let hexes = i64::try_from(igm.hexes).ok().and_then(|h| h.checked_mul(6));
     if !hexes.is_some_and(|h| volume.equals(&Rational::from_int(h))) {
@@ -146,7 +147,10 @@ pub(crate) fn verify(igm: &Igm, mesh: &TetMesh) -> Result<(), IgmDefect> {
             index: t,
         },
     )
-    .map_err(|e| IgmDefect::NotSeamless(e.kind.to_string()))?;
+    .map_err(|e| match e.location {
+        Location::File => IgmDefect::NotSeamless(e.kind.to_string()),
+        at => IgmDefect::NotSeamless(format!("{at}: {}", e.kind)),
+    })?;
     translations(&built)?;
     boundary(&built, igm, mesh)?;
     singular_edges(&built, igm, mesh)

@@ -82,7 +82,12 @@ fn materialize_on_quantized_dev_parametrizations() {
     for file in ["hand_q", "rockerarm_q", "fancy_ring_q"] {
         let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
         let (input, sanitized) = read_with(&path, Sanitize::Auto).unwrap();
+        let start = Instant::now();
         let out = run(&input, &options).unwrap();
+        println!(
+            "{file}: the param pipeline (complexes validated) took {:.3} s",
+            start.elapsed().as_secs_f64()
+        );
         let complex = &out.complexes.mc_plus;
         let layout = Layout::new(&out.mesh, complex).unwrap();
         let integer = layout.segments.iter().all(|s| s.length.is_integer());
@@ -116,7 +121,12 @@ fn materialize_on_dev_parametrizations_with_other_lengths() {
     for file in ["hand_q", "rockerarm_q", "fancy_ring_q"] {
         let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
         let (input, _) = read_with(&path, Sanitize::Auto).unwrap();
+        let start = Instant::now();
         let out = run(&input, &options).unwrap();
+        println!(
+            "{file}: the param pipeline (complexes validated) took {:.3} s",
+            start.elapsed().as_secs_f64()
+        );
         let complex = &out.complexes.mc_plus;
         let layout = Layout::new(&out.mesh, complex).unwrap();
         let lens = moved_lengths(&layout);
