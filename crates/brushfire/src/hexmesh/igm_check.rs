@@ -8,7 +8,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use super::igm::Igm;
+use super::igm::{Holder, Igm};
 use crate::cells::CellMesh;
 use crate::error::Location;
 use crate::exact::{Rational, Sum};
@@ -197,20 +197,28 @@ fn boundary(built: &TetMesh, igm: &Igm, mesh: &TetMesh) -> Result<(), IgmDefect>
         if !built.params[t][corner][axis.axis().index()].is_integer() {
             return Err(IgmDefect::BoundaryOffGrid { facet });
         }
-        let mut on: Vec<u32> = facet
-            .iter()
-            .flat_map(|&v| igm.holders[v as usize].vertices().to_vec())
-            .collect();
-        on.sort_unstable();
-        on.dedup();
-        let inside = facet
-            .iter()
-            .any(|&v| matches!(igm.holders[v as usize], super::igm::Holder::Cell(_)));
-        if inside || on.len() != 3 || !outside.contains(&[on[0], on[1], on[2]]) {
-            return Err(IgmDefect::BoundaryInside { facet });
+        match spanned(igm, &facet).as_deref() {
+            Some(&[a, b, c]) if outside.contains(&[a, b, c]) => {}
+            _ => return Err(IgmDefect::BoundaryInside { facet }),
         }
     }
     Ok(())
+}
+
+/// The mesh vertices of the elements holding refined vertices `vs`,
+/// sorted; `None` when one lies inside a mesh tet. A refined edge or face
+/// lies in the mesh element these span.
+fn spanned(igm: &Igm, vs: &[u32]) -> Option<Vec<u32>> {
+    let mut on = Vec::new();
+    for &v in vs {
+        match &igm.holders[v as usize] {
+            Holder::Cell(_) => return None,
+            h => on.extend_from_slice(h.vertices()),
+        }
+    }
+    on.sort_unstable();
+    on.dedup();
+    Some(on)
 }
 
 /// Every singular edge on an integer line, and singular exactly where it
@@ -230,17 +238,8 @@ fn singular_edges(built: &TetMesh, igm: &Igm, mesh: &TetMesh) -> Result<(), IgmD
         let id = EdgeId::new(e);
         let [a, b] = built.edge_vertices(id);
         let edge = [a.0, b.0];
-        let mut on: Vec<u32> = edge
-            .iter()
-            .flat_map(|&v| igm.holders[v as usize].vertices().to_vec())
-            .collect();
-        on.sort_unstable();
-        on.dedup();
-        let inside = edge
-            .iter()
-            .any(|&v| matches!(igm.holders[v as usize], super::igm::Holder::Cell(_)));
-        let along = match on[..] {
-            [x, y] if !inside => input_edges.get(&[x, y]).map(|&s| ([x, y], s)),
+        let along = match spanned(igm, &edge).as_deref() {
+            Some(&[x, y]) => input_edges.get(&[x, y]).map(|&s| ([x, y], s)),
             _ => None,
         };
         let singular = built.is_singular(id);

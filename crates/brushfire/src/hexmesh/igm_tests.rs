@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::igm::{igm_text, refine};
+use super::igm::igm_text;
 use super::igm_check::verify;
 use super::test_lengths::{moved_lengths, stretched_hexes, stretched_lengths, Stretch};
 use super::tests::lengths;
@@ -156,20 +156,19 @@ fn the_bracket_stretched_three_ways_is_cut_where_sigma_bends() {
     bends_and_is_cut(&generate::bracket(), 2, BRACKET);
 }
 
-/// The staircase quantized as above, not yet checked.
+/// The staircase quantized as above, checked.
 fn staircase_igm() -> (ParamRun, Igm) {
     let run = param_run(&generate::staircase().hex_mesh(1).unwrap());
     let complex = &run.complexes.mc_plus;
     let layout = Layout::new(&run.mesh, complex).unwrap();
     let lens = stretched_lengths(&run, complex, 1, STAIRCASE)(&layout);
-    let igm = refine(
+    let igm = materialize(
         &run.mesh,
         complex,
         &layout,
         &sigmas(complex, &layout, &lens),
     )
     .unwrap();
-    verify(&igm, &run.mesh).unwrap();
     (run, igm)
 }
 

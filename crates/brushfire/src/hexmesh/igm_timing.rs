@@ -18,7 +18,7 @@ use crate::complex::Complex;
 use crate::generate;
 use crate::param::input::{read_with, Sanitize};
 use crate::param::mesh::TetMesh;
-use crate::param::pipeline::run;
+use crate::param::pipeline::{run, ParamRun};
 
 const RUNS: usize = 5;
 
@@ -72,72 +72,63 @@ fn data_dir() -> PathBuf {
     dir
 }
 
-#[test]
-#[ignore = "timing on the dev data"]
-fn materialize_on_quantized_dev_parametrizations() {
+/// The quantized MC3D test parametrizations.
+const DEV: [&str; 3] = ["hand_q", "rockerarm_q", "fancy_ring_q"];
+
+/// Dev parametrization `file` through the param pipeline, timed.
+fn dev_run(file: &str) -> ParamRun {
+    let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
+    let (input, sanitized) = read_with(&path, Sanitize::Auto).unwrap();
     let options = crate::pipeline::Options {
         split_self_adjacent: true,
         ..Default::default()
     };
-    for file in ["hand_q", "rockerarm_q", "fancy_ring_q"] {
-        let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
-        let (input, sanitized) = read_with(&path, Sanitize::Auto).unwrap();
-        let start = Instant::now();
-        let out = run(&input, &options).unwrap();
-        println!(
-            "{file}: the param pipeline (complexes validated) took {:.3} s",
-            start.elapsed().as_secs_f64()
+    let start = Instant::now();
+    let out = run(&input, &options).unwrap();
+    println!(
+        "{file}: {} tets in (sanitized: {}), the param pipeline (complexes validated) took {:.3} s",
+        input.mesh.tet_count(),
+        sanitized.is_some(),
+        start.elapsed().as_secs_f64()
+    );
+    out
+}
+
+/// Time ψ on the MC⁺ of `out` with the lengths `lens` gives its layout,
+/// and cross-check: the extraction and the IGM read back count alike.
+fn timed_and_cross_checked(name: &str, out: &ParamRun, lens: &dyn Fn(&Layout) -> Vec<u64>) {
+    let complex = &out.complexes.mc_plus;
+    let layout = Layout::new(&out.mesh, complex).unwrap();
+    let lens = lens(&layout);
+    let igm = time(name, &out.mesh, complex, &lens);
+    let extracted = realize(&out.mesh, complex, &layout, &lens).unwrap();
+    assert_eq!(
+        extracted.hexes.len() as u64,
+        igm.hexes,
+        "{name}: extraction"
+    );
+    assert_eq!(read_back_hexes(&igm) as u64, igm.hexes, "{name}: read back");
+}
+
+#[test]
+#[ignore = "timing on the dev data"]
+fn materialize_on_quantized_dev_parametrizations() {
+    for file in DEV {
+        let out = dev_run(file);
+        let layout = Layout::new(&out.mesh, &out.complexes.mc_plus).unwrap();
+        assert!(
+            layout.segments.iter().all(|s| s.length.is_integer()),
+            "{file}: arc lengths are not integers"
         );
-        let complex = &out.complexes.mc_plus;
-        let layout = Layout::new(&out.mesh, complex).unwrap();
-        let integer = layout.segments.iter().all(|s| s.length.is_integer());
-        println!(
-            "{file}: {} tets in, sanitized {}, {} segments, integer lengths {integer}",
-            input.mesh.tet_count(),
-            sanitized.is_some(),
-            layout.segments.len()
-        );
-        assert!(integer, "{file}: arc lengths are not integers");
-        let lens = lengths(&layout, 1);
-        let igm = time(file, &out.mesh, complex, &lens);
-        // The cross-check: the extraction and the IGM read back agree.
-        let extracted = realize(&out.mesh, complex, &layout, &lens).unwrap();
-        assert_eq!(
-            extracted.hexes.len() as u64,
-            igm.hexes,
-            "{file}: extraction"
-        );
-        assert_eq!(read_back_hexes(&igm) as u64, igm.hexes, "{file}: read back");
+        timed_and_cross_checked(file, &out, &|l| lengths(l, 1));
     }
 }
 
 #[test]
 #[ignore = "timing on the dev data"]
 fn materialize_on_dev_parametrizations_with_other_lengths() {
-    let options = crate::pipeline::Options {
-        split_self_adjacent: true,
-        ..Default::default()
-    };
-    for file in ["hand_q", "rockerarm_q", "fancy_ring_q"] {
-        let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
-        let (input, _) = read_with(&path, Sanitize::Auto).unwrap();
-        let start = Instant::now();
-        let out = run(&input, &options).unwrap();
-        println!(
-            "{file}: the param pipeline (complexes validated) took {:.3} s",
-            start.elapsed().as_secs_f64()
-        );
-        let complex = &out.complexes.mc_plus;
-        let layout = Layout::new(&out.mesh, complex).unwrap();
-        let lens = moved_lengths(&layout);
-        let igm = time(&format!("{file} moved"), &out.mesh, complex, &lens);
-        let extracted = realize(&out.mesh, complex, &layout, &lens).unwrap();
-        assert_eq!(
-            extracted.hexes.len() as u64,
-            igm.hexes,
-            "{file}: extraction"
-        );
-        assert_eq!(read_back_hexes(&igm) as u64, igm.hexes, "{file}: read back");
+    for file in DEV {
+        timed_and_cross_checked(&format!("{file} moved"), &dev_run(file), &moved_lengths);
     }
 }
 
