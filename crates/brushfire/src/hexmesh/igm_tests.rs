@@ -156,19 +156,15 @@ fn the_bracket_stretched_three_ways_is_cut_where_sigma_bends() {
     bends_and_is_cut(&generate::bracket(), 2, BRACKET);
 }
 
-/// The staircase quantized as above, checked.
+/// The staircase quantized as above, checked and cross-checked.
 fn staircase_igm() -> (ParamRun, Igm) {
     let run = param_run(&generate::staircase().hex_mesh(1).unwrap());
     let complex = &run.complexes.mc_plus;
-    let layout = Layout::new(&run.mesh, complex).unwrap();
-    let lens = stretched_lengths(&run, complex, 1, STAIRCASE)(&layout);
-    let igm = materialize(
-        &run.mesh,
+    let igm = materialized(
+        &run,
         complex,
-        &layout,
-        &sigmas(complex, &layout, &lens),
-    )
-    .unwrap();
+        &stretched_lengths(&run, complex, 1, STAIRCASE),
+    );
     (run, igm)
 }
 
