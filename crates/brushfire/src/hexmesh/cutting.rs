@@ -13,8 +13,8 @@
 //! - A block on which σ is one affine map is not cut at all (whole), when
 //!   every block that shares with it something a cut would show on is
 //!   whole too: an inner wall with T-nodes (its fan lines lie on the wall)
-//!   or a point where an arc is split (it lies inside a mesh edge). A
-//!   union-find closes these relations.
+//!   or an arc split into several segments (a split point may lie inside a
+//!   mesh edge). A union-find closes these relations.
 //!
 //! Everything else is cut by the meta-tets of its tile's fan.
 
@@ -24,6 +24,7 @@ use super::sigma::{BlockSigma, MetaTet};
 use crate::complex::Complex;
 use crate::exact::{Approx, Rational};
 use crate::param::geom::{cross, dot, sub, volume6, P3};
+use crate::param::tables::TET_FACETS;
 
 /// An affine map `x ↦ M x + t` of a block's chart into its quantized box.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -259,10 +260,9 @@ fn cells(sigma: &BlockSigma, b: usize) -> Result<Vec<Cell>, IgmDefect> {
     let mut out = Vec::new();
     for fan in sigma.faces.iter().flatten() {
         let metas = sigma.fan_meta_tets(fan);
-        let flat = || IgmDefect::MetaTet {
+        let flat = || IgmDefect::FlatCell {
             block: b,
-            index: 0,
-            quantized: false,
+            tile: fan.tile,
         };
         if fan.ring.len() == 4 {
             let map = Affine::between(&metas[0].from, &metas[0].to).ok_or_else(flat)?;
@@ -272,46 +272,48 @@ fn cells(sigma: &BlockSigma, b: usize) -> Result<Vec<Cell>, IgmDefect> {
                     tile: fan.tile,
                 });
             }
-            let apex = &metas[0].from[0];
             let ring: Vec<&P3> = fan.ring.iter().map(|(p, _)| p).collect();
-            let inside: P3 =
-                std::array::from_fn(|i| &(&apex[i] + &fan.centre[i]) / &Rational::from_int(2));
-            let mut planes = Vec::with_capacity(5);
-            for k in 0..4 {
-                planes.push(
-                    Plane::through(apex, ring[k], ring[(k + 1) % 4], &inside).ok_or_else(flat)?,
-                );
-            }
-            planes.push(Plane::through(ring[0], ring[1], ring[2], &inside).ok_or_else(flat)?);
-            let (lo, hi) = widened_box(ring.iter().copied().chain([apex]));
-            out.push(Cell {
-                planes,
-                lo,
-                hi,
-                map,
-            });
+            out.push(pyramid(&metas[0].from[0], &ring, &fan.centre, map).ok_or_else(flat)?);
         } else {
             for m in &metas {
                 let map = Affine::between(&m.from, &m.to).ok_or_else(flat)?;
-                let p = &m.from;
-                let centroid: P3 = std::array::from_fn(|i| {
-                    &(&(&(&p[0][i] + &p[1][i]) + &p[2][i]) + &p[3][i]) / &Rational::from_int(4)
-                });
-                let planes = (0..4)
-                    .map(|k| {
-                        let [a, b, c] = crate::param::tables::TET_FACETS[k].map(|j| &p[j]);
-                        Plane::through(a, b, c, &centroid).ok_or_else(flat)
-                    })
-                    .collect::<Result<Vec<_>, _>>()?;
-                let (lo, hi) = widened_box(p.iter());
-                out.push(Cell {
-                    planes,
-                    lo,
-                    hi,
-                    map,
-                });
+                out.push(simplex(&m.from, map).ok_or_else(flat)?);
             }
         }
     }
     Ok(out)
+}
+
+/// The pyramid from `apex` over the rectangle `ring` (centre `centre`).
+fn pyramid(apex: &P3, ring: &[&P3], centre: &P3, map: Affine) -> Option<Cell> {
+    let inside: P3 = std::array::from_fn(|i| &(&apex[i] + &centre[i]) / &Rational::from_int(2));
+    let mut planes = (0..4)
+        .map(|k| Plane::through(apex, ring[k], ring[(k + 1) % 4], &inside))
+        .collect::<Option<Vec<_>>>()?;
+    planes.push(Plane::through(ring[0], ring[1], ring[2], &inside)?);
+    let (lo, hi) = widened_box(ring.iter().copied().chain([apex]));
+    Some(Cell {
+        planes,
+        lo,
+        hi,
+        map,
+    })
+}
+
+/// The tet `p`.
+fn simplex(p: &[P3; 4], map: Affine) -> Option<Cell> {
+    let four = Rational::from_int(4);
+    let centroid: P3 =
+        std::array::from_fn(|i| &(&(&(&p[0][i] + &p[1][i]) + &p[2][i]) + &p[3][i]) / &four);
+    let planes = TET_FACETS
+        .iter()
+        .map(|f| Plane::through(&p[f[0]], &p[f[1]], &p[f[2]], &centroid))
+        .collect::<Option<Vec<_>>>()?;
+    let (lo, hi) = widened_box(p.iter());
+    Some(Cell {
+        planes,
+        lo,
+        hi,
+        map,
+    })
 }

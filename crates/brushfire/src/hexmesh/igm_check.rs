@@ -38,6 +38,14 @@ pub(crate) enum IgmDefect {
         /// The tile, in the block's list.
         tile: usize,
     },
+    /// A cell of the cutting is flat.
+    #[error("block b{block} has a flat cell at its tile {tile}")]
+    FlatCell {
+        /// The block.
+        block: usize,
+        /// The tile, in the block's list.
+        tile: usize,
+    },
     /// Clipping a tet by a cell went wrong.
     #[error("clipping tet {tet}: {message}")]
     Clipping {
