@@ -1,26 +1,37 @@
 //! Hex meshes from the motorcycle complex (paper Sec. 7.1): one integer
 //! length per arc (quantization), a per-block reparametrization σ onto the
-//! quantized boxes, and the hexes extracted through φ⁻¹∘σ⁻¹; the result as a
-//! value, a block-structured mesh ([`BlockMesh`]) with its combinatorial
-//! checks ([`check`]), quality ([`QualityStats`]), smoothing ([`smooth`]),
-//! writers ([`write`]) and drawing ([`geometry`]).
+//! quantized boxes, and the hexes extracted through φ⁻¹∘σ⁻¹; or ψ = σ∘φ
+//! materialized on a refinement of the tet mesh as an exact integer-grid map.
+//! The result is a value, a block-structured mesh ([`BlockMesh`]) with its
+//! combinatorial checks ([`check`]), quality ([`QualityStats`]), smoothing
+//! ([`smooth`]), writers ([`write`]) and drawing ([`geometry`]).
 
 mod check;
+mod clip;
 mod connectivity;
+mod cutting;
 mod embed;
 mod extract;
 mod geometry;
+mod igm;
+mod igm_check;
 mod layout;
-mod parametric;
-pub mod quantize;
 mod mesh;
 mod nearest;
+mod parametric;
+pub mod quantize;
 mod quality;
 mod sigma;
 mod smooth;
 mod tiles;
 pub mod write;
 
+#[cfg(test)]
+mod igm_tests;
+#[cfg(test)]
+mod igm_timing;
+#[cfg(test)]
+mod test_lengths;
 #[cfg(test)]
 mod tests;
 
@@ -34,6 +45,8 @@ pub use check::{
 pub(crate) use embed::Embedded;
 pub(crate) use extract::Extracted;
 pub use geometry::geometry;
+pub(crate) use igm::{materialize, write_igm, Igm};
+pub(crate) use igm_check::IgmDefect;
 pub(crate) use layout::Layout;
 pub use parametric::ParametricViolation;
 pub use mesh::BlockMesh;
