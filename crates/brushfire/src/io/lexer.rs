@@ -17,10 +17,11 @@ pub struct Lexer<'a> {
 impl<'a> Lexer<'a> {
     /// A lexer over `text`, which came from `file`. Tokens starting with
     /// `comment` run to the end of their line and are skipped.
+    /// A UTF-8 byte-order mark at the start is skipped.
     pub fn new(text: &'a str, file: &'a Path, comment: Option<u8>) -> Lexer<'a> {
         Lexer {
             text,
-            pos: 0,
+            pos: if text.starts_with('\u{feff}') { 3 } else { 0 },
             line: 1,
             file,
             comment,
@@ -35,6 +36,14 @@ impl<'a> Lexer<'a> {
     /// The file being read.
     pub fn file(&self) -> &'a Path {
         self.file
+    }
+
+    /// How many of `count` elements to reserve room for, when each takes at
+    /// least `min_bytes` of text: never more than the rest of the file can
+    /// hold, so that a huge count in a small file allocates nothing big (it
+    /// is refused as truncated when its elements run out).
+    pub fn capacity(&self, count: usize, min_bytes: usize) -> usize {
+        count.min((self.text.len() - self.pos) / min_bytes.max(1))
     }
 
     fn skip_space(&mut self) {
@@ -97,11 +106,18 @@ impl<'a> Lexer<'a> {
 
     /// The next whole line, skipping blank lines; `None` at the end.
     pub fn next_line(&mut self) -> Option<&'a str> {
+        self.next_numbered_line().map(|(_, l)| l)
+    }
+
+    /// The next whole line with its 1-based number, skipping blank lines;
+    /// `None` at the end.
+    pub fn next_numbered_line(&mut self) -> Option<(usize, &'a str)> {
         self.skip_space();
         if self.pos >= self.text.len() {
             return None;
         }
-        Some(self.rest_of_line())
+        let line = self.line;
+        Some((line, self.rest_of_line()))
     }
 
     /// An error at the current line.

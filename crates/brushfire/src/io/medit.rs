@@ -67,7 +67,8 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                     return Err(lx.syntax("one Vertices section", "a second one"));
                 }
                 let n = lx.expect_count("the number of vertices")?;
-                mesh.positions.reserve(n);
+                // A vertex is at least four one-digit numbers with spaces.
+                mesh.positions.reserve(lx.capacity(n, 8));
                 for _ in 0..n {
                     mesh.positions.push(lx.expect_point("a vertex coordinate")?);
                     lx.expect_int("a vertex reference")?;
@@ -83,7 +84,7 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 }
                 let n = lx.expect_count("the number of hexahedra")?;
                 let nv = mesh.positions.len();
-                mesh.hexes.reserve(n);
+                mesh.hexes.reserve(lx.capacity(n, 18));
                 for _ in 0..n {
                     let mut h = [0u32; 8];
                     for c in &mut h {

@@ -14,9 +14,16 @@ use crate::hex::{tables::HEX_FACES, RawHexMesh};
 /// Parse an OVM ASCII file's text.
 pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
     let mut lx = Lexer::new(text, path, Some(b'#'));
-    let header = lx.next_line().unwrap_or("");
+    let (line, header) = lx.next_numbered_line().unwrap_or((1, ""));
     if header != "OVM ASCII" && header != "OVM" {
-        return Err(lx.syntax("the header `OVM ASCII`", header));
+        return Err(InputError::new(
+            path,
+            Location::Line(line),
+            InputErrorKind::Syntax {
+                expected: "the header OVM ASCII".into(),
+                found: header.into(),
+            },
+        ));
     }
     let mut mesh = RawHexMesh {
         path: path.to_path_buf(),
@@ -25,14 +32,17 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
 
     section(&mut lx, "Vertices")?;
     let n = lx.expect_count("the number of vertices")?;
-    mesh.positions.reserve(n);
+    // Reservations are capped by what the rest of the file can hold: a
+    // vertex is at least three numbers with spaces, an edge two, a face or
+    // a polyhedron its count and one index.
+    mesh.positions.reserve(lx.capacity(n, 6));
     for _ in 0..n {
         mesh.positions.push(lx.expect_point("a vertex coordinate")?);
     }
 
     section(&mut lx, "Edges")?;
     let ne = lx.expect_count("the number of edges")?;
-    let mut edges = Vec::with_capacity(ne);
+    let mut edges = Vec::with_capacity(lx.capacity(ne, 4));
     for _ in 0..ne {
         let a = lx.expect_index("a vertex index", 0, n)?;
         let b = lx.expect_index("a vertex index", 0, n)?;
@@ -41,13 +51,13 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
 
     section(&mut lx, "Faces")?;
     let nf = lx.expect_count("the number of faces")?;
-    let mut faces: Vec<Vec<u32>> = Vec::with_capacity(nf);
+    let mut faces: Vec<Vec<u32>> = Vec::with_capacity(lx.capacity(nf, 4));
     for fi in 0..nf {
         let k = lx.expect_count("the number of half-edges of a face")?;
-        let mut cycle = Vec::with_capacity(k);
-        let mut ends = Vec::with_capacity(k);
+        let mut cycle = Vec::with_capacity(lx.capacity(k, 2));
+        let mut ends = Vec::with_capacity(lx.capacity(k, 2));
         for _ in 0..k {
-            let he = lx.expect_index("a half-edge index", 0, 2 * ne)? as usize;
+            let he = lx.expect_index("a half-edge index", 0, 2 * edges.len())? as usize;
             let [a, b] = edges[he / 2];
             let (from, to) = if he % 2 == 0 { (a, b) } else { (b, a) };
             cycle.push(from);
@@ -71,19 +81,14 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
 
     section(&mut lx, "Polyhedra")?;
     let nc = lx.expect_count("the number of polyhedra")?;
-    mesh.hexes.reserve(nc);
+    mesh.hexes.reserve(lx.capacity(nc, 4));
     for ci in 0..nc {
         let k = lx.expect_count("the number of half-faces of a polyhedron")?;
-        let mut cycles = Vec::with_capacity(k);
+        let mut halves = Vec::with_capacity(lx.capacity(k, 2));
         for _ in 0..k {
-            let hf = lx.expect_index("a half-face index", 0, 2 * nf)? as usize;
-            let mut c = faces[hf / 2].clone();
-            if hf % 2 == 1 {
-                c.reverse();
-            }
-            cycles.push(c);
+            halves.push(lx.expect_index("a half-face index", 0, 2 * faces.len())? as usize);
         }
-        let hex = hexahedron_from_faces(&cycles).map_err(|why| {
+        let not_hex = |why: String| {
             InputError::new(
                 path,
                 Location::Element {
@@ -92,8 +97,29 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 },
                 InputErrorKind::NonHexCell(why),
             )
-        })?;
-        mesh.hexes.push(hex);
+        };
+        // Sizes first: copying the cycles of a polyhedron that is not a
+        // hexahedron could take far more memory than its line.
+        if halves.len() != 6 {
+            return Err(not_hex(format!("a polyhedron with {} faces", halves.len())));
+        }
+        let sizes: Vec<usize> = halves.iter().map(|&hf| faces[hf / 2].len()).collect();
+        if sizes.iter().any(|&s| s != 4) {
+            return Err(not_hex(format!(
+                "a polyhedron with faces of sizes {sizes:?}"
+            )));
+        }
+        let cycles: Vec<Vec<u32>> = halves
+            .iter()
+            .map(|&hf| {
+                let mut c = faces[hf / 2].clone();
+                if hf % 2 == 1 {
+                    c.reverse();
+                }
+                c
+            })
+            .collect();
+        mesh.hexes.push(hexahedron_from_faces(&cycles).map_err(not_hex)?);
     }
     Ok(mesh)
 }
@@ -106,15 +132,9 @@ fn section(lx: &mut Lexer, name: &str) -> Result<(), InputError> {
     Ok(())
 }
 
-/// Rebuild a hexahedron (VTK order) from six outward quadrilateral cycles.
+/// Rebuild a hexahedron (VTK order) from six outward quadrilateral cycles
+/// (the caller checks that there are six, of four vertices each).
 fn hexahedron_from_faces(cycles: &[Vec<u32>]) -> Result<[u32; 8], String> {
-    if cycles.len() != 6 || cycles.iter().any(|c| c.len() != 4) {
-        let sizes: Vec<usize> = cycles.iter().map(Vec::len).collect();
-        return Err(format!(
-            "a polyhedron with {} faces of sizes {sizes:?}",
-            cycles.len()
-        ));
-    }
     // The outward bottom cycle, reversed, runs as VTK's 0-1-2-3.
     let bottom = [cycles[0][0], cycles[0][3], cycles[0][2], cycles[0][1]];
     let mut top = [u32::MAX; 4];

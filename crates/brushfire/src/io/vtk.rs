@@ -31,9 +31,16 @@ struct CellList {
 /// Parse a legacy VTK file's text.
 pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
     let mut lx = Lexer::new(text, path, None);
-    let header = lx.next_line().unwrap_or("");
+    let (line, header) = lx.next_numbered_line().unwrap_or((1, ""));
     if !header.starts_with("# vtk DataFile Version") {
-        return Err(lx.syntax("the header `# vtk DataFile Version x.y`", header));
+        return Err(InputError::new(
+            path,
+            Location::Line(line),
+            InputErrorKind::Syntax {
+                expected: "the header # vtk DataFile Version x.y".into(),
+                found: header.into(),
+            },
+        ));
     }
     // The title is free text.
     lx.next_line();
@@ -64,7 +71,8 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 if !matches!(ty, "float" | "double") {
                     return Err(lx.error(InputErrorKind::Unsupported(format!("point type {ty}"))));
                 }
-                mesh.positions.reserve(n);
+                // A point is at least three one-digit numbers and their spaces.
+                mesh.positions.reserve(lx.capacity(n, 6));
                 for _ in 0..n {
                     mesh.positions.push(lx.expect_point("a point coordinate")?);
                 }
@@ -72,7 +80,7 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
             "CELLS" => cells = Some(read_cells(&mut lx, mesh.positions.len())?),
             "CELL_TYPES" => {
                 let n = lx.expect_count("the number of cell types")?;
-                let mut t = Vec::with_capacity(n);
+                let mut t = Vec::with_capacity(lx.capacity(n, 2));
                 for _ in 0..n {
                     t.push(lx.expect_int("a cell type")?);
                 }
@@ -93,7 +101,7 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
             expected: "CELL_TYPES".into(),
         })
     })?;
-    let n = cells.offsets.len() - 1;
+    let n = cells.offsets.len().saturating_sub(1);
     if types.len() != n {
         return Err(InputError::new(
             path,
@@ -154,7 +162,7 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
         // VTK 5.x: n is the number of offsets, one more than the cells.
         lx.next_token();
         lx.expect_token("the offset type")?;
-        let mut offsets = Vec::with_capacity(n);
+        let mut offsets = Vec::with_capacity(lx.capacity(n, 2));
         for _ in 0..n {
             offsets.push(lx.expect_count("an offset")?);
         }
@@ -163,7 +171,7 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
             return Err(lx.syntax("CONNECTIVITY", word));
         }
         lx.expect_token("the connectivity type")?;
-        let mut indices = Vec::with_capacity(size);
+        let mut indices = Vec::with_capacity(lx.capacity(size, 2));
         for _ in 0..size {
             indices.push(lx.expect_index("a point index", 0, nv)?);
         }
@@ -178,8 +186,9 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
         }
         return Ok(CellList { offsets, indices });
     }
-    let mut offsets = Vec::with_capacity(n + 1);
-    let mut indices = Vec::with_capacity(size.saturating_sub(n));
+    // A cell is at least its count and one index, each with a space.
+    let mut offsets = Vec::with_capacity(lx.capacity(n, 4).saturating_add(1));
+    let mut indices = Vec::with_capacity(lx.capacity(size.saturating_sub(n), 2));
     offsets.push(0);
     let mut read = 0usize;
     for _ in 0..n {
@@ -187,7 +196,7 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
         for _ in 0..k {
             indices.push(lx.expect_index("a point index", 0, nv)?);
         }
-        read += k + 1;
+        read = read.saturating_add(k).saturating_add(1);
         offsets.push(indices.len());
     }
     if read != size {
