@@ -106,6 +106,9 @@ pub enum InputErrorKind {
     /// No cells at all.
     #[error("the mesh has no cells")]
     Empty,
+    /// Something beyond a size limit of the readers (the message says which).
+    #[error("too large: {0}")]
+    TooLarge(String),
 }
 
 impl InputErrorKind {
@@ -128,6 +131,11 @@ impl InputErrorKind {
         {
             m.push_str(more);
         }
+    }
+
+    /// True for input beyond a size limit (a number too large to compute with).
+    pub fn is_limit(&self) -> bool {
+        matches!(self, InputErrorKind::TooLarge(_))
     }
 
     /// True for problems with the file's syntax, false for a well-formed file

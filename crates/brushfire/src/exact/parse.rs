@@ -7,13 +7,35 @@ use num_bigint::BigInt;
 
 use super::Rational;
 
-/// Why a token is not a number.
+/// The most decimal digits the numerator or the denominator of a number
+/// token may stand for (about 5,000 bits). Every double's exact decimal
+/// expansion fits (at most 767 significant digits over `10^1074`); a token
+/// such as `1e999999` would make every operation on it slow.
+pub const MAX_DIGITS: u64 = 1500;
+
+/// Why a token is not read as a number.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ParseError;
+pub enum ParseError {
+    /// Not an integer, decimal or fraction.
+    NotANumber,
+    /// A number whose numerator or denominator would have more than
+    /// [`MAX_DIGITS`] decimal digits (about as many as given).
+    TooLarge {
+        /// Decimal digits of the larger part (saturating).
+        digits: u64,
+    },
+}
 
 impl fmt::Display for ParseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("not a number (integer, decimal or n/d)")
+        match self {
+            ParseError::NotANumber => f.write_str("not a number (integer, decimal or n/d)"),
+            ParseError::TooLarge { digits } => write!(
+                f,
+                "a number of {digits} digits, more than the {MAX_DIGITS} allowed for the \
+                 numerator or denominator of an exact number"
+            ),
+        }
     }
 }
 
@@ -42,15 +64,29 @@ fn pow10(k: i64) -> Rational {
     }
 }
 
+/// Refuse a part of `digits` decimal digits beyond [`MAX_DIGITS`].
+fn check_size(digits: u64) -> Result<(), ParseError> {
+    if digits > MAX_DIGITS {
+        return Err(ParseError::TooLarge { digits });
+    }
+    Ok(())
+}
+
+/// The number of significant digits of a digit string (no leading zeros).
+fn significant(d: &str) -> u64 {
+    d.trim_start_matches('0').len() as u64
+}
+
 /// An unsigned decimal `ddd[.ddd][e±dd]` as an exact rational.
 fn decimal(s: &str) -> Result<Rational, ParseError> {
     let (mantissa, exp) = match s.find(['e', 'E']) {
         Some(i) => {
             let (es_neg, e) = sign(&s[i + 1..]);
-            if !digits(e) || e.len() > 6 {
-                return Err(ParseError);
+            if !digits(e) {
+                return Err(ParseError::NotANumber);
             }
-            let e: i64 = e.parse().map_err(|_| ParseError)?;
+            // An exponent of more than 18 digits is far beyond any limit.
+            let e: i64 = e.parse().map_err(|_| ParseError::TooLarge { digits: u64::MAX })?;
             (&s[..i], if es_neg { -e } else { e })
         }
         None => (s, 0),
@@ -63,18 +99,26 @@ fn decimal(s: &str) -> Result<Rational, ParseError> {
         || !(int.is_empty() || digits(int))
         || !(frac.is_empty() || digits(frac))
     {
-        return Err(ParseError);
+        return Err(ParseError::NotANumber);
     }
     let all = format!("{int}{frac}");
-    let scale = exp - frac.len() as i64;
+    let scale = exp.saturating_sub(frac.len() as i64);
+    // The value is `all · 10^scale`: check the size of both parts first.
+    let numerator = significant(&all);
+    if numerator > 0 {
+        check_size(numerator.saturating_add(scale.max(0) as u64))?;
+        check_size(scale.min(0).unsigned_abs())?;
+    }
     if all.len() <= 18 && (-18..=0).contains(&scale) {
         // Fast path: fits i64 over a power of ten.
-        let n: i64 = all.parse().map_err(|_| ParseError)?;
-        return Rational::new(n, 10i64.pow((-scale) as u32)).ok_or(ParseError);
+        let n: i64 = all.parse().map_err(|_| ParseError::NotANumber)?;
+        return Rational::new(n, 10i64.pow((-scale) as u32)).ok_or(ParseError::NotANumber);
     }
-    let n: BigInt = all.parse().map_err(|_| ParseError)?;
-    let n = Rational::from_big(n, BigInt::from(1u8)).expect("non-zero");
-    Ok(&n * &pow10(scale))
+    if numerator == 0 {
+        return Ok(Rational::ZERO);
+    }
+    let n: BigInt = all.parse().map_err(|_| ParseError::NotANumber)?;
+    Ok(&Rational::from_big(n, BigInt::from(1u8)).expect("non-zero") * &pow10(scale))
 }
 
 impl Rational {
@@ -87,16 +131,18 @@ impl Rational {
             Some((n, d)) => {
                 let (dneg, d) = sign(d);
                 if !digits(n) || !digits(d) {
-                    return Err(ParseError);
+                    return Err(ParseError::NotANumber);
                 }
+                check_size(significant(n))?;
+                check_size(significant(d))?;
                 let v = match (n.parse::<i64>(), d.parse::<i64>()) {
                     (Ok(n), Ok(d)) => Rational::new(n, d),
                     _ => Rational::from_big(
-                        n.parse().map_err(|_| ParseError)?,
-                        d.parse().map_err(|_| ParseError)?,
+                        n.parse().map_err(|_| ParseError::NotANumber)?,
+                        d.parse().map_err(|_| ParseError::NotANumber)?,
                     ),
                 };
-                let v = v.ok_or(ParseError)?;
+                let v = v.ok_or(ParseError::NotANumber)?;
                 if dneg {
                     -v
                 } else {
@@ -139,6 +185,33 @@ mod tests {
     }
 
     #[test]
+    fn refuses_numbers_beyond_the_size_limit_quickly() {
+        for s in [
+            "1e999999",
+            "7.5E-999999",
+            "1e99999999999999999999",
+            "1/1e5",
+            &format!("1/{}", "9".repeat(1501)),
+            &format!("{}", "9".repeat(1501)),
+            &format!("1{}e1", "0".repeat(1500)),
+        ] {
+            let e = Rational::parse(s).unwrap_err();
+            if s == "1/1e5" {
+                assert_eq!(e, ParseError::NotANumber);
+            } else {
+                assert!(matches!(e, ParseError::TooLarge { .. }), "{s}: {e:?}");
+            }
+        }
+        // Within the limit, and the smallest double's exact expansion.
+        assert_eq!(p("1e1499").to_f64(), f64::INFINITY);
+        assert_eq!(p(&format!("0.{}1", "0".repeat(1498))).signum(), 1);
+        let tiny = crate::io::hexex::exact_decimal(f64::from_bits(1));
+        assert_eq!(p(&tiny).exact_f64(), None, "subnormal: exact but not normal");
+        assert_eq!(p(&format!("{}1", "0".repeat(5000))), Rational::ONE);
+        assert_eq!(p("0e999999999"), Rational::ZERO);
+    }
+
+    #[test]
     fn refuses_garbage() {
         for s in [
             "",
@@ -150,7 +223,6 @@ mod tests {
             "0x10",
             "1/2/3",
             "abc",
-            "1e99999999",
             "--1",
             "1/ 2",
         ] {

@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use super::lexer::Lexer;
 use crate::error::{InputError, InputErrorKind, Location};
-use crate::exact::Rational;
+use crate::exact::{ParseError, Rational};
 
 /// Feature constraints: vertices, edges and faces that must stay in the complex.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -70,17 +70,36 @@ impl RawParamMesh {
     }
 }
 
-/// A coordinate: any number token, as the nearest `f64`.
+/// The exact value of number token `t` at `line`, or why it is refused.
+fn number(file: &Path, line: usize, t: &str, what: &str) -> Result<Rational, InputError> {
+    Rational::parse(t).map_err(|e| {
+        let kind = match e {
+            ParseError::NotANumber => InputErrorKind::Syntax {
+                expected: what.into(),
+                found: t.into(),
+            },
+            too_large @ ParseError::TooLarge { .. } => {
+                InputErrorKind::TooLarge(format!("{what}: {too_large}"))
+            }
+        };
+        InputError::new(file, Location::Line(line), kind)
+    })
+}
+
+/// A coordinate: any number token, as the nearest `f64` (which must be finite).
 fn coordinate(lx: &mut Lexer) -> Result<f64, InputError> {
-    let t = lx.expect_token("a vertex coordinate")?;
+    let what = "a vertex coordinate";
+    let t = lx.expect_token(what)?;
     if let Ok(x) = t.parse::<f64>() {
         if x.is_finite() {
             return Ok(x);
         }
     }
-    Rational::parse(t)
-        .map(|r| r.to_f64())
-        .map_err(|_| lx.syntax("a vertex coordinate", t))
+    let x = number(lx.file(), lx.line(), t, what)?.to_f64();
+    if !x.is_finite() {
+        return Err(lx.syntax("a vertex coordinate within the range of doubles", t));
+    }
+    Ok(x)
 }
 
 /// Parse a `.hexex` file's text.
@@ -91,7 +110,9 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
         ..RawParamMesh::default()
     };
     let nv = lx.expect_count("the number of vertices")?;
-    m.positions.reserve(nv);
+    // Reservations are capped by what the rest of the file can hold: a
+    // vertex is at least three numbers with spaces, a tet sixteen.
+    m.positions.reserve(lx.capacity(nv, 6));
     for _ in 0..nv {
         m.positions.push([
             coordinate(&mut lx)?,
@@ -100,8 +121,10 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
         ]);
     }
     let nt = lx.expect_count("the number of tets")?;
-    m.tets.reserve(nt);
-    m.params.reserve(nt);
+    let room = lx.capacity(nt, 32);
+    m.tets.reserve(room);
+    m.params.reserve(room);
+    m.tet_lines.reserve(room);
     for _ in 0..nt {
         let mut tet = [0u32; 4];
         for v in &mut tet {
@@ -111,9 +134,9 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
         let mut p: [[Rational; 3]; 4] = Default::default();
         for corner in &mut p {
             for x in corner.iter_mut() {
-                let t = lx.expect_token("a parameter value")?;
-                *x = Rational::parse(t)
-                    .map_err(|_| lx.syntax("a parameter value (integer, decimal or n/d)", t))?;
+                let what = "a parameter value (integer, decimal or n/d)";
+                let t = lx.expect_token(what)?;
+                *x = number(lx.file(), lx.line(), t, what)?;
             }
         }
         m.tets.push(tet);
@@ -138,26 +161,38 @@ fn read_tail(
         return Ok(());
     }
     let count = |i: usize| rest.get(i).and_then(|(t, _)| t.parse::<usize>().ok());
-    let features_fit = |at: usize| match (count(at), count(at + 1), count(at + 2)) {
-        (Some(v), Some(e), Some(f)) => rest.len() - at == 3 + v + 2 * e + 3 * f,
-        _ => false,
+    // The feature counts at `at`, when the lists they announce fill the rest
+    // exactly. Counts are checked: a huge one must not wrap around to a fit.
+    let features_at = |at: usize| -> Option<(usize, [usize; 3])> {
+        let (v, e, f) = (count(at)?, count(at + 1)?, count(at + 2)?);
+        let len = e
+            .checked_mul(2)?
+            .checked_add(f.checked_mul(3)?)?
+            .checked_add(v)?
+            .checked_add(3)?;
+        (len == rest.len() - at).then_some((at, [v, e, f]))
     };
-    let walls_end = count(0)
-        .map(|nw| 1 + 4 * nw)
-        .filter(|&end| end <= rest.len());
-    let (walls, features_at) = match walls_end {
-        Some(end) if end == rest.len() => (true, None),
-        Some(end) if features_fit(end) => (true, Some(end)),
-        _ if features_fit(0) => (false, Some(0)),
+    let walls = count(0).filter(|&nw| {
+        nw.checked_mul(4)
+            .and_then(|x| x.checked_add(1))
+            .is_some_and(|end| end <= rest.len())
+    });
+    let (walls, features) = match walls {
+        Some(nw) if 1 + 4 * nw == rest.len() => (Some(nw), None),
+        Some(nw) if features_at(1 + 4 * nw).is_some() => (Some(nw), features_at(1 + 4 * nw)),
+        _ if features_at(0).is_some() => (None, features_at(0)),
         _ => {
             let (t, line) = rest[0];
             return Err(InputError::new(
                 lx.file(),
                 Location::Line(line),
                 InputErrorKind::Syntax {
-                    expected: "a wall list (NW, then NW lines `a b c dist`) and/or a feature list (FV FE FF and the lists)"
-                        .into(),
-                    found: format!("{} tokens starting with `{t}`", rest.len()),
+                    expected: format!(
+                        "a wall list (NW, then NW lines a b c dist) and/or a feature list \
+                         (FV FE FF and the lists) in the {} tokens after the tets",
+                        rest.len()
+                    ),
+                    found: t.into(),
                 },
             ));
         }
@@ -185,32 +220,17 @@ fn read_tail(
         }
         Ok(v as u32)
     };
-    if walls {
-        let nw = count(0).expect("checked");
+    if let Some(nw) = walls {
         let mut list = Vec::with_capacity(nw);
         for w in 0..nw {
             let i = 1 + 4 * w;
             let (t, line) = rest[i + 3];
-            let d = Rational::parse(t).map_err(|_| {
-                InputError::new(
-                    lx.file(),
-                    Location::Line(line),
-                    InputErrorKind::Syntax {
-                        expected: "a wall distance".into(),
-                        found: t.into(),
-                    },
-                )
-            })?;
+            let d = number(lx.file(), line, t, "a wall distance")?;
             list.push(([index(i)?, index(i + 1)?, index(i + 2)?], d));
         }
         m.walls = Some(list);
     }
-    if let Some(at) = features_at {
-        let (v, e, f) = (
-            count(at).expect("fit"),
-            count(at + 1).expect("fit"),
-            count(at + 2).expect("fit"),
-        );
+    if let Some((at, [v, e, f])) = features {
         let mut i = at + 3;
         let mut feats = Features::default();
         for _ in 0..v {
