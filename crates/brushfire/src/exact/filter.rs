@@ -2,9 +2,11 @@
 //!
 //! [`Approx`] carries an `f64` value and a bound on its distance from the
 //! exact value, propagated through `+`, `−` and `×` (every rounding adds at
-//! most one relative ulp of the result). When the bound is smaller than the
-//! value's magnitude the sign is certain; otherwise the caller recomputes
-//! exactly. Signs decided here are never wrong, only sometimes unknown.
+//! most one relative ulp of the result, and a product also the absolute
+//! error of underflow). When the bound is smaller than the value's magnitude
+//! the sign is certain; otherwise the caller recomputes exactly. An overflow
+//! makes the bound infinite. Signs decided here are never wrong, only
+//! sometimes unknown.
 
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -38,6 +40,22 @@ impl Approx {
         Approx {
             value,
             error: value.abs() * 4.0 * EPS + f64::MIN_POSITIVE,
+        }
+    }
+
+    /// A double taken as the exact value it is (infinite ones make a value
+    /// whose sign is unknown).
+    pub fn exact(x: f64) -> Approx {
+        if x.is_finite() {
+            Approx {
+                value: x,
+                error: 0.0,
+            }
+        } else {
+            Approx {
+                value: 0.0,
+                error: f64::INFINITY,
+            }
         }
     }
 
@@ -90,7 +108,15 @@ impl Sub for Approx {
 impl Mul for Approx {
     type Output = Approx;
     fn mul(self, b: Approx) -> Approx {
-        let err = self.value.abs() * b.error + b.value.abs() * self.error + self.error * b.error;
+        if (self.value == 0.0 && self.error == 0.0) || (b.value == 0.0 && b.error == 0.0) {
+            return Approx::ZERO;
+        }
+        // A product (the value's or an error term's) that underflows loses
+        // up to the smallest normal double absolutely, not relatively.
+        let err = self.value.abs() * b.error
+            + b.value.abs() * self.error
+            + self.error * b.error
+            + 4.0 * f64::MIN_POSITIVE;
         Approx::rounded(self.value * b.value, err)
     }
 }
@@ -174,5 +200,32 @@ mod tests {
             None,
             "a difference below the resolution is left to exact arithmetic"
         );
+    }
+
+    #[test]
+    fn underflow_and_overflow_leave_the_sign_to_exact_arithmetic() {
+        // (1e-110)^3 underflows to zero in doubles; its sign is not zero.
+        let small = Approx::of(&Rational::parse("1e-110").unwrap());
+        assert_eq!((small * small * small).sign(), None);
+        let tiny = Approx::exact(1e-300);
+        assert_eq!((tiny * tiny - tiny * tiny * Approx::exact(0.5)).sign(), None);
+        let huge = Approx::exact(1e300);
+        assert_eq!((huge * huge).sign(), None, "overflow");
+        assert_eq!((huge * huge - huge * huge).sign(), None, "inf - inf");
+        assert_eq!(Approx::exact(f64::INFINITY).sign(), None);
+        // Exact zeros stay certain, and normal magnitudes are decided.
+        assert_eq!((Approx::ZERO * huge).sign(), Some(0));
+        assert_eq!((Approx::exact(1e-100) * Approx::exact(-1e-100)).sign(), Some(-1));
+        // The exact fallback decides what the filter cannot.
+        let third = Rational::parse("1e-110").unwrap();
+        let cube = decide(|exact| {
+            if exact {
+                Some((&(&third * &third) * &third).signum())
+            } else {
+                let a = Approx::of(&third);
+                (a * a * a).sign()
+            }
+        });
+        assert_eq!(cube, 1);
     }
 }

@@ -261,6 +261,32 @@ impl Rational {
         }
     }
 
+    /// The exact value of a finite double (every one is a dyadic rational);
+    /// `None` for infinities and NaN.
+    pub fn from_f64(x: f64) -> Option<Rational> {
+        if !x.is_finite() {
+            return None;
+        }
+        if x == 0.0 {
+            return Some(Rational::ZERO);
+        }
+        let bits = x.to_bits();
+        let exponent = ((bits >> 52) & 0x7ff) as i64;
+        let fraction = bits & ((1u64 << 52) - 1);
+        let (mantissa, exponent) = if exponent == 0 {
+            (fraction, -1074)
+        } else {
+            (fraction | (1u64 << 52), exponent - 1075)
+        };
+        let m = BigInt::from(mantissa) * if x < 0.0 { -1 } else { 1 };
+        let one = BigInt::from(1u8);
+        Some(if exponent >= 0 {
+            Self::from_big_parts(m << exponent as usize, one)
+        } else {
+            Self::from_big_parts(m, one << (-exponent) as usize)
+        })
+    }
+
     /// The number of decimal digits of the denominator.
     pub fn denominator_digits(&self) -> usize {
         match &self.0 {

@@ -5,13 +5,18 @@
 //! sharing a face must see its corner cycle in opposite directions), then each
 //! connected piece is turned so that its total spatial volume is positive.
 //! Hexes that stay inverted in space after that are tangled: they are counted
-//! for a warning, not refused, since the complex is combinatorial.
+//! for a warning, not refused, since the complex is combinatorial. Signs of
+//! volumes and Jacobians go through the floating-point filter, exactly where
+//! it cannot tell (coordinates are scaled by a power of two first, so that
+//! tiny or huge ones neither underflow nor overflow).
 
+use std::borrow::Cow;
 use std::path::Path;
 
 use super::tables::HEX_FACES;
 use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
+use crate::exact::{Approx, Field, Rational};
 
 /// Reorders corners so that the hex's orientation is reversed.
 pub const FLIP: [usize; 8] = [4, 5, 6, 7, 0, 1, 2, 3];
@@ -64,25 +69,98 @@ fn opposite_cycles(hexes: &[[u32; 8]], slot_a: u32, slot_b: u32) -> Option<bool>
     }
 }
 
-/// Signed volume proxy of a hex: the sum of its eight corner Jacobians.
-fn corner_jacobians(p: &[[f64; 3]; 8]) -> [f64; 8] {
-    // For each corner, its three neighbours along u, v, w.
-    const NEIGHBOURS: [[usize; 3]; 8] = [
-        [1, 3, 4],
-        [2, 0, 5],
-        [3, 1, 6],
-        [0, 2, 7],
-        [7, 5, 0],
-        [4, 6, 1],
-        [5, 7, 2],
-        [6, 4, 3],
-    ];
-    std::array::from_fn(|c| {
-        let o = p[c];
-        let [a, b, d] = NEIGHBOURS[c].map(|n| [p[n][0] - o[0], p[n][1] - o[1], p[n][2] - o[2]]);
-        a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
-            + a[2] * (b[0] * d[1] - b[1] * d[0])
-    })
+/// For each corner of a hex, its three neighbours along u, v, w.
+const NEIGHBOURS: [[usize; 3]; 8] = [
+    [1, 3, 4],
+    [2, 0, 5],
+    [3, 1, 6],
+    [0, 2, 7],
+    [7, 5, 0],
+    [4, 6, 1],
+    [5, 7, 2],
+    [6, 4, 3],
+];
+
+/// The Jacobian determinant of a hex at corner `c`, in any field.
+fn corner_jacobian<T: Field>(p: &[[T; 3]; 8], c: usize) -> T {
+    let o = &p[c];
+    let [a, b, d] = NEIGHBOURS[c].map(|n| {
+        let q = &p[n];
+        [0, 1, 2].map(|i| q[i].clone() - o[i].clone())
+    });
+    let minor = |i: usize, j: usize| b[i].clone() * d[j].clone() - b[j].clone() * d[i].clone();
+    a[0].clone() * minor(1, 2) - a[1].clone() * minor(0, 2) + a[2].clone() * minor(0, 1)
+}
+
+/// A hex's signed volume proxy (the sum of its eight corner Jacobians)
+/// through the filter, and the exact sign of each corner Jacobian.
+struct HexSigns {
+    volume: Approx,
+    corners: [i8; 8],
+}
+
+impl HexSigns {
+    fn of(p: &[[f64; 3]; 8]) -> HexSigns {
+        let approx = p.map(|q| q.map(Approx::exact));
+        let mut exact: Option<[[Rational; 3]; 8]> = None;
+        let mut volume = Approx::ZERO;
+        let mut corners = [0i8; 8];
+        for (c, sign) in corners.iter_mut().enumerate() {
+            let j = corner_jacobian(&approx, c);
+            volume = volume + j;
+            *sign = match j.sign() {
+                Some(s) => s as i8,
+                None => {
+                    let q = exact.get_or_insert_with(|| p.map(exact_point));
+                    corner_jacobian(q, c).signum() as i8
+                }
+            };
+        }
+        HexSigns { volume, corners }
+    }
+
+    /// True when some corner is inverted or flat, with the corners as given
+    /// (`flipped`: after reversing the hex, which negates every Jacobian).
+    fn tangled(&self, flipped: bool) -> bool {
+        self.corners
+            .iter()
+            .any(|&s| if flipped { s >= 0 } else { s <= 0 })
+    }
+}
+
+fn exact_point(q: [f64; 3]) -> [Rational; 3] {
+    q.map(|x| Rational::from_f64(x).unwrap_or(Rational::ZERO))
+}
+
+/// The exact volume proxy of hex `p` (for when the filter cannot tell a sign).
+fn exact_volume(p: &[[f64; 3]; 8]) -> Rational {
+    let q = p.map(exact_point);
+    (0..8).map(|c| corner_jacobian(&q, c)).sum()
+}
+
+/// The positions scaled by a power of two so that the largest coordinate is
+/// near 1 (scaling keeps every sign, and is exact unless it makes a
+/// coordinate subnormal, in which case the positions are kept as they are):
+/// Jacobians of coordinates near 1e-300 or 1e300 would underflow or overflow.
+fn unit_scaled(positions: &[[f64; 3]]) -> Cow<'_, [[f64; 3]]> {
+    let max = positions
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    if max == 0.0 || !max.is_finite() || (2f64.powi(-200)..2f64.powi(200)).contains(&max) {
+        return Cow::Borrowed(positions);
+    }
+    let factor = 2f64.powi((-max.log2().round() as i32).clamp(-1000, 1000));
+    let scaled: Vec<[f64; 3]> = positions.iter().map(|p| p.map(|x| x * factor)).collect();
+    let exact = scaled
+        .iter()
+        .flatten()
+        .all(|&x| x == 0.0 || x.abs() >= f64::MIN_POSITIVE);
+    if exact {
+        Cow::Owned(scaled)
+    } else {
+        Cow::Borrowed(positions)
+    }
 }
 
 /// The outcome of orienting: how many hexes were turned, and how many remain
@@ -110,6 +188,9 @@ pub fn orient(
             across[b as usize] = a;
         }
     }
+    let positions = unit_scaled(positions);
+    let corners = |hex: &[u32; 8]| hex.map(|v| positions[v as usize]);
+    let signs: Vec<HexSigns> = hexes.iter().map(|h| HexSigns::of(&corners(h))).collect();
     let mut flip = vec![false; n];
     let mut seen = vec![false; n];
     let mut stack = Vec::new();
@@ -157,18 +238,30 @@ pub fn orient(
                 }
             }
         }
-        // Turn the whole piece if its spatial volume is negative.
-        let volume: f64 = component
+        // Turn the whole piece if its spatial volume is negative (reversing
+        // a hex negates its volume).
+        let signed = |h: usize, v: Approx| if flip[h] { -v } else { v };
+        let volume = component
             .iter()
-            .map(|&h| {
-                let mut p = hexes[h].map(|v| positions[v as usize]);
-                if flip[h] {
-                    p = FLIP.map(|i| p[i]);
-                }
-                corner_jacobians(&p).iter().sum::<f64>()
-            })
-            .sum();
-        if volume < 0.0 {
+            .fold(Approx::ZERO, |sum, &h| sum + signed(h, signs[h].volume));
+        let negative = match volume.sign() {
+            Some(s) => s < 0,
+            None => {
+                let exact: Rational = component
+                    .iter()
+                    .map(|&h| {
+                        let v = exact_volume(&corners(&hexes[h]));
+                        if flip[h] {
+                            -v
+                        } else {
+                            v
+                        }
+                    })
+                    .sum();
+                exact.signum() < 0
+            }
+        };
+        if negative {
             for &h in &component {
                 flip[h] = !flip[h];
             }
@@ -180,8 +273,7 @@ pub fn orient(
             *hex = FLIP.map(|i| hex[i]);
             flipped += 1;
         }
-        let p = hex.map(|v| positions[v as usize]);
-        if corner_jacobians(&p).iter().any(|&j| j <= 0.0) {
+        if signs[h].tangled(flip[h]) {
             tangled += 1;
         }
     }
@@ -237,5 +329,28 @@ mod tests {
         let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
         assert_eq!(o.flipped, 2);
         assert_eq!(o.tangled, 0);
+    }
+
+    #[test]
+    fn tiny_and_huge_coordinates_orient_exactly() {
+        for scale in [1e-300, 3e-310, 1e300, 8e307] {
+            let (p, mut hexes) = two_cubes();
+            let p: Vec<[f64; 3]> = p.iter().map(|q| q.map(|x| x * scale)).collect();
+            let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+            assert_eq!((o.flipped, o.tangled), (0, 0), "scale {scale}");
+            for h in &mut hexes {
+                *h = FLIP.map(|i| h[i]);
+            }
+            let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+            assert_eq!((o.flipped, o.tangled), (2, 0), "inverted, scale {scale}");
+        }
+        // A flat hex is tangled at every scale.
+        let (mut p, mut hexes) = two_cubes();
+        for q in &mut p {
+            q[2] *= 1e-300;
+        }
+        p[11][2] = 0.0;
+        let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+        assert_eq!(o.tangled, 1);
     }
 }
