@@ -12,6 +12,37 @@ use crate::ids::{CellId, EdgeId, FacetId, VertexId};
 /// Marks a missing second cell of a boundary facet.
 pub(crate) const NO_CELL: u32 = u32::MAX;
 
+/// Refuse two cells that share more than one facet: the same cell listed
+/// twice (in any corner order), or two cells folded onto each other; no
+/// conforming mesh has them. `across` holds per half-facet (`cell ·
+/// facets_per_cell + local`) the opposite half-facet, or [`NO_CELL`].
+pub(crate) fn check_shared_facets(
+    across: &[u32],
+    facets_per_cell: usize,
+    path: &Path,
+) -> Result<(), InputError> {
+    for (c, halves) in across.chunks(facets_per_cell).enumerate() {
+        let mut others: Vec<u32> = halves
+            .iter()
+            .filter(|&&h| h != NO_CELL)
+            .map(|&h| h / facets_per_cell as u32)
+            .collect();
+        others.sort_unstable();
+        if let Some(w) = others.windows(2).find(|w| w[0] == w[1]) {
+            let other = w[0] as usize;
+            return Err(InputError::new(
+                path,
+                Location::Element {
+                    kind: "cell",
+                    index: c.max(other),
+                },
+                InputErrorKind::SharedFacets(c.min(other)),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The local topology of one cell shape.
 pub(crate) struct Shape {
     /// Corners per cell.
@@ -124,7 +155,14 @@ impl Connectivity {
             self.facet_halves
                 .push([slots[0], slots.get(1).copied().unwrap_or(NO_CELL)]);
         }
-        Ok(())
+        let mut across = vec![NO_CELL; nc * fpc];
+        for &[a, b] in &self.facet_halves {
+            if b != NO_CELL {
+                across[a as usize] = b;
+                across[b as usize] = a;
+            }
+        }
+        check_shared_facets(&across, fpc, path)
     }
 
     fn build_edges(&mut self, shape: &Shape, cells: &[VertexId]) {

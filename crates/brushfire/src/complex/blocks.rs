@@ -184,7 +184,10 @@ fn check_boundary_facets<M: CellMesh>(
         let fail = |what: &str| {
             InternalError::new(
                 "discovery",
-                format!("block {b} is not a cuboid: its boundary facet {f} {what}"),
+                format!(
+                    "block {b} is not a cuboid: its boundary facet {} {what}",
+                    super::facet_name(mesh, f)
+                ),
             )
         };
         let normal = mesh

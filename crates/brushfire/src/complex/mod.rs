@@ -11,9 +11,22 @@ mod walls;
 
 pub use discover::{discover, Discovered, ToroidalBlock};
 
+use crate::cells::CellMesh;
 use crate::exact::Rational;
 use crate::frame::{Dir, Rotation, Transition};
 use crate::ids::{ArcId, BlockId, EdgeId, FacetId, NodeId, VertexId, WallId};
+
+/// A facet for messages: its id and its vertices.
+fn facet_name<M: CellMesh>(mesh: &M, f: FacetId) -> String {
+    let vs: Vec<String> = mesh.facet_vertices(f).iter().map(|v| v.to_string()).collect();
+    format!("{f} ({})", vs.join(" "))
+}
+
+/// An edge for messages: its id and its vertices.
+fn edge_name<M: CellMesh>(mesh: &M, e: EdgeId) -> String {
+    let [a, b] = mesh.edge_vertices(e);
+    format!("{e} ({a} {b})")
+}
 
 /// One side of a wall: the wall and 0 or 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]

@@ -47,14 +47,17 @@ pub(super) fn classify_edges<M: CellMesh>(
             0 if mesh.is_singular(e) || mesh.is_feature_edge(e) => {
                 return Err(InternalError::new(
                     "discovery",
-                    format!("singular or feature edge {e} lies inside a block"),
+                    format!(
+                        "singular or feature edge {} lies inside a block",
+                        super::edge_name(mesh, e)
+                    ),
                 ))
             }
             0 => {}
             1 => {
                 return Err(InternalError::new(
                     "discovery",
-                    format!("edge {e} is an open wall end"),
+                    format!("edge {} is an open wall end", super::edge_name(mesh, e)),
                 ))
             }
             t => {

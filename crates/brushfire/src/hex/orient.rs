@@ -17,6 +17,7 @@ use super::tables::HEX_FACES;
 use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Approx, Field, Rational};
+use crate::topology::{check_shared_facets, NO_CELL};
 
 /// Reorders corners so that the hex's orientation is reversed.
 pub const FLIP: [usize; 8] = [4, 5, 6, 7, 0, 1, 2, 3];
@@ -181,13 +182,14 @@ pub fn orient(
     let groups = group_faces(hexes, path)?;
     let n = hexes.len();
     // Per slot, the slot on the other side of its face.
-    let mut across = vec![u32::MAX; 6 * n];
+    let mut across = vec![NO_CELL; 6 * n];
     for g in 0..groups.slots.rows() {
         if let &[a, b] = groups.slots.row(g) {
             across[a as usize] = b;
             across[b as usize] = a;
         }
     }
+    check_shared_facets(&across, 6, path)?;
     let positions = unit_scaled(positions);
     let corners = |hex: &[u32; 8]| hex.map(|v| positions[v as usize]);
     let signs: Vec<HexSigns> = hexes.iter().map(|h| HexSigns::of(&corners(h))).collect();
@@ -205,7 +207,7 @@ pub fn orient(
         while let Some(h) = stack.pop() {
             for f in 0..6 {
                 let other = across[6 * h + f];
-                if other == u32::MAX {
+                if other == NO_CELL {
                     continue;
                 }
                 let g = other as usize / 6;

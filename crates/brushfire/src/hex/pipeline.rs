@@ -101,6 +101,11 @@ fn complex_of(
 /// reported are each the smallest found (so the MC⁺ and MC may come from
 /// different raw complexes).
 pub fn run(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError> {
+    run_stages(mesh, options).map_err(|e| e.in_file(mesh.path()))
+}
+
+/// [`run`], with errors not yet naming the input.
+fn run_stages(mesh: &HexMesh, options: &Options) -> Result<Complexes, InternalError> {
     let mut stages = Stages::default();
     let ignitions: &[Ignition] = if options.search {
         &[Ignition::Forward, Ignition::Reverse]
