@@ -98,6 +98,14 @@ pub enum InputErrorKind {
     /// A boundary face or singular edge that is not aligned with the parameter axes.
     #[error("not aligned: {0}")]
     NotAligned(String),
+    /// A cell that shares more than one facet with an earlier cell (given
+    /// here): the same cell listed twice, or two cells folded onto each other.
+    #[error("shares more than one facet with cell {0} (the same cell listed twice, or two cells folded onto each other)")]
+    SharedFacets(usize),
+    /// Walls given in the file (for `--input-walls`) that do not cut the
+    /// mesh into cuboid blocks.
+    #[error("the walls given in the file do not cut the mesh into cuboid blocks: {0}")]
+    BadWalls(String),
     /// Cells whose orientations cannot be made consistent.
     #[error(
         "the cells cannot be oriented consistently (non-orientable or inconsistent face order)"
@@ -199,6 +207,8 @@ pub struct InternalError {
     pub stage: &'static str,
     /// What was found.
     pub message: String,
+    /// The input being processed, once known.
+    pub file: Option<PathBuf>,
 }
 
 impl InternalError {
@@ -207,17 +217,34 @@ impl InternalError {
         InternalError {
             stage,
             message: message.into(),
+            file: None,
         }
+    }
+
+    /// The same error, naming `file` as the input unless it names one already.
+    pub fn in_file(mut self, file: &Path) -> InternalError {
+        self.file.get_or_insert_with(|| file.to_path_buf());
+        self
     }
 }
 
 impl fmt::Display for InternalError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "internal error in {}: {} (this is a bug in brushfire; please report it with the input file)",
-            self.stage, self.message
-        )
+        match &self.file {
+            Some(file) => write!(
+                f,
+                "{}: internal error in {}: {} (this is a bug in brushfire; please report it with {})",
+                file.display(),
+                self.stage,
+                self.message,
+                file.display()
+            ),
+            None => write!(
+                f,
+                "internal error in {}: {} (this is a bug in brushfire; please report it with the input file)",
+                self.stage, self.message
+            ),
+        }
     }
 }
 
@@ -251,6 +278,15 @@ pub enum Error {
 }
 
 impl Error {
+    /// The same error; an internal one names `file` as the input unless it
+    /// names one already.
+    pub fn in_file(self, file: &Path) -> Error {
+        match self {
+            Error::Internal(e) => Error::Internal(e.in_file(file)),
+            other => other,
+        }
+    }
+
     /// An I/O error on `path`.
     pub fn io(path: &Path, source: std::io::Error) -> Error {
         Error::Io {

@@ -141,12 +141,12 @@ fn a_face_split_on_two_edges_resolves_to_its_live_pieces() {
     let input = ParamInput::build(param_of(&generate::cube(), 1)).expect("seamless");
     let half = Rational::new(1, 2).expect("nonzero");
     for order in [[0, 1], [1, 0]] {
-        let mut arena = Arena::new(&input);
+        let mut arena = Arena::new(&input).expect("an arena");
         let [a, b, c, _] = arena.tets[0];
         let named = face(a, b, c);
         let edges = [edge(a, b), edge(a, c)];
         for i in order {
-            arena.split(edges[i], &half, 0);
+            arena.split(edges[i], &half, 0).expect("a split");
         }
         let pieces = arena.pieces(named);
         assert_eq!(pieces.len(), 3, "{pieces:?}");

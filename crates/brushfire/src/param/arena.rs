@@ -14,6 +14,7 @@ use super::geom::P3;
 use super::input::ParamInput;
 use super::tables::TET_FACETS;
 use crate::cells::CellMesh;
+use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::ids::{CellId, EdgeId, VertexId};
 use crate::topology::NO_CELL;
@@ -22,6 +23,11 @@ use crate::topology::NO_CELL;
 pub type Edge = [u32; 2];
 /// A vertex triple, sorted.
 pub type Face = [u32; 3];
+
+/// A broken invariant of the arena or of a fire on it.
+pub(crate) fn broken(what: impl Into<String>) -> InternalError {
+    InternalError::new("tet refinement", what)
+}
 
 /// The edge between two vertices.
 pub fn edge(a: u32, b: u32) -> Edge {
@@ -77,7 +83,7 @@ pub struct Arena {
 
 impl Arena {
     /// The arena of an input, its feature faces tagged (walls before any fire).
-    pub fn new(input: &ParamInput) -> Arena {
+    pub fn new(input: &ParamInput) -> Result<Arena, InternalError> {
         let m = &input.mesh;
         let nt = m.tet_count();
         let mut opposite = vec![NO_CELL; 4 * nt];
@@ -120,10 +126,12 @@ impl Arena {
             split_at: HashMap::new(),
         };
         for f in &input.feature_faces {
-            let h = arena.half_face(f, 0).expect("feature faces are mesh faces");
+            let h = arena
+                .half_face(f, 0)
+                .ok_or_else(|| broken(format!("feature face {f:?} is not a face")))?;
             arena.tag_feature(h);
         }
-        arena
+        Ok(arena)
     }
 
     /// Number of tets.
@@ -136,9 +144,15 @@ impl Arena {
         self.tets[t as usize].iter().position(|&x| x == v)
     }
 
+    /// The local index of vertex `v` in tet `t`, which must have it.
+    fn corner_of(&self, t: u32, v: u32) -> Result<usize, InternalError> {
+        self.corner(t, v)
+            .ok_or_else(|| broken(format!("vertex {v} is not a corner of tet {t}")))
+    }
+
     /// The parameters of vertex `v` in tet `t`'s chart.
-    pub fn param(&self, t: u32, v: u32) -> &P3 {
-        &self.params[t as usize][self.corner(t, v).expect("vertex of tet")]
+    pub fn param(&self, t: u32, v: u32) -> Result<&P3, InternalError> {
+        Ok(&self.params[t as usize][self.corner_of(t, v)?])
     }
 
     /// The half-face of tet `t` that is opposite its corner `local`.
@@ -186,31 +200,48 @@ impl Arena {
     /// From tet `t` around edge `(a, b)`, cross the face that lacks corner
     /// `lacking`: the tet beyond, and the corner its next face on the edge
     /// lacks (t's corner on the crossed face that is not on the edge).
-    fn step(&self, t: u32, [a, b]: Edge, lacking: u32) -> Option<(u32, u32)> {
-        let local = self.corner(t, lacking).expect("corner");
+    fn step(
+        &self,
+        t: u32,
+        [a, b]: Edge,
+        lacking: u32,
+    ) -> Result<Option<(u32, u32)>, InternalError> {
+        let local = self.corner_of(t, lacking)?;
         let o = self.opposite[Arena::half(t, local) as usize];
         if o == NO_CELL {
-            return None;
+            return Ok(None);
         }
         let next = *self.tets[t as usize]
             .iter()
             .find(|&&x| x != a && x != b && x != lacking)
-            .expect("fourth corner");
-        Some((o / 4, next))
+            .ok_or_else(|| broken(format!("tet {t} has no fourth corner")))?;
+        Ok(Some((o / 4, next)))
     }
 
-    /// The tets around edge `e`, starting at `start` (which has it).
-    pub fn fan(&self, e: Edge, start: u32) -> Fan {
-        let others: Vec<u32> = self.tets[start as usize]
+    /// The other two corners of tet `t`, which has edge `e`.
+    pub fn others(&self, t: u32, e: Edge) -> Result<[u32; 2], InternalError> {
+        let others: Vec<u32> = self.tets[t as usize]
             .iter()
             .copied()
             .filter(|x| !e.contains(x))
             .collect();
+        match others[..] {
+            [x, y] => Ok([x, y]),
+            _ => Err(broken(format!("tet {t} does not have edge {e:?}"))),
+        }
+    }
+
+    /// The tets around edge `e`, starting at `start` (which has it).
+    pub fn fan(&self, e: Edge, start: u32) -> Result<Fan, InternalError> {
+        let others = self.others(start, e)?;
         let mut tets = vec![start];
         let (mut t, mut lacking) = (start, others[0]);
-        while let Some((n, next)) = self.step(t, e, lacking) {
+        while let Some((n, next)) = self.step(t, e, lacking)? {
             if n == start {
-                return Fan { tets, closed: true };
+                return Ok(Fan { tets, closed: true });
+            }
+            if tets.len() > self.tets.len() {
+                return Err(broken(format!("the fan of edge {e:?} does not close")));
             }
             tets.push(n);
             (t, lacking) = (n, next);
@@ -218,16 +249,19 @@ impl Arena {
         // An open fan: collect the other side from the start, then join.
         let mut back = Vec::new();
         let (mut t, mut lacking) = (start, others[1]);
-        while let Some((n, next)) = self.step(t, e, lacking) {
+        while let Some((n, next)) = self.step(t, e, lacking)? {
+            if back.len() > self.tets.len() {
+                return Err(broken(format!("the fan of edge {e:?} does not end")));
+            }
             back.push(n);
             (t, lacking) = (n, next);
         }
         back.reverse();
         back.extend(tets);
-        Fan {
+        Ok(Fan {
             tets: back,
             closed: false,
-        }
+        })
     }
 
     /// The live faces a face named before some splits has become.
@@ -335,11 +369,16 @@ impl Arena {
 
     /// Split edge `(x, y)` at `x + λ (y − x)` (0 < λ < 1), splitting every tet
     /// around it. Returns the new vertex.
-    pub fn split(&mut self, [x, y]: Edge, lambda: &Rational, hint: u32) -> u32 {
+    pub fn split(
+        &mut self,
+        [x, y]: Edge,
+        lambda: &Rational,
+        hint: u32,
+    ) -> Result<u32, InternalError> {
         let start = self
             .tet_with(&[x, y], hint)
-            .expect("the edge to split exists");
-        let fan = self.fan([x, y], start);
+            .ok_or_else(|| broken(format!("the edge to split, {:?}, does not exist", [x, y])))?;
+        let fan = self.fan([x, y], start)?;
         let m = self.positions.len() as u32;
         let (px, py) = (self.positions[x as usize], self.positions[y as usize]);
         let l = lambda.to_f64();
@@ -354,7 +393,7 @@ impl Arena {
             .map(|(i, &t)| (t, first_new + i as u32))
             .collect();
         for &t in &fan.tets {
-            let (ix, iy) = (self.corner(t, x).expect("x"), self.corner(t, y).expect("y"));
+            let (ix, iy) = (self.corner_of(t, x)?, self.corner_of(t, y)?);
             let px = self.params[t as usize][ix].clone();
             let py = self.params[t as usize][iy].clone();
             let pm: P3 = std::array::from_fn(|i| &px[i] + &(lambda * &(&py[i] - &px[i])));
@@ -376,10 +415,7 @@ impl Arena {
         }
         for &t in &fan.tets {
             let t2 = second[&t];
-            let (ix, iy) = (
-                self.corner(t, m).expect("m in first child"),
-                self.corner(t2, m).expect("m in second"),
-            );
+            let (ix, iy) = (self.corner_of(t, m)?, self.corner_of(t2, m)?);
             // The first child is t with x → m (local ix), the second t with y → m (local iy).
             let (h1, h2) = (|k: usize| Arena::half(t, k), |k: usize| Arena::half(t2, k));
             // The face lacking y (local iy) now belongs to the second child.
@@ -408,7 +444,9 @@ impl Arena {
                 self.opposite[h2(k) as usize] = if o == NO_CELL {
                     NO_CELL
                 } else {
-                    let n2 = second[&(o / 4)];
+                    let n2 = *second.get(&(o / 4)).ok_or_else(|| {
+                        broken(format!("a face on the split edge {:?} leaves its fan", [x, y]))
+                    })?;
                     Arena::half(n2, (o % 4) as usize)
                 };
             }
@@ -425,7 +463,7 @@ impl Arena {
             }
         }
         self.split_at.insert([x, y], m);
-        m
+        Ok(m)
     }
 
     /// Check the arena's adjacency and orientation (for tests and debugging

@@ -11,8 +11,9 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use super::arena::{edge, face, Arena, Edge, Face, Fan};
+use super::arena::{broken, edge, face, Arena, Edge, Face, Fan};
 use super::input::ParamInput;
+use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::{Axis, Dir, Rotation};
 use crate::hex::{FireRule, Ignition};
@@ -59,28 +60,43 @@ pub struct Fire<'a> {
 
 impl<'a> Fire<'a> {
     /// A fire over `input` (nothing burnt yet; feature faces pre-tagged).
-    pub fn new(input: &'a ParamInput, rule: FireRule) -> Fire<'a> {
-        Fire {
-            arena: Arena::new(input),
+    pub fn new(input: &'a ParamInput, rule: FireRule) -> Result<Fire<'a>, InternalError> {
+        Ok(Fire {
+            arena: Arena::new(input)?,
             input,
             rule,
             queue: BinaryHeap::new(),
             seq: 0,
             splits: 0,
-        }
+        })
     }
 
     /// The rotation from chart `a` to chart `b` of input tets sharing a face
     /// (identity for the same tet).
-    fn chart_rotation(&self, a: u32, b: u32) -> Rotation {
+    fn chart_rotation(&self, a: u32, b: u32) -> Result<Rotation, InternalError> {
         if a == b {
-            return Rotation::IDENTITY;
+            return Ok(Rotation::IDENTITY);
         }
-        self.input
+        Ok(self
+            .input
             .mesh
             .input_transition(a, b)
-            .unwrap_or_else(|| panic!("input tets {a} and {b} share no face"))
-            .rotation
+            .ok_or_else(|| broken(format!("input tets {a} and {b} share no face")))?
+            .rotation)
+    }
+
+    /// A tet that has all of `vertices` (see [`Arena::tet_with`]).
+    fn tet_with(&self, vertices: &[u32], hint: u32) -> Result<u32, InternalError> {
+        self.arena
+            .tet_with(vertices, hint)
+            .ok_or_else(|| broken(format!("no tet has the vertices {vertices:?}")))
+    }
+
+    /// The half-face of tet `t` holding face `f`, which it must have.
+    fn half_of(&self, t: u32, f: &Face) -> Result<u32, InternalError> {
+        self.arena
+            .half_of(t, f)
+            .ok_or_else(|| broken(format!("tet {t} does not have the face {f:?}")))
     }
 
     /// True when all tets around the edge come from one input tet.
@@ -99,10 +115,8 @@ impl<'a> Fire<'a> {
         dir: Dir,
         plane: Plane,
         hint: u32,
-    ) {
-        let fan = self
-            .arena
-            .fan(edge, self.arena.tet_with(&edge, hint).expect("edge exists"));
+    ) -> Result<(), InternalError> {
+        let fan = self.arena.fan(edge, self.tet_with(&edge, hint)?)?;
         let rank = u8::from(!self.inside_one_tet(&fan));
         self.seq += 1;
         self.queue.push(Reverse(Entry {
@@ -115,6 +129,7 @@ impl<'a> Fire<'a> {
             plane,
             hint,
         }));
+        Ok(())
     }
 
     /// In tet `t`, the face on edge `(a, b)` that lies in the plane
@@ -127,17 +142,15 @@ impl<'a> Fire<'a> {
         [a, b]: Edge,
         axis: Axis,
         value: &Rational,
-    ) -> Option<(Face, u32)> {
+    ) -> Result<Option<(Face, u32)>, InternalError> {
         let k = axis.index();
-        let tet = self.arena.tets[t as usize];
-        let others: Vec<u32> = tet.iter().copied().filter(|&v| v != a && v != b).collect();
-        let (x, y) = (others[0], others[1]);
+        let [x, y] = self.arena.others(t, [a, b])?;
         let (px, py) = (
-            self.arena.param(t, x)[k].clone(),
-            self.arena.param(t, y)[k].clone(),
+            self.arena.param(t, x)?[k].clone(),
+            self.arena.param(t, y)?[k].clone(),
         );
         let (sx, sy) = ((&px - value).signum(), (&py - value).signum());
-        match (sx, sy) {
+        Ok(match (sx, sy) {
             (0, 0) => None,
             (0, _) => Some((face(a, b, x), t)),
             (_, 0) => Some((face(a, b, y), t)),
@@ -148,17 +161,17 @@ impl<'a> Fire<'a> {
                 } else {
                     (&Rational::ONE - &lambda, [y, x])
                 };
-                let m = self.arena.split(e, &lambda, t);
+                let m = self.arena.split(e, &lambda, t)?;
                 self.splits += 1;
                 Some((face(a, b, m), t))
             }
             _ => None,
-        }
+        })
     }
 
     /// Start fronts at every singular and feature edge: in each tet around
     /// it, along each iso-plane that holds the edge.
-    fn ignite(&mut self, ignition: Ignition) {
+    fn ignite(&mut self, ignition: Ignition) -> Result<(), InternalError> {
         let mut sources: Vec<Edge> = self
             .arena
             .singular
@@ -177,21 +190,27 @@ impl<'a> Fire<'a> {
             let mut lit = std::collections::HashSet::new();
             loop {
                 let before = self.splits;
-                let start = self.arena.tet_with(&e, 0).expect("edge exists");
-                for t in self.arena.fan(e, start).tets {
-                    self.ignite_in(e, t, &mut lit);
+                let start = self.tet_with(&e, 0)?;
+                for t in self.arena.fan(e, start)?.tets {
+                    self.ignite_in(e, t, &mut lit)?;
                 }
                 if self.splits == before {
                     break;
                 }
             }
         }
+        Ok(())
     }
 
-    fn ignite_in(&mut self, e: Edge, t: u32, lit: &mut std::collections::HashSet<Face>) {
+    fn ignite_in(
+        &mut self,
+        e: Edge,
+        t: u32,
+        lit: &mut std::collections::HashSet<Face>,
+    ) -> Result<(), InternalError> {
         let (pa, pb) = (
-            self.arena.param(t, e[0]).clone(),
-            self.arena.param(t, e[1]).clone(),
+            self.arena.param(t, e[0])?.clone(),
+            self.arena.param(t, e[1])?.clone(),
         );
         for axis in Axis::ALL {
             let k = axis.index();
@@ -201,29 +220,33 @@ impl<'a> Fire<'a> {
             let Some(t) = self.arena.tet_with(&e, t) else {
                 continue;
             };
-            let Some((f, t)) = self.iso_face(t, e, axis, &pa[k]) else {
+            let Some((f, t)) = self.iso_face(t, e, axis, &pa[k])? else {
                 continue;
             };
-            let h = self.arena.half_of(t, &f).expect("face of tet");
+            let h = self.half_of(t, &f)?;
             if self.arena.opposite[h as usize] == NO_CELL || !lit.insert(f) {
                 continue;
             }
-            let w = *f.iter().find(|v| !e.contains(v)).expect("third corner");
-            let pw = self.arena.param(t, w).clone();
+            let w = *f
+                .iter()
+                .find(|v| !e.contains(v))
+                .ok_or_else(|| broken(format!("face {f:?} has no corner off edge {e:?}")))?;
+            let pw = self.arena.param(t, w)?.clone();
             // Travel across the edge within the plane: along the remaining axis
             // the edge runs least along (for an aligned edge, the one across it).
-            let j = (0..3)
-                .filter(|&j| j != k)
-                .min_by(|&i, &j| (&pb[i] - &pa[i]).abs().cmp(&(&pb[j] - &pa[j]).abs()))
-                .expect("two axes");
+            // (The lower axis on a tie.)
+            let (lo, hi) = (usize::from(k == 0), 2 - usize::from(k == 2));
+            let run = |i: usize| (&pb[i] - &pa[i]).abs();
+            let j = if run(hi) < run(lo) { hi } else { lo };
             let dir = Dir::new(Axis::from_index(j), pw[j] > pa[j]);
             let plane = Plane {
                 axis,
                 value: pa[k].clone(),
                 chart: self.arena.original[t as usize],
             };
-            self.push(e, f, Rational::ZERO, dir, plane, t);
+            self.push(e, f, Rational::ZERO, dir, plane, t)?;
         }
+        Ok(())
     }
 
     /// Replace an entry whose edge or face was split by its live pieces: an
@@ -272,11 +295,11 @@ impl<'a> Fire<'a> {
     /// Burn until the queue is empty; then tag the boundary. Returns false
     /// (leaving the fire unfinished) when the mesh would grow beyond
     /// `max_tets` tets.
-    pub fn run(&mut self, ignition: Ignition, max_tets: usize) -> bool {
-        self.ignite(ignition);
+    pub fn run(&mut self, ignition: Ignition, max_tets: usize) -> Result<bool, InternalError> {
+        self.ignite(ignition)?;
         while let Some(Reverse(entry)) = self.queue.pop() {
             if self.arena.tet_count() > max_tets {
-                return false;
+                return Ok(false);
             }
             if !self.resolve(&entry) {
                 continue;
@@ -284,21 +307,21 @@ impl<'a> Fire<'a> {
             let Some(t) = self.arena.tet_with(&entry.face, entry.hint) else {
                 continue;
             };
-            let h = self.arena.half_of(t, &entry.face).expect("face of tet");
+            let h = self.half_of(t, &entry.face)?;
             if self.arena.tagged[h as usize] {
                 continue;
             }
             if self.rule == FireRule::Motorcycle && !self.arena.is_special(&entry.edge) {
-                let fan = self.arena.fan(entry.edge, t);
+                let fan = self.arena.fan(entry.edge, t)?;
                 if self.walls_around(entry.edge, &fan) > 2 {
                     continue;
                 }
             }
             self.arena.tag(h, entry.distance.clone());
-            self.spread(&entry, t);
+            self.spread(&entry, t)?;
         }
         self.arena.tag_boundary();
-        true
+        Ok(true)
     }
 
     /// The faces that continue face `f`'s plane across edge `e` (an
@@ -310,24 +333,24 @@ impl<'a> Fire<'a> {
         f: Face,
         plane: &Plane,
         near: u32,
-    ) -> Vec<(Face, u32, Plane, Rotation)> {
+    ) -> Result<Vec<(Face, u32, Plane, Rotation)>, InternalError> {
         let mut out = Vec::new();
         let Some(first) = self.arena.tet_with(&[f[0], f[1], f[2]], near) else {
-            return out;
+            return Ok(out);
         };
-        let fan = self.arena.fan(e, first);
+        let fan = self.arena.fan(e, first)?;
         if !fan.closed {
-            return out;
+            return Ok(out);
         }
         let mut rotation = Rotation::IDENTITY;
         let mut chart = plane.chart;
         for &u in &fan.tets {
             let o = self.arena.original[u as usize];
-            rotation = rotation.then(self.chart_rotation(chart, o));
+            rotation = rotation.then(self.chart_rotation(chart, o)?);
             chart = o;
             let axis = rotation.apply_dir(Dir::new(plane.axis, true)).axis();
-            let value = self.arena.param(u, e[0])[axis.index()].clone();
-            let Some((g, holder)) = self.iso_face(u, e, axis, &value) else {
+            let value = self.arena.param(u, e[0])?[axis.index()].clone();
+            let Some((g, holder)) = self.iso_face(u, e, axis, &value)? else {
                 continue;
             };
             if g != f {
@@ -343,11 +366,11 @@ impl<'a> Fire<'a> {
                 ));
             }
         }
-        out
+        Ok(out)
     }
 
     /// From a burnt face, push the fronts across its other regular interior edges.
-    fn spread(&mut self, from: &Entry, t: u32) {
+    fn spread(&mut self, from: &Entry, t: u32) -> Result<(), InternalError> {
         let f = from.face;
         let edges = [edge(f[0], f[1]), edge(f[1], f[2]), edge(f[0], f[2])];
         // Parameters of the face's corners in the plane's chart (a tet of that
@@ -355,38 +378,38 @@ impl<'a> Fire<'a> {
         let chart_tet = if self.arena.original[t as usize] == from.plane.chart {
             t
         } else {
-            self.arena.opposite[self.arena.half_of(t, &f).expect("face") as usize] / 4
+            let o = self.arena.opposite[self.half_of(t, &f)? as usize];
+            if o == NO_CELL {
+                return Err(broken(format!("boundary face {f:?} burns in another chart")));
+            }
+            o / 4
         };
         let n = from.dir;
-        let along = |arena: &Arena, v: u32| -> Rational {
-            let p = &arena.param(chart_tet, v)[n.axis().index()];
-            if n.is_positive() {
-                p.clone()
-            } else {
-                -p
-            }
+        let along = |arena: &Arena, v: u32| -> Result<Rational, InternalError> {
+            let p = &arena.param(chart_tet, v)?[n.axis().index()];
+            Ok(if n.is_positive() { p.clone() } else { -p })
         };
-        let rear = |arena: &Arena, e: Edge| along(arena, e[0]).min(along(arena, e[1]));
-        let start = rear(&self.arena, from.edge);
-        let reach: Vec<(Edge, Rational)> = edges
-            .into_iter()
-            .filter(|e| *e != from.edge)
-            .map(|e| {
-                let extent = &rear(&self.arena, e) - &start;
-                (e, &from.distance + &extent.max(Rational::ZERO))
-            })
-            .collect();
+        let rear = |arena: &Arena, e: Edge| -> Result<Rational, InternalError> {
+            Ok(along(arena, e[0])?.min(along(arena, e[1])?))
+        };
+        let start = rear(&self.arena, from.edge)?;
+        let mut reach: Vec<(Edge, Rational)> = Vec::with_capacity(2);
+        for e in edges.into_iter().filter(|e| *e != from.edge) {
+            let extent = &rear(&self.arena, e)? - &start;
+            reach.push((e, &from.distance + &extent.max(Rational::ZERO)));
+        }
         for (e, d) in reach {
             if self.arena.is_special(&e) {
                 continue;
             }
-            for (g, holder, plane, rotation) in self.across(e, f, &from.plane, chart_tet) {
-                let hg = self.arena.half_of(holder, &g).expect("face of tet");
+            for (g, holder, plane, rotation) in self.across(e, f, &from.plane, chart_tet)? {
+                let hg = self.half_of(holder, &g)?;
                 if !self.arena.tagged[hg as usize] {
-                    self.push(e, g, d.clone(), rotation.apply_dir(n), plane, holder);
+                    self.push(e, g, d.clone(), rotation.apply_dir(n), plane, holder)?;
                 }
             }
         }
+        Ok(())
     }
 
     /// Burn a cut: the plane `plane` from the face `seed`, spreading across
@@ -397,7 +420,7 @@ impl<'a> Fire<'a> {
         seed: Face,
         plane: Plane,
         may_cross: &dyn Fn(&Arena, u32) -> bool,
-    ) -> Vec<Face> {
+    ) -> Result<Vec<Face>, InternalError> {
         // Faces are kept by name; a name split by a later split is resolved
         // to its pieces when used.
         let mut burnt: std::collections::HashSet<Face> = std::collections::HashSet::from([seed]);
@@ -412,7 +435,7 @@ impl<'a> Fire<'a> {
                     if self.arena.is_special(&e) {
                         continue;
                     }
-                    let fan = self.arena.fan(e, t);
+                    let fan = self.arena.fan(e, t)?;
                     if !fan.closed {
                         continue;
                     }
@@ -422,11 +445,11 @@ impl<'a> Fire<'a> {
                         .into_iter()
                         .filter(|&h| self.arena.tagged[h as usize])
                         .count();
-                    for (g, holder, next, _) in self.across(e, f, &plane, t) {
+                    for (g, holder, next, _) in self.across(e, f, &plane, t)? {
                         if burnt.contains(&g) {
                             continue;
                         }
-                        let h = self.arena.half_of(holder, &g).expect("face of tet");
+                        let h = self.half_of(holder, &g)?;
                         if self.arena.tagged[h as usize]
                             || (walls > 0 && !(walls == 2 && may_cross(&self.arena, holder)))
                         {
@@ -444,9 +467,12 @@ impl<'a> Fire<'a> {
             .flat_map(|g| self.arena.pieces(g))
             .collect();
         for g in &live {
-            let h = self.arena.half_face(g, 0).expect("cut face exists");
+            let h = self
+                .arena
+                .half_face(g, 0)
+                .ok_or_else(|| broken(format!("the cut face {g:?} does not exist")))?;
             self.arena.tag(h, Rational::ZERO);
         }
-        live
+        Ok(live)
     }
 }

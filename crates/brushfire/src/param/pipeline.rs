@@ -4,13 +4,13 @@
 use std::collections::HashMap;
 use std::time::Instant;
 
-use super::arena::{face, Arena};
+use super::arena::{broken, face, Arena};
 use super::fire::{Fire, Plane};
 use super::input::ParamInput;
 use super::mesh::{Singularities, TetMesh};
 use crate::cells::CellMesh;
 use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
-use crate::error::{Error, InternalError, Location};
+use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::hex::{FireRule, Ignition};
@@ -104,9 +104,13 @@ fn cut_tori(fire: &mut Fire, tori: &[ToroidalBlock]) -> Result<usize, InternalEr
                 .get(&arena.ancestor(t, known))
                 .is_some_and(|&u| !cut_now[u])
         };
-        for f in fire.cut(seed, plane, &may_cross) {
-            let t = fire.arena.tet_with(&f, 0).expect("cut face");
-            let o = fire.arena.opposite[fire.arena.half_of(t, &f).expect("face") as usize];
+        for f in fire.cut(seed, plane, &may_cross)? {
+            let t = fire
+                .arena
+                .half_face(&f, 0)
+                .ok_or_else(|| broken(format!("the cut face {f:?} does not exist")))?;
+            let o = fire.arena.opposite[t as usize];
+            let t = t / 4;
             for u in [
                 t,
                 if o == crate::topology::NO_CELL {
@@ -135,7 +139,7 @@ fn seed(
     torus: &ToroidalBlock,
 ) -> Result<(super::arena::Face, Plane), InternalError> {
     for may_split in [false, true] {
-        if let Some(found) = seed_with(fire, torus, may_split) {
+        if let Some(found) = seed_with(fire, torus, may_split)? {
             return Ok(found);
         }
     }
@@ -153,7 +157,7 @@ fn seed_with(
     fire: &mut Fire,
     torus: &ToroidalBlock,
     may_split: bool,
-) -> Option<(super::arena::Face, Plane)> {
+) -> Result<Option<(super::arena::Face, Plane)>, InternalError> {
     for (c, chart) in torus.cells.iter().zip(&torus.charts) {
         let t = c.0;
         let axis = chart
@@ -164,10 +168,12 @@ fn seed_with(
         let k = axis.index();
         let tet = fire.arena.tets[t as usize];
         for v in tet {
-            let value = fire.arena.param(t, v)[k].clone();
+            let value = fire.arena.param(t, v)?[k].clone();
             let others: Vec<u32> = tet.iter().copied().filter(|&x| x != v).collect();
-            let sign = |arena: &Arena, x: u32| (&arena.param(t, x)[k] - &value).signum();
-            let signs: Vec<i32> = others.iter().map(|&x| sign(&fire.arena, x)).collect();
+            let mut signs = Vec::with_capacity(3);
+            for &x in &others {
+                signs.push((&fire.arena.param(t, x)?[k] - &value).signum());
+            }
             let in_plane = signs.iter().filter(|&&s| s == 0).count() == 2;
             let crosses = signs.contains(&1) && signs.contains(&-1);
             if !(in_plane || may_split && crosses) {
@@ -181,7 +187,10 @@ fn seed_with(
                     .map(|i| others[i])
                     .collect();
                 let f = face(v, zeros[0], zeros[1]);
-                let h = fire.arena.half_of(t, &f).expect("a face of the tet");
+                let h = fire
+                    .arena
+                    .half_of(t, &f)
+                    .ok_or_else(|| broken(format!("tet {t} does not have the face {f:?}")))?;
                 if fire.arena.tagged[h as usize] {
                     continue;
                 }
@@ -200,10 +209,13 @@ fn seed_with(
                 }
             }
             for (x, y) in crossing {
-                let u = fire.arena.tet_with(&[x, y], t).expect("edge");
+                let u = fire
+                    .arena
+                    .tet_with(&[x, y], t)
+                    .ok_or_else(|| broken(format!("the edge {:?} does not exist", [x, y])))?;
                 let (px, py) = (
-                    fire.arena.param(u, x)[k].clone(),
-                    fire.arena.param(u, y)[k].clone(),
+                    fire.arena.param(u, x)?[k].clone(),
+                    fire.arena.param(u, y)?[k].clone(),
                 );
                 let lambda = &(&value - &px) / &(&py - &px);
                 let (lambda, e) = if x < y {
@@ -211,20 +223,23 @@ fn seed_with(
                 } else {
                     (&Rational::ONE - &lambda, [y, x])
                 };
-                corners.push(fire.arena.split(e, &lambda, u));
+                corners.push(fire.arena.split(e, &lambda, u)?);
                 fire.splits += 1;
             }
             let f = face(corners[0], corners[1], corners[2]);
-            let holder = fire.arena.tet_with(&f, t).expect("the seed face exists");
+            let holder = fire
+                .arena
+                .tet_with(&f, t)
+                .ok_or_else(|| broken(format!("the seed face {f:?} does not exist")))?;
             let plane = Plane {
                 axis,
                 value,
                 chart: fire.arena.original[holder as usize],
             };
-            return Some((f, plane));
+            return Ok(Some((f, plane)));
         }
     }
-    None
+    Ok(None)
 }
 
 /// A complex on its refined mesh, with its walls and the edge splits made.
@@ -240,8 +255,8 @@ fn complex_of(
 ) -> Result<Option<Refined>, InternalError> {
     let max_tets = options.max_tets;
     let t = Instant::now();
-    let mut fire = Fire::new(input, rule);
-    let finished = fire.run(Ignition::Forward, max_tets);
+    let mut fire = Fire::new(input, rule)?;
+    let finished = fire.run(Ignition::Forward, max_tets)?;
     stages.trace += t.elapsed();
     if !finished {
         return Ok(None);
@@ -274,29 +289,58 @@ fn complex_of(
 }
 
 /// The complex of the walls given in the file (MC3D's `--input-has-walls`).
+/// Walls that do not cut the mesh into cuboid blocks are the input's fault:
+/// a wall triangle that is no iso-surface is named, and whatever discovery
+/// finds wrong is reported as an input error.
 fn given_walls(
     input: &ParamInput,
     stages: &mut Stages,
-) -> Result<(TetMesh, Complex, Walls), InternalError> {
+) -> Result<(TetMesh, Complex, Walls), Error> {
     let t = Instant::now();
-    let mut arena = Arena::new(input);
-    for (f, d) in input.walls.as_deref().unwrap_or_default() {
-        let h = arena.half_face(f, 0).expect("wall triangles are faces");
+    let given = input.walls.as_deref().unwrap_or_default();
+    let mut arena = Arena::new(input)?;
+    for (f, d) in given {
+        let h = arena.half_face(f, 0).ok_or_else(|| {
+            InternalError::new("given walls", format!("wall triangle {f:?} is not a face"))
+        })?;
         arena.tag(h, d.clone());
     }
     arena.tag_boundary();
     let (mesh, walls) = snapshot(&arena, &input.mesh)?;
-    let c = match discover(&mesh, &walls)? {
-        Discovered::Complex(c) => *c,
-        Discovered::Tori(t) => {
-            return Err(InternalError::new(
-                "discovery",
+    let refused = |location: Location, why: String| -> Error {
+        InputError::new(input.path(), location, InputErrorKind::BadWalls(why)).into()
+    };
+    let index: HashMap<[u32; 3], usize> = given.iter().enumerate().map(|(i, (f, _))| (*f, i)).collect();
+    for f in (0..mesh.facet_count()).map(FacetId::new) {
+        let mut key = [0u32; 3];
+        for (k, v) in key.iter_mut().zip(mesh.facet_vertices(f)) {
+            *k = v.0;
+        }
+        key.sort_unstable();
+        let Some(&i) = index.get(&key) else { continue };
+        let h = mesh.facet_half_facets(f)[0];
+        if h.and_then(|h| mesh.half_facet_normal(h)).is_none() {
+            return Err(refused(
+                Location::Element {
+                    kind: "wall triangle",
+                    index: i,
+                },
                 format!(
-                    "the walls given in the file leave {} toroidal blocks",
-                    t.len()
+                    "({}, {}, {}) does not lie in a plane of constant u, v or w",
+                    key[0], key[1], key[2]
                 ),
+            ));
+        }
+    }
+    let c = match discover(&mesh, &walls) {
+        Ok(Discovered::Complex(c)) => *c,
+        Ok(Discovered::Tori(t)) => {
+            return Err(refused(
+                Location::File,
+                format!("they leave {} toroidal blocks", t.len()),
             ))
         }
+        Err(e) => return Err(refused(Location::File, e.message)),
     };
     stages.build += t.elapsed();
     Ok((mesh, c, walls))
@@ -328,6 +372,11 @@ fn check_volume(
 /// reduction; validate each. With `options.input_walls`, the raw complex is
 /// that of the walls given in the file instead of a fire's.
 pub fn run(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
+    run_stages(input, options).map_err(|e| e.in_file(input.path()))
+}
+
+/// [`run`], with internal errors not yet naming the input.
+fn run_stages(input: &ParamInput, options: &Options) -> Result<ParamRun, Error> {
     let mut stages = Stages::default();
     let ties: &[TieBreak] = if options.search {
         &TieBreak::ALL
