@@ -160,6 +160,68 @@ impl InputErrorKind {
     }
 }
 
+/// Digits of a number shown in full in a message; longer ones are shortened.
+const MESSAGE_DIGITS: usize = 40;
+/// Characters of a token quoted in full in a message.
+const MESSAGE_TOKEN: usize = 60;
+
+/// `text` for a one-line message: every run of more than 40 digits (an
+/// exact number) shortened to its leading digits, `…` and its digit count;
+/// line breaks replaced by spaces.
+pub fn abbreviate(text: &str) -> String {
+    let mut out = String::with_capacity(text.len().min(4 * MESSAGE_TOKEN));
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        rest = &rest[start..];
+        let len = rest.find(|c: char| !c.is_ascii_digit()).unwrap_or(rest.len());
+        if len > MESSAGE_DIGITS {
+            out.push_str(&rest[..MESSAGE_DIGITS / 2]);
+            out.push_str(&format!("…({len} digits)"));
+        } else {
+            out.push_str(&rest[..len]);
+        }
+        rest = &rest[len..];
+    }
+    out.push_str(rest);
+    out.replace(['\n', '\r'], " ")
+}
+
+/// A token quoted in a message: abbreviated, and cut after 60 characters.
+fn quoted(token: &str) -> String {
+    let short = abbreviate(token);
+    match short.char_indices().nth(MESSAGE_TOKEN) {
+        Some((cut, _)) => format!("{}…({} bytes)", &short[..cut], token.len()),
+        None => short,
+    }
+}
+
+impl InputErrorKind {
+    /// The same kind with every text in it fit for a one-line message.
+    fn abbreviated(self) -> InputErrorKind {
+        use InputErrorKind as K;
+        match self {
+            K::Syntax { expected, found } => K::Syntax {
+                expected: abbreviate(&expected),
+                found: quoted(&found),
+            },
+            K::Truncated { expected } => K::Truncated {
+                expected: abbreviate(&expected),
+            },
+            K::UnknownKeyword(k) => K::UnknownKeyword(quoted(&k)),
+            K::Unsupported(m) => K::Unsupported(abbreviate(&m)),
+            K::NonHexCell(m) => K::NonHexCell(abbreviate(&m)),
+            K::DegenerateCell(m) => K::DegenerateCell(abbreviate(&m)),
+            K::InvertedChart(m) => K::InvertedChart(abbreviate(&m)),
+            K::NotSeamless(m) => K::NotSeamless(abbreviate(&m)),
+            K::NotAligned(m) => K::NotAligned(abbreviate(&m)),
+            K::BadWalls(m) => K::BadWalls(abbreviate(&m)),
+            K::TooLarge(m) => K::TooLarge(abbreviate(&m)),
+            other => other,
+        }
+    }
+}
+
 /// A problem with the user's input: the file, where in it, and what.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct InputError {
@@ -172,12 +234,13 @@ pub struct InputError {
 }
 
 impl InputError {
-    /// An error at `location` of `file`.
+    /// An error at `location` of `file` (long numbers and tokens in `kind`
+    /// abbreviated, see [`abbreviate`]).
     pub fn new(file: &Path, location: Location, kind: InputErrorKind) -> InputError {
         InputError {
             file: file.to_path_buf(),
             location,
-            kind,
+            kind: kind.abbreviated(),
         }
     }
 }
@@ -212,11 +275,12 @@ pub struct InternalError {
 }
 
 impl InternalError {
-    /// An internal error found in `stage`.
+    /// An internal error found in `stage` (long numbers in `message`
+    /// abbreviated, see [`abbreviate`]).
     pub fn new(stage: &'static str, message: impl Into<String>) -> InternalError {
         InternalError {
             stage,
-            message: message.into(),
+            message: abbreviate(&message.into()),
             file: None,
         }
     }
@@ -298,3 +362,34 @@ impl Error {
 
 /// The library's result type.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_numbers_and_tokens_are_abbreviated() {
+        let long = format!("1/6{}", "0".repeat(200));
+        let e = InputError::new(
+            Path::new("c.hexex"),
+            Location::Line(7),
+            InputErrorKind::InvertedChart(format!("tet 0 has parametric volume {long}")),
+        );
+        assert_eq!(
+            e.to_string(),
+            "c.hexex: line 7: invalid chart: tet 0 has parametric volume \
+             1/60000000000000000000…(201 digits)"
+        );
+        let e = InputError::new(
+            Path::new("g.mesh"),
+            Location::Line(1),
+            InputErrorKind::Syntax {
+                expected: "a keyword".into(),
+                found: "x".repeat(100_000),
+            },
+        );
+        let text = e.to_string();
+        assert!(text.len() < 200 && text.ends_with("…(100000 bytes)`"), "{text}");
+        assert_eq!(abbreviate("a 12 b\nc"), "a 12 b c");
+    }
+}
