@@ -7,7 +7,7 @@ use crate::complex::Complex;
 use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::hex::HexMesh;
 use crate::io::hexex::Numbers;
-use crate::io::write::{write_complex, write_exploded};
+use crate::io::write::{render, render_scene, write_atomic, Format, Scene};
 use crate::param::input::{ParamInput, Sanitize};
 use crate::param::mesh::TetMesh;
 use crate::pipeline::{Complexes, Options};
@@ -109,14 +109,21 @@ impl Analysis {
     /// `.vtk`, `.mesh`, and for parametrizations `.hexex` with the walls,
     /// its parameters written as `numbers` say).
     pub fn write(&self, which: Which, path: &Path, numbers: Numbers) -> Result<(), Error> {
+        write_atomic(path, self.text(which, path, numbers)?.as_bytes())
+    }
+
+    /// The text [`Analysis::write`] writes to `path`.
+    pub fn text(&self, which: Which, path: &Path, numbers: Numbers) -> Result<String, Error> {
         let complex = self.complex(which)?;
         match self.mesh(which)? {
-            MeshOf::Hex(mesh) => write_complex(mesh, complex, path),
+            MeshOf::Hex(mesh) => Ok(render(mesh, complex, Format::of(path)?)),
             MeshOf::Tet(mesh) => {
                 if let (Input::Param(input), true) = (&self.input, is_param(path)) {
-                    crate::param::output::write_hexex(mesh, complex, input, numbers, path)
+                    Ok(crate::param::output::hexex_text(
+                        mesh, complex, input, numbers,
+                    ))
                 } else {
-                    write_complex(mesh, complex, path)
+                    Ok(render(mesh, complex, Format::of(path)?))
                 }
             }
         }
@@ -126,11 +133,17 @@ impl Analysis {
     /// exploded view: each block moved by `factor` times the vector from the
     /// model's centre to its own.
     pub fn write_exploded(&self, which: Which, path: &Path, factor: f64) -> Result<(), Error> {
+        write_atomic(path, self.exploded_text(which, path, factor)?.as_bytes())
+    }
+
+    /// The text [`Analysis::write_exploded`] writes to `path`.
+    pub fn exploded_text(&self, which: Which, path: &Path, factor: f64) -> Result<String, Error> {
         let complex = self.complex(which)?;
-        match self.mesh(which)? {
-            MeshOf::Hex(mesh) => write_exploded(mesh, complex, factor, path),
-            MeshOf::Tet(mesh) => write_exploded(mesh, complex, factor, path),
-        }
+        let format = Format::of(path)?;
+        Ok(match self.mesh(which)? {
+            MeshOf::Hex(mesh) => render_scene(&Scene::exploded(mesh, complex, factor), format),
+            MeshOf::Tet(mesh) => render_scene(&Scene::exploded(mesh, complex, factor), format),
+        })
     }
 
     /// One of the complexes; the base complexes only when computed.

@@ -174,7 +174,9 @@ pub fn abbreviate(text: &str) -> String {
     while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
         out.push_str(&rest[..start]);
         rest = &rest[start..];
-        let len = rest.find(|c: char| !c.is_ascii_digit()).unwrap_or(rest.len());
+        let len = rest
+            .find(|c: char| !c.is_ascii_digit())
+            .unwrap_or(rest.len());
         if len > MESSAGE_DIGITS {
             out.push_str(&rest[..MESSAGE_DIGITS / 2]);
             out.push_str(&format!("…({len} digits)"));
@@ -389,7 +391,10 @@ mod tests {
             },
         );
         let text = e.to_string();
-        assert!(text.len() < 200 && text.ends_with("…(100000 bytes)`"), "{text}");
+        assert!(
+            text.len() < 200 && text.ends_with("…(100000 bytes)`"),
+            "{text}"
+        );
         assert_eq!(abbreviate("a 12 b\nc"), "a 12 b c");
     }
 }

@@ -16,7 +16,8 @@ pub(crate) fn map<T: Sync, U: Send>(items: &[T], f: impl Fn(&T) -> U + Sync) -> 
             .collect();
         parts
             .into_iter()
-            .flat_map(|p| p.join().expect("a worker does not panic"))
+            // A worker's panic goes on in this thread, with its own message.
+            .flat_map(|p| p.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
             .collect()
     })
 }

@@ -195,8 +195,11 @@ pub fn reduce_both<M: CellMesh + Sync>(
             .iter()
             .try_for_each(|(raw, _)| check(mesh, raw, "raw motorcycle complex", options, &mut own))
             .map(|()| own);
-        let join = "reduction threads do not panic";
-        (raw, plus.join().expect(join), full.join().expect(join))
+        // A panic in a thread goes on in this one, with its own message.
+        let join = |h: std::thread::ScopedJoinHandle<'_, _>| {
+            h.join().unwrap_or_else(|p| std::panic::resume_unwind(p))
+        };
+        (raw, join(plus), join(full))
     });
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
     for s in [raw, a, b] {

@@ -18,7 +18,11 @@ use crate::ids::{ArcId, BlockId, EdgeId, FacetId, NodeId, VertexId, WallId};
 
 /// A facet for messages: its id and its vertices.
 fn facet_name<M: CellMesh>(mesh: &M, f: FacetId) -> String {
-    let vs: Vec<String> = mesh.facet_vertices(f).iter().map(|v| v.to_string()).collect();
+    let vs: Vec<String> = mesh
+        .facet_vertices(f)
+        .iter()
+        .map(|v| v.to_string())
+        .collect();
     format!("{f} ({})", vs.join(" "))
 }
 

@@ -208,14 +208,20 @@ mod tests {
         let small = Approx::of(&Rational::parse("1e-110").unwrap());
         assert_eq!((small * small * small).sign(), None);
         let tiny = Approx::exact(1e-300);
-        assert_eq!((tiny * tiny - tiny * tiny * Approx::exact(0.5)).sign(), None);
+        assert_eq!(
+            (tiny * tiny - tiny * tiny * Approx::exact(0.5)).sign(),
+            None
+        );
         let huge = Approx::exact(1e300);
         assert_eq!((huge * huge).sign(), None, "overflow");
         assert_eq!((huge * huge - huge * huge).sign(), None, "inf - inf");
         assert_eq!(Approx::exact(f64::INFINITY).sign(), None);
         // Exact zeros stay certain, and normal magnitudes are decided.
         assert_eq!((Approx::ZERO * huge).sign(), Some(0));
-        assert_eq!((Approx::exact(1e-100) * Approx::exact(-1e-100)).sign(), Some(-1));
+        assert_eq!(
+            (Approx::exact(1e-100) * Approx::exact(-1e-100)).sign(),
+            Some(-1)
+        );
         // The exact fallback decides what the filter cannot.
         let third = Rational::parse("1e-110").unwrap();
         let cube = decide(|exact| {

@@ -86,7 +86,9 @@ fn decimal(s: &str) -> Result<Rational, ParseError> {
                 return Err(ParseError::NotANumber);
             }
             // An exponent of more than 18 digits is far beyond any limit.
-            let e: i64 = e.parse().map_err(|_| ParseError::TooLarge { digits: u64::MAX })?;
+            let e: i64 = e
+                .parse()
+                .map_err(|_| ParseError::TooLarge { digits: u64::MAX })?;
             (&s[..i], if es_neg { -e } else { e })
         }
         None => (s, 0),
@@ -206,7 +208,11 @@ mod tests {
         assert_eq!(p("1e1499").to_f64(), f64::INFINITY);
         assert_eq!(p(&format!("0.{}1", "0".repeat(1498))).signum(), 1);
         let tiny = crate::io::hexex::exact_decimal(f64::from_bits(1));
-        assert_eq!(p(&tiny).exact_f64(), None, "subnormal: exact but not normal");
+        assert_eq!(
+            p(&tiny).exact_f64(),
+            None,
+            "subnormal: exact but not normal"
+        );
         assert_eq!(p(&format!("{}1", "0".repeat(5000))), Rational::ONE);
         assert_eq!(p("0e999999999"), Rational::ZERO);
     }
@@ -214,17 +220,7 @@ mod tests {
     #[test]
     fn refuses_garbage() {
         for s in [
-            "",
-            "-",
-            "1/0",
-            "1.2.3",
-            "e5",
-            "1e",
-            "0x10",
-            "1/2/3",
-            "abc",
-            "--1",
-            "1/ 2",
+            "", "-", "1/0", "1.2.3", "e5", "1e", "0x10", "1/2/3", "abc", "--1", "1/ 2",
         ] {
             assert!(Rational::parse(s).is_err(), "{s:?} must not parse");
         }

@@ -119,7 +119,8 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 c
             })
             .collect();
-        mesh.hexes.push(hexahedron_from_faces(&cycles).map_err(not_hex)?);
+        mesh.hexes
+            .push(hexahedron_from_faces(&cycles).map_err(not_hex)?);
     }
     Ok(mesh)
 }

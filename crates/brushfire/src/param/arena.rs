@@ -445,7 +445,10 @@ impl Arena {
                     NO_CELL
                 } else {
                     let n2 = *second.get(&(o / 4)).ok_or_else(|| {
-                        broken(format!("a face on the split edge {:?} leaves its fan", [x, y]))
+                        broken(format!(
+                            "a face on the split edge {:?} leaves its fan",
+                            [x, y]
+                        ))
                     })?;
                     Arena::half(n2, (o % 4) as usize)
                 };

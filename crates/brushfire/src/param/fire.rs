@@ -380,7 +380,9 @@ impl<'a> Fire<'a> {
         } else {
             let o = self.arena.opposite[self.half_of(t, &f)? as usize];
             if o == NO_CELL {
-                return Err(broken(format!("boundary face {f:?} burns in another chart")));
+                return Err(broken(format!(
+                    "boundary face {f:?} burns in another chart"
+                )));
             }
             o / 4
         };

@@ -310,7 +310,11 @@ fn given_walls(
     let refused = |location: Location, why: String| -> Error {
         InputError::new(input.path(), location, InputErrorKind::BadWalls(why)).into()
     };
-    let index: HashMap<[u32; 3], usize> = given.iter().enumerate().map(|(i, (f, _))| (*f, i)).collect();
+    let index: HashMap<[u32; 3], usize> = given
+        .iter()
+        .enumerate()
+        .map(|(i, (f, _))| (*f, i))
+        .collect();
     for f in (0..mesh.facet_count()).map(FacetId::new) {
         let mut key = [0u32; 3];
         for (k, v) in key.iter_mut().zip(mesh.facet_vertices(f)) {

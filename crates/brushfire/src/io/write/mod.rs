@@ -1,6 +1,7 @@
 //! Writers for a complex over its cell mesh: `.vtu` (ParaView), legacy VTK
 //! 3.0 and MEDIT `.mesh`. Files are written to a temporary name and renamed
-//! into place, so a failed write never leaves half a file.
+//! into place, so a failed write never leaves half a file; several outputs
+//! of one run are written all or none ([`write_files`]).
 
 mod medit;
 mod scene;
@@ -8,7 +9,7 @@ mod vtk;
 mod vtu;
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::cells::CellMesh;
 use crate::complex::Complex;
@@ -16,22 +17,102 @@ use crate::error::{Error, InputError, InputErrorKind, Location};
 
 pub use scene::Scene;
 
-/// Write `bytes` to `path` atomically (temporary file, then rename).
+/// Write `bytes` to `path` atomically (see [`write_files`]).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let result = std::fs::File::create(&tmp)
-        .and_then(|mut f| {
+    write_files(&[(path, bytes)])
+}
+
+/// The file a write to `path` lands in: `path` with every symbolic link
+/// followed (a link is written through, not replaced), or `path` itself.
+fn through_links(path: &Path) -> PathBuf {
+    let mut at = path.to_path_buf();
+    // As many links as the system follows; a longer chain is left as it is.
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&at) {
+            Ok(m) if m.file_type().is_symlink() => match std::fs::read_link(&at) {
+                Ok(to) => {
+                    at = match at.parent() {
+                        Some(dir) if to.is_relative() => dir.join(to),
+                        _ => to,
+                    }
+                }
+                Err(_) => break,
+            },
+            _ => break,
+        }
+    }
+    at
+}
+
+/// How a file is written: regular (and new) files to a temporary file
+/// renamed into place, special files (devices, pipes) directly.
+enum Staged {
+    /// A temporary file holding the bytes, and where it goes.
+    Rename { tmp: PathBuf, to: PathBuf },
+    /// An existing special file, written when everything else is ready.
+    Direct,
+}
+
+/// Write every `(path, bytes)` or none: each regular file goes to a
+/// temporary file beside it first, and only when all of them (and every
+/// special file) are written are they renamed into place, so that a failed
+/// write leaves no file changed and no half file. Symbolic links are
+/// written through (their target is replaced); devices and pipes are
+/// written directly, never replaced.
+pub fn write_files(files: &[(&Path, &[u8])]) -> Result<(), Error> {
+    let mut staged: Vec<Staged> = Vec::with_capacity(files.len());
+    let clean = |staged: &[Staged]| {
+        for s in staged {
+            if let Staged::Rename { tmp, .. } = s {
+                let _ = std::fs::remove_file(tmp);
+            }
+        }
+    };
+    for &(path, bytes) in files {
+        let to = through_links(path);
+        let kind = std::fs::metadata(&to).map(|m| m.file_type());
+        if kind.as_ref().is_ok_and(|k| k.is_dir()) {
+            clean(&staged);
+            return Err(Error::io(path, std::io::Error::other("is a folder")));
+        }
+        if kind.is_ok_and(|k| !k.is_file()) {
+            staged.push(Staged::Direct);
+            continue;
+        }
+        let name = to
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let tmp = to.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+        let written = std::fs::File::create(&tmp).and_then(|mut f| {
             f.write_all(bytes)?;
             f.sync_all()
-        })
-        .and_then(|()| std::fs::rename(&tmp, path));
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(Error::io(path, e));
+        });
+        staged.push(Staged::Rename { tmp, to });
+        if let Err(e) = written {
+            clean(&staged);
+            return Err(Error::io(path, e));
+        }
+    }
+    for (&(path, bytes), s) in files.iter().zip(&staged) {
+        if let Staged::Direct = s {
+            let written = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .and_then(|mut f| f.write_all(bytes).and_then(|()| f.flush()));
+            if let Err(e) = written {
+                clean(&staged);
+                return Err(Error::io(path, e));
+            }
+        }
+    }
+    for (i, (&(path, _), s)) in files.iter().zip(&staged).enumerate() {
+        if let Staged::Rename { tmp, to } = s {
+            if let Err(e) = std::fs::rename(tmp, to) {
+                clean(&staged[i..]);
+                return Err(Error::io(path, e));
+            }
+        }
     }
     Ok(())
 }
