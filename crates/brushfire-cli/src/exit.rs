@@ -2,10 +2,61 @@
 
 use brushfire::Error;
 
+/// Why a command failed.
+#[derive(Debug)]
+pub enum Failure {
+    /// A mistake on the command line; the message names the option.
+    Usage(String),
+    /// The library refused the input or failed.
+    Run(Error),
+    /// A panic, as one line naming the input.
+    Crash(String),
+}
+
+impl From<Error> for Failure {
+    fn from(e: Error) -> Failure {
+        Failure::Run(e)
+    }
+}
+
+impl From<brushfire::error::InputError> for Failure {
+    fn from(e: brushfire::error::InputError) -> Failure {
+        Failure::Run(e.into())
+    }
+}
+
+impl From<brushfire::error::InternalError> for Failure {
+    fn from(e: brushfire::error::InternalError) -> Failure {
+        Failure::Run(e.into())
+    }
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Failure::Usage(m) | Failure::Crash(m) => f.write_str(m),
+            Failure::Run(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl Failure {
+    /// The exit code for this failure.
+    pub fn code(&self) -> u8 {
+        match self {
+            Failure::Usage(_) => USAGE,
+            Failure::Run(e) => code(e),
+            Failure::Crash(_) => INTERNAL,
+        }
+    }
+}
+
 /// Success.
 pub const OK: u8 = 0;
 /// `stats`: some inputs failed (their rows carry the error).
 pub const SOME_INPUTS_FAILED: u8 = 1;
+/// A mistake on the command line (an option's value, an output's name).
+pub const USAGE: u8 = 2;
 /// A file could not be read or written.
 pub const IO: u8 = 3;
 /// The input is malformed (syntax, truncation, indices out of range).

@@ -1,7 +1,9 @@
 //! `brushfire`: the command-line front end.
 
 mod commands;
+mod crash;
 mod exit;
+mod outputs;
 mod progress;
 mod table;
 
@@ -163,22 +165,47 @@ pub struct DemoArgs {
     pub dir: PathBuf,
 }
 
+impl Command {
+    /// The input or inputs, for a message about a panic.
+    fn inputs(&self) -> String {
+        match self {
+            Command::Complex(a) => a.input.display().to_string(),
+            Command::Stats(a) => {
+                let all: Vec<String> = a.inputs.iter().map(|p| p.display().to_string()).collect();
+                all.join(" ")
+            }
+            Command::Validate(a) => a.input.display().to_string(),
+            Command::Demo(a) => a.dir.display().to_string(),
+            Command::Render(a) => a.input.input.display().to_string(),
+            Command::View(a) => a.input.input.display().to_string(),
+            Command::Sanitize(a) => a.input.display().to_string(),
+        }
+    }
+
+    fn run(self) -> Result<ExitCode, exit::Failure> {
+        match self {
+            Command::Complex(a) => commands::complex(&a),
+            Command::Stats(a) => commands::stats(&a),
+            Command::Validate(a) => commands::validate(&a),
+            Command::Demo(a) => commands::demo(&a),
+            Command::Render(a) => commands::render(&a),
+            Command::View(a) => commands::view(&a),
+            Command::Sanitize(a) => commands::sanitize(&a),
+        }
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Complex(a) => commands::complex(&a),
-        Command::Stats(a) => commands::stats(&a),
-        Command::Validate(a) => commands::validate(&a),
-        Command::Demo(a) => commands::demo(&a),
-        Command::Render(a) => commands::render(&a),
-        Command::View(a) => commands::view(&a),
-        Command::Sanitize(a) => commands::sanitize(&a),
-    };
+    crash::install_hook();
+    let inputs = cli.command.inputs();
+    let result = crash::guarded(&inputs, || cli.command.run())
+        .unwrap_or_else(|crash| Err(exit::Failure::Crash(crash)));
     match result {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e}");
-            ExitCode::from(exit::code(&e))
+            ExitCode::from(e.code())
         }
     }
 }

@@ -140,9 +140,10 @@ fn bad_inputs_get_distinct_exit_codes_and_one_line() {
     ]);
     assert_eq!(
         out.status.code(),
-        Some(4),
-        "an unknown output format is refused up front"
+        Some(2),
+        "an unknown output format is a usage error, refused up front"
     );
+    assert!(text(&out.stderr).contains("-o "), "{}", text(&out.stderr));
 }
 
 #[test]
@@ -359,5 +360,6 @@ fn saved_complexes_render_and_view_and_explode_in_vtu() {
         "-o",
         d.join("x.hexex").to_str().unwrap(),
     ]);
-    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("--exploded"), "{}", text(&out.stderr));
 }

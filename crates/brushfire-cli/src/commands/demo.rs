@@ -97,7 +97,7 @@ fn pictures(mesh: &HexMesh, c: &Complexes, base: &Path) -> Result<Vec<PathBuf>, 
 }
 
 /// Generate the built-in models, run the pipeline, write files, print the table.
-pub fn demo(args: &DemoArgs) -> Result<ExitCode, Error> {
+pub fn demo(args: &DemoArgs) -> Result<ExitCode, crate::exit::Failure> {
     std::fs::create_dir_all(&args.dir).map_err(|e| Error::io(&args.dir, e))?;
     let models = [
         (generate::bracket(), 3),

@@ -11,6 +11,8 @@ use brushfire::render::{self, Panel, Show, Style, View};
 use brushfire::Error;
 use clap::{Args, ValueEnum};
 
+use crate::exit::Failure;
+use crate::outputs::{self, Output};
 use crate::{exit, SanitizeFlags};
 
 /// What the picture shows.
@@ -167,18 +169,24 @@ pub fn caption(name: &str, blocks: usize) -> String {
 }
 
 /// Render the complex of one input and write the PNG.
-pub fn render(args: &RenderArgs) -> Result<ExitCode, Error> {
+pub fn render(args: &RenderArgs) -> Result<ExitCode, Failure> {
+    let output = Output {
+        option: "-o",
+        path: &args.output,
+        extensions: &["png"],
+    };
+    outputs::check(&[&args.input.input], &[output])?;
     let which = args.complex.which();
     let base = args.side_by_side || matches!(which, Which::Bc | Which::BcReduced);
     let a = args.input.analyze(base)?;
     if base && a.complexes.bc.is_none() {
-        return Err(Error::Limit {
+        return Err(Failure::Run(Error::Limit {
             path: args.input.input.clone(),
             message: format!(
                 "the base complex needs more than {} tets (raise --max-tets)",
                 args.input.max_tets
             ),
-        });
+        }));
     }
     let style = Style {
         show: match args.show {

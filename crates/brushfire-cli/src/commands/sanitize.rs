@@ -2,18 +2,31 @@
 
 use std::process::ExitCode;
 
+use brushfire::error::InternalError;
 use brushfire::error::{InputError, InputErrorKind, Location};
 use brushfire::io::hexex::Numbers;
 use brushfire::io::write::write_atomic;
 use brushfire::param::input::{read_with, Sanitize};
-use brushfire::Error;
 
+use crate::exit::Failure;
+use crate::outputs::{self, Output};
 use crate::{exit, SanitizeArgs};
 
 /// Make a nearly seamless parametrization exactly seamless and write it.
-pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Error> {
+pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Failure> {
+    let output = Output {
+        option: "-o",
+        path: &args.output,
+        extensions: &["hexex"],
+    };
+    outputs::check(&[&args.input], &[output])?;
     let (input, report) = read_with(&args.input, Sanitize::Always)?;
-    let report = report.expect("sanitization was asked for");
+    let report = report.ok_or_else(|| {
+        brushfire::Error::from(
+            InternalError::new("sanitization", "no report though it was asked for")
+                .in_file(&args.input),
+        )
+    })?;
     let numbers = if args.float {
         Numbers::Float
     } else {
@@ -28,13 +41,13 @@ pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Error> {
                 .find(|x| x.exact_f64().is_none())
                 .map(|x| (t, x))
         }) {
-            return Err(InputError::new(
+            return Err(brushfire::Error::from(InputError::new(
                 &args.input,
                 Location::Element { kind: "tet", index: t },
                 InputErrorKind::Unsupported(format!(
                     "--float: the sanitized parameter {x} of tet {t} is not a double; write exact rationals instead"
                 )),
-            )
+            ))
             .into());
         }
     }

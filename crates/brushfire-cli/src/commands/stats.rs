@@ -10,6 +10,9 @@ use brushfire::pipeline::Options;
 use brushfire::stats::{reset_peak_rss, Statistics, CSV_COLUMNS};
 use brushfire::Error;
 
+use crate::crash::guarded;
+use crate::exit::Failure;
+use crate::outputs::{self, Output};
 use crate::progress::Progress;
 use crate::{exit, table, StatsArgs};
 
@@ -46,14 +49,19 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), Error> {
     Ok(())
 }
 
-/// Compute all five complexes for every input; one row each.
-pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
-    if let Some(csv) = &args.csv {
-        if csv.is_dir() {
-            return Err(Error::io(csv, std::io::Error::other("is a folder")));
-        }
-    }
+/// Compute all five complexes for every input; one row each. A file that
+/// fails (even by a panic) gets a row with its error, and the batch goes on.
+pub fn stats(args: &StatsArgs) -> Result<ExitCode, Failure> {
     let files = collect(&args.inputs)?;
+    if let Some(csv) = &args.csv {
+        let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+        let csv = Output {
+            option: "--csv",
+            path: csv,
+            extensions: &["csv"],
+        };
+        outputs::check(&inputs, &[csv])?;
+    }
     let progress = Progress::new(files.len());
     let options = Options {
         base_complex: true,
@@ -68,16 +76,17 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
     for (i, file) in files.iter().enumerate() {
         progress.step(i, &file.display().to_string());
         reset_peak_rss();
-        match analyze(file, &options) {
+        let name = file.display().to_string();
+        let outcome = guarded(&name, || analyze(file, &options).map_err(|e| e.to_string()));
+        match outcome.and_then(|r| r) {
             Ok(a) => {
                 rows.push(a.statistics.csv_row());
                 lines.push(table::row(&a.statistics));
             }
-            Err(e) => {
+            Err(msg) => {
                 failed += 1;
-                let msg = e.to_string();
-                rows.push(Statistics::csv_error_row(&file.display().to_string(), &msg));
-                lines.push(format!("{:<44} error: {msg}", file.display()));
+                rows.push(Statistics::csv_error_row(&name, &msg));
+                lines.push(format!("{name:<44} error: {msg}"));
             }
         }
     }

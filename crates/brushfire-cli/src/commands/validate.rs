@@ -8,7 +8,6 @@ use brushfire::cells::CellMesh;
 use brushfire::complex::Complex;
 use brushfire::pipeline::Options;
 use brushfire::validate::validate as check;
-use brushfire::Error;
 
 use crate::{exit, ValidateArgs};
 
@@ -27,7 +26,7 @@ fn report<M: CellMesh>(name: &str, mesh: &M, complex: &Complex) -> bool {
 }
 
 /// Build all five complexes of an input and validate each.
-pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Error> {
+pub fn validate(args: &ValidateArgs) -> Result<ExitCode, crate::exit::Failure> {
     let input = load(&args.input)?;
     super::print_notes(&args.input, input.notes());
     // Validation is done here, complex by complex, so that every report is shown.
@@ -41,35 +40,40 @@ pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Error> {
         Input::Hex(mesh) => {
             let mesh = mesh.as_ref();
             let c = brushfire::hex::run(mesh, &options)?;
-            let bc = c.bc.as_ref().expect("computed");
-            let bcr = c.bc_reduced.as_ref().expect("computed");
-            valid &= report("base complex", mesh, bc);
-            valid &= report("reduced base complex", mesh, bcr);
+            if let (Some(bc), Some(bcr)) = (&c.bc, &c.bc_reduced) {
+                valid &= report("base complex", mesh, bc);
+                valid &= report("reduced base complex", mesh, bcr);
+            }
             valid &= report("raw motorcycle complex", mesh, &c.raw);
             valid &= report("MC+", mesh, &c.mc_plus);
             valid &= report("MC", mesh, &c.mc);
         }
         Input::Param(input) => {
             let run = brushfire::param::pipeline::run(input, &options)?;
+            for w in &run.warnings {
+                eprintln!("warning: {}: {w}", args.input.display());
+            }
             let c = &run.complexes;
-            let bm = run.bc_mesh.as_ref().expect("computed");
-            for (name, mesh) in [("motorcycle fire", &run.mesh), ("base-complex fire", bm)] {
-                match mesh.volume_mismatch(&input.mesh) {
-                    None => {
+            let fires = [
+                ("motorcycle fire", Some(&run.mesh)),
+                ("base-complex fire", run.bc_mesh.as_ref()),
+            ];
+            for (name, mesh) in fires {
+                match mesh.map(|m| m.volume_mismatch(&input.mesh)) {
+                    None => println!("{name}: not run to the end (see the warning)"),
+                    Some(None) => {
                         println!("{name}: refined mesh keeps every tet's exact parametric volume")
                     }
-                    Some(t) => {
+                    Some(Some(t)) => {
                         valid = false;
                         println!("{name}: INVALID, the pieces of input tet {t} change its volume");
                     }
                 }
             }
-            valid &= report("base complex", bm, c.bc.as_ref().expect("computed"));
-            valid &= report(
-                "reduced base complex",
-                bm,
-                c.bc_reduced.as_ref().expect("computed"),
-            );
+            if let (Some(bm), Some(bc), Some(bcr)) = (&run.bc_mesh, &c.bc, &c.bc_reduced) {
+                valid &= report("base complex", bm, bc);
+                valid &= report("reduced base complex", bm, bcr);
+            }
             valid &= report("raw motorcycle complex", &run.mesh, &c.raw);
             valid &= report("MC+", &run.mesh, &c.mc_plus);
             valid &= report("MC", &run.mesh, &c.mc);

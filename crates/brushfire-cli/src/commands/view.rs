@@ -10,7 +10,8 @@ use brushfire::Error;
 use clap::Args;
 
 use super::render::InputArgs;
-use crate::exit;
+use crate::exit::{self, Failure};
+use crate::outputs::{self, Output};
 
 /// Arguments of `brushfire view`.
 #[derive(Args)]
@@ -26,7 +27,13 @@ pub struct ViewArgs {
 }
 
 /// Write the viewer page of one input: its MC, MC⁺ and (when computed) BC.
-pub fn view(args: &ViewArgs) -> Result<ExitCode, Error> {
+pub fn view(args: &ViewArgs) -> Result<ExitCode, Failure> {
+    let output = Output {
+        option: "-o",
+        path: &args.output,
+        extensions: &["html", "htm"],
+    };
+    outputs::check(&[&args.input.input], &[output])?;
     let a = args.input.analyze(!args.no_base_complex)?;
     let mut shown = vec![("MC", Which::Mc), ("MC⁺", Which::McPlus)];
     if a.complexes.bc.is_some() {
