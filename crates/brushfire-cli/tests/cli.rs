@@ -361,5 +361,9 @@ fn saved_complexes_render_and_view_and_explode_in_vtu() {
         d.join("x.hexex").to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
-    assert!(text(&out.stderr).contains("--exploded"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("--exploded"),
+        "{}",
+        text(&out.stderr)
+    );
 }

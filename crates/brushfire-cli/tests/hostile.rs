@@ -6,9 +6,13 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+#[path = "../../brushfire/tests/common/hostile.rs"]
+mod hostile_cases;
+
 use brushfire::exact::Rational;
 use brushfire::generate;
 use brushfire::io::hexex::{self, Numbers, RawParamMesh};
+use hostile_cases::{MEDIT, OVM, VTK};
 
 /// Run the binary, killing it after `limit` (a hang fails the test).
 fn run_for(args: &[&str], limit: Duration) -> Output {
@@ -59,19 +63,6 @@ fn refused(out: &Output, file: &Path) -> (i32, String) {
     (out.status.code().unwrap_or(-1), lines[0].to_string())
 }
 
-const MEDIT: &str = "MeshVersionFormatted 1\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n\
-1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\nHexahedra\n1\n1 2 3 4 5 6 7 8 0\nEnd\n";
-
-const VTK: &str = "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\n\
-POINTS 8 double\n0 0 0 1 0 0 1 1 0 0 1 0\n0 0 1 1 0 1 1 1 1 0 1 1\n\
-CELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
-
-const OVM: &str =
-    "OVM ASCII\nVertices\n8\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n-1 -1 1\n1 -1 1\n1 1 1\n-1 1 1\n\
-Edges\n12\n0 1\n1 2\n2 3\n3 0\n4 5\n5 6\n6 7\n7 4\n0 4\n1 5\n2 6\n3 7\n\
-Faces\n6\n4 0 2 4 6\n4 8 10 12 14\n4 18 10 21 3\n4 16 15 23 6\n4 20 12 23 5\n4 0 18 9 17\n\
-Polyhedra\n1\n6 1 2 5 6 9 10\n";
-
 /// The unit cube as a 24-tet integer-grid parametrization.
 fn cube_param() -> RawParamMesh {
     let mesh = generate::cube().hex_mesh(1).unwrap();
@@ -91,59 +82,8 @@ fn huge_counts_in_small_files_are_refused_quickly() {
     let raw = cube_param();
     let (nv, nt) = (raw.positions.len(), raw.tets.len());
     let param = raw.render(Numbers::Exact);
-    let tets = param.lines().nth(nv + 2).unwrap().to_string();
     for huge in ["1000000000000", "18446744073709551615"] {
-        let cases = [
-            (
-                "v.mesh",
-                MEDIT.replace("Vertices\n8", &format!("Vertices\n{huge}")),
-            ),
-            (
-                "h.mesh",
-                MEDIT.replace("Hexahedra\n1", &format!("Hexahedra\n{huge}")),
-            ),
-            ("p.vtk", VTK.replace("POINTS 8", &format!("POINTS {huge}"))),
-            (
-                "c.vtk",
-                VTK.replace("CELLS 1 9", &format!("CELLS {huge} 9")),
-            ),
-            (
-                "s.vtk",
-                VTK.replace("CELLS 1 9", &format!("CELLS 1 {huge}")),
-            ),
-            (
-                "t.vtk",
-                VTK.replace("CELL_TYPES 1", &format!("CELL_TYPES {huge}")),
-            ),
-            (
-                "v.ovm",
-                OVM.replace("Vertices\n8", &format!("Vertices\n{huge}")),
-            ),
-            ("e.ovm", OVM.replace("Edges\n12", &format!("Edges\n{huge}"))),
-            ("f.ovm", OVM.replace("Faces\n6", &format!("Faces\n{huge}"))),
-            (
-                "k.ovm",
-                OVM.replace("Faces\n6\n4 0", &format!("Faces\n6\n{huge} 0")),
-            ),
-            (
-                "p.ovm",
-                OVM.replace("Polyhedra\n1", &format!("Polyhedra\n{huge}")),
-            ),
-            (
-                "q.ovm",
-                OVM.replace("Polyhedra\n1\n6", &format!("Polyhedra\n1\n{huge}")),
-            ),
-            (
-                "v.hexex",
-                param.replacen(&format!("{nv}\n"), &format!("{huge}\n"), 1),
-            ),
-            (
-                "t.hexex",
-                param.replace(&format!("\n{nt}\n"), &format!("\n{huge}\n")),
-            ),
-            ("w.hexex", format!("{param}{huge}\n0 1 2 0\n")),
-            ("tail.hexex", format!("{param}{tets}\n")),
-        ];
+        let cases = hostile_cases::huge_counts(huge, &param, nv, nt);
         for (name, content) in cases {
             let file = write(&d, name, &content);
             let out = run_for(&["complex", s(&file)], Duration::from_secs(20));

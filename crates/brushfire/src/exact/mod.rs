@@ -7,6 +7,6 @@ mod rational;
 mod sum;
 
 pub use filter::{decide, Approx, Field};
-pub use parse::ParseError;
-pub use rational::{over_common_denominator, Rational};
+pub use parse::{ParseError, MAX_DIGITS};
+pub use rational::{dyadic_parts, over_common_denominator, Rational};
 pub use sum::Sum;

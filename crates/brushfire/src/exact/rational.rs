@@ -270,14 +270,7 @@ impl Rational {
         if x == 0.0 {
             return Some(Rational::ZERO);
         }
-        let bits = x.to_bits();
-        let exponent = ((bits >> 52) & 0x7ff) as i64;
-        let fraction = bits & ((1u64 << 52) - 1);
-        let (mantissa, exponent) = if exponent == 0 {
-            (fraction, -1074)
-        } else {
-            (fraction | (1u64 << 52), exponent - 1075)
-        };
+        let (mantissa, exponent) = dyadic_parts(x);
         let m = BigInt::from(mantissa) * if x < 0.0 { -1 } else { 1 };
         let one = BigInt::from(1u8);
         Some(if exponent >= 0 {
@@ -327,6 +320,19 @@ impl Rational {
         } else {
             self
         }
+    }
+}
+
+/// `(m, e)` with `|x| = m · 2^e` for a finite double `x`: its mantissa (with
+/// the hidden bit) and exponent.
+pub fn dyadic_parts(x: f64) -> (u64, i64) {
+    let bits = x.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as i64;
+    let fraction = bits & ((1u64 << 52) - 1);
+    if exponent == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | (1u64 << 52), exponent - 1075)
     }
 }
 

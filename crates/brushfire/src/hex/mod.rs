@@ -13,3 +13,4 @@ pub use fire::{FireRule, Ignition};
 pub use mesh::HexMesh;
 pub use pipeline::run;
 pub use raw::RawHexMesh;
+pub use tables::HEX_FACES;

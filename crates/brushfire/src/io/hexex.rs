@@ -266,14 +266,7 @@ pub fn exact_decimal(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{x:?}");
     }
-    let bits = x.to_bits();
-    let exponent = ((bits >> 52) & 0x7ff) as i64;
-    let fraction = bits & ((1u64 << 52) - 1);
-    let (mantissa, exponent) = if exponent == 0 {
-        (fraction, -1074)
-    } else {
-        (fraction | (1u64 << 52), exponent - 1075)
-    };
+    let (mantissa, exponent) = crate::exact::dyadic_parts(x);
     let sign = if x < 0.0 { "-" } else { "" };
     let m = num_bigint::BigUint::from(mantissa);
     if exponent >= 0 {

@@ -133,6 +133,18 @@ impl<'a> Lexer<'a> {
         })
     }
 
+    /// A syntax error at `line`: `expected` was needed, `found` was there.
+    pub fn syntax_at(&self, line: usize, expected: &str, found: &str) -> InputError {
+        InputError::new(
+            self.file,
+            Location::Line(line),
+            InputErrorKind::Syntax {
+                expected: expected.into(),
+                found: found.into(),
+            },
+        )
+    }
+
     /// The next token, or a truncation error naming what was `expected`.
     pub fn expect_token(&mut self, expected: &str) -> Result<&'a str, InputError> {
         self.next_token().ok_or_else(|| {

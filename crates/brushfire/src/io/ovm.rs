@@ -16,14 +16,7 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
     let mut lx = Lexer::new(text, path, Some(b'#'));
     let (line, header) = lx.next_numbered_line().unwrap_or((1, ""));
     if header != "OVM ASCII" && header != "OVM" {
-        return Err(InputError::new(
-            path,
-            Location::Line(line),
-            InputErrorKind::Syntax {
-                expected: "the header OVM ASCII".into(),
-                found: header.into(),
-            },
-        ));
+        return Err(lx.syntax_at(line, "the header OVM ASCII", header));
     }
     let mut mesh = RawHexMesh {
         path: path.to_path_buf(),

@@ -33,14 +33,7 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
     let mut lx = Lexer::new(text, path, None);
     let (line, header) = lx.next_numbered_line().unwrap_or((1, ""));
     if !header.starts_with("# vtk DataFile Version") {
-        return Err(InputError::new(
-            path,
-            Location::Line(line),
-            InputErrorKind::Syntax {
-                expected: "the header # vtk DataFile Version x.y".into(),
-                found: header.into(),
-            },
-        ));
+        return Err(lx.syntax_at(line, "the header # vtk DataFile Version x.y", header));
     }
     // The title is free text.
     lx.next_line();
