@@ -277,3 +277,33 @@ fn broken_hexex_files_name_the_line_and_the_fault() {
     assert!(matches!(e.kind, InputErrorKind::Truncated { .. }), "{e}");
     assert!(e.to_string().contains("broken.hexex"), "{e}");
 }
+
+#[test]
+fn a_feature_edge_between_flat_walls_is_an_arc_for_the_validator_too() {
+    // Found by the fuzz: the wedges with a feature edge, one parameter
+    // nudged by 1e-6 and sanitized, put two flat walls at the feature edge.
+    // Discovery makes it an arc (feature edges always are); the validator
+    // must agree.
+    let mut raw = param_of(&generate::wedges(5, 1), 1);
+    let t = raw.tets[0];
+    raw.features = Some(brushfire::io::hexex::Features {
+        vertices: vec![t[3]],
+        edges: vec![[t[0], t[1]]],
+        faces: vec![[t[0], t[1], t[2]]],
+    });
+    let k = raw
+        .tets
+        .iter()
+        .position(|x| *x == [0, 4, 46, 47])
+        .expect("the nudged tet");
+    let nudge = Rational::new(1, 1_000_000).unwrap();
+    raw.params[k][0][0] = &raw.params[k][0][0] + &nudge;
+    let dir = std::env::temp_dir().join(format!("brushfire-feature-arc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("wedges-features.hexex");
+    std::fs::write(&path, raw.render(brushfire::io::hexex::Numbers::Exact)).unwrap();
+    let a = brushfire::analysis::analyze(&path, &all_five()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(a.statistics.sanitized, Some(true));
+    common::check_invariants_param(&a.complexes, "wedges with features");
+    let _ = std::fs::remove_dir_all(&dir);
+}

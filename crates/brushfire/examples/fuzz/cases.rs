@@ -7,6 +7,7 @@ use std::time::{Duration, Instant};
 
 use brushfire::analysis::{analyze, is_param};
 use brushfire::generate::{self, Layout};
+use brushfire::hex::HEX_FACES;
 use brushfire::io::hexex::Numbers;
 use brushfire::io::write::write_complex;
 use brushfire::param::input::Sanitize;
@@ -49,16 +50,6 @@ pub struct Seed {
     /// Content.
     pub text: String,
 }
-
-/// The outward quadrilaterals of a hex in VTK corner order.
-const HEX_FACES: [[usize; 4]; 6] = [
-    [0, 3, 2, 1],
-    [4, 5, 6, 7],
-    [0, 1, 5, 4],
-    [1, 2, 6, 5],
-    [2, 3, 7, 6],
-    [3, 0, 4, 7],
-];
 
 /// An OVM text of a layout's hexes (there is no OVM writer in the library).
 fn ovm_text(layout: &Layout, n: u32) -> String {
@@ -156,6 +147,21 @@ pub fn seeds(dir: &Path) -> Vec<Seed> {
             name: format!("{}-noisy.hexex", layout.name),
             text: noisy.render(Numbers::Float),
         });
+        // With a feature list: a vertex, an edge and a face of the first tet.
+        let t = raw.tets[0];
+        out.push(Seed {
+            name: format!("{}-features.hexex", layout.name),
+            text: format!(
+                "{}1 1 1\n{}\n{} {}\n{} {} {}\n",
+                raw.render(Numbers::Exact),
+                t[3],
+                t[0],
+                t[1],
+                t[0],
+                t[1],
+                t[2]
+            ),
+        });
         // The MC with its walls, for --input-walls.
         let path = dir.join(format!("seed-{}.hexex", layout.name));
         std::fs::write(&path, raw.render(Numbers::Exact)).expect("written");
@@ -248,7 +254,7 @@ fn mutate_once(text: &str, rng: &mut Rng) -> String {
     let numbers = || number_tokens(text);
     let replace =
         |(a, b): (usize, usize), with: &str| format!("{}{with}{}", &text[..a], &text[b..]);
-    match rng.below(9) {
+    match rng.below(10) {
         0 => text[..boundary(text, rng.below(text.len() + 1))].to_string(),
         1 if !lines.is_empty() => {
             let k = rng.below(lines.len());
@@ -299,6 +305,21 @@ fn mutate_once(text: &str, rng: &mut Rng) -> String {
                 .collect();
             format!("{}{junk}{}", &text[..at], &text[at..])
         }
+        8 => match numbers() {
+            // A number nudged a little: nearly seamless parameters, nearly
+            // equal coordinates.
+            n if n.is_empty() => text.to_string(),
+            n => {
+                let (a, b) = *rng.pick(&n);
+                let t = &text[a..b];
+                let nudged = if t.contains(['.', 'e', '/']) {
+                    format!("{t}1")
+                } else {
+                    format!("{t}.000001")
+                };
+                replace((a, b), &nudged)
+            }
+        },
         _ => {
             // Two numbers swapped.
             let n = numbers();

@@ -38,7 +38,7 @@ fn around<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId) -> (Vec<WallId>, Vec<(B
     (walls, sectors)
 }
 
-/// Arc edges are exactly the singular, branching and bent ones; block
+/// Arc edges are exactly the singular, feature, branching and bent ones; block
 /// edges and corners are on arcs and nodes.
 pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     for e in 0..mesh.edge_count() {
@@ -52,7 +52,9 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             r.fail(format!("singular edge {e} lies inside a block"));
         }
         let bent = sectors.iter().any(|s| s.1 != 2);
-        let expected = !walls.is_empty() && (singular || walls.len() >= 3 || bent);
+        // Feature edges are arcs wherever walls meet them, as in discovery.
+        let special = singular || mesh.is_feature_edge(e);
+        let expected = !walls.is_empty() && (special || walls.len() >= 3 || bent);
         let arc = c.edge_arc[e.index()];
         if expected != arc.is_some() {
             r.fail(format!(
