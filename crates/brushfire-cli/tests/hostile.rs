@@ -223,6 +223,34 @@ fn duplicate_cells_and_bad_walls_are_input_errors() {
     let (code, line) = refused(&brushfire(&["complex", s(&file), "--input-walls"]), &file);
     assert_eq!(code, 5, "{line}");
     assert!(line.contains("wall triangle 0"), "{line}");
+    // A feature edge or face off the parameter axes.
+    let skew = raw
+        .tets
+        .iter()
+        .zip(&raw.params)
+        .flat_map(|(t, p)| {
+            [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
+                .map(|(i, j)| ([t[i], t[j]], (0..3).filter(|&k| p[i][k] != p[j][k]).count()))
+        })
+        .find_map(|(e, differ)| (differ > 1).then_some(e))
+        .expect("a diagonal edge");
+    for features in [
+        brushfire::io::hexex::Features {
+            edges: vec![skew],
+            ..Default::default()
+        },
+        brushfire::io::hexex::Features {
+            faces: vec![diagonal],
+            ..Default::default()
+        },
+    ] {
+        let mut featured = raw.clone();
+        featured.features = Some(features);
+        let file = write(&d, "features.hexex", &featured.render(Numbers::Exact));
+        let (code, line) = refused(&brushfire(&["complex", s(&file)]), &file);
+        assert_eq!(code, 5, "{line}");
+        assert!(line.contains("feature not aligned"), "{line}");
+    }
     // One iso-surface triangle inside the cube: a wall that ends in a block.
     let one = Rational::from_int(1);
     let inner = faces()

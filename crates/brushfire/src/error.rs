@@ -106,6 +106,10 @@ pub enum InputErrorKind {
     /// mesh into cuboid blocks.
     #[error("the walls given in the file do not cut the mesh into cuboid blocks: {0}")]
     BadWalls(String),
+    /// A feature edge or face that does not follow the parametrization's
+    /// axes (sanitizing does not move features).
+    #[error("feature not aligned with the parametrization: {0}")]
+    MisalignedFeature(String),
     /// Cells whose orientations cannot be made consistent.
     #[error(
         "the cells cannot be oriented consistently (non-orientable or inconsistent face order)"
@@ -218,6 +222,7 @@ impl InputErrorKind {
             K::NotSeamless(m) => K::NotSeamless(abbreviate(&m)),
             K::NotAligned(m) => K::NotAligned(abbreviate(&m)),
             K::BadWalls(m) => K::BadWalls(abbreviate(&m)),
+            K::MisalignedFeature(m) => K::MisalignedFeature(abbreviate(&m)),
             K::TooLarge(m) => K::TooLarge(abbreviate(&m)),
             other => other,
         }

@@ -129,6 +129,7 @@ impl ParamInput {
         mesh.mark_feature_edges(&feature_edges);
         mesh.mark_feature_faces(&feature_faces);
         mesh.mark_feature_vertices(&feature_vertices);
+        check_feature_alignment(&mesh, &raw.path)?;
         Ok(ParamInput {
             mesh,
             feature_edges,
@@ -156,6 +157,48 @@ impl ParamInput {
             .filter(|&e| self.mesh.is_singular(EdgeId::new(e)))
             .count()
     }
+}
+
+/// Feature edges must run along a parameter axis and feature faces lie in
+/// an iso-plane, as walls and arcs do; a fire could not keep them otherwise.
+fn check_feature_alignment(mesh: &TetMesh, path: &Path) -> Result<(), InputError> {
+    for e in (0..mesh.edge_count()).map(EdgeId::new) {
+        if !mesh.is_feature_edge(e) {
+            continue;
+        }
+        let [a, b] = mesh.edge_vertices(e);
+        let c = mesh.edge_fan(e).cells[0];
+        let corner = |v: VertexId| mesh.cell_vertices(c).iter().position(|&x| x == v);
+        let (Some(i), Some(j)) = (corner(a), corner(b)) else {
+            continue;
+        };
+        let (p, q) = (mesh.corner_param(c, i), mesh.corner_param(c, j));
+        if (0..3).filter(|&k| p[k] != q[k]).count() != 1 {
+            return Err(InputError::new(
+                path,
+                Location::File,
+                InputErrorKind::MisalignedFeature(format!(
+                    "feature edge ({}, {}) does not run along a parameter axis",
+                    a.0, b.0
+                )),
+            ));
+        }
+    }
+    for f in (0..mesh.facet_count()).map(FacetId::new) {
+        let first = mesh.facet_half_facets(f)[0];
+        if mesh.is_feature_facet(f) && first.and_then(|h| mesh.half_facet_normal(h)).is_none() {
+            let v = mesh.facet_vertices(f);
+            return Err(InputError::new(
+                path,
+                Location::File,
+                InputErrorKind::MisalignedFeature(format!(
+                    "feature face ({}, {}, {}) does not lie in a plane of constant u, v or w",
+                    v[0].0, v[1].0, v[2].0
+                )),
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn used_vertices(mesh: &TetMesh) -> usize {
