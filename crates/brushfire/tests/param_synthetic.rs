@@ -279,31 +279,46 @@ fn broken_hexex_files_name_the_line_and_the_fault() {
 }
 
 #[test]
-fn a_feature_edge_between_flat_walls_is_an_arc_for_the_validator_too() {
-    // Found by the fuzz: the wedges with a feature edge, one parameter
-    // nudged by 1e-6 and sanitized, put two flat walls at the feature edge.
-    // Discovery makes it an arc (feature edges always are); the validator
+fn a_feature_edge_in_a_flat_given_wall_is_an_arc_for_the_validator_too() {
+    // The cube [0, 2]³ cut by the given wall u = 1, with the feature edges
+    // u = 1, w = 1 across it: two flat walls meet at each feature edge.
+    // Discovery makes them arcs (feature edges always are); the validator
     // must agree.
-    let mut raw = param_of(&generate::wedges(5, 1), 1);
-    let t = raw.tets[0];
+    let mut raw = param_of(&generate::cube(), 2);
+    let one = Rational::from_int(1);
+    let mut walls = Vec::new();
+    let mut edges = Vec::new();
+    for (t, p) in raw.tets.iter().zip(&raw.params) {
+        for f in [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]] {
+            if f.iter().all(|&i| p[i][0] == one) {
+                let mut w = f.map(|i| t[i]);
+                w.sort_unstable();
+                walls.push((w, Rational::ZERO));
+            }
+        }
+        for (i, j) in [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)] {
+            let on = |k: usize| p[k][0] == one && p[k][2] == one;
+            if on(i) && on(j) {
+                edges.push([t[i].min(t[j]), t[i].max(t[j])]);
+            }
+        }
+    }
+    walls.sort_by_key(|w| w.0);
+    walls.dedup();
+    edges.sort_unstable();
+    edges.dedup();
+    assert!(!walls.is_empty() && !edges.is_empty());
+    raw.walls = Some(walls);
     raw.features = Some(brushfire::io::hexex::Features {
-        vertices: vec![t[3]],
-        edges: vec![[t[0], t[1]]],
-        faces: vec![[t[0], t[1], t[2]]],
+        edges,
+        ..Default::default()
     });
-    let k = raw
-        .tets
-        .iter()
-        .position(|x| *x == [0, 4, 46, 47])
-        .expect("the nudged tet");
-    let nudge = Rational::new(1, 1_000_000).unwrap();
-    raw.params[k][0][0] = &raw.params[k][0][0] + &nudge;
-    let dir = std::env::temp_dir().join(format!("brushfire-feature-arc-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("wedges-features.hexex");
-    std::fs::write(&path, raw.render(brushfire::io::hexex::Numbers::Exact)).unwrap();
-    let a = brushfire::analysis::analyze(&path, &all_five()).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(a.statistics.sanitized, Some(true));
-    common::check_invariants_param(&a.complexes, "wedges with features");
-    let _ = std::fs::remove_dir_all(&dir);
+    let input = ParamInput::build(raw).expect("aligned features, iso walls");
+    let options = Options {
+        input_walls: true,
+        ..all_five()
+    };
+    let out = run(&input, &options).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(out.complexes.raw.blocks.len(), 2);
+    common::check_invariants_param(&out.complexes, "cube with a given wall and features");
 }
