@@ -93,13 +93,20 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
         };
         // Sizes first: copying the cycles of a polyhedron that is not a
         // hexahedron could take far more memory than its line.
-        if halves.len() != 6 {
-            return Err(not_hex(format!("a polyhedron with {} faces", halves.len())));
-        }
-        let sizes: Vec<usize> = halves.iter().map(|&hf| faces[hf / 2].len()).collect();
-        if sizes.iter().any(|&s| s != 4) {
+        let sizes: Vec<usize> = halves
+            .iter()
+            .take(12)
+            .map(|&hf| faces[hf / 2].len())
+            .collect();
+        if halves.len() != 6 || sizes.iter().any(|&s| s != 4) {
+            let listed = if halves.len() <= 12 {
+                format!(" of sizes {sizes:?}")
+            } else {
+                String::new()
+            };
             return Err(not_hex(format!(
-                "a polyhedron with faces of sizes {sizes:?}"
+                "a polyhedron with {} faces{listed}",
+                halves.len()
             )));
         }
         let cycles: Vec<Vec<u32>> = halves

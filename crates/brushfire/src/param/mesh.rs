@@ -91,6 +91,14 @@ impl TetMesh {
         if nt == 0 {
             return Err(error(path, Location::File, InputErrorKind::Empty));
         }
+        // Half-facets (4 per tet) are numbered in 32 bits.
+        if nt > (u32::MAX / 4) as usize || positions.len() > u32::MAX as usize {
+            return Err(error(
+                path,
+                Location::File,
+                InputErrorKind::Unsupported(format!("{nt} tets (too many)")),
+            ));
+        }
         for t in 0..nt {
             let c = &tets[4 * t..4 * t + 4];
             if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
