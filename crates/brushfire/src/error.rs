@@ -98,6 +98,18 @@ pub enum InputErrorKind {
     /// A boundary face or singular edge that is not aligned with the parameter axes.
     #[error("not aligned: {0}")]
     NotAligned(String),
+    /// A cell that shares more than one facet with an earlier cell (given
+    /// here): the same cell listed twice, or two cells folded onto each other.
+    #[error("shares more than one facet with cell {0} (the same cell listed twice, or two cells folded onto each other)")]
+    SharedFacets(usize),
+    /// Walls given in the file (for `--input-walls`) that do not cut the
+    /// mesh into cuboid blocks.
+    #[error("the walls given in the file do not cut the mesh into cuboid blocks: {0}")]
+    BadWalls(String),
+    /// A feature edge or face that does not follow the parametrization's
+    /// axes (sanitizing does not move features).
+    #[error("feature not aligned with the parametrization: {0}")]
+    MisalignedFeature(String),
     /// Cells whose orientations cannot be made consistent.
     #[error(
         "the cells cannot be oriented consistently (non-orientable or inconsistent face order)"
@@ -106,6 +118,9 @@ pub enum InputErrorKind {
     /// No cells at all.
     #[error("the mesh has no cells")]
     Empty,
+    /// Something beyond a size limit of the readers (the message says which).
+    #[error("too large: {0}")]
+    TooLarge(String),
 }
 
 impl InputErrorKind {
@@ -130,6 +145,11 @@ impl InputErrorKind {
         }
     }
 
+    /// True for input beyond a size limit (a number too large to compute with).
+    pub fn is_limit(&self) -> bool {
+        matches!(self, InputErrorKind::TooLarge(_))
+    }
+
     /// True for problems with the file's syntax, false for a well-formed file
     /// that describes an invalid mesh.
     pub fn is_format(&self) -> bool {
@@ -141,6 +161,71 @@ impl InputErrorKind {
                 | InputErrorKind::Unsupported(_)
                 | InputErrorKind::IndexOutOfRange { .. }
         )
+    }
+}
+
+/// Digits of a number shown in full in a message; longer ones are shortened.
+const MESSAGE_DIGITS: usize = 40;
+/// Characters of a token quoted in full in a message.
+const MESSAGE_TOKEN: usize = 60;
+
+/// `text` for a one-line message: every run of more than 40 digits (an
+/// exact number) shortened to its leading digits, `…` and its digit count;
+/// line breaks replaced by spaces.
+pub fn abbreviate(text: &str) -> String {
+    let mut out = String::with_capacity(text.len().min(4 * MESSAGE_TOKEN));
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        rest = &rest[start..];
+        let len = rest
+            .find(|c: char| !c.is_ascii_digit())
+            .unwrap_or(rest.len());
+        if len > MESSAGE_DIGITS {
+            out.push_str(&rest[..MESSAGE_DIGITS / 2]);
+            out.push_str(&format!("…({len} digits)"));
+        } else {
+            out.push_str(&rest[..len]);
+        }
+        rest = &rest[len..];
+    }
+    out.push_str(rest);
+    out.replace(['\n', '\r'], " ")
+}
+
+/// A token quoted in a message: abbreviated, and cut after 60 characters.
+fn quoted(token: &str) -> String {
+    let short = abbreviate(token);
+    match short.char_indices().nth(MESSAGE_TOKEN) {
+        Some((cut, _)) => format!("{}…({} bytes)", &short[..cut], token.len()),
+        None => short,
+    }
+}
+
+impl InputErrorKind {
+    /// The same kind with every text in it fit for a one-line message.
+    fn abbreviated(self) -> InputErrorKind {
+        use InputErrorKind as K;
+        match self {
+            K::Syntax { expected, found } => K::Syntax {
+                expected: abbreviate(&expected),
+                found: quoted(&found),
+            },
+            K::Truncated { expected } => K::Truncated {
+                expected: abbreviate(&expected),
+            },
+            K::UnknownKeyword(k) => K::UnknownKeyword(quoted(&k)),
+            K::Unsupported(m) => K::Unsupported(abbreviate(&m)),
+            K::NonHexCell(m) => K::NonHexCell(abbreviate(&m)),
+            K::DegenerateCell(m) => K::DegenerateCell(abbreviate(&m)),
+            K::InvertedChart(m) => K::InvertedChart(abbreviate(&m)),
+            K::NotSeamless(m) => K::NotSeamless(abbreviate(&m)),
+            K::NotAligned(m) => K::NotAligned(abbreviate(&m)),
+            K::BadWalls(m) => K::BadWalls(abbreviate(&m)),
+            K::MisalignedFeature(m) => K::MisalignedFeature(abbreviate(&m)),
+            K::TooLarge(m) => K::TooLarge(abbreviate(&m)),
+            other => other,
+        }
     }
 }
 
@@ -156,12 +241,13 @@ pub struct InputError {
 }
 
 impl InputError {
-    /// An error at `location` of `file`.
+    /// An error at `location` of `file` (long numbers and tokens in `kind`
+    /// abbreviated, see [`abbreviate`]).
     pub fn new(file: &Path, location: Location, kind: InputErrorKind) -> InputError {
         InputError {
             file: file.to_path_buf(),
             location,
-            kind,
+            kind: kind.abbreviated(),
         }
     }
 }
@@ -191,25 +277,45 @@ pub struct InternalError {
     pub stage: &'static str,
     /// What was found.
     pub message: String,
+    /// The input being processed, once known.
+    pub file: Option<PathBuf>,
 }
 
 impl InternalError {
-    /// An internal error found in `stage`.
+    /// An internal error found in `stage` (long numbers in `message`
+    /// abbreviated, see [`abbreviate`]).
     pub fn new(stage: &'static str, message: impl Into<String>) -> InternalError {
         InternalError {
             stage,
-            message: message.into(),
+            message: abbreviate(&message.into()),
+            file: None,
         }
+    }
+
+    /// The same error, naming `file` as the input unless it names one already.
+    pub fn in_file(mut self, file: &Path) -> InternalError {
+        self.file.get_or_insert_with(|| file.to_path_buf());
+        self
     }
 }
 
 impl fmt::Display for InternalError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "internal error in {}: {} (this is a bug in brushfire; please report it with the input file)",
-            self.stage, self.message
-        )
+        match &self.file {
+            Some(file) => write!(
+                f,
+                "{}: internal error in {}: {} (this is a bug in brushfire; please report it with {})",
+                file.display(),
+                self.stage,
+                self.message,
+                file.display()
+            ),
+            None => write!(
+                f,
+                "internal error in {}: {} (this is a bug in brushfire; please report it with the input file)",
+                self.stage, self.message
+            ),
+        }
     }
 }
 
@@ -243,6 +349,15 @@ pub enum Error {
 }
 
 impl Error {
+    /// The same error; an internal one names `file` as the input unless it
+    /// names one already.
+    pub fn in_file(self, file: &Path) -> Error {
+        match self {
+            Error::Internal(e) => Error::Internal(e.in_file(file)),
+            other => other,
+        }
+    }
+
     /// An I/O error on `path`.
     pub fn io(path: &Path, source: std::io::Error) -> Error {
         Error::Io {
@@ -254,3 +369,37 @@ impl Error {
 
 /// The library's result type.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_numbers_and_tokens_are_abbreviated() {
+        let long = format!("1/6{}", "0".repeat(200));
+        let e = InputError::new(
+            Path::new("c.hexex"),
+            Location::Line(7),
+            InputErrorKind::InvertedChart(format!("tet 0 has parametric volume {long}")),
+        );
+        assert_eq!(
+            e.to_string(),
+            "c.hexex: line 7: invalid chart: tet 0 has parametric volume \
+             1/60000000000000000000…(201 digits)"
+        );
+        let e = InputError::new(
+            Path::new("g.mesh"),
+            Location::Line(1),
+            InputErrorKind::Syntax {
+                expected: "a keyword".into(),
+                found: "x".repeat(100_000),
+            },
+        );
+        let text = e.to_string();
+        assert!(
+            text.len() < 200 && text.ends_with("…(100000 bytes)`"),
+            "{text}"
+        );
+        assert_eq!(abbreviate("a 12 b\nc"), "a 12 b c");
+    }
+}

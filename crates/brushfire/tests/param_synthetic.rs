@@ -141,12 +141,12 @@ fn a_face_split_on_two_edges_resolves_to_its_live_pieces() {
     let input = ParamInput::build(param_of(&generate::cube(), 1)).expect("seamless");
     let half = Rational::new(1, 2).expect("nonzero");
     for order in [[0, 1], [1, 0]] {
-        let mut arena = Arena::new(&input);
+        let mut arena = Arena::new(&input).expect("an arena");
         let [a, b, c, _] = arena.tets[0];
         let named = face(a, b, c);
         let edges = [edge(a, b), edge(a, c)];
         for i in order {
-            arena.split(edges[i], &half, 0);
+            arena.split(edges[i], &half, 0).expect("a split");
         }
         let pieces = arena.pieces(named);
         assert_eq!(pieces.len(), 3, "{pieces:?}");
@@ -276,4 +276,49 @@ fn broken_hexex_files_name_the_line_and_the_fault() {
     let e = with(&|l| l.truncate(first_tet + 3));
     assert!(matches!(e.kind, InputErrorKind::Truncated { .. }), "{e}");
     assert!(e.to_string().contains("broken.hexex"), "{e}");
+}
+
+#[test]
+fn a_feature_edge_in_a_flat_given_wall_is_an_arc_for_the_validator_too() {
+    // The cube [0, 2]³ cut by the given wall u = 1, with the feature edges
+    // u = 1, w = 1 across it: two flat walls meet at each feature edge.
+    // Discovery makes them arcs (feature edges always are); the validator
+    // must agree.
+    let mut raw = param_of(&generate::cube(), 2);
+    let one = Rational::from_int(1);
+    let mut walls = Vec::new();
+    let mut edges = Vec::new();
+    for (t, p) in raw.tets.iter().zip(&raw.params) {
+        for f in [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]] {
+            if f.iter().all(|&i| p[i][0] == one) {
+                let mut w = f.map(|i| t[i]);
+                w.sort_unstable();
+                walls.push((w, Rational::ZERO));
+            }
+        }
+        for (i, j) in [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)] {
+            let on = |k: usize| p[k][0] == one && p[k][2] == one;
+            if on(i) && on(j) {
+                edges.push([t[i].min(t[j]), t[i].max(t[j])]);
+            }
+        }
+    }
+    walls.sort_by_key(|w| w.0);
+    walls.dedup();
+    edges.sort_unstable();
+    edges.dedup();
+    assert!(!walls.is_empty() && !edges.is_empty());
+    raw.walls = Some(walls);
+    raw.features = Some(brushfire::io::hexex::Features {
+        edges,
+        ..Default::default()
+    });
+    let input = ParamInput::build(raw).expect("aligned features, iso walls");
+    let options = Options {
+        input_walls: true,
+        ..all_five()
+    };
+    let out = run(&input, &options).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(out.complexes.raw.blocks.len(), 2);
+    common::check_invariants_param(&out.complexes, "cube with a given wall and features");
 }
