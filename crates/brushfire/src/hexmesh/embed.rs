@@ -1,16 +1,21 @@
 //! Where a parametric point lies in space: φ⁻¹ per cell (barycentric in a
 //! tet, trilinear in a hex), and point location among a block's cells in
-//! the block's chart. Candidates are ranked in floating point; the cell
-//! taken is confirmed, and the point's weights in it computed, exactly.
+//! the block's chart. This is geometry output, in floating point: the cell
+//! a point lies deepest in is found in doubles, with an exact search when
+//! no cell holds it in doubles, and a point at a cell's corner gets that
+//! corner's position exactly (so a mesh at its own unit comes back bit for
+//! bit).
 
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::exact::Rational;
 use crate::frame::Transition;
+use crate::hex::tables::CORNER_PARAMS;
 use crate::hex::HexMesh;
 use crate::ids::CellId;
 use crate::param::geom::{volume6, P3};
 use crate::param::mesh::TetMesh;
+use super::sigma::Combination;
 
 /// A cell mesh whose charts can be inverted pointwise.
 pub(crate) trait Embedded: CellMesh + Sync {
@@ -21,6 +26,10 @@ pub(crate) trait Embedded: CellMesh + Sync {
     /// How far inside cell `c` the point `u` (its chart, in doubles) lies:
     /// the smallest of its weights there (negative outside), roughly.
     fn depth(&self, c: CellId, u: [f64; 3]) -> f64;
+
+    /// The position in space of point `u` of cell `c`'s chart, in doubles,
+    /// and the corner it lies nearest with that corner's weight.
+    fn interpolate(&self, c: CellId, u: [f64; 3]) -> ([f64; 3], usize, f64);
 }
 
 /// `Σ w_k x_k` for exact weights, skipping zero weights so that a corner
@@ -72,15 +81,42 @@ impl Embedded for TetMesh {
     }
 
     fn depth(&self, c: CellId, u: [f64; 3]) -> f64 {
-        let p: [[f64; 3]; 4] = std::array::from_fn(|k| self.corner_param_f64(c, k));
-        let (a, b, d) = (minus(p[1], p[0]), minus(p[2], p[0]), minus(p[3], p[0]));
-        let whole = det3(a, b, d);
-        let x = minus(u, p[0]);
-        let w1 = det3(x, b, d) / whole;
-        let w2 = det3(a, x, d) / whole;
-        let w3 = det3(a, b, x) / whole;
-        (1.0 - w1 - w2 - w3).min(w1).min(w2).min(w3)
+        tet_weights(self, c, u).into_iter().fold(f64::INFINITY, f64::min)
     }
+
+    fn interpolate(&self, c: CellId, u: [f64; 3]) -> ([f64; 3], usize, f64) {
+        let w = tet_weights(self, c, u);
+        let vertices = self.cell_vertices(c);
+        blend(&w, |k| self.position(vertices[k]))
+    }
+}
+
+/// The barycentric weights of `u` in tet `c`, in doubles.
+fn tet_weights(mesh: &TetMesh, c: CellId, u: [f64; 3]) -> [f64; 4] {
+    let p: [[f64; 3]; 4] = std::array::from_fn(|k| mesh.corner_param_f64(c, k));
+    let (a, b, d) = (minus(p[1], p[0]), minus(p[2], p[0]), minus(p[3], p[0]));
+    let whole = det3(a, b, d);
+    let x = minus(u, p[0]);
+    let w1 = det3(x, b, d) / whole;
+    let w2 = det3(a, x, d) / whole;
+    let w3 = det3(a, b, x) / whole;
+    [1.0 - w1 - w2 - w3, w1, w2, w3]
+}
+
+/// `Σ w_k x_k`, with the corner of the largest weight and that weight.
+fn blend<const N: usize>(w: &[f64; N], x: impl Fn(usize) -> [f64; 3]) -> ([f64; 3], usize, f64) {
+    let mut out = [0.0; 3];
+    let mut best = 0;
+    for k in 0..N {
+        let p = x(k);
+        for i in 0..3 {
+            out[i] += w[k] * p[i];
+        }
+        if w[k] > w[best] {
+            best = k;
+        }
+    }
+    (out, best, w[best])
 }
 
 impl Embedded for HexMesh {
@@ -107,6 +143,17 @@ impl Embedded for HexMesh {
 
     fn depth(&self, _c: CellId, u: [f64; 3]) -> f64 {
         u.iter().map(|&x| x.min(1.0 - x)).fold(f64::INFINITY, f64::min)
+    }
+
+    fn interpolate(&self, c: CellId, u: [f64; 3]) -> ([f64; 3], usize, f64) {
+        let w: [f64; 8] = std::array::from_fn(|k| {
+            let corner = CORNER_PARAMS[k];
+            (0..3)
+                .map(|i| if corner[i] == 0 { 1.0 - u[i] } else { u[i] })
+                .product()
+        });
+        let vertices = self.cell_vertices(c);
+        blend(&w, |k| self.position(vertices[k]))
     }
 }
 
@@ -137,9 +184,13 @@ pub(crate) struct BlockCells<'a, M> {
     bin_cells: Vec<Vec<u32>>,
 }
 
-/// How far outside a cell the filter may place a point before the exact
-/// test is not even tried.
+/// How far outside a cell, in weights, a point may seem in doubles and
+/// still be placed in it.
 const SLACK: f64 = 1e-6;
+
+/// How near its weight must be to 1 for a point to be checked against a
+/// corner exactly.
+const CORNER: f64 = 1e-9;
 
 impl<'a, M: Embedded> BlockCells<'a, M> {
     /// Bin the cells of every block of `complex`: one entry per block.
@@ -217,31 +268,46 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
         self.mesh.place(m.cell, &m.back.apply(p))
     }
 
-    /// Where in space the point `p` of the block's chart lies: the cell of
-    /// its bin (or the bins around it) that holds it deepest in floating
-    /// point, confirmed exactly; every cell exactly when that fails.
-    pub fn place(&self, p: &P3) -> Option<[f64; 3]> {
-        let pf = p.each_ref().map(Rational::to_f64);
+    /// Where in space the point `p` of the block's chart lies: interpolated
+    /// in the cell of its bin (else of the bins around it) that holds it
+    /// deepest in doubles; at a corner of that cell, the corner's position
+    /// when `p` is exactly there; exactly in every cell when no cell holds
+    /// it in doubles.
+    pub fn place(&self, p: &Combination) -> Option<[f64; 3]> {
+        let pf = p.approx();
         let at: [usize; 3] = std::array::from_fn(|i| self.bin(i, pf[i]));
-        let near = |i: usize| at[i].saturating_sub(1)..=(at[i] + 1).min(self.bins[i] - 1);
-        let mut ranked: Vec<(f64, u32)> = Vec::new();
-        for x in near(0) {
-            for y in near(1) {
-                for z in near(2) {
-                    for &k in &self.bin_cells[self.bin_index([x, y, z])] {
-                        let m = &self.members[k as usize];
-                        let d = self.mesh.depth(m.cell, m.local_f64(pf));
-                        if d >= -SLACK && !ranked.iter().any(|&(_, j)| j == k) {
-                            ranked.push((d, k));
-                        }
+        let deepest = |bins: &mut dyn Iterator<Item = usize>| {
+            let mut best: Option<(f64, u32)> = None;
+            for bin in bins {
+                for &k in &self.bin_cells[bin] {
+                    let m = &self.members[k as usize];
+                    let d = self.mesh.depth(m.cell, m.local_f64(pf));
+                    if d >= -SLACK && best.is_none_or(|(e, j)| d > e || (d == e && k < j)) {
+                        best = Some((d, k));
                     }
                 }
             }
+            best
+        };
+        let near = |i: usize| at[i].saturating_sub(1)..=(at[i] + 1).min(self.bins[i] - 1);
+        let found = deepest(&mut std::iter::once(self.bin_index(at))).or_else(|| {
+            let mut around = near(0).flat_map(|x| {
+                near(1).flat_map(move |y| near(2).map(move |z| [x, y, z]))
+            });
+            deepest(&mut std::iter::from_fn(|| around.next().map(|b| self.bin_index(b))))
+        });
+        let Some((_, k)) = found else {
+            let exact = p.exact();
+            return (0..self.members.len() as u32).find_map(|k| self.exact(k, &exact));
+        };
+        let m = &self.members[k as usize];
+        let (at, corner, weight) = self.mesh.interpolate(m.cell, m.local_f64(pf));
+        if weight > 1.0 - CORNER {
+            let exact = m.back.apply(&p.exact());
+            if *self.mesh.corner_param(m.cell, corner) == exact {
+                return Some(self.mesh.position(self.mesh.cell_vertices(m.cell)[corner]));
+            }
         }
-        ranked.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-        ranked
-            .iter()
-            .find_map(|&(_, k)| self.exact(k, p))
-            .or_else(|| (0..self.members.len() as u32).find_map(|k| self.exact(k, p)))
+        Some(at)
     }
 }

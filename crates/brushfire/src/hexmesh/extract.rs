@@ -9,7 +9,7 @@ use std::collections::HashMap;
 
 use super::embed::{BlockCells, Embedded};
 use super::layout::{Layout, Owner};
-use super::sigma::{BlockSigma, Fan, Q3};
+use super::sigma::{BlockSigma, Combination, Fan, Q3};
 use crate::complex::Complex;
 use crate::error::InternalError;
 use crate::exact::Rational;
@@ -125,10 +125,10 @@ impl<M: Embedded> Extraction<'_, M> {
     }
 
     /// The space position of continuous point `p` of block `b`.
-    fn place(&self, b: usize, p: &P3) -> Result<[f64; 3], InternalError> {
+    fn place(&self, b: usize, p: &Combination) -> Result<[f64; 3], InternalError> {
         self.cells[b]
             .place(p)
-            .ok_or_else(|| broken(format!("no cell of block b{b} holds the point {p:?}")))
+            .ok_or_else(|| broken(format!("no cell of block b{b} holds the point {:?}", p.exact())))
     }
 
     fn nodes(&mut self, mesh: &M) {
@@ -163,7 +163,7 @@ impl<M: Embedded> Extraction<'_, M> {
                 let skip_start = usize::from(self.offset[s] == 0);
                 for k in skip_start as u64..l {
                     let t = Rational::new(k as i64, l as i64).expect("ℓ > 0");
-                    let p: P3 = std::array::from_fn(|i| &start[i] + &(&t * &(&end[i] - &start[i])));
+                    let p = Combination(vec![(&Rational::ONE - &t, &start), (t, &end)]);
                     let at = self.place(b, &p)?;
                     self.add(Key::Arc(ArcId::new(a), self.offset[s] + k), at, singular);
                 }

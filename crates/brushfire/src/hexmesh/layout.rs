@@ -18,7 +18,7 @@ use crate::complex::Complex;
 use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::Dir;
-use crate::ids::{ArcId, WallId};
+use crate::ids::{ArcId, NodeId, WallId};
 use crate::param::geom::P3;
 
 /// Who a segment belongs to.
@@ -137,8 +137,11 @@ impl Layout {
             }
         }
         let arc_length = arc_lengths(complex, &patches)?;
+        let mut splits = parallel_splits(complex, &arc_length);
+        for (a, d) in ring_splits(complex, &patches, &arc_length) {
+            splits[a].push(d);
+        }
         // Cut the wall sides that are no rectangles; their cuts split arcs.
-        let mut splits: Vec<Vec<Rational>> = vec![Vec::new(); complex.arcs.len()];
         let mut cut_segments = Vec::new();
         for p in &mut patches {
             if is_rectangle(p) {
@@ -314,6 +317,104 @@ fn arc_runs(
         runs.push(ArcRun { arc: a, axis, start, end });
     }
     Ok(runs)
+}
+
+/// The point `k/n` of the way along an arc `length` long, moved down to a
+/// whole distance when one lies on the same side of every other `j/n`
+/// (so that on an integer grid the pieces stay whole and the mesh at its
+/// own unit is the grid itself).
+fn inner_point(length: &Rational, k: i64, n: i64) -> Rational {
+    let exact = &(length * &Rational::from_int(k)) / &Rational::from_int(n);
+    let whole = Rational::from_int(exact.to_f64().floor() as i64);
+    let before = &(length * &Rational::from_int(k - 1)) / &Rational::from_int(n);
+    if whole > before && whole <= exact && whole.is_integer() {
+        whole
+    } else {
+        exact
+    }
+}
+
+/// Where arcs must be split so that no two hex edges join the same two
+/// vertices: a closed arc in three (a loop of fewer hex edges is no cycle),
+/// and of several arcs between the same two nodes all but the shortest
+/// (then the lowest id) in two. Quantized at 1 each, such arcs would make
+/// parallel hex edges, as a ring of two hexes around a torus does.
+fn parallel_splits(complex: &Complex, arc_length: &[Rational]) -> Vec<Vec<Rational>> {
+    let mut splits = vec![Vec::new(); complex.arcs.len()];
+    let mut between: HashMap<[NodeId; 2], Vec<usize>> = HashMap::new();
+    for (a, arc) in complex.arcs.iter().enumerate() {
+        let [n, m] = arc.nodes;
+        if n == m {
+            splits[a] = vec![inner_point(&arc_length[a], 1, 3), inner_point(&arc_length[a], 2, 3)];
+        } else {
+            between.entry([n.min(m), n.max(m)]).or_default().push(a);
+        }
+    }
+    for arcs in between.values_mut() {
+        arcs.sort_by(|&a, &b| arc_length[a].cmp(&arc_length[b]).then(a.cmp(&b)));
+        for &a in &arcs[1..] {
+            splits[a].push(inner_point(&arc_length[a], 1, 2));
+        }
+    }
+    splits
+}
+
+/// Where arcs must be split so that no two hexes share their eight
+/// vertices: when two blocks meet across both of one's opposite faces (the
+/// two halves of a cut torus), one of them (the longer along that axis,
+/// then the lower id) must be at least 2 long there, which halving its
+/// longest arc along that axis ensures (its four edges along the axis are
+/// equal by Eq. 3). Returns (arc, distance) pairs.
+fn ring_splits(complex: &Complex, patches: &[Patch], arc_length: &[Rational]) -> Vec<(usize, Rational)> {
+    // Per block and face, the other blocks across it.
+    let mut across: Vec<[Vec<usize>; 6]> = vec![Default::default(); complex.blocks.len()];
+    for w in &complex.walls {
+        if let [Some(x), Some(y)] = w.sides {
+            if x.block != y.block {
+                across[x.block.index()][x.face.index()].push(y.block.index());
+                across[y.block.index()][y.face.index()].push(x.block.index());
+            }
+        }
+    }
+    // (block, the other block across both its faces on an axis, the axis)
+    let mut rings: Vec<(usize, usize, usize)> = Vec::new();
+    for (b, faces) in across.iter().enumerate() {
+        for axis in crate::frame::Axis::ALL {
+            let [pos, neg] = [true, false].map(|p| &faces[Dir::new(axis, p).index()]);
+            if let Some(&c) = pos.iter().find(|c| neg.contains(c)) {
+                rings.push((b, c, axis.index()));
+            }
+        }
+    }
+    let mut out = Vec::new();
+    let mut done: Vec<[usize; 2]> = Vec::new();
+    for &(b, c, _) in &rings {
+        let pair = [b.min(c), b.max(c)];
+        if done.contains(&pair) {
+            continue;
+        }
+        done.push(pair);
+        // The block to lengthen and its axis: the longer there, then the lower id.
+        let &(block, _, axis) = rings
+            .iter()
+            .filter(|r| [r.0.min(r.1), r.0.max(r.1)] == pair)
+            .max_by(|x, y| {
+                let key = |r: &(usize, usize, usize)| (&complex.blocks[r.0].dims[r.2], std::cmp::Reverse(r.0));
+                key(x).cmp(&key(y))
+            })
+            .expect("the pair has a ring");
+        let longest = patches
+            .iter()
+            .filter(|p| p.block == block)
+            .flat_map(|p| &p.runs)
+            .filter(|r| r.axis == axis)
+            .map(|r| r.arc.index())
+            .max_by(|&x, &y| arc_length[x].cmp(&arc_length[y]).then(y.cmp(&x)));
+        if let Some(a) = longest {
+            out.push((a, inner_point(&arc_length[a], 1, 2)));
+        }
+    }
+    out
 }
 
 /// Per arc, its exact parametric length, the same wherever it runs.

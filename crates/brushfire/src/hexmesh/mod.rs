@@ -21,6 +21,7 @@ mod nearest;
 mod parametric;
 pub mod quantize;
 mod quality;
+mod run;
 mod sigma;
 mod smooth;
 mod tiles;
@@ -35,7 +36,9 @@ mod test_lengths;
 #[cfg(test)]
 mod tests;
 
+#[cfg(test)]
 use crate::complex::Complex;
+#[cfg(test)]
 use crate::error::InternalError;
 
 pub use check::{
@@ -49,25 +52,21 @@ pub(crate) use igm::{materialize, write_igm, Igm};
 pub(crate) use igm_check::IgmDefect;
 pub(crate) use layout::Layout;
 pub use parametric::ParametricViolation;
+pub use run::{HexMeshOptions, HexMeshResult, HexMeshSeconds, HexMeshStatistics, QuantizedComplex, Sizing};
+pub(crate) use run::hexmesh_of;
 pub use mesh::BlockMesh;
 pub use quality::{scaled_jacobian, scaled_jacobians, QualityStats};
 pub(crate) use sigma::BlockSigma;
 pub use smooth::{smooth, BoundarySurface, SmoothReport};
 
-/// The hexes of `complex` over `mesh` when its arcs are `lengths` long
-/// (each at least 1, satisfying Eq. 3 on every wall).
+/// The hexes of `complex` over `mesh` when its segments are `lengths` long
+/// (each at least 1, satisfying Eq. 3 on every tile), after P1 and P3.
+#[cfg(test)]
 pub(crate) fn realize<M: Embedded>(
     mesh: &M,
     complex: &Complex,
     layout: &Layout,
     lengths: &[u64],
 ) -> Result<Extracted, InternalError> {
-    let failed = |v: ParametricViolation| InternalError::new("hex meshing", v.to_string());
-    parametric::check_lengths(layout, lengths).map_err(failed)?;
-    let sigmas = (0..complex.blocks.len())
-        .map(|b| BlockSigma::new(complex, layout, b, lengths))
-        .collect::<Result<Vec<_>, _>>()?;
-    let out = extract::extract(mesh, complex, layout, &sigmas, lengths)?;
-    parametric::check_counts(complex, layout, &sigmas, lengths, &out).map_err(failed)?;
-    Ok(out)
+    run::Quantized::new(complex, layout.clone(), lengths.to_vec())?.extract(mesh, complex)
 }

@@ -54,10 +54,42 @@ pub(crate) struct Fan {
 pub(crate) struct BlockSigma {
     /// The continuous box's extent.
     pub dims: P3,
+    /// Its centre.
+    pub centre: P3,
     /// The quantized box's extent.
     pub size: Q3,
     /// The fans of the tiles on its faces, by face (index of the `Dir`).
     pub faces: [Vec<Fan>; 6],
+}
+
+/// A point as an affine combination of exact points (weights adding up to
+/// 1): σ⁻¹ of a grid point, formed exactly only where needed.
+#[derive(Clone, Debug)]
+pub(crate) struct Combination<'a>(pub Vec<(Rational, &'a P3)>);
+
+impl Combination<'_> {
+    /// The point, exactly.
+    pub fn exact(&self) -> P3 {
+        std::array::from_fn(|i| {
+            self.0
+                .iter()
+                .filter(|(w, _)| !w.is_zero())
+                .map(|(w, p)| w * &p[i])
+                .sum()
+        })
+    }
+
+    /// The point in doubles.
+    pub fn approx(&self) -> [f64; 3] {
+        let mut out = [0.0; 3];
+        for (w, p) in &self.0 {
+            let w = w.to_f64();
+            for i in 0..3 {
+                out[i] += w * p[i].to_f64();
+            }
+        }
+        out
+    }
 }
 
 /// A meta-tet: its corners in the continuous box and in the quantized box.
@@ -108,7 +140,8 @@ impl BlockSigma {
         for (i, t) in tiles.iter().enumerate() {
             faces[t.face.index()].push(fan(t, i, &q, b)?);
         }
-        Ok(BlockSigma { dims, size, faces })
+        let centre = dims.each_ref().map(|d| d * &half());
+        Ok(BlockSigma { dims, centre, size, faces })
     }
 
     /// The fan of tile `tile`.
@@ -120,7 +153,7 @@ impl BlockSigma {
     }
 
     /// The continuous point σ maps to `x`, a point of the quantized box.
-    pub fn preimage(&self, x: &P3) -> Result<P3, InternalError> {
+    pub fn preimage(&self, x: &P3) -> Result<Combination<'_>, InternalError> {
         let size = to_rational(&self.size);
         let centre: P3 = std::array::from_fn(|i| &size[i] * &half());
         // The largest normalized distance from the centre picks the face
@@ -134,19 +167,23 @@ impl BlockSigma {
                 exit = i;
             }
         }
-        let back: P3 = std::array::from_fn(|i| &self.dims[i] * &half());
         if t.is_zero() {
-            return Ok(back);
+            return Ok(Combination(vec![(Rational::ONE, &self.centre)]));
         }
         let face = Dir::new(Axis::from_index(exit), x[exit] > centre[exit]);
-        // The exit point, its preimage on the surface, then back along the ray.
+        // The exit point, its preimage on the surface, then back along the
+        // ray: (1 − t)·centre + t·σ⁻¹(exit).
         let e: P3 = std::array::from_fn(|i| &centre[i] + &(&(&x[i] - &centre[i]) / &t));
-        let pe = self.surface_preimage(face, &e)?;
-        Ok(std::array::from_fn(|i| &back[i] + &(&t * &(&pe[i] - &back[i]))))
+        let mut terms = self.surface_preimage(face, &e)?.0;
+        for term in &mut terms {
+            term.0 = &term.0 * &t;
+        }
+        terms.push((&Rational::ONE - &t, &self.centre));
+        Ok(Combination(terms))
     }
 
     /// σ⁻¹ of a point on face `face` of the quantized box.
-    pub fn surface_preimage(&self, face: Dir, x: &P3) -> Result<P3, InternalError> {
+    pub fn surface_preimage(&self, face: Dir, x: &P3) -> Result<Combination<'_>, InternalError> {
         self.faces[face.index()]
             .iter()
             .find_map(|fan| fan.preimage(x))
@@ -188,7 +225,7 @@ impl BlockSigma {
 
 impl Fan {
     /// σ⁻¹ of `x` when it lies in this tile's quantized rectangle.
-    fn preimage(&self, x: &P3) -> Option<P3> {
+    fn preimage(&self, x: &P3) -> Option<Combination<'_>> {
         let lo = to_rational(&self.qlo);
         let hi = to_rational(&self.qhi);
         if (0..3).any(|i| x[i] < lo[i] || x[i] > hi[i]) {
@@ -211,9 +248,7 @@ impl Fan {
             if wa.signum() < 0 || wb.signum() < 0 || wc.signum() < 0 {
                 continue;
             }
-            return Some(std::array::from_fn(|d| {
-                &(&(&wc * &self.centre[d]) + &(&wa * &a.0[d])) + &(&wb * &b.0[d])
-            }));
+            return Some(Combination(vec![(wc, &self.centre), (wa, &a.0), (wb, &b.0)]));
         }
         None
     }

@@ -5,7 +5,8 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use super::{realize, Embedded, Extracted, Layout};
+use super::{hexmesh_of, realize, Embedded, Extracted, HexMeshOptions, Layout, QuantizedComplex, Sizing};
+use crate::exact::Rational;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::generate::{self, tetrahedralize};
@@ -21,18 +22,26 @@ fn options() -> Options {
     }
 }
 
-/// The segments' exact lengths divided by `unit`, which must give integers.
+/// Segment lengths that quantize every arc to its exact length divided by
+/// `unit`, which must be an integer: each piece gets its own length rounded
+/// down, the last piece of an arc the rest (pieces split off by a cut
+/// have integer lengths on an integer grid, so Eq. 3 holds).
 pub(super) fn lengths(layout: &Layout, unit: i64) -> Vec<u64> {
-    layout
-        .segments
-        .iter()
-        .map(|s| {
-            let l = &s.length;
-            let n = l.to_i64().expect("integer arc lengths");
-            assert_eq!(n % unit, 0, "arc length {n} is not a multiple of {unit}");
-            (n / unit) as u64
-        })
-        .collect()
+    let int = |l: &Rational| {
+        let x = &(l / &Rational::from_int(unit));
+        let n = x.to_f64().floor() as i64;
+        assert!(Rational::from_int(n) <= *x && *x < Rational::from_int(n + 1));
+        (n, x.is_integer())
+    };
+    let mut out: Vec<u64> = layout.segments.iter().map(|s| int(&s.length).0 as u64).collect();
+    for segments in &layout.arc_segments {
+        let total: Rational = segments.iter().map(|&s| layout.segments[s].length.clone()).sum();
+        let (whole, exact) = int(&total);
+        assert!(exact, "arc length {total} is not a multiple of {unit}");
+        let rest = whole as u64 - segments.iter().map(|&s| out[s]).sum::<u64>();
+        *out.get_mut(*segments.last().expect("an arc has a segment")).unwrap() += rest;
+    }
+    out
 }
 
 /// The hexes of `out` as sets of `mesh`'s vertices, matched by position.
@@ -108,4 +117,76 @@ fn halving_every_arc_gives_the_coarser_mesh() {
     let hexes = realize(&fine, &out.mc_plus, &layout, &lengths(&layout, 2)).unwrap();
     assert_eq!(hexes.hexes.len(), coarse.cell_count());
     assert_eq!(hexes.positions.len(), coarse.vertex_count());
+}
+
+/// The hex mesh of a model's MC⁺ and MC at `sizing`, through the whole
+/// chain with every check, for the hex mesh and its tetrahedralization.
+fn both_ways(mesh: &HexMesh, sizing: Sizing) -> Vec<usize> {
+    let mut counts = Vec::new();
+    let out = hex::run(mesh, &options()).unwrap();
+    let input = ParamInput::build(tetrahedralize(mesh, PathBuf::from("t.hexex"))).unwrap();
+    let run = crate::param::pipeline::run(&input, &options()).unwrap();
+    for (complex, which) in [(&out.mc_plus, QuantizedComplex::McPlus), (&out.mc, QuantizedComplex::Mc)] {
+        let o = HexMeshOptions { sizing: sizing.clone(), complex: which, ..HexMeshOptions::default() };
+        counts.push(hexmesh_of(mesh, None, complex, &o).unwrap().statistics.hexes);
+    }
+    for complex in [&run.complexes.mc_plus, &run.complexes.mc] {
+        let o = HexMeshOptions { sizing: sizing.clone(), igm: true, ..HexMeshOptions::default() };
+        let r = hexmesh_of(&run.mesh, Some(&run.mesh), complex, &o).unwrap();
+        assert_eq!(r.igm.as_ref().map(|g| g.hexes), Some(r.statistics.hexes as u64));
+        counts.push(r.statistics.hexes);
+    }
+    counts
+}
+
+#[test]
+fn a_cube_is_one_hex_at_its_coarsest() {
+    assert_eq!(both_ways(&generate::cube().hex_mesh(3).unwrap(), Sizing::Coarsest), [1, 1, 1, 1]);
+}
+
+#[test]
+fn at_the_unit_the_whole_chain_gives_the_mesh_back() {
+    let mesh = generate::bracket().hex_mesh(2).unwrap();
+    let n = mesh.cell_count();
+    assert_eq!(both_ways(&mesh, Sizing::Scale(Rational::ONE)), [n, n, n, n]);
+}
+
+#[test]
+fn coarsest_keeps_the_singular_edge_and_stays_below_the_base_complex() {
+    for model in [generate::wedges(5, 1), generate::bracket()] {
+        let mesh = model.hex_mesh(2).unwrap();
+        let bc = hex::run(&mesh, &Options { base_complex: true, ..options() }).unwrap();
+        let bc_blocks = bc.bc.unwrap().blocks.len();
+        for hexes in both_ways(&mesh, Sizing::Coarsest) {
+            assert!(hexes <= bc_blocks, "{}: {hexes} hexes, {bc_blocks} base-complex blocks", model.name);
+        }
+    }
+}
+
+#[test]
+fn a_ring_of_blocks_gets_three_hexes_at_least() {
+    // The twisted torus is cut into two blocks, each meeting the other
+    // across both its ends: at 1 each, two hexes would share all eight
+    // vertices (its base complex has two blocks), so one block gets 2.
+    assert_eq!(both_ways(&generate::torus(8, 1).hex_mesh(2).unwrap(), Sizing::Coarsest), [3, 3, 3, 3]);
+}
+
+#[test]
+fn a_target_lands_near_it() {
+    let mesh = generate::bracket().hex_mesh(2).unwrap();
+    let out = hex::run(&mesh, &options()).unwrap();
+    for target in [500u64, 4000] {
+        let o = HexMeshOptions { sizing: Sizing::TargetHexes(target), ..HexMeshOptions::default() };
+        let hexes = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics.hexes as f64;
+        assert!(hexes > 0.5 * target as f64 && hexes < 2.0 * target as f64, "{hexes} for {target}");
+    }
+}
+
+#[test]
+fn smoothing_never_lowers_the_worst_hex() {
+    let mesh = generate::bracket().hex_mesh(2).unwrap();
+    let out = hex::run(&mesh, &options()).unwrap();
+    let o = HexMeshOptions { sizing: Sizing::Coarsest, smooth: 3, ..HexMeshOptions::default() };
+    let s = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics;
+    assert!(s.smoothed.unwrap().min >= s.quality.min);
 }
