@@ -1,10 +1,9 @@
 //! Validation of arc edges, block edges and corners, arcs and nodes.
 
-use super::blocks::Bound;
 use super::Report;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::ids::{ArcId, BlockId, CellId, EdgeId, NodeId, VertexId, WallId};
+use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
 
 /// What is around an edge: its walls (in fan order) and sectors
 /// (block, quarter turns), from the complex's facet map.
@@ -65,39 +64,6 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     r.fail(format!("singular edge {e} is on regular arc {a}"));
                 }
             }
-        }
-    }
-}
-
-/// Corners of a cell on corners of its block's box must be nodes, and its
-/// edges along the box's edges must lie on arcs. `bounds` say where each
-/// corner's coordinates lie in the block's extent.
-pub(super) fn check_cell_on_box<M: CellMesh>(
-    mesh: &M,
-    c: &Complex,
-    id: CellId,
-    bounds: &[[Bound; 3]],
-    r: &mut Report,
-) {
-    let block = c.cell_block[id.index()];
-    let at_bound = |k: usize, i: usize| bounds[k][i] != Bound::Inside;
-    for (k, &v) in mesh.cell_vertices(id).iter().enumerate() {
-        if (0..3).all(|i| at_bound(k, i)) && c.vertex_node[v.index()].is_none() {
-            r.fail(format!(
-                "vertex {v} is a corner of block {block} but no node"
-            ));
-        }
-    }
-    for (l, &e) in mesh.cell_edges(id).iter().enumerate() {
-        let [a, b] = mesh.local_edge_corners(l);
-        // On a box edge: two coordinates at the same bound at both ends.
-        let fixed = (0..3)
-            .filter(|&i| at_bound(a, i) && bounds[a][i] == bounds[b][i])
-            .count();
-        if fixed >= 2 && c.edge_arc[e.index()].is_none() {
-            r.fail(format!(
-                "edge {e} lies on an edge of block {block} but on no arc"
-            ));
         }
     }
 }

@@ -7,60 +7,6 @@ use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::ids::{CellId, FacetId, WallId};
 
-/// Where a corner's coordinate lies in its block's extent.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum Bound {
-    /// At 0.
-    Low,
-    /// Strictly between 0 and the extent.
-    Inside,
-    /// At the extent.
-    High,
-}
-
-/// A rigorous bound on the error of `x̃ = ±p̃ + s̃` computed from rounded
-/// inputs (each within a few units in the last place) in floating point.
-fn error_bound(p: f64, s: f64, x: f64) -> f64 {
-    8.0 * f64::EPSILON * (p.abs() + s.abs() + x.abs()) + f64::MIN_POSITIVE
-}
-
-/// The bounds of cell `id`'s corners in its block's chart: decided in
-/// floating point where the margin is clear, exactly where it is not (on
-/// the box's faces). `Err` names a corner outside the box.
-fn corner_bounds<M: CellMesh>(
-    mesh: &M,
-    chart: &crate::frame::Transition,
-    id: CellId,
-    dims: &[Rational; 3],
-) -> Result<[[Bound; 3]; 8], (usize, [Rational; 3])> {
-    let shift = chart.shift.each_ref().map(Rational::to_f64);
-    let extent = dims.each_ref().map(Rational::to_f64);
-    let mut out = [[Bound::Inside; 3]; 8];
-    for (k, bounds) in out.iter_mut().enumerate().take(M::CORNERS_PER_CELL) {
-        let p = mesh.corner_param_f64(id, k);
-        let moved = chart.rotation.apply_to(&p);
-        for i in 0..3 {
-            let x = moved[i] + shift[i];
-            let err = error_bound(moved[i], shift[i], x);
-            let extent_err = error_bound(extent[i], 0.0, 0.0);
-            if x > err && x < extent[i] - err - extent_err {
-                continue;
-            }
-            let exact = chart.apply_coordinate(&mesh.corner_param(id, k), i);
-            bounds[i] = if exact.signum() < 0 || exact > dims[i] {
-                return Err((k, chart.apply(&mesh.corner_param(id, k))));
-            } else if exact.is_zero() {
-                Bound::Low
-            } else if exact == dims[i] {
-                Bound::High
-            } else {
-                Bound::Inside
-            };
-        }
-    }
-    Ok(out)
-}
-
 /// Cells, charts and boxes.
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     let nb = c.blocks.len();
@@ -80,9 +26,9 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             ));
         }
         let dims = &c.blocks[b.index()].dims;
-        match corner_bounds(mesh, &c.cell_chart[cell], id, dims) {
+        match super::corners::corner_bounds(mesh, &c.cell_chart[cell], id, dims) {
             Ok(bounds) => {
-                super::arcs::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
+                super::corners::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
             }
             Err((k, p)) => r.fail(format!(
                 "cell {id} corner {k} at {p:?} lies outside block {b} of size {dims:?}"

@@ -18,6 +18,7 @@
 
 mod arcs;
 mod blocks;
+mod corners;
 
 use crate::cells::CellMesh;
 use crate::complex::Complex;

@@ -1,0 +1,95 @@
+//! Where a cell's corners lie in its block's box, and what that implies:
+//! corners on the box's corners are nodes, edges on its edges lie on arcs.
+
+use super::Report;
+use crate::cells::CellMesh;
+use crate::complex::Complex;
+use crate::exact::Rational;
+use crate::ids::CellId;
+
+/// Where a corner's coordinate lies in its block's extent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Bound {
+    /// At 0.
+    Low,
+    /// Strictly between 0 and the extent.
+    Inside,
+    /// At the extent.
+    High,
+}
+
+/// A rigorous bound on the error of `x̃ = ±p̃ + s̃` computed from rounded
+/// inputs (each within a few units in the last place) in floating point.
+fn error_bound(p: f64, s: f64, x: f64) -> f64 {
+    8.0 * f64::EPSILON * (p.abs() + s.abs() + x.abs()) + f64::MIN_POSITIVE
+}
+
+/// The bounds of cell `id`'s corners in its block's chart: decided in
+/// floating point where the margin is clear, exactly where it is not (on
+/// the box's faces). `Err` names a corner outside the box.
+pub(super) fn corner_bounds<M: CellMesh>(
+    mesh: &M,
+    chart: &crate::frame::Transition,
+    id: CellId,
+    dims: &[Rational; 3],
+) -> Result<[[Bound; 3]; 8], (usize, [Rational; 3])> {
+    let shift = chart.shift.each_ref().map(Rational::to_f64);
+    let extent = dims.each_ref().map(Rational::to_f64);
+    let mut out = [[Bound::Inside; 3]; 8];
+    for (k, bounds) in out.iter_mut().enumerate().take(M::CORNERS_PER_CELL) {
+        let p = mesh.corner_param_f64(id, k);
+        let moved = chart.rotation.apply_to(&p);
+        for i in 0..3 {
+            let x = moved[i] + shift[i];
+            let err = error_bound(moved[i], shift[i], x);
+            let extent_err = error_bound(extent[i], 0.0, 0.0);
+            if x > err && x < extent[i] - err - extent_err {
+                continue;
+            }
+            let exact = chart.apply_coordinate(&mesh.corner_param(id, k), i);
+            bounds[i] = if exact.signum() < 0 || exact > dims[i] {
+                return Err((k, chart.apply(&mesh.corner_param(id, k))));
+            } else if exact.is_zero() {
+                Bound::Low
+            } else if exact == dims[i] {
+                Bound::High
+            } else {
+                Bound::Inside
+            };
+        }
+    }
+    Ok(out)
+}
+
+/// Corners of a cell on corners of its block's box must be nodes, and its
+/// edges along the box's edges must lie on arcs. `bounds` say where each
+/// corner's coordinates lie in the block's extent.
+pub(super) fn check_cell_on_box<M: CellMesh>(
+    mesh: &M,
+    c: &Complex,
+    id: CellId,
+    bounds: &[[Bound; 3]],
+    r: &mut Report,
+) {
+    let block = c.cell_block[id.index()];
+    let at_bound = |k: usize, i: usize| bounds[k][i] != Bound::Inside;
+    for (k, &v) in mesh.cell_vertices(id).iter().enumerate() {
+        if (0..3).all(|i| at_bound(k, i)) && c.vertex_node[v.index()].is_none() {
+            r.fail(format!(
+                "vertex {v} is a corner of block {block} but no node"
+            ));
+        }
+    }
+    for (l, &e) in mesh.cell_edges(id).iter().enumerate() {
+        let [a, b] = mesh.local_edge_corners(l);
+        // On a box edge: two coordinates at the same bound at both ends.
+        let fixed = (0..3)
+            .filter(|&i| at_bound(a, i) && bounds[a][i] == bounds[b][i])
+            .count();
+        if fixed >= 2 && c.edge_arc[e.index()].is_none() {
+            r.fail(format!(
+                "edge {e} lies on an edge of block {block} but on no arc"
+            ));
+        }
+    }
+}
