@@ -6,28 +6,9 @@ use std::collections::VecDeque;
 use super::mesh::HexMesh;
 use crate::cells::CellMesh;
 use crate::exact::Rational;
+use crate::fire::{FireRule, Ignition};
 use crate::ids::{EdgeId, FacetId};
 use crate::walls::Walls;
-
-/// Which fire to run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FireRule {
-    /// Stop where a front meets burnt terrain (stopping rule (i)): the motorcycle complex.
-    Motorcycle,
-    /// Burn whole sheets, stopping only at singularities and the boundary: the base complex.
-    BaseComplex,
-}
-
-/// The order in which singular edges are ignited. Fronts that meet at the
-/// same distance are resolved by queue order, so the two orders give two
-/// equally valid raw complexes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Ignition {
-    /// Singular edges in increasing id order.
-    Forward,
-    /// Singular edges in decreasing id order.
-    Reverse,
-}
 
 impl HexMesh {
     /// True for an interior edge with four hexes.

@@ -6,10 +6,7 @@ mod fire;
 mod mesh;
 mod orient;
 mod pipeline;
-mod raw;
-pub(crate) mod tables;
 
-pub use fire::{FireRule, Ignition};
 pub use mesh::HexMesh;
 pub use pipeline::run;
-pub use raw::RawHexMesh;
+pub use crate::io::RawHexMesh;

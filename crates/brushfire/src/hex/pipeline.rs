@@ -3,11 +3,11 @@
 use std::collections::HashMap;
 use std::time::Instant;
 
-use super::fire::{FireRule, Ignition};
 use super::mesh::HexMesh;
 use crate::cells::CellMesh;
 use crate::complex::{Complex, ToroidalBlock};
 use crate::error::InternalError;
+use crate::fire::{FireRule, Ignition};
 use crate::frame::Transition;
 use crate::ids::{CellId, FacetId};
 use crate::pipeline::{build_cutting_tori, reduce_base, reduce_both, Complexes, Options, Stages};

@@ -13,7 +13,7 @@ use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
 use crate::error::{Error, InternalError, Location};
 use crate::exact::Rational;
 use crate::frame::Dir;
-use crate::hex::{FireRule, Ignition};
+use crate::fire::{FireRule, Ignition};
 use crate::ids::FacetId;
 use crate::pipeline::{reduce_base, reduce_both, self_adjacent_blocks, Complexes, Options, Stages};
 use crate::reduce::TieBreak;
