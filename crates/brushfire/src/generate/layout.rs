@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use crate::error::InputError;
-use crate::hex::tables::CORNER_PARAMS;
+use crate::shapes::hex::CORNER_PARAMS;
 use crate::hex::{HexMesh, RawHexMesh};
 
 /// A coarse hex mesh to be refined.

@@ -4,7 +4,7 @@ use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
 use super::Layout;
-use crate::hex::tables::CORNER_PARAMS;
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// A cube: one coarse hex. Its complex is a single block.
 pub fn cube() -> Layout {

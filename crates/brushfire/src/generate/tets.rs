@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use crate::cells::CellMesh;
 use crate::exact::Rational;
-use crate::hex::tables::{CORNER_PARAMS, HEX_FACES};
+use crate::shapes::hex::{CORNER_PARAMS, HEX_FACES};
 use crate::hex::HexMesh;
 use crate::ids::CellId;
 use crate::io::hexex::RawParamMesh;

@@ -4,7 +4,7 @@
 use std::borrow::Cow;
 
 use super::mesh::{split_half, HexMesh};
-use super::tables::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
+use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::exact::Rational;
 use crate::frame::{Dir, Transition};

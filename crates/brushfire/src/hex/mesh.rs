@@ -4,12 +4,12 @@
 use std::path::{Path, PathBuf};
 
 use super::orient::orient;
-use super::raw::RawHexMesh;
-use super::tables::{CORNER_PARAMS, EDGE_FACES, FACE_DIRS, FACE_EDGES, HEX_EDGES, HEX_FACES};
+use crate::io::RawHexMesh;
+use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_FACES, SHAPE};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::frame::{Dir, Rotation};
 use crate::ids::{EdgeId, HalfFacetId, VertexId};
-use crate::topology::{Connectivity, Shape, NO_CELL};
+use crate::topology::{Connectivity, NO_CELL};
 
 /// An all-hexahedral mesh, consistently and positively oriented, with its
 /// facets, edges and edge fans. Every hex is a unit cube in its own chart
@@ -32,29 +32,6 @@ pub struct HexMesh {
     /// reoriented or tangled hexes, relabelled cells).
     pub notes: Vec<String>,
 }
-
-/// The hexahedron's local topology, for the shared connectivity builder.
-pub(crate) static SHAPE: Shape = Shape {
-    corners: 8,
-    facets: &[
-        &HEX_FACES[0],
-        &HEX_FACES[1],
-        &HEX_FACES[2],
-        &HEX_FACES[3],
-        &HEX_FACES[4],
-        &HEX_FACES[5],
-    ],
-    edges: &HEX_EDGES,
-    facet_edges: &[
-        &FACE_EDGES[0],
-        &FACE_EDGES[1],
-        &FACE_EDGES[2],
-        &FACE_EDGES[3],
-        &FACE_EDGES[4],
-        &FACE_EDGES[5],
-    ],
-    edge_facets: &EDGE_FACES,
-};
 
 impl HexMesh {
     /// Build the connectivity of a mesh as read. Refuses degenerate hexes,

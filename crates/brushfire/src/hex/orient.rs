@@ -9,7 +9,7 @@
 
 use std::path::Path;
 
-use super::tables::HEX_FACES;
+use crate::shapes::hex::HEX_FACES;
 use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
 

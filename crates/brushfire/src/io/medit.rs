@@ -11,7 +11,7 @@ use std::path::Path;
 
 use super::lexer::Lexer;
 use crate::error::{InputError, InputErrorKind};
-use crate::hex::RawHexMesh;
+use super::RawHexMesh;
 
 /// Sections that list elements of the surface or of lower dimension:
 /// keyword, number of vertex indices per entry.

@@ -4,16 +4,17 @@ pub mod hexex;
 mod lexer;
 mod medit;
 mod ovm;
+mod raw;
 mod vtk;
 
 pub mod write;
 
 pub use lexer::Lexer;
+pub use raw::RawHexMesh;
 
 use std::path::Path;
 
 use crate::error::{Error, InputError, InputErrorKind, Location};
-use crate::hex::RawHexMesh;
 
 /// The hex mesh formats the readers know, by file extension.
 pub const HEX_EXTENSIONS: &[&str] = &["mesh", "vtk", "ovm"];

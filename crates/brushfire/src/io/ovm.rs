@@ -9,7 +9,8 @@ use std::path::Path;
 
 use super::lexer::Lexer;
 use crate::error::{InputError, InputErrorKind, Location};
-use crate::hex::{tables::HEX_FACES, RawHexMesh};
+use super::RawHexMesh;
+use crate::shapes::hex::HEX_FACES;
 
 /// Parse an OVM ASCII file's text.
 pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {

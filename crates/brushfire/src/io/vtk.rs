@@ -14,7 +14,7 @@ use std::path::Path;
 
 use super::lexer::Lexer;
 use crate::error::{InputError, InputErrorKind, Location};
-use crate::hex::RawHexMesh;
+use super::RawHexMesh;
 
 const VTK_HEXAHEDRON: i64 = 12;
 const VTK_TETRA: i64 = 10;

@@ -12,7 +12,7 @@ use std::collections::{HashMap, HashSet};
 
 use super::geom::P3;
 use super::input::ParamInput;
-use super::tables::TET_FACETS;
+use crate::shapes::tet::TET_FACETS;
 use crate::cells::CellMesh;
 use crate::exact::Rational;
 use crate::ids::{CellId, EdgeId, VertexId};

@@ -9,5 +9,4 @@ pub mod mesh;
 pub mod output;
 pub mod pipeline;
 pub mod sanitize;
-pub(crate) mod tables;
 pub mod turns;

@@ -7,6 +7,7 @@
 //! parametric orientation too.
 
 use crate::frame::Dir;
+use crate::topology::Shape;
 
 /// Corner parameters in the hex's unit-cube chart.
 pub const CORNER_PARAMS: [[i64; 3]; 8] = [
@@ -117,6 +118,29 @@ const fn build_edge_faces() -> [[usize; 2]; 12] {
 /// The hex lies between them; the exit face of one hex is the entry face of
 /// the next around the edge.
 pub const EDGE_FACES: [[usize; 2]; 12] = build_edge_faces();
+
+/// The hexahedron's local topology, for the shared connectivity builder.
+pub(crate) static SHAPE: Shape = Shape {
+    corners: 8,
+    facets: &[
+        &HEX_FACES[0],
+        &HEX_FACES[1],
+        &HEX_FACES[2],
+        &HEX_FACES[3],
+        &HEX_FACES[4],
+        &HEX_FACES[5],
+    ],
+    edges: &HEX_EDGES,
+    facet_edges: &[
+        &FACE_EDGES[0],
+        &FACE_EDGES[1],
+        &FACE_EDGES[2],
+        &FACE_EDGES[3],
+        &FACE_EDGES[4],
+        &FACE_EDGES[5],
+    ],
+    edge_facets: &EDGE_FACES,
+};
 
 #[cfg(test)]
 mod tests {

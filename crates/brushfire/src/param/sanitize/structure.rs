@@ -9,7 +9,7 @@ use crate::error::{InputError, InputErrorKind};
 use crate::frame::Rotation;
 use crate::ids::{EdgeId, VertexId};
 use crate::io::hexex::RawParamMesh;
-use crate::param::tables::SHAPE;
+use crate::shapes::tet::SHAPE;
 use crate::topology::{Connectivity, NO_CELL};
 
 type V = [f64; 3];
