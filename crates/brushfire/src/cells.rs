@@ -157,4 +157,8 @@ pub trait CellMesh {
     /// The parametric angle, in quarter turns, spanned by `count` consecutive
     /// cells of `e`'s fan starting at `cells[first]`.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;
+    /// Fill the caches the validator reads that are computed in parallel,
+    /// before jobs on several threads share the mesh (a job must never wait
+    /// on a cache whose filling runs on the same thread pool).
+    fn fill_caches(&self) {}
 }

@@ -168,10 +168,10 @@ pub fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<ToroidalB
 
 /// Validate the candidates (raw complexes with their fires) and compute
 /// their MC⁺ and MC, each the smallest over the tie orders, each validated.
-/// The three jobs (the candidates' validation, the MC⁺, the MC) run on
-/// their own threads: they share nothing but read-only data (and the mesh's
-/// caches, which hold the same values whoever fills them), so the result
-/// is the same as one after the other. Stage times add up the threads.
+/// The three jobs (the candidates' validation, the MC⁺, the MC) run as
+/// parallel tasks: they share nothing but read-only data (the mesh's caches
+/// are filled before), so the result is the same as one after the other.
+/// Stage times add up the tasks.
 pub fn reduce_both<M: CellMesh + Sync>(
     mesh: &M,
     candidates: &[(&Complex, &Walls)],
@@ -187,17 +187,20 @@ pub fn reduce_both<M: CellMesh + Sync>(
         check(mesh, &c, what, options, &mut own)?;
         Ok::<_, InternalError>((c, own))
     };
-    let (raw, plus, full) = std::thread::scope(|s| {
-        let plus = s.spawn(|| one(ReductionRule::KeepSingularWalls, "MC+"));
-        let full = s.spawn(|| one(ReductionRule::Full, "MC"));
+    if options.validate {
+        mesh.fill_caches();
+    }
+    let raw = || {
         let mut own = Stages::default();
-        let raw = candidates
+        candidates
             .iter()
             .try_for_each(|(raw, _)| check(mesh, raw, "raw motorcycle complex", options, &mut own))
-            .map(|()| own);
-        let join = "reduction threads do not panic";
-        (raw, plus.join().expect(join), full.join().expect(join))
-    });
+            .map(|()| own)
+    };
+    let ((raw, plus), full) = rayon::join(
+        || rayon::join(raw, || one(ReductionRule::KeepSingularWalls, "MC+")),
+        || one(ReductionRule::Full, "MC"),
+    );
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
     for s in [raw, a, b] {
         stages.reduce += s.reduce;

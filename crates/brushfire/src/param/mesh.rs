@@ -6,11 +6,13 @@
 
 use std::borrow::Cow;
 
+use rayon::prelude::*;
+
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use super::geom::{aligned_axis, area2, fit, orientation, sub, volume6, P3};
-use super::tables::{SHAPE, TET_EDGES, TET_FACETS};
+use crate::shapes::tet::{SHAPE, TET_EDGES, TET_FACETS};
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
@@ -68,6 +70,9 @@ pub struct TetMesh {
     /// Quarter turns of sectors around edges, as asked for.
     sector_turns: std::sync::Mutex<std::collections::HashMap<(u32, u32, u32), u32>>,
 }
+
+/// The fewest items a parallel task takes: smaller inputs stay on one thread.
+const PAR_CHUNK: usize = 1024;
 
 fn error(path: &Path, location: Location, kind: InputErrorKind) -> InputError {
     InputError::new(path, location, kind)
@@ -185,14 +190,17 @@ impl TetMesh {
         input: Option<&TetMesh>,
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<(), InputError> {
-        let facets: Vec<usize> = (0..self.conn.facet_halves.len()).collect();
         let this = &*self;
-        let fitted = crate::parallel::map(&facets, |&f| {
-            this.facet_transition(f, input).map(|t| {
-                let back = t.inverse();
-                [t, back]
+        let fitted: Vec<Option<[Transition; 2]>> = (0..self.conn.facet_halves.len())
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|f| {
+                this.facet_transition(f, input).map(|t| {
+                    let back = t.inverse();
+                    [t, back]
+                })
             })
-        });
+            .collect();
         let mut out = Vec::with_capacity(fitted.len());
         for (f, pair) in fitted.into_iter().enumerate() {
             let Some(pair) = pair else {
@@ -266,11 +274,14 @@ impl TetMesh {
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<Vec<bool>, InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
-        let edges: Vec<usize> = (0..out.len()).collect();
-        let sweeps = crate::parallel::map(&edges, |&e| {
-            let id = EdgeId::new(e);
-            sweep(self, id, 0, self.conn.fan(id).cells.len())
-        });
+        let sweeps: Vec<_> = (0..out.len())
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|e| {
+                let id = EdgeId::new(e);
+                sweep(self, id, 0, self.conn.fan(id).cells.len())
+            })
+            .collect();
         for ((e, flag), s) in out.iter_mut().enumerate().zip(sweeps) {
             let id = EdgeId::new(e);
             let fan = self.conn.fan(id);
@@ -426,14 +437,17 @@ impl TetMesh {
         let sixth = Rational::new(1, 6).expect("nonzero");
         // The input's volumes first (computed once, in parallel), then ours.
         input.cell_volume(CellId::new(0));
-        let tets: Vec<usize> = (0..self.tet_count()).collect();
-        let volumes = crate::parallel::map(&tets, |&t| {
-            if self.unchanged_from(input, t) {
-                input.cell_volume(CellId::new(t)).into_owned()
-            } else {
-                &volume6(&self.params[t]) * &sixth
-            }
-        });
+        let volumes = (0..self.tet_count())
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|t| {
+                if self.unchanged_from(input, t) {
+                    input.cell_volume(CellId::new(t)).into_owned()
+                } else {
+                    &volume6(&self.params[t]) * &sixth
+                }
+            })
+            .collect();
         let _ = self.volumes.set(volumes);
         let _ = self.total_volume.set(input.total_volume().into_owned());
     }
@@ -548,9 +562,11 @@ impl CellMesh for TetMesh {
 
     fn corner_param_f64(&self, c: CellId, local_corner: usize) -> [f64; 3] {
         let rounded = self.params_f64.get_or_init(|| {
-            crate::parallel::map(&self.params, |p| {
-                p.each_ref().map(|x| x.each_ref().map(Rational::to_f64))
-            })
+            self.params
+                .par_iter()
+                .with_min_len(PAR_CHUNK)
+                .map(|p| p.each_ref().map(|x| x.each_ref().map(Rational::to_f64)))
+                .collect()
         });
         rounded[c.index()][local_corner]
     }
@@ -586,7 +602,11 @@ impl CellMesh for TetMesh {
     fn cell_volume(&self, c: CellId) -> Cow<'_, Rational> {
         let volumes = self.volumes.get_or_init(|| {
             let sixth = Rational::new(1, 6).expect("nonzero");
-            crate::parallel::map(&self.params, |p| &volume6(p) * &sixth)
+            self.params
+                .par_iter()
+                .with_min_len(PAR_CHUNK)
+                .map(|p| &volume6(p) * &sixth)
+                .collect()
         });
         Cow::Borrowed(&volumes[c.index()])
     }
@@ -620,5 +640,12 @@ impl CellMesh for TetMesh {
         *memo
             .entry(key)
             .or_insert_with(|| sweep(self, e, first, count).turns)
+    }
+
+    fn fill_caches(&self) {
+        if self.tet_count() > 0 {
+            self.corner_param_f64(CellId::new(0), 0);
+        }
+        self.total_volume();
     }
 }
