@@ -32,11 +32,6 @@ impl EdgeFan<'_> {
     pub fn is_boundary(&self) -> bool {
         self.facets.len() > self.cells.len()
     }
-
-    /// The facet after `cells[i]`.
-    pub fn facet_after(&self, i: usize) -> FacetId {
-        self.facets[(i + 1) % self.facets.len()]
-    }
 }
 
 /// A cell mesh with a parametrization, as seen by the mesh-independent stages.

@@ -7,6 +7,8 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+pub use crate::exact::ParseError;
+
 /// Where in an input file a problem was found.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Location {
@@ -106,6 +108,19 @@ pub enum InputErrorKind {
     /// No cells at all.
     #[error("the mesh has no cells")]
     Empty,
+    /// A parametrization that is not exactly seamless as read, which
+    /// sanitizing could not repair.
+    #[error("{found}; sanitizing did not help: {why}")]
+    NotSanitizable {
+        /// What the exact check found.
+        found: Box<InputErrorKind>,
+        /// Why sanitizing failed.
+        why: Box<InputErrorKind>,
+    },
+    /// A problem the exact check found after sanitizing (which keeps every
+    /// boundary face on its plane).
+    #[error("{0} (after sanitizing, which keeps every boundary face on its plane)")]
+    AfterSanitizing(Box<InputErrorKind>),
 }
 
 impl InputErrorKind {
@@ -120,19 +135,12 @@ impl InputErrorKind {
         )
     }
 
-    /// Append to the message of a kind that carries one.
-    pub fn append(&mut self, more: &str) {
-        if let InputErrorKind::NotSeamless(m)
-        | InputErrorKind::NotAligned(m)
-        | InputErrorKind::InvertedChart(m) = self
-        {
-            m.push_str(more);
-        }
-    }
-
     /// True for problems with the file's syntax, false for a well-formed file
     /// that describes an invalid mesh.
     pub fn is_format(&self) -> bool {
+        if let InputErrorKind::AfterSanitizing(kind) = self {
+            return kind.is_format();
+        }
         matches!(
             self,
             InputErrorKind::Syntax { .. }
@@ -145,7 +153,8 @@ impl InputErrorKind {
 }
 
 /// A problem with the user's input: the file, where in it, and what.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{}: {}{kind}", file.display(), located(location))]
 pub struct InputError {
     /// The file.
     pub file: PathBuf,
@@ -153,6 +162,14 @@ pub struct InputError {
     pub location: Location,
     /// What is wrong.
     pub kind: InputErrorKind,
+}
+
+/// A location followed by `: `, or nothing for the whole file.
+fn located(location: &Location) -> String {
+    match location {
+        Location::File => String::new(),
+        other => format!("{other}: "),
+    }
 }
 
 impl InputError {
@@ -164,28 +181,33 @@ impl InputError {
             kind,
         }
     }
-}
 
-impl fmt::Display for InputError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.location {
-            Location::File => write!(f, "{}: {}", self.file.display(), self.kind),
-            _ => write!(
-                f,
-                "{}: {}: {}",
-                self.file.display(),
-                self.location,
-                self.kind
-            ),
+    /// This error of the exact check, with `why` sanitizing did not repair it.
+    pub(crate) fn not_sanitized(self, why: InputErrorKind) -> InputError {
+        InputError {
+            kind: InputErrorKind::NotSanitizable {
+                found: Box::new(self.kind),
+                why: Box::new(why),
+            },
+            ..self
+        }
+    }
+
+    /// This error, found after sanitizing.
+    pub(crate) fn after_sanitizing(self) -> InputError {
+        InputError {
+            kind: InputErrorKind::AfterSanitizing(Box::new(self.kind)),
+            ..self
         }
     }
 }
 
-impl std::error::Error for InputError {}
-
 /// A broken invariant inside the engine. This is a bug: please report it with
 /// the input that caused it.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "internal error in {stage}: {message} (this is a bug in brushfire; please report it with the input file)"
+)]
 pub struct InternalError {
     /// The pipeline stage that found the problem.
     pub stage: &'static str,
@@ -202,18 +224,6 @@ impl InternalError {
         }
     }
 }
-
-impl fmt::Display for InternalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "internal error in {}: {} (this is a bug in brushfire; please report it with the input file)",
-            self.stage, self.message
-        )
-    }
-}
-
-impl std::error::Error for InternalError {}
 
 /// Any error the library returns.
 #[derive(Debug, thiserror::Error)]
@@ -232,13 +242,19 @@ pub enum Error {
     /// An invariant broke inside the engine.
     #[error(transparent)]
     Internal(#[from] InternalError),
-    /// The work would exceed a limit set in the options (the message says which).
-    #[error("{}: {message}", path.display())]
+    /// A fire would refine a parametrization beyond the most tets the
+    /// options allow.
+    #[error(
+        "{}: the {fire} would refine the mesh beyond {max_tets} tets (--max-tets)",
+        path.display()
+    )]
     Limit {
         /// The input.
         path: PathBuf,
-        /// What grew too large.
-        message: String,
+        /// Which fire: `motorcycle fire` or `base-complex fire`.
+        fire: &'static str,
+        /// The limit ([`Options::max_tets`](crate::Options::max_tets)).
+        max_tets: usize,
     },
 }
 

@@ -3,43 +3,67 @@
 //! Eurographics 2022): a partition of a hex mesh, or of a tet mesh with a
 //! seamless parametrization, into few regular cuboid blocks.
 //!
-//! The pipeline runs in stages, each a type: a mesh ([`hex::HexMesh`]) is
-//! burnt into [`walls::Walls`], discovered into a [`complex::Complex`],
-//! reduced ([`reduce`]) and checked ([`validate`]).
+//! Read an [`Input`], [`run`] the pipeline, and look at the [`Complexes`]:
+//! the raw motorcycle complex, its reductions MC⁺ and MC, and the base
+//! complex BC and its reduction BC⁻, each a [`Complex`] on the mesh it lives
+//! on ([`MeshComplex`]), to [`validate`] and [`write`].
 //!
 //! ```
-//! use brushfire::{generate, hex, pipeline::Options};
+//! use brushfire::{run, Input, Options, ReadOptions};
 //!
-//! // Five wedges of hex grid around an edge: one singular edge of valence 5.
-//! let mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
-//! let out = hex::run(&mesh, &Options::default()).unwrap();
-//! assert_eq!(out.raw.blocks.len(), 5);
-//! assert_eq!(out.mc.blocks.len(), 3);
+//! // A parametrization shipped with the crate: five wedges of tets around
+//! // a singular edge of valence 5.
+//! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+//! let input = Input::read(path, &ReadOptions::default())?;
+//! let complexes = run(&input, &Options::default())?;
+//! assert_eq!(complexes.raw().complex().block_count(), 5);
+//! assert_eq!(complexes.mc().complex().block_count(), 3);
+//! # Ok::<(), brushfire::Error>(())
 //! ```
+//!
+//! The parts beyond the front door: [`error`] (what can go wrong, typed),
+//! [`stats`] (the statistics' parts), [`generate`] (built-in models),
+//! [`render`] (PNG pictures), [`view`] (an HTML viewer page) and [`ids`]
+//! (the element ids violations name).
 
 #![warn(missing_docs)]
+#![deny(rustdoc::broken_intra_doc_links)]
 
-pub mod analysis;
-pub mod cells;
-pub mod complex;
+mod api;
+mod cells;
+mod complex;
 mod csr;
 pub mod error;
-pub mod exact;
+mod exact;
 mod fire;
-pub mod frame;
+mod frame;
 pub mod generate;
-pub mod hex;
+mod hex;
 pub mod ids;
-pub mod io;
-pub mod param;
-pub mod pipeline;
-pub mod reduce;
+mod io;
+mod param;
+mod pipeline;
+mod reduce;
 pub mod render;
 mod shapes;
 pub mod stats;
 mod topology;
-pub mod validate;
+mod validate;
 pub mod view;
-pub mod walls;
+mod walls;
 
+pub use api::{
+    run, validate, write, write_to, Complexes, Format, Input, MeshComplex, Parametrization,
+    ReadOptions, Sanitize, Which, WriteOptions, INPUT_EXTENSIONS,
+};
+pub use complex::Complex;
 pub use error::{Error, Result};
+pub use exact::Rational;
+pub use param::sanitize::SanitizeReport;
+pub use pipeline::Options;
+pub use stats::Statistics;
+pub use validate::{Validation, Violation};
+
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+struct ReadmeDoctests;

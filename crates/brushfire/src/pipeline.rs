@@ -1,12 +1,18 @@
-//! The parts of the pipeline shared by every input kind: cutting tori until
-//! discovery yields cuboids, the five complexes, and their stage times.
+//! The one pipeline, for every kind of input: fires, torus cuts and
+//! discovery, the reductions, validation, and their stage times.
+//!
+//! What differs between a hex mesh and a parametrization (how a fire burns,
+//! how a torus is cut, whether the mesh is refined on the way) is behind
+//! [`Terrain`]; [`run`] is the same for both.
 
-use std::time::Duration;
+use std::path::Path;
+use std::time::{Duration, Instant};
 
 use crate::cells::CellMesh;
 use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
-use crate::error::InternalError;
+use crate::error::{Error, InternalError};
 use crate::exact::Rational;
+use crate::fire::{FireRule, Ignition};
 use crate::ids::CellId;
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
 use crate::walls::Walls;
@@ -34,8 +40,6 @@ pub struct Options {
     /// self-adjacent once more (halving it), and never remove a wall whose
     /// removal would make a block meet itself.
     pub split_self_adjacent: bool,
-    /// For parametrizations: when to sanitize (paper Sec. 6) before the fire.
-    pub sanitize: crate::param::input::Sanitize,
 }
 
 impl Default for Options {
@@ -47,7 +51,6 @@ impl Default for Options {
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
-            sanitize: crate::param::input::Sanitize::Auto,
         }
     }
 }
@@ -65,55 +68,155 @@ pub struct Stages {
     pub validate: Duration,
 }
 
-/// The complexes of one input.
-#[derive(Debug)]
-pub struct Complexes {
+/// What a fire leaves: the mesh it burnt (refined, for a parametrization),
+/// the complex discovered after the torus cuts, and its walls.
+pub(crate) struct Burnt<M> {
+    /// The mesh the complex lives on.
+    pub mesh: M,
+    /// The complex.
+    pub complex: Complex,
+    /// Its walls, with their fire distances.
+    pub walls: Walls,
+    /// Edges the fire and the cuts split.
+    pub splits: usize,
+}
+
+/// The complexes of one input, on the meshes they live on.
+pub(crate) struct Run<M> {
+    /// The mesh of the raw complex, the MC⁺ and the MC.
+    pub mesh: M,
     /// The raw motorcycle complex (after torus cuts).
     pub raw: Complex,
     /// The motorcycle complex with walls at singularities kept.
     pub mc_plus: Complex,
     /// The fully reduced motorcycle complex.
     pub mc: Complex,
-    /// The base complex, when asked for.
-    pub bc: Option<Complex>,
-    /// The reduced base complex, when asked for.
-    pub bc_reduced: Option<Complex>,
+    /// The base complex and its reduction, on their own mesh, when asked
+    /// for and computed.
+    pub base: Option<(M, Complex, Complex)>,
     /// Facets burnt by the motorcycle fire and its torus cuts.
     pub facets_tagged: usize,
+    /// Edge splits made by the motorcycle fire and its torus cuts.
+    pub edge_splits: usize,
+    /// What could not be computed, and why.
+    pub warnings: Vec<String>,
     /// Time per stage.
     pub stages: Stages,
+}
+
+/// What a fire burns: a hex mesh, or a parametrization whose tet mesh the
+/// fire refines. The pipeline asks it to burn, to cut tori, and for the
+/// mesh a complex lives on.
+pub(crate) trait Terrain: Sync {
+    /// The kind of mesh the complexes live on.
+    type Cells: CellMesh + Sync;
+    /// A handle on the mesh the complexes live on: the input itself, or a
+    /// refinement of it.
+    type Mesh<'a>: std::ops::Deref<Target = Self::Cells>
+    where
+        Self: 'a;
+    /// The state of one fire, kept for cutting tori.
+    type Fire<'a>
+    where
+        Self: 'a;
+    /// True when fires refine the mesh, so that every fire has a mesh of
+    /// its own (and only one ignition order is tried: the reductions
+    /// compare candidates on one mesh).
+    const REFINES: bool;
+
+    /// The input's path, for messages.
+    fn path(&self) -> &Path;
+    /// Burn with `rule`, igniting the singularities in `ignition` order:
+    /// the fire, the mesh it burnt and its walls (the boundary tagged).
+    /// `None` when the fire would refine the mesh beyond `max_cells` cells.
+    #[allow(clippy::type_complexity)]
+    fn burn(
+        &self,
+        rule: FireRule,
+        ignition: Ignition,
+        max_cells: usize,
+    ) -> Result<Option<(Self::Fire<'_>, Self::Mesh<'_>, Walls)>, InternalError>;
+    /// Cut `tori` across their axes with `fire`, updating `mesh` and
+    /// `walls`; returns how many blocks were cut.
+    fn cut_tori<'a>(
+        &'a self,
+        fire: &mut Self::Fire<'a>,
+        mesh: &mut Self::Mesh<'a>,
+        walls: &mut Walls,
+        tori: &[ToroidalBlock],
+    ) -> Result<usize, InternalError>;
+    /// Edges `fire` split.
+    fn splits(&self, _fire: &Self::Fire<'_>) -> usize {
+        0
+    }
+    /// The mesh and walls of the walls the input lists (MC3D's
+    /// `--input-has-walls`), when it lists any.
+    fn given_walls(&self) -> Result<Option<(Self::Mesh<'_>, Walls)>, InternalError> {
+        Ok(None)
+    }
+    /// Check that a refined mesh keeps the input's exact volume (before its
+    /// complexes are validated).
+    fn check_refinement(&self, _mesh: &mut Self::Mesh<'_>) -> Result<(), InternalError> {
+        Ok(())
+    }
 }
 
 /// How many rounds of torus cutting to try before giving up.
 const MAX_CUT_ROUNDS: usize = 8;
 
-/// Discover the complex of `walls`, cutting toroidal blocks with `cut` and
+/// Burn with `rule`, then discover, cutting toroidal blocks and
 /// discovering again until every block is a cuboid (and, with
-/// `split_self_adjacent`, until no block meets itself). `cut` returns how
-/// many blocks it cut.
-pub fn build_cutting_tori<M: CellMesh>(
-    mesh: &M,
-    walls: &mut Walls,
-    split_self_adjacent: bool,
-    mut cut: impl FnMut(&mut Walls, &[ToroidalBlock]) -> Result<usize, InternalError>,
-) -> Result<Complex, InternalError> {
+/// `split_self_adjacent`, until no block meets itself). `None` when the fire
+/// would refine the mesh beyond `options.max_tets`.
+fn burn_and_discover<'a, T: Terrain>(
+    terrain: &'a T,
+    rule: FireRule,
+    ignition: Ignition,
+    options: &Options,
+    stages: &mut Stages,
+) -> Result<Option<Burnt<T::Mesh<'a>>>, InternalError> {
+    let what = match rule {
+        FireRule::Motorcycle => "motorcycle fire",
+        FireRule::BaseComplex => "base-complex fire",
+    };
+    log::info!("{}: {what} ({ignition:?})", terrain.path().display());
+    let t = Instant::now();
+    let burnt = terrain.burn(rule, ignition, options.max_tets)?;
+    stages.trace += t.elapsed();
+    let Some((mut fire, mut mesh, mut walls)) = burnt else {
+        return Ok(None);
+    };
+    let t = Instant::now();
     let mut splits = 0;
     for _ in 0..MAX_CUT_ROUNDS {
-        match discover(mesh, walls)? {
+        let tori = match discover(&*mesh, &walls)? {
             Discovered::Complex(mut c) => {
-                let halve = if split_self_adjacent {
-                    self_adjacent_blocks(mesh, &c)
+                let halve = if options.split_self_adjacent {
+                    self_adjacent_blocks(&*mesh, &c)
                 } else {
                     Vec::new()
                 };
                 if halve.is_empty() {
                     c.torus_splits = splits;
-                    return Ok(*c);
+                    stages.build += t.elapsed();
+                    let splits = terrain.splits(&fire);
+                    return Ok(Some(Burnt {
+                        mesh,
+                        complex: *c,
+                        walls,
+                        splits,
+                    }));
                 }
-                splits += cut(walls, &halve)?;
+                halve
             }
-            Discovered::Tori(tori) => splits += cut(walls, &tori)?,
-        }
+            Discovered::Tori(tori) => tori,
+        };
+        log::info!(
+            "{}: cutting {} blocks",
+            terrain.path().display(),
+            tori.len()
+        );
+        splits += terrain.cut_tori(&mut fire, &mut mesh, &mut walls, &tori)?;
     }
     Err(InternalError::new(
         "discovery",
@@ -121,10 +224,124 @@ pub fn build_cutting_tori<M: CellMesh>(
     ))
 }
 
+/// The complex of the walls the input lists.
+fn given_walls<'a, T: Terrain>(
+    terrain: &'a T,
+    stages: &mut Stages,
+) -> Result<Option<Burnt<T::Mesh<'a>>>, InternalError> {
+    let t = Instant::now();
+    let Some((mesh, walls)) = terrain.given_walls()? else {
+        return Ok(None);
+    };
+    let complex = match discover(&*mesh, &walls)? {
+        Discovered::Complex(c) => *c,
+        Discovered::Tori(t) => {
+            return Err(InternalError::new(
+                "discovery",
+                format!(
+                    "the walls given in the file leave {} toroidal blocks",
+                    t.len()
+                ),
+            ))
+        }
+    };
+    stages.build += t.elapsed();
+    Ok(Some(Burnt {
+        mesh,
+        complex,
+        walls,
+        splits: 0,
+    }))
+}
+
+/// Compute the raw motorcycle complex, its reductions MC⁺ and MC, and (when
+/// asked) the base complex and its reduction, validating each.
+///
+/// With `options.search`, a terrain that does not refine burns in both
+/// ignition orders, and each reduction tries every tie order; the raw
+/// complex, the MC⁺ and the MC reported are each the smallest found (so the
+/// MC⁺ and MC may come from different raw complexes). With
+/// `options.input_walls`, the raw complex is that of the walls the input
+/// lists instead of a fire's.
+pub(crate) fn run<'a, T: Terrain>(terrain: &'a T, options: &Options) -> Result<Run<T::Mesh<'a>>, Error> {
+    let mut stages = Stages::default();
+    let ties: &[TieBreak] = if options.search {
+        &TieBreak::ALL
+    } else {
+        &[TieBreak::ReachLowId]
+    };
+    let ignitions: &[Ignition] = if options.search && !T::REFINES {
+        &[Ignition::Forward, Ignition::Reverse]
+    } else {
+        &[Ignition::Forward]
+    };
+    let limit = || Error::Limit {
+        path: terrain.path().to_path_buf(),
+        fire: "motorcycle fire",
+        max_tets: options.max_tets,
+    };
+    let mut raws = Vec::with_capacity(ignitions.len());
+    if options.input_walls {
+        raws.push(given_walls(terrain, &mut stages)?.ok_or_else(|| {
+            InternalError::new("discovery", "the input lists no walls")
+        })?);
+    } else {
+        for &ignition in ignitions {
+            let burnt = burn_and_discover(terrain, FireRule::Motorcycle, ignition, options, &mut stages)?;
+            raws.push(burnt.ok_or_else(limit)?);
+        }
+    }
+    if options.validate {
+        terrain.check_refinement(&mut raws[0].mesh)?;
+    }
+    let candidates: Vec<(&Complex, &Walls)> = raws.iter().map(|b| (&b.complex, &b.walls)).collect();
+    log::info!("{}: reducing", terrain.path().display());
+    let (mc_plus, mc) = reduce_both(&*raws[0].mesh, &candidates, ties, options, &mut stages)?;
+    let smallest = (0..raws.len())
+        .min_by_key(|&i| raws[i].complex.blocks.len())
+        .unwrap_or(0);
+    let raw = raws.swap_remove(smallest);
+    let mut warnings = Vec::new();
+    let base = if options.base_complex {
+        match burn_and_discover(terrain, FireRule::BaseComplex, Ignition::Forward, options, &mut stages)? {
+            Some(mut bc) => {
+                if options.validate {
+                    terrain.check_refinement(&mut bc.mesh)?;
+                }
+                let reduced = reduce_base(&*bc.mesh, &bc.complex, &bc.walls, ties, options, &mut stages)?;
+                Some((bc.mesh, bc.complex, reduced))
+            }
+            None => {
+                let warning = format!(
+                    "base complex not computed: its fire would refine the mesh beyond {} tets \
+                     (walls of a parametrization that is not integer-grid need not close)",
+                    options.max_tets
+                );
+                log::warn!("{}: {warning}", terrain.path().display());
+                warnings.push(warning);
+                None
+            }
+        }
+    } else {
+        None
+    };
+    Ok(Run {
+        mesh: raw.mesh,
+        raw: raw.complex,
+        mc_plus,
+        mc,
+        base,
+        facets_tagged: raw.walls.burnt_count(),
+        edge_splits: raw.splits,
+        warnings,
+        stages,
+    })
+}
+
 /// The blocks of `c` that meet themselves across a wall, described for a
 /// torus cut across that wall's normal, their middle cell first so that the
 /// cut halves them.
-pub fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<ToroidalBlock> {
+pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<ToroidalBlock> {
     let mut out: Vec<ToroidalBlock> = Vec::new();
     for w in &c.walls {
         let [Some(a), Some(b)] = w.sides else {
@@ -172,7 +389,7 @@ pub fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<ToroidalB
 /// parallel tasks: they share nothing but read-only data (the mesh's caches
 /// are filled before), so the result is the same as one after the other.
 /// Stage times add up the tasks.
-pub fn reduce_both<M: CellMesh + Sync>(
+fn reduce_both<M: CellMesh + Sync>(
     mesh: &M,
     candidates: &[(&Complex, &Walls)],
     ties: &[TieBreak],
@@ -211,7 +428,7 @@ pub fn reduce_both<M: CellMesh + Sync>(
 
 /// Validate a base complex (burnt into `walls`), reduce it fully (the
 /// smallest over the tie orders) and validate the result: its BC⁻.
-pub fn reduce_base<M: CellMesh>(
+fn reduce_base<M: CellMesh>(
     mesh: &M,
     bc: &Complex,
     walls: &Walls,
@@ -235,7 +452,7 @@ pub fn reduce_base<M: CellMesh>(
 }
 
 /// Validate `complex` when `options` ask for it, adding the time to `stages`.
-pub fn check<M: CellMesh>(
+fn check<M: CellMesh>(
     mesh: &M,
     complex: &Complex,
     what: &str,

@@ -465,19 +465,6 @@ fn realize<M: CellMesh>(
     Ok(reduced)
 }
 
-/// Reduce `complex` (over `mesh`, burnt by `fire`, which supplies the
-/// facets' distances) under `rule`, breaking ties by `tie`, until no wall
-/// can be removed.
-pub fn reduce<M: CellMesh>(
-    mesh: &M,
-    complex: &Complex,
-    fire: &Walls,
-    rule: ReductionRule,
-    tie: TieBreak,
-) -> Result<Complex, InternalError> {
-    realize(mesh, complex, fire, &plan(complex, rule, tie, false))
-}
-
 /// Reduce each candidate (a complex with the fire that made it) under
 /// `rule` with every tie order in `ties`, and keep the result with the fewest
 /// blocks (the first such in candidate, then tie order). Only that one is

@@ -77,9 +77,4 @@ impl Walls {
     pub fn burnt_count(&self) -> usize {
         self.burnt
     }
-
-    /// The number of facets in the mesh.
-    pub fn facet_count(&self) -> usize {
-        self.tagged.len()
-    }
 }

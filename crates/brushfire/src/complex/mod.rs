@@ -140,37 +140,94 @@ pub struct Node {
     pub singular: bool,
 }
 
-/// A complex of cuboid blocks over a cell mesh.
+/// A complex of cuboid blocks over a cell mesh: blocks (each a box
+/// `[0, dims]` in its own chart), the walls between them, the arcs where
+/// walls meet, and the nodes where arcs meet, with per-element maps from
+/// the mesh.
+///
+/// ```
+/// use brushfire::{generate, run, Options};
+///
+/// let complexes = run(&generate::wedges(3, 1).input(2)?, &Options::default())?;
+/// let mc = complexes.mc().complex();
+/// assert_eq!(mc.block_count(), 3);
+/// assert_eq!(mc.singular_arc_count(), 1);
+/// // Each block of the three wedges is 2 × 2 × 2 cells of the refined mesh.
+/// let two = brushfire::Rational::from_int(2);
+/// assert!(mc.block_dims().all(|d| d == [two.clone(), two.clone(), two.clone()]));
+/// # Ok::<(), brushfire::Error>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct Complex {
     /// The blocks, numbered by their lowest cell.
-    pub blocks: Vec<Block>,
+    pub(crate) blocks: Vec<Block>,
     /// The walls, numbered by their lowest facet.
-    pub walls: Vec<Wall>,
+    pub(crate) walls: Vec<Wall>,
     /// The arcs.
-    pub arcs: Vec<Arc>,
+    pub(crate) arcs: Vec<Arc>,
     /// The nodes.
-    pub nodes: Vec<Node>,
+    pub(crate) nodes: Vec<Node>,
     /// Per cell, its block.
-    pub cell_block: Vec<BlockId>,
+    pub(crate) cell_block: Vec<BlockId>,
     /// Per cell, the map from its chart to its block's chart.
-    pub cell_chart: Vec<Transition>,
+    pub(crate) cell_chart: Vec<Transition>,
     /// Per facet, its wall.
-    pub facet_wall: Vec<Option<WallId>>,
+    pub(crate) facet_wall: Vec<Option<WallId>>,
     /// Per facet, true when its first half-facet lies on side 1 of its wall.
-    pub facet_flip: Vec<bool>,
+    pub(crate) facet_flip: Vec<bool>,
     /// Per edge, its arc.
-    pub edge_arc: Vec<Option<ArcId>>,
+    pub(crate) edge_arc: Vec<Option<ArcId>>,
     /// Per vertex, its node.
-    pub vertex_node: Vec<Option<NodeId>>,
+    pub(crate) vertex_node: Vec<Option<NodeId>>,
     /// How many toroidal blocks were cut on the way to this complex.
-    pub torus_splits: usize,
+    pub(crate) torus_splits: usize,
 }
 
 impl Complex {
+    /// The number of blocks.
+    pub fn block_count(&self) -> usize {
+        self.blocks.len()
+    }
+
+    /// The number of walls (boundary walls included).
+    pub fn wall_count(&self) -> usize {
+        self.walls.len()
+    }
+
+    /// The number of arcs.
+    pub fn arc_count(&self) -> usize {
+        self.arcs.len()
+    }
+
+    /// The number of nodes.
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Each block's extent along u, v and w, exact, in block order.
+    pub fn block_dims(&self) -> impl ExactSizeIterator<Item = [Rational; 3]> + '_ {
+        self.blocks.iter().map(|b| b.dims.clone())
+    }
+
+    /// Per cell of the mesh the complex lives on, its block's index.
+    pub fn cell_blocks(&self) -> impl ExactSizeIterator<Item = usize> + '_ {
+        self.cell_block.iter().map(|b| b.index())
+    }
+
+    /// How many toroidal blocks were cut on the way to this complex.
+    pub fn torus_splits(&self) -> usize {
+        self.torus_splits
+    }
+
     /// The number of T-arcs.
     pub fn t_arc_count(&self) -> usize {
         self.arcs.iter().filter(|a| a.is_t_arc()).count()
+    }
+
+    /// The number of singular nodes: where other than 0 or 2 singular
+    /// edges meet.
+    pub fn singular_node_count(&self) -> usize {
+        self.nodes.iter().filter(|n| n.singular).count()
     }
 
     /// The number of singular arcs.

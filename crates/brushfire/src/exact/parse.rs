@@ -1,23 +1,14 @@
 //! Exact parsing of number tokens: integers, decimals (with exponents) and
 //! fractions `n/d`, each to the rational it denotes.
 
-use std::fmt;
-
 use num_bigint::BigInt;
 
 use super::Rational;
 
 /// Why a token is not a number.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("not a number (integer, decimal or n/d)")]
 pub struct ParseError;
-
-impl fmt::Display for ParseError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("not a number (integer, decimal or n/d)")
-    }
-}
-
-impl std::error::Error for ParseError {}
 
 /// Split an optional sign off `s`: (negative, rest).
 fn sign(s: &str) -> (bool, &str) {
@@ -106,6 +97,15 @@ impl Rational {
             None => decimal(body)?,
         };
         Ok(if neg { -value } else { value })
+    }
+}
+
+impl std::str::FromStr for Rational {
+    type Err = ParseError;
+
+    /// See [`Rational::parse`].
+    fn from_str(token: &str) -> Result<Rational, ParseError> {
+        Rational::parse(token)
     }
 }
 

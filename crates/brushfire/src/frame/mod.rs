@@ -5,6 +5,6 @@ mod direction;
 mod rotation;
 mod transition;
 
-pub use direction::{Axis, Dir, DirSet};
+pub use direction::{Axis, Dir};
 pub use rotation::Rotation;
 pub use transition::Transition;

@@ -153,11 +153,13 @@ impl Rotation {
     }
 
     /// The table index 0..24.
+    #[cfg(test)]
     pub fn index(self) -> u8 {
         self.0
     }
 
     /// The rotation with table index `i` (0..24).
+    #[cfg(test)]
     pub fn from_index(i: u8) -> Option<Rotation> {
         (i < 24).then_some(Rotation(i))
     }

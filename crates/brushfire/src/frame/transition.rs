@@ -52,6 +52,7 @@ impl Transition {
     }
 
     /// The image of a point with integer coordinates.
+    #[cfg(test)]
     pub fn apply_int(&self, x: [i64; 3]) -> [Rational; 3] {
         self.apply(&x.map(Rational::from_int))
     }

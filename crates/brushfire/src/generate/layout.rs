@@ -9,7 +9,8 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use crate::error::InputError;
+use crate::api::{Input, Parametrization};
+use crate::error::{InputError, Result};
 use crate::shapes::hex::CORNER_PARAMS;
 use crate::hex::{HexMesh, RawHexMesh};
 
@@ -52,7 +53,7 @@ impl Layout {
     }
 
     /// The hexes of this layout refined `n` times along each axis.
-    pub fn refine(&self, n: u32) -> RawHexMesh {
+    pub(crate) fn refine(&self, n: u32) -> RawHexMesh {
         assert!(n >= 1, "refinement must be at least 1");
         let mut index: HashMap<Vec<(u32, u32)>, u32> = HashMap::new();
         let mut positions = Vec::new();
@@ -109,8 +110,27 @@ impl Layout {
     }
 
     /// The refined hex mesh with its connectivity.
-    pub fn hex_mesh(&self, n: u32) -> Result<HexMesh, InputError> {
+    pub(crate) fn hex_mesh(&self, n: u32) -> Result<HexMesh, InputError> {
         HexMesh::build(self.refine(n))
+    }
+
+    /// The layout refined `n` times along each axis, as an input.
+    ///
+    /// ```
+    /// let input = brushfire::generate::bracket().input(2)?;
+    /// assert!(!input.is_parametrization());
+    /// # Ok::<(), brushfire::Error>(())
+    /// ```
+    pub fn input(&self, n: u32) -> Result<Input> {
+        Input::generated(self.refine(n), &self.name)
+    }
+
+    /// The layout refined `n` times, each hex split into 24 tets with the
+    /// hex's unit-cube chart: an exactly seamless integer-grid
+    /// parametrization with the same complexes.
+    pub fn parametrization(&self, n: u32) -> Result<Parametrization> {
+        let mesh = self.hex_mesh(n)?;
+        Ok(super::tets::tetrahedralize_mesh(&mesh, PathBuf::from(format!("<generated {}>", self.name))))
     }
 }
 

@@ -1,5 +1,16 @@
-//! Generated inputs: models with known complexes for tests and the demo,
-//! built in code so that nothing depends on files.
+//! Generated inputs: models with known complexes for tests, examples and
+//! the demo, built in code so that nothing depends on files.
+//!
+//! ```
+//! use brushfire::{generate, run, Options};
+//!
+//! // An L of three coarse hexes, each refined into 2 × 2 × 2.
+//! let input = generate::l_shape().input(2)?;
+//! assert_eq!(input.cell_count(), 24);
+//! let complexes = run(&input, &Options::default())?;
+//! assert_eq!(complexes.mc().complex().block_count(), 2);
+//! # Ok::<(), brushfire::Error>(())
+//! ```
 
 mod layout;
 mod models;

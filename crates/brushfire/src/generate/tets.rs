@@ -6,6 +6,7 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
+use crate::api::{Input, Parametrization, Source};
 use crate::cells::CellMesh;
 use crate::exact::Rational;
 use crate::shapes::hex::{CORNER_PARAMS, HEX_FACES};
@@ -25,8 +26,30 @@ fn mean_param<const N: usize>(points: [&P3; N]) -> P3 {
     std::array::from_fn(|i| &points.iter().map(|p| &p[i]).sum::<Rational>() / &n)
 }
 
+/// The 24-tet parametrization of a hex mesh input (`None` for a
+/// parametrization): every hex split through its face centres and its
+/// centre, with the hex's unit-cube chart, so that its complexes are the hex
+/// mesh's.
+///
+/// ```
+/// use brushfire::{generate, run, Input, Options, ReadOptions};
+///
+/// let hexes = generate::wedges(5, 1).input(1)?;
+/// let tets = generate::tetrahedralize(&hexes).expect("a hex mesh");
+/// let input = Input::from_parametrization(tets, &ReadOptions::default())?;
+/// let (a, b) = (run(&hexes, &Options::default())?, run(&input, &Options::default())?);
+/// assert_eq!(a.mc().complex().block_count(), b.mc().complex().block_count());
+/// # Ok::<(), brushfire::Error>(())
+/// ```
+pub fn tetrahedralize(input: &Input) -> Option<Parametrization> {
+    match input.source() {
+        Source::Hex(mesh) => Some(tetrahedralize_mesh(mesh, PathBuf::from(input.name()))),
+        Source::Param(_) => None,
+    }
+}
+
 /// The 24-tet parametrized mesh of `mesh`, named `path`.
-pub fn tetrahedralize(mesh: &HexMesh, path: PathBuf) -> RawParamMesh {
+pub(crate) fn tetrahedralize_mesh(mesh: &HexMesh, path: PathBuf) -> RawParamMesh {
     let mut positions: Vec<[f64; 3]> = (0..mesh.vertex_count())
         .map(|v| mesh.position(crate::ids::VertexId::new(v)))
         .collect();

@@ -19,8 +19,6 @@ use crate::topology::{Connectivity, NO_CELL};
 pub struct HexMesh {
     pub(crate) path: PathBuf,
     pub(crate) positions: Vec<[f64; 3]>,
-    /// For each vertex, its 0-based index in the file.
-    pub(crate) file_vertex: Vec<u32>,
     /// Corners, eight per hex.
     pub(crate) hexes: Vec<VertexId>,
     pub(crate) conn: Connectivity,
@@ -91,7 +89,6 @@ impl HexMesh {
         let mut mesh = HexMesh {
             path,
             positions,
-            file_vertex,
             hexes: corners,
             conn,
             facet_transition: Vec::new(),
@@ -120,11 +117,6 @@ impl HexMesh {
     /// Number of singular edges.
     pub fn singular_edge_count(&self) -> usize {
         self.edge_singular.iter().filter(|&&s| s).count()
-    }
-
-    /// The vertex's index in the input file.
-    pub fn file_vertex(&self, v: VertexId) -> usize {
-        self.file_vertex[v.index()] as usize
     }
 
     /// The corners of hex `h`.

@@ -1,12 +1,11 @@
 //! Hexahedral meshes: connectivity, the brush fire of paper Alg. 1, and the
-//! hex pipeline.
+//! torus cuts that make a hex mesh the pipeline's terrain.
 
 mod cells;
 mod fire;
 mod mesh;
 mod orient;
-mod pipeline;
+mod terrain;
 
 pub use mesh::HexMesh;
-pub use pipeline::run;
 pub use crate::io::RawHexMesh;

@@ -9,15 +9,11 @@ mod vtk;
 
 pub mod write;
 
-pub use lexer::Lexer;
 pub use raw::RawHexMesh;
 
 use std::path::Path;
 
 use crate::error::{Error, InputError, InputErrorKind, Location};
-
-/// The hex mesh formats the readers know, by file extension.
-pub const HEX_EXTENSIONS: &[&str] = &["mesh", "vtk", "ovm"];
 
 /// Every input format, by file extension: hex meshes and `.hexex`
 /// parametrizations.

@@ -15,7 +15,7 @@ use super::input::ParamInput;
 use crate::shapes::tet::TET_FACETS;
 use crate::cells::CellMesh;
 use crate::exact::Rational;
-use crate::ids::{CellId, EdgeId, VertexId};
+use crate::ids::{EdgeId, VertexId};
 use crate::topology::NO_CELL;
 
 /// A vertex pair, lower id first.
@@ -428,9 +428,9 @@ impl Arena {
         m
     }
 
-    /// Check the arena's adjacency and orientation (for tests and debugging
-    /// of the arena itself): opposite half-faces are mutual and share their
+    /// Check the arena's adjacency and orientation (for the arena's tests): opposite half-faces are mutual and share their
     /// three vertices; every tet is positive in its chart.
+    #[cfg(test)]
     pub fn check(&self) -> Result<(), String> {
         for (h, &o) in self.opposite.iter().enumerate() {
             if o == NO_CELL {
@@ -473,10 +473,5 @@ impl Arena {
     /// The vertex ids as typed ids (for building meshes).
     pub fn flat_tets(&self) -> Vec<VertexId> {
         self.tets.iter().flatten().map(|&v| VertexId(v)).collect()
-    }
-
-    /// The tet of a cell id (the arena and its snapshots number tets alike).
-    pub fn cell(t: u32) -> CellId {
-        CellId(t)
     }
 }

@@ -2,11 +2,11 @@
 //! singular and feature edges, feature faces, and the walls the file gives.
 
 use std::collections::HashSet;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use super::mesh::{Singularities, TetMesh};
 use crate::cells::CellMesh;
-use crate::error::{Error, InputError, InputErrorKind, Location};
+use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::Rational;
 use crate::ids::{EdgeId, FacetId, VertexId};
 use crate::io::hexex::{Features, RawParamMesh};
@@ -175,65 +175,4 @@ fn not_in_mesh(path: &Path, what: String) -> InputError {
             found: what,
         },
     )
-}
-
-/// Read and check a `.hexex` file.
-pub fn read(path: &Path) -> Result<ParamInput, Error> {
-    Ok(read_with(path, Sanitize::Never)?.0)
-}
-
-/// When to sanitize a parametrization (paper Sec. 6) before using it.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Sanitize {
-    /// When it is not exactly seamless, aligned and positive as read.
-    #[default]
-    Auto,
-    /// Always.
-    Always,
-    /// Never: refuse what is not exactly seamless.
-    Never,
-}
-
-/// Read and check a `.hexex` file, sanitizing it as `when` says; with the
-/// sanitizer's report when it ran.
-pub fn read_with(
-    path: &Path,
-    when: Sanitize,
-) -> Result<(ParamInput, Option<super::sanitize::Sanitized>), Error> {
-    let text = crate::io::read_text(path)?;
-    let raw = crate::io::hexex::parse(&text, path)?;
-    let exact = match when {
-        Sanitize::Always => None,
-        Sanitize::Never => return Ok((ParamInput::build(raw)?, None)),
-        Sanitize::Auto => match ParamInput::check(&raw) {
-            Ok(input) => return Ok((input, None)),
-            Err(e) if e.kind.is_sanitizable() => Some(e),
-            Err(e) => return Err(e.into()),
-        },
-    };
-    let report = super::sanitize::sanitize(&raw).map_err(|e| match exact {
-        // The exact check's finding, with why sanitizing did not help.
-        Some(mut first) => {
-            first
-                .kind
-                .append(&format!("; sanitizing did not help: {}", e.kind));
-            first
-        }
-        None => e,
-    })?;
-    let mut input = ParamInput::check(&report.raw).map_err(|mut e| {
-        e.kind
-            .append(" (after sanitizing, which keeps every boundary face on its plane)");
-        e
-    })?;
-    input.notes.push(format!(
-        "sanitized in {:.3} s: parameters moved by at most {:.3e}; {} cut sheets, {} boundary sheets, {} core constraints",
-        report.seconds, report.max_change, report.cut_sheets, report.align_sheets, report.core_rank
-    ));
-    Ok((input, Some(report)))
-}
-
-/// A path's display name for statistics.
-pub fn name(path: &Path) -> String {
-    PathBuf::from(path).display().to_string()
 }

@@ -380,11 +380,6 @@ impl TetMesh {
         self.facet_feature.get(f.index()).copied().unwrap_or(false)
     }
 
-    /// The input tet each tet lies in.
-    pub fn original(&self, t: usize) -> u32 {
-        self.original[t]
-    }
-
     /// The parametric area of half-facet `h`'s facet, in its cell's chart
     /// (the same in either chart: transitions are rigid).
     fn half_facet_area(&self, h: HalfFacetId) -> Rational {

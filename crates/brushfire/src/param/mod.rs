@@ -1,12 +1,14 @@
 //! Seamless parametrizations on tet meshes: the input checks, the refinable
-//! tet arena, the exact brush fire of paper Alg. 2, and the param pipeline.
+//! tet arena, the exact brush fire of paper Alg. 2, and the torus cuts that make a
+//! parametrization the pipeline's terrain.
 
 pub mod arena;
+mod cut;
 pub mod fire;
 pub mod geom;
 pub mod input;
 pub mod mesh;
 pub mod output;
-pub mod pipeline;
 pub mod sanitize;
+mod terrain;
 pub mod turns;

@@ -2,17 +2,13 @@
 //! MC3D's layout: the refined tets with their exact parameters, the wall
 //! triangles with their walls' fire distances, and the features.
 
-use std::path::Path;
-
 use super::input::ParamInput;
 use super::mesh::TetMesh;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::error::Error;
 use crate::exact::Rational;
 use crate::ids::{CellId, EdgeId, FacetId, VertexId};
 use crate::io::hexex::{render, Features, Numbers};
-use crate::io::write::write_atomic;
 
 /// The `.hexex` text of `complex` over `mesh` (which refines `input`):
 /// every interior wall facet is listed with its wall's distance.
@@ -69,15 +65,4 @@ pub fn hexex_text(
         features.as_ref(),
         numbers,
     )
-}
-
-/// Write [`hexex_text`] to `path` atomically.
-pub fn write_hexex(
-    mesh: &TetMesh,
-    complex: &Complex,
-    input: &ParamInput,
-    numbers: Numbers,
-    path: &Path,
-) -> Result<(), Error> {
-    write_atomic(path, hexex_text(mesh, complex, input, numbers).as_bytes())
 }

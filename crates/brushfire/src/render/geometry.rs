@@ -2,13 +2,15 @@
 //! each as seen from the block), the arc edges on each block's boundary, and
 //! per block its centre, dimensions and neighbours.
 
+use crate::api::run::with_mesh;
+use crate::api::MeshComplex;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::ids::{CellId, VertexId};
 
 /// A facet on a block's boundary, as seen from that block.
 #[derive(Clone, Copy, Debug)]
-pub struct Face {
+pub(crate) struct Face {
     /// Its corners (indices into [`Geometry::points`]); `len` of them are used.
     pub corners: [u32; 4],
     /// 3 for a triangle, 4 for a quadrilateral.
@@ -19,22 +21,20 @@ pub struct Face {
     pub wall: u32,
     /// True when it lies on the model's boundary.
     pub boundary: bool,
-    /// Its wall's fire distance (the smallest over its facets).
-    pub distance: f64,
     /// How far its wall's fire spread (the largest distance over its facets).
     pub reach: f64,
 }
 
 impl Face {
     /// Its corners.
-    pub fn corners(&self) -> &[u32] {
+    pub(crate) fn corners(&self) -> &[u32] {
         &self.corners[..usize::from(self.len)]
     }
 }
 
 /// An arc edge on a block's boundary.
 #[derive(Clone, Copy, Debug)]
-pub struct Segment {
+pub(crate) struct Segment {
     /// Its two ends.
     pub ends: [u32; 2],
     /// The block it is drawn with.
@@ -49,7 +49,7 @@ pub struct Segment {
 
 /// What the pictures say about a block.
 #[derive(Clone, Debug)]
-pub struct BlockInfo {
+pub(crate) struct BlockInfo {
     /// The mean of its cells' centres.
     pub centroid: [f64; 3],
     /// Its extent along u, v, w in the parametrization.
@@ -60,26 +60,37 @@ pub struct BlockInfo {
     pub neighbours: Vec<u32>,
 }
 
-/// A complex flattened for drawing.
+/// A complex flattened for drawing: its blocks' boundaries, arcs and
+/// centres, shared by the pictures and the viewer page.
 #[derive(Clone, Debug)]
 pub struct Geometry {
     /// Vertex positions of the mesh.
-    pub points: Vec<[f64; 3]>,
+    pub(crate) points: Vec<[f64; 3]>,
     /// Block boundary facets, by wall, then facet, then side.
-    pub faces: Vec<Face>,
+    pub(crate) faces: Vec<Face>,
     /// Arc edges per block, by block, then edge.
-    pub segments: Vec<Segment>,
+    pub(crate) segments: Vec<Segment>,
     /// Per block.
-    pub blocks: Vec<BlockInfo>,
+    pub(crate) blocks: Vec<BlockInfo>,
     /// The mean of all cells' centres: the centre of the explosion.
-    pub centroid: [f64; 3],
+    pub(crate) centroid: [f64; 3],
     /// The largest wall fire distance or reach (at least 1).
-    pub max_distance: f64,
+    pub(crate) max_distance: f64,
 }
 
 impl Geometry {
+    /// Flatten a complex on its mesh for drawing.
+    pub fn of(complex: &MeshComplex<'_>) -> Geometry {
+        with_mesh!(complex.mesh(), m => Geometry::new(m, complex.complex()))
+    }
+
+    /// The number of blocks.
+    pub fn block_count(&self) -> usize {
+        self.blocks.len()
+    }
+
     /// Flatten `complex` over `mesh`.
-    pub fn new<M: CellMesh>(mesh: &M, complex: &Complex) -> Geometry {
+    pub(crate) fn new<M: CellMesh>(mesh: &M, complex: &Complex) -> Geometry {
         let points: Vec<[f64; 3]> = (0..mesh.vertex_count())
             .map(|v| mesh.position(VertexId::new(v)))
             .collect();
@@ -139,7 +150,6 @@ impl Geometry {
                         block,
                         wall: w as u32,
                         boundary: wall.is_boundary(),
-                        distance,
                         reach,
                     });
                     for &e in mesh.facet_edges(f) {
@@ -187,20 +197,20 @@ impl Geometry {
     }
 
     /// How far block `b` moves in an explosion by `factor`.
-    pub fn offset(&self, b: u32, factor: f64) -> [f64; 3] {
+    pub(crate) fn offset(&self, b: u32, factor: f64) -> [f64; 3] {
         let c = self.blocks[b as usize].centroid;
         [0, 1, 2].map(|k| factor * (c[k] - self.centroid[k]))
     }
 
     /// The position of point `p` of block `b` in an explosion by `factor`.
-    pub fn exploded(&self, p: u32, b: u32, factor: f64) -> [f64; 3] {
+    pub(crate) fn exploded(&self, p: u32, b: u32, factor: f64) -> [f64; 3] {
         let o = self.offset(b, factor);
         let q = self.points[p as usize];
         [q[0] + o[0], q[1] + o[1], q[2] + o[2]]
     }
 
     /// The corners of every face, exploded by `factor`.
-    pub fn exploded_corners(&self, factor: f64) -> impl Iterator<Item = [f64; 3]> + '_ {
+    pub(crate) fn exploded_corners(&self, factor: f64) -> impl Iterator<Item = [f64; 3]> + '_ {
         self.faces.iter().flat_map(move |f| {
             f.corners()
                 .iter()
@@ -209,7 +219,7 @@ impl Geometry {
     }
 
     /// The axis-aligned bounding box `[low, high]` of the exploded faces.
-    pub fn bounds(&self, factor: f64) -> [[f64; 3]; 2] {
+    pub(crate) fn bounds(&self, factor: f64) -> [[f64; 3]; 2] {
         let mut b = [[f64::INFINITY; 3], [f64::NEG_INFINITY; 3]];
         for p in self.exploded_corners(factor) {
             for k in 0..3 {

@@ -5,14 +5,14 @@
 //! geometry and style give the same bytes.
 //!
 //! ```
-//! use brushfire::{generate, hex, pipeline::Options, render};
+//! use brushfire::{generate, render, run, Options};
 //!
-//! let mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
-//! let c = hex::run(&mesh, &Options::default()).unwrap();
-//! let g = render::Geometry::new(&mesh, &c.mc);
+//! let complexes = run(&generate::wedges(5, 1).input(2)?, &Options::default())?;
+//! let g = render::Geometry::of(&complexes.mc());
 //! let style = render::Style { width: 160, height: 120, ..render::Style::default() };
 //! let png = render::render(&g, &style).to_png();
 //! assert_eq!(&png[1..4], b"PNG");
+//! # Ok::<(), brushfire::Error>(())
 //! ```
 
 mod camera;
@@ -22,10 +22,12 @@ mod image;
 mod palette;
 mod raster;
 
-pub use camera::{Camera, View};
-pub use geometry::{BlockInfo, Face, Geometry, Segment};
+pub(crate) use camera::Camera;
+pub use camera::View;
+use geometry::Segment;
+pub use geometry::Geometry;
 pub use image::{Image, Rgb};
-pub use palette::{block_colours, distance_colour, shade, BACKGROUND, SINGULAR};
+pub(crate) use palette::{block_colours, distance_colour, shade, BACKGROUND, SINGULAR};
 
 use palette::{pale, wall_colour};
 use raster::Canvas;
@@ -94,7 +96,7 @@ fn supersampling(width: u32, height: u32) -> u32 {
 const MARGIN: f64 = 0.04;
 
 /// The camera that fits `g`, exploded as `style` says, into the picture.
-pub fn fit(g: &Geometry, style: &Style) -> Camera {
+pub(crate) fn fit(g: &Geometry, style: &Style) -> Camera {
     Camera::fit(
         style.view,
         g.exploded_corners(style.explode),
@@ -131,7 +133,7 @@ fn normal(p: &[[f64; 3]]) -> [f64; 3] {
 type Pen = ((Rgb, f64), Option<(Rgb, f64)>);
 
 /// Render `g` as `style` says through `camera`.
-pub fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
+pub(crate) fn render_with(g: &Geometry, style: &Style, camera: &Camera) -> Image {
     let (width, height) = (style.width.max(1), style.height.max(1));
     let samples = supersampling(width, height);
     let mut canvas = Canvas::new(width, height, samples, BACKGROUND);

@@ -1,6 +1,6 @@
 //! Validation of arc edges, block edges and corners, arcs and nodes.
 
-use super::Report;
+use super::{Report, Violation};
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
@@ -45,23 +45,21 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         let (walls, sectors) = around(mesh, c, e);
         let singular = mesh.is_singular(e);
         if walls.len() == 1 {
-            r.fail(format!("edge {e} is an open wall end"));
+            r.fail(Violation::OpenWallEnd { edge: e });
         }
         if walls.is_empty() && singular {
-            r.fail(format!("singular edge {e} lies inside a block"));
+            r.fail(Violation::SingularEdgeInsideBlock { edge: e });
         }
         let bent = sectors.iter().any(|s| s.1 != 2);
         let expected = !walls.is_empty() && (singular || walls.len() >= 3 || bent);
         let arc = c.edge_arc[e.index()];
         if expected != arc.is_some() {
-            r.fail(format!(
-                "edge {e}: arc membership {arc:?}, expected {expected}"
-            ));
+            r.fail(Violation::ArcMembership { edge: e, arc, expected });
         }
         if singular {
             if let Some(a) = arc {
                 if !c.arcs[a.index()].singular {
-                    r.fail(format!("singular edge {e} is on regular arc {a}"));
+                    r.fail(Violation::SingularEdgeOnRegularArc { edge: e, arc: a });
                 }
             }
         }
@@ -84,31 +82,32 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     for (a, arc) in c.arcs.iter().enumerate() {
         let aid = ArcId::new(a);
         if arc.edges.is_empty() {
-            r.fail(format!("arc {aid} has no edges"));
+            r.fail(Violation::EmptyArc { arc: aid });
             continue;
         }
         let mut at = c.nodes[arc.nodes[0].index()].vertex;
         for (i, &e) in arc.edges.iter().enumerate() {
             if c.edge_arc[e.index()] != Some(aid) {
-                r.fail(format!(
-                    "edge {e} of arc {aid} is mapped to {:?}",
-                    c.edge_arc[e.index()]
-                ));
+                r.fail(Violation::EdgeMapping {
+                    edge: e,
+                    arc: aid,
+                    mapped: c.edge_arc[e.index()],
+                });
             }
             let Some(next) = other_end(mesh.edge_vertices(e), at) else {
-                r.fail(format!("arc {aid} is not a chain at edge {e}"));
+                r.fail(Violation::BrokenChain { arc: aid, edge: e });
                 break;
             };
             at = next;
             if i + 1 < arc.edges.len() && c.vertex_node[at.index()].is_some() {
-                r.fail(format!("arc {aid} runs through node vertex {at}"));
+                r.fail(Violation::ArcThroughNode { arc: aid, vertex: at });
             }
         }
         if at != c.nodes[arc.nodes[1].index()].vertex {
-            r.fail(format!(
-                "arc {aid} does not end at its node {}",
-                arc.nodes[1]
-            ));
+            r.fail(Violation::ArcEnd {
+                arc: aid,
+                node: arc.nodes[1],
+            });
         }
         let mut walls = arc.walls.clone();
         let mut sectors: Vec<(BlockId, u32)> = arc
@@ -123,14 +122,12 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             w.sort_unstable();
             s.sort_unstable();
             if w != walls || s != sectors {
-                r.fail(format!(
-                    "arc {aid} changes its walls or sectors at edge {e}"
-                ));
+                r.fail(Violation::ArcChanges { arc: aid, edge: e });
                 break;
             }
         }
         if arc.singular != arc.edges.iter().any(|&e| mesh.is_singular(e)) {
-            r.fail(format!("arc {aid} has a wrong singular flag"));
+            r.fail(Violation::SingularFlag { arc: aid });
         }
     }
     let mut arc_edges_at = vec![0usize; mesh.vertex_count()];
@@ -144,21 +141,25 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     for (n, node) in c.nodes.iter().enumerate() {
         let nid = NodeId::new(n);
         if c.vertex_node[node.vertex.index()] != Some(nid) {
-            r.fail(format!("node {nid} at {} is not mapped back", node.vertex));
+            r.fail(Violation::NodeMapping {
+                node: nid,
+                vertex: node.vertex,
+            });
         }
         let closed = node
             .arcs
             .iter()
             .any(|a| c.arcs[a.index()].nodes == [nid, nid]);
         if arc_edges_at[node.vertex.index()] == 2 && !closed {
-            r.fail(format!("node {nid} has only two arc edges"));
+            r.fail(Violation::TwoArcEdgeNode { node: nid });
         }
     }
     for (v, &count) in arc_edges_at.iter().enumerate() {
         if count != 0 && count != 2 && c.vertex_node[v].is_none() {
-            r.fail(format!(
-                "vertex v{v} joins {count} arc edges but is no node"
-            ));
+            r.fail(Violation::MissingNode {
+                vertex: VertexId::new(v),
+                arc_edges: count,
+            });
         }
     }
 }

@@ -1,11 +1,11 @@
 //! Validation of blocks (cells, charts, boxes) and walls (facets, sides, faces).
 
-use super::Report;
+use super::{Report, Violation};
 use crate::cells::CellMesh;
 use crate::complex::{BlockFace, Complex, WallSide};
 use crate::exact::Rational;
 use crate::frame::Dir;
-use crate::ids::{CellId, FacetId, WallId};
+use crate::ids::{BlockId, CellId, FacetId, WallId};
 
 /// Cells, charts and boxes.
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
@@ -15,37 +15,43 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         let id = CellId::new(cell);
         let b = c.cell_block[cell];
         if b.index() >= nb {
-            r.fail(format!("cell {id} has no block"));
+            r.fail(Violation::CellWithoutBlock { cell: id });
             continue;
         }
         count[b.index()] += 1;
         let v = mesh.cell_volume(id);
         if v.signum() <= 0 {
-            r.fail(format!(
-                "cell {id} is not positively oriented in the parametrization"
-            ));
+            r.fail(Violation::InvertedCell { cell: id });
         }
         let dims = &c.blocks[b.index()].dims;
         match super::corners::corner_bounds(mesh, &c.cell_chart[cell], id, dims) {
             Ok(bounds) => {
                 super::corners::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
             }
-            Err((k, p)) => r.fail(format!(
-                "cell {id} corner {k} at {p:?} lies outside block {b} of size {dims:?}"
-            )),
+            Err((k, p)) => r.fail(Violation::CornerOutsideBlock {
+                cell: id,
+                corner: k,
+                at: p,
+                block: b,
+                dims: dims.clone(),
+            }),
         }
     }
     let mut boxes = crate::exact::Sum::default();
     for (b, block) in c.blocks.iter().enumerate() {
         if block.cell_count != count[b] || count[b] == 0 {
-            r.fail(format!(
-                "block b{b} claims {} cells and has {}",
-                block.cell_count, count[b]
-            ));
+            r.fail(Violation::CellCount {
+                block: BlockId::new(b),
+                claimed: block.cell_count,
+                found: count[b],
+            });
         }
         let d = &block.dims;
         if d.iter().any(|x| x.signum() <= 0) {
-            r.fail(format!("block b{b} has a degenerate size {d:?}"));
+            r.fail(Violation::DegenerateBlock {
+                block: BlockId::new(b),
+                dims: d.clone(),
+            });
         }
         boxes.add(&(&(&d[0] * &d[1]) * &d[2]));
     }
@@ -54,17 +60,17 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     // box once; the boxes must then add up to the mesh's volume.
     let total = mesh.total_volume();
     if !boxes.equals(&total) {
-        r.fail(format!(
-            "the blocks' boxes add up to volume {}, the mesh has {total}",
-            boxes.value()
-        ));
+        r.fail(Violation::VolumeMismatch {
+            boxes: boxes.value(),
+            mesh: total.into_owned(),
+        });
     }
     for f in 0..mesh.facet_count() {
         let f = FacetId::new(f);
         match mesh.facet_half_facets(f) {
             [Some(_), None] => {
                 if c.facet_wall[f.index()].is_none() {
-                    r.fail(format!("boundary facet {f} is not a wall facet"));
+                    r.fail(Violation::BoundaryFacetNotWall { facet: f });
                 }
             }
             [Some(a), Some(b)] => {
@@ -73,19 +79,21 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 }
                 let (ca, cb) = (mesh.half_facet_cell(a), mesh.half_facet_cell(b));
                 if c.cell_block[ca.index()] != c.cell_block[cb.index()] {
-                    r.fail(format!(
-                        "cells {ca} and {cb} of different blocks meet at non-wall facet {f}"
-                    ));
+                    r.fail(Violation::BlocksMeetWithoutWall {
+                        facet: f,
+                        cells: [ca, cb],
+                    });
                 } else if !mesh
                     .transition(b)
                     .then_is(&c.cell_chart[ca.index()], &c.cell_chart[cb.index()])
                 {
-                    r.fail(format!(
-                        "the charts of cells {ca} and {cb} disagree across facet {f}"
-                    ));
+                    r.fail(Violation::ChartMismatch {
+                        facet: f,
+                        cells: [ca, cb],
+                    });
                 }
             }
-            _ => r.fail(format!("facet {f} has no cells")),
+            _ => r.fail(Violation::FacetWithoutCells { facet: f }),
         }
     }
 }
@@ -102,27 +110,28 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     for (w, wall) in c.walls.iter().enumerate() {
         let wid = WallId::new(w);
         if wall.facets.is_empty() {
-            r.fail(format!("wall {wid} has no facets"));
+            r.fail(Violation::EmptyWall { wall: wid });
         }
         for &f in &wall.facets {
             if c.facet_wall[f.index()] != Some(wid) {
-                r.fail(format!(
-                    "facet {f} of wall {wid} is mapped to {:?}",
-                    c.facet_wall[f.index()]
-                ));
+                r.fail(Violation::FacetMapping {
+                    facet: f,
+                    wall: wid,
+                    mapped: c.facet_wall[f.index()],
+                });
             }
             let flip = c.facet_flip[f.index()];
             for (k, h) in mesh.facet_half_facets(f).into_iter().enumerate() {
                 let Some(h) = h else {
                     if wall.sides[1].is_some() {
-                        r.fail(format!("boundary facet {f} is in interior wall {wid}"));
+                        r.fail(Violation::BoundaryFacetInInteriorWall { facet: f, wall: wid });
                     }
                     continue;
                 };
                 let side = usize::from((k == 1) != flip);
                 let cell = mesh.half_facet_cell(h);
                 let Some(normal) = mesh.half_facet_normal(h) else {
-                    r.fail(format!("facet {f} of wall {wid} is not aligned"));
+                    r.fail(Violation::UnalignedWallFacet { facet: f, wall: wid });
                     continue;
                 };
                 let block = c.cell_block[cell.index()];
@@ -132,10 +141,13 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     face: chart.apply_dir(normal),
                 };
                 if wall.sides[side] != Some(here) {
-                    r.fail(format!(
-                        "facet {f} of wall {wid} lies on {here:?}, its side {side} says {:?}",
-                        wall.sides[side]
-                    ));
+                    r.fail(Violation::WrongWallSide {
+                        facet: f,
+                        wall: wid,
+                        side: side as u8,
+                        block,
+                        face: here.face.name(),
+                    });
                     continue;
                 }
                 let dims = &c.blocks[block.index()].dims;
@@ -154,10 +166,12 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 if !flat
                     || chart.apply_coordinate(&mesh.corner_param(cell, corners[0]), axis) != level
                 {
-                    r.fail(format!(
-                        "facet {f} of wall {wid} is not on face {} of block {block}",
-                        here.face
-                    ));
+                    r.fail(Violation::WallFacetOffFace {
+                        facet: f,
+                        wall: wid,
+                        block,
+                        face: here.face.name(),
+                    });
                 }
             }
         }
@@ -174,9 +188,13 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     })
                     .count();
                 if listed != 1 {
-                    r.fail(format!(
-                        "wall {wid} side {s} is listed {listed} times on {bf:?}"
-                    ));
+                    r.fail(Violation::WallSideListed {
+                        wall: wid,
+                        side: s as u8,
+                        block: bf.block,
+                        face: bf.face.name(),
+                        times: listed,
+                    });
                 }
             }
         }
@@ -190,13 +208,16 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     .and_then(|w| w.sides[ws.side as usize]);
                 if listed
                     != Some(BlockFace {
-                        block: crate::ids::BlockId::new(b),
+                        block: BlockId::new(b),
                         face,
                     })
                 {
-                    r.fail(format!(
-                        "face {face} of block b{b} lists {ws:?}, which lies on {listed:?}"
-                    ));
+                    r.fail(Violation::BlockFaceList {
+                        block: BlockId::new(b),
+                        face: face.name(),
+                        wall: ws.wall,
+                        side: ws.side,
+                    });
                 }
             }
         }

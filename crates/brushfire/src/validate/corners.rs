@@ -1,7 +1,7 @@
 //! Where a cell's corners lie in its block's box, and what that implies:
 //! corners on the box's corners are nodes, edges on its edges lie on arcs.
 
-use super::Report;
+use super::{Report, Violation};
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::exact::Rational;
@@ -75,9 +75,7 @@ pub(super) fn check_cell_on_box<M: CellMesh>(
     let at_bound = |k: usize, i: usize| bounds[k][i] != Bound::Inside;
     for (k, &v) in mesh.cell_vertices(id).iter().enumerate() {
         if (0..3).all(|i| at_bound(k, i)) && c.vertex_node[v.index()].is_none() {
-            r.fail(format!(
-                "vertex {v} is a corner of block {block} but no node"
-            ));
+            r.fail(Violation::CornerNotNode { vertex: v, block });
         }
     }
     for (l, &e) in mesh.cell_edges(id).iter().enumerate() {
@@ -87,9 +85,7 @@ pub(super) fn check_cell_on_box<M: CellMesh>(
             .filter(|&i| at_bound(a, i) && bounds[a][i] == bounds[b][i])
             .count();
         if fixed >= 2 && c.edge_arc[e.index()].is_none() {
-            r.fail(format!(
-                "edge {e} lies on an edge of block {block} but on no arc"
-            ));
+            r.fail(Violation::BlockEdgeNotArc { edge: e, block });
         }
     }
 }

@@ -19,6 +19,9 @@
 mod arcs;
 mod blocks;
 mod corners;
+mod violation;
+
+pub use violation::Violation;
 
 use crate::cells::CellMesh;
 use crate::complex::Complex;
@@ -27,47 +30,83 @@ use crate::error::InternalError;
 /// How many violations a report keeps in full.
 const KEPT: usize = 20;
 
-/// The outcome of validating a complex.
-#[derive(Clone, Debug, Default)]
-pub struct Report {
-    /// The first violations found, in the order found.
-    pub violations: Vec<String>,
-    /// How many violations there were in all.
-    pub count: usize,
+/// What the validator found: the first violations (up to 20) and how many
+/// there were in all.
+///
+/// ```
+/// use brushfire::{generate, run, validate, Options};
+///
+/// let complexes = run(&generate::l_shape().input(2)?, &Options::default())?;
+/// let report = validate(&complexes.raw());
+/// assert!(report.is_valid());
+/// assert_eq!(report.count(), 0);
+/// assert!(report.violations().is_empty());
+/// # Ok::<(), brushfire::Error>(())
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Validation {
+    violations: Vec<Violation>,
+    count: usize,
 }
 
-impl Report {
+/// The validator's report, by its role inside the crate.
+pub(crate) type Report = Validation;
+
+impl Validation {
     /// True when nothing is wrong.
     pub fn is_valid(&self) -> bool {
         self.count == 0
     }
 
-    fn fail(&mut self, message: String) {
+    /// The first violations found, in the order found.
+    pub fn violations(&self) -> &[Violation] {
+        &self.violations
+    }
+
+    /// How many violations there were in all.
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
+    fn fail(&mut self, violation: Violation) {
         if self.violations.len() < KEPT {
-            self.violations.push(message);
+            self.violations.push(violation);
         }
         self.count += 1;
     }
 
     /// `Ok` for a valid complex, otherwise an internal error naming what is
     /// broken (a complex the engine built must be valid).
-    pub fn into_result(self, what: &str) -> Result<(), InternalError> {
+    pub(crate) fn into_result(self, what: &str) -> Result<(), InternalError> {
         if self.is_valid() {
             return Ok(());
         }
         Err(InternalError::new(
             "validation",
-            format!(
-                "the {what} has {} violations; first: {}",
-                self.count,
-                self.violations.join("; ")
-            ),
+            format!("the {what} has {self}"),
         ))
     }
 }
 
+impl std::fmt::Display for Validation {
+    /// `valid`, or the count and the first violations.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.is_valid() {
+            return write!(f, "valid");
+        }
+        write!(f, "{} violations; first: ", self.count)?;
+        for (i, v) in self.violations.iter().enumerate() {
+            if i > 0 {
+                write!(f, "; ")?;
+            }
+            write!(f, "{v}")?;
+        }
+        Ok(())
+    }
+}
+
 /// Check `complex` against `mesh`.
-pub fn validate<M: CellMesh>(mesh: &M, complex: &Complex) -> Report {
+pub(crate) fn validate<M: CellMesh>(mesh: &M, complex: &Complex) -> Report {
     let mut report = Report::default();
     if complex.cell_block.len() != mesh.cell_count()
         || complex.cell_chart.len() != mesh.cell_count()
@@ -76,7 +115,7 @@ pub fn validate<M: CellMesh>(mesh: &M, complex: &Complex) -> Report {
         || complex.edge_arc.len() != mesh.edge_count()
         || complex.vertex_node.len() != mesh.vertex_count()
     {
-        report.fail("the complex's element maps do not match the mesh's sizes".into());
+        report.fail(Violation::MapSizes);
         return report;
     }
     blocks::check_cells(mesh, complex, &mut report);

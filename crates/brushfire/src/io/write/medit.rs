@@ -1,17 +1,16 @@
 //! MEDIT `.mesh` (ASCII): cells with their block as reference, wall facets
 //! with their wall, arc edges with their arc (references are 1-based ids).
 
-use std::fmt::Write;
+use std::io::{self, Write};
 
 use super::scene::Scene;
 
-/// Render a scene as MEDIT text.
-pub fn render(scene: &Scene) -> String {
-    let mut s = String::new();
-    s.push_str("MeshVersionFormatted 2\nDimension 3\n");
-    let _ = writeln!(s, "Vertices\n{}", scene.points.len());
+/// Write a scene as MEDIT text to `out`.
+pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
+    out.write_all("MeshVersionFormatted 2\nDimension 3\n".as_bytes())?;
+    writeln!(out, "Vertices\n{}", scene.points.len())?;
     for p in &scene.points {
-        let _ = writeln!(s, "{} {} {} 0", p[0], p[1], p[2]);
+        writeln!(out, "{} {} {} 0", p[0], p[1], p[2])?;
     }
     let [cells, facets, edges] = scene.counts;
     let items = &scene.items;
@@ -20,31 +19,33 @@ pub fn render(scene: &Scene) -> String {
     } else {
         "Tetrahedra"
     };
-    let section = |s: &mut String,
+    let section = |out: &mut dyn Write,
                    keyword: &str,
                    range: std::ops::Range<usize>,
-                   reference: &dyn Fn(usize) -> i64| {
-        let _ = writeln!(s, "{keyword}\n{}", range.len());
+                   reference: &dyn Fn(usize) -> i64|
+     -> io::Result<()> {
+        writeln!(out, "{keyword}\n{}", range.len())?;
         for i in range {
             for v in &items[i].vertices {
-                let _ = write!(s, "{} ", v + 1);
+                write!(out, "{} ", v + 1)?;
             }
-            let _ = writeln!(s, "{}", reference(i) + 1);
+            writeln!(out, "{}", reference(i) + 1)?;
         }
+        Ok(())
     };
-    section(&mut s, cell_kw, 0..cells, &|i| items[i].block);
+    section(out, cell_kw, 0..cells, &|i| items[i].block)?;
     let facet_kw = if scene.cell_corners == 8 {
         "Quadrilaterals"
     } else {
         "Triangles"
     };
-    section(&mut s, facet_kw, cells..cells + facets, &|i| items[i].wall);
+    section(out, facet_kw, cells..cells + facets, &|i| items[i].wall)?;
     section(
-        &mut s,
+        out,
         "Edges",
         cells + facets..cells + facets + edges,
         &|i| items[i].arc,
-    );
-    s.push_str("End\n");
-    s
+    )?;
+    out.write_all("End\n".as_bytes())?;
+    Ok(())
 }

@@ -1,47 +1,44 @@
 //! Legacy VTK 3.0 ASCII (the version every viewer accepts).
 
-use std::fmt::Write;
+use std::io::{self, Write};
 
 use super::scene::Scene;
 
-/// Render a scene as legacy VTK text.
-pub fn render(scene: &Scene) -> String {
-    let mut s = String::new();
-    s.push_str(
-        "# vtk DataFile Version 3.0\nbrushfire block complex\nASCII\nDATASET UNSTRUCTURED_GRID\n",
-    );
-    let _ = writeln!(s, "POINTS {} double", scene.points.len());
+/// Write a scene as legacy VTK text to `out`.
+pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
+    out.write_all("# vtk DataFile Version 3.0\nbrushfire block complex\nASCII\nDATASET UNSTRUCTURED_GRID\n".as_bytes())?;
+    writeln!(out, "POINTS {} double", scene.points.len())?;
     for p in &scene.points {
-        let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);
+        writeln!(out, "{} {} {}", p[0], p[1], p[2])?;
     }
     let size: usize = scene.items.iter().map(|i| i.vertices.len() + 1).sum();
-    let _ = writeln!(s, "CELLS {} {size}", scene.items.len());
+    writeln!(out, "CELLS {} {size}", scene.items.len())?;
     for item in &scene.items {
-        let _ = write!(s, "{}", item.vertices.len());
+        write!(out, "{}", item.vertices.len())?;
         for v in &item.vertices {
-            let _ = write!(s, " {v}");
+            write!(out, " {v}")?;
         }
-        s.push('\n');
+        out.write_all(b"\n")?;
     }
-    let _ = writeln!(s, "CELL_TYPES {}", scene.items.len());
+    writeln!(out, "CELL_TYPES {}", scene.items.len())?;
     for item in &scene.items {
-        let _ = writeln!(s, "{}", item.vtk_type);
+        writeln!(out, "{}", item.vtk_type)?;
     }
-    let _ = writeln!(s, "CELL_DATA {}", scene.items.len());
+    writeln!(out, "CELL_DATA {}", scene.items.len())?;
     for (name, values) in scene.int_fields() {
-        let _ = writeln!(s, "SCALARS {name} int 1\nLOOKUP_TABLE default");
+        writeln!(out, "SCALARS {name} int 1\nLOOKUP_TABLE default")?;
         for v in values {
-            let _ = writeln!(s, "{v}");
+            writeln!(out, "{v}")?;
         }
     }
-    s.push_str("SCALARS distance double 1\nLOOKUP_TABLE default\n");
+    out.write_all("SCALARS distance double 1\nLOOKUP_TABLE default\n".as_bytes())?;
     for item in &scene.items {
-        let _ = writeln!(s, "{}", item.distance);
+        writeln!(out, "{}", item.distance)?;
     }
-    s.push_str("VECTORS block_dims double\n");
+    out.write_all("VECTORS block_dims double\n".as_bytes())?;
     for item in &scene.items {
         let [u, v, w] = item.dims;
-        let _ = writeln!(s, "{u} {v} {w}");
+        writeln!(out, "{u} {v} {w}")?;
     }
-    s
+    Ok(())
 }

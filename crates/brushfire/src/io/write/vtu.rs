@@ -1,63 +1,62 @@
 //! VTK XML unstructured grid (`.vtu`, ASCII), for ParaView.
 
-use std::fmt::Write;
+use std::io::{self, Write};
 
 use super::scene::Scene;
 
-/// Render a scene as `.vtu` text.
-pub fn render(scene: &Scene) -> String {
-    let mut s = String::new();
+/// Write a scene as `.vtu` text to `out`.
+pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
     let n_points = scene.points.len();
     let n_cells = scene.items.len();
-    s.push_str("<?xml version=\"1.0\"?>\n");
-    s.push_str("<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
-    s.push_str("  <UnstructuredGrid>\n");
-    let _ = writeln!(
-        s,
+    out.write_all("<?xml version=\"1.0\"?>\n".as_bytes())?;
+    out.write_all("<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n".as_bytes())?;
+    out.write_all("  <UnstructuredGrid>\n".as_bytes())?;
+    writeln!(
+        out,
         "    <Piece NumberOfPoints=\"{n_points}\" NumberOfCells=\"{n_cells}\">"
-    );
-    s.push_str("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+    )?;
+    out.write_all("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n".as_bytes())?;
     for p in &scene.points {
-        let _ = writeln!(s, "          {} {} {}", p[0], p[1], p[2]);
+        writeln!(out, "          {} {} {}", p[0], p[1], p[2])?;
     }
-    s.push_str("        </DataArray>\n      </Points>\n      <Cells>\n");
-    s.push_str("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+    out.write_all("        </DataArray>\n      </Points>\n      <Cells>\n".as_bytes())?;
+    out.write_all("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n".as_bytes())?;
     for item in &scene.items {
-        s.push_str("          ");
+        out.write_all("          ".as_bytes())?;
         let ids: Vec<String> = item.vertices.iter().map(u32::to_string).collect();
-        s.push_str(&ids.join(" "));
-        s.push('\n');
+        out.write_all(&ids.join(" ").as_bytes())?;
+        out.write_all(b"\n")?;
     }
-    s.push_str("        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+    out.write_all("        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n".as_bytes())?;
     let mut offset = 0;
     for item in &scene.items {
         offset += item.vertices.len();
-        let _ = writeln!(s, "          {offset}");
+        writeln!(out, "          {offset}")?;
     }
-    s.push_str("        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+    out.write_all("        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n".as_bytes())?;
     for item in &scene.items {
-        let _ = writeln!(s, "          {}", item.vtk_type);
+        writeln!(out, "          {}", item.vtk_type)?;
     }
-    s.push_str("        </DataArray>\n      </Cells>\n      <CellData Scalars=\"block\">\n");
+    out.write_all("        </DataArray>\n      </Cells>\n      <CellData Scalars=\"block\">\n".as_bytes())?;
     for (name, values) in scene.int_fields() {
-        let _ = writeln!(
-            s,
+        writeln!(
+            out,
             "        <DataArray type=\"Int64\" Name=\"{name}\" format=\"ascii\">"
-        );
+        )?;
         for v in values {
-            let _ = writeln!(s, "          {v}");
+            writeln!(out, "          {v}")?;
         }
-        s.push_str("        </DataArray>\n");
+        out.write_all("        </DataArray>\n".as_bytes())?;
     }
-    s.push_str("        <DataArray type=\"Float64\" Name=\"distance\" format=\"ascii\">\n");
+    out.write_all("        <DataArray type=\"Float64\" Name=\"distance\" format=\"ascii\">\n".as_bytes())?;
     for item in &scene.items {
-        let _ = writeln!(s, "          {}", item.distance);
+        writeln!(out, "          {}", item.distance)?;
     }
-    s.push_str("        </DataArray>\n        <DataArray type=\"Float64\" Name=\"block_dims\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+    out.write_all("        </DataArray>\n        <DataArray type=\"Float64\" Name=\"block_dims\" NumberOfComponents=\"3\" format=\"ascii\">\n".as_bytes())?;
     for item in &scene.items {
         let [u, v, w] = item.dims;
-        let _ = writeln!(s, "          {u} {v} {w}");
+        writeln!(out, "          {u} {v} {w}")?;
     }
-    s.push_str("        </DataArray>\n      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
-    s
+    out.write_all("        </DataArray>\n      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n".as_bytes())?;
+    Ok(())
 }

@@ -27,11 +27,9 @@ use crate::io::hexex::RawParamMesh;
 use forms::{Classes, Form};
 use structure::Structure;
 
-/// The result of sanitizing a parametrization.
-#[derive(Debug)]
-pub struct Sanitized {
-    /// The exactly seamless parametrization (same mesh, new parameters).
-    pub raw: RawParamMesh,
+/// What sanitizing a parametrization did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SanitizeReport {
     /// The largest change of any parameter (in the input's units).
     pub max_change: f64,
     /// Cut sheets (regions of cut facets with one transition).
@@ -56,8 +54,9 @@ fn quantize(x: f64, bits: i32) -> Rational {
 }
 
 /// Sanitize `raw`: every decision is made on the input's values with a
-/// tolerance relative to its size, every output value is exact.
-pub fn sanitize(raw: &RawParamMesh) -> Result<Sanitized, InputError> {
+/// tolerance relative to its size, every output value is exact. Returns the
+/// exactly seamless parametrization (same mesh, new parameters).
+pub(crate) fn sanitize(raw: &RawParamMesh) -> Result<(RawParamMesh, SanitizeReport), InputError> {
     let start = Instant::now();
     let s = Structure::analyze(raw)?;
     let bits = (GRID_BITS - s.scale.log2().ceil() as i32).clamp(8, 52);
@@ -116,14 +115,16 @@ pub fn sanitize(raw: &RawParamMesh) -> Result<Sanitized, InputError> {
             )),
         ));
     }
-    Ok(Sanitized {
-        raw: out,
-        max_change,
-        cut_sheets: s.cut_sheets.len(),
-        align_sheets: s.align_sheets.len(),
-        core_rank: classes.core.rank(),
-        seconds: start.elapsed().as_secs_f64(),
-    })
+    Ok((
+        out,
+        SanitizeReport {
+            max_change,
+            cut_sheets: s.cut_sheets.len(),
+            align_sheets: s.align_sheets.len(),
+            core_rank: classes.core.rank(),
+            seconds: start.elapsed().as_secs_f64(),
+        },
+    ))
 }
 
 /// Exact values of every scalar sector unknown: bound roots as their forms

@@ -1,0 +1,136 @@
+//! A parametrization as the pipeline's terrain: the exact fire of paper
+//! Alg. 2 burns a refinable tet arena, whose state is snapshot into a fixed
+//! [`TetMesh`] for discovery after the fire and after each torus cut.
+
+use std::path::Path;
+
+use super::arena::Arena;
+use super::cut::cut_tori;
+use super::fire::Fire;
+use super::input::ParamInput;
+use super::mesh::{Singularities, TetMesh};
+use crate::cells::CellMesh;
+use crate::complex::ToroidalBlock;
+use crate::error::{InternalError, Location};
+use crate::fire::{FireRule, Ignition};
+use crate::ids::FacetId;
+use crate::pipeline::Terrain;
+use crate::walls::Walls;
+
+impl Terrain for ParamInput {
+    type Cells = TetMesh;
+    type Mesh<'a> = Box<TetMesh>;
+    type Fire<'a> = Fire<'a>;
+    const REFINES: bool = true;
+
+    fn path(&self) -> &Path {
+        ParamInput::path(self)
+    }
+
+    fn burn(
+        &self,
+        rule: FireRule,
+        ignition: Ignition,
+        max_cells: usize,
+    ) -> Result<Option<(Fire<'_>, Box<TetMesh>, Walls)>, InternalError> {
+        let mut fire = Fire::new(self, rule);
+        if !fire.run(ignition, max_cells) {
+            return Ok(None);
+        }
+        let (mesh, walls) = snapshot(&fire.arena, &self.mesh)?;
+        Ok(Some((fire, Box::new(mesh), walls)))
+    }
+
+    fn cut_tori<'a>(
+        &'a self,
+        fire: &mut Fire<'a>,
+        mesh: &mut Box<TetMesh>,
+        walls: &mut Walls,
+        tori: &[ToroidalBlock],
+    ) -> Result<usize, InternalError> {
+        let cut = cut_tori(fire, tori)?;
+        let (m, w) = snapshot(&fire.arena, &self.mesh)?;
+        (**mesh, *walls) = (m, w);
+        Ok(cut)
+    }
+
+    fn splits(&self, fire: &Fire<'_>) -> usize {
+        fire.splits
+    }
+
+    fn given_walls(&self) -> Result<Option<(Box<TetMesh>, Walls)>, InternalError> {
+        let Some(given) = &self.walls else {
+            return Ok(None);
+        };
+        let mut arena = Arena::new(self);
+        for (f, d) in given {
+            let h = arena.half_face(f, 0).expect("wall triangles are faces");
+            arena.tag(h, d.clone());
+        }
+        arena.tag_boundary();
+        let (mesh, walls) = snapshot(&arena, &self.mesh)?;
+        Ok(Some((Box::new(mesh), walls)))
+    }
+
+    fn check_refinement(&self, mesh: &mut Box<TetMesh>) -> Result<(), InternalError> {
+        check_volume(&self.mesh, mesh)
+    }
+}
+
+/// The static mesh and walls of an arena's current state (which refines `input`).
+pub(crate) fn snapshot(arena: &Arena, input: &TetMesh) -> Result<(TetMesh, Walls), InternalError> {
+    let mesh = if arena.tet_count() == input.tet_count() {
+        // Nothing was split: the input mesh as it is.
+        input.duplicate()
+    } else {
+        refined_mesh(arena, input)?
+    };
+    let mut walls = Walls::new(mesh.facet_count());
+    for f in 0..mesh.facet_count() {
+        let [h, other] = mesh.conn.facet_halves[f];
+        if arena.feature[h as usize] {
+            walls.mark_feature(FacetId::new(f));
+        } else if other != crate::topology::NO_CELL && arena.tagged[h as usize] {
+            walls.burn(FacetId::new(f), arena.distance[h as usize].clone());
+        }
+    }
+    walls.tag_boundary(&mesh);
+    Ok((mesh, walls))
+}
+
+/// The checked tet mesh of an arena that split some tets of `input`, with
+/// the features carried over and the volumes of unchanged tets inherited.
+fn refined_mesh(arena: &Arena, input: &TetMesh) -> Result<TetMesh, InternalError> {
+    let mesh = TetMesh::build(
+        &input.path,
+        arena.positions.clone(),
+        arena.flat_tets(),
+        arena.params.clone(),
+        arena.original.clone(),
+        Singularities::Given(&arena.singular, input),
+        &|t| Location::Element {
+            kind: "tet",
+            index: t,
+        },
+    )
+    .map_err(|e| InternalError::new("refinement", format!("the refined mesh is invalid: {e}")))?;
+    let mut mesh = mesh;
+    mesh.mark_feature_edges(&arena.feature_edges);
+    mesh.mark_feature_faces(&arena.feature_faces());
+    mesh.inherit_feature_vertices(input);
+    Ok(mesh)
+}
+
+/// The exact volume must survive refinement. Only the validator needs the
+/// refined tets' volumes: they are computed here (those of unchanged tets
+/// taken from the input).
+fn check_volume(input: &TetMesh, refined: &mut TetMesh) -> Result<(), InternalError> {
+    refined.inherit_volumes(input);
+    if let Some(t) = refined.volume_mismatch(input) {
+        return Err(InternalError::new(
+            "refinement",
+            format!("the pieces of input tet {t} do not add up to its parametric volume"),
+        ));
+    }
+    Ok(())
+}

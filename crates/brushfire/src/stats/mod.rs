@@ -1,0 +1,239 @@
+//! Statistics as in the paper's tables: one `Serialize` struct whose fields
+//! are the JSON schema and, flattened, the CSV columns.
+
+use std::time::Instant;
+
+use serde::Serialize;
+
+use crate::api::Input;
+use crate::cells::CellMesh;
+use crate::ids::EdgeId;
+use crate::param::input::ParamInput;
+use crate::param::mesh::TetMesh;
+use crate::pipeline::Run;
+
+mod flatten;
+
+/// Block counts of the five complexes; the base complex and its reduction
+/// are `None` unless they were computed.
+#[derive(Clone, Debug, Default, Serialize, PartialEq, Eq)]
+pub struct BlockCounts {
+    /// Base complex.
+    pub bc: Option<usize>,
+    /// Reduced base complex (BC⁻).
+    pub bc_reduced: Option<usize>,
+    /// Raw motorcycle complex.
+    pub raw: usize,
+    /// Motorcycle complex with walls at singularities kept (MC⁺).
+    pub mc_plus: usize,
+    /// Fully reduced motorcycle complex.
+    pub mc: usize,
+}
+
+/// Seconds per stage.
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct Seconds {
+    /// Reading and building the mesh (for parametrizations: parsing and
+    /// the exact checks).
+    pub read: f64,
+    /// Making a float parametrization exactly seamless (`None` for hex
+    /// meshes; zero when the input needed nothing).
+    pub sanitize: Option<f64>,
+    /// The fires.
+    pub trace: f64,
+    /// Discovery, including torus cuts.
+    pub build: f64,
+    /// Reduction.
+    pub reduce: f64,
+    /// Validation (stages on two threads add up).
+    pub validate: f64,
+    /// Everything, validation included.
+    pub total: f64,
+}
+
+/// The statistics of one input. Element counts (`walls` … `nodes`) are of
+/// the fully reduced MC; `torus_splits` and `facets_tagged` of the raw MC.
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct Statistics {
+    /// The input's path or name.
+    pub input: String,
+    /// `hex` or `param`.
+    pub kind: String,
+    /// Vertices (referenced by cells).
+    pub vertices: usize,
+    /// Cells.
+    pub cells: usize,
+    /// Singular edges.
+    pub singular_edges: usize,
+    /// Parametrizations: tets of the input (`None` for hex meshes).
+    pub tets: Option<usize>,
+    /// Parametrizations: tets after the motorcycle fire's splits.
+    pub tets_after_trace: Option<usize>,
+    /// Parametrizations: edge splits made by the motorcycle fire and its torus cuts.
+    pub tet_splits: Option<usize>,
+    /// Parametrizations: feature faces and edges given in the file.
+    pub features: Option<usize>,
+    /// Parametrizations: true when the input was sanitized (paper Sec. 6)
+    /// before the fire.
+    pub sanitized: Option<bool>,
+    /// Blocks per complex.
+    pub blocks: BlockCounts,
+    /// Walls of the MC (boundary walls included).
+    pub walls: usize,
+    /// Arcs of the MC.
+    pub arcs: usize,
+    /// T-arcs of the MC.
+    pub t_arcs: usize,
+    /// Singular arcs of the MC.
+    pub singular_arcs: usize,
+    /// Nodes of the MC.
+    pub nodes: usize,
+    /// Toroidal blocks cut in the raw MC.
+    pub torus_splits: usize,
+    /// Facets burnt by the MC fire (and its torus cuts).
+    pub facets_tagged: usize,
+    /// Time per stage.
+    pub seconds: Seconds,
+    /// Peak resident memory of the process, where the system reports it.
+    pub peak_rss_bytes: Option<u64>,
+    /// What could not be computed, and why (e.g. a base complex too large).
+    pub warnings: Vec<String>,
+}
+
+impl Statistics {
+    /// The statistics of a run over `mesh` (the input's), started at `start`.
+    pub(crate) fn of<M: CellMesh, R>(
+        input: &Input,
+        mesh: &M,
+        run: &Run<R>,
+        start: Instant,
+    ) -> Statistics {
+        let singular_edges = (0..mesh.edge_count())
+            .filter(|&e| mesh.is_singular(EdgeId::new(e)))
+            .count();
+        let base = run.base.as_ref();
+        let sanitize = input.sanitized().map_or(0.0, |r| r.seconds);
+        let c = &run.mc;
+        Statistics {
+            input: input.name().to_string(),
+            kind: if M::KIND == "hex" { "hex" } else { "param" }.into(),
+            vertices: mesh.vertex_count(),
+            cells: mesh.cell_count(),
+            singular_edges,
+            tets: None,
+            tets_after_trace: None,
+            tet_splits: None,
+            features: None,
+            sanitized: None,
+            blocks: BlockCounts {
+                bc: base.map(|b| b.1.blocks.len()),
+                bc_reduced: base.map(|b| b.2.blocks.len()),
+                raw: run.raw.blocks.len(),
+                mc_plus: run.mc_plus.blocks.len(),
+                mc: c.blocks.len(),
+            },
+            walls: c.walls.len(),
+            arcs: c.arcs.len(),
+            t_arcs: c.t_arc_count(),
+            singular_arcs: c.singular_arc_count(),
+            nodes: c.nodes.len(),
+            torus_splits: run.raw.torus_splits,
+            facets_tagged: run.facets_tagged,
+            seconds: Seconds {
+                read: input.read_seconds(),
+                sanitize: None,
+                trace: run.stages.trace.as_secs_f64(),
+                build: run.stages.build.as_secs_f64(),
+                reduce: run.stages.reduce.as_secs_f64(),
+                validate: run.stages.validate.as_secs_f64(),
+                total: input.read_seconds() + sanitize + start.elapsed().as_secs_f64(),
+            },
+            peak_rss_bytes: peak_rss_bytes(),
+            warnings: run.warnings.clone(),
+        }
+    }
+
+    /// Add what only a parametrization has: its tets before and after the
+    /// motorcycle fire (`refined`, after `splits` edge splits), its
+    /// features, and whether and how long it was sanitized.
+    pub(crate) fn add_parametrization(
+        &mut self,
+        input: &Input,
+        param: &ParamInput,
+        refined: &TetMesh,
+        splits: usize,
+    ) {
+        self.tets = Some(param.mesh.tet_count());
+        self.tets_after_trace = Some(refined.tet_count());
+        self.tet_splits = Some(splits);
+        self.features = Some(param.feature_count());
+        self.seconds.sanitize = Some(input.sanitized().map_or(0.0, |r| r.seconds));
+        self.sanitized = Some(input.sanitized().is_some());
+    }
+
+    /// The statistics as pretty JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("statistics serialize")
+    }
+
+    /// The CSV header: `input`, `error`, then every other field of the JSON
+    /// schema with nested keys joined by `_` (`blocks_mc`, `seconds_total`).
+    ///
+    /// ```
+    /// use brushfire::Statistics;
+    ///
+    /// let header = Statistics::csv_header();
+    /// assert!(header.starts_with("input,error,kind,vertices,"));
+    /// assert!(header.contains(",blocks_mc_plus,blocks_mc,"));
+    /// ```
+    pub fn csv_header() -> String {
+        let mut names = vec!["input".to_string(), "error".to_string()];
+        names.extend(
+            flatten::fields(&Statistics::default())
+                .into_iter()
+                .skip(1)
+                .map(|(name, _)| name),
+        );
+        names.join(",")
+    }
+
+    /// This input's CSV row, in [`Statistics::csv_header`]'s columns.
+    pub fn csv_row(&self) -> String {
+        let fields = flatten::fields(self);
+        let mut row = vec![csv_field(&fields[0].1), String::new()];
+        row.extend(fields.into_iter().skip(1).map(|(_, v)| csv_field(&v)));
+        row.join(",")
+    }
+
+    /// The CSV row of an input that failed with `error`: its name, the
+    /// error, and empty columns.
+    pub fn csv_error_row(input: &str, error: &str) -> String {
+        let columns = Statistics::csv_header().split(',').count();
+        let mut row = vec![csv_field(input), csv_field(error)];
+        row.resize(columns, String::new());
+        row.join(",")
+    }
+
+    /// Reset the process's peak resident memory, so that the next
+    /// statistics report only what follows (Linux; a no-op elsewhere).
+    pub fn reset_peak_rss() {
+        let _ = std::fs::write("/proc/self/clear_refs", "5");
+    }
+}
+
+/// A CSV field, quoted when it has to be.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// The process's peak resident set size so far (Linux: `VmHWM`).
+fn peak_rss_bytes() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
