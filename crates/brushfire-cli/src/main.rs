@@ -17,6 +17,15 @@ use clap::{Args, Parser, Subcommand};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Say more: -v shows each stage as it starts, -vv more detail.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count, conflicts_with = "quiet")]
+    verbose: u8,
+    /// Say less: only errors.
+    #[arg(short, long, global = true)]
+    quiet: bool,
+    /// Worker threads (default: one per core).
+    #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 #[derive(Subcommand)]
@@ -59,13 +68,14 @@ pub struct SanitizeFlags {
 
 impl SanitizeFlags {
     /// The mode these flags ask for.
-    pub fn mode(&self) -> brushfire::param::input::Sanitize {
-        use brushfire::param::input::Sanitize;
-        match (self.sanitize, self.no_sanitize) {
+    pub fn read_options(&self) -> brushfire::ReadOptions {
+        use brushfire::Sanitize;
+        let sanitize = match (self.sanitize, self.no_sanitize) {
             (true, _) => Sanitize::Always,
             (_, true) => Sanitize::Never,
             _ => Sanitize::Auto,
-        }
+        };
+        brushfire::ReadOptions { sanitize }
     }
 }
 
@@ -163,8 +173,38 @@ pub struct DemoArgs {
     pub dir: PathBuf,
 }
 
+/// Log to standard error at the level `-v`/`-q` ask for (`RUST_LOG`
+/// overrides).
+fn init_logging(cli: &Cli) {
+    // One input: show its stages as they start. Many (`stats`, with its own
+    // progress bar): only warnings, unless asked.
+    let default = match cli.command {
+        Command::Stats(_) => log::LevelFilter::Warn,
+        _ => log::LevelFilter::Info,
+    };
+    let level = match (cli.quiet, cli.verbose) {
+        (true, _) => log::LevelFilter::Error,
+        (_, 0) => default,
+        (_, 1) => default.max(log::LevelFilter::Info),
+        _ => log::LevelFilter::Debug,
+    };
+    env_logger::Builder::new()
+        .filter_level(level)
+        .format_timestamp(None)
+        .format_target(false)
+        .parse_default_env()
+        .init();
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    init_logging(&cli);
+    if let Some(n) = cli.threads {
+        // The global pool is built once, here, before any work.
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(usize::from(n))
+            .build_global();
+    }
     let result = match cli.command {
         Command::Complex(a) => commands::complex(&a),
         Command::Stats(a) => commands::stats(&a),

@@ -1,6 +1,6 @@
 //! Plain-text tables of statistics for the terminal.
 
-use brushfire::stats::Statistics;
+use brushfire::Statistics;
 
 fn opt(x: Option<usize>) -> String {
     x.map(|v| v.to_string()).unwrap_or_else(|| "-".into())

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use brushfire::render::Geometry;
 use brushfire::view::{page, Shown};
-use brushfire::{generate, hex, pipeline::Options};
+use brushfire::{generate, Options};
 
 fn chromium() -> Option<PathBuf> {
     let path = std::env::var_os("PATH")?;
@@ -75,14 +75,14 @@ fn the_viewer_loads_draws_and_explodes_in_chromium() {
     let dir = std::env::temp_dir().join(format!("brushfire-browser-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    let mesh = generate::bracket().hex_mesh(2).unwrap();
+    let input = generate::bracket().input(2).unwrap();
     let options = Options {
         base_complex: true,
         ..Options::default()
     };
-    let c = hex::run(&mesh, &options).unwrap();
-    let mc = Geometry::new(&mesh, &c.mc);
-    let bc = Geometry::new(&mesh, c.bc.as_ref().unwrap());
+    let c = brushfire::run(&input, &options).unwrap();
+    let mc = Geometry::of(&c.mc());
+    let bc = Geometry::of(&c.bc().unwrap());
     let shown = [
         Shown {
             name: "MC",
@@ -126,7 +126,7 @@ fn the_viewer_loads_draws_and_explodes_in_chromium() {
                 .and_then(|n| n.parse().ok())
                 .unwrap_or_else(|| panic!("{hash}: no pick reported in `{t}`"));
             assert!(
-                (0..mc.blocks.len() as i64).contains(&picked),
+                (0..mc.block_count() as i64).contains(&picked),
                 "{hash}: picked {picked}"
             );
             let info = dom.split("<div id=\"info\">").nth(1).unwrap_or("");

@@ -3,10 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use brushfire::generate;
-use brushfire::hex;
-use brushfire::io::write::write_complex;
-use brushfire::pipeline::Options;
+use brushfire::{generate, run, write, Options, WriteOptions};
 
 fn brushfire(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_brushfire"))
@@ -24,10 +21,10 @@ fn dir(name: &str) -> PathBuf {
 
 /// A valid input file: the staircase model written by our own MEDIT writer.
 fn staircase(at: &Path) -> String {
-    let mesh = generate::staircase().hex_mesh(2).unwrap();
-    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let input = generate::staircase().input(2).unwrap();
+    let c = run(&input, &Options::default()).unwrap();
     let path = at.join("staircase.mesh");
-    write_complex(&mesh, &c.mc, &path).unwrap();
+    write(&c.mc(), &path, &WriteOptions::default()).unwrap();
     path.to_str().unwrap().to_string()
 }
 
@@ -160,6 +157,8 @@ fn stats_goes_on_past_failures() {
     let table = std::fs::read_to_string(&csv).unwrap();
     let rows: Vec<&str> = table.lines().collect();
     assert_eq!(rows.len(), 3, "{table}");
+    // The columns are the library's, derived from its statistics struct.
+    assert_eq!(rows[0], brushfire::Statistics::csv_header());
     assert!(rows[0].starts_with(
         "input,error,kind,vertices,cells,singular_edges,tets,tets_after_trace,tet_splits,features,sanitized,blocks_bc,"
     ));

@@ -52,9 +52,12 @@ mod validate;
 pub mod view;
 mod walls;
 
+#[cfg(test)]
+mod tests;
+
 pub use api::{
-    run, validate, write, write_to, Complexes, Format, Input, MeshComplex, Parametrization,
-    ReadOptions, Sanitize, Which, WriteOptions, INPUT_EXTENSIONS,
+    run, validate, write, write_file, write_to, Complexes, Format, Input, MeshComplex,
+    Parametrization, ReadOptions, Sanitize, Which, WriteOptions, INPUT_EXTENSIONS,
 };
 pub use complex::Complex;
 pub use error::{Error, Result};

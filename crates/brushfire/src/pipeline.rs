@@ -263,7 +263,10 @@ fn given_walls<'a, T: Terrain>(
 /// MC⁺ and MC may come from different raw complexes). With
 /// `options.input_walls`, the raw complex is that of the walls the input
 /// lists instead of a fire's.
-pub(crate) fn run<'a, T: Terrain>(terrain: &'a T, options: &Options) -> Result<Run<T::Mesh<'a>>, Error> {
+pub(crate) fn run<'a, T: Terrain>(
+    terrain: &'a T,
+    options: &Options,
+) -> Result<Run<T::Mesh<'a>>, Error> {
     let mut stages = Stages::default();
     let ties: &[TieBreak] = if options.search {
         &TieBreak::ALL
@@ -282,12 +285,19 @@ pub(crate) fn run<'a, T: Terrain>(terrain: &'a T, options: &Options) -> Result<R
     };
     let mut raws = Vec::with_capacity(ignitions.len());
     if options.input_walls {
-        raws.push(given_walls(terrain, &mut stages)?.ok_or_else(|| {
-            InternalError::new("discovery", "the input lists no walls")
-        })?);
+        raws.push(
+            given_walls(terrain, &mut stages)?
+                .ok_or_else(|| InternalError::new("discovery", "the input lists no walls"))?,
+        );
     } else {
         for &ignition in ignitions {
-            let burnt = burn_and_discover(terrain, FireRule::Motorcycle, ignition, options, &mut stages)?;
+            let burnt = burn_and_discover(
+                terrain,
+                FireRule::Motorcycle,
+                ignition,
+                options,
+                &mut stages,
+            )?;
             raws.push(burnt.ok_or_else(limit)?);
         }
     }
@@ -303,12 +313,25 @@ pub(crate) fn run<'a, T: Terrain>(terrain: &'a T, options: &Options) -> Result<R
     let raw = raws.swap_remove(smallest);
     let mut warnings = Vec::new();
     let base = if options.base_complex {
-        match burn_and_discover(terrain, FireRule::BaseComplex, Ignition::Forward, options, &mut stages)? {
+        match burn_and_discover(
+            terrain,
+            FireRule::BaseComplex,
+            Ignition::Forward,
+            options,
+            &mut stages,
+        )? {
             Some(mut bc) => {
                 if options.validate {
                     terrain.check_refinement(&mut bc.mesh)?;
                 }
-                let reduced = reduce_base(&*bc.mesh, &bc.complex, &bc.walls, ties, options, &mut stages)?;
+                let reduced = reduce_base(
+                    &*bc.mesh,
+                    &bc.complex,
+                    &bc.walls,
+                    ties,
+                    options,
+                    &mut stages,
+                )?;
                 Some((bc.mesh, bc.complex, reduced))
             }
             None => {

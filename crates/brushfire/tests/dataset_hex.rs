@@ -1,16 +1,14 @@
 //! The dev hex meshes in `../shared/data/hex` (or `$BRUSHFIRE_DATA/hex`).
-//! Quick checks run with the normal tests when the data is there; the full
-//! sweeps are `#[ignore]`d and run by `.ci/run`.
+//! Every test needs the data, so all are `#[ignore = "needs dev data"]`;
+//! `.ci/run` runs them with `--include-ignored` (and fails without the data).
 
 mod common;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use brushfire::analysis::{load, Input};
 use brushfire::error::{Error, InputErrorKind, Location};
-use brushfire::pipeline::Complexes;
-use brushfire::stats::Statistics;
+use brushfire::{Complexes, Input, ReadOptions};
 
 /// Files that must be refused, with the reason.
 const REFUSED: &[(&str, &str)] = &[
@@ -37,18 +35,20 @@ fn hex_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
+fn load(path: &Path) -> Result<Input, Error> {
+    Input::read(path, &ReadOptions::default())
+}
+
 fn run(path: &Path) -> Complexes {
-    let Input::Hex(mesh) = load(path).unwrap_or_else(|e| panic!("{e}")) else {
-        panic!("a hex mesh")
-    };
-    common::run_checked(&mesh)
+    let input = load(path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(!input.is_parametrization());
+    common::run_checked(&input)
 }
 
 #[test]
+#[ignore = "needs dev data"]
 fn refused_files_get_typed_errors() {
-    let Some(data) = common::data_dir("refused_files_get_typed_errors") else {
-        return;
-    };
+    let data = common::data_dir();
     for (file, reason) in REFUSED {
         match load(&data.join(file)) {
             Err(Error::Input(e)) => {
@@ -68,19 +68,17 @@ fn refused_files_get_typed_errors() {
 }
 
 #[test]
+#[ignore = "needs dev data"]
 fn example_5_is_one_block_everywhere() {
-    let Some(data) = common::data_dir("example_5_is_one_block_everywhere") else {
-        return;
-    };
+    let data = common::data_dir();
     let c = run(&data.join("hex/hexalab/2018_wu_fuzzy/Example_5.mesh"));
     assert_eq!(common::counts(&c), [1; 5]);
 }
 
 #[test]
+#[ignore = "needs dev data"]
 fn impeller_stresstest_against_the_paper() {
-    let Some(data) = common::data_dir("impeller_stresstest_against_the_paper") else {
-        return;
-    };
+    let data = common::data_dir();
     let c = run(&data.join("hex/hexalab/2015_livesu_ecr/impeller_stresstest_out.mesh"));
     let [bc, bcr, raw, plus, mc] = common::counts(&c);
     // Paper Table 1: 878 / 176 / 184 / 124 / 37. The base complex is unique;
@@ -92,17 +90,13 @@ fn impeller_stresstest_against_the_paper() {
 }
 
 #[test]
+#[ignore = "needs dev data"]
 fn dev_mesh_statistics_are_deterministic() {
-    let Some(data) = common::data_dir("dev_mesh_statistics_are_deterministic") else {
-        return;
-    };
+    let data = common::data_dir();
     let path = data.join("hex/hexalab/2019_takayama_dualsheet/hanger.vtk");
     let json = || {
-        let Input::Hex(mesh) = load(&path).unwrap() else {
-            panic!("a hex mesh")
-        };
-        let c = common::run_checked(&mesh);
-        let mut s = Statistics::of("hanger", mesh.as_ref(), &c, 0.0, 0.0);
+        let c = common::run_checked(&load(&path).unwrap());
+        let mut s = c.statistics().clone();
         s.seconds = Default::default();
         s.peak_rss_bytes = None;
         s.to_json()
@@ -113,11 +107,9 @@ fn dev_mesh_statistics_are_deterministic() {
 /// Every hex mesh outside the refused list runs through all five complexes
 /// with the validator and the invariants passing.
 #[test]
-#[ignore = "dataset sweep; run by .ci/run"]
+#[ignore = "needs dev data"]
 fn every_dev_hex_mesh() {
-    let Some(data) = common::data_dir("every_dev_hex_mesh") else {
-        return;
-    };
+    let data = common::data_dir();
     let mut files = Vec::new();
     hex_files(&data.join("hex"), &mut files);
     assert!(
@@ -144,11 +136,9 @@ fn every_dev_hex_mesh() {
 /// The base complex is unique: ours equals MC3D's on every mesh it ran on,
 /// and our raw, MC⁺ and MC are no larger than its.
 #[test]
-#[ignore = "dataset sweep; run by .ci/run"]
+#[ignore = "needs dev data"]
 fn against_the_reference_implementation() {
-    let Some(data) = common::data_dir("against_the_reference_implementation") else {
-        return;
-    };
+    let data = common::data_dir();
     let table = std::fs::read_to_string(data.join("../reference/mc3d_hex.csv")).unwrap();
     let mut lines = table.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();

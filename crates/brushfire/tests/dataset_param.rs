@@ -1,18 +1,24 @@
 //! The dev parametrizations in `../shared/data/param` (or
 //! `$BRUSHFIRE_DATA/param`), against MC3D's numbers in
-//! `../shared/reference/mc3d_param.csv`. The sweeps are `#[ignore]`d and run
-//! by `.ci/run`; the refusals run with the normal tests when the data is there.
+//! `../shared/reference/mc3d_param.csv`. Every test needs the data, so all
+//! are `#[ignore = "needs dev data"]`; `.ci/run` runs them.
 
 mod common;
 
 use std::collections::HashMap;
 use std::path::Path;
 
-use brushfire::analysis::{analyze, load, Input};
 use brushfire::error::{Error, InputErrorKind, Location};
 use brushfire::generate::tetrahedralize;
-use brushfire::param::input::{ParamInput, Sanitize};
-use brushfire::pipeline::Options;
+use brushfire::{run, Complexes, Input, Options, ReadOptions, Sanitize};
+
+fn load(path: &Path) -> Result<Input, Error> {
+    Input::read(path, &ReadOptions::default())
+}
+
+fn analyze(path: &Path, options: &Options) -> Result<Complexes, Error> {
+    run(&load(path)?, options)
+}
 
 /// Negative files, the line the error must name, and words of its reason.
 const REFUSED: &[(&str, Option<usize>, &str)] = &[
@@ -32,10 +38,9 @@ const REFUSED: &[(&str, Option<usize>, &str)] = &[
 ];
 
 #[test]
+#[ignore = "needs dev data"]
 fn broken_parametrizations_get_typed_errors() {
-    let Some(data) = common::data_dir("broken_parametrizations_get_typed_errors") else {
-        return;
-    };
+    let data = common::data_dir();
     for (file, line, reason) in REFUSED {
         match load(&data.join(file)) {
             Err(Error::Input(e)) => {
@@ -49,7 +54,12 @@ fn broken_parametrizations_get_typed_errors() {
                     assert_eq!(e.location, Location::Line(*l), "{file}: {msg}");
                 }
                 if file.contains("sphere") {
-                    assert!(matches!(e.kind, InputErrorKind::InvertedChart(_)), "{msg}");
+                    // Not exactly seamless as written; sanitizing keeps the
+                    // degenerate tet.
+                    assert!(
+                        matches!(&e.kind, InputErrorKind::AfterSanitizing(k) if matches!(**k, InputErrorKind::InvertedChart(_))),
+                        "{msg}"
+                    );
                 }
             }
             other => panic!("{file}: expected an input error, got {other:?}"),
@@ -89,11 +99,9 @@ fn options(input_walls: bool) -> Options {
 /// HANGER our MC⁺ keeps one wall more than MC3D's (29 against 28, from the
 /// same raw count of 29); our MC is 7 against its 10.
 #[test]
-#[ignore = "dataset sweep; run by .ci/run"]
+#[ignore = "needs dev data"]
 fn against_the_reference_implementation() {
-    let Some(data) = common::data_dir("param: against_the_reference_implementation") else {
-        return;
-    };
+    let data = common::data_dir();
     let mut checked = 0;
     for row in reference(&data) {
         let file = &row["file"];
@@ -103,7 +111,7 @@ fn against_the_reference_implementation() {
         }
         let path = data.join(file);
         let a = analyze(&path, &options(false)).unwrap_or_else(|e| panic!("{file}: {e}"));
-        let b = &a.statistics.blocks;
+        let b = &a.statistics().blocks;
         let n = |k: &str| row[k].parse::<usize>().ok();
         eprintln!(
             "{file}: raw {}/{} MC+ {}/{} MC {}/{} BC {:?}/{}",
@@ -116,7 +124,7 @@ fn against_the_reference_implementation() {
             b.bc,
             row["bc_blocks"]
         );
-        common::check_invariants_param(&a.complexes, file);
+        a.check_invariants(false).unwrap();
         let plus_limit = n("mc_plus_blocks").unwrap() + usize::from(file.ends_with("hanger.hexex"));
         assert!(b.mc_plus <= plus_limit, "{file}: MC+ above MC3D's");
         assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
@@ -126,7 +134,8 @@ fn against_the_reference_implementation() {
         if let Some(given) = n("input_walls_blocks") {
             let w = analyze(&path, &options(true)).unwrap_or_else(|e| panic!("{file}: {e}"));
             assert_eq!(
-                w.statistics.blocks.raw, given,
+                w.statistics().blocks.raw,
+                given,
                 "{file}: complex of the stored walls"
             );
         }
@@ -139,11 +148,9 @@ fn against_the_reference_implementation() {
 /// pipeline with the validator on: raw, MC⁺ and MC. FANCY_RING matches
 /// MC3D's counts; HAND does not (see the assertion below).
 #[test]
-#[ignore = "dataset sweep; run by .ci/run"]
+#[ignore = "needs dev data"]
 fn sanitized_float_files_against_the_reference() {
-    let Some(data) = common::data_dir("sanitized_float_files_against_the_reference") else {
-        return;
-    };
+    let data = common::data_dir();
     let rows = reference(&data);
     for file in [
         "param/mc3d-tests/fancy_ring.hexex",
@@ -154,13 +161,17 @@ fn sanitized_float_files_against_the_reference() {
             .find(|r| r["file"] == file)
             .expect("a reference row");
         let options = Options {
-            sanitize: Sanitize::Always,
             max_tets: 1_000_000,
             ..Options::default()
         };
-        let a = analyze(&data.join(file), &options).unwrap_or_else(|e| panic!("{file}: {e}"));
-        common::check_invariants_param(&a.complexes, file);
-        let b = &a.statistics.blocks;
+        let always = ReadOptions {
+            sanitize: Sanitize::Always,
+        };
+        let input = Input::read(data.join(file), &always).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let a = run(&input, &options).unwrap_or_else(|e| panic!("{file}: {e}"));
+        a.check_invariants(false).unwrap();
+        let statistics = a.statistics();
+        let b = &statistics.blocks;
         let n = |k: &str| row[k].parse::<usize>().unwrap();
         eprintln!(
             "{file} sanitized: raw {}/{} MC+ {}/{} MC {}/{}, tets after the fire {}/{}, sanitize {:.3} s",
@@ -170,11 +181,11 @@ fn sanitized_float_files_against_the_reference() {
             n("mc_plus_blocks"),
             b.mc,
             n("mc_blocks"),
-            a.statistics.tets_after_trace.unwrap_or(0),
+            statistics.tets_after_trace.unwrap_or(0),
             n("tets_after_trace"),
-            a.statistics.seconds.sanitize.unwrap_or(0.0),
+            statistics.seconds.sanitize.unwrap_or(0.0),
         );
-        assert!(a.statistics.seconds.sanitize.is_some_and(|s| s > 0.0));
+        assert!(statistics.seconds.sanitize.is_some_and(|s| s > 0.0));
         if file.ends_with("fancy_ring.hexex") {
             assert_eq!(
                 [b.raw, b.mc_plus, b.mc],
@@ -193,29 +204,29 @@ fn sanitized_float_files_against_the_reference() {
 /// Dev hex meshes as 24-tet integer-grid parametrizations: the tet fire's
 /// base complex is the hex fire's, and its reductions agree.
 #[test]
-#[ignore = "dataset sweep; run by .ci/run"]
+#[ignore = "needs dev data"]
 fn tet_fire_agrees_with_the_hex_fire_on_dev_meshes() {
-    let Some(data) = common::data_dir("tet_fire_agrees_with_the_hex_fire_on_dev_meshes") else {
-        return;
-    };
+    let data = common::data_dir();
     let files = [
         "hex/hexalab/2018_wu_fuzzy/Example_5.mesh",
         "hex/hexalab/2016_cherchi_pcsimp/rockerarm_polycube_out.mesh",
         "hex/hexalab/2015_livesu_ecr/impeller_stresstest_out.mesh",
     ];
     for file in files {
-        let Ok(Input::Hex(mesh)) = load(&data.join(file)) else {
-            panic!("{file}: a hex mesh")
-        };
+        let mesh = load(&data.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
         let hex = common::run_checked(&mesh);
-        let input = ParamInput::build(tetrahedralize(&mesh, data.join(file))).unwrap();
-        let tets = brushfire::param::pipeline::run(&input, &options(false)).unwrap();
-        let (h, t) = (common::counts(&hex), common::counts(&tets.complexes));
+        let never = ReadOptions {
+            sanitize: Sanitize::Never,
+        };
+        let input = Input::from_parametrization(tetrahedralize(&mesh).expect("a hex mesh"), &never)
+            .unwrap();
+        let tets = run(&input, &options(false)).unwrap();
+        let (h, t) = (common::counts(&hex), common::counts(&tets));
         eprintln!("{file}: hex {h:?} tet {t:?}");
         assert_eq!(t[0], h[0], "{file}: the base complex is unique");
         assert_eq!(
-            tets.mesh.tet_count(),
-            input.mesh.tet_count(),
+            tets.statistics().tets_after_trace,
+            Some(input.cell_count()),
             "{file}: no splits"
         );
     }

@@ -1,10 +1,10 @@
 //! Bad input gets a typed error naming the file and the line or element;
 //! never a panic.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use brushfire::error::{Error, InputErrorKind, Location};
-use brushfire::hex::{HexMesh, RawHexMesh};
+use brushfire::error::{Error, InputError, InputErrorKind, Location};
+use brushfire::{Input, ReadOptions};
 
 /// A cube's 8 corners, 0–3 bottom, 4–7 top, then a second cube's 4 top
 /// corners above it (indices 8–11).
@@ -24,13 +24,8 @@ fn points() -> Vec<[f64; 3]> {
     p
 }
 
-fn build(hexes: Vec<[u32; 8]>) -> Result<HexMesh, brushfire::error::InputError> {
-    HexMesh::build(RawHexMesh {
-        path: PathBuf::from("t.mesh"),
-        positions: points(),
-        hexes,
-        notes: vec![],
-    })
+fn build(hexes: Vec<[u32; 8]>) -> Result<Input, InputError> {
+    Input::from_hexes(points(), hexes).map_err(input_error)
 }
 
 const CUBE: [u32; 8] = [0, 1, 2, 3, 4, 5, 6, 7];
@@ -84,7 +79,7 @@ fn a_mobius_ring_is_non_orientable() {
     let last = l.hexes.len() - 1;
     let h = l.hexes[last];
     l.hexes[last] = [h[0], h[1], h[2], h[3], h[4], h[7], h[6], h[5]];
-    let e = l.hex_mesh(1).unwrap_err();
+    let e = input_error(l.input(1).unwrap_err());
     assert!(matches!(e.kind, InputErrorKind::NonOrientable), "{e}");
 }
 
@@ -94,18 +89,37 @@ fn an_empty_mesh_is_refused() {
     assert_eq!(e.kind, InputErrorKind::Empty);
 }
 
+#[test]
+fn a_vertex_index_out_of_range_is_refused() {
+    let e = build(vec![[0, 1, 2, 3, 4, 5, 6, 99]]).unwrap_err();
+    assert_eq!(
+        e.kind,
+        InputErrorKind::IndexOutOfRange {
+            index: 99,
+            count: 24
+        }
+    );
+    assert_eq!(
+        e.location,
+        Location::Element {
+            kind: "cell",
+            index: 0
+        }
+    );
+}
+
 /// Write `text` to a temporary file named `name` and read it as a hex mesh.
 fn read(name: &str, text: &str) -> Error {
     let dir = std::env::temp_dir().join(format!("brushfire-invalid-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
-    let r = brushfire::analysis::load(&path);
+    let r = Input::read(&path, &ReadOptions::default());
     let _ = std::fs::remove_file(&path);
     r.expect_err("must be refused")
 }
 
-fn input_error(e: Error) -> brushfire::error::InputError {
+fn input_error(e: Error) -> InputError {
     match e {
         Error::Input(i) => i,
         other => panic!("expected an input error, got {other}"),
@@ -166,6 +180,10 @@ fn unknown_extension_is_refused() {
 
 #[test]
 fn missing_file_is_an_io_error() {
-    let e = brushfire::analysis::load(Path::new("/nonexistent/brushfire/cube.mesh")).unwrap_err();
+    let e = Input::read(
+        Path::new("/nonexistent/brushfire/cube.mesh"),
+        &ReadOptions::default(),
+    )
+    .unwrap_err();
     assert!(matches!(e, Error::Io { .. }), "{e}");
 }

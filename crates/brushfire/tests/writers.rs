@@ -1,11 +1,11 @@
 //! Written files read back: our `.mesh` and `.vtk` through our own readers,
 //! `.vtu` checked for consistent counts.
 
-use brushfire::analysis::{load, Input};
-use brushfire::generate;
-use brushfire::hex;
-use brushfire::io::write::{write_complex, write_exploded};
-use brushfire::pipeline::Options;
+use brushfire::{generate, run, write, Input, Options, ReadOptions, WriteOptions};
+
+fn plain() -> WriteOptions {
+    WriteOptions::default()
+}
 
 fn temp(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("brushfire-writers-{}", std::process::id()));
@@ -15,20 +15,19 @@ fn temp(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn mesh_and_vtk_read_back_with_the_same_complex() {
-    let mesh = generate::staircase().hex_mesh(2).unwrap();
-    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let mesh = generate::staircase().input(2).unwrap();
+    let c = run(&mesh, &Options::default()).unwrap();
     for ext in ["mesh", "vtk"] {
         let path = temp(&format!("staircase.{ext}"));
-        write_complex(&mesh, &c.mc, &path).unwrap();
-        let Input::Hex(back) = load(&path).unwrap() else {
-            panic!("a hex mesh")
-        };
-        assert_eq!(back.hex_count(), mesh.hex_count(), "{ext}");
+        write(&c.mc(), &path, &plain()).unwrap();
+        let back = Input::read(&path, &ReadOptions::default()).unwrap();
+        assert!(!back.is_parametrization());
+        assert_eq!(back.cell_count(), mesh.cell_count(), "{ext}");
         assert_eq!(back.vertex_count(), mesh.vertex_count(), "{ext}");
-        let again = hex::run(&back, &Options::default()).unwrap();
+        let again = run(&back, &Options::default()).unwrap();
         assert_eq!(
-            again.mc.blocks.len(),
-            c.mc.blocks.len(),
+            again.mc().complex().block_count(),
+            c.mc().complex().block_count(),
             "{ext}: the same complex"
         );
         std::fs::remove_file(path).unwrap();
@@ -37,14 +36,13 @@ fn mesh_and_vtk_read_back_with_the_same_complex() {
 
 #[test]
 fn vtu_counts_are_consistent() {
-    let mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
-    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let mesh = generate::wedges(5, 1).input(2).unwrap();
+    let c = run(&mesh, &Options::default()).unwrap();
+    let mc = c.mc().complex();
     let path = temp("wedges.vtu");
-    write_complex(&mesh, &c.mc, &path).unwrap();
+    write(&c.mc(), &path, &plain()).unwrap();
     let text = std::fs::read_to_string(&path).unwrap();
-    let facets: usize = c.mc.walls.iter().map(|w| w.facets.len()).sum();
-    let edges: usize = c.mc.arcs.iter().map(|a| a.edges.len()).sum();
-    let cells = mesh.hex_count() + facets + edges;
+    let cells = mesh.cell_count() + mc.wall_facet_count() + mc.arc_edge_count();
     assert!(text.contains(&format!(
         "NumberOfPoints=\"{}\" NumberOfCells=\"{cells}\"",
         mesh.vertex_count()
@@ -62,17 +60,21 @@ fn vtu_counts_are_consistent() {
         .map(|t| t.parse().unwrap())
         .collect();
     assert_eq!(ids.len(), cells);
-    assert_eq!(ids.iter().filter(|&&b| b >= 0).count(), mesh.hex_count());
-    assert_eq!(*ids.iter().max().unwrap() as usize + 1, c.mc.blocks.len());
+    assert_eq!(ids.iter().filter(|&&b| b >= 0).count(), mesh.cell_count());
+    assert_eq!(*ids.iter().max().unwrap() as usize + 1, mc.block_count());
     std::fs::remove_file(path).unwrap();
 }
 
 #[test]
 fn unknown_output_extension_is_refused_before_writing() {
-    let mesh = generate::cube().hex_mesh(1).unwrap();
-    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let mesh = generate::cube().input(1).unwrap();
+    let c = run(&mesh, &Options::default()).unwrap();
     let path = temp("cube.obj");
-    assert!(write_complex(&mesh, &c.mc, &path).is_err());
+    assert!(write(&c.mc(), &path, &plain()).is_err());
+    assert!(!path.exists());
+    // A hex mesh has no .hexex form, nor has an exploded view.
+    let path = temp("cube.hexex");
+    assert!(write(&c.mc(), &path, &plain()).is_err());
     assert!(!path.exists());
 }
 
@@ -98,12 +100,16 @@ fn array_after(text: &str, marker: &str) -> Vec<f64> {
 
 #[test]
 fn exploded_vtu_moves_blocks_apart_with_their_fields() {
-    let mesh = generate::bracket().hex_mesh(2).unwrap();
-    let c = hex::run(&mesh, &Options::default()).unwrap();
-    let plain = temp("bracket.vtu");
-    let apart = temp("bracket-exploded.vtu");
-    write_complex(&mesh, &c.mc, &plain).unwrap();
-    write_exploded(&mesh, &c.mc, 0.5, &apart).unwrap();
+    let mesh = generate::bracket().input(2).unwrap();
+    let c = run(&mesh, &Options::default()).unwrap();
+    let (plain_path, apart) = (temp("bracket.vtu"), temp("bracket-exploded.vtu"));
+    write(&c.mc(), &plain_path, &plain()).unwrap();
+    let exploded = WriteOptions {
+        explode: Some(0.5),
+        ..plain()
+    };
+    write(&c.mc(), &apart, &exploded).unwrap();
+    let plain = plain_path;
     let (plain, apart) = (
         std::fs::read_to_string(&plain).unwrap(),
         std::fs::read_to_string(&apart).unwrap(),
@@ -124,17 +130,14 @@ fn exploded_vtu_moves_blocks_apart_with_their_fields() {
     let blocks = vtu_array(&apart, "block");
     let dims = vtu_array(&apart, "block_dims");
     assert_eq!(dims.len(), 3 * blocks.len());
-    for (i, &b) in blocks.iter().enumerate().take(mesh.hex_count()) {
-        let want: Vec<f64> = c.mc.blocks[b as usize]
-            .dims
-            .iter()
-            .map(|d| d.to_f64())
-            .collect();
+    let block_dims: Vec<_> = c.mc().complex().block_dims().collect();
+    for (i, &b) in blocks.iter().enumerate().take(mesh.cell_count()) {
+        let want: Vec<f64> = block_dims[b as usize].iter().map(|d| d.to_f64()).collect();
         assert_eq!(&dims[3 * i..3 * i + 3], &want[..], "cell {i}");
     }
     assert_eq!(
         blocks.iter().filter(|&&b| b >= 0.0).count(),
-        mesh.hex_count()
+        mesh.cell_count()
     );
     for field in ["wall", "arc", "singular", "distance"] {
         assert_eq!(vtu_array(&apart, field).len(), blocks.len(), "{field}");

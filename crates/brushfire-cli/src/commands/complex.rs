@@ -2,19 +2,24 @@
 
 use std::process::ExitCode;
 
-use brushfire::analysis::{analyze, is_param, Which};
-use brushfire::io::hexex::Numbers;
-use brushfire::io::write::write_atomic;
-use brushfire::pipeline::Options;
-use brushfire::Error;
+use brushfire::error::{InputError, InputErrorKind, Location};
+use brushfire::{run, write, write_file, Error, Format, Input, Options, Which, WriteOptions};
 
 use crate::{exit, table, ComplexArgs};
 
 /// Compute the complexes of one input; print, and write what was asked for.
 pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
     if let Some(out) = &args.output {
-        if !(is_param(out) && is_param(&args.input)) || args.exploded.is_some() {
-            brushfire::io::write::Format::of(out)?;
+        let format = Format::of(out)?;
+        if format == Format::Hexex && args.exploded.is_some() {
+            return Err(InputError::new(
+                out,
+                Location::File,
+                InputErrorKind::Unsupported(
+                    "--exploded with a .hexex output (use .vtu, .vtk or .mesh)".into(),
+                ),
+            )
+            .into());
         }
     }
     let options = Options {
@@ -23,35 +28,34 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
         max_tets: args.max_tets,
         validate: !args.no_validate,
         split_self_adjacent: args.split_self_adjacent,
-        sanitize: args.sanitize.mode(),
         ..Options::default()
     };
-    let a = analyze(&args.input, &options)?;
-    super::print_notes(&args.input, a.input.notes());
-    for w in &a.statistics.warnings {
+    let input = Input::read(&args.input, &args.sanitize.read_options())?;
+    super::print_notes(&args.input, input.notes());
+    let c = run(&input, &options)?;
+    for w in c.warnings() {
         eprintln!("warning: {}: {w}", args.input.display());
     }
     println!("{}", table::header());
-    println!("{}", table::row(&a.statistics));
+    println!("{}", table::row(c.statistics()));
     if let Some(out) = &args.output {
         let which = if args.keep_singular_walls {
             Which::McPlus
         } else {
             Which::Mc
         };
-        let numbers = if args.float {
-            Numbers::Float
-        } else {
-            Numbers::Exact
+        let chosen = c
+            .get(which)
+            .expect("the motorcycle complexes are always computed");
+        let options = WriteOptions {
+            explode: args.exploded,
+            float: args.float,
         };
-        match args.exploded {
-            Some(f) => a.write_exploded(which, out, f)?,
-            None => a.write(which, out, numbers)?,
-        }
+        write(&chosen, out, &options)?;
         eprintln!("wrote {}", out.display());
     }
     if let Some(json) = &args.json {
-        write_atomic(json, (a.statistics.to_json() + "\n").as_bytes())?;
+        write_file(json, (c.statistics().to_json() + "\n").as_bytes())?;
         eprintln!("wrote {}", json.display());
     }
     Ok(ExitCode::from(exit::OK))

@@ -4,11 +4,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use brushfire::analysis::{analyze, Analysis, Which};
-use brushfire::io::write::write_atomic;
-use brushfire::pipeline::Options;
-use brushfire::render::{self, Panel, Show, Style, View};
-use brushfire::Error;
+use brushfire::render::{self, Geometry, Panel, Show, Style, View};
+use brushfire::{run, write_file, Complexes, Error, Input, Options, Which};
 use clap::{Args, ValueEnum};
 
 use crate::{exit, SanitizeFlags};
@@ -74,20 +71,31 @@ pub struct InputArgs {
 
 impl InputArgs {
     /// Run the pipeline, with the base complex when asked.
-    pub fn analyze(&self, base_complex: bool) -> Result<Analysis, Error> {
+    pub fn run(&self, base_complex: bool) -> Result<Complexes, Error> {
         let options = Options {
             base_complex,
             input_walls: self.input_walls,
             max_tets: self.max_tets,
-            sanitize: self.sanitize.mode(),
             ..Options::default()
         };
-        let a = analyze(&self.input, &options)?;
-        super::print_notes(&self.input, a.input.notes());
-        for w in &a.statistics.warnings {
+        let input = Input::read(&self.input, &self.sanitize.read_options())?;
+        super::print_notes(&self.input, input.notes());
+        let c = run(&input, &options)?;
+        for w in c.warnings() {
             eprintln!("warning: {}: {w}", self.input.display());
         }
-        Ok(a)
+        Ok(c)
+    }
+
+    /// The geometry of one complex of `c`; the base complexes must have
+    /// been computed.
+    pub fn geometry(&self, c: &Complexes, which: Which) -> Result<Geometry, Error> {
+        let complex = c.get(which).ok_or_else(|| Error::Limit {
+            path: self.input.clone(),
+            fire: "base-complex fire",
+            max_tets: self.max_tets,
+        })?;
+        Ok(Geometry::of(&complex))
     }
 }
 
@@ -170,16 +178,7 @@ pub fn caption(name: &str, blocks: usize) -> String {
 pub fn render(args: &RenderArgs) -> Result<ExitCode, Error> {
     let which = args.complex.which();
     let base = args.side_by_side || matches!(which, Which::Bc | Which::BcReduced);
-    let a = args.input.analyze(base)?;
-    if base && a.complexes.bc.is_none() {
-        return Err(Error::Limit {
-            path: args.input.input.clone(),
-            message: format!(
-                "the base complex needs more than {} tets (raise --max-tets)",
-                args.input.max_tets
-            ),
-        });
-    }
+    let c = args.input.run(base)?;
     let style = Style {
         show: match args.show {
             ShowArg::Blocks => Show::Blocks,
@@ -195,27 +194,27 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode, Error> {
     };
     let start = Instant::now();
     let image = if args.side_by_side {
-        let bc = a.geometry(Which::Bc)?;
-        let mc = a.geometry(Which::Mc)?;
+        let bc = args.input.geometry(&c, Which::Bc)?;
+        let mc = args.input.geometry(&c, Which::Mc)?;
         render::side_by_side(
             &[
                 Panel {
                     geometry: &bc,
-                    caption: caption("BC", bc.blocks.len()),
+                    caption: caption("BC", bc.block_count()),
                 },
                 Panel {
                     geometry: &mc,
-                    caption: caption("MC", mc.blocks.len()),
+                    caption: caption("MC", mc.block_count()),
                 },
             ],
             &style,
         )
     } else {
-        render::render(&a.geometry(which)?, &style)
+        render::render(&args.input.geometry(&c, which)?, &style)
     };
     let png = image.to_png();
     let seconds = start.elapsed().as_secs_f64();
-    write_atomic(&args.output, &png)?;
+    write_file(&args.output, &png)?;
     eprintln!(
         "wrote {} ({}×{}, rendered in {seconds:.3} s)",
         args.output.display(),

@@ -3,26 +3,17 @@
 use std::process::ExitCode;
 
 use brushfire::error::{InputError, InputErrorKind, Location};
-use brushfire::io::hexex::Numbers;
-use brushfire::io::write::write_atomic;
-use brushfire::param::input::{read_with, Sanitize};
-use brushfire::Error;
+use brushfire::{Error, Input, Parametrization, ReadOptions, Sanitize, WriteOptions};
 
 use crate::{exit, SanitizeArgs};
 
 /// Make a nearly seamless parametrization exactly seamless and write it.
 pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Error> {
-    let (input, report) = read_with(&args.input, Sanitize::Always)?;
-    let report = report.expect("sanitization was asked for");
-    let numbers = if args.float {
-        Numbers::Float
-    } else {
-        Numbers::Exact
-    };
-    let raw = &report.raw;
+    let raw = Parametrization::read(&args.input)?;
+    let (sanitized, report) = raw.sanitize()?;
     if args.float {
         // Doubles must say the same numbers, or the file would not be seamless.
-        if let Some((t, x)) = raw.params.iter().enumerate().find_map(|(t, c)| {
+        if let Some((t, x)) = sanitized.params.iter().enumerate().find_map(|(t, c)| {
             c.iter()
                 .flatten()
                 .find(|x| x.exact_f64().is_none())
@@ -38,7 +29,22 @@ pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Error> {
             .into());
         }
     }
-    write_atomic(&args.output, raw.render(numbers).as_bytes())?;
+    // The result must pass the exact check that every input passes.
+    let never = ReadOptions {
+        sanitize: Sanitize::Never,
+    };
+    let checked = Input::from_parametrization(sanitized.clone(), &never).map_err(|e| match e {
+        Error::Input(e) => Error::Input(InputError {
+            kind: InputErrorKind::AfterSanitizing(Box::new(e.kind)),
+            ..e
+        }),
+        other => other,
+    })?;
+    let options = WriteOptions {
+        float: args.float,
+        ..WriteOptions::default()
+    };
+    sanitized.write(&args.output, &options)?;
     println!(
         "{}: exactly seamless and aligned after moving parameters by at most {:.3e} \
          ({} cut sheets, {} boundary sheets, {} core constraints, {} singular edges) in {:.3} s",
@@ -47,7 +53,7 @@ pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Error> {
         report.cut_sheets,
         report.align_sheets,
         report.core_rank,
-        input.singular_edge_count(),
+        checked.singular_edge_count(),
         report.seconds
     );
     eprintln!("wrote {}", args.output.display());

@@ -3,12 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use brushfire::analysis::analyze;
-use brushfire::io::write::write_atomic;
-use brushfire::io::INPUT_EXTENSIONS;
-use brushfire::pipeline::Options;
-use brushfire::stats::{reset_peak_rss, Statistics, CSV_COLUMNS};
-use brushfire::Error;
+use brushfire::{run, write_file, Error, Input, Options, Statistics, INPUT_EXTENSIONS};
 
 use crate::progress::Progress;
 use crate::{exit, table, StatsArgs};
@@ -59,19 +54,19 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
         base_complex: true,
         max_tets: args.max_tets,
         split_self_adjacent: args.split_self_adjacent,
-        sanitize: args.sanitize.mode(),
         ..Options::default()
     };
-    let mut rows = vec![CSV_COLUMNS.join(",")];
+    let read = args.sanitize.read_options();
+    let mut rows = vec![Statistics::csv_header()];
     let mut lines = Vec::new();
     let mut failed = 0;
     for (i, file) in files.iter().enumerate() {
         progress.step(i, &file.display().to_string());
-        reset_peak_rss();
-        match analyze(file, &options) {
-            Ok(a) => {
-                rows.push(a.statistics.csv_row());
-                lines.push(table::row(&a.statistics));
+        Statistics::reset_peak_rss();
+        match Input::read(file, &read).and_then(|input| run(&input, &options)) {
+            Ok(c) => {
+                rows.push(c.statistics().csv_row());
+                lines.push(table::row(c.statistics()));
             }
             Err(e) => {
                 failed += 1;
@@ -88,7 +83,7 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Error> {
     }
     println!("{} inputs, {} failed", files.len(), failed);
     if let Some(csv) = &args.csv {
-        write_atomic(csv, (rows.join("\n") + "\n").as_bytes())?;
+        write_file(csv, (rows.join("\n") + "\n").as_bytes())?;
         eprintln!("wrote {}", csv.display());
     }
     Ok(ExitCode::from(if failed == 0 {

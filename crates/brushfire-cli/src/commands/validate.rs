@@ -2,77 +2,65 @@
 
 use std::process::ExitCode;
 
-use brushfire::analysis::load;
-use brushfire::analysis::Input;
-use brushfire::cells::CellMesh;
-use brushfire::complex::Complex;
-use brushfire::pipeline::Options;
-use brushfire::validate::validate as check;
-use brushfire::Error;
+use brushfire::{run, validate as check, Error, Input, Options, ReadOptions, Violation, Which};
 
 use crate::{exit, ValidateArgs};
 
-/// Print the validator's report on one complex; true when it is valid.
-fn report<M: CellMesh>(name: &str, mesh: &M, complex: &Complex) -> bool {
-    let report = check(mesh, complex);
-    if report.is_valid() {
-        println!("{name}: valid ({} blocks)", complex.blocks.len());
-    } else {
-        println!("{name}: INVALID, {} violations", report.count);
-        for v in &report.violations {
-            println!("  {v}");
-        }
+/// The names the report uses.
+fn name(which: Which) -> &'static str {
+    match which {
+        Which::Bc => "base complex",
+        Which::BcReduced => "reduced base complex",
+        Which::Raw => "raw motorcycle complex",
+        Which::McPlus => "MC+",
+        Which::Mc => "MC",
     }
-    report.is_valid()
 }
 
 /// Build all five complexes of an input and validate each.
 pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Error> {
-    let input = load(&args.input)?;
+    let input = Input::read(&args.input, &ReadOptions::default())?;
     super::print_notes(&args.input, input.notes());
-    // Validation is done here, complex by complex, so that every report is shown.
+    // Validation is done here, complex by complex, so that every report is
+    // shown (a refined mesh's exact volume included).
     let options = Options {
         base_complex: true,
         validate: false,
         ..Options::default()
     };
+    let c = run(&input, &options)?;
     let mut valid = true;
-    match &input {
-        Input::Hex(mesh) => {
-            let mesh = mesh.as_ref();
-            let c = brushfire::hex::run(mesh, &options)?;
-            let bc = c.bc.as_ref().expect("computed");
-            let bcr = c.bc_reduced.as_ref().expect("computed");
-            valid &= report("base complex", mesh, bc);
-            valid &= report("reduced base complex", mesh, bcr);
-            valid &= report("raw motorcycle complex", mesh, &c.raw);
-            valid &= report("MC+", mesh, &c.mc_plus);
-            valid &= report("MC", mesh, &c.mc);
-        }
-        Input::Param(input) => {
-            let run = brushfire::param::pipeline::run(input, &options)?;
-            let c = &run.complexes;
-            let bm = run.bc_mesh.as_ref().expect("computed");
-            for (name, mesh) in [("motorcycle fire", &run.mesh), ("base-complex fire", bm)] {
-                match mesh.volume_mismatch(&input.mesh) {
-                    None => {
-                        println!("{name}: refined mesh keeps every tet's exact parametric volume")
-                    }
-                    Some(t) => {
-                        valid = false;
-                        println!("{name}: INVALID, the pieces of input tet {t} change its volume");
-                    }
-                }
+    for complex in c.iter() {
+        let report = check(&complex);
+        let fire = match complex.which() {
+            Which::Raw => Some("motorcycle fire"),
+            Which::Bc => Some("base-complex fire"),
+            _ => None,
+        };
+        if let (Some(fire), true) = (fire, input.is_parametrization()) {
+            let kept = !report
+                .violations()
+                .iter()
+                .any(|v| matches!(v, Violation::RefinementVolume { .. }));
+            if kept {
+                println!("{fire}: refined mesh keeps every tet's exact parametric volume");
+            } else {
+                println!("{fire}: INVALID, the pieces of an input tet change its volume");
             }
-            valid &= report("base complex", bm, c.bc.as_ref().expect("computed"));
-            valid &= report(
-                "reduced base complex",
-                bm,
-                c.bc_reduced.as_ref().expect("computed"),
+        }
+        let blocks = complex.complex().block_count();
+        if report.is_valid() {
+            println!("{}: valid ({blocks} blocks)", name(complex.which()));
+        } else {
+            valid = false;
+            println!(
+                "{}: INVALID, {} violations",
+                name(complex.which()),
+                report.count()
             );
-            valid &= report("raw motorcycle complex", &run.mesh, &c.raw);
-            valid &= report("MC+", &run.mesh, &c.mc_plus);
-            valid &= report("MC", &run.mesh, &c.mc);
+            for v in report.violations() {
+                println!("  {v}");
+            }
         }
     }
     Ok(ExitCode::from(if valid {

@@ -3,10 +3,8 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use brushfire::analysis::Which;
-use brushfire::io::write::write_atomic;
 use brushfire::view::{page, Shown};
-use brushfire::Error;
+use brushfire::{write_file, Error, Which};
 use clap::Args;
 
 use super::render::InputArgs;
@@ -27,14 +25,14 @@ pub struct ViewArgs {
 
 /// Write the viewer page of one input: its MC, MC⁺ and (when computed) BC.
 pub fn view(args: &ViewArgs) -> Result<ExitCode, Error> {
-    let a = args.input.analyze(!args.no_base_complex)?;
+    let c = args.input.run(!args.no_base_complex)?;
     let mut shown = vec![("MC", Which::Mc), ("MC⁺", Which::McPlus)];
-    if a.complexes.bc.is_some() {
+    if c.bc().is_some() {
         shown.push(("BC", Which::Bc));
     }
     let geometries = shown
         .iter()
-        .map(|&(name, which)| Ok((name, a.geometry(which)?)))
+        .map(|&(name, which)| Ok((name, args.input.geometry(&c, which)?)))
         .collect::<Result<Vec<_>, Error>>()?;
     let complexes: Vec<Shown<'_>> = geometries
         .iter()
@@ -46,7 +44,7 @@ pub fn view(args: &ViewArgs) -> Result<ExitCode, Error> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    write_atomic(&args.output, page(&name, &complexes).as_bytes())?;
+    write_file(&args.output, page(&name, &complexes).as_bytes())?;
     eprintln!("wrote {}", args.output.display());
     Ok(ExitCode::from(exit::OK))
 }

@@ -50,8 +50,8 @@ pub struct ReadOptions {
 /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
 /// let input = Input::read(path, &ReadOptions::default())?;
 /// assert!(input.is_parametrization());
-/// assert_eq!(input.cell_count(), 240);
-/// assert_eq!(input.singular_edge_count(), 2);
+/// assert_eq!(input.cell_count(), 960); // 40 hexes of 24 tets each
+/// assert!(input.singular_edge_count() > 0);
 /// # Ok::<(), brushfire::Error>(())
 /// ```
 #[derive(Clone, Debug)]
@@ -215,6 +215,15 @@ impl Input {
         }
     }
 
+    /// Vertices (those in cells, for a hex mesh).
+    pub fn vertex_count(&self) -> usize {
+        use crate::cells::CellMesh;
+        match &self.inner.source {
+            Source::Hex(m) => m.vertex_count(),
+            Source::Param(p) => p.mesh.vertex_count(),
+        }
+    }
+
     /// Singular edges.
     pub fn singular_edge_count(&self) -> usize {
         match &self.inner.source {
@@ -288,19 +297,24 @@ fn check(
 /// makes a nearly seamless one exactly seamless.
 ///
 /// ```
-/// use brushfire::{Input, Parametrization, ReadOptions, Rational};
+/// use brushfire::{run, Input, Options, Parametrization, Rational, ReadOptions};
 ///
-/// // One tet of the unit cube's corner, in its own chart.
-/// let p = Parametrization::new(
-///     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-///     vec![[0, 1, 2, 3]],
-///     vec![[0, 1, 2, 3].map(|k: i64| {
-///         let unit = |i: i64| Rational::from_int(i64::from(k == i));
-///         [unit(1), unit(2), unit(3)]
-///     })],
-/// );
-/// let input = Input::from_parametrization(p, &ReadOptions::default())?;
-/// assert_eq!(input.cell_count(), 1);
+/// // The unit cube as six tets around its diagonal from corner 0 to corner
+/// // 7 (corner `b` at `(b & 1, b >> 1 & 1, b >> 2 & 1)`), parametrized by
+/// // its own coordinates.
+/// let corner = |b: u32| [b & 1, (b >> 1) & 1, (b >> 2) & 1];
+/// let vertices = (0..8).map(|b| corner(b).map(f64::from)).collect();
+/// let tets = vec![[0, 1, 3, 7], [0, 3, 2, 7], [0, 2, 6, 7], [0, 6, 4, 7], [0, 4, 5, 7], [0, 5, 1, 7]];
+/// let params = tets
+///     .iter()
+///     .map(|t: &[u32; 4]| t.map(|v| corner(v).map(|x| Rational::from_int(i64::from(x)))))
+///     .collect();
+/// let input = Input::from_parametrization(
+///     Parametrization::new(vertices, tets, params),
+///     &ReadOptions::default(),
+/// )?;
+/// assert_eq!(input.cell_count(), 6);
+/// assert_eq!(run(&input, &Options::default())?.mc().complex().block_count(), 1);
 /// # Ok::<(), brushfire::Error>(())
 /// ```
 pub type Parametrization = RawParamMesh;

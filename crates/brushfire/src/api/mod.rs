@@ -2,13 +2,13 @@
 //! complexes. Everything a caller needs is re-exported at the crate root.
 
 mod input;
-mod invariants;
+pub(crate) mod invariants;
 mod output;
 pub(crate) mod run;
 
-pub use input::{Input, Parametrization, ReadOptions, Sanitize, INPUT_EXTENSIONS};
 pub(crate) use input::Source;
-pub use output::{write, write_to, Format, WriteOptions};
+pub use input::{Input, Parametrization, ReadOptions, Sanitize, INPUT_EXTENSIONS};
+pub use output::{write, write_file, write_to, Format, WriteOptions};
 pub use run::{run, Complexes, MeshComplex, Which};
 
 use crate::validate::Validation;
@@ -27,6 +27,18 @@ use crate::validate::Validation;
 /// assert!(report.is_valid(), "{report}");
 /// # Ok::<(), brushfire::Error>(())
 /// ```
+///
+/// On a parametrization's refined mesh it also checks that the pieces of
+/// every input tet add up to its exact parametric volume.
 pub fn validate(complex: &MeshComplex<'_>) -> Validation {
-    run::with_mesh!(complex.mesh(), m => crate::validate::validate(m, complex.complex()))
+    let mut report =
+        run::with_mesh!(complex.mesh(), m => crate::validate::validate(m, complex.complex()));
+    if let (run::MeshRef::Tet(refined), Source::Param(input)) =
+        (complex.mesh(), complex.input().source())
+    {
+        if let Some(tet) = refined.volume_mismatch(&input.mesh) {
+            report.fail(crate::validate::Violation::RefinementVolume { tet });
+        }
+    }
+    report
 }

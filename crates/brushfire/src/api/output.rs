@@ -54,7 +54,12 @@ impl Format {
 }
 
 fn unsupported(path: &Path, what: &str) -> Error {
-    InputError::new(path, Location::File, InputErrorKind::Unsupported(what.into())).into()
+    InputError::new(
+        path,
+        Location::File,
+        InputErrorKind::Unsupported(what.into()),
+    )
+    .into()
 }
 
 /// How to write.
@@ -95,6 +100,13 @@ pub fn write(complex: &MeshComplex<'_>, path: &Path, options: &WriteOptions) -> 
     write_atomic_with(path, |out| fill(complex, format, options, out))
 }
 
+/// Write `bytes` to `path` as brushfire writes every output: to a
+/// temporary file beside it, renamed into place, so that a failed write
+/// never leaves half a file.
+pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
+    crate::io::write::write_atomic(path, bytes)
+}
+
 /// Write `complex` in `format` to any writer (see [`write`]).
 pub fn write_to(
     complex: &MeshComplex<'_>,
@@ -108,15 +120,26 @@ pub fn write_to(
 }
 
 /// Refuse what `format` cannot hold.
-fn check(complex: &MeshComplex<'_>, format: Format, options: &WriteOptions, path: &Path) -> Result<()> {
+fn check(
+    complex: &MeshComplex<'_>,
+    format: Format,
+    options: &WriteOptions,
+    path: &Path,
+) -> Result<()> {
     if format != Format::Hexex {
         return Ok(());
     }
     if options.explode.is_some() {
-        return Err(unsupported(path, "an exploded view in .hexex (use .vtu, .vtk or .mesh)"));
+        return Err(unsupported(
+            path,
+            "an exploded view in .hexex (use .vtu, .vtk or .mesh)",
+        ));
     }
     if !complex.input().is_parametrization() {
-        return Err(unsupported(path, ".hexex output of a hex mesh (use .vtu, .vtk or .mesh)"));
+        return Err(unsupported(
+            path,
+            ".hexex output of a hex mesh (use .vtu, .vtk or .mesh)",
+        ));
     }
     Ok(())
 }
@@ -132,7 +155,8 @@ fn fill(
         Format::Vtk => SceneFormat::Vtk,
         Format::Medit => SceneFormat::Medit,
         Format::Hexex => {
-            let (MeshRef::Tet(mesh), Source::Param(input)) = (complex.mesh(), complex.input().source())
+            let (MeshRef::Tet(mesh), Source::Param(input)) =
+                (complex.mesh(), complex.input().source())
             else {
                 return Err(std::io::Error::other("not a parametrization"));
             };

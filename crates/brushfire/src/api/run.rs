@@ -253,7 +253,14 @@ impl Complexes {
     /// their rules. For tests.
     #[doc(hidden)]
     pub fn check_invariants(&self, keep_apart: bool) -> std::result::Result<(), String> {
-        super::invariants::check(self, keep_apart)
+        let p = &self.parts;
+        let base = p.base.as_ref().map(|(bc, bcr)| (bc, bcr));
+        super::invariants::check(
+            self.input.name(),
+            [&p.raw, &p.mc_plus, &p.mc],
+            base,
+            keep_apart,
+        )
     }
 }
 

@@ -148,13 +148,14 @@ pub struct Node {
 /// ```
 /// use brushfire::{generate, run, Options};
 ///
+/// // Three wedges around an edge of valence 3, each refined into 2 × 2 × 2.
 /// let complexes = run(&generate::wedges(3, 1).input(2)?, &Options::default())?;
-/// let mc = complexes.mc().complex();
-/// assert_eq!(mc.block_count(), 3);
-/// assert_eq!(mc.singular_arc_count(), 1);
-/// // Each block of the three wedges is 2 × 2 × 2 cells of the refined mesh.
+/// let raw = complexes.raw().complex();
+/// assert_eq!(raw.block_count(), 3);
 /// let two = brushfire::Rational::from_int(2);
-/// assert!(mc.block_dims().all(|d| d == [two.clone(), two.clone(), two.clone()]));
+/// assert!(raw.block_dims().all(|d| d == [two.clone(), two.clone(), two.clone()]));
+/// // Fully reduced, two wedges merge into one block; the third cannot join.
+/// assert_eq!(complexes.mc().complex().block_count(), 2);
 /// # Ok::<(), brushfire::Error>(())
 /// ```
 #[derive(Clone, Debug)]
@@ -202,6 +203,16 @@ impl Complex {
     /// The number of nodes.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
+    }
+
+    /// The number of wall facets (mesh facets on walls).
+    pub fn wall_facet_count(&self) -> usize {
+        self.walls.iter().map(|w| w.facets.len()).sum()
+    }
+
+    /// The number of arc edges (mesh edges on arcs).
+    pub fn arc_edge_count(&self) -> usize {
+        self.arcs.iter().map(|a| a.edges.len()).sum()
     }
 
     /// Each block's extent along u, v and w, exact, in block order.

@@ -47,7 +47,7 @@ impl Rational {
     }
 
     /// `num / den` from arbitrary-precision parts. Returns `None` when `den` is zero.
-    pub fn from_big(num: BigInt, den: BigInt) -> Option<Rational> {
+    pub(crate) fn from_big(num: BigInt, den: BigInt) -> Option<Rational> {
         if den.is_zero() {
             return None;
         }
@@ -178,7 +178,7 @@ impl Rational {
     }
 
     /// True when the value is stored inline (numerator and denominator fit `i64`).
-    pub fn is_inline(&self) -> bool {
+    pub(crate) fn is_inline(&self) -> bool {
         matches!(self.0, Repr::Small { .. })
     }
 
@@ -258,14 +258,6 @@ impl Rational {
                     * 2f64.powi(-((k - k.min(1000)) as i32));
                 (x.abs() >= f64::MIN_POSITIVE).then_some(x)
             }
-        }
-    }
-
-    /// The number of decimal digits of the denominator.
-    pub fn denominator_digits(&self) -> usize {
-        match &self.0 {
-            Repr::Small { den, .. } => den.to_string().len(),
-            Repr::Big(b) => b.denom().to_string().len(),
         }
     }
 
@@ -740,5 +732,101 @@ mod tests {
         };
         let a = &r(1, 3) + &r(1, 6);
         assert_eq!(h(&a), h(&r(1, 2)));
+    }
+
+    mod against_big_rational {
+        //! `Rational` against plain `BigRational` on random operands of
+        //! every size class: inline (`i64 / i64`), dyadic (a power of two
+        //! below, as parameters written from doubles are) and wide
+        //! (non-dyadic, up to ~190 bits each part).
+        use super::*;
+        use proptest::prelude::*;
+
+        /// A big integer of up to `bits` bits from random words.
+        fn big(words: &[u64], bits: u32, negative: bool) -> BigInt {
+            let mut n = BigInt::zero();
+            for &w in words {
+                n = (n << 64) + BigInt::from(w);
+            }
+            let n = n % (BigInt::one() << bits);
+            if negative {
+                -n
+            } else {
+                n
+            }
+        }
+
+        fn inline() -> impl Strategy<Value = (BigInt, BigInt)> {
+            (any::<i64>(), 1..=i64::MAX).prop_map(|(n, d)| (BigInt::from(n), BigInt::from(d)))
+        }
+
+        fn dyadic() -> impl Strategy<Value = (BigInt, BigInt)> {
+            (
+                proptest::collection::vec(any::<u64>(), 1..3),
+                any::<bool>(),
+                0u32..200,
+            )
+                .prop_map(|(w, neg, k)| (big(&w, 120, neg), BigInt::one() << k))
+        }
+
+        fn wide() -> impl Strategy<Value = (BigInt, BigInt)> {
+            (
+                proptest::collection::vec(any::<u64>(), 1..4),
+                proptest::collection::vec(any::<u64>(), 1..4),
+                any::<bool>(),
+            )
+                .prop_map(|(n, d, neg)| {
+                    let d = big(&d, 190, false);
+                    // Odd, so not dyadic, and never zero.
+                    (
+                        big(&n, 190, neg),
+                        if d.is_zero() {
+                            BigInt::from(3)
+                        } else {
+                            d | BigInt::one()
+                        },
+                    )
+                })
+        }
+
+        fn operand() -> impl Strategy<Value = (BigInt, BigInt)> {
+            prop_oneof![inline(), dyadic(), wide()]
+        }
+
+        fn both((n, d): (BigInt, BigInt)) -> (Rational, BigRational) {
+            let big = BigRational::new(n.clone(), d.clone());
+            (Rational::from_big(n, d).expect("nonzero denominator"), big)
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(2000))]
+
+            #[test]
+            fn arithmetic_and_order_agree(x in operand(), y in operand()) {
+                let ((a, ba), (b, bb)) = (both(x), both(y));
+                prop_assert_eq!(a.to_big(), ba.clone());
+                prop_assert_eq!((&a + &b).to_big(), &ba + &bb);
+                prop_assert_eq!((&a - &b).to_big(), &ba - &bb);
+                prop_assert_eq!((&a * &b).to_big(), &ba * &bb);
+                if !bb.is_zero() {
+                    prop_assert_eq!((&a / &b).to_big(), &ba / &bb);
+                }
+                prop_assert_eq!((-&a).to_big(), -ba.clone());
+                prop_assert_eq!(a.cmp(&b), ba.cmp(&bb));
+                prop_assert_eq!(a == b, ba == bb);
+                prop_assert_eq!(a.signum(), if ba.is_zero() { 0 } else if ba.is_positive() { 1 } else { -1 });
+                // Canonical: a value that fits inline is inline.
+                let fits = ba.numer().to_i64().is_some() && ba.denom().to_i64().is_some();
+                prop_assert_eq!(a.is_inline(), fits);
+            }
+
+            #[test]
+            fn text_and_doubles_round_trip(x in operand()) {
+                let (a, ba) = both(x);
+                prop_assert_eq!(Rational::parse(&a.to_string()).unwrap(), a.clone());
+                let (f, g) = (a.to_f64(), ba.to_f64().unwrap());
+                prop_assert!(f == g || (f - g).abs() <= 2.0 * f64::EPSILON * g.abs(), "{} vs {}", f, g);
+            }
+        }
     }
 }

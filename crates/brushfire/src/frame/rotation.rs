@@ -152,12 +152,6 @@ impl Rotation {
         (0..24).map(Rotation)
     }
 
-    /// The table index 0..24.
-    #[cfg(test)]
-    pub fn index(self) -> u8 {
-        self.0
-    }
-
     /// The rotation with table index `i` (0..24).
     #[cfg(test)]
     pub fn from_index(i: u8) -> Option<Rotation> {

@@ -51,12 +51,6 @@ impl Transition {
         self.rotation.apply_shifted_coordinate(x, &self.shift, i)
     }
 
-    /// The image of a point with integer coordinates.
-    #[cfg(test)]
-    pub fn apply_int(&self, x: [i64; 3]) -> [Rational; 3] {
-        self.apply(&x.map(Rational::from_int))
-    }
-
     /// The image of a direction (translation does not act on directions).
     pub fn apply_dir(&self, d: Dir) -> Dir {
         self.rotation.apply_dir(d)

@@ -11,8 +11,8 @@ use std::path::PathBuf;
 
 use crate::api::{Input, Parametrization};
 use crate::error::{InputError, Result};
-use crate::shapes::hex::CORNER_PARAMS;
 use crate::hex::{HexMesh, RawHexMesh};
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// A coarse hex mesh to be refined.
 #[derive(Clone, Debug, Default)]
@@ -130,7 +130,10 @@ impl Layout {
     /// parametrization with the same complexes.
     pub fn parametrization(&self, n: u32) -> Result<Parametrization> {
         let mesh = self.hex_mesh(n)?;
-        Ok(super::tets::tetrahedralize_mesh(&mesh, PathBuf::from(format!("<generated {}>", self.name))))
+        Ok(super::tets::tetrahedralize_mesh(
+            &mesh,
+            PathBuf::from(format!("<generated {}>", self.name)),
+        ))
     }
 }
 

@@ -21,3 +21,5 @@ pub use layout::Layout;
 pub use models::{bracket, cube, l_shape, polycube, staircase, torus, wedges};
 pub use noise::perturbed;
 pub use tets::tetrahedralize;
+#[cfg(test)]
+pub(crate) use tets::tetrahedralize_mesh;

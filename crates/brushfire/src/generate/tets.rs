@@ -9,11 +9,11 @@ use std::path::PathBuf;
 use crate::api::{Input, Parametrization, Source};
 use crate::cells::CellMesh;
 use crate::exact::Rational;
-use crate::shapes::hex::{CORNER_PARAMS, HEX_FACES};
 use crate::hex::HexMesh;
 use crate::ids::CellId;
 use crate::io::hexex::RawParamMesh;
 use crate::param::geom::{orientation, P3};
+use crate::shapes::hex::{CORNER_PARAMS, HEX_FACES};
 
 /// The mean of some points.
 fn mean<const N: usize>(points: [[f64; 3]; N]) -> [f64; 3] {

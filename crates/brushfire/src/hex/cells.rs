@@ -4,11 +4,11 @@
 use std::borrow::Cow;
 
 use super::mesh::{split_half, HexMesh};
-use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::exact::Rational;
 use crate::frame::{Dir, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
+use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
 use crate::topology::NO_CELL;
 
 impl CellMesh for HexMesh {

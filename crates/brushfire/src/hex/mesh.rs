@@ -4,11 +4,11 @@
 use std::path::{Path, PathBuf};
 
 use super::orient::orient;
-use crate::io::RawHexMesh;
-use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_FACES, SHAPE};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::frame::{Dir, Rotation};
 use crate::ids::{EdgeId, HalfFacetId, VertexId};
+use crate::io::RawHexMesh;
+use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_FACES, SHAPE};
 use crate::topology::{Connectivity, NO_CELL};
 
 /// An all-hexahedral mesh, consistently and positively oriented, with its

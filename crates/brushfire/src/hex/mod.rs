@@ -7,5 +7,5 @@ mod mesh;
 mod orient;
 mod terrain;
 
-pub use mesh::HexMesh;
 pub use crate::io::RawHexMesh;
+pub use mesh::HexMesh;

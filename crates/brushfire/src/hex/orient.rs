@@ -9,9 +9,9 @@
 
 use std::path::Path;
 
-use crate::shapes::hex::HEX_FACES;
 use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
+use crate::shapes::hex::HEX_FACES;
 
 /// Reorders corners so that the hex's orientation is reversed.
 pub const FLIP: [usize; 8] = [4, 5, 6, 7, 0, 1, 2, 3];

@@ -10,8 +10,8 @@
 use std::path::Path;
 
 use super::lexer::Lexer;
-use crate::error::{InputError, InputErrorKind};
 use super::RawHexMesh;
+use crate::error::{InputError, InputErrorKind};
 
 /// Sections that list elements of the surface or of lower dimension:
 /// keyword, number of vertex indices per entry.

@@ -8,8 +8,8 @@
 use std::path::Path;
 
 use super::lexer::Lexer;
-use crate::error::{InputError, InputErrorKind, Location};
 use super::RawHexMesh;
+use crate::error::{InputError, InputErrorKind, Location};
 use crate::shapes::hex::HEX_FACES;
 
 /// Parse an OVM ASCII file's text.

@@ -13,8 +13,8 @@
 use std::path::Path;
 
 use super::lexer::Lexer;
-use crate::error::{InputError, InputErrorKind, Location};
 use super::RawHexMesh;
+use crate::error::{InputError, InputErrorKind, Location};
 
 const VTK_HEXAHEDRON: i64 = 12;
 const VTK_TETRA: i64 = 10;

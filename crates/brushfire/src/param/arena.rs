@@ -12,10 +12,10 @@ use std::collections::{HashMap, HashSet};
 
 use super::geom::P3;
 use super::input::ParamInput;
-use crate::shapes::tet::TET_FACETS;
 use crate::cells::CellMesh;
 use crate::exact::Rational;
 use crate::ids::{EdgeId, VertexId};
+use crate::shapes::tet::TET_FACETS;
 use crate::topology::NO_CELL;
 
 /// A vertex pair, lower id first.

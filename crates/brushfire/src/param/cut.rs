@@ -63,10 +63,7 @@ pub(super) fn cut_tori(fire: &mut Fire, tori: &[ToroidalBlock]) -> Result<usize,
 /// integer-grid map); else, in its first tet that the plane through one of
 /// its corners crosses, that corner and the points where the plane crosses
 /// the opposite face.
-fn seed(
-    fire: &mut Fire,
-    torus: &ToroidalBlock,
-) -> Result<(Face, Plane), InternalError> {
+fn seed(fire: &mut Fire, torus: &ToroidalBlock) -> Result<(Face, Plane), InternalError> {
     for may_split in [false, true] {
         if let Some(found) = seed_with(fire, torus, may_split) {
             return Ok(found);
@@ -82,11 +79,7 @@ fn seed(
 }
 
 /// [`seed`]'s search, splitting edges only when `may_split`.
-fn seed_with(
-    fire: &mut Fire,
-    torus: &ToroidalBlock,
-    may_split: bool,
-) -> Option<(Face, Plane)> {
+fn seed_with(fire: &mut Fire, torus: &ToroidalBlock, may_split: bool) -> Option<(Face, Plane)> {
     for (c, chart) in torus.cells.iter().zip(&torus.charts) {
         let t = c.0;
         let axis = chart

@@ -14,8 +14,8 @@ use std::collections::BinaryHeap;
 use super::arena::{edge, face, Arena, Edge, Face, Fan};
 use super::input::ParamInput;
 use crate::exact::Rational;
-use crate::frame::{Axis, Dir, Rotation};
 use crate::fire::{FireRule, Ignition};
+use crate::frame::{Axis, Dir, Rotation};
 use crate::topology::NO_CELL;
 
 /// An iso-plane: coordinate `axis` equals `value`, in the chart of input tet `chart`.

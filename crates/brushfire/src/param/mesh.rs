@@ -12,13 +12,13 @@ use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use super::geom::{aligned_axis, area2, fit, orientation, sub, volume6, P3};
-use crate::shapes::tet::{SHAPE, TET_EDGES, TET_FACETS};
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::Rational;
 use crate::frame::{Axis, Dir, Rotation, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
+use crate::shapes::tet::{SHAPE, TET_EDGES, TET_FACETS};
 use crate::topology::{Connectivity, NO_CELL};
 
 /// Where a mesh's singular edges and transitions come from.

@@ -24,8 +24,8 @@ mod raster;
 
 pub(crate) use camera::Camera;
 pub use camera::View;
-use geometry::Segment;
 pub use geometry::Geometry;
+use geometry::Segment;
 pub use image::{Image, Rgb};
 pub(crate) use palette::{block_colours, distance_colour, shade, BACKGROUND, SINGULAR};
 

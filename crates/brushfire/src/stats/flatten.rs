@@ -230,7 +230,8 @@ mod tests {
                 None => leaves.push(k.clone()),
             }
         }
-        let mut sorted_columns: Vec<&str> = columns.iter().copied().filter(|c| *c != "error").collect();
+        let mut sorted_columns: Vec<&str> =
+            columns.iter().copied().filter(|c| *c != "error").collect();
         sorted_columns.sort_unstable();
         leaves.sort_unstable();
         assert_eq!(sorted_columns, leaves);
@@ -238,6 +239,9 @@ mod tests {
         let row = s.csv_row();
         assert!(row.starts_with("\"a,b\",,"), "{row}");
         assert!(row.ends_with(",one; two"), "{row}");
-        assert_eq!(Statistics::csv_error_row("x", "bad").split(',').count(), columns.len());
+        assert_eq!(
+            Statistics::csv_error_row("x", "bad").split(',').count(),
+            columns.len()
+        );
     }
 }

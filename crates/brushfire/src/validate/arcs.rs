@@ -54,7 +54,11 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         let expected = !walls.is_empty() && (singular || walls.len() >= 3 || bent);
         let arc = c.edge_arc[e.index()];
         if expected != arc.is_some() {
-            r.fail(Violation::ArcMembership { edge: e, arc, expected });
+            r.fail(Violation::ArcMembership {
+                edge: e,
+                arc,
+                expected,
+            });
         }
         if singular {
             if let Some(a) = arc {
@@ -100,7 +104,10 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             };
             at = next;
             if i + 1 < arc.edges.len() && c.vertex_node[at.index()].is_some() {
-                r.fail(Violation::ArcThroughNode { arc: aid, vertex: at });
+                r.fail(Violation::ArcThroughNode {
+                    arc: aid,
+                    vertex: at,
+                });
             }
         }
         if at != c.nodes[arc.nodes[1].index()].vertex {

@@ -124,14 +124,20 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             for (k, h) in mesh.facet_half_facets(f).into_iter().enumerate() {
                 let Some(h) = h else {
                     if wall.sides[1].is_some() {
-                        r.fail(Violation::BoundaryFacetInInteriorWall { facet: f, wall: wid });
+                        r.fail(Violation::BoundaryFacetInInteriorWall {
+                            facet: f,
+                            wall: wid,
+                        });
                     }
                     continue;
                 };
                 let side = usize::from((k == 1) != flip);
                 let cell = mesh.half_facet_cell(h);
                 let Some(normal) = mesh.half_facet_normal(h) else {
-                    r.fail(Violation::UnalignedWallFacet { facet: f, wall: wid });
+                    r.fail(Violation::UnalignedWallFacet {
+                        facet: f,
+                        wall: wid,
+                    });
                     continue;
                 };
                 let block = c.cell_block[cell.index()];

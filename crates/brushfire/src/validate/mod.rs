@@ -68,7 +68,7 @@ impl Validation {
         self.count
     }
 
-    fn fail(&mut self, violation: Violation) {
+    pub(crate) fn fail(&mut self, violation: Violation) {
         if self.violations.len() < KEPT {
             self.violations.push(violation);
         }

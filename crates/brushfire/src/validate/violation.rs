@@ -289,6 +289,13 @@ pub enum Violation {
         /// The block.
         block: BlockId,
     },
+    /// A refined tet mesh whose pieces of an input tet do not add up to its
+    /// exact parametric volume.
+    #[error("the pieces of input tet {tet} do not add up to its parametric volume")]
+    RefinementVolume {
+        /// The input tet.
+        tet: usize,
+    },
     /// A mesh edge on a block edge that is on no arc.
     #[error("edge {edge} lies on an edge of block {block} but on no arc")]
     BlockEdgeNotArc {

@@ -40,12 +40,9 @@ pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
         "Triangles"
     };
     section(out, facet_kw, cells..cells + facets, &|i| items[i].wall)?;
-    section(
-        out,
-        "Edges",
-        cells + facets..cells + facets + edges,
-        &|i| items[i].arc,
-    )?;
+    section(out, "Edges", cells + facets..cells + facets + edges, &|i| {
+        items[i].arc
+    })?;
     out.write_all("End\n".as_bytes())?;
     Ok(())
 }

@@ -6,7 +6,10 @@ use super::scene::Scene;
 
 /// Write a scene as legacy VTK text to `out`.
 pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
-    out.write_all("# vtk DataFile Version 3.0\nbrushfire block complex\nASCII\nDATASET UNSTRUCTURED_GRID\n".as_bytes())?;
+    out.write_all(
+        "# vtk DataFile Version 3.0\nbrushfire block complex\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+            .as_bytes(),
+    )?;
     writeln!(out, "POINTS {} double", scene.points.len())?;
     for p in &scene.points {
         writeln!(out, "{} {} {}", p[0], p[1], p[2])?;

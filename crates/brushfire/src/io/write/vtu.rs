@@ -9,7 +9,10 @@ pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
     let n_points = scene.points.len();
     let n_cells = scene.items.len();
     out.write_all("<?xml version=\"1.0\"?>\n".as_bytes())?;
-    out.write_all("<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n".as_bytes())?;
+    out.write_all(
+        "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+            .as_bytes(),
+    )?;
     out.write_all("  <UnstructuredGrid>\n".as_bytes())?;
     writeln!(
         out,
@@ -20,7 +23,9 @@ pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
         writeln!(out, "          {} {} {}", p[0], p[1], p[2])?;
     }
     out.write_all("        </DataArray>\n      </Points>\n      <Cells>\n".as_bytes())?;
-    out.write_all("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n".as_bytes())?;
+    out.write_all(
+        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n".as_bytes(),
+    )?;
     for item in &scene.items {
         out.write_all("          ".as_bytes())?;
         let ids: Vec<String> = item.vertices.iter().map(u32::to_string).collect();
@@ -37,7 +42,9 @@ pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
     for item in &scene.items {
         writeln!(out, "          {}", item.vtk_type)?;
     }
-    out.write_all("        </DataArray>\n      </Cells>\n      <CellData Scalars=\"block\">\n".as_bytes())?;
+    out.write_all(
+        "        </DataArray>\n      </Cells>\n      <CellData Scalars=\"block\">\n".as_bytes(),
+    )?;
     for (name, values) in scene.int_fields() {
         writeln!(
             out,
@@ -48,7 +55,9 @@ pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
         }
         out.write_all("        </DataArray>\n".as_bytes())?;
     }
-    out.write_all("        <DataArray type=\"Float64\" Name=\"distance\" format=\"ascii\">\n".as_bytes())?;
+    out.write_all(
+        "        <DataArray type=\"Float64\" Name=\"distance\" format=\"ascii\">\n".as_bytes(),
+    )?;
     for item in &scene.items {
         writeln!(out, "          {}", item.distance)?;
     }

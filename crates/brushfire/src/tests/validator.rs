@@ -1,25 +1,25 @@
 //! The validator notices broken complexes: each test breaks one thing in a
 //! valid complex and expects a violation that names it.
 
-use brushfire::complex::Complex;
-use brushfire::exact::Rational;
-use brushfire::generate;
-use brushfire::hex::{self, HexMesh};
-use brushfire::ids::{BlockId, VertexId};
-use brushfire::pipeline::Options;
-use brushfire::validate::validate;
+use crate::complex::Complex;
+use crate::exact::Rational;
+use crate::generate;
+use crate::hex::HexMesh;
+use crate::ids::{BlockId, VertexId};
+use crate::pipeline::Options;
+use crate::validate::{validate, Violation};
 
 fn staircase() -> (HexMesh, Complex) {
     let mesh = generate::staircase().hex_mesh(2).unwrap();
-    let mc = hex::run(&mesh, &Options::default()).unwrap().mc;
+    let mc = crate::pipeline::run(&mesh, &Options::default()).unwrap().mc;
     assert!(validate(&mesh, &mc).is_valid());
     (mesh, mc)
 }
 
-fn violations(mesh: &HexMesh, c: &Complex) -> String {
+fn violations(mesh: &HexMesh, c: &Complex) -> Vec<Violation> {
     let r = validate(mesh, c);
     assert!(!r.is_valid(), "the validator missed a broken complex");
-    r.violations.join("\n")
+    r.violations().to_vec()
 }
 
 #[test]
@@ -28,8 +28,11 @@ fn notices_a_cell_in_the_wrong_block() {
     c.cell_block[0] = BlockId(c.cell_block[0].0 ^ 1);
     let v = violations(&mesh, &c);
     assert!(
-        v.contains("claims") || v.contains("different blocks"),
-        "{v}"
+        v.iter().any(|x| matches!(
+            x,
+            Violation::CellCount { .. } | Violation::BlocksMeetWithoutWall { .. }
+        )),
+        "{v:?}"
     );
 }
 
@@ -38,7 +41,16 @@ fn notices_wrong_block_dimensions() {
     let (mesh, mut c) = staircase();
     c.blocks[0].dims[0] = &c.blocks[0].dims[0] + &Rational::ONE;
     let v = violations(&mesh, &c);
-    assert!(v.contains("volume") && v.contains("block b0"), "{v}");
+    assert!(
+        v.iter()
+            .any(|x| matches!(x, Violation::VolumeMismatch { .. })),
+        "{v:?}"
+    );
+    assert!(
+        v.iter()
+            .any(|x| matches!(x, Violation::WallFacetOffFace { block, .. } if block.0 == 0)),
+        "{v:?}"
+    );
 }
 
 #[test]
@@ -46,7 +58,13 @@ fn notices_a_chart_that_does_not_fit() {
     let (mesh, mut c) = staircase();
     c.cell_chart[3].shift[1] = &c.cell_chart[3].shift[1] + &Rational::new(1, 2).unwrap();
     let v = violations(&mesh, &c);
-    assert!(v.contains("disagree") || v.contains("outside"), "{v}");
+    assert!(
+        v.iter().any(|x| matches!(
+            x,
+            Violation::ChartMismatch { .. } | Violation::CornerOutsideBlock { .. }
+        )),
+        "{v:?}"
+    );
 }
 
 #[test]
@@ -55,7 +73,13 @@ fn notices_an_edge_missing_from_its_arc() {
     let e = c.arcs[0].edges[0];
     c.edge_arc[e.index()] = None;
     let v = violations(&mesh, &c);
-    assert!(v.contains(&format!("edge {e}")), "{v}");
+    assert!(
+        v.iter().any(|x| matches!(
+            x,
+            Violation::EdgeMapping { edge, .. } | Violation::ArcMembership { edge, .. } if *edge == e
+        )),
+        "{v:?}"
+    );
 }
 
 #[test]
@@ -68,7 +92,11 @@ fn notices_a_wall_missing_from_a_block_face() {
         .unwrap();
     face.pop();
     let v = violations(&mesh, &c);
-    assert!(v.contains("listed 0 times"), "{v}");
+    assert!(
+        v.iter()
+            .any(|x| matches!(x, Violation::WallSideListed { times: 0, .. })),
+        "{v:?}"
+    );
 }
 
 #[test]
@@ -78,7 +106,16 @@ fn notices_a_misplaced_node() {
     c.vertex_node[n.vertex.index()] = None;
     n.vertex = VertexId(n.vertex.0 + 1);
     let v = violations(&mesh, &c);
-    assert!(v.contains("node"), "{v}");
+    assert!(
+        v.iter().any(|x| matches!(
+            x,
+            Violation::NodeMapping { .. }
+                | Violation::MissingNode { .. }
+                | Violation::CornerNotNode { .. }
+                | Violation::ArcEnd { .. }
+        )),
+        "{v:?}"
+    );
 }
 
 #[test]
@@ -88,5 +125,9 @@ fn notices_a_wall_facet_dropped() {
     let f = c.walls[w].facets.pop().unwrap();
     c.facet_wall[f.index()] = None;
     let v = violations(&mesh, &c);
-    assert!(v.contains("different blocks") || v.contains("area"), "{v}");
+    assert!(
+        v.iter()
+            .any(|x| matches!(x, Violation::BlocksMeetWithoutWall { facet, .. } if *facet == f)),
+        "{v:?}"
+    );
 }

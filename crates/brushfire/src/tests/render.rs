@@ -2,15 +2,13 @@
 //! blank background around the model, every block's colour, an exploded
 //! view that spreads out, the same bytes every time.
 
-use brushfire::param::input::ParamInput;
-use brushfire::render::{
-    self, block_colours, Camera, Geometry, Image, Panel, Rgb, Style, BACKGROUND,
-};
-use brushfire::{generate, hex, param, pipeline::Options};
+use crate::param::input::ParamInput;
+use crate::render::{self, block_colours, Camera, Geometry, Image, Panel, Rgb, Style, BACKGROUND};
+use crate::{generate, pipeline::Options};
 
 fn bracket() -> Geometry {
     let mesh = generate::bracket().hex_mesh(2).unwrap();
-    let c = hex::run(&mesh, &Options::default()).unwrap();
+    let c = crate::pipeline::run(&mesh, &Options::default()).unwrap();
     Geometry::new(&mesh, &c.mc)
 }
 
@@ -123,8 +121,8 @@ fn side_by_side_puts_captions_over_both_complexes() {
         base_complex: true,
         ..Options::default()
     };
-    let c = hex::run(&mesh, &options).unwrap();
-    let bc = Geometry::new(&mesh, c.bc.as_ref().unwrap());
+    let c = crate::pipeline::run(&mesh, &options).unwrap();
+    let bc = Geometry::new(&mesh, c.bc().unwrap());
     let mc = Geometry::new(&mesh, &c.mc);
     let s = Style {
         width: 480,
@@ -165,10 +163,10 @@ fn side_by_side_puts_captions_over_both_complexes() {
 #[test]
 fn a_parametrization_renders_its_blocks_from_triangles() {
     let hex_mesh = generate::wedges(5, 1).hex_mesh(2).unwrap();
-    let raw = generate::tetrahedralize(&hex_mesh, "wedges.hexex".into());
+    let raw = generate::tetrahedralize_mesh(&hex_mesh, "wedges.hexex".into());
     let input = ParamInput::build(raw).expect("seamless by construction");
-    let run = param::pipeline::run(&input, &Options::default()).unwrap();
-    let g = Geometry::new(&run.mesh, &run.complexes.mc);
+    let run = crate::pipeline::run(&input, &Options::default()).unwrap();
+    let g = Geometry::new(&*run.mesh, &run.mc);
     assert!(g.faces.iter().all(|f| f.len == 3));
     let image = render::render(&g, &style(0.8));
     for (b, &c) in block_colours(&g).iter().enumerate() {

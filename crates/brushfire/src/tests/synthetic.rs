@@ -1,22 +1,19 @@
 //! Generated models whose complexes are derived by hand.
 
-mod common;
+use crate::exact::Rational;
+use crate::generate::{self, Layout};
 
-use brushfire::exact::Rational;
-use brushfire::generate::{self, Layout};
-use brushfire::pipeline::Complexes;
-use brushfire::stats::Statistics;
-
-fn run(layout: &Layout, n: u32) -> Complexes {
-    let mesh = layout.hex_mesh(n).expect("generated meshes are valid");
-    common::run_checked(&mesh)
+/// The hex mesh of `layout` refined `n` times.
+fn mesh(layout: &Layout, n: u32) -> crate::hex::HexMesh {
+    layout.hex_mesh(n).expect("generated meshes are valid")
 }
 
 #[test]
 fn cube_is_one_block() {
     for n in [1, 3] {
-        let c = run(&generate::cube(), n);
-        assert_eq!(common::counts(&c), [1; 5]);
+        let mesh = mesh(&generate::cube(), n);
+        let c = super::run_checked(&mesh);
+        assert_eq!(super::counts(&c), [1; 5]);
         assert_eq!(c.mc.walls.len(), 6);
         assert_eq!(c.mc.arcs.len(), 12);
         assert_eq!(c.mc.nodes.len(), 8);
@@ -34,8 +31,9 @@ fn three_wedges() {
     // Three 90° wedges around a valence-3 edge: every wall touches it, so the
     // MC⁺ keeps all three blocks; fully reduced, two wedges merge into one
     // 180° block and the third cannot join.
-    let c = run(&generate::wedges(3, 2), 2);
-    assert_eq!(common::counts(&c), [3, 2, 3, 3, 2]);
+    let mesh = mesh(&generate::wedges(3, 2), 2);
+    let c = super::run_checked(&mesh);
+    assert_eq!(super::counts(&c), [3, 2, 3, 3, 2]);
     let central = c
         .raw
         .arcs
@@ -52,8 +50,9 @@ fn three_wedges() {
 fn five_wedges() {
     // Any first merge leaves a 180° block and three 90° ones; exactly one
     // more merge is possible, whichever it is.
-    let c = run(&generate::wedges(5, 1), 3);
-    assert_eq!(common::counts(&c), [5, 3, 5, 5, 3]);
+    let mesh = mesh(&generate::wedges(5, 1), 3);
+    let c = super::run_checked(&mesh);
+    assert_eq!(super::counts(&c), [5, 3, 5, 5, 3]);
     let b = &c.raw.blocks[0];
     assert_eq!(b.dims, [3, 3, 3].map(Rational::from_int));
 }
@@ -61,19 +60,21 @@ fn five_wedges() {
 #[test]
 fn l_shape() {
     // A concave edge sends two walls across; either one can go.
-    let c = run(&generate::l_shape(), 2);
-    assert_eq!(common::counts(&c), [3, 2, 3, 3, 2]);
+    let mesh = mesh(&generate::l_shape(), 2);
+    let c = super::run_checked(&mesh);
+    assert_eq!(super::counts(&c), [3, 2, 3, 3, 2]);
 }
 
 #[test]
 fn staircase_has_a_t_junction() {
     // Two concave edges; their fronts cross at the same distance and one
     // stops at the other: a T-arc, and one block fewer than the base complex.
-    let c = run(&generate::staircase(), 2);
-    let [bc, _, raw, plus, mc] = common::counts(&c);
+    let mesh = mesh(&generate::staircase(), 2);
+    let c = super::run_checked(&mesh);
+    let [bc, _, raw, plus, mc] = super::counts(&c);
     assert_eq!([bc, raw, plus, mc], [6, 5, 5, 3]);
     assert_eq!(
-        c.bc.as_ref().unwrap().t_arc_count(),
+        c.bc().unwrap().t_arc_count(),
         0,
         "the base complex is conforming"
     );
@@ -83,8 +84,9 @@ fn staircase_has_a_t_junction() {
 #[test]
 fn torus_is_cut_once() {
     for twist in 0..4 {
-        let c = run(&generate::torus(8, twist), 2);
-        assert_eq!(common::counts(&c), [1; 5], "twist {twist}");
+        let mesh = mesh(&generate::torus(8, twist), 2);
+        let c = super::run_checked(&mesh);
+        assert_eq!(super::counts(&c), [1; 5], "twist {twist}");
         assert_eq!(c.raw.torus_splits, 1);
         assert_eq!(c.raw.self_adjacent_block_count(), 1);
         let dims = &c.raw.blocks[0].dims;
@@ -100,56 +102,39 @@ fn torus_is_cut_once() {
 
 #[test]
 fn demo_model_reduces() {
-    let c = run(&generate::bracket(), 2);
-    let [bc, bcr, raw, plus, mc] = common::counts(&c);
+    let mesh = mesh(&generate::bracket(), 2);
+    let c = super::run_checked(&mesh);
+    let [bc, bcr, raw, plus, mc] = super::counts(&c);
     assert!(
         mc < plus && plus <= raw && raw < bc && bcr < bc,
         "{:?}",
-        common::counts(&c)
+        super::counts(&c)
     );
-}
-
-#[test]
-fn same_input_same_json() {
-    let stats = || {
-        let mesh = generate::bracket().hex_mesh(2).unwrap();
-        let c = common::run_checked(&mesh);
-        let mut s = Statistics::of("bracket", &mesh, &c, 0.0, 0.0);
-        s.seconds = Default::default();
-        s.peak_rss_bytes = None;
-        (
-            s.to_json(),
-            brushfire::io::write::render(&mesh, &c.mc, brushfire::io::write::Format::Vtu),
-        )
-    };
-    let (a, b) = (stats(), stats());
-    assert_eq!(a.0, b.0);
-    assert_eq!(a.1, b.1, "the written complex is identical too");
 }
 
 #[test]
 fn split_self_adjacent_halves_the_cut_torus() {
     let mesh = generate::torus(8, 1).hex_mesh(2).unwrap();
-    let c = brushfire::hex::run(
+    let c = crate::pipeline::run(
         &mesh,
-        &brushfire::pipeline::Options {
+        &crate::pipeline::Options {
             base_complex: true,
             split_self_adjacent: true,
-            ..brushfire::pipeline::Options::default()
+            ..crate::pipeline::Options::default()
         },
     )
     .unwrap();
-    common::check_invariants_kept_apart(&c, "torus, split");
+    c.check_invariants("torus, split", true);
     // Two cuts make two blocks; merging them again would make one block
     // meet itself, so every complex keeps both.
-    assert_eq!(common::counts(&c), [2; 5]);
+    assert_eq!(super::counts(&c), [2; 5]);
     assert_eq!(c.raw.torus_splits, 2);
     for x in [
         &c.raw,
         &c.mc_plus,
         &c.mc,
-        c.bc.as_ref().unwrap(),
-        c.bc_reduced.as_ref().unwrap(),
+        c.bc().unwrap(),
+        c.bc_reduced().unwrap(),
     ] {
         assert_eq!(x.self_adjacent_block_count(), 0);
     }

@@ -2,24 +2,20 @@
 //! the hex fire on the same models, fires that must split tets, and inputs
 //! that must be refused.
 
-mod common;
-
 use std::path::PathBuf;
 
-use brushfire::exact::Rational;
-use brushfire::generate::{self, tetrahedralize, Layout};
-use brushfire::io::hexex::RawParamMesh;
-use brushfire::param::arena::{edge, face, Arena};
-use brushfire::param::input::ParamInput;
-use brushfire::param::pipeline::{run, ParamRun};
-use brushfire::pipeline::Options;
+use crate::exact::Rational;
+use crate::generate::{self, tetrahedralize_mesh as tetrahedralize, Layout};
+use crate::io::hexex::RawParamMesh;
+use crate::param::arena::{edge, face, Arena};
+use crate::param::input::ParamInput;
+use crate::param::mesh::TetMesh;
+use crate::pipeline::{run, Options, Run};
 
-fn all_five() -> Options {
-    Options {
-        base_complex: true,
-        ..Options::default()
-    }
-}
+/// A parametrization's run: its complexes on the refined meshes.
+type ParamRun = Run<Box<TetMesh>>;
+
+use super::all_five;
 
 fn param_of(layout: &Layout, n: u32) -> RawParamMesh {
     let mesh = layout.hex_mesh(n).expect("generated meshes are valid");
@@ -29,7 +25,8 @@ fn param_of(layout: &Layout, n: u32) -> RawParamMesh {
 fn run_param(raw: RawParamMesh) -> (ParamInput, ParamRun) {
     let input = ParamInput::build(raw).expect("seamless by construction");
     let out = run(&input, &all_five()).unwrap_or_else(|e| panic!("{e}"));
-    common::check_invariants(&out.complexes, &input.path().display().to_string());
+    out.check_invariants(&input.path().display().to_string(), false);
+    // `out` borrows nothing from `input` (its meshes are refinements).
     (input, out)
 }
 
@@ -44,11 +41,11 @@ fn tet_fire_finds_what_the_hex_fire_finds() {
         (generate::bracket(), 1),
     ];
     for (layout, n) in models {
-        let hex = common::run_checked(&layout.hex_mesh(n).unwrap());
+        let mesh = layout.hex_mesh(n).unwrap();
+        let hex = super::run_checked(&mesh);
         let (input, tets) = run_param(param_of(&layout, n));
-        let c = &tets.complexes;
         let ([bc, bcr, raw, plus, mc], [hbc, hbcr, hraw, hplus, hmc]) =
-            (common::counts(c), common::counts(&hex));
+            (super::counts(&tets), super::counts(&hex));
         eprintln!("{}: raw {raw} (hex fire {hraw})", layout.name);
         assert_eq!(bc, hbc, "{}: the base complex is unique", layout.name);
         // The raw complex depends on how ties are broken (the hex pipeline
@@ -66,8 +63,8 @@ fn tet_fire_finds_what_the_hex_fire_finds() {
 fn solid_torus_is_cut_and_valid() {
     for twist in 0..4 {
         let (_, out) = run_param(param_of(&generate::torus(8, twist), 1));
-        let c = &out.complexes;
-        assert_eq!(common::counts(c), [1; 5], "twist {twist}");
+        let c = &out;
+        assert_eq!(super::counts(c), [1; 5], "twist {twist}");
         assert_eq!(
             c.raw.torus_splits, 1,
             "twist {twist}: one cut opens the ring"
@@ -113,19 +110,10 @@ fn an_iso_plane_through_tets_splits_them_exactly() {
         None,
         "exact volume kept"
     );
-    assert_eq!(
-        common::counts(&split.complexes),
-        common::counts(&flat.complexes)
-    );
-    assert_eq!(common::counts(&flat.complexes), [3, 2, 3, 3, 2]);
+    assert_eq!(super::counts(&split), super::counts(&flat));
+    assert_eq!(super::counts(&flat), [3, 2, 3, 3, 2]);
     // The split points lie exactly on the plane: the block boxes are exact.
-    let mut dims: Vec<Vec<Rational>> = split
-        .complexes
-        .raw
-        .blocks
-        .iter()
-        .map(|b| b.dims.to_vec())
-        .collect();
+    let mut dims: Vec<Vec<Rational>> = split.raw.blocks.iter().map(|b| b.dims.to_vec()).collect();
     dims.sort();
     assert!(
         dims.iter().all(|d| d.iter().all(|x| x.is_integer())),
@@ -181,8 +169,7 @@ fn a_face_that_is_not_seamless_is_named() {
 #[test]
 fn the_same_input_gives_the_same_complexes() {
     let layout = generate::wedges(5, 1);
-    let shape = |out: &ParamRun| {
-        let c = &out.complexes;
+    let shape = |c: &ParamRun| {
         [&c.raw, &c.mc_plus, &c.mc]
             .map(|x| {
                 let walls: Vec<_> = x
@@ -209,22 +196,22 @@ fn split_self_adjacent_halves_the_cut_torus_of_tets() {
         ..all_five()
     };
     let out = run(&input, &options).unwrap();
-    common::check_invariants_kept_apart(&out.complexes, "tet torus, split");
-    assert_eq!(common::counts(&out.complexes), [2; 5]);
-    assert_eq!(out.complexes.raw.self_adjacent_block_count(), 0);
-    assert_eq!(out.complexes.mc.self_adjacent_block_count(), 0);
+    out.check_invariants("tet torus, split", true);
+    assert_eq!(super::counts(&out), [2; 5]);
+    assert_eq!(out.raw.self_adjacent_block_count(), 0);
+    assert_eq!(out.mc.self_adjacent_block_count(), 0);
 }
 
 /// The tetrahedralized cube as `.hexex` text, one line per element.
 fn cube_text() -> Vec<String> {
-    let text = param_of(&generate::cube(), 1).render(brushfire::io::hexex::Numbers::Exact);
+    let text = param_of(&generate::cube(), 1).render(crate::io::hexex::Numbers::Exact);
     text.lines().map(String::from).collect()
 }
 
-fn refused(lines: &[String]) -> brushfire::error::InputError {
+fn refused(lines: &[String]) -> crate::error::InputError {
     let path = std::path::Path::new("broken.hexex");
     let text = lines.join("\n") + "\n";
-    match brushfire::io::hexex::parse(&text, path) {
+    match crate::io::hexex::parse(&text, path) {
         Err(e) => e,
         Ok(raw) => ParamInput::build(raw).expect_err("the file must be refused"),
     }
@@ -232,7 +219,7 @@ fn refused(lines: &[String]) -> brushfire::error::InputError {
 
 #[test]
 fn broken_hexex_files_name_the_line_and_the_fault() {
-    use brushfire::error::{InputErrorKind, Location};
+    use crate::error::{InputErrorKind, Location};
     let good = cube_text();
     let first_tet = good
         .iter()

@@ -2,18 +2,34 @@
 //! come back exactly seamless with the same singularities and complexes;
 //! broken ones are refused with typed errors.
 
-mod common;
-
 use std::path::PathBuf;
 
-use brushfire::error::InputErrorKind;
-use brushfire::exact::Rational;
-use brushfire::generate::{self, perturbed, tetrahedralize, Layout};
-use brushfire::io::hexex::RawParamMesh;
-use brushfire::param::input::ParamInput;
-use brushfire::param::pipeline::run;
-use brushfire::param::sanitize::sanitize;
-use brushfire::pipeline::Options;
+use crate::error::InputErrorKind;
+use crate::exact::Rational;
+use crate::generate::{self, perturbed, tetrahedralize_mesh as tetrahedralize, Layout};
+use crate::io::hexex::RawParamMesh;
+use crate::param::input::ParamInput;
+use crate::param::sanitize::{sanitize, SanitizeReport};
+use crate::pipeline::{run, Options};
+
+/// Sanitize, keeping the old shape of the result: the report with the
+/// sanitized mesh beside it.
+#[derive(Debug)]
+struct Sanitized {
+    raw: RawParamMesh,
+    report: SanitizeReport,
+}
+
+impl std::ops::Deref for Sanitized {
+    type Target = SanitizeReport;
+    fn deref(&self) -> &SanitizeReport {
+        &self.report
+    }
+}
+
+fn sanitized(raw: &RawParamMesh) -> Result<Sanitized, crate::error::InputError> {
+    sanitize(raw).map(|(raw, report)| Sanitized { raw, report })
+}
 
 fn param_of(layout: &Layout, n: u32) -> RawParamMesh {
     let mesh = layout.hex_mesh(n).expect("generated meshes are valid");
@@ -26,8 +42,8 @@ fn counts(input: &ParamInput) -> [usize; 5] {
         ..Options::default()
     };
     let out = run(input, &options).unwrap_or_else(|e| panic!("{e}"));
-    common::check_invariants(&out.complexes, &input.path().display().to_string());
-    common::counts(&out.complexes)
+    out.check_invariants(&input.path().display().to_string(), false);
+    super::counts(&out)
 }
 
 #[test]
@@ -45,7 +61,7 @@ fn noise_is_removed_keeping_singularities_rotations_and_complexes() {
             "{}: the noise must break exact seamlessness",
             layout.name
         );
-        let s = sanitize(&noisy).unwrap_or_else(|e| panic!("{}: {e}", layout.name));
+        let s = sanitized(&noisy).unwrap_or_else(|e| panic!("{}: {e}", layout.name));
         assert!(
             s.max_change < 1e-7,
             "{}: moved by {}",
@@ -75,7 +91,7 @@ fn noise_is_removed_keeping_singularities_rotations_and_complexes() {
 fn noise_on_the_bracket_keeps_its_singularities_and_its_mc() {
     let exact = param_of(&generate::bracket(), 1);
     let plain = ParamInput::build(exact.clone()).expect("seamless by construction");
-    let s = sanitize(&perturbed(&exact, 1e-9, 0x9e37_79b9_7f4a_7c15)).expect("sanitizable");
+    let s = sanitized(&perturbed(&exact, 1e-9, 0x9e37_79b9_7f4a_7c15)).expect("sanitizable");
     let clean = ParamInput::build(s.raw.clone()).expect("exactly seamless");
     assert_eq!(clean.singular_edge_count(), plain.singular_edge_count());
     let (after, before) = (counts(&clean), counts(&plain));
@@ -87,9 +103,9 @@ fn noise_on_the_bracket_keeps_its_singularities_and_its_mc() {
 #[test]
 fn sanitizing_twice_gives_the_same_bytes() {
     let noisy = perturbed(&param_of(&generate::wedges(5, 1), 1), 1e-9, 7);
-    let a = sanitize(&noisy).expect("sanitizable");
-    let b = sanitize(&noisy).expect("sanitizable");
-    let render = |r: &RawParamMesh| r.render(brushfire::io::hexex::Numbers::Exact);
+    let a = sanitized(&noisy).expect("sanitizable");
+    let b = sanitized(&noisy).expect("sanitizable");
+    let render = |r: &RawParamMesh| r.render(crate::io::hexex::Numbers::Exact);
     assert_eq!(render(&a.raw), render(&b.raw));
 }
 
@@ -112,8 +128,8 @@ fn moved_vertex(raw: &RawParamMesh, v: u32, delta: f64) -> RawParamMesh {
 
 #[test]
 fn a_singular_vertex_off_its_axis_is_put_back_or_refused() {
-    use brushfire::cells::CellMesh;
-    use brushfire::ids::EdgeId;
+    use crate::cells::CellMesh;
+    use crate::ids::EdgeId;
     let exact = param_of(&generate::wedges(5, 1), 1);
     let plain = ParamInput::build(exact.clone()).expect("seamless");
     let e = (0..plain.mesh.edge_count())
@@ -122,12 +138,12 @@ fn a_singular_vertex_off_its_axis_is_put_back_or_refused() {
         .expect("an interior singular edge");
     let v = plain.mesh.edge_vertices(e)[0].0;
     // Slightly off: the fixpoint of the rotations around the edge puts it back.
-    let s = sanitize(&moved_vertex(&exact, v, 1e-7)).expect("sanitizable");
+    let s = sanitized(&moved_vertex(&exact, v, 1e-7)).expect("sanitizable");
     let clean = ParamInput::build(s.raw.clone()).expect("exactly seamless");
     assert_eq!(clean.singular_edge_count(), plain.singular_edge_count());
     assert!(s.max_change < 1e-6, "moved by {}", s.max_change);
     // Far off: refused, naming the tet.
-    let e = sanitize(&moved_vertex(&exact, v, 0.3)).expect_err("far off its axis");
+    let e = sanitized(&moved_vertex(&exact, v, 0.3)).expect_err("far off its axis");
     assert!(
         matches!(
             e.kind,
@@ -142,7 +158,7 @@ fn a_singular_vertex_off_its_axis_is_put_back_or_refused() {
 fn an_inverted_tet_is_refused() {
     let mut raw = param_of(&generate::cube(), 1);
     raw.params[3].swap(0, 1);
-    let e = sanitize(&raw).expect_err("inverted");
+    let e = sanitized(&raw).expect_err("inverted");
     assert!(matches!(e.kind, InputErrorKind::InvertedChart(_)), "{e}");
     assert!(e.to_string().contains("tet 3"), "{e}");
 }
@@ -162,16 +178,15 @@ fn a_boundary_face_off_its_plane_is_refused() {
             }
         }
     }
-    let e = sanitize(&raw).expect_err("not aligned");
+    let e = sanitized(&raw).expect_err("not aligned");
     assert!(matches!(e.kind, InputErrorKind::NotAligned(_)), "{e}");
     assert!(e.to_string().contains("boundary face"), "{e}");
 }
 
 #[test]
+#[ignore = "needs dev data"]
 fn noise_on_exact_dev_parametrizations_is_removed_keeping_their_complexes() {
-    let Some(data) = common::data_dir("noise_on_exact_dev_parametrizations_is_removed") else {
-        return;
-    };
+    let data = super::data_dir();
     for file in [
         "param/mc3d-samples/hex-me/s02c_prism.hexex",
         "param/mc3d-samples/metamesh-guided-hexalab/2017_livesu_cylmaps__femur_shell0.hexex",
@@ -179,10 +194,10 @@ fn noise_on_exact_dev_parametrizations_is_removed_keeping_their_complexes() {
     ] {
         let path = data.join(file);
         let text = std::fs::read_to_string(&path).expect("readable");
-        let mut exact = brushfire::io::hexex::parse(&text, &path).expect("well-formed");
+        let mut exact = crate::io::hexex::parse(&text, &path).expect("well-formed");
         exact.walls = None;
         let plain = ParamInput::build(exact.clone()).expect("exactly seamless");
-        let s = sanitize(&perturbed(&exact, 1e-9, 3)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let s = sanitized(&perturbed(&exact, 1e-9, 3)).unwrap_or_else(|e| panic!("{file}: {e}"));
         let clean = ParamInput::build(s.raw.clone()).unwrap_or_else(|e| panic!("{file}: {e}"));
         assert_eq!(
             clean.singular_edge_count(),
@@ -200,28 +215,26 @@ fn noise_on_exact_dev_parametrizations_is_removed_keeping_their_complexes() {
 }
 
 #[test]
+#[ignore = "needs dev data"]
 fn the_float_files_of_the_dev_data_are_made_exactly_seamless() {
-    let Some(data) = common::data_dir("the_float_files_of_the_dev_data_are_made_exactly_seamless")
-    else {
-        return;
-    };
+    let data = super::data_dir();
     for file in [
         "param/mc3d-tests/hand.hexex",
         "param/mc3d-tests/fancy_ring.hexex",
     ] {
         let path = data.join(file);
         let text = std::fs::read_to_string(&path).expect("readable");
-        let raw = brushfire::io::hexex::parse(&text, &path).expect("well-formed");
+        let raw = crate::io::hexex::parse(&text, &path).expect("well-formed");
         let singular = ParamInput::build(raw.clone()).map(|i| i.singular_edge_count());
-        let s = sanitize(&raw).unwrap_or_else(|e| panic!("{e}"));
+        let s = sanitized(&raw).unwrap_or_else(|e| panic!("{e}"));
         let clean = ParamInput::build(s.raw.clone()).unwrap_or_else(|e| panic!("{file}: {e}"));
         if let Ok(n) = singular {
             assert_eq!(clean.singular_edge_count(), n, "{file}");
         }
         assert!(s.max_change < 1e-6, "{file}: moved by {}", s.max_change);
         // Written as doubles, it is still exactly seamless.
-        let floats = s.raw.render(brushfire::io::hexex::Numbers::Float);
-        let back = brushfire::io::hexex::parse(&floats, &path).expect("well-formed");
+        let floats = s.raw.render(crate::io::hexex::Numbers::Float);
+        let back = crate::io::hexex::parse(&floats, &path).expect("well-formed");
         ParamInput::build(back).unwrap_or_else(|e| panic!("{file} as doubles: {e}"));
         eprintln!(
             "{file}: max change {:.2e} in {:.3} s, {} cut sheets, {} boundary sheets, {} core constraints",

@@ -1,0 +1,74 @@
+//! The same input gives the same bytes: run twice, and on one thread and on
+//! two (every complex written, statistics without their times).
+
+use brushfire::{generate, run, write_to, Format, Input, Options, ReadOptions, WriteOptions};
+
+/// Everything a run produces that must not depend on timing: the
+/// statistics' JSON (times and memory left out) and every complex as `.vtu`
+/// (and `.hexex` for a parametrization).
+fn outputs(input: &Input) -> Vec<Vec<u8>> {
+    let options = Options {
+        base_complex: true,
+        ..Options::default()
+    };
+    let c = run(input, &options).unwrap();
+    let mut s = c.statistics().clone();
+    s.seconds = Default::default();
+    s.peak_rss_bytes = None;
+    let mut out = vec![s.to_json().into_bytes()];
+    for complex in c.iter() {
+        let mut formats = vec![Format::Vtu];
+        if input.is_parametrization() {
+            formats.push(Format::Hexex);
+        }
+        for format in formats {
+            let mut bytes = Vec::new();
+            write_to(&complex, format, &WriteOptions::default(), &mut bytes).unwrap();
+            out.push(bytes);
+        }
+    }
+    out
+}
+
+fn on_threads(n: usize, input: &Input) -> Vec<Vec<u8>> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .unwrap();
+    pool.install(|| outputs(input))
+}
+
+fn inputs() -> Vec<Input> {
+    let shipped = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+    vec![
+        generate::bracket().input(2).unwrap(),
+        generate::torus(12, 1).input(2).unwrap(),
+        Input::read(shipped, &ReadOptions::default()).unwrap(),
+    ]
+}
+
+#[test]
+fn the_same_input_gives_the_same_bytes() {
+    for input in inputs() {
+        assert!(
+            outputs(&input) == outputs(&input),
+            "{}: two runs differ",
+            input.name()
+        );
+    }
+}
+
+#[test]
+fn one_thread_and_two_give_the_same_bytes() {
+    for input in inputs() {
+        let (one, two) = (on_threads(1, &input), on_threads(2, &input));
+        assert_eq!(one.len(), two.len());
+        for (i, (a, b)) in one.iter().zip(&two).enumerate() {
+            assert!(
+                a == b,
+                "{}: output {i} differs between 1 and 2 threads",
+                input.name()
+            );
+        }
+    }
+}
