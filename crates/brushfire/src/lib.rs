@@ -39,6 +39,10 @@ mod fire;
 mod frame;
 pub mod generate;
 mod hex;
+// Hex meshing from the complex (issue 11): crate-internal until it is
+// exposed through the front door.
+#[allow(dead_code)]
+mod hexmesh;
 pub mod ids;
 mod io;
 mod param;
