@@ -5,11 +5,10 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
 
-use super::output::WriteOptions;
 use crate::error::{InputError, InputErrorKind, Location, Result};
 use crate::exact::Rational;
 use crate::hex::HexMesh;
-use crate::io::hexex::{Numbers, RawParamMesh};
+use crate::io::hexex::RawParamMesh;
 use crate::io::RawHexMesh;
 use crate::param::input::ParamInput;
 use crate::param::sanitize::{sanitize, SanitizeReport};
@@ -350,22 +349,5 @@ impl RawParamMesh {
     /// are not consistent.
     pub fn sanitize(&self) -> Result<(Parametrization, SanitizeReport)> {
         Ok(sanitize(self)?)
-    }
-
-    /// The `.hexex` text: exact rationals, or with
-    /// [`WriteOptions::float`] the nearest doubles (each written as its
-    /// exact decimal expansion).
-    pub fn to_hexex(&self, options: &WriteOptions) -> String {
-        self.render(if options.float {
-            Numbers::Float
-        } else {
-            Numbers::Exact
-        })
-    }
-
-    /// Write [`Parametrization::to_hexex`] to `path` (replacing it whole or
-    /// not at all).
-    pub fn write(&self, path: impl AsRef<Path>, options: &WriteOptions) -> Result<()> {
-        crate::io::write::write_atomic(path.as_ref(), self.to_hexex(options).as_bytes())
     }
 }

@@ -5,13 +5,22 @@ mod input;
 pub(crate) mod invariants;
 mod output;
 pub(crate) mod run;
+mod statistics;
 
 pub(crate) use input::Source;
 pub use input::{Input, Parametrization, ReadOptions, Sanitize, INPUT_EXTENSIONS};
 pub use output::{write, write_file, write_to, Format, WriteOptions};
 pub use run::{run, Complexes, MeshComplex, Which};
 
+use crate::render::Geometry;
 use crate::validate::Validation;
+
+impl Geometry {
+    /// Flatten a complex on its mesh for drawing.
+    pub fn of(complex: &MeshComplex<'_>) -> Geometry {
+        run::with_mesh!(complex.mesh(), m => Geometry::new(m, complex.complex()))
+    }
+}
 
 /// Check that `complex` is a valid block complex over its mesh (see
 /// [`Validation`]). The pipeline already runs this on every complex it

@@ -5,6 +5,7 @@ use std::io::Write;
 use std::path::Path;
 
 use super::run::{with_mesh, MeshComplex, MeshRef};
+use super::Parametrization;
 use super::Source;
 use crate::error::{Error, InputError, InputErrorKind, Location, Result};
 use crate::io::hexex::Numbers;
@@ -174,4 +175,23 @@ fn fill(
         None => Scene::new(m, complex.complex()),
     });
     write_scene(&scene, scene_format, out)
+}
+
+impl Parametrization {
+    /// The `.hexex` text: exact rationals, or with
+    /// [`WriteOptions::float`] the nearest doubles (each written as its
+    /// exact decimal expansion).
+    pub fn to_hexex(&self, options: &WriteOptions) -> String {
+        self.render(if options.float {
+            Numbers::Float
+        } else {
+            Numbers::Exact
+        })
+    }
+
+    /// Write [`Parametrization::to_hexex`] to `path` (replacing it whole or
+    /// not at all).
+    pub fn write(&self, path: impl AsRef<Path>, options: &WriteOptions) -> Result<()> {
+        crate::io::write::write_atomic(path.as_ref(), self.to_hexex(options).as_bytes())
+    }
 }

@@ -130,8 +130,10 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
             let chart = &charts[c.index()];
             let cell = mesh.cell_box(c);
             let [a, b] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
-            let lo: [usize; 3] = std::array::from_fn(|i| this.bin(i, a[i].to_f64().min(b[i].to_f64())));
-            let hi: [usize; 3] = std::array::from_fn(|i| this.bin(i, a[i].to_f64().max(b[i].to_f64())));
+            let lo: [usize; 3] =
+                std::array::from_fn(|i| this.bin(i, a[i].to_f64().min(b[i].to_f64())));
+            let hi: [usize; 3] =
+                std::array::from_fn(|i| this.bin(i, a[i].to_f64().max(b[i].to_f64())));
             for x in lo[0]..=hi[0] {
                 for y in lo[1]..=hi[1] {
                     for z in lo[2]..=hi[2] {
@@ -164,7 +166,10 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
             let u = self.charts[c.index()].inverse().apply(p);
             self.mesh.place(c, &u)
         };
-        if let Some(x) = self.bin_cells[self.bin_index(at)].iter().find_map(|&k| try_cell(k)) {
+        if let Some(x) = self.bin_cells[self.bin_index(at)]
+            .iter()
+            .find_map(|&k| try_cell(k))
+        {
             return Some(x);
         }
         let near = |i: usize| at[i].saturating_sub(1)..=(at[i] + 1).min(self.bins[i] - 1);

@@ -137,7 +137,11 @@ impl<M: Embedded> Extraction<'_, M> {
                 .arcs
                 .iter()
                 .any(|a| self.complex.arcs[a.index()].singular);
-            self.add(Key::Node(NodeId::new(n)), mesh.position(node.vertex), singular);
+            self.add(
+                Key::Node(NodeId::new(n)),
+                mesh.position(node.vertex),
+                singular,
+            );
         }
     }
 
@@ -149,7 +153,11 @@ impl<M: Embedded> Extraction<'_, M> {
         let mut first: Vec<Option<(usize, P3, P3)>> = vec![None; self.lengths.len()];
         for (b, tiles) in self.layout.block_tiles.iter().enumerate() {
             for e in tiles.iter().flat_map(|t| &t.edges) {
-                let (s, t) = if e.forward { (&e.from, &e.to) } else { (&e.to, &e.from) };
+                let (s, t) = if e.forward {
+                    (&e.from, &e.to)
+                } else {
+                    (&e.to, &e.from)
+                };
                 first[e.segment].get_or_insert_with(|| (b, s.clone(), t.clone()));
             }
         }
@@ -175,7 +183,10 @@ impl<M: Embedded> Extraction<'_, M> {
     /// Grid points inside walls, through σ⁻¹ of their side-0 tiles.
     fn walls(&mut self) -> Result<(), InternalError> {
         for w in 0..self.complex.walls.len() {
-            let b = self.complex.walls[w].sides[0].expect("every wall has side 0").block.index();
+            let b = self.complex.walls[w].sides[0]
+                .expect("every wall has side 0")
+                .block
+                .index();
             for &t in &self.layout.wall_tiles[w] {
                 let tile = &self.layout.block_tiles[b][t];
                 let fan = self.sigmas[b].fan(tile.face, t);
@@ -243,7 +254,9 @@ impl<M: Embedded> Extraction<'_, M> {
                             let q = [x + d[0], y + d[1], z + d[2]];
                             let key = self.key(b, q)?;
                             hex[k] = *self.ids.get(&key).ok_or_else(|| {
-                                broken(format!("block b{b}'s grid point {q:?} ({key:?}) has no vertex"))
+                                broken(format!(
+                                    "block b{b}'s grid point {q:?} ({key:?}) has no vertex"
+                                ))
                             })?;
                         }
                         self.out.hexes.push(hex);

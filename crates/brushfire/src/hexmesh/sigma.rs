@@ -142,7 +142,9 @@ impl BlockSigma {
         // The exit point, its preimage on the surface, then back along the ray.
         let e: P3 = std::array::from_fn(|i| &centre[i] + &(&(&x[i] - &centre[i]) / &t));
         let pe = self.surface_preimage(face, &e)?;
-        Ok(std::array::from_fn(|i| &back[i] + &(&t * &(&pe[i] - &back[i]))))
+        Ok(std::array::from_fn(|i| {
+            &back[i] + &(&t * &(&pe[i] - &back[i]))
+        }))
     }
 
     /// σ⁻¹ of a point on face `face` of the quantized box.
@@ -150,7 +152,11 @@ impl BlockSigma {
         self.faces[face.index()]
             .iter()
             .find_map(|fan| fan.preimage(x))
-            .ok_or_else(|| broken(format!("no tile of face {face:?} holds the quantized point {x:?}")))
+            .ok_or_else(|| {
+                broken(format!(
+                    "no tile of face {face:?} holds the quantized point {x:?}"
+                ))
+            })
     }
 
     /// The tile of face `face` whose closed quantized rectangle holds `q`.
@@ -228,10 +234,16 @@ fn quantized_points(
     for e in tiles.iter().flat_map(|t| &t.edges) {
         let l = i64::try_from(lengths[e.segment])
             .map_err(|_| broken(format!("segment {} is too long", e.segment)))?;
-        let axis = (0..3).find(|&i| e.from[i] != e.to[i]).expect("edges have length");
+        let axis = (0..3)
+            .find(|&i| e.from[i] != e.to[i])
+            .expect("edges have length");
         let sign = if e.to[axis] > e.from[axis] { 1 } else { -1 };
-        next.entry(&e.from).or_default().push((&e.to, axis, sign * l));
-        next.entry(&e.to).or_default().push((&e.from, axis, -sign * l));
+        next.entry(&e.from)
+            .or_default()
+            .push((&e.to, axis, sign * l));
+        next.entry(&e.to)
+            .or_default()
+            .push((&e.from, axis, -sign * l));
     }
     let origin: P3 = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
     if !next.contains_key(&origin) {
@@ -272,9 +284,12 @@ fn quantized_points(
 /// The fan of tile `t` (index `index` in its block).
 fn fan(t: &Tile, index: usize, q: &HashMap<P3, Q3>, b: usize) -> Result<Fan, InternalError> {
     let quantized = |x: &P3| {
-        q.get(x)
-            .copied()
-            .ok_or_else(|| broken(format!("block b{b}: a corner of wall {}'s tile is unreached", t.wall)))
+        q.get(x).copied().ok_or_else(|| {
+            broken(format!(
+                "block b{b}: a corner of wall {}'s tile is unreached",
+                t.wall
+            ))
+        })
     };
     let mut lo = t.edges[0].from.clone();
     let mut hi = lo.clone();
@@ -294,7 +309,12 @@ fn fan(t: &Tile, index: usize, q: &HashMap<P3, Q3>, b: usize) -> Result<Fan, Int
     for e in &t.edges {
         let (from, to) = (quantized(&e.from)?, quantized(&e.to)?);
         ring.push((e.from.clone(), from));
-        edges.push(FanEdge { segment: e.segment, from, to, forward: e.forward });
+        edges.push(FanEdge {
+            segment: e.segment,
+            from,
+            to,
+            forward: e.forward,
+        });
     }
     Ok(Fan {
         tile: index,

@@ -72,7 +72,10 @@ fn comes_back<M: Embedded>(original: &HexMesh, mesh: &M, complexes: [&Complex; 2
         let layout = Layout::new(mesh, complex).unwrap();
         let out = realize(mesh, complex, &layout, &lengths(&layout, 1)).unwrap();
         assert_eq!(out.positions.len(), original.vertex_count());
-        assert_eq!(hexes_as_input_vertices(original, &out), input_hexes(original));
+        assert_eq!(
+            hexes_as_input_vertices(original, &out),
+            input_hexes(original)
+        );
     }
 }
 

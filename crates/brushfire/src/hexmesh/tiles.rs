@@ -49,7 +49,10 @@ pub(crate) struct Rect<T> {
 fn step<T>(sides: &[Side<T>]) -> Rational {
     let mut gap: Option<Rational> = None;
     for k in 0..2 {
-        let mut xs: Vec<&Rational> = sides.iter().flat_map(|s| [&s.ends[0][k], &s.ends[1][k]]).collect();
+        let mut xs: Vec<&Rational> = sides
+            .iter()
+            .flat_map(|s| [&s.ends[0][k], &s.ends[1][k]])
+            .collect();
         xs.sort();
         xs.dedup();
         for w in xs.windows(2) {
@@ -72,7 +75,11 @@ fn inside<T>(sides: &[Side<T>], p: &P2) -> bool {
         if a[0] != b[0] || a[0] < p[0] {
             continue;
         }
-        let (lo, hi) = if a[1] < b[1] { (&a[1], &b[1]) } else { (&b[1], &a[1]) };
+        let (lo, hi) = if a[1] < b[1] {
+            (&a[1], &b[1])
+        } else {
+            (&b[1], &a[1])
+        };
         if *lo <= p[1] && p[1] < *hi {
             crossings += 1;
         }
@@ -95,7 +102,12 @@ pub(crate) fn cuts<T>(sides: &[Side<T>]) -> Cuts {
             ];
             inside(sides, &p)
         };
-        let q = [quadrant(1, 1), quadrant(-1, 1), quadrant(-1, -1), quadrant(1, -1)];
+        let q = [
+            quadrant(1, 1),
+            quadrant(-1, 1),
+            quadrant(-1, -1),
+            quadrant(1, -1),
+        ];
         if q.iter().filter(|&&x| x).count() != 3 {
             continue;
         }
@@ -122,7 +134,11 @@ fn first_hit<T>(sides: &[Side<T>], v: &P2, forward: bool) -> Option<P2> {
         if a[0] != b[0] {
             continue;
         }
-        let (lo, hi) = if a[1] < b[1] { (&a[1], &b[1]) } else { (&b[1], &a[1]) };
+        let (lo, hi) = if a[1] < b[1] {
+            (&a[1], &b[1])
+        } else {
+            (&b[1], &a[1])
+        };
         let ahead = if forward { a[0] > v[0] } else { a[0] < v[0] };
         if !ahead || v[1] < *lo || v[1] > *hi {
             continue;
@@ -154,7 +170,10 @@ fn heading(a: &P2, b: &P2) -> usize {
 
 /// The rectangles the sides and cuts bound. The sides must already be
 /// split at every cut's end. `None` when some piece inside is no rectangle.
-pub(crate) fn rectangles<T: Clone + PartialEq>(sides: &[Side<T>], cuts: &Cuts) -> Option<Vec<Rect<T>>> {
+pub(crate) fn rectangles<T: Clone + PartialEq>(
+    sides: &[Side<T>],
+    cuts: &Cuts,
+) -> Option<Vec<Rect<T>>> {
     let d = step(sides);
     // Directed edges: both ways of every side and cut.
     let mut edges: Vec<(Edge<T>, P2, P2)> = Vec::new();
@@ -235,8 +254,6 @@ fn rectangle<T: Clone>(edges: &[(Edge<T>, P2, P2)], face: &[usize]) -> Option<Re
         return None;
     }
     let low = (0..n).min_by(|&x, &y| edges[face[x]].1.cmp(&edges[face[y]].1))?;
-    let edges = (0..n)
-        .map(|k| edges[face[(low + k) % n]].clone())
-        .collect();
+    let edges = (0..n).map(|k| edges[face[(low + k) % n]].clone()).collect();
     Some(Rect { edges })
 }

@@ -2,8 +2,6 @@
 //! each as seen from the block), the arc edges on each block's boundary, and
 //! per block its centre, dimensions and neighbours.
 
-use crate::api::run::with_mesh;
-use crate::api::MeshComplex;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::ids::{CellId, VertexId};
@@ -79,11 +77,6 @@ pub struct Geometry {
 }
 
 impl Geometry {
-    /// Flatten a complex on its mesh for drawing.
-    pub fn of(complex: &MeshComplex<'_>) -> Geometry {
-        with_mesh!(complex.mesh(), m => Geometry::new(m, complex.complex()))
-    }
-
     /// The number of blocks.
     pub fn block_count(&self) -> usize {
         self.blocks.len()
