@@ -7,10 +7,7 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use brushfire::analysis::{load, Input};
-use brushfire::generate;
-use brushfire::hex::{self, HexMesh};
-use brushfire::pipeline::Options;
+use brushfire::{generate, run, Input, Options, ReadOptions};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 fn data_dir() -> Option<PathBuf> {
@@ -21,10 +18,14 @@ fn data_dir() -> Option<PathBuf> {
     dir.join("MANIFEST.tsv").is_file().then_some(dir)
 }
 
-fn inputs() -> Vec<(String, HexMesh)> {
+fn load(path: &std::path::Path) -> Input {
+    Input::read(path, &ReadOptions::default()).unwrap()
+}
+
+fn inputs() -> Vec<(String, Input)> {
     let mut out = vec![(
         "wedges-5 26620 hexes".to_string(),
-        generate::wedges(5, 4).hex_mesh(11).unwrap(),
+        generate::wedges(5, 4).input(11).unwrap(),
     )];
     match data_dir() {
         Some(data) => {
@@ -33,10 +34,10 @@ fn inputs() -> Vec<(String, HexMesh)> {
                 "hex/hexalab/2019_xu_singsimp/toy1_input.mesh",
                 "hex/hexalab/2016_livesu_skeleton/rocker_arm.mesh",
             ] {
-                let Input::Hex(m) = load(&data.join(f)).unwrap() else {
-                    unreachable!("a hex mesh")
-                };
-                out.push((f.rsplit('/').next().unwrap().to_string(), *m));
+                out.push((
+                    f.rsplit('/').next().unwrap().to_string(),
+                    load(&data.join(f)),
+                ));
             }
         }
         None => eprintln!("hex_pipeline: dev data absent, benchmarking generated input only"),
@@ -56,7 +57,7 @@ fn pipeline(c: &mut Criterion) {
                 ..Options::default()
             };
             g.bench_with_input(BenchmarkId::new(label, &name), &mesh, |b, m| {
-                b.iter(|| hex::run(m, &options).unwrap())
+                b.iter(|| run(m, &options).unwrap())
             });
         }
     }
@@ -68,7 +69,7 @@ fn reading(c: &mut Criterion) {
     let path = data.join("hex/hexalab/2016_gao_sweeping/cat_3.mesh");
     let mut g = c.benchmark_group("read and connect");
     g.sample_size(10);
-    g.bench_function("cat_3.mesh", |b| b.iter(|| load(&path).unwrap()));
+    g.bench_function("cat_3.mesh", |b| b.iter(|| load(&path)));
     g.finish();
 }
 

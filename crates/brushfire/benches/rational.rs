@@ -5,7 +5,7 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use brushfire::exact::Rational;
+use brushfire::Rational;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use num_rational::BigRational;
 

@@ -3,26 +3,23 @@
 //! tets per hex with one chart per hex, the worst case for the core system
 //! (every interior hex face is a cut facet).
 
-use std::path::PathBuf;
 use std::time::Duration;
 
-use brushfire::generate::{self, perturbed, tetrahedralize};
-use brushfire::param::sanitize::sanitize;
+use brushfire::generate::{self, perturbed};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("sanitize");
     g.sample_size(10).measurement_time(Duration::from_secs(10));
     for n in [1, 2, 4] {
-        let mesh = generate::wedges(5, 2)
-            .hex_mesh(n)
+        let raw = generate::wedges(5, 2)
+            .parametrization(n)
             .expect("a generated mesh");
-        let raw = tetrahedralize(&mesh, PathBuf::from("wedges.hexex"));
         let noisy = perturbed(&raw, 1e-9, 1);
         g.bench_with_input(
             BenchmarkId::new("wedges-5 tets", raw.tets.len()),
             &noisy,
-            |b, noisy| b.iter(|| sanitize(noisy).expect("sanitizable")),
+            |b, noisy| b.iter(|| noisy.sanitize().expect("sanitizable")),
         );
     }
     g.finish();

@@ -6,7 +6,7 @@
 //! Read an [`Input`], [`run`] the pipeline, and look at the [`Complexes`]:
 //! the raw motorcycle complex, its reductions MC⁺ and MC, and the base
 //! complex BC and its reduction BC⁻, each a [`Complex`] on the mesh it lives
-//! on ([`MeshComplex`]), to [`validate`] and [`write`].
+//! on ([`MeshComplex`]), to [`validate()`] and [`write()`].
 //!
 //! ```
 //! use brushfire::{run, Input, Options, ReadOptions};

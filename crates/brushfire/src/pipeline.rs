@@ -305,7 +305,15 @@ pub(crate) fn run<'a, T: Terrain>(
         terrain.check_refinement(&mut raws[0].mesh)?;
     }
     let candidates: Vec<(&Complex, &Walls)> = raws.iter().map(|b| (&b.complex, &b.walls)).collect();
-    log::info!("{}: reducing", terrain.path().display());
+    log::info!(
+        "{}: reducing{}",
+        terrain.path().display(),
+        if options.validate {
+            " and validating"
+        } else {
+            ""
+        }
+    );
     let (mc_plus, mc) = reduce_both(&*raws[0].mesh, &candidates, ties, options, &mut stages)?;
     let smallest = (0..raws.len())
         .min_by_key(|&i| raws[i].complex.blocks.len())

@@ -70,9 +70,9 @@ struct Loaded {
 #[derive(Debug)]
 pub(crate) enum Source {
     /// A hexahedral mesh.
-    Hex(HexMesh),
+    Hex(Box<HexMesh>),
     /// A tet mesh with a seamless parametrization.
-    Param(ParamInput),
+    Param(Box<ParamInput>),
 }
 
 /// The file extensions of the inputs [`Input::read`] knows: hex meshes
@@ -92,6 +92,7 @@ impl Input {
     /// parametrization (sanitized as `options` say).
     pub fn read(path: impl AsRef<Path>, options: &ReadOptions) -> Result<Input> {
         let path = path.as_ref();
+        log::info!("{}: reading", path.display());
         let start = Instant::now();
         if is_param(path) {
             let raw = RawParamMesh::read(path)?;
@@ -162,20 +163,30 @@ impl Input {
     fn hex(raw: RawHexMesh, start: Instant) -> Result<Input> {
         let name = raw.path.display().to_string();
         let mesh = HexMesh::build(raw)?;
-        Ok(Input::new(name, Source::Hex(mesh), start, None))
+        Ok(Input::new(name, Source::Hex(Box::new(mesh)), start, None))
     }
 
     /// A generated hex mesh called `name` (its statistics' input name).
     pub(crate) fn generated(raw: RawHexMesh, name: &str) -> Result<Input> {
         let start = Instant::now();
         let mesh = HexMesh::build(raw)?;
-        Ok(Input::new(name.to_string(), Source::Hex(mesh), start, None))
+        Ok(Input::new(
+            name.to_string(),
+            Source::Hex(Box::new(mesh)),
+            start,
+            None,
+        ))
     }
 
     fn param(raw: RawParamMesh, when: Sanitize, start: Instant) -> Result<Input> {
         let name = raw.path.display().to_string();
         let (input, report) = check(raw, when)?;
-        Ok(Input::new(name, Source::Param(input), start, report))
+        Ok(Input::new(
+            name,
+            Source::Param(Box::new(input)),
+            start,
+            report,
+        ))
     }
 
     fn new(
@@ -277,6 +288,7 @@ fn check(
             Err(e) => return Err(e),
         },
     };
+    log::info!("{}: sanitizing", raw.path.display());
     let (sanitized, report) = sanitize(&raw).map_err(|e| match exact {
         // The exact check's finding, with why sanitizing did not help.
         Some(first) => first.not_sanitized(e.kind),
@@ -316,7 +328,7 @@ fn check(
 /// assert_eq!(run(&input, &Options::default())?.mc().complex().block_count(), 1);
 /// # Ok::<(), brushfire::Error>(())
 /// ```
-pub type Parametrization = RawParamMesh;
+pub use crate::io::hexex::RawParamMesh as Parametrization;
 
 impl RawParamMesh {
     /// A parametrization from memory: vertex positions, tets as 0-based

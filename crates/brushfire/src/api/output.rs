@@ -108,7 +108,7 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
     crate::io::write::write_atomic(path, bytes)
 }
 
-/// Write `complex` in `format` to any writer (see [`write`]).
+/// Write `complex` in `format` to any writer (see [`write()`]).
 pub fn write_to(
     complex: &MeshComplex<'_>,
     format: Format,

@@ -37,8 +37,8 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
     let start = Instant::now();
     match input.source() {
         Source::Hex(mesh) => {
-            let run = crate::pipeline::run(mesh, options)?;
-            let statistics = Statistics::of(input, mesh, &run, start);
+            let run = crate::pipeline::run(&**mesh, options)?;
+            let statistics = Statistics::of(input, &**mesh, &run, start);
             let (parts, _, _) = Parts::of(run);
             Ok(Complexes {
                 input: input.clone(),
@@ -56,16 +56,13 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 )
                 .into());
             }
-            let run = crate::pipeline::run(param, options)?;
+            let run = crate::pipeline::run(&**param, options)?;
             let mut statistics = Statistics::of(input, &param.mesh, &run, start);
             statistics.add_parametrization(input, param, &run.mesh, run.edge_splits);
             let (parts, mc, bc) = Parts::of(run);
             Ok(Complexes {
                 input: input.clone(),
-                meshes: Meshes::Refined {
-                    mc: *mc,
-                    bc: bc.map(|b| *b),
-                },
+                meshes: Meshes::Refined { mc, bc },
                 parts,
                 statistics,
             })
@@ -143,7 +140,10 @@ enum Meshes {
     /// On the input's hex mesh.
     Input,
     /// On the refinements of the input's tet mesh that the fires made.
-    Refined { mc: TetMesh, bc: Option<TetMesh> },
+    Refined {
+        mc: Box<TetMesh>,
+        bc: Option<Box<TetMesh>>,
+    },
 }
 
 /// The complexes of one input, each with the mesh it lives on, and the

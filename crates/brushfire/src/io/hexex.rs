@@ -30,7 +30,7 @@ pub struct Features {
 #[derive(Clone, Debug, Default)]
 pub struct RawParamMesh {
     /// The file (for messages).
-    pub path: PathBuf,
+    pub(crate) path: PathBuf,
     /// Vertex positions.
     pub positions: Vec<[f64; 3]>,
     /// Tets as 0-based vertex indices.
@@ -38,16 +38,16 @@ pub struct RawParamMesh {
     /// Per tet, the parameters of its four corners.
     pub params: Vec<[[Rational; 3]; 4]>,
     /// Per tet, the line it was read from.
-    pub tet_lines: Vec<usize>,
+    pub(crate) tet_lines: Vec<usize>,
     /// The wall triangles with their distances, when the file has them.
-    pub walls: Option<Vec<([u32; 3], Rational)>>,
+    pub(crate) walls: Option<Vec<([u32; 3], Rational)>>,
     /// The feature lists, when the file has them.
-    pub features: Option<Features>,
+    pub(crate) features: Option<Features>,
 }
 
 impl RawParamMesh {
     /// The `.hexex` text of this mesh, with its walls and features.
-    pub fn render(&self, numbers: Numbers) -> String {
+    pub(crate) fn render(&self, numbers: Numbers) -> String {
         render(
             &self.positions,
             &self.tets,
@@ -59,7 +59,7 @@ impl RawParamMesh {
     }
 
     /// The location of tet `t` for messages: its line, when known.
-    pub fn tet_location(&self, t: usize) -> Location {
+    pub(crate) fn tet_location(&self, t: usize) -> Location {
         match self.tet_lines.get(t) {
             Some(&l) => Location::Line(l),
             None => Location::Element {

@@ -29,7 +29,7 @@ pub fn write(scene: &Scene, out: &mut dyn Write) -> io::Result<()> {
     for item in &scene.items {
         out.write_all("          ".as_bytes())?;
         let ids: Vec<String> = item.vertices.iter().map(u32::to_string).collect();
-        out.write_all(&ids.join(" ").as_bytes())?;
+        out.write_all(ids.join(" ").as_bytes())?;
         out.write_all(b"\n")?;
     }
     out.write_all("        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n".as_bytes())?;
