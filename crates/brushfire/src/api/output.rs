@@ -31,11 +31,12 @@ impl Format {
     /// ```
     /// use brushfire::Format;
     ///
-    /// assert_eq!(Format::of("part.vtu".as_ref())?, Format::Vtu);
-    /// assert!(Format::of("part.txt".as_ref()).is_err());
+    /// assert_eq!(Format::of("part.vtu")?, Format::Vtu);
+    /// assert!(Format::of("part.txt").is_err());
     /// # Ok::<(), brushfire::Error>(())
     /// ```
-    pub fn of(path: &Path) -> Result<Format> {
+    pub fn of(path: impl AsRef<Path>) -> Result<Format> {
+        let path = path.as_ref();
         match path
             .extension()
             .and_then(|e| e.to_str())
@@ -95,7 +96,12 @@ pub struct WriteOptions {
 /// # std::fs::remove_file(&out)?;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn write(complex: &MeshComplex<'_>, path: &Path, options: &WriteOptions) -> Result<()> {
+pub fn write(
+    complex: &MeshComplex<'_>,
+    path: impl AsRef<Path>,
+    options: &WriteOptions,
+) -> Result<()> {
+    let path = path.as_ref();
     let format = Format::of(path)?;
     check(complex, format, options, path)?;
     write_atomic_with(path, |out| fill(complex, format, options, out))
@@ -104,8 +110,8 @@ pub fn write(complex: &MeshComplex<'_>, path: &Path, options: &WriteOptions) -> 
 /// Write `bytes` to `path` as brushfire writes every output: to a
 /// temporary file beside it, renamed into place, so that a failed write
 /// never leaves half a file.
-pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
-    crate::io::write::write_atomic(path, bytes)
+pub fn write_file(path: impl AsRef<Path>, bytes: &[u8]) -> Result<()> {
+    crate::io::write::write_atomic(path.as_ref(), bytes)
 }
 
 /// Write `complex` in `format` to any writer (see [`write()`]).
