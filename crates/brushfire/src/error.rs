@@ -8,6 +8,18 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 pub use crate::exact::ParseError;
+use crate::exact::Rational;
+
+/// Vertices as a message names them: `(v1, v2, v3)`.
+fn vertices(v: &[u32]) -> String {
+    let names: Vec<String> = v.iter().map(|x| format!("v{x}")).collect();
+    format!("({})", names.join(", "))
+}
+
+/// ` (off by …)` when a measure is known.
+fn off_by(off: &Option<f64>) -> String {
+    off.map(|o| format!(" (off by {o:e})")).unwrap_or_default()
+}
 
 /// Where in an input file a problem was found.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -36,7 +48,7 @@ impl fmt::Display for Location {
 }
 
 /// What is wrong with an input.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum InputErrorKind {
     /// A token that is not what the format requires here.
     #[error("expected {expected}, found `{found}`")]
@@ -92,14 +104,80 @@ pub enum InputErrorKind {
     #[error("non-manifold vertex {0}: its cells are not connected through faces")]
     NonManifoldVertex(usize),
     /// A tet whose chart is inverted or degenerate (parametric volume ≤ 0).
-    #[error("invalid chart: {0}")]
-    InvertedChart(String),
-    /// Charts that no cube rotation and translation relate across a face.
-    #[error("not exactly seamless: {0}")]
-    NotSeamless(String),
-    /// A boundary face or singular edge that is not aligned with the parameter axes.
-    #[error("not aligned: {0}")]
-    NotAligned(String),
+    #[error("invalid chart: tet {tet} has parametric volume {volume} (inverted or degenerate chart)")]
+    InvertedChart {
+        /// The tet (0-based).
+        tet: usize,
+        /// Its parametric volume (exact; as estimated when sanitizing).
+        volume: Rational,
+    },
+    /// Two tets whose charts no cube rotation and translation relate across
+    /// their common face.
+    #[error(
+        "not exactly seamless: no rotation and translation maps the charts of tets {} and {} onto each other across face {}{}",
+        tets[0], tets[1], vertices(face), off_by(off)
+    )]
+    NotSeamless {
+        /// The face's vertices.
+        face: [u32; 3],
+        /// The tets on its two sides.
+        tets: [usize; 2],
+        /// When sanitizing: how far the best rotation is off.
+        off: Option<f64>,
+    },
+    /// The faces of a cut around a face turn the charts differently.
+    #[error(
+        "not exactly seamless: the transitions of the cut around face {} are not consistent: neighbouring cut faces turn the charts differently",
+        vertices(face)
+    )]
+    InconsistentCut {
+        /// The face's vertices.
+        face: [u32; 3],
+    },
+    /// The charts around an interior edge do not come back turned about the
+    /// edge by the angle they sweep.
+    #[error(
+        "not exactly seamless: the charts around edge {} do not come back turned about it by the angle they sweep",
+        vertices(edge)
+    )]
+    Holonomy {
+        /// The edge's vertices.
+        edge: [u32; 2],
+    },
+    /// Sanitizing would move parameters far beyond the input's tolerance.
+    #[error(
+        "not exactly seamless: sanitizing would move a parameter by {change:e}, far more than the input's tolerance {tolerance:e}: its transitions are not consistent"
+    )]
+    TooFarToSanitize {
+        /// The largest change.
+        change: f64,
+        /// The tolerance (relative to the parametrization's size).
+        tolerance: f64,
+    },
+    /// A boundary face that is not aligned with an iso-plane.
+    #[error(
+        "not aligned: boundary face {} of tet {tet} is not aligned with an iso-plane{}",
+        vertices(face), spread.map(|s| format!(" (it spans {s:e} along its flattest axis)")).unwrap_or_default()
+    )]
+    BoundaryNotAligned {
+        /// The face's vertices.
+        face: [u32; 3],
+        /// Its tet.
+        tet: usize,
+        /// When sanitizing: how far it spans along its flattest axis.
+        spread: Option<f64>,
+    },
+    /// A singular edge that is not aligned with a parameter axis.
+    #[error(
+        "not aligned: singular edge {} is not aligned with a parameter axis{}",
+        vertices(edge), off_by(off)
+    )]
+    SingularEdgeNotAligned {
+        /// The edge's vertices.
+        edge: [u32; 2],
+        /// When sanitizing: how far it is off its axis.
+        off: Option<f64>,
+    },
     /// Cells whose orientations cannot be made consistent.
     #[error(
         "the cells cannot be oriented consistently (non-orientable or inconsistent face order)"
@@ -126,12 +204,14 @@ pub enum InputErrorKind {
 impl InputErrorKind {
     /// True for a parametrization that sanitization may repair: not exactly
     /// seamless, not exactly aligned, or with a degenerate chart.
-    pub fn is_sanitizable(&self) -> bool {
+    pub(crate) fn is_sanitizable(&self) -> bool {
         matches!(
             self,
-            InputErrorKind::NotSeamless(_)
-                | InputErrorKind::NotAligned(_)
-                | InputErrorKind::InvertedChart(_)
+            InputErrorKind::NotSeamless { .. }
+                | InputErrorKind::Holonomy { .. }
+                | InputErrorKind::BoundaryNotAligned { .. }
+                | InputErrorKind::SingularEdgeNotAligned { .. }
+                | InputErrorKind::InvertedChart { .. }
         )
     }
 
@@ -153,7 +233,7 @@ impl InputErrorKind {
 }
 
 /// A problem with the user's input: the file, where in it, and what.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{}: {}{kind}", file.display(), located(location))]
 pub struct InputError {
     /// The file.

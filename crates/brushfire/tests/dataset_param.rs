@@ -57,7 +57,7 @@ fn broken_parametrizations_get_typed_errors() {
                     // Not exactly seamless as written; sanitizing keeps the
                     // degenerate tet.
                     assert!(
-                        matches!(&e.kind, InputErrorKind::AfterSanitizing(k) if matches!(**k, InputErrorKind::InvertedChart(_))),
+                        matches!(&e.kind, InputErrorKind::AfterSanitizing(k) if matches!(**k, InputErrorKind::InvertedChart { .. })),
                         "{msg}"
                     );
                 }

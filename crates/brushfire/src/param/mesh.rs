@@ -106,13 +106,11 @@ impl TetMesh {
                 ));
             }
             if orientation(&params[t]) <= 0 {
-                let v = &volume6(&params[t]) / &Rational::from_int(6);
+                let volume = &volume6(&params[t]) / &Rational::from_int(6);
                 return Err(error(
                     path,
                     locate(t),
-                    InputErrorKind::InvertedChart(format!(
-                        "tet {t} has parametric volume {v} (inverted or degenerate chart)"
-                    )),
+                    InputErrorKind::InvertedChart { tet: t, volume },
                 ));
             }
         }
@@ -168,9 +166,10 @@ impl TetMesh {
         std::array::from_fn(|k| &self.params[t][self.corner(t, vs[k])])
     }
 
-    fn facet_text(&self, f: usize) -> String {
+    /// The vertices of facet `f`.
+    fn facet_ids(&self, f: usize) -> [u32; 3] {
         let vs = &self.conn.facet_vertices[3 * f..3 * f + 3];
-        format!("({}, {}, {})", vs[0], vs[1], vs[2])
+        [vs[0].0, vs[1].0, vs[2].0]
     }
 
     /// The transition from input tet `a`'s chart to the chart of input tet
@@ -209,10 +208,11 @@ impl TetMesh {
                 return Err(error(
                     &self.path,
                     locate(ta),
-                    InputErrorKind::NotSeamless(format!(
-                        "no rotation and translation maps the charts of tets {ta} and {tb} onto each other across face {}",
-                        self.facet_text(f)
-                    )),
+                    InputErrorKind::NotSeamless {
+                        face: self.facet_ids(f),
+                        tets: [ta, tb],
+                        off: None,
+                    },
                 ));
             };
             out.push(pair);
@@ -257,10 +257,11 @@ impl TetMesh {
                 return Err(error(
                     &self.path,
                     locate(t),
-                    InputErrorKind::NotAligned(format!(
-                        "boundary face {} of tet {t} is not aligned with an iso-plane",
-                        self.facet_text(f)
-                    )),
+                    InputErrorKind::BoundaryNotAligned {
+                        face: self.facet_ids(f),
+                        tet: t,
+                        spread: None,
+                    },
                 ));
             }
         }
@@ -304,10 +305,10 @@ impl TetMesh {
                 return Err(error(
                     &self.path,
                     locate(t0),
-                    InputErrorKind::NotAligned(format!(
-                        "singular edge ({v0}, {v1}) ({} quarter turns around it) is not aligned with a parameter axis",
-                        s.turns
-                    )),
+                    InputErrorKind::SingularEdgeNotAligned {
+                        edge: [v0.0, v1.0],
+                        off: None,
+                    },
                 ));
             }
             if !fan.is_boundary() {
@@ -320,10 +321,9 @@ impl TetMesh {
                     return Err(error(
                         &self.path,
                         locate(t0),
-                        InputErrorKind::NotSeamless(format!(
-                            "the charts around edge ({v0}, {v1}) turn by {:?}, not by the {} quarter turns swept",
-                            s.rotation, s.turns
-                        )),
+                        InputErrorKind::Holonomy {
+                            edge: [v0.0, v1.0],
+                        },
                     ));
                 }
             }

@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use crate::error::InputErrorKind;
 use crate::exact::Rational;
 use crate::generate::{self, tetrahedralize_mesh as tetrahedralize, Layout};
 use crate::io::hexex::RawParamMesh;
@@ -158,6 +159,10 @@ fn a_face_that_is_not_seamless_is_named() {
     assert_eq!(raw.params[0][3], [half.clone(), half.clone(), half.clone()]);
     raw.params[0][3] = [half.clone(), half, Rational::new(3, 5).unwrap()];
     let e = ParamInput::build(raw).expect_err("not seamless");
+    assert!(
+        matches!(e.kind, InputErrorKind::NotSeamless { tets: [0, _], off: None, .. }),
+        "{e}"
+    );
     let msg = e.to_string();
     assert!(msg.contains("cube.hexex"), "{msg}");
     assert!(
@@ -219,7 +224,7 @@ fn refused(lines: &[String]) -> crate::error::InputError {
 
 #[test]
 fn broken_hexex_files_name_the_line_and_the_fault() {
-    use crate::error::{InputErrorKind, Location};
+    use crate::error::Location;
     let good = cube_text();
     let first_tet = good
         .iter()
@@ -255,7 +260,7 @@ fn broken_hexex_files_name_the_line_and_the_fault() {
             retoken(l, 13 + k, &t[4 + k]);
         }
     });
-    assert!(matches!(e.kind, InputErrorKind::InvertedChart(_)), "{e}");
+    assert!(matches!(e.kind, InputErrorKind::InvertedChart { .. }), "{e}");
     assert_eq!(e.location, Location::Line(line), "{e}");
     let e = with(&|l| retoken(l, 5, "zero"));
     assert!(matches!(e.kind, InputErrorKind::Syntax { .. }), "{e}");

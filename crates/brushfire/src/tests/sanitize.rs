@@ -147,7 +147,9 @@ fn a_singular_vertex_off_its_axis_is_put_back_or_refused() {
     assert!(
         matches!(
             e.kind,
-            InputErrorKind::NotSeamless(_) | InputErrorKind::NotAligned(_)
+            InputErrorKind::NotSeamless { .. }
+                | InputErrorKind::Holonomy { .. }
+                | InputErrorKind::SingularEdgeNotAligned { .. }
         ),
         "{e}"
     );
@@ -159,7 +161,10 @@ fn an_inverted_tet_is_refused() {
     let mut raw = param_of(&generate::cube(), 1);
     raw.params[3].swap(0, 1);
     let e = sanitized(&raw).expect_err("inverted");
-    assert!(matches!(e.kind, InputErrorKind::InvertedChart(_)), "{e}");
+    assert!(
+        matches!(e.kind, InputErrorKind::InvertedChart { tet: 3, .. }),
+        "{e}"
+    );
     assert!(e.to_string().contains("tet 3"), "{e}");
 }
 
@@ -179,7 +184,10 @@ fn a_boundary_face_off_its_plane_is_refused() {
         }
     }
     let e = sanitized(&raw).expect_err("not aligned");
-    assert!(matches!(e.kind, InputErrorKind::NotAligned(_)), "{e}");
+    assert!(
+        matches!(e.kind, InputErrorKind::BoundaryNotAligned { spread: Some(_), .. }),
+        "{e}"
+    );
     assert!(e.to_string().contains("boundary face"), "{e}");
 }
 

@@ -109,10 +109,10 @@ pub(crate) fn sanitize(raw: &RawParamMesh) -> Result<(RawParamMesh, SanitizeRepo
         return Err(InputError::new(
             &raw.path,
             Location::File,
-            InputErrorKind::NotSeamless(format!(
-                "sanitizing would move a parameter by {max_change:e}, far more than the \
-                 input's tolerance {tolerance:e}: its transitions are not consistent"
-            )),
+            InputErrorKind::TooFarToSanitize {
+                change: max_change,
+                tolerance,
+            },
         ));
     }
     Ok((

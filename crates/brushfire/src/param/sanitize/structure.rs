@@ -6,6 +6,7 @@
 use std::collections::VecDeque;
 
 use crate::error::{InputError, InputErrorKind};
+use crate::exact::Rational;
 use crate::frame::Rotation;
 use crate::ids::{EdgeId, VertexId};
 use crate::io::hexex::RawParamMesh;
@@ -126,10 +127,11 @@ impl Structure {
             if det < -tolerance.powi(3) {
                 return Err(fail(
                     t,
-                    InputErrorKind::InvertedChart(format!(
-                        "tet {t} is inverted in the parametrization (volume {:e})",
-                        det / 6.0
-                    )),
+                    InputErrorKind::InvertedChart {
+                        tet: t,
+                        volume: Rational::parse(&format!("{:.3e}", det / 6.0))
+                            .unwrap_or(Rational::ZERO),
+                    },
                 ));
             }
         }
@@ -139,9 +141,9 @@ impl Structure {
         })?;
         let nf = conn.facet_halves.len();
         let facet_vertices = |f: usize| &conn.facet_vertices[3 * f..3 * f + 3];
-        let face_text = |f: usize| {
-            let v: Vec<u32> = facet_vertices(f).iter().map(|v| v.0).collect();
-            format!("{v:?}")
+        let face_ids = |f: usize| {
+            let v = facet_vertices(f);
+            [v[0].0, v[1].0, v[2].0]
         };
         // Per interior facet: the rotation that fits best, and whether it is a cut.
         let mut fits: Vec<Option<Fit>> = vec![None; nf];
@@ -177,11 +179,11 @@ impl Structure {
             if err > 1e3 * tolerance {
                 return Err(fail(
                     ta,
-                    InputErrorKind::NotSeamless(format!(
-                        "no rotation maps the chart of tet {ta} onto that of tet {tb} across face {} \
-                         (off by {err:e})",
-                        face_text(f)
-                    )),
+                    InputErrorKind::NotSeamless {
+                        face: face_ids(f),
+                        tets: [ta, tb],
+                        off: Some(err),
+                    },
                 ));
             }
             let mut translation = [0f64; 3];
@@ -383,17 +385,13 @@ impl Structure {
 
     fn inconsistent(&self, raw: &RawParamMesh, conn: &Connectivity, f: usize) -> InputError {
         let t = conn.facet_halves[f][0] as usize / 4;
-        let v: Vec<u32> = conn.facet_vertices[3 * f..3 * f + 3]
-            .iter()
-            .map(|v| v.0)
-            .collect();
+        let v = &conn.facet_vertices[3 * f..3 * f + 3];
         InputError::new(
             &raw.path,
             raw.tet_location(t),
-            InputErrorKind::NotSeamless(format!(
-                "the transitions of the cut around face {v:?} are not consistent: \
-                 neighbouring cut faces turn the charts differently"
-            )),
+            InputErrorKind::InconsistentCut {
+                face: [v[0].0, v[1].0, v[2].0],
+            },
         )
     }
 
@@ -420,16 +418,13 @@ impl Structure {
             .fold(0f64, |m, i| m.max(d[i].abs()));
         let here = |kind| InputError::new(&raw.path, raw.tet_location(t), kind);
         if off > 1e3 * self.tolerance {
-            return Err(here(InputErrorKind::NotAligned(format!(
-                "singular edge ({}, {}) is not aligned with a parameter axis (off by {off:e})",
-                a.0, b.0
-            ))));
+            return Err(here(InputErrorKind::SingularEdgeNotAligned {
+                edge: [a.0, b.0],
+                off: Some(off),
+            }));
         }
         if around.fixed_axis().map(|x| x.index()) != Some(k) {
-            return Err(here(InputErrorKind::NotSeamless(format!(
-                "the rotations around edge ({}, {}) do not compose to a turn about the edge",
-                a.0, b.0
-            ))));
+            return Err(here(InputErrorKind::Holonomy { edge: [a.0, b.0] }));
         }
         Ok(())
     }
@@ -462,15 +457,14 @@ impl Structure {
                 .min_by(|&i, &j| spread(i).total_cmp(&spread(j)))
                 .expect("three axes");
             if spread(k) > 1e3 * self.tolerance {
-                let v: Vec<u32> = vs.iter().map(|v| v.0).collect();
                 return Err(InputError::new(
                     &raw.path,
                     raw.tet_location(t),
-                    InputErrorKind::NotAligned(format!(
-                        "boundary face {v:?} of tet {t} is not aligned with an iso-plane \
-                         (it spans {:e} along its flattest axis)",
-                        spread(k)
-                    )),
+                    InputErrorKind::BoundaryNotAligned {
+                        face: [vs[0].0, vs[1].0, vs[2].0],
+                        tet: t,
+                        spread: Some(spread(k)),
+                    },
                 ));
             }
             *ax = k;
