@@ -39,10 +39,11 @@ mod fire;
 mod frame;
 pub mod generate;
 mod hex;
-// Hex meshing from the complex (issue 11): crate-internal until it is
-// exposed through the front door.
+// Hex meshing from the complex (issue 11): not yet behind the front door;
+// its quantization benchmark reaches it here.
 #[allow(dead_code)]
-mod hexmesh;
+#[doc(hidden)]
+pub mod hexmesh;
 pub mod ids;
 mod io;
 mod param;
