@@ -174,13 +174,16 @@ pub struct DemoArgs {
 }
 
 /// Log to standard error at the level `-v`/`-q` ask for (`RUST_LOG`
-/// overrides).
+/// overrides): warnings as `warning: …`, progress lines as they are.
 fn init_logging(cli: &Cli) {
-    // One input: show its stages as they start. Many (`stats`, with its own
-    // progress bar): only warnings, unless asked.
+    use std::io::{IsTerminal, Write};
+    // One input on a terminal: show its stages as they start. Otherwise (a
+    // script, or `stats` with its own progress bar) only warnings, so that a
+    // refusal stays one line, unless asked.
     let default = match cli.command {
         Command::Stats(_) => log::LevelFilter::Warn,
-        _ => log::LevelFilter::Info,
+        _ if std::io::stderr().is_terminal() => log::LevelFilter::Info,
+        _ => log::LevelFilter::Warn,
     };
     let level = match (cli.quiet, cli.verbose) {
         (true, _) => log::LevelFilter::Error,
@@ -190,8 +193,11 @@ fn init_logging(cli: &Cli) {
     };
     env_logger::Builder::new()
         .filter_level(level)
-        .format_timestamp(None)
-        .format_target(false)
+        .format(|out, record| match record.level() {
+            log::Level::Error => writeln!(out, "error: {}", record.args()),
+            log::Level::Warn => writeln!(out, "warning: {}", record.args()),
+            _ => writeln!(out, "{}", record.args()),
+        })
         .parse_default_env()
         .init();
 }

@@ -33,9 +33,6 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Error> {
     let input = Input::read(&args.input, &args.sanitize.read_options())?;
     super::print_notes(&args.input, input.notes());
     let c = run(&input, &options)?;
-    for w in c.warnings() {
-        eprintln!("warning: {}: {w}", args.input.display());
-    }
     println!("{}", table::header());
     println!("{}", table::row(c.statistics()));
     if let Some(out) = &args.output {

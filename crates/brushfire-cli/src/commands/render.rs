@@ -81,9 +81,6 @@ impl InputArgs {
         let input = Input::read(&self.input, &self.sanitize.read_options())?;
         super::print_notes(&self.input, input.notes());
         let c = run(&input, &options)?;
-        for w in c.warnings() {
-            eprintln!("warning: {}: {w}", self.input.display());
-        }
         Ok(c)
     }
 
