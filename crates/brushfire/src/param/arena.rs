@@ -8,7 +8,7 @@
 //! recorded per edge, so that anything that named a split edge or face can
 //! be resolved to its live pieces later.
 
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::geom::P3;
 use super::input::ParamInput;
@@ -68,11 +68,11 @@ pub struct Arena {
     /// Per half-face, true when its face is (a piece of) a feature face.
     pub feature: Vec<bool>,
     /// Singular edges.
-    pub singular: HashSet<Edge>,
+    pub singular: FxHashSet<Edge>,
     /// Feature edges.
-    pub feature_edges: HashSet<Edge>,
+    pub feature_edges: FxHashSet<Edge>,
     /// Per split edge, the vertex it was split at.
-    pub split_at: HashMap<Edge, u32>,
+    pub split_at: FxHashMap<Edge, u32>,
 }
 
 impl Arena {
@@ -117,7 +117,7 @@ impl Arena {
             tets,
             singular,
             feature_edges: input.feature_edges.clone(),
-            split_at: HashMap::new(),
+            split_at: FxHashMap::default(),
         };
         for f in &input.feature_faces {
             let h = arena.half_face(f, 0).expect("feature faces are mesh faces");
@@ -164,7 +164,7 @@ impl Arena {
         }
         let v = vertices[0];
         let start = self.vertex_tet[v as usize];
-        let mut seen = HashSet::from([start]);
+        let mut seen = FxHashSet::from_iter([start]);
         let mut stack = vec![start];
         while let Some(t) = stack.pop() {
             if has(t) {
@@ -305,7 +305,7 @@ impl Arena {
     }
 
     /// The faces that are (pieces of) feature faces.
-    pub fn feature_faces(&self) -> HashSet<Face> {
+    pub fn feature_faces(&self) -> FxHashSet<Face> {
         (0..self.feature.len())
             .filter(|&h| self.feature[h])
             .map(|h| {
@@ -347,7 +347,7 @@ impl Arena {
             .push(std::array::from_fn(|i| px[i] + l * (py[i] - px[i])));
         // Second children, appended in fan order.
         let first_new = self.tets.len() as u32;
-        let second: HashMap<u32, u32> = fan
+        let second: FxHashMap<u32, u32> = fan
             .tets
             .iter()
             .enumerate()

@@ -11,6 +11,8 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use rustc_hash::FxHashSet;
+
 use super::arena::{edge, face, Arena, Edge, Face, Fan};
 use super::input::ParamInput;
 use crate::exact::Rational;
@@ -174,7 +176,7 @@ impl<'a> Fire<'a> {
         for e in sources {
             // A plane may split a tet around the edge, which the other plane
             // must then see in both pieces: go round again until nothing splits.
-            let mut lit = std::collections::HashSet::new();
+            let mut lit = FxHashSet::default();
             loop {
                 let before = self.splits;
                 let start = self.arena.tet_with(&e, 0).expect("edge exists");
@@ -188,7 +190,7 @@ impl<'a> Fire<'a> {
         }
     }
 
-    fn ignite_in(&mut self, e: Edge, t: u32, lit: &mut std::collections::HashSet<Face>) {
+    fn ignite_in(&mut self, e: Edge, t: u32, lit: &mut FxHashSet<Face>) {
         let (pa, pb) = (
             self.arena.param(t, e[0]).clone(),
             self.arena.param(t, e[1]).clone(),
@@ -400,7 +402,7 @@ impl<'a> Fire<'a> {
     ) -> Vec<Face> {
         // Faces are kept by name; a name split by a later split is resolved
         // to its pieces when used.
-        let mut burnt: std::collections::HashSet<Face> = std::collections::HashSet::from([seed]);
+        let mut burnt: FxHashSet<Face> = FxHashSet::from_iter([seed]);
         let mut order = vec![seed];
         let mut queue = std::collections::VecDeque::from([(seed, plane, 0u32)]);
         while let Some((named, plane, hint)) = queue.pop_front() {

@@ -1,7 +1,7 @@
 //! A seamless parametrization as read and checked: the tet mesh, its
 //! singular and feature edges, feature faces, and the walls the file gives.
 
-use std::collections::HashSet;
+use rustc_hash::FxHashSet as HashSet;
 use std::path::Path;
 
 use super::mesh::{Singularities, TetMesh};
@@ -74,9 +74,9 @@ impl ParamInput {
                 sorted3([v[0].0, v[1].0, v[2].0])
             })
             .collect();
-        let mut feature_edges = HashSet::new();
-        let mut feature_faces = HashSet::new();
-        let mut feature_vertices = HashSet::new();
+        let mut feature_edges = HashSet::default();
+        let mut feature_faces = HashSet::default();
+        let mut feature_vertices = HashSet::default();
         if let Some(f) = &raw.features {
             for &[a, b] in &f.edges {
                 let e = [a.min(b), a.max(b)];

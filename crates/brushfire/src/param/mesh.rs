@@ -8,7 +8,7 @@ use std::borrow::Cow;
 
 use rayon::prelude::*;
 
-use std::collections::HashSet;
+use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
 use super::geom::{aligned_axis, area2, fit, orientation, sub, volume6, P3};
@@ -29,7 +29,7 @@ pub enum Singularities<'a> {
     /// A refinement of `input`: these vertex pairs (lower id first) are
     /// singular, and the transition across a facet between pieces of two
     /// input tets is the input's between them (checked on the facet).
-    Given(&'a HashSet<[u32; 2]>, &'a TetMesh),
+    Given(&'a FxHashSet<[u32; 2]>, &'a TetMesh),
 }
 
 /// A tet mesh with per-tet charts and exact transitions across its facets.
@@ -68,7 +68,7 @@ pub struct TetMesh {
     /// first asked for (the validator's filters ask for every corner).
     params_f64: std::sync::OnceLock<Vec<[[f64; 3]; 4]>>,
     /// Quarter turns of sectors around edges, as asked for.
-    sector_turns: std::sync::Mutex<std::collections::HashMap<(u32, u32, u32), u32>>,
+    sector_turns: std::sync::Mutex<FxHashMap<(u32, u32, u32), u32>>,
 }
 
 /// The fewest items a parallel task takes: smaller inputs stay on one thread.
@@ -338,7 +338,7 @@ impl TetMesh {
     }
 
     /// Mark the feature edges (vertex pairs, lower id first).
-    pub fn mark_feature_edges(&mut self, features: &std::collections::HashSet<[u32; 2]>) {
+    pub fn mark_feature_edges(&mut self, features: &FxHashSet<[u32; 2]>) {
         self.edge_feature = self
             .conn
             .edge_vertices
@@ -348,7 +348,7 @@ impl TetMesh {
     }
 
     /// Mark the feature faces (sorted vertex triples).
-    pub fn mark_feature_faces(&mut self, features: &std::collections::HashSet<[u32; 3]>) {
+    pub fn mark_feature_faces(&mut self, features: &FxHashSet<[u32; 3]>) {
         self.facet_feature = (0..self.facet_count())
             .map(|f| {
                 let v = &self.conn.facet_vertices[3 * f..3 * f + 3];
@@ -360,7 +360,7 @@ impl TetMesh {
     }
 
     /// Mark the feature vertices.
-    pub fn mark_feature_vertices(&mut self, features: &std::collections::HashSet<u32>) {
+    pub fn mark_feature_vertices(&mut self, features: &FxHashSet<u32>) {
         self.vertex_feature = (0..self.positions.len() as u32)
             .map(|v| features.contains(&v))
             .collect();
