@@ -18,20 +18,23 @@ fn main() -> Result<(), brushfire::Error> {
         });
         i as u32
     };
-    // VTK corner order: the bottom face counter-clockwise, then the top.
-    let corners = [
-        [0, 0, 0],
-        [1, 0, 0],
-        [1, 1, 0],
-        [0, 1, 0],
-        [0, 0, 1],
-        [1, 0, 1],
-        [1, 1, 1],
-        [0, 1, 1],
-    ];
+    // VTK corner order: the bottom face counter-clockwise seen from above
+    // (corners 0–3), then the top (4–7, each above its bottom corner).
+    let corner = |k: i32| {
+        [
+            i32::from(k % 4 == 1 || k % 4 == 2),
+            i32::from(k % 4 >= 2),
+            k / 4,
+        ]
+    };
     let hexes: Vec<[u32; 8]> = voxels
         .iter()
-        .map(|v| corners.map(|c| index([v[0] + c[0], v[1] + c[1], v[2] + c[2]])))
+        .map(|v| {
+            std::array::from_fn(|k| {
+                let c = corner(k as i32);
+                index([v[0] + c[0], v[1] + c[1], v[2] + c[2]])
+            })
+        })
         .collect();
     let input = Input::from_hexes(vertices, hexes)?;
     let options = Options {
