@@ -19,6 +19,15 @@ use clap::{Args, Parser, Subcommand};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Say more: -v shows each stage as it starts, -vv more detail.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count, conflicts_with = "quiet")]
+    verbose: u8,
+    /// Say less: only errors.
+    #[arg(short, long, global = true)]
+    quiet: bool,
+    /// Worker threads (default: one per core).
+    #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 #[derive(Subcommand)]
@@ -61,13 +70,14 @@ pub struct SanitizeFlags {
 
 impl SanitizeFlags {
     /// The mode these flags ask for.
-    pub fn mode(&self) -> brushfire::param::input::Sanitize {
-        use brushfire::param::input::Sanitize;
-        match (self.sanitize, self.no_sanitize) {
+    pub fn read_options(&self) -> brushfire::ReadOptions {
+        use brushfire::Sanitize;
+        let sanitize = match (self.sanitize, self.no_sanitize) {
             (true, _) => Sanitize::Always,
             (_, true) => Sanitize::Never,
             _ => Sanitize::Auto,
-        }
+        };
+        brushfire::ReadOptions { sanitize }
     }
 }
 
@@ -195,8 +205,44 @@ impl Command {
     }
 }
 
+/// Log to standard error at the level `-v`/`-q` ask for (`RUST_LOG`
+/// overrides): warnings as `warning: …`, progress lines as they are.
+fn init_logging(cli: &Cli) {
+    use std::io::{IsTerminal, Write};
+    // One input on a terminal: show its stages as they start. Otherwise (a
+    // script, or `stats` with its own progress bar) only warnings, so that a
+    // refusal stays one line, unless asked.
+    let default = match cli.command {
+        Command::Stats(_) => log::LevelFilter::Warn,
+        _ if std::io::stderr().is_terminal() => log::LevelFilter::Info,
+        _ => log::LevelFilter::Warn,
+    };
+    let level = match (cli.quiet, cli.verbose) {
+        (true, _) => log::LevelFilter::Error,
+        (_, 0) => default,
+        (_, 1) => default.max(log::LevelFilter::Info),
+        _ => log::LevelFilter::Debug,
+    };
+    env_logger::Builder::new()
+        .filter_level(level)
+        .format(|out, record| match record.level() {
+            log::Level::Error => writeln!(out, "error: {}", record.args()),
+            log::Level::Warn => writeln!(out, "warning: {}", record.args()),
+            _ => writeln!(out, "{}", record.args()),
+        })
+        .parse_default_env()
+        .init();
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    init_logging(&cli);
+    if let Some(n) = cli.threads {
+        // The global pool is built once, here, before any work.
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(usize::from(n))
+            .build_global();
+    }
     crash::install_hook();
     let inputs = cli.command.inputs();
     let result = crash::guarded(&inputs, || cli.command.run())

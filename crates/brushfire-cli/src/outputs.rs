@@ -69,6 +69,11 @@ fn extension(path: &Path) -> Option<String> {
         .map(str::to_ascii_lowercase)
 }
 
+/// True for a `.hexex` path (a parametrization).
+pub fn is_hexex(path: &Path) -> bool {
+    extension(path).as_deref() == Some("hexex")
+}
+
 /// A usage error about `output`.
 fn usage(output: &Output, why: &str) -> Failure {
     Failure::Usage(format!(

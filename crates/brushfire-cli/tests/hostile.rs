@@ -9,9 +9,7 @@ use std::time::{Duration, Instant};
 #[path = "../../brushfire/tests/common/hostile.rs"]
 mod hostile_cases;
 
-use brushfire::exact::Rational;
-use brushfire::generate;
-use brushfire::io::hexex::{self, Numbers, RawParamMesh};
+use brushfire::{generate, Parametrization, Rational, WriteOptions};
 use hostile_cases::{MEDIT, OVM, VTK};
 
 /// Run the binary, killing it after `limit` (a hang fails the test).
@@ -64,9 +62,42 @@ fn refused(out: &Output, file: &Path) -> (i32, String) {
 }
 
 /// The unit cube as a 24-tet integer-grid parametrization.
-fn cube_param() -> RawParamMesh {
-    let mesh = generate::cube().hex_mesh(1).unwrap();
-    generate::tetrahedralize(&mesh, PathBuf::from("cube.hexex"))
+fn cube_param() -> Parametrization {
+    generate::cube().parametrization(1).unwrap()
+}
+
+/// The `.hexex` text of `p`, its parameters exact.
+fn exact(p: &Parametrization) -> String {
+    p.to_hexex(&WriteOptions::default())
+}
+
+/// The `.hexex` text of `p`, its parameters as doubles.
+fn float(p: &Parametrization) -> String {
+    p.to_hexex(&WriteOptions {
+        float: true,
+        ..WriteOptions::default()
+    })
+}
+
+/// `hexex` with a wall list (wall triangles at distance 0) after its tets.
+fn with_walls(hexex: &str, walls: &[[u32; 3]]) -> String {
+    let lines: Vec<String> = walls
+        .iter()
+        .map(|[a, b, c]| format!("{a} {b} {c} 0\n"))
+        .collect();
+    format!("{hexex}{}\n{}", walls.len(), lines.concat())
+}
+
+/// `hexex` with feature lists (no vertices) after its tets.
+fn with_features(hexex: &str, edges: &[[u32; 2]], faces: &[[u32; 3]]) -> String {
+    let mut s = format!("{hexex}0 {} {}\n", edges.len(), faces.len());
+    for [a, b] in edges {
+        s += &format!("{a} {b}\n");
+    }
+    for [a, b, c] in faces {
+        s += &format!("{a} {b} {c}\n");
+    }
+    s
 }
 
 fn write(d: &Path, name: &str, content: &str) -> PathBuf {
@@ -81,7 +112,7 @@ fn huge_counts_in_small_files_are_refused_quickly() {
     let d = dir("counts");
     let raw = cube_param();
     let (nv, nt) = (raw.positions.len(), raw.tets.len());
-    let param = raw.render(Numbers::Exact);
+    let param = exact(&raw);
     for huge in ["1000000000000", "18446744073709551615"] {
         let cases = hostile_cases::huge_counts(huge, &param, nv, nt);
         for (name, content) in cases {
@@ -97,7 +128,7 @@ fn huge_counts_in_small_files_are_refused_quickly() {
 #[test]
 fn hexex_tail_counts_do_not_wrap() {
     let d = dir("tail");
-    let param = cube_param().render(Numbers::Exact);
+    let param = exact(&cube_param());
     for tail in [
         "4611686018427387904\n",
         "0 9223372036854775808 0\n",
@@ -126,7 +157,7 @@ fn stats_goes_on_past_files_that_crashed_it() {
         "Hexahedra\n2\n1 2 3 4 5 6 7 8 0\n5 6 7 8 1 2 3 4 0",
     );
     write(&d, "c-twice.mesh", &twice);
-    let param = cube_param().render(Numbers::Exact);
+    let param = exact(&cube_param());
     write(
         &d,
         "d-wrap.hexex",
@@ -156,8 +187,7 @@ fn absurd_exact_numbers_are_refused_quickly() {
     let d = dir("digits");
     let raw = cube_param();
     // The same valid cube, its parameters (as decimals) scaled by 10^999999.
-    let exact = raw.render(Numbers::Float);
-    let mut lines: Vec<String> = exact.lines().map(String::from).collect();
+    let mut lines: Vec<String> = float(&raw).lines().map(String::from).collect();
     let first = raw.positions.len() + 2;
     for l in &mut lines[first..first + raw.tets.len()] {
         let t: Vec<&str> = l.split(' ').collect();
@@ -178,7 +208,7 @@ fn absurd_exact_numbers_are_refused_quickly() {
     for x in scaled.params.iter_mut().flatten().flatten() {
         *x = &*x * &big;
     }
-    let file = write(&d, "wide.hexex", &scaled.render(Numbers::Exact));
+    let file = write(&d, "wide.hexex", &exact(&scaled));
     let out = brushfire(&["complex", s(&file)]);
     assert!(out.status.success(), "{}", text(&out.stderr));
 }
@@ -202,10 +232,7 @@ fn duplicate_cells_and_bad_walls_are_input_errors() {
         assert!(line.contains("cell 1") && line.contains("cell 0"), "{line}");
     }
     // A wall list whose triangle is not an iso-surface of the parametrization.
-    let raw = generate::tetrahedralize(
-        &generate::cube().hex_mesh(2).unwrap(),
-        PathBuf::from("cube.hexex"),
-    );
+    let raw = generate::cube().parametrization(2).unwrap();
     let faces = || {
         raw.tets.iter().zip(&raw.params).flat_map(|(t, p)| {
             [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]
@@ -217,9 +244,7 @@ fn duplicate_cells_and_bad_walls_are_input_errors() {
         .find(|(_, q)| (0..3).all(|k| !flat(q, k)))
         .expect("a diagonal face")
         .0;
-    let mut walled = raw.clone();
-    walled.walls = Some(vec![(diagonal, Rational::ZERO)]);
-    let file = write(&d, "walls.hexex", &walled.render(Numbers::Exact));
+    let file = write(&d, "walls.hexex", &with_walls(&exact(&raw), &[diagonal]));
     let (code, line) = refused(&brushfire(&["complex", s(&file), "--input-walls"]), &file);
     assert_eq!(code, 5, "{line}");
     assert!(line.contains("wall triangle 0"), "{line}");
@@ -234,19 +259,11 @@ fn duplicate_cells_and_bad_walls_are_input_errors() {
         })
         .find_map(|(e, differ)| (differ > 1).then_some(e))
         .expect("a diagonal edge");
-    for features in [
-        brushfire::io::hexex::Features {
-            edges: vec![skew],
-            ..Default::default()
-        },
-        brushfire::io::hexex::Features {
-            faces: vec![diagonal],
-            ..Default::default()
-        },
+    for featured in [
+        with_features(&exact(&raw), &[skew], &[]),
+        with_features(&exact(&raw), &[], &[diagonal]),
     ] {
-        let mut featured = raw.clone();
-        featured.features = Some(features);
-        let file = write(&d, "features.hexex", &featured.render(Numbers::Exact));
+        let file = write(&d, "features.hexex", &featured);
         let (code, line) = refused(&brushfire(&["complex", s(&file)]), &file);
         assert_eq!(code, 5, "{line}");
         assert!(line.contains("feature not aligned"), "{line}");
@@ -257,8 +274,7 @@ fn duplicate_cells_and_bad_walls_are_input_errors() {
         .find(|(_, q)| (0..3).any(|k| flat(q, k) && q[0][k] == one))
         .expect("an inner iso face")
         .0;
-    walled.walls = Some(vec![(inner, Rational::ZERO)]);
-    let file = write(&d, "open.hexex", &walled.render(Numbers::Exact));
+    let file = write(&d, "open.hexex", &with_walls(&exact(&raw), &[inner]));
     let out = brushfire(&["complex", s(&file), "--input-walls"]);
     let (code, line) = refused(&out, &file);
     assert_eq!(code, 5, "{line}");
@@ -298,8 +314,8 @@ fn tiny_parameters_and_extreme_coordinates_are_decided_exactly() {
             .unwrap()
             .to_string()
     };
-    let plain = counts(&write(&d, "plain.hexex", &raw.render(Numbers::Exact)));
-    let small = counts(&write(&d, "small.hexex", &scaled.render(Numbers::Exact)));
+    let plain = counts(&write(&d, "plain.hexex", &exact(&raw)));
+    let small = counts(&write(&d, "small.hexex", &exact(&scaled)));
     assert_eq!(plain, small);
     let base = counts(&write(&d, "plain.mesh", MEDIT));
     for scale in [1e-300, 1e300] {
@@ -346,7 +362,7 @@ fn outputs_never_replace_inputs_or_each_other() {
         );
         assert_eq!(std::fs::read_to_string(&input).unwrap(), VTK, "{args:?}");
     }
-    let param = write(&d, "s.hexex", &cube_param().render(Numbers::Exact));
+    let param = write(&d, "s.hexex", &exact(&cube_param()));
     let before = std::fs::read_to_string(&param).unwrap();
     let out = brushfire(&["sanitize", s(&param), "-o", s(&param)]);
     assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
@@ -400,7 +416,7 @@ fn outputs_never_replace_inputs_or_each_other() {
 fn output_mistakes_are_usage_errors_and_messages_are_exact() {
     let d = dir("usage");
     let input = write(&d, "cube.mesh", MEDIT);
-    let param = write(&d, "cube.hexex", &cube_param().render(Numbers::Exact));
+    let param = write(&d, "cube.hexex", &exact(&cube_param()));
     let folder = format!("{}/", d.join("somedir").display());
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["complex", s(&input), "-o", "x.txt"], "-o"),
@@ -443,7 +459,7 @@ fn output_mistakes_are_usage_errors_and_messages_are_exact() {
     for x in raw.params[0].iter_mut().flatten() {
         *x = &*x * &wide;
     }
-    let file = write(&d, "inverted.hexex", &raw.render(Numbers::Exact));
+    let file = write(&d, "inverted.hexex", &exact(&raw));
     let (code, line) = refused(&brushfire(&["complex", s(&file), "--no-sanitize"]), &file);
     assert_eq!(code, 5, "{line}");
     assert!(line.contains("digits)"), "{line}");
@@ -454,8 +470,8 @@ fn output_mistakes_are_usage_errors_and_messages_are_exact() {
 #[test]
 fn hostile_inputs_never_exit_101() {
     let d = dir("panic");
-    let param = cube_param().render(Numbers::Exact);
-    let parsed = hexex::parse(&param, Path::new("cube.hexex")).unwrap();
+    let cube = cube_param();
+    let param = exact(&cube);
     for (name, content) in [
         (
             "cap.mesh",
@@ -472,7 +488,7 @@ fn hostile_inputs_never_exit_101() {
         (
             "cap.hexex",
             param.replace(
-                &format!("\n{}\n", parsed.tets.len()),
+                &format!("\n{}\n", cube.tets.len()),
                 "\n18446744073709551615\n",
             ),
         ),

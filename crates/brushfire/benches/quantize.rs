@@ -4,7 +4,7 @@
 
 use std::time::Duration;
 
-use brushfire::exact::Rational;
+use brushfire::Rational;
 use brushfire::hexmesh::quantize::{solve, synthetic::tiling, Problem, SolveOptions};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 

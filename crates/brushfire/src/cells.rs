@@ -32,11 +32,6 @@ impl EdgeFan<'_> {
     pub fn is_boundary(&self) -> bool {
         self.facets.len() > self.cells.len()
     }
-
-    /// The facet after `cells[i]`.
-    pub fn facet_after(&self, i: usize) -> FacetId {
-        self.facets[(i + 1) % self.facets.len()]
-    }
 }
 
 /// A cell mesh with a parametrization, as seen by the mesh-independent stages.
@@ -157,4 +152,8 @@ pub trait CellMesh {
     /// The parametric angle, in quarter turns, spanned by `count` consecutive
     /// cells of `e`'s fan starting at `cells[first]`.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;
+    /// Fill the caches the validator reads that are computed in parallel,
+    /// before jobs on several threads share the mesh (a job must never wait
+    /// on a cache whose filling runs on the same thread pool).
+    fn fill_caches(&self) {}
 }

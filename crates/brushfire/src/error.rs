@@ -7,6 +7,20 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+pub use crate::exact::ParseError;
+use crate::exact::Rational;
+
+/// Vertices as a message names them: `(v1, v2, v3)`.
+fn vertices(v: &[u32]) -> String {
+    let names: Vec<String> = v.iter().map(|x| format!("v{x}")).collect();
+    format!("({})", names.join(", "))
+}
+
+/// ` (off by …)` when a measure is known.
+fn off_by(off: &Option<f64>) -> String {
+    off.map(|o| format!(" (off by {o:e})")).unwrap_or_default()
+}
+
 /// Where in an input file a problem was found.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Location {
@@ -34,7 +48,7 @@ impl fmt::Display for Location {
 }
 
 /// What is wrong with an input.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum InputErrorKind {
     /// A token that is not what the format requires here.
     #[error("expected {expected}, found `{found}`")]
@@ -90,26 +104,121 @@ pub enum InputErrorKind {
     #[error("non-manifold vertex {0}: its cells are not connected through faces")]
     NonManifoldVertex(usize),
     /// A tet whose chart is inverted or degenerate (parametric volume ≤ 0).
-    #[error("invalid chart: {0}")]
-    InvertedChart(String),
-    /// Charts that no cube rotation and translation relate across a face.
-    #[error("not exactly seamless: {0}")]
-    NotSeamless(String),
-    /// A boundary face or singular edge that is not aligned with the parameter axes.
-    #[error("not aligned: {0}")]
-    NotAligned(String),
+    #[error(
+        "invalid chart: tet {tet} has parametric volume {} (inverted or degenerate chart)",
+        abbreviate(&volume.to_string())
+    )]
+    InvertedChart {
+        /// The tet (0-based).
+        tet: usize,
+        /// Its parametric volume (exact; as estimated when sanitizing).
+        volume: Rational,
+    },
+    /// Two tets whose charts no cube rotation and translation relate across
+    /// their common face.
+    #[error(
+        "not exactly seamless: no rotation and translation maps the charts of tets {} and {} onto each other across face {}{}",
+        tets[0], tets[1], vertices(face), off_by(off)
+    )]
+    NotSeamless {
+        /// The face's vertices.
+        face: [u32; 3],
+        /// The tets on its two sides.
+        tets: [usize; 2],
+        /// When sanitizing: how far the best rotation is off.
+        off: Option<f64>,
+    },
+    /// The faces of a cut around a face turn the charts differently.
+    #[error(
+        "not exactly seamless: the transitions of the cut around face {} are not consistent: neighbouring cut faces turn the charts differently",
+        vertices(face)
+    )]
+    InconsistentCut {
+        /// The face's vertices.
+        face: [u32; 3],
+    },
+    /// The charts around an interior edge do not come back turned about the
+    /// edge by the angle they sweep.
+    #[error(
+        "not exactly seamless: the charts around edge {} do not come back turned about it by the angle they sweep",
+        vertices(edge)
+    )]
+    Holonomy {
+        /// The edge's vertices.
+        edge: [u32; 2],
+    },
+    /// Sanitizing would move parameters far beyond the input's tolerance.
+    #[error(
+        "not exactly seamless: sanitizing would move a parameter by {change:e}, far more than the input's tolerance {tolerance:e}: its transitions are not consistent"
+    )]
+    TooFarToSanitize {
+        /// The largest change.
+        change: f64,
+        /// The tolerance (relative to the parametrization's size).
+        tolerance: f64,
+    },
+    /// A boundary face that is not aligned with an iso-plane.
+    #[error(
+        "not aligned: boundary face {} of tet {tet} is not aligned with an iso-plane{}",
+        vertices(face), spread.map(|s| format!(" (it spans {s:e} along its flattest axis)")).unwrap_or_default()
+    )]
+    BoundaryNotAligned {
+        /// The face's vertices.
+        face: [u32; 3],
+        /// Its tet.
+        tet: usize,
+        /// When sanitizing: how far it spans along its flattest axis.
+        spread: Option<f64>,
+    },
+    /// A singular edge that is not aligned with a parameter axis.
+    #[error(
+        "not aligned: singular edge {} is not aligned with a parameter axis{}",
+        vertices(edge), off_by(off)
+    )]
+    SingularEdgeNotAligned {
+        /// The edge's vertices.
+        edge: [u32; 2],
+        /// When sanitizing: how far it is off its axis.
+        off: Option<f64>,
+    },
     /// A cell that shares more than one facet with an earlier cell (given
     /// here): the same cell listed twice, or two cells folded onto each other.
     #[error("shares more than one facet with cell {0} (the same cell listed twice, or two cells folded onto each other)")]
     SharedFacets(usize),
+    /// A wall triangle given in the file (for `--input-walls`) that is no
+    /// iso-surface of the parametrization.
+    #[error(
+        "the walls given in the file do not cut the mesh into cuboid blocks: {} does not lie in a plane of constant u, v or w",
+        vertices(face)
+    )]
+    WallNotIsoSurface {
+        /// The triangle's vertices.
+        face: [u32; 3],
+    },
     /// Walls given in the file (for `--input-walls`) that do not cut the
-    /// mesh into cuboid blocks.
+    /// mesh into cuboid blocks (what discovery found).
     #[error("the walls given in the file do not cut the mesh into cuboid blocks: {0}")]
     BadWalls(String),
-    /// A feature edge or face that does not follow the parametrization's
-    /// axes (sanitizing does not move features).
-    #[error("feature not aligned with the parametrization: {0}")]
-    MisalignedFeature(String),
+    /// A feature edge that does not run along a parameter axis (sanitizing
+    /// does not move features).
+    #[error(
+        "feature not aligned with the parametrization: feature edge {} does not run along a parameter axis",
+        vertices(edge)
+    )]
+    FeatureEdgeNotAligned {
+        /// The edge's vertices.
+        edge: [u32; 2],
+    },
+    /// A feature face that does not lie in an iso-plane (sanitizing does not
+    /// move features).
+    #[error(
+        "feature not aligned with the parametrization: feature face {} does not lie in a plane of constant u, v or w",
+        vertices(face)
+    )]
+    FeatureFaceNotAligned {
+        /// The face's vertices.
+        face: [u32; 3],
+    },
     /// Cells whose orientations cannot be made consistent.
     #[error(
         "the cells cannot be oriented consistently (non-orientable or inconsistent face order)"
@@ -118,41 +227,59 @@ pub enum InputErrorKind {
     /// No cells at all.
     #[error("the mesh has no cells")]
     Empty,
-    /// Something beyond a size limit of the readers (the message says which).
-    #[error("too large: {0}")]
-    TooLarge(String),
+    /// An exact number too large to compute with: its numerator or
+    /// denominator would have more than [`MAX_DIGITS`](crate::exact::MAX_DIGITS)
+    /// decimal digits.
+    #[error(
+        "too large: {what}: a number of {digits} digits, more than the {} allowed for the numerator or denominator of an exact number",
+        crate::exact::MAX_DIGITS
+    )]
+    TooLarge {
+        /// What the number is (`a parameter`, `a vertex coordinate`, …).
+        what: String,
+        /// Decimal digits of its larger part (saturating).
+        digits: u64,
+    },
+    /// A parametrization that is not exactly seamless as read, which
+    /// sanitizing could not repair.
+    #[error("{found}; sanitizing did not help: {why}")]
+    NotSanitizable {
+        /// What the exact check found.
+        found: Box<InputErrorKind>,
+        /// Why sanitizing failed.
+        why: Box<InputErrorKind>,
+    },
+    /// A problem the exact check found after sanitizing (which keeps every
+    /// boundary face on its plane).
+    #[error("{0} (after sanitizing, which keeps every boundary face on its plane)")]
+    AfterSanitizing(Box<InputErrorKind>),
 }
 
 impl InputErrorKind {
     /// True for a parametrization that sanitization may repair: not exactly
     /// seamless, not exactly aligned, or with a degenerate chart.
-    pub fn is_sanitizable(&self) -> bool {
+    pub(crate) fn is_sanitizable(&self) -> bool {
         matches!(
             self,
-            InputErrorKind::NotSeamless(_)
-                | InputErrorKind::NotAligned(_)
-                | InputErrorKind::InvertedChart(_)
+            InputErrorKind::NotSeamless { .. }
+                | InputErrorKind::Holonomy { .. }
+                | InputErrorKind::BoundaryNotAligned { .. }
+                | InputErrorKind::SingularEdgeNotAligned { .. }
+                | InputErrorKind::InvertedChart { .. }
         )
-    }
-
-    /// Append to the message of a kind that carries one.
-    pub fn append(&mut self, more: &str) {
-        if let InputErrorKind::NotSeamless(m)
-        | InputErrorKind::NotAligned(m)
-        | InputErrorKind::InvertedChart(m) = self
-        {
-            m.push_str(more);
-        }
     }
 
     /// True for input beyond a size limit (a number too large to compute with).
     pub fn is_limit(&self) -> bool {
-        matches!(self, InputErrorKind::TooLarge(_))
+        matches!(self, InputErrorKind::TooLarge { .. })
     }
 
     /// True for problems with the file's syntax, false for a well-formed file
     /// that describes an invalid mesh.
     pub fn is_format(&self) -> bool {
+        if let InputErrorKind::AfterSanitizing(kind) = self {
+            return kind.is_format();
+        }
         matches!(
             self,
             InputErrorKind::Syntax { .. }
@@ -218,19 +345,20 @@ impl InputErrorKind {
             K::Unsupported(m) => K::Unsupported(abbreviate(&m)),
             K::NonHexCell(m) => K::NonHexCell(abbreviate(&m)),
             K::DegenerateCell(m) => K::DegenerateCell(abbreviate(&m)),
-            K::InvertedChart(m) => K::InvertedChart(abbreviate(&m)),
-            K::NotSeamless(m) => K::NotSeamless(abbreviate(&m)),
-            K::NotAligned(m) => K::NotAligned(abbreviate(&m)),
             K::BadWalls(m) => K::BadWalls(abbreviate(&m)),
-            K::MisalignedFeature(m) => K::MisalignedFeature(abbreviate(&m)),
-            K::TooLarge(m) => K::TooLarge(abbreviate(&m)),
+            K::NotSanitizable { found, why } => K::NotSanitizable {
+                found: Box::new(found.abbreviated()),
+                why: Box::new(why.abbreviated()),
+            },
+            K::AfterSanitizing(kind) => K::AfterSanitizing(Box::new(kind.abbreviated())),
             other => other,
         }
     }
 }
 
 /// A problem with the user's input: the file, where in it, and what.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{}: {}{kind}", file.display(), located(location))]
 pub struct InputError {
     /// The file.
     pub file: PathBuf,
@@ -238,6 +366,14 @@ pub struct InputError {
     pub location: Location,
     /// What is wrong.
     pub kind: InputErrorKind,
+}
+
+/// A location followed by `: `, or nothing for the whole file.
+fn located(location: &Location) -> String {
+    match location {
+        Location::File => String::new(),
+        other => format!("{other}: "),
+    }
 }
 
 impl InputError {
@@ -250,28 +386,35 @@ impl InputError {
             kind: kind.abbreviated(),
         }
     }
-}
 
-impl fmt::Display for InputError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.location {
-            Location::File => write!(f, "{}: {}", self.file.display(), self.kind),
-            _ => write!(
-                f,
-                "{}: {}: {}",
-                self.file.display(),
-                self.location,
-                self.kind
-            ),
+    /// This error of the exact check, with `why` sanitizing did not repair it.
+    pub(crate) fn not_sanitized(self, why: InputErrorKind) -> InputError {
+        InputError {
+            kind: InputErrorKind::NotSanitizable {
+                found: Box::new(self.kind),
+                why: Box::new(why.abbreviated()),
+            },
+            ..self
+        }
+    }
+
+    /// This error, found after sanitizing.
+    pub(crate) fn after_sanitizing(self) -> InputError {
+        InputError {
+            kind: InputErrorKind::AfterSanitizing(Box::new(self.kind)),
+            ..self
         }
     }
 }
 
-impl std::error::Error for InputError {}
-
 /// A broken invariant inside the engine. This is a bug: please report it with
 /// the input that caused it.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "{}internal error in {stage}: {message} (this is a bug in brushfire; please report it with {})",
+    file.as_ref().map(|f| format!("{}: ", f.display())).unwrap_or_default(),
+    file.as_ref().map(|f| f.display().to_string()).unwrap_or_else(|| "the input file".into())
+)]
 pub struct InternalError {
     /// The pipeline stage that found the problem.
     pub stage: &'static str,
@@ -299,28 +442,6 @@ impl InternalError {
     }
 }
 
-impl fmt::Display for InternalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match &self.file {
-            Some(file) => write!(
-                f,
-                "{}: internal error in {}: {} (this is a bug in brushfire; please report it with {})",
-                file.display(),
-                self.stage,
-                self.message,
-                file.display()
-            ),
-            None => write!(
-                f,
-                "internal error in {}: {} (this is a bug in brushfire; please report it with the input file)",
-                self.stage, self.message
-            ),
-        }
-    }
-}
-
-impl std::error::Error for InternalError {}
-
 /// Any error the library returns.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -338,13 +459,19 @@ pub enum Error {
     /// An invariant broke inside the engine.
     #[error(transparent)]
     Internal(#[from] InternalError),
-    /// The work would exceed a limit set in the options (the message says which).
-    #[error("{}: {message}", path.display())]
+    /// A fire would refine a parametrization beyond the most tets the
+    /// options allow.
+    #[error(
+        "{}: the {fire} would refine the mesh beyond {max_tets} tets (--max-tets)",
+        path.display()
+    )]
     Limit {
         /// The input.
         path: PathBuf,
-        /// What grew too large.
-        message: String,
+        /// Which fire: `motorcycle fire` or `base-complex fire`.
+        fire: &'static str,
+        /// The limit ([`Options::max_tets`](crate::Options::max_tets)).
+        max_tets: usize,
     },
 }
 
@@ -380,12 +507,15 @@ mod tests {
         let e = InputError::new(
             Path::new("c.hexex"),
             Location::Line(7),
-            InputErrorKind::InvertedChart(format!("tet 0 has parametric volume {long}")),
+            InputErrorKind::InvertedChart {
+                tet: 0,
+                volume: Rational::parse(&long).expect("a fraction"),
+            },
         );
         assert_eq!(
             e.to_string(),
             "c.hexex: line 7: invalid chart: tet 0 has parametric volume \
-             1/60000000000000000000…(201 digits)"
+             1/60000000000000000000…(201 digits) (inverted or degenerate chart)"
         );
         let e = InputError::new(
             Path::new("g.mesh"),

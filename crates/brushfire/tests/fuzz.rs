@@ -1,5 +1,5 @@
 //! Seeded mutations of small valid inputs of every format, each read and run
-//! through `analysis::analyze`: every outcome is a success or a typed input
+//! through the front door (`Input::read`, then `run`): every outcome is a success or a typed input
 //! error or limit, never a panic, an internal error, or a run over a second.
 //! The same cases run longer with `cargo run --release --example fuzz`.
 

@@ -9,10 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 #[path = "common/hostile.rs"]
 mod hostile;
 
-use brushfire::generate;
-use brushfire::io::hexex::Numbers;
-use brushfire::io::write::write_complex;
-use brushfire::pipeline::Options;
+use brushfire::{generate, run, write, Input, Options, ReadOptions, WriteOptions};
 
 /// The system allocator, counting the bytes live and their peak.
 struct Counting;
@@ -43,7 +40,7 @@ static ALLOCATOR: Counting = Counting;
 fn peak_of_loading(path: &Path) -> (usize, Result<(), String>) {
     let base = LIVE.load(Ordering::SeqCst);
     PEAK.store(base, Ordering::SeqCst);
-    let r = brushfire::analysis::load(path)
+    let r = Input::read(path, &ReadOptions::default())
         .map(|_| ())
         .map_err(|e| e.to_string());
     (PEAK.load(Ordering::SeqCst) - base, r)
@@ -62,10 +59,9 @@ fn reading_allocates_a_small_multiple_of_the_file_size() {
     // Huge counts in files of a few hundred bytes: refused, allocating
     // almost nothing (before, up to 24 TB was asked for, or the count's
     // arithmetic overflowed).
-    let mesh = generate::cube().hex_mesh(1).unwrap();
-    let param = generate::tetrahedralize(&mesh, PathBuf::from("c.hexex"));
+    let param = generate::cube().parametrization(1).unwrap();
     let (nv, nt) = (param.positions.len(), param.tets.len());
-    let hexex = param.render(Numbers::Exact);
+    let hexex = param.to_hexex(&WriteOptions::default());
     for huge in [
         "1000000000000",
         "18446744073709551615",
@@ -85,15 +81,15 @@ fn reading_allocates_a_small_multiple_of_the_file_size() {
 
     // Valid files of each format: the reader and the mesh built from it
     // stay within a small multiple of the file's size.
-    let big = generate::staircase().hex_mesh(6).unwrap();
-    let c = brushfire::hex::run(&big, &Options::default()).unwrap();
-    let raw = generate::tetrahedralize(&generate::cube().hex_mesh(5).unwrap(), PathBuf::from("p"));
+    let big = generate::staircase().input(6).unwrap();
+    let c = run(&big, &Options::default()).unwrap();
+    let raw = generate::cube().parametrization(5).unwrap();
     let hexex = dir.join("p.hexex");
-    std::fs::write(&hexex, raw.render(Numbers::Exact)).unwrap();
+    std::fs::write(&hexex, raw.to_hexex(&WriteOptions::default())).unwrap();
     let mut files = vec![hexex];
     for ext in ["mesh", "vtk"] {
         let p = dir.join(format!("staircase.{ext}"));
-        write_complex(&big, &c.mc, &p).unwrap();
+        write(&c.mc(), &p, &WriteOptions::default()).unwrap();
         files.push(p);
     }
     for path in files {

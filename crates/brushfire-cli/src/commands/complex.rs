@@ -2,13 +2,10 @@
 
 use std::process::ExitCode;
 
-use brushfire::analysis::{analyze, is_param, Which};
-use brushfire::io::hexex::Numbers;
-use brushfire::io::write::write_files;
-use brushfire::pipeline::Options;
+use brushfire::{run, Input, Options, Outputs, Which, WriteOptions};
 
 use crate::exit::Failure;
-use crate::outputs::{self, Output};
+use crate::outputs::{self, is_hexex, Output};
 use crate::{exit, table, ComplexArgs};
 
 /// The mesh formats a complex is written in.
@@ -19,8 +16,8 @@ const MESH_OUTPUTS: &[&str] = &["vtu", "vtk", "mesh"];
 fn check_outputs(args: &ComplexArgs) -> Result<(), Failure> {
     let mut list = Vec::new();
     if let Some(out) = &args.output {
-        let hexex_ok = is_param(&args.input) && args.exploded.is_none();
-        if is_param(out) && !hexex_ok {
+        let hexex_ok = is_hexex(&args.input) && args.exploded.is_none();
+        if is_hexex(out) && !hexex_ok {
             let why = if args.exploded.is_some() {
                 "--exploded writes .vtu, .vtk or .mesh, not .hexex (an exploded view is no parametrization)"
             } else {
@@ -58,41 +55,37 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
         max_tets: args.max_tets,
         validate: !args.no_validate,
         split_self_adjacent: args.split_self_adjacent,
-        sanitize: args.sanitize.mode(),
         ..Options::default()
     };
-    let a = analyze(&args.input, &options)?;
-    super::print_notes(&args.input, a.input.notes());
-    for w in &a.statistics.warnings {
-        eprintln!("warning: {}: {w}", args.input.display());
-    }
+    let input = Input::read(&args.input, &args.sanitize.read_options())?;
+    super::print_notes(&args.input, input.notes());
+    let c = run(&input, &options)?;
     println!("{}", table::header());
-    println!("{}", table::row(&a.statistics));
-    let mut files = Vec::new();
+    println!("{}", table::row(c.statistics()));
+    let mut files = Outputs::new();
+    let mut written = Vec::new();
     if let Some(out) = &args.output {
         let which = if args.keep_singular_walls {
             Which::McPlus
         } else {
             Which::Mc
         };
-        let numbers = if args.float {
-            Numbers::Float
-        } else {
-            Numbers::Exact
+        let chosen = c
+            .get(which)
+            .expect("the motorcycle complexes are always computed");
+        let options = WriteOptions {
+            explode: args.exploded,
+            float: args.float,
         };
-        let text = match args.exploded {
-            Some(f) => a.exploded_text(which, out, f)?,
-            None => a.text(which, out, numbers)?,
-        };
-        files.push((out.as_path(), text));
+        files.complex(chosen, out, &options)?;
+        written.push(out);
     }
     if let Some(json) = &args.json {
-        files.push((json.as_path(), a.statistics.to_json() + "\n"));
+        files.bytes(json, c.statistics().to_json() + "\n");
+        written.push(json);
     }
-    let bytes: Vec<(&std::path::Path, &[u8])> =
-        files.iter().map(|(p, t)| (*p, t.as_bytes())).collect();
-    write_files(&bytes)?;
-    for (path, _) in &files {
+    files.write()?;
+    for path in written {
         eprintln!("wrote {}", path.display());
     }
     Ok(ExitCode::from(exit::OK))

@@ -2,11 +2,8 @@
 
 use std::process::ExitCode;
 
-use brushfire::error::InternalError;
 use brushfire::error::{InputError, InputErrorKind, Location};
-use brushfire::io::hexex::Numbers;
-use brushfire::io::write::write_atomic;
-use brushfire::param::input::{read_with, Sanitize};
+use brushfire::{Error, Input, Parametrization, ReadOptions, Sanitize, WriteOptions};
 
 use crate::exit::Failure;
 use crate::outputs::{self, Output};
@@ -20,38 +17,42 @@ pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Failure> {
         extensions: &["hexex"],
     };
     outputs::check(&[&args.input], &[output])?;
-    let (input, report) = read_with(&args.input, Sanitize::Always)?;
-    let report = report.ok_or_else(|| {
-        brushfire::Error::from(
-            InternalError::new("sanitization", "no report though it was asked for")
-                .in_file(&args.input),
-        )
-    })?;
-    let numbers = if args.float {
-        Numbers::Float
-    } else {
-        Numbers::Exact
-    };
-    let raw = &report.raw;
+    let raw = Parametrization::read(&args.input)?;
+    let (sanitized, report) = raw.sanitize()?;
     if args.float {
         // Doubles must say the same numbers, or the file would not be seamless.
-        if let Some((t, x)) = raw.params.iter().enumerate().find_map(|(t, c)| {
+        if let Some((t, x)) = sanitized.params.iter().enumerate().find_map(|(t, c)| {
             c.iter()
                 .flatten()
                 .find(|x| x.exact_f64().is_none())
                 .map(|x| (t, x))
         }) {
-            return Err(brushfire::Error::from(InputError::new(
+            return Err(InputError::new(
                 &args.input,
                 Location::Element { kind: "tet", index: t },
                 InputErrorKind::Unsupported(format!(
                     "--float: the sanitized parameter {x} of tet {t} is not a double; write exact rationals instead"
                 )),
-            ))
+            )
             .into());
         }
     }
-    write_atomic(&args.output, raw.render(numbers).as_bytes())?;
+    // The result must pass the exact check that every input passes.
+    let never = ReadOptions {
+        sanitize: Sanitize::Never,
+    };
+    let checked = Input::from_parametrization(sanitized.clone(), &never).map_err(|e| match e {
+        Error::Input(e) => Error::Input(InputError {
+            kind: InputErrorKind::AfterSanitizing(Box::new(e.kind)),
+            ..e
+        }),
+        other => other,
+    })?;
+    let options = WriteOptions {
+        float: args.float,
+        ..WriteOptions::default()
+    };
+    sanitized.write(&args.output, &options)?;
     println!(
         "{}: exactly seamless and aligned after moving parameters by at most {:.3e} \
          ({} cut sheets, {} boundary sheets, {} core constraints, {} singular edges) in {:.3} s",
@@ -60,7 +61,7 @@ pub fn sanitize(args: &SanitizeArgs) -> Result<ExitCode, Failure> {
         report.cut_sheets,
         report.align_sheets,
         report.core_rank,
-        input.singular_edge_count(),
+        checked.singular_edge_count(),
         report.seconds
     );
     eprintln!("wrote {}", args.output.display());

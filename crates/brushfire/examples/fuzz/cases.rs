@@ -1,18 +1,13 @@
 //! The mutation fuzzer shared by `tests/fuzz.rs` (a few thousand runs) and
 //! `examples/fuzz` (as long as asked): seeded mutations of small valid
-//! inputs of every format, each run through `analysis::analyze` and judged.
+//! inputs of every format, each read and run through the library's front
+//! door (`Input::read`, then `run`) and judged.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use brushfire::analysis::{analyze, is_param};
 use brushfire::generate::{self, Layout};
-use brushfire::hex::HEX_FACES;
-use brushfire::io::hexex::Numbers;
-use brushfire::io::write::write_complex;
-use brushfire::param::input::Sanitize;
-use brushfire::pipeline::Options;
-use brushfire::Error;
+use brushfire::{run, write, Error, Input, Options, ReadOptions, Sanitize, WriteOptions};
 
 /// A small deterministic generator (SplitMix64): the same seed gives the
 /// same mutations on every machine.
@@ -51,18 +46,43 @@ pub struct Seed {
     pub text: String,
 }
 
-/// An OVM text of a layout's hexes (there is no OVM writer in the library).
-fn ovm_text(layout: &Layout, n: u32) -> String {
+/// The six faces of a hex in VTK corner order, each a corner cycle turning
+/// outward: by the rule of that order (corner `k` at `x = 1` for `k % 4` in
+/// 1, 2, at `y = 1` for `k % 4` in 2, 3, at `z = 1` for `k >= 4`).
+fn hex_faces() -> [[usize; 4]; 6] {
+    let corner = |k: usize| [(k % 4 == 1 || k % 4 == 2) as i32, (k % 4 >= 2) as i32, (k / 4) as i32];
+    std::array::from_fn(|f| {
+        let (axis, side) = (f / 2, (f % 2) as i32);
+        let mut on: Vec<usize> = (0..8).filter(|&k| corner(k)[axis] == side).collect();
+        // Around the face: sort by angle about its centre in the other two axes.
+        let (a, b) = ((axis + 1) % 3, (axis + 2) % 3);
+        let quadrant = |k: usize| match (corner(k)[a], corner(k)[b]) {
+            (0, 0) => 0,
+            (1, 0) => 1,
+            (1, 1) => 2,
+            _ => 3,
+        };
+        on.sort_by_key(|&k| quadrant(k));
+        // (a, b, axis) is right-handed: this cycle turns towards +axis.
+        if side == 0 {
+            on.reverse();
+        }
+        [on[0], on[1], on[2], on[3]]
+    })
+}
+
+/// An OVM text of a layout's coarse hexes (OVM has no writer in the
+/// library's front door).
+fn ovm_text(layout: &Layout) -> String {
     use std::collections::HashMap;
-    let raw = layout.refine(n);
     let mut edges: Vec<[u32; 2]> = Vec::new();
     let mut edge_of: HashMap<[u32; 2], usize> = HashMap::new();
     let mut faces: Vec<Vec<usize>> = Vec::new();
     let mut face_of: HashMap<[u32; 4], (usize, [u32; 4])> = HashMap::new();
     let mut cells = Vec::new();
-    for hex in &raw.hexes {
+    for hex in &layout.hexes {
         let mut halves = Vec::new();
-        for f in HEX_FACES {
+        for f in hex_faces() {
             let cycle = f.map(|i| hex[i]);
             let mut key = cycle;
             key.sort_unstable();
@@ -85,8 +105,8 @@ fn ovm_text(layout: &Layout, n: u32) -> String {
         }
         cells.push(halves);
     }
-    let mut s = format!("OVM ASCII\nVertices\n{}\n", raw.positions.len());
-    for p in &raw.positions {
+    let mut s = format!("OVM ASCII\nVertices\n{}\n", layout.vertices.len());
+    for p in &layout.vertices {
         s += &format!("{} {} {}\n", p[0], p[1], p[2]);
     }
     s += &format!("Edges\n{}\n", edges.len());
@@ -120,11 +140,11 @@ pub fn seeds(dir: &Path) -> Vec<Seed> {
         (generate::torus(4, 1), 1),
     ];
     for (layout, n) in &layouts {
-        let mesh = layout.hex_mesh(*n).expect("generated meshes are valid");
-        let c = brushfire::hex::run(&mesh, &Options::default()).expect("generated meshes run");
+        let input = layout.input(*n).expect("generated meshes are valid");
+        let c = run(&input, &Options::default()).expect("generated meshes run");
         for ext in ["mesh", "vtk"] {
             let path = dir.join(format!("seed-{}.{ext}", layout.name));
-            write_complex(&mesh, &c.mc, &path).expect("written");
+            write(&c.mc(), &path, &WriteOptions::default()).expect("written");
             out.push(Seed {
                 name: format!("{}.{ext}", layout.name),
                 text: std::fs::read_to_string(&path).expect("read back"),
@@ -132,20 +152,24 @@ pub fn seeds(dir: &Path) -> Vec<Seed> {
         }
         out.push(Seed {
             name: format!("{}.ovm", layout.name),
-            text: ovm_text(layout, *n),
+            text: ovm_text(layout),
         });
     }
     for (layout, n) in [(generate::cube(), 1), (generate::wedges(5, 1), 1)] {
-        let mesh = layout.hex_mesh(n).expect("valid");
-        let raw = generate::tetrahedralize(&mesh, PathBuf::from("p.hexex"));
+        let raw = layout.parametrization(n).expect("valid");
+        let exact = raw.to_hexex(&WriteOptions::default());
         out.push(Seed {
             name: format!("{}.hexex", layout.name),
-            text: raw.render(Numbers::Exact),
+            text: exact.clone(),
         });
         let noisy = generate::perturbed(&raw, 1e-9, 7);
+        let float = WriteOptions {
+            float: true,
+            ..WriteOptions::default()
+        };
         out.push(Seed {
             name: format!("{}-noisy.hexex", layout.name),
-            text: noisy.render(Numbers::Float),
+            text: noisy.to_hexex(&float),
         });
         // With a feature list: a vertex, an edge and a face of the first tet.
         let t = raw.tets[0];
@@ -153,7 +177,7 @@ pub fn seeds(dir: &Path) -> Vec<Seed> {
             name: format!("{}-features.hexex", layout.name),
             text: format!(
                 "{}1 1 1\n{}\n{} {}\n{} {} {}\n",
-                raw.render(Numbers::Exact),
+                exact,
                 t[3],
                 t[0],
                 t[1],
@@ -164,11 +188,11 @@ pub fn seeds(dir: &Path) -> Vec<Seed> {
         });
         // The MC with its walls, for --input-walls.
         let path = dir.join(format!("seed-{}.hexex", layout.name));
-        std::fs::write(&path, raw.render(Numbers::Exact)).expect("written");
-        let a = analyze(&path, &Options::default()).expect("a valid parametrization");
+        std::fs::write(&path, &exact).expect("written");
+        let input = Input::read(&path, &ReadOptions::default()).expect("a valid parametrization");
+        let c = run(&input, &Options::default()).expect("it runs");
         let walls = dir.join(format!("seed-{}.mc.hexex", layout.name));
-        a.write(brushfire::analysis::Which::Mc, &walls, Numbers::Exact)
-            .expect("written");
+        write(&c.mc(), &walls, &WriteOptions::default()).expect("written");
         out.push(Seed {
             name: format!("{}-walls.hexex", layout.name),
             text: std::fs::read_to_string(&walls).expect("read back"),
@@ -375,12 +399,17 @@ impl std::fmt::Display for Bad {
     }
 }
 
-/// Run one input through the library's read-and-run entry point and judge
-/// it: success (`true`), or a typed input error or limit (`false`), within
+/// Read and run one input through the library's front door and judge it:
+/// success (`true`), or a typed input error or limit (`false`), within
 /// `limit`.
-pub fn judge(path: &Path, options: &Options, limit: Duration) -> Result<bool, Bad> {
+pub fn judge(
+    path: &Path,
+    (options, read): &(Options, ReadOptions),
+    limit: Duration,
+) -> Result<bool, Bad> {
     let start = Instant::now();
-    let outcome = std::panic::catch_unwind(|| analyze(path, options));
+    let outcome =
+        std::panic::catch_unwind(|| Input::read(path, read).and_then(|i| run(&i, options)));
     let took = start.elapsed();
     match outcome {
         Err(p) => {
@@ -399,24 +428,25 @@ pub fn judge(path: &Path, options: &Options, limit: Duration) -> Result<bool, Ba
     }
 }
 
-/// The options of a run on `name`: now and then stored walls, forced or
-/// refused sanitization; a small tet limit keeps runs short.
-pub fn options_for(name: &str, rng: &mut Rng) -> Options {
+/// The options of a run on `name` and of reading it: now and then stored
+/// walls, forced or refused sanitization; a small tet limit keeps runs short.
+pub fn options_for(name: &str, rng: &mut Rng) -> (Options, ReadOptions) {
     let mut o = Options {
         base_complex: rng.below(3) == 0,
         max_tets: 20_000,
         ..Options::default()
     };
-    if is_param(Path::new(name)) {
+    let mut read = ReadOptions::default();
+    if name.ends_with(".hexex") {
         o.input_walls = name.contains("walls") && rng.below(2) == 0;
-        o.sanitize = *rng.pick(&[
+        read.sanitize = *rng.pick(&[
             Sanitize::Auto,
             Sanitize::Auto,
             Sanitize::Always,
             Sanitize::Never,
         ]);
     }
-    o
+    (o, read)
 }
 
 /// What a fuzzing session saw.

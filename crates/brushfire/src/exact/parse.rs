@@ -1,8 +1,6 @@
 //! Exact parsing of number tokens: integers, decimals (with exponents) and
 //! fractions `n/d`, each to the rational it denotes.
 
-use std::fmt;
-
 use num_bigint::BigInt;
 
 use super::Rational;
@@ -14,32 +12,22 @@ use super::Rational;
 pub const MAX_DIGITS: u64 = 1500;
 
 /// Why a token is not read as a number.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum ParseError {
     /// Not an integer, decimal or fraction.
+    #[error("not a number (integer, decimal or n/d)")]
     NotANumber,
     /// A number whose numerator or denominator would have more than
     /// [`MAX_DIGITS`] decimal digits (about as many as given).
+    #[error(
+        "a number of {digits} digits, more than the {MAX_DIGITS} allowed for the \
+         numerator or denominator of an exact number"
+    )]
     TooLarge {
         /// Decimal digits of the larger part (saturating).
         digits: u64,
     },
 }
-
-impl fmt::Display for ParseError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ParseError::NotANumber => f.write_str("not a number (integer, decimal or n/d)"),
-            ParseError::TooLarge { digits } => write!(
-                f,
-                "a number of {digits} digits, more than the {MAX_DIGITS} allowed for the \
-                 numerator or denominator of an exact number"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for ParseError {}
 
 /// Split an optional sign off `s`: (negative, rest).
 fn sign(s: &str) -> (bool, &str) {
@@ -154,6 +142,15 @@ impl Rational {
             None => decimal(body)?,
         };
         Ok(if neg { -value } else { value })
+    }
+}
+
+impl std::str::FromStr for Rational {
+    type Err = ParseError;
+
+    /// See [`Rational::parse`].
+    fn from_str(token: &str) -> Result<Rational, ParseError> {
+        Rational::parse(token)
     }
 }
 

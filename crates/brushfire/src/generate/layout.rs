@@ -9,9 +9,11 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use crate::error::InputError;
-use crate::hex::tables::CORNER_PARAMS;
+use crate::api::{Input, Parametrization};
+use crate::error::{InputError, Result};
 use crate::hex::{HexMesh, RawHexMesh};
+use crate::hexmesh::{BlockMesh, Expected};
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// A coarse hex mesh to be refined.
 #[derive(Clone, Debug, Default)]
@@ -52,7 +54,7 @@ impl Layout {
     }
 
     /// The hexes of this layout refined `n` times along each axis.
-    pub fn refine(&self, n: u32) -> RawHexMesh {
+    pub(crate) fn refine(&self, n: u32) -> RawHexMesh {
         assert!(n >= 1, "refinement must be at least 1");
         let mut index: HashMap<Vec<(u32, u32)>, u32> = HashMap::new();
         let mut positions = Vec::new();
@@ -108,9 +110,60 @@ impl Layout {
         }
     }
 
+    /// The layout refined `n` times as a block mesh, each coarse hex a block
+    /// (the refinement lists each coarse hex's hexes in grid order, corners
+    /// along its axes), the vertices of singular edges marked; with what its
+    /// checks expect.
+    #[doc(hidden)]
+    pub fn block_mesh(&self, n: u32) -> Result<(BlockMesh, Expected), InputError> {
+        let raw = self.refine(n);
+        let per_block = (n * n * n) as usize;
+        let hexes = raw.hexes.len();
+        let mut m = BlockMesh {
+            hex_block: (0..hexes).map(|h| (h / per_block) as u32).collect(),
+            hex_grid: (0..hexes)
+                .map(|h| {
+                    let i = (h % per_block) as u32;
+                    [i % n, (i / n) % n, i / (n * n)]
+                })
+                .collect(),
+            vertex_singular: vec![false; raw.positions.len()],
+            positions: raw.positions,
+            hexes: raw.hexes,
+        };
+        let expected = Expected::of_hexes(&m)?;
+        for ([a, b], _) in &expected.singular_edges {
+            m.vertex_singular[*a as usize] = true;
+            m.vertex_singular[*b as usize] = true;
+        }
+        Ok((m, expected))
+    }
+
     /// The refined hex mesh with its connectivity.
-    pub fn hex_mesh(&self, n: u32) -> Result<HexMesh, InputError> {
+    pub(crate) fn hex_mesh(&self, n: u32) -> Result<HexMesh, InputError> {
         HexMesh::build(self.refine(n))
+    }
+
+    /// The layout refined `n` times along each axis, as an input.
+    ///
+    /// ```
+    /// let input = brushfire::generate::bracket().input(2)?;
+    /// assert!(!input.is_parametrization());
+    /// # Ok::<(), brushfire::Error>(())
+    /// ```
+    pub fn input(&self, n: u32) -> Result<Input> {
+        Input::generated(self.refine(n), &self.name)
+    }
+
+    /// The layout refined `n` times, each hex split into 24 tets with the
+    /// hex's unit-cube chart: an exactly seamless integer-grid
+    /// parametrization with the same complexes.
+    pub fn parametrization(&self, n: u32) -> Result<Parametrization> {
+        let mesh = self.hex_mesh(n)?;
+        Ok(super::tets::tetrahedralize_mesh(
+            &mesh,
+            PathBuf::from(format!("<generated {}>", self.name)),
+        ))
     }
 }
 

@@ -1,16 +1,11 @@
 //! Hexahedral meshes: connectivity, the brush fire of paper Alg. 1, and the
-//! hex pipeline.
+//! torus cuts that make a hex mesh the pipeline's terrain.
 
 mod cells;
 mod fire;
 mod mesh;
 mod orient;
-mod pipeline;
-mod raw;
-pub(crate) mod tables;
+mod terrain;
 
-pub use fire::{FireRule, Ignition};
+pub use crate::io::RawHexMesh;
 pub use mesh::HexMesh;
-pub use pipeline::run;
-pub use raw::RawHexMesh;
-pub use tables::HEX_FACES;

@@ -13,11 +13,11 @@
 use std::borrow::Cow;
 use std::path::Path;
 
-use super::tables::HEX_FACES;
 use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Approx, Field, Rational};
 use crate::topology::{check_shared_facets, NO_CELL};
+use crate::shapes::hex::HEX_FACES;
 
 /// Reorders corners so that the hex's orientation is reversed.
 pub const FLIP: [usize; 8] = [4, 5, 6, 7, 0, 1, 2, 3];

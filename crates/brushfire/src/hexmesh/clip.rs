@@ -6,7 +6,7 @@
 use std::collections::HashMap;
 
 use crate::exact::Rational;
-use crate::param::tables::TET_FACETS;
+use crate::shapes::tet::TET_FACETS;
 
 /// Barycentric coordinates over a tet's four corners (they add up to 1).
 pub(crate) type Bary = [Rational; 4];

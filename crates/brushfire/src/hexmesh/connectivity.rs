@@ -1,9 +1,9 @@
 //! The quads and edges of a block mesh: sorted vertex tuples numbered by
 //! bucketing at their lowest vertex (linear time).
 
-use super::check::CheckFailure;
+use super::failure::CheckFailure;
 use super::mesh::BlockMesh;
-use crate::hex::tables::{FACE_EDGES, HEX_EDGES, HEX_FACES};
+use crate::shapes::hex::{FACE_EDGES, HEX_EDGES, HEX_FACES};
 
 /// No hex, quad or edge.
 pub(crate) const NONE: u32 = u32::MAX;

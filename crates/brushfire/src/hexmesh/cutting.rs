@@ -18,13 +18,13 @@
 //!
 //! Everything else is cut by the meta-tets of its tile's fan.
 
-use super::igm_check::IgmDefect;
+use super::igm_map::IgmDefect;
 use super::layout::{Layout, Owner};
 use super::sigma::{BlockSigma, MetaTet};
 use crate::complex::Complex;
 use crate::exact::{Approx, Rational};
 use crate::param::geom::{cross, dot, sub, volume6, P3};
-use crate::param::tables::TET_FACETS;
+use crate::shapes::tet::TET_FACETS;
 
 /// An affine map `x ↦ M x + t` of a block's chart into its quantized box.
 #[derive(Clone, Debug, PartialEq, Eq)]

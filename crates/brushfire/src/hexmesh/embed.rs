@@ -10,7 +10,7 @@ use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::exact::Rational;
 use crate::frame::Transition;
-use crate::hex::tables::CORNER_PARAMS;
+use crate::shapes::hex::CORNER_PARAMS;
 use crate::hex::HexMesh;
 use crate::ids::CellId;
 use crate::param::geom::{volume6, P3};

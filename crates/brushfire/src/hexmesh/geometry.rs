@@ -6,10 +6,10 @@
 
 use std::collections::HashMap;
 
-use super::check::CheckFailure;
+use super::failure::CheckFailure;
 use super::connectivity::{sorted_pair, Connectivity, NONE};
 use super::mesh::BlockMesh;
-use crate::hex::tables::{CORNER_PARAMS, FACE_DIRS, FACE_EDGES, HEX_EDGES};
+use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, FACE_EDGES, HEX_EDGES};
 use crate::render::{BlockInfo, Face, Geometry, Segment};
 
 /// The drawable geometry of `mesh`. Walls are numbered per pair of blocks
@@ -60,7 +60,6 @@ pub fn geometry(mesh: &BlockMesh) -> Result<Geometry, CheckFailure> {
                 block: side_blocks[i],
                 wall,
                 boundary: sides.len() == 1,
-                distance: 0.0,
                 reach: 0.0,
             });
             face_sides.push((h, f));

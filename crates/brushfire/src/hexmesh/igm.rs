@@ -16,9 +16,12 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use rayon::prelude::*;
+
 use super::clip::{Bary, Clipped, Polytope};
 use super::cutting::{cuttings, widened_box, Affine, Cutting};
-use super::igm_check::{verify, IgmDefect};
+use super::igm_check::verify;
+use super::igm_map::{Holder, Igm, IgmDefect};
 use super::layout::Layout;
 use super::sigma::BlockSigma;
 use crate::cells::CellMesh;
@@ -30,59 +33,12 @@ use crate::io::hexex::{render, Numbers};
 use crate::param::geom::{volume6, P3};
 use crate::param::mesh::TetMesh;
 
-/// Where a vertex of the refinement lies in the mesh: the lowest-dimensional
-/// element holding it, by its vertices (sorted), or the tet it is inside.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub(crate) enum Holder {
-    /// A mesh vertex.
-    Vertex(u32),
-    /// Inside a mesh edge.
-    Edge([u32; 2]),
-    /// Inside a mesh facet.
-    Facet([u32; 3]),
-    /// Inside a mesh tet.
-    Cell(u32),
-}
-
-impl Holder {
-    /// The mesh vertices of the element.
-    pub fn vertices(&self) -> &[u32] {
-        match self {
-            Holder::Vertex(v) => std::slice::from_ref(v),
-            Holder::Edge(e) => e,
-            Holder::Facet(f) => f,
-            Holder::Cell(_) => &[],
-        }
-    }
-}
-
 /// A new vertex: its holder and its barycentric coordinates there, by
 /// vertex id after the lowest (the same from every tet and chart).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 struct Key {
     holder: Holder,
     weights: Vec<Rational>,
-}
-
-/// An exact integer-grid map on a refinement of a tet mesh.
-#[derive(Clone, Debug)]
-pub(crate) struct Igm {
-    /// Vertex positions: the mesh's vertices with their ids, then the new ones.
-    pub positions: Vec<[f64; 3]>,
-    /// Per vertex, where it lies in the mesh.
-    pub holders: Vec<Holder>,
-    /// Tets, positively oriented in ψ.
-    pub tets: Vec<[u32; 4]>,
-    /// ψ at each tet's corners, in its block's quantized box.
-    pub params: Vec<[P3; 4]>,
-    /// Per tet, its block.
-    pub tet_block: Vec<u32>,
-    /// The hex count, `Σ_b size_u·size_v·size_w`: ψ's volume.
-    pub hexes: u64,
-    /// Mesh tets cut into pieces.
-    pub split_tets: usize,
-    /// Blocks on which σ is affine and left uncut.
-    pub whole_blocks: usize,
 }
 
 /// What one mesh tet becomes, before its new vertices have ids.
@@ -140,25 +96,32 @@ pub(crate) fn refine(
 ) -> Result<Igm, IgmDefect> {
     let cutting = cuttings(complex, layout, sigmas)?;
     let cells: Vec<usize> = (0..mesh.tet_count()).collect();
-    let pieces = crate::parallel::map(&cells, |&c| {
-        let corners = block_corners(mesh, complex, c);
-        cut(&corners, &cutting[complex.cell_block[c].index()], c)
-    })
-    .into_iter()
-    .collect::<Result<Vec<_>, _>>()?;
+    // In parallel, in order; the first failure by tet is the one reported.
+    let pieces = cells
+        .par_iter()
+        .map(|&c| {
+            let corners = block_corners(mesh, complex, c);
+            cut(&corners, &cutting[complex.cell_block[c].index()], c)
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
     let numbered = number(mesh, &pieces);
-    let tets = crate::parallel::map(&cells, |&c| {
-        let corners = block_corners(mesh, complex, c);
-        triangulate(
-            &pieces[c],
-            &numbered.ids[c],
-            &corners,
-            tet_vertices(mesh, c),
-            c,
-        )
-    })
-    .into_iter()
-    .collect::<Result<Vec<_>, _>>()?;
+    let tets = cells
+        .par_iter()
+        .map(|&c| {
+            let corners = block_corners(mesh, complex, c);
+            triangulate(
+                &pieces[c],
+                &numbered.ids[c],
+                &corners,
+                tet_vertices(mesh, c),
+                c,
+            )
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
     let mut igm = Igm {
         positions: numbered.positions,
         holders: numbered.holders,

@@ -8,7 +8,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use super::igm::{Holder, Igm};
+use super::igm_map::{Holder, Igm, IgmDefect};
 use crate::cells::CellMesh;
 use crate::error::Location;
 use crate::exact::{Rational, Sum};
@@ -16,114 +16,6 @@ use crate::ids::{EdgeId, FacetId, HalfFacetId, VertexId};
 use crate::param::geom::volume6;
 use crate::param::mesh::{Singularities, TetMesh};
 use crate::topology::NO_CELL;
-
-/// What is wrong with a materialized ψ: the check that failed and where.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-pub(crate) enum IgmDefect {
-    /// P2: a meta-tet of σ is not positive in one of its boxes.
-    #[error("meta-tet {index} of block b{block} is not positive in the {} box", if *quantized { "quantized" } else { "continuous" })]
-    MetaTet {
-        /// The block.
-        block: usize,
-        /// The meta-tet, in `BlockSigma::meta_tets` order.
-        index: usize,
-        /// True for the quantized box.
-        quantized: bool,
-    },
-    /// σ is not one affine map on a tile with four corners.
-    #[error("σ of block b{block} bends inside its tile {tile}, which has four corners")]
-    TileNotAffine {
-        /// The block.
-        block: usize,
-        /// The tile, in the block's list.
-        tile: usize,
-    },
-    /// A cell of the cutting is flat.
-    #[error("block b{block} has a flat cell at its tile {tile}")]
-    FlatCell {
-        /// The block.
-        block: usize,
-        /// The tile, in the block's list.
-        tile: usize,
-    },
-    /// Clipping a tet by a cell went wrong.
-    #[error("clipping tet {tet}: {message}")]
-    Clipping {
-        /// The mesh tet.
-        tet: usize,
-        /// What went wrong.
-        message: String,
-    },
-    /// A tet lies in no cell of its block.
-    #[error("tet {tet} lies in no cell of its block")]
-    Uncovered {
-        /// The mesh tet.
-        tet: usize,
-    },
-    /// A piece of a tet triangulated into a flat tet.
-    #[error("a piece of tet {tet} has a flat tet")]
-    Degenerate {
-        /// The mesh tet.
-        tet: usize,
-    },
-    /// P3: the pieces of a mesh tet do not add up to its φ volume.
-    #[error("the pieces of tet {tet} do not add up to its parametric volume")]
-    PieceVolume {
-        /// The mesh tet.
-        tet: usize,
-    },
-    /// A refined tet is not positive in ψ.
-    #[error("refined tet {tet} is not positively oriented in ψ")]
-    Inverted {
-        /// The refined tet.
-        tet: usize,
-    },
-    /// P3: ψ's volume is not the hex count.
-    #[error("ψ has volume {volume}, but the blocks hold {hexes} hexes")]
-    HexVolume {
-        /// The hex count.
-        hexes: u64,
-        /// ψ's volume.
-        volume: Rational,
-    },
-    /// P4: the refinement with ψ is no valid seamless parametrization.
-    #[error("the refinement is no seamless parametrization: {0}")]
-    NotSeamless(String),
-    /// P4: a transition translates by a non-integer.
-    #[error("the transition across face {facet:?} translates by {shift:?}, not by integers")]
-    Translation {
-        /// The face's vertices.
-        facet: [u32; 3],
-        /// The translation.
-        shift: [Rational; 3],
-    },
-    /// P4: a boundary face lies on no integer plane.
-    #[error("boundary face {facet:?} lies on no integer plane")]
-    BoundaryOffGrid {
-        /// The face's vertices.
-        facet: [u32; 3],
-    },
-    /// A boundary face of the refinement is not on the mesh's boundary.
-    #[error("boundary face {facet:?} of the refinement is not on the mesh's boundary (a hanging vertex?)")]
-    BoundaryInside {
-        /// The face's vertices.
-        facet: [u32; 3],
-    },
-    /// P4: a singular edge lies on no integer line.
-    #[error("singular edge {edge:?} lies on no integer line")]
-    SingularOffGrid {
-        /// The edge's vertices.
-        edge: [u32; 2],
-    },
-    /// An edge is singular in the refinement and not in the mesh, or the other way.
-    #[error("edge {edge:?} is {} in the refinement but not in the mesh", if *singular { "singular" } else { "regular" })]
-    Singularity {
-        /// The edge's vertices.
-        edge: [u32; 2],
-        /// Whether it is singular in the refinement.
-        singular: bool,
-    },
-}
 
 /// Check a materialized ψ over the refinement of `mesh`.
 pub(crate) fn verify(igm: &Igm, mesh: &TetMesh) -> Result<(), IgmDefect> {
@@ -201,7 +93,7 @@ fn boundary(built: &TetMesh, igm: &Igm, mesh: &TetMesh) -> Result<(), IgmDefect>
             .half_facet_normal(HalfFacetId(h))
             .ok_or(IgmDefect::BoundaryOffGrid { facet })?;
         let (t, local) = (h as usize / 4, h as usize % 4);
-        let corner = crate::param::tables::TET_FACETS[local][0];
+        let corner = crate::shapes::tet::TET_FACETS[local][0];
         if !built.params[t][corner][axis.axis().index()].is_integer() {
             return Err(IgmDefect::BoundaryOffGrid { facet });
         }

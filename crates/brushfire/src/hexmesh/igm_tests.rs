@@ -17,12 +17,12 @@ use super::{materialize, realize, BlockSigma, Igm, IgmDefect, Layout};
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::exact::Rational;
-use crate::generate::{self, tetrahedralize};
+use crate::generate::{self, tetrahedralize_mesh};
 use crate::hex::HexMesh;
 use crate::io::hexex::{parse, Numbers};
 use crate::param::input::ParamInput;
-use crate::param::pipeline::{run, ParamRun};
-use crate::pipeline::Options;
+use crate::param::mesh::TetMesh;
+use crate::pipeline::{run, Options, Run};
 
 fn options() -> Options {
     Options {
@@ -31,8 +31,11 @@ fn options() -> Options {
     }
 }
 
+/// The param pipeline's result: the complexes on the refined tet mesh.
+pub(super) type ParamRun = Run<Box<TetMesh>>;
+
 pub(super) fn param_run(mesh: &HexMesh) -> ParamRun {
-    let input = ParamInput::build(tetrahedralize(mesh, PathBuf::from("t.hexex"))).unwrap();
+    let input = ParamInput::build(tetrahedralize_mesh(mesh, PathBuf::from("t.hexex"))).unwrap();
     run(&input, &options()).unwrap()
 }
 
@@ -44,8 +47,8 @@ pub(super) fn sigmas(complex: &Complex, layout: &Layout, lens: &[u64]) -> Vec<Bl
 
 /// The hex count of `complex` over `mesh` at the parametrization's unit.
 fn hexes_at_unit(run: &ParamRun, complex: &Complex) -> usize {
-    let layout = Layout::new(&run.mesh, complex).unwrap();
-    realize(&run.mesh, complex, &layout, &lengths(&layout, 1))
+    let layout = Layout::new(&*run.mesh, complex).unwrap();
+    realize(&*run.mesh, complex, &layout, &lengths(&layout, 1))
         .unwrap()
         .hexes
         .len()
@@ -56,22 +59,22 @@ fn hexes_at_unit(run: &ParamRun, complex: &Complex) -> usize {
 pub(super) fn read_back_hexes(igm: &Igm) -> usize {
     let raw = parse(&igm_text(igm, Numbers::Exact), Path::new("igm.hexex")).unwrap();
     let run = run(&ParamInput::build(raw).unwrap(), &options()).unwrap();
-    hexes_at_unit(&run, &run.complexes.mc_plus)
+    hexes_at_unit(&run, &run.mc_plus)
 }
 
 /// ψ for `complex` with segment lengths `lens`, checked; the extraction
 /// through φ⁻¹∘σ⁻¹ and the IGM read back must count its hexes alike.
 fn materialized(run: &ParamRun, complex: &Complex, lens: &dyn Fn(&Layout) -> Vec<u64>) -> Igm {
-    let layout = Layout::new(&run.mesh, complex).unwrap();
+    let layout = Layout::new(&*run.mesh, complex).unwrap();
     let lens = lens(&layout);
     let igm = materialize(
-        &run.mesh,
+        &*run.mesh,
         complex,
         &layout,
         &sigmas(complex, &layout, &lens),
     )
     .unwrap();
-    let extracted = realize(&run.mesh, complex, &layout, &lens).unwrap();
+    let extracted = realize(&*run.mesh, complex, &layout, &lens).unwrap();
     assert_eq!(extracted.hexes.len() as u64, igm.hexes);
     assert_eq!(read_back_hexes(&igm) as u64, igm.hexes);
     igm
@@ -80,7 +83,7 @@ fn materialized(run: &ParamRun, complex: &Complex, lens: &dyn Fn(&Layout) -> Vec
 /// At the unit ψ is φ in the block charts: every tet kept, no vertex added.
 fn unit_keeps_every_tet(mesh: &HexMesh) {
     let run = param_run(mesh);
-    for complex in [&run.complexes.mc_plus, &run.complexes.mc] {
+    for complex in [&run.mc_plus, &run.mc] {
         let igm = materialized(&run, complex, &|l| lengths(l, 1));
         assert_eq!(igm.hexes, mesh.cell_count() as u64);
         assert_eq!(igm.tets.len(), run.mesh.tet_count());
@@ -112,7 +115,7 @@ fn halving_every_arc_scales_psi_and_cuts_nothing() {
     let model = generate::bracket();
     let (fine, coarse) = (model.hex_mesh(4).unwrap(), model.hex_mesh(2).unwrap());
     let run = param_run(&fine);
-    let igm = materialized(&run, &run.complexes.mc_plus, &|l| lengths(l, 2));
+    let igm = materialized(&run, &run.mc_plus, &|l| lengths(l, 2));
     assert_eq!(igm.hexes, coarse.cell_count() as u64);
     assert_eq!((igm.tets.len(), igm.split_tets), (run.mesh.tet_count(), 0));
     // ψ is φ halved in the block charts: half-integers where φ has integers.
@@ -137,7 +140,7 @@ pub(super) const BRACKET: &Stretch = &[(0, 1.0, 2.0, 2), (1, 2.0, 3.0, 3), (2, 0
 fn bends_and_is_cut(model: &generate::Layout, n: u32, stretch: &Stretch) {
     let run = param_run(&model.hex_mesh(n).unwrap());
     let hexes = stretched_hexes(&model.hex_mesh(1).unwrap(), n, stretch);
-    for complex in [&run.complexes.mc_plus, &run.complexes.mc] {
+    for complex in [&run.mc_plus, &run.mc] {
         let igm = materialized(&run, complex, &stretched_lengths(&run, complex, n, stretch));
         assert_eq!(igm.hexes, hexes);
         assert!(igm.split_tets > 0 && igm.whole_blocks < complex.blocks.len());
@@ -159,7 +162,7 @@ fn the_bracket_stretched_three_ways_is_cut_where_sigma_bends() {
 /// The staircase quantized as above, checked and cross-checked.
 fn staircase_igm() -> (ParamRun, Igm) {
     let run = param_run(&generate::staircase().hex_mesh(1).unwrap());
-    let complex = &run.complexes.mc_plus;
+    let complex = &run.mc_plus;
     let igm = materialized(
         &run,
         complex,
@@ -174,7 +177,7 @@ fn an_inverted_tet_is_named() {
     let t = igm.tets.len() / 2;
     igm.params[t].swap(0, 1);
     igm.tets[t].swap(0, 1);
-    assert_eq!(verify(&igm, &run.mesh), Err(IgmDefect::Inverted { tet: t }));
+    assert_eq!(verify(&igm, &*run.mesh), Err(IgmDefect::Inverted { tet: t }));
 }
 
 #[test]
@@ -183,7 +186,7 @@ fn a_missing_tet_breaks_the_hex_volume() {
     igm.tets.pop();
     igm.params.pop();
     assert!(matches!(
-        verify(&igm, &run.mesh),
+        verify(&igm, &*run.mesh),
         Err(IgmDefect::HexVolume { hexes: 8, .. })
     ));
 }
@@ -200,7 +203,7 @@ fn a_block_off_the_grid_breaks_the_integer_transitions() {
         }
     }
     assert!(matches!(
-        verify(&igm, &run.mesh),
+        verify(&igm, &*run.mesh),
         Err(IgmDefect::Translation { .. })
     ));
 }
@@ -221,7 +224,7 @@ fn a_vertex_moved_in_one_tet_breaks_seamlessness() {
     let step = Rational::new(1, 1000).unwrap();
     let p = igm.params[t].clone();
     igm.params[t][k] = std::array::from_fn(|i| &p[k][i] + &(&step * &(&p[a][i] - &p[b][i])));
-    let found = verify(&igm, &run.mesh);
+    let found = verify(&igm, &*run.mesh);
     assert!(matches!(found, Err(IgmDefect::NotSeamless(_))), "{found:?}");
 }
 
@@ -269,7 +272,7 @@ fn the_written_igm_is_exact_and_the_same_on_every_run() {
 #[test]
 fn lengths_moved_along_the_kernel_bend_sigma_around_a_singular_edge() {
     let run = param_run(&generate::wedges(5, 1).hex_mesh(2).unwrap());
-    let complex = &run.complexes.mc;
+    let complex = &run.mc;
     let igm = materialized(&run, complex, &moved_lengths);
     assert!(igm.whole_blocks < complex.blocks.len());
     assert!(igm.split_tets > 0 && igm.tets.len() > run.mesh.tet_count());

@@ -5,20 +5,21 @@
 //! `cargo test --release -p brushfire --lib hexmesh::igm_timing -- --ignored --nocapture`
 //! (needs the dev data: `$BRUSHFIRE_DATA`, else `../shared/data`).
 
-use std::path::PathBuf;
 use std::time::Instant;
 
 use super::igm::refine;
 use super::igm_check::verify;
-use super::igm_tests::{param_run, read_back_hexes, sigmas, BRACKET};
+use super::igm_tests::{param_run, read_back_hexes, sigmas, ParamRun, BRACKET};
 use super::test_lengths::{moved_lengths, stretched_lengths};
 use super::tests::lengths;
 use super::{realize, Igm, Layout};
 use crate::complex::Complex;
 use crate::generate;
-use crate::param::input::{read_with, Sanitize};
+use crate::api::Source;
 use crate::param::mesh::TetMesh;
-use crate::param::pipeline::{run, ParamRun};
+use crate::pipeline::run;
+use crate::tests::data_dir;
+use crate::{Input, ReadOptions};
 
 const RUNS: usize = 5;
 
@@ -60,35 +61,26 @@ fn time(name: &str, mesh: &TetMesh, complex: &Complex, lens: &[u64]) -> Igm {
     igm
 }
 
-fn data_dir() -> PathBuf {
-    let dir = std::env::var_os("BRUSHFIRE_DATA")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"));
-    assert!(
-        dir.join("MANIFEST.tsv").is_file(),
-        "no dev data at {} (set BRUSHFIRE_DATA)",
-        dir.display()
-    );
-    dir
-}
-
 /// The quantized MC3D test parametrizations.
 const DEV: [&str; 3] = ["hand_q", "rockerarm_q", "fancy_ring_q"];
 
 /// Dev parametrization `file` through the param pipeline, timed.
 fn dev_run(file: &str) -> ParamRun {
     let path = data_dir().join(format!("param/mc3d-tests/{file}.hexex"));
-    let (input, sanitized) = read_with(&path, Sanitize::Auto).unwrap();
+    let input = Input::read(&path, &ReadOptions::default()).unwrap();
+    let Source::Param(param) = input.source() else {
+        panic!("{file} is a parametrization");
+    };
     let options = crate::pipeline::Options {
         split_self_adjacent: true,
         ..Default::default()
     };
     let start = Instant::now();
-    let out = run(&input, &options).unwrap();
+    let out = run(&**param, &options).unwrap();
     println!(
         "{file}: {} tets in (sanitized: {}), the param pipeline (complexes validated) took {:.3} s",
-        input.mesh.tet_count(),
-        sanitized.is_some(),
+        param.mesh.tet_count(),
+        input.sanitized().is_some(),
         start.elapsed().as_secs_f64()
     );
     out
@@ -97,11 +89,11 @@ fn dev_run(file: &str) -> ParamRun {
 /// Time ψ on the MC⁺ of `out` with the lengths `lens` gives its layout,
 /// and cross-check: the extraction and the IGM read back count alike.
 fn timed_and_cross_checked(name: &str, out: &ParamRun, lens: &dyn Fn(&Layout) -> Vec<u64>) {
-    let complex = &out.complexes.mc_plus;
-    let layout = Layout::new(&out.mesh, complex).unwrap();
+    let complex = &out.mc_plus;
+    let layout = Layout::new(&*out.mesh, complex).unwrap();
     let lens = lens(&layout);
-    let igm = time(name, &out.mesh, complex, &lens);
-    let extracted = realize(&out.mesh, complex, &layout, &lens).unwrap();
+    let igm = time(name, &*out.mesh, complex, &lens);
+    let extracted = realize(&*out.mesh, complex, &layout, &lens).unwrap();
     assert_eq!(
         extracted.hexes.len() as u64,
         igm.hexes,
@@ -115,7 +107,7 @@ fn timed_and_cross_checked(name: &str, out: &ParamRun, lens: &dyn Fn(&Layout) ->
 fn materialize_on_quantized_dev_parametrizations() {
     for file in DEV {
         let out = dev_run(file);
-        let layout = Layout::new(&out.mesh, &out.complexes.mc_plus).unwrap();
+        let layout = Layout::new(&*out.mesh, &out.mc_plus).unwrap();
         assert!(
             layout.segments.iter().all(|s| s.length.is_integer()),
             "{file}: arc lengths are not integers"
@@ -138,27 +130,27 @@ fn materialize_on_generated_models() {
     let model = generate::bracket();
     for n in [2, 4] {
         let run = param_run(&model.hex_mesh(n).unwrap());
-        let complex = &run.complexes.mc_plus;
-        let layout = Layout::new(&run.mesh, complex).unwrap();
+        let complex = &run.mc_plus;
+        let layout = Layout::new(&*run.mesh, complex).unwrap();
         time(
             &format!("bracket n={n} halved"),
-            &run.mesh,
+            &*run.mesh,
             complex,
             &lengths(&layout, 2),
         );
         let stretched = stretched_lengths(&run, complex, n, BRACKET)(&layout);
         time(
             &format!("bracket n={n} stretched"),
-            &run.mesh,
+            &*run.mesh,
             complex,
             &stretched,
         );
-        let mc = &run.complexes.mc;
-        let layout = Layout::new(&run.mesh, mc).unwrap();
+        let mc = &run.mc;
+        let layout = Layout::new(&*run.mesh, mc).unwrap();
         let stretched = stretched_lengths(&run, mc, n, BRACKET)(&layout);
         time(
             &format!("bracket n={n} stretched, MC"),
-            &run.mesh,
+            &*run.mesh,
             mc,
             &stretched,
         );

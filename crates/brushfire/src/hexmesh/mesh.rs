@@ -4,9 +4,9 @@
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::error::InternalError;
-use crate::hex::tables::CORNER_PARAMS;
 use crate::hex::HexMesh;
 use crate::ids::{CellId, EdgeId};
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// A hex mesh made from a block complex: every block is an `L_u × L_v × L_w`
 /// grid of hexes, and every hex knows its block and its place in it.

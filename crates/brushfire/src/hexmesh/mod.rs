@@ -12,9 +12,11 @@ mod connectivity;
 mod cutting;
 mod embed;
 mod extract;
+mod failure;
 mod geometry;
 mod igm;
 mod igm_check;
+mod igm_map;
 mod layout;
 mod mesh;
 mod nearest;
@@ -42,14 +44,14 @@ use crate::complex::Complex;
 use crate::error::InternalError;
 
 pub use check::{
-    check, euler_characteristics, singular_edges, Check, CheckFailure, CheckReport, EdgeValence,
-    EulerCharacteristics, Expected,
+    check, euler_characteristics, singular_edges, CheckReport, EulerCharacteristics, Expected,
 };
+pub use failure::{Check, CheckFailure, EdgeValence};
 pub(crate) use embed::Embedded;
 pub(crate) use extract::Extracted;
 pub use geometry::geometry;
-pub(crate) use igm::{materialize, write_igm, Igm};
-pub(crate) use igm_check::IgmDefect;
+pub(crate) use igm::{materialize, write_igm};
+pub(crate) use igm_map::{Igm, IgmDefect};
 pub(crate) use layout::Layout;
 pub use parametric::ParametricViolation;
 pub use run::{HexMeshOptions, HexMeshResult, HexMeshSeconds, HexMeshStatistics, QuantizedComplex, Sizing};

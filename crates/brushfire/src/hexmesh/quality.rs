@@ -7,7 +7,7 @@
 use serde::Serialize;
 
 use super::mesh::BlockMesh;
-use crate::hex::tables::CORNER_PARAMS;
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// The corner reached from corner `k` along axis `a`.
 const fn neighbour(k: usize, a: usize) -> usize {

@@ -6,10 +6,12 @@ use std::time::{Duration, Instant};
 
 use serde::Serialize;
 
-use super::check::{check, euler_characteristics, CheckReport, EdgeValence, Expected};
+use super::check::{check, euler_characteristics, CheckReport, Expected};
+use super::failure::EdgeValence;
 use super::embed::Embedded;
 use super::extract::{extract, Extracted};
-use super::igm::{materialize, Igm};
+use super::igm::materialize;
+use super::igm_map::Igm;
 use super::layout::Layout;
 use super::mesh::BlockMesh;
 use super::parametric::{check_counts, check_lengths, ParametricViolation};

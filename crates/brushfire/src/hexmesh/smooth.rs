@@ -14,7 +14,7 @@
 
 use serde::Serialize;
 
-use super::check::CheckFailure;
+use super::failure::CheckFailure;
 use super::connectivity::{vertex_corners, Connectivity};
 use super::mesh::BlockMesh;
 use super::nearest::{NearestIndex, Segment, Triangle};

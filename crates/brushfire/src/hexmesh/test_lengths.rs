@@ -12,7 +12,7 @@ use crate::complex::Complex;
 use crate::exact::{over_common_denominator, Rational};
 use crate::hex::HexMesh;
 use crate::param::geom::P3;
-use crate::param::pipeline::ParamRun;
+use super::igm_tests::ParamRun;
 
 /// A stretch of a polycube along space axes: `(axis, lo, hi, factor)`
 /// makes the slab `lo ≤ x_axis ≤ hi` `factor` times as long.

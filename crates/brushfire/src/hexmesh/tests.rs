@@ -9,8 +9,8 @@ use super::{hexmesh_of, realize, Embedded, Extracted, HexMeshOptions, Layout, Qu
 use crate::exact::Rational;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::generate::{self, tetrahedralize};
-use crate::hex::{self, HexMesh};
+use crate::generate::{self, tetrahedralize_mesh as tetrahedralize};
+use crate::hex::HexMesh;
 use crate::ids::{CellId, VertexId};
 use crate::param::input::ParamInput;
 use crate::pipeline::Options;
@@ -81,16 +81,19 @@ fn comes_back<M: Embedded>(original: &HexMesh, mesh: &M, complexes: [&Complex; 2
         let layout = Layout::new(mesh, complex).unwrap();
         let out = realize(mesh, complex, &layout, &lengths(&layout, 1)).unwrap();
         assert_eq!(out.positions.len(), original.vertex_count());
-        assert_eq!(hexes_as_input_vertices(original, &out), input_hexes(original));
+        assert_eq!(
+            hexes_as_input_vertices(original, &out),
+            input_hexes(original)
+        );
     }
 }
 
 fn round_trip(mesh: &HexMesh) {
-    let out = hex::run(mesh, &options()).unwrap();
+    let out = crate::pipeline::run(mesh, &options()).unwrap();
     comes_back(mesh, mesh, [&out.mc_plus, &out.mc]);
     let input = ParamInput::build(tetrahedralize(mesh, PathBuf::from("t.hexex"))).unwrap();
-    let run = crate::param::pipeline::run(&input, &options()).unwrap();
-    comes_back(mesh, &run.mesh, [&run.complexes.mc_plus, &run.complexes.mc]);
+    let run = crate::pipeline::run(&input, &options()).unwrap();
+    comes_back(mesh, &*run.mesh, [&run.mc_plus, &run.mc]);
 }
 
 #[test]
@@ -112,7 +115,7 @@ fn a_twisted_torus_comes_back() {
 fn halving_every_arc_gives_the_coarser_mesh() {
     let model = generate::bracket();
     let (fine, coarse) = (model.hex_mesh(4).unwrap(), model.hex_mesh(2).unwrap());
-    let out = hex::run(&fine, &options()).unwrap();
+    let out = crate::pipeline::run(&fine, &options()).unwrap();
     let layout = Layout::new(&fine, &out.mc_plus).unwrap();
     let hexes = realize(&fine, &out.mc_plus, &layout, &lengths(&layout, 2)).unwrap();
     assert_eq!(hexes.hexes.len(), coarse.cell_count());
@@ -123,16 +126,16 @@ fn halving_every_arc_gives_the_coarser_mesh() {
 /// chain with every check, for the hex mesh and its tetrahedralization.
 fn both_ways(mesh: &HexMesh, sizing: Sizing) -> Vec<usize> {
     let mut counts = Vec::new();
-    let out = hex::run(mesh, &options()).unwrap();
+    let out = crate::pipeline::run(mesh, &options()).unwrap();
     let input = ParamInput::build(tetrahedralize(mesh, PathBuf::from("t.hexex"))).unwrap();
-    let run = crate::param::pipeline::run(&input, &options()).unwrap();
+    let run = crate::pipeline::run(&input, &options()).unwrap();
     for (complex, which) in [(&out.mc_plus, QuantizedComplex::McPlus), (&out.mc, QuantizedComplex::Mc)] {
         let o = HexMeshOptions { sizing: sizing.clone(), complex: which, ..HexMeshOptions::default() };
         counts.push(hexmesh_of(mesh, None, complex, &o).unwrap().statistics.hexes);
     }
-    for complex in [&run.complexes.mc_plus, &run.complexes.mc] {
+    for complex in [&run.mc_plus, &run.mc] {
         let o = HexMeshOptions { sizing: sizing.clone(), igm: true, ..HexMeshOptions::default() };
-        let r = hexmesh_of(&run.mesh, Some(&run.mesh), complex, &o).unwrap();
+        let r = hexmesh_of(&*run.mesh, Some(&*run.mesh), complex, &o).unwrap();
         assert_eq!(r.igm.as_ref().map(|g| g.hexes), Some(r.statistics.hexes as u64));
         counts.push(r.statistics.hexes);
     }
@@ -155,8 +158,8 @@ fn at_the_unit_the_whole_chain_gives_the_mesh_back() {
 fn coarsest_keeps_the_singular_edge_and_stays_below_the_base_complex() {
     for model in [generate::wedges(5, 1), generate::bracket()] {
         let mesh = model.hex_mesh(2).unwrap();
-        let bc = hex::run(&mesh, &Options { base_complex: true, ..options() }).unwrap();
-        let bc_blocks = bc.bc.unwrap().blocks.len();
+        let bc = crate::pipeline::run(&mesh, &Options { base_complex: true, ..options() }).unwrap();
+        let bc_blocks = bc.bc().unwrap().blocks.len();
         for hexes in both_ways(&mesh, Sizing::Coarsest) {
             assert!(hexes <= bc_blocks, "{}: {hexes} hexes, {bc_blocks} base-complex blocks", model.name);
         }
@@ -174,7 +177,7 @@ fn a_ring_of_blocks_gets_three_hexes_at_least() {
 #[test]
 fn a_target_lands_near_it() {
     let mesh = generate::bracket().hex_mesh(2).unwrap();
-    let out = hex::run(&mesh, &options()).unwrap();
+    let out = crate::pipeline::run(&mesh, &options()).unwrap();
     for target in [500u64, 4000] {
         let o = HexMeshOptions { sizing: Sizing::TargetHexes(target), ..HexMeshOptions::default() };
         let hexes = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics.hexes as f64;
@@ -185,7 +188,7 @@ fn a_target_lands_near_it() {
 #[test]
 fn smoothing_never_lowers_the_worst_hex() {
     let mesh = generate::bracket().hex_mesh(2).unwrap();
-    let out = hex::run(&mesh, &options()).unwrap();
+    let out = crate::pipeline::run(&mesh, &options()).unwrap();
     let o = HexMeshOptions { sizing: Sizing::Coarsest, smooth: 3, ..HexMeshOptions::default() };
     let s = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics;
     assert!(s.smoothed.unwrap().min >= s.quality.min);

@@ -212,7 +212,7 @@ fn vtu(mesh: &BlockMesh) -> String {
 
 /// OVM: edges, quads as half-edge cycles (each as its first hex sees it),
 /// hexes as six outward half-faces, then the properties.
-fn ovm(mesh: &BlockMesh) -> Result<String, super::check::CheckFailure> {
+fn ovm(mesh: &BlockMesh) -> Result<String, super::failure::CheckFailure> {
     let c = Connectivity::build(mesh)?;
     let mut s = String::with_capacity(
         40 * mesh.vertex_count() + 12 * c.edges.len() + 24 * c.quads.len() + 40 * mesh.hex_count(),

@@ -8,8 +8,9 @@
 use std::path::Path;
 
 use super::lexer::Lexer;
+use super::RawHexMesh;
 use crate::error::{InputError, InputErrorKind, Location};
-use crate::hex::{tables::HEX_FACES, RawHexMesh};
+use crate::shapes::hex::HEX_FACES;
 
 /// Parse an OVM ASCII file's text.
 pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {

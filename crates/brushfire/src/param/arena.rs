@@ -8,15 +8,15 @@
 //! recorded per edge, so that anything that named a split edge or face can
 //! be resolved to its live pieces later.
 
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::geom::P3;
 use super::input::ParamInput;
-use super::tables::TET_FACETS;
 use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::exact::Rational;
-use crate::ids::{CellId, EdgeId, VertexId};
+use crate::ids::{EdgeId, VertexId};
+use crate::shapes::tet::TET_FACETS;
 use crate::topology::NO_CELL;
 
 /// A vertex pair, lower id first.
@@ -74,11 +74,11 @@ pub struct Arena {
     /// Per half-face, true when its face is (a piece of) a feature face.
     pub feature: Vec<bool>,
     /// Singular edges.
-    pub singular: HashSet<Edge>,
+    pub singular: FxHashSet<Edge>,
     /// Feature edges.
-    pub feature_edges: HashSet<Edge>,
+    pub feature_edges: FxHashSet<Edge>,
     /// Per split edge, the vertex it was split at.
-    pub split_at: HashMap<Edge, u32>,
+    pub split_at: FxHashMap<Edge, u32>,
 }
 
 impl Arena {
@@ -123,7 +123,7 @@ impl Arena {
             tets,
             singular,
             feature_edges: input.feature_edges.clone(),
-            split_at: HashMap::new(),
+            split_at: FxHashMap::default(),
         };
         for f in &input.feature_faces {
             let h = arena
@@ -178,7 +178,7 @@ impl Arena {
         }
         let v = vertices[0];
         let start = self.vertex_tet[v as usize];
-        let mut seen = HashSet::from([start]);
+        let mut seen = FxHashSet::from_iter([start]);
         let mut stack = vec![start];
         while let Some(t) = stack.pop() {
             if has(t) {
@@ -339,7 +339,7 @@ impl Arena {
     }
 
     /// The faces that are (pieces of) feature faces.
-    pub fn feature_faces(&self) -> HashSet<Face> {
+    pub fn feature_faces(&self) -> FxHashSet<Face> {
         (0..self.feature.len())
             .filter(|&h| self.feature[h])
             .map(|h| {
@@ -386,7 +386,7 @@ impl Arena {
             .push(std::array::from_fn(|i| px[i] + l * (py[i] - px[i])));
         // Second children, appended in fan order.
         let first_new = self.tets.len() as u32;
-        let second: HashMap<u32, u32> = fan
+        let second: FxHashMap<u32, u32> = fan
             .tets
             .iter()
             .enumerate()
@@ -469,9 +469,9 @@ impl Arena {
         Ok(m)
     }
 
-    /// Check the arena's adjacency and orientation (for tests and debugging
-    /// of the arena itself): opposite half-faces are mutual and share their
+    /// Check the arena's adjacency and orientation (for the arena's tests): opposite half-faces are mutual and share their
     /// three vertices; every tet is positive in its chart.
+    #[cfg(test)]
     pub fn check(&self) -> Result<(), String> {
         for (h, &o) in self.opposite.iter().enumerate() {
             if o == NO_CELL {
@@ -514,10 +514,5 @@ impl Arena {
     /// The vertex ids as typed ids (for building meshes).
     pub fn flat_tets(&self) -> Vec<VertexId> {
         self.tets.iter().flatten().map(|&v| VertexId(v)).collect()
-    }
-
-    /// The tet of a cell id (the arena and its snapshots number tets alike).
-    pub fn cell(t: u32) -> CellId {
-        CellId(t)
     }
 }

@@ -11,12 +11,14 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use rustc_hash::FxHashSet;
+
 use super::arena::{broken, edge, face, Arena, Edge, Face, Fan};
 use super::input::ParamInput;
 use crate::error::InternalError;
 use crate::exact::Rational;
+use crate::fire::{FireRule, Ignition};
 use crate::frame::{Axis, Dir, Rotation};
-use crate::hex::{FireRule, Ignition};
 use crate::topology::NO_CELL;
 
 /// An iso-plane: coordinate `axis` equals `value`, in the chart of input tet `chart`.
@@ -187,7 +189,7 @@ impl<'a> Fire<'a> {
         for e in sources {
             // A plane may split a tet around the edge, which the other plane
             // must then see in both pieces: go round again until nothing splits.
-            let mut lit = std::collections::HashSet::new();
+            let mut lit = FxHashSet::default();
             loop {
                 let before = self.splits;
                 let start = self.tet_with(&e, 0)?;
@@ -206,7 +208,7 @@ impl<'a> Fire<'a> {
         &mut self,
         e: Edge,
         t: u32,
-        lit: &mut std::collections::HashSet<Face>,
+        lit: &mut FxHashSet<Face>,
     ) -> Result<(), InternalError> {
         let (pa, pb) = (
             self.arena.param(t, e[0])?.clone(),
@@ -425,7 +427,7 @@ impl<'a> Fire<'a> {
     ) -> Result<Vec<Face>, InternalError> {
         // Faces are kept by name; a name split by a later split is resolved
         // to its pieces when used.
-        let mut burnt: std::collections::HashSet<Face> = std::collections::HashSet::from([seed]);
+        let mut burnt: FxHashSet<Face> = FxHashSet::from_iter([seed]);
         let mut order = vec![seed];
         let mut queue = std::collections::VecDeque::from([(seed, plane, 0u32)]);
         while let Some((named, plane, hint)) = queue.pop_front() {

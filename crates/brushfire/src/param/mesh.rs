@@ -6,17 +6,19 @@
 
 use std::borrow::Cow;
 
-use std::collections::HashSet;
+use rayon::prelude::*;
+
+use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
 use super::geom::{aligned_axis, area2, fit, orientation, sub, volume6, P3};
-use super::tables::{SHAPE, TET_EDGES, TET_FACETS};
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::Rational;
 use crate::frame::{Axis, Dir, Rotation, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
+use crate::shapes::tet::{SHAPE, TET_EDGES, TET_FACETS};
 use crate::topology::{Connectivity, NO_CELL};
 
 /// Where a mesh's singular edges and transitions come from.
@@ -27,7 +29,7 @@ pub enum Singularities<'a> {
     /// A refinement of `input`: these vertex pairs (lower id first) are
     /// singular, and the transition across a facet between pieces of two
     /// input tets is the input's between them (checked on the facet).
-    Given(&'a HashSet<[u32; 2]>, &'a TetMesh),
+    Given(&'a FxHashSet<[u32; 2]>, &'a TetMesh),
 }
 
 /// A tet mesh with per-tet charts and exact transitions across its facets.
@@ -66,8 +68,11 @@ pub struct TetMesh {
     /// first asked for (the validator's filters ask for every corner).
     params_f64: std::sync::OnceLock<Vec<[[f64; 3]; 4]>>,
     /// Quarter turns of sectors around edges, as asked for.
-    sector_turns: std::sync::Mutex<std::collections::HashMap<(u32, u32, u32), u32>>,
+    sector_turns: std::sync::Mutex<FxHashMap<(u32, u32, u32), u32>>,
 }
+
+/// The fewest items a parallel task takes: smaller inputs stay on one thread.
+const PAR_CHUNK: usize = 1024;
 
 fn error(path: &Path, location: Location, kind: InputErrorKind) -> InputError {
     InputError::new(path, location, kind)
@@ -109,13 +114,11 @@ impl TetMesh {
                 ));
             }
             if orientation(&params[t]) <= 0 {
-                let v = &volume6(&params[t]) / &Rational::from_int(6);
+                let volume = &volume6(&params[t]) / &Rational::from_int(6);
                 return Err(error(
                     path,
                     locate(t),
-                    InputErrorKind::InvertedChart(format!(
-                        "tet {t} has parametric volume {v} (inverted or degenerate chart)"
-                    )),
+                    InputErrorKind::InvertedChart { tet: t, volume },
                 ));
             }
         }
@@ -171,9 +174,10 @@ impl TetMesh {
         std::array::from_fn(|k| &self.params[t][self.corner(t, vs[k])])
     }
 
-    fn facet_text(&self, f: usize) -> String {
+    /// The vertices of facet `f`.
+    fn facet_ids(&self, f: usize) -> [u32; 3] {
         let vs = &self.conn.facet_vertices[3 * f..3 * f + 3];
-        format!("({}, {}, {})", vs[0], vs[1], vs[2])
+        [vs[0].0, vs[1].0, vs[2].0]
     }
 
     /// The transition from input tet `a`'s chart to the chart of input tet
@@ -193,14 +197,17 @@ impl TetMesh {
         input: Option<&TetMesh>,
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<(), InputError> {
-        let facets: Vec<usize> = (0..self.conn.facet_halves.len()).collect();
         let this = &*self;
-        let fitted = crate::parallel::map(&facets, |&f| {
-            this.facet_transition(f, input).map(|t| {
-                let back = t.inverse();
-                [t, back]
+        let fitted: Vec<Option<[Transition; 2]>> = (0..self.conn.facet_halves.len())
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|f| {
+                this.facet_transition(f, input).map(|t| {
+                    let back = t.inverse();
+                    [t, back]
+                })
             })
-        });
+            .collect();
         let mut out = Vec::with_capacity(fitted.len());
         for (f, pair) in fitted.into_iter().enumerate() {
             let Some(pair) = pair else {
@@ -209,10 +216,11 @@ impl TetMesh {
                 return Err(error(
                     &self.path,
                     locate(ta),
-                    InputErrorKind::NotSeamless(format!(
-                        "no rotation and translation maps the charts of tets {ta} and {tb} onto each other across face {}",
-                        self.facet_text(f)
-                    )),
+                    InputErrorKind::NotSeamless {
+                        face: self.facet_ids(f),
+                        tets: [ta, tb],
+                        off: None,
+                    },
                 ));
             };
             out.push(pair);
@@ -257,10 +265,11 @@ impl TetMesh {
                 return Err(error(
                     &self.path,
                     locate(t),
-                    InputErrorKind::NotAligned(format!(
-                        "boundary face {} of tet {t} is not aligned with an iso-plane",
-                        self.facet_text(f)
-                    )),
+                    InputErrorKind::BoundaryNotAligned {
+                        face: self.facet_ids(f),
+                        tet: t,
+                        spread: None,
+                    },
                 ));
             }
         }
@@ -274,11 +283,14 @@ impl TetMesh {
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<Vec<bool>, InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
-        let edges: Vec<usize> = (0..out.len()).collect();
-        let sweeps = crate::parallel::map(&edges, |&e| {
-            let id = EdgeId::new(e);
-            sweep(self, id, 0, self.conn.fan(id).cells.len())
-        });
+        let sweeps: Vec<_> = (0..out.len())
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|e| {
+                let id = EdgeId::new(e);
+                sweep(self, id, 0, self.conn.fan(id).cells.len())
+            })
+            .collect();
         for ((e, flag), s) in out.iter_mut().enumerate().zip(sweeps) {
             let id = EdgeId::new(e);
             let fan = self.conn.fan(id);
@@ -301,10 +313,10 @@ impl TetMesh {
                 return Err(error(
                     &self.path,
                     locate(t0),
-                    InputErrorKind::NotAligned(format!(
-                        "singular edge ({v0}, {v1}) ({} quarter turns around it) is not aligned with a parameter axis",
-                        s.turns
-                    )),
+                    InputErrorKind::SingularEdgeNotAligned {
+                        edge: [v0.0, v1.0],
+                        off: None,
+                    },
                 ));
             }
             if !fan.is_boundary() {
@@ -317,10 +329,9 @@ impl TetMesh {
                     return Err(error(
                         &self.path,
                         locate(t0),
-                        InputErrorKind::NotSeamless(format!(
-                            "the charts around edge ({v0}, {v1}) turn by {:?}, not by the {} quarter turns swept",
-                            s.rotation, s.turns
-                        )),
+                        InputErrorKind::Holonomy {
+                            edge: [v0.0, v1.0],
+                        },
                     ));
                 }
             }
@@ -335,7 +346,7 @@ impl TetMesh {
     }
 
     /// Mark the feature edges (vertex pairs, lower id first).
-    pub fn mark_feature_edges(&mut self, features: &std::collections::HashSet<[u32; 2]>) {
+    pub fn mark_feature_edges(&mut self, features: &FxHashSet<[u32; 2]>) {
         self.edge_feature = self
             .conn
             .edge_vertices
@@ -345,7 +356,7 @@ impl TetMesh {
     }
 
     /// Mark the feature faces (sorted vertex triples).
-    pub fn mark_feature_faces(&mut self, features: &std::collections::HashSet<[u32; 3]>) {
+    pub fn mark_feature_faces(&mut self, features: &FxHashSet<[u32; 3]>) {
         self.facet_feature = (0..self.facet_count())
             .map(|f| {
                 let v = &self.conn.facet_vertices[3 * f..3 * f + 3];
@@ -357,7 +368,7 @@ impl TetMesh {
     }
 
     /// Mark the feature vertices.
-    pub fn mark_feature_vertices(&mut self, features: &std::collections::HashSet<u32>) {
+    pub fn mark_feature_vertices(&mut self, features: &FxHashSet<u32>) {
         self.vertex_feature = (0..self.positions.len() as u32)
             .map(|v| features.contains(&v))
             .collect();
@@ -375,11 +386,6 @@ impl TetMesh {
     /// True when facet `f` is (a piece of) a feature face.
     pub fn is_feature_facet(&self, f: FacetId) -> bool {
         self.facet_feature.get(f.index()).copied().unwrap_or(false)
-    }
-
-    /// The input tet each tet lies in.
-    pub fn original(&self, t: usize) -> u32 {
-        self.original[t]
     }
 
     /// The parametric area of half-facet `h`'s facet, in its cell's chart
@@ -434,14 +440,17 @@ impl TetMesh {
         let sixth = Rational::new(1, 6).expect("nonzero");
         // The input's volumes first (computed once, in parallel), then ours.
         input.cell_volume(CellId::new(0));
-        let tets: Vec<usize> = (0..self.tet_count()).collect();
-        let volumes = crate::parallel::map(&tets, |&t| {
-            if self.unchanged_from(input, t) {
-                input.cell_volume(CellId::new(t)).into_owned()
-            } else {
-                &volume6(&self.params[t]) * &sixth
-            }
-        });
+        let volumes = (0..self.tet_count())
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|t| {
+                if self.unchanged_from(input, t) {
+                    input.cell_volume(CellId::new(t)).into_owned()
+                } else {
+                    &volume6(&self.params[t]) * &sixth
+                }
+            })
+            .collect();
         let _ = self.volumes.set(volumes);
         let _ = self.total_volume.set(input.total_volume().into_owned());
     }
@@ -556,9 +565,11 @@ impl CellMesh for TetMesh {
 
     fn corner_param_f64(&self, c: CellId, local_corner: usize) -> [f64; 3] {
         let rounded = self.params_f64.get_or_init(|| {
-            crate::parallel::map(&self.params, |p| {
-                p.each_ref().map(|x| x.each_ref().map(Rational::to_f64))
-            })
+            self.params
+                .par_iter()
+                .with_min_len(PAR_CHUNK)
+                .map(|p| p.each_ref().map(|x| x.each_ref().map(Rational::to_f64)))
+                .collect()
         });
         rounded[c.index()][local_corner]
     }
@@ -594,7 +605,11 @@ impl CellMesh for TetMesh {
     fn cell_volume(&self, c: CellId) -> Cow<'_, Rational> {
         let volumes = self.volumes.get_or_init(|| {
             let sixth = Rational::new(1, 6).expect("nonzero");
-            crate::parallel::map(&self.params, |p| &volume6(p) * &sixth)
+            self.params
+                .par_iter()
+                .with_min_len(PAR_CHUNK)
+                .map(|p| &volume6(p) * &sixth)
+                .collect()
         });
         Cow::Borrowed(&volumes[c.index()])
     }
@@ -628,5 +643,12 @@ impl CellMesh for TetMesh {
         *memo
             .entry(key)
             .or_insert_with(|| sweep(self, e, first, count).turns)
+    }
+
+    fn fill_caches(&self) {
+        if self.tet_count() > 0 {
+            self.corner_param_f64(CellId::new(0), 0);
+        }
+        self.total_volume();
     }
 }

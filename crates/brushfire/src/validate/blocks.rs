@@ -1,65 +1,11 @@
 //! Validation of blocks (cells, charts, boxes) and walls (facets, sides, faces).
 
-use super::Report;
+use super::{Report, Violation};
 use crate::cells::CellMesh;
 use crate::complex::{BlockFace, Complex, WallSide};
 use crate::exact::Rational;
 use crate::frame::Dir;
-use crate::ids::{CellId, FacetId, WallId};
-
-/// Where a corner's coordinate lies in its block's extent.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum Bound {
-    /// At 0.
-    Low,
-    /// Strictly between 0 and the extent.
-    Inside,
-    /// At the extent.
-    High,
-}
-
-/// A rigorous bound on the error of `x̃ = ±p̃ + s̃` computed from rounded
-/// inputs (each within a few units in the last place) in floating point.
-fn error_bound(p: f64, s: f64, x: f64) -> f64 {
-    8.0 * f64::EPSILON * (p.abs() + s.abs() + x.abs()) + f64::MIN_POSITIVE
-}
-
-/// The bounds of cell `id`'s corners in its block's chart: decided in
-/// floating point where the margin is clear, exactly where it is not (on
-/// the box's faces). `Err` names a corner outside the box.
-fn corner_bounds<M: CellMesh>(
-    mesh: &M,
-    chart: &crate::frame::Transition,
-    id: CellId,
-    dims: &[Rational; 3],
-) -> Result<[[Bound; 3]; 8], (usize, [Rational; 3])> {
-    let shift = chart.shift.each_ref().map(Rational::to_f64);
-    let extent = dims.each_ref().map(Rational::to_f64);
-    let mut out = [[Bound::Inside; 3]; 8];
-    for (k, bounds) in out.iter_mut().enumerate().take(M::CORNERS_PER_CELL) {
-        let p = mesh.corner_param_f64(id, k);
-        let moved = chart.rotation.apply_to(&p);
-        for i in 0..3 {
-            let x = moved[i] + shift[i];
-            let err = error_bound(moved[i], shift[i], x);
-            let extent_err = error_bound(extent[i], 0.0, 0.0);
-            if x > err && x < extent[i] - err - extent_err {
-                continue;
-            }
-            let exact = chart.apply_coordinate(&mesh.corner_param(id, k), i);
-            bounds[i] = if exact.signum() < 0 || exact > dims[i] {
-                return Err((k, chart.apply(&mesh.corner_param(id, k))));
-            } else if exact.is_zero() {
-                Bound::Low
-            } else if exact == dims[i] {
-                Bound::High
-            } else {
-                Bound::Inside
-            };
-        }
-    }
-    Ok(out)
-}
+use crate::ids::{BlockId, CellId, FacetId, WallId};
 
 /// Cells, charts and boxes.
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
@@ -69,37 +15,43 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         let id = CellId::new(cell);
         let b = c.cell_block[cell];
         if b.index() >= nb {
-            r.fail(format!("cell {id} has no block"));
+            r.fail(Violation::CellWithoutBlock { cell: id });
             continue;
         }
         count[b.index()] += 1;
         let v = mesh.cell_volume(id);
         if v.signum() <= 0 {
-            r.fail(format!(
-                "cell {id} is not positively oriented in the parametrization"
-            ));
+            r.fail(Violation::InvertedCell { cell: id });
         }
         let dims = &c.blocks[b.index()].dims;
-        match corner_bounds(mesh, &c.cell_chart[cell], id, dims) {
+        match super::corners::corner_bounds(mesh, &c.cell_chart[cell], id, dims) {
             Ok(bounds) => {
-                super::arcs::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
+                super::corners::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
             }
-            Err((k, p)) => r.fail(format!(
-                "cell {id} corner {k} at {p:?} lies outside block {b} of size {dims:?}"
-            )),
+            Err((k, p)) => r.fail(Violation::CornerOutsideBlock {
+                cell: id,
+                corner: k,
+                at: p,
+                block: b,
+                dims: dims.clone(),
+            }),
         }
     }
     let mut boxes = crate::exact::Sum::default();
     for (b, block) in c.blocks.iter().enumerate() {
         if block.cell_count != count[b] || count[b] == 0 {
-            r.fail(format!(
-                "block b{b} claims {} cells and has {}",
-                block.cell_count, count[b]
-            ));
+            r.fail(Violation::CellCount {
+                block: BlockId::new(b),
+                claimed: block.cell_count,
+                found: count[b],
+            });
         }
         let d = &block.dims;
         if d.iter().any(|x| x.signum() <= 0) {
-            r.fail(format!("block b{b} has a degenerate size {d:?}"));
+            r.fail(Violation::DegenerateBlock {
+                block: BlockId::new(b),
+                dims: d.clone(),
+            });
         }
         boxes.add(&(&(&d[0] * &d[1]) * &d[2]));
     }
@@ -108,17 +60,17 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     // box once; the boxes must then add up to the mesh's volume.
     let total = mesh.total_volume();
     if !boxes.equals(&total) {
-        r.fail(format!(
-            "the blocks' boxes add up to volume {}, the mesh has {total}",
-            boxes.value()
-        ));
+        r.fail(Violation::VolumeMismatch {
+            boxes: boxes.value(),
+            mesh: total.into_owned(),
+        });
     }
     for f in 0..mesh.facet_count() {
         let f = FacetId::new(f);
         match mesh.facet_half_facets(f) {
             [Some(_), None] => {
                 if c.facet_wall[f.index()].is_none() {
-                    r.fail(format!("boundary facet {f} is not a wall facet"));
+                    r.fail(Violation::BoundaryFacetNotWall { facet: f });
                 }
             }
             [Some(a), Some(b)] => {
@@ -127,19 +79,21 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 }
                 let (ca, cb) = (mesh.half_facet_cell(a), mesh.half_facet_cell(b));
                 if c.cell_block[ca.index()] != c.cell_block[cb.index()] {
-                    r.fail(format!(
-                        "cells {ca} and {cb} of different blocks meet at non-wall facet {f}"
-                    ));
+                    r.fail(Violation::BlocksMeetWithoutWall {
+                        facet: f,
+                        cells: [ca, cb],
+                    });
                 } else if !mesh
                     .transition(b)
                     .then_is(&c.cell_chart[ca.index()], &c.cell_chart[cb.index()])
                 {
-                    r.fail(format!(
-                        "the charts of cells {ca} and {cb} disagree across facet {f}"
-                    ));
+                    r.fail(Violation::ChartMismatch {
+                        facet: f,
+                        cells: [ca, cb],
+                    });
                 }
             }
-            _ => r.fail(format!("facet {f} has no cells")),
+            _ => r.fail(Violation::FacetWithoutCells { facet: f }),
         }
     }
 }
@@ -156,27 +110,34 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     for (w, wall) in c.walls.iter().enumerate() {
         let wid = WallId::new(w);
         if wall.facets.is_empty() {
-            r.fail(format!("wall {wid} has no facets"));
+            r.fail(Violation::EmptyWall { wall: wid });
         }
         for &f in &wall.facets {
             if c.facet_wall[f.index()] != Some(wid) {
-                r.fail(format!(
-                    "facet {f} of wall {wid} is mapped to {:?}",
-                    c.facet_wall[f.index()]
-                ));
+                r.fail(Violation::FacetMapping {
+                    facet: f,
+                    wall: wid,
+                    mapped: c.facet_wall[f.index()],
+                });
             }
             let flip = c.facet_flip[f.index()];
             for (k, h) in mesh.facet_half_facets(f).into_iter().enumerate() {
                 let Some(h) = h else {
                     if wall.sides[1].is_some() {
-                        r.fail(format!("boundary facet {f} is in interior wall {wid}"));
+                        r.fail(Violation::BoundaryFacetInInteriorWall {
+                            facet: f,
+                            wall: wid,
+                        });
                     }
                     continue;
                 };
                 let side = usize::from((k == 1) != flip);
                 let cell = mesh.half_facet_cell(h);
                 let Some(normal) = mesh.half_facet_normal(h) else {
-                    r.fail(format!("facet {f} of wall {wid} is not aligned"));
+                    r.fail(Violation::UnalignedWallFacet {
+                        facet: f,
+                        wall: wid,
+                    });
                     continue;
                 };
                 let block = c.cell_block[cell.index()];
@@ -186,10 +147,13 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     face: chart.apply_dir(normal),
                 };
                 if wall.sides[side] != Some(here) {
-                    r.fail(format!(
-                        "facet {f} of wall {wid} lies on {here:?}, its side {side} says {:?}",
-                        wall.sides[side]
-                    ));
+                    r.fail(Violation::WrongWallSide {
+                        facet: f,
+                        wall: wid,
+                        side: side as u8,
+                        block,
+                        face: here.face.name(),
+                    });
                     continue;
                 }
                 let dims = &c.blocks[block.index()].dims;
@@ -208,10 +172,12 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 if !flat
                     || chart.apply_coordinate(&mesh.corner_param(cell, corners[0]), axis) != level
                 {
-                    r.fail(format!(
-                        "facet {f} of wall {wid} is not on face {} of block {block}",
-                        here.face
-                    ));
+                    r.fail(Violation::WallFacetOffFace {
+                        facet: f,
+                        wall: wid,
+                        block,
+                        face: here.face.name(),
+                    });
                 }
             }
         }
@@ -228,9 +194,13 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     })
                     .count();
                 if listed != 1 {
-                    r.fail(format!(
-                        "wall {wid} side {s} is listed {listed} times on {bf:?}"
-                    ));
+                    r.fail(Violation::WallSideListed {
+                        wall: wid,
+                        side: s as u8,
+                        block: bf.block,
+                        face: bf.face.name(),
+                        times: listed,
+                    });
                 }
             }
         }
@@ -244,13 +214,16 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     .and_then(|w| w.sides[ws.side as usize]);
                 if listed
                     != Some(BlockFace {
-                        block: crate::ids::BlockId::new(b),
+                        block: BlockId::new(b),
                         face,
                     })
                 {
-                    r.fail(format!(
-                        "face {face} of block b{b} lists {ws:?}, which lies on {listed:?}"
-                    ));
+                    r.fail(Violation::BlockFaceList {
+                        block: BlockId::new(b),
+                        face: face.name(),
+                        wall: ws.wall,
+                        side: ws.side,
+                    });
                 }
             }
         }

@@ -4,15 +4,14 @@
 
 use std::collections::HashMap;
 
-use brushfire::cells::CellMesh;
-use brushfire::generate;
-use brushfire::hex::{self, HexMesh};
-use brushfire::hexmesh::{
-    check, euler_characteristics, singular_edges, BlockMesh, Check, CheckFailure, EdgeValence,
+use crate::generate;
+use crate::hex::HexMesh;
+use crate::hexmesh::{
+    check, euler_characteristics, BlockMesh, Check, CheckFailure, EdgeValence,
     Expected,
 };
-use brushfire::param::input::ParamInput;
-use brushfire::pipeline::Options;
+use crate::param::input::ParamInput;
+use crate::pipeline::Options;
 
 /// The irregular edges of a box grid, by hand: the hex edges along the
 /// box's twelve edges, each in one hex.
@@ -42,20 +41,10 @@ fn box_expected(dims: [u32; 3]) -> Expected {
     }
 }
 
-/// What a block mesh made from `mesh` at scale 1 must have.
-fn expected_of<M: CellMesh>(mesh: &M) -> Expected {
-    let euler = euler_characteristics(mesh);
-    Expected {
-        euler_volume: euler.volume,
-        euler_boundary: euler.boundary,
-        singular_edges: singular_edges(mesh),
-    }
-}
-
 /// `layout` refined `n` times, and its block mesh through its MC.
 fn through_mc(layout: generate::Layout, n: u32) -> (HexMesh, BlockMesh) {
     let mesh = layout.hex_mesh(n).unwrap();
-    let out = hex::run(&mesh, &Options::default()).unwrap();
+    let out = crate::pipeline::run(&mesh, &Options::default()).unwrap();
     let m = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
     (mesh, m)
 }
@@ -133,10 +122,10 @@ fn generated_models_pass_through_their_complexes() {
     ];
     for (layout, n) in models {
         let mesh = layout.hex_mesh(n).unwrap();
-        let out = hex::run(&mesh, &Options::default()).unwrap();
+        let out = crate::pipeline::run(&mesh, &Options::default()).unwrap();
         for (name, complex) in [("raw", &out.raw), ("mc+", &out.mc_plus), ("mc", &out.mc)] {
             let m = BlockMesh::from_hex_complex(&mesh, complex).unwrap();
-            let r = check(&m, &expected_of(&mesh))
+            let r = check(&m, &Expected::of(&mesh))
                 .unwrap_or_else(|f| panic!("{} {name}: {f}", layout.name));
             assert_eq!(r.hexes, mesh.hex_count());
             assert_eq!(m.block_count(), complex.blocks.len());
@@ -159,7 +148,7 @@ fn euler_characteristics_agree_between_hexes_and_their_tets() {
             "{}",
             layout.name
         );
-        let tets = ParamInput::build(generate::tetrahedralize(&mesh, "t.hexex".into())).unwrap();
+        let tets = ParamInput::build(generate::tetrahedralize_mesh(&mesh, "t.hexex".into())).unwrap();
         assert_eq!(
             euler_characteristics(&tets.mesh),
             e,
@@ -172,7 +161,7 @@ fn euler_characteristics_agree_between_hexes_and_their_tets() {
 #[test]
 fn a_valence_five_edge_is_expected_with_its_valence() {
     let (mesh, m) = through_mc(generate::wedges(5, 1), 2);
-    let mut e = expected_of(&mesh);
+    let mut e = Expected::of(&mesh);
     let inner: Vec<_> = e
         .singular_edges
         .iter()
@@ -209,7 +198,7 @@ fn a_valence_five_edge_is_expected_with_its_valence() {
     );
     // Expecting a regular edge, or one that is not there, fails too.
     let with_extra = |pair: [u32; 2]| {
-        let mut e = expected_of(&mesh);
+        let mut e = Expected::of(&mesh);
         let inner = EdgeValence {
             valence: 3,
             boundary: false,
@@ -217,7 +206,7 @@ fn a_valence_five_edge_is_expected_with_its_valence() {
         e.singular_edges.push((pair, inner));
         failure(&m, &e)
     };
-    let singular = expected_of(&mesh).singular_edges;
+    let singular = Expected::of(&mesh).singular_edges;
     let regular = m
         .hexes
         .iter()
@@ -231,7 +220,7 @@ fn a_valence_five_edge_is_expected_with_its_valence() {
             "{f}"
         );
     }
-    let mut e = expected_of(&mesh);
+    let mut e = Expected::of(&mesh);
     e.singular_edges.push(e.singular_edges[0]);
     assert!(matches!(
         failure(&m, &e),
@@ -493,7 +482,7 @@ fn grids_glued_along_an_inner_edge_fail_c3() {
 #[test]
 fn a_torus_passes_only_with_its_own_euler_characteristics() {
     let (mesh, m) = through_mc(generate::torus(8, 0), 2);
-    let mut e = expected_of(&mesh);
+    let mut e = Expected::of(&mesh);
     assert_eq!((e.euler_volume, e.euler_boundary), (0, 0));
     check(&m, &e).unwrap();
     e.euler_boundary = 2;
@@ -518,7 +507,7 @@ fn a_torus_passes_only_with_its_own_euler_characteristics() {
 #[test]
 fn the_check_does_not_depend_on_hex_or_vertex_order() {
     let (mesh, m) = through_mc(generate::staircase(), 2);
-    let e = expected_of(&mesh);
+    let e = Expected::of(&mesh);
     let r = check(&m, &e).unwrap();
     // Reverse the hexes and renumber the vertices backwards.
     let n = m.positions.len() as u32;

@@ -1,14 +1,11 @@
 //! Quality and smoothing of block meshes: a perturbed grid gets better, stays
 //! on its boundary and keeps its fixed vertices; the checks still pass.
 
-use brushfire::generate;
-use brushfire::hex::{self, HexMesh, RawHexMesh};
-use brushfire::hexmesh::{
-    check, euler_characteristics, singular_edges, smooth, BlockMesh, BoundarySurface, Expected,
-    QualityStats,
+use crate::generate;
+use crate::hexmesh::{
+    check, singular_edges, smooth, BlockMesh, BoundarySurface, Expected, QualityStats,
 };
-use brushfire::ids::VertexId;
-use brushfire::pipeline::Options;
+use crate::pipeline::Options;
 
 /// A deterministic stream of numbers in [−1, 1).
 fn noise(seed: &mut u64) -> f64 {
@@ -72,35 +69,13 @@ fn smoothing_a_perturbed_grid_improves_it_on_its_boundary() {
         }
     }
     // Combinatorics untouched: the same checks pass.
-    check(&m, &expected_via_hex_mesh(&straight)).unwrap();
-}
-
-/// What the checks expect of a block mesh with the vertices and hexes of
-/// `m`, from the crate's own hex mesh topology (vertices mapped back to
-/// their numbers in `m`).
-fn expected_via_hex_mesh(m: &BlockMesh) -> Expected {
-    let raw = RawHexMesh {
-        positions: m.positions.clone(),
-        hexes: m.hexes.clone(),
-        ..RawHexMesh::default()
-    };
-    let mesh = HexMesh::build(raw).unwrap();
-    let euler = euler_characteristics(&mesh);
-    let back = |v: u32| mesh.file_vertex(VertexId(v)) as u32;
-    Expected {
-        euler_volume: euler.volume,
-        euler_boundary: euler.boundary,
-        singular_edges: singular_edges(&mesh)
-            .into_iter()
-            .map(|([a, b], v)| ([back(a), back(b)], v))
-            .collect(),
-    }
+    check(&m, &Expected::of_hexes(&straight).unwrap()).unwrap();
 }
 
 #[test]
 fn smoothing_is_deterministic_and_never_lowers_the_minimum_on_a_model() {
     let mesh = generate::wedges(5, 1).hex_mesh(3).unwrap();
-    let out = hex::run(&mesh, &Options::default()).unwrap();
+    let out = crate::pipeline::run(&mesh, &Options::default()).unwrap();
     let base = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
     let surface = BoundarySurface::of_cell_mesh(&mesh);
     let mut seed = 5u64;
@@ -132,11 +107,5 @@ fn smoothing_is_deterministic_and_never_lowers_the_minimum_on_a_model() {
     for v in fixed_ends {
         assert_eq!(a.positions[v], noisy.positions[v], "vertex {v}");
     }
-    let euler = euler_characteristics(&mesh);
-    let e = Expected {
-        euler_volume: euler.volume,
-        euler_boundary: euler.boundary,
-        singular_edges: singular_edges(&mesh),
-    };
-    check(&a, &e).unwrap();
+    check(&a, &Expected::of(&mesh)).unwrap();
 }

@@ -2,12 +2,12 @@
 //! (`.mesh`, `.vtk`, `.ovm`), their fields found in the text (`.vtk`, `.vtu`,
 //! `.ovm`), the same bytes every time.
 
-use brushfire::generate;
-use brushfire::hex::{self, HexMesh};
-use brushfire::hexmesh::write::{to_file, to_string, BlockMeshFormat};
-use brushfire::hexmesh::{scaled_jacobian, BlockMesh};
-use brushfire::io::read_hex_mesh;
-use brushfire::pipeline::Options;
+use crate::generate;
+use crate::hex::HexMesh;
+use crate::hexmesh::write::{to_file, to_string, BlockMeshFormat};
+use crate::hexmesh::{scaled_jacobian, BlockMesh};
+use crate::io::read_hex_mesh;
+use crate::pipeline::Options;
 
 fn temp(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("brushfire-hexmesh-{}", std::process::id()));
@@ -19,7 +19,7 @@ fn temp(name: &str) -> std::path::PathBuf {
 /// decimals (so that the round trip tests the number format too).
 fn staircase() -> BlockMesh {
     let mesh = generate::staircase().hex_mesh(2).unwrap();
-    let out = hex::run(&mesh, &Options::default()).unwrap();
+    let out = crate::pipeline::run(&mesh, &Options::default()).unwrap();
     let mut m = BlockMesh::from_hex_complex(&mesh, &out.mc).unwrap();
     for p in &mut m.positions {
         *p = p.map(|x| x / 3.0 + 0.1);
