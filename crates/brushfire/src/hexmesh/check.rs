@@ -31,7 +31,7 @@ use super::connectivity::{sorted_pair, vertex_corners, Connectivity, NONE};
 use super::mesh::BlockMesh;
 use crate::cells::CellMesh;
 use crate::hex::tables::{CORNER_PARAMS, EDGE_FACES, FACE_DIRS, FACE_EDGES, HEX_FACES};
-use crate::ids::{EdgeId, FacetId, VertexId};
+use crate::ids::{CellId, EdgeId, FacetId, VertexId};
 
 /// The valence of an edge and where it lies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -375,8 +375,16 @@ pub struct EulerCharacteristics {
 /// The Euler characteristics of any cell mesh (the input hex or tet mesh),
 /// for [`Expected`].
 pub fn euler_characteristics<M: CellMesh>(mesh: &M) -> EulerCharacteristics {
-    let volume = mesh.vertex_count() as i64 - mesh.edge_count() as i64 + mesh.facet_count() as i64
-        - mesh.cell_count() as i64;
+    // Vertices no cell uses (files often carry some) are no part of the solid.
+    let mut used = vec![false; mesh.vertex_count()];
+    for c in 0..mesh.cell_count() {
+        for v in mesh.cell_vertices(CellId::new(c)) {
+            used[v.index()] = true;
+        }
+    }
+    let vertices = used.iter().filter(|&&u| u).count() as i64;
+    let volume =
+        vertices - mesh.edge_count() as i64 + mesh.facet_count() as i64 - mesh.cell_count() as i64;
     let mut on_vertex = vec![false; mesh.vertex_count()];
     let mut on_edge = vec![false; mesh.edge_count()];
     let mut facets = 0i64;

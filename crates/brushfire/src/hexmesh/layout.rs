@@ -18,7 +18,7 @@ use crate::complex::Complex;
 use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::Dir;
-use crate::ids::{ArcId, NodeId, WallId};
+use crate::ids::{ArcId, WallId};
 use crate::param::geom::P3;
 
 /// Who a segment belongs to.
@@ -112,6 +112,7 @@ struct ArcRun {
 }
 
 /// A wall side before it is tiled.
+#[derive(Clone, Debug)]
 struct Patch {
     wall: WallId,
     side: u8,
@@ -125,9 +126,18 @@ struct Patch {
     cuts: Vec<(usize, [P3; 2])>,
 }
 
-impl Layout {
-    /// Read every wall of `complex` as rectangles in each block it bounds.
-    pub fn new<M: CellMesh>(mesh: &M, complex: &Complex) -> Result<Layout, InternalError> {
+/// Every wall side of a complex with the arcs along it, as read from the
+/// mesh (once: quantization may lay the complex out several times).
+#[derive(Clone, Debug)]
+pub(crate) struct Sides {
+    patches: Vec<Patch>,
+    /// Per arc, its exact parametric length.
+    pub arc_length: Vec<Rational>,
+}
+
+impl Sides {
+    /// Read every wall side of `complex` from `mesh`.
+    pub fn new<M: CellMesh>(mesh: &M, complex: &Complex) -> Result<Sides, InternalError> {
         let mut patches = Vec::new();
         for (b, block) in complex.blocks.iter().enumerate() {
             for (d, sides) in block.faces.iter().enumerate() {
@@ -137,10 +147,43 @@ impl Layout {
             }
         }
         let arc_length = arc_lengths(complex, &patches)?;
-        let mut splits = parallel_splits(complex, &arc_length);
-        for (a, d) in ring_splits(complex, &patches, &arc_length) {
-            splits[a].push(d);
-        }
+        Ok(Sides { patches, arc_length })
+    }
+
+    /// The longest arc (then the lowest id) along `axis` of block `b`.
+    pub fn longest_arc(&self, b: usize, axis: usize) -> Option<ArcId> {
+        self.patches
+            .iter()
+            .filter(|p| p.block == b)
+            .flat_map(|p| &p.runs)
+            .filter(|r| r.axis == axis)
+            .map(|r| r.arc)
+            .max_by(|x, y| {
+                self.arc_length[x.index()]
+                    .cmp(&self.arc_length[y.index()])
+                    .then(y.cmp(x))
+            })
+    }
+}
+
+impl Layout {
+    /// Read every wall of `complex` as rectangles in each block it bounds.
+    #[cfg(test)]
+    pub fn new<M: CellMesh>(mesh: &M, complex: &Complex) -> Result<Layout, InternalError> {
+        Layout::of(&Sides::new(mesh, complex)?, complex, &vec![1; complex.arcs.len()])
+    }
+
+    /// The rectangles of `complex`'s wall sides, with arc `a` cut into
+    /// `pieces[a]` segments of nearly equal length (so that it quantizes to
+    /// at least that much).
+    pub fn of(sides: &Sides, complex: &Complex, pieces: &[u32]) -> Result<Layout, InternalError> {
+        let arc_length = &sides.arc_length;
+        let mut patches = sides.patches.clone();
+        let mut splits: Vec<Vec<Rational>> = arc_length
+            .iter()
+            .zip(pieces)
+            .map(|(l, &n)| (1..n).map(|k| inner_point(l, k.into(), n.into())).collect())
+            .collect();
         // Cut the wall sides that are no rectangles; their cuts split arcs.
         let mut cut_segments = Vec::new();
         for p in &mut patches {
@@ -159,13 +202,13 @@ impl Layout {
                 });
             }
         }
-        let (mut segments, arc_segments, arc_cuts) = arc_pieces(&arc_length, splits);
+        let (mut segments, arc_segments, arc_cuts) = arc_pieces(arc_length, splits);
         let first_cut = segments.len();
         segments.extend(cut_segments);
         let mut block_tiles: Vec<Vec<Tile>> = vec![Vec::new(); complex.blocks.len()];
         let mut wall_tiles = vec![Vec::new(); complex.walls.len()];
         for p in &patches {
-            let pieces = pieces(p, &arc_segments, &arc_cuts, &arc_length);
+            let pieces = pieces_of(p, &arc_segments, &arc_cuts, arc_length);
             for edges in tile(p, &pieces, first_cut)? {
                 if p.side == 0 {
                     wall_tiles[p.wall.index()].push(block_tiles[p.block].len());
@@ -323,7 +366,7 @@ fn arc_runs(
 /// whole distance when one lies on the same side of every other `j/n`
 /// (so that on an integer grid the pieces stay whole and the mesh at its
 /// own unit is the grid itself).
-fn inner_point(length: &Rational, k: i64, n: i64) -> Rational {
+pub(crate) fn inner_point(length: &Rational, k: i64, n: i64) -> Rational {
     let exact = &(length * &Rational::from_int(k)) / &Rational::from_int(n);
     let whole = Rational::from_int(exact.to_f64().floor() as i64);
     let before = &(length * &Rational::from_int(k - 1)) / &Rational::from_int(n);
@@ -332,89 +375,6 @@ fn inner_point(length: &Rational, k: i64, n: i64) -> Rational {
     } else {
         exact
     }
-}
-
-/// Where arcs must be split so that no two hex edges join the same two
-/// vertices: a closed arc in three (a loop of fewer hex edges is no cycle),
-/// and of several arcs between the same two nodes all but the shortest
-/// (then the lowest id) in two. Quantized at 1 each, such arcs would make
-/// parallel hex edges, as a ring of two hexes around a torus does.
-fn parallel_splits(complex: &Complex, arc_length: &[Rational]) -> Vec<Vec<Rational>> {
-    let mut splits = vec![Vec::new(); complex.arcs.len()];
-    let mut between: HashMap<[NodeId; 2], Vec<usize>> = HashMap::new();
-    for (a, arc) in complex.arcs.iter().enumerate() {
-        let [n, m] = arc.nodes;
-        if n == m {
-            splits[a] = vec![inner_point(&arc_length[a], 1, 3), inner_point(&arc_length[a], 2, 3)];
-        } else {
-            between.entry([n.min(m), n.max(m)]).or_default().push(a);
-        }
-    }
-    for arcs in between.values_mut() {
-        arcs.sort_by(|&a, &b| arc_length[a].cmp(&arc_length[b]).then(a.cmp(&b)));
-        for &a in &arcs[1..] {
-            splits[a].push(inner_point(&arc_length[a], 1, 2));
-        }
-    }
-    splits
-}
-
-/// Where arcs must be split so that no two hexes share their eight
-/// vertices: when two blocks meet across both of one's opposite faces (the
-/// two halves of a cut torus), one of them (the longer along that axis,
-/// then the lower id) must be at least 2 long there, which halving its
-/// longest arc along that axis ensures (its four edges along the axis are
-/// equal by Eq. 3). Returns (arc, distance) pairs.
-fn ring_splits(complex: &Complex, patches: &[Patch], arc_length: &[Rational]) -> Vec<(usize, Rational)> {
-    // Per block and face, the other blocks across it.
-    let mut across: Vec<[Vec<usize>; 6]> = vec![Default::default(); complex.blocks.len()];
-    for w in &complex.walls {
-        if let [Some(x), Some(y)] = w.sides {
-            if x.block != y.block {
-                across[x.block.index()][x.face.index()].push(y.block.index());
-                across[y.block.index()][y.face.index()].push(x.block.index());
-            }
-        }
-    }
-    // (block, the other block across both its faces on an axis, the axis)
-    let mut rings: Vec<(usize, usize, usize)> = Vec::new();
-    for (b, faces) in across.iter().enumerate() {
-        for axis in crate::frame::Axis::ALL {
-            let [pos, neg] = [true, false].map(|p| &faces[Dir::new(axis, p).index()]);
-            if let Some(&c) = pos.iter().find(|c| neg.contains(c)) {
-                rings.push((b, c, axis.index()));
-            }
-        }
-    }
-    let mut out = Vec::new();
-    let mut done: Vec<[usize; 2]> = Vec::new();
-    for &(b, c, _) in &rings {
-        let pair = [b.min(c), b.max(c)];
-        if done.contains(&pair) {
-            continue;
-        }
-        done.push(pair);
-        // The block to lengthen and its axis: the longer there, then the lower id.
-        let &(block, _, axis) = rings
-            .iter()
-            .filter(|r| [r.0.min(r.1), r.0.max(r.1)] == pair)
-            .max_by(|x, y| {
-                let key = |r: &(usize, usize, usize)| (&complex.blocks[r.0].dims[r.2], std::cmp::Reverse(r.0));
-                key(x).cmp(&key(y))
-            })
-            .expect("the pair has a ring");
-        let longest = patches
-            .iter()
-            .filter(|p| p.block == block)
-            .flat_map(|p| &p.runs)
-            .filter(|r| r.axis == axis)
-            .map(|r| r.arc.index())
-            .max_by(|&x, &y| arc_length[x].cmp(&arc_length[y]).then(y.cmp(&x)));
-        if let Some(a) = longest {
-            out.push((a, inner_point(&arc_length[a], 1, 2)));
-        }
-    }
-    out
 }
 
 /// Per arc, its exact parametric length, the same wherever it runs.
@@ -548,7 +508,7 @@ fn arc_pieces(
 type Piece = (usize, P3, P3);
 
 /// The pieces of every run of patch `p`.
-fn pieces(p: &Patch, arc_segments: &[Vec<usize>], starts: &[Vec<Rational>], arc_length: &[Rational]) -> Vec<Piece> {
+fn pieces_of(p: &Patch, arc_segments: &[Vec<usize>], starts: &[Vec<Rational>], arc_length: &[Rational]) -> Vec<Piece> {
     let mut out = Vec::new();
     for r in &p.runs {
         let a = r.arc.index();

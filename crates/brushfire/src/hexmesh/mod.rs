@@ -8,6 +8,7 @@
 
 mod check;
 mod clip;
+mod collapse;
 mod connectivity;
 mod cutting;
 mod embed;

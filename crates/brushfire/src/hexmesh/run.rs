@@ -10,7 +10,8 @@ use super::check::{check, euler_characteristics, CheckReport, EdgeValence, Expec
 use super::embed::Embedded;
 use super::extract::{extract, Extracted};
 use super::igm::{materialize, Igm};
-use super::layout::Layout;
+use super::collapse::too_short;
+use super::layout::{Layout, Sides};
 use super::mesh::BlockMesh;
 use super::parametric::{check_counts, check_lengths, ParametricViolation};
 use super::quality::QualityStats;
@@ -145,6 +146,29 @@ pub struct HexMeshResult {
     pub(crate) igm: Option<Igm>,
 }
 
+/// How many times quantization may lengthen arcs that glue hexes.
+const MAX_ROUNDS: usize = 16;
+
+/// The quantization of `layout` at scale `scale`.
+fn solve(
+    layout: &Layout,
+    scale: &Rational,
+    time: Duration,
+) -> Result<quantize::Quantization, InternalError> {
+    let problem = Problem {
+        lengths: layout.segments.iter().map(|s| s.length.clone()).collect(),
+        scale: scale.clone(),
+        equalities: layout
+            .equalities
+            .iter()
+            .map(|[lhs, rhs]| Equality { lhs: lhs.clone(), rhs: rhs.clone() })
+            .collect(),
+    };
+    let options = SolveOptions { time_limit: Some(time), ..SolveOptions::default() };
+    quantize::solve(&problem, &options)
+        .map_err(|e| InternalError::new("quantization", e.to_string()))
+}
+
 /// The scale a sizing asks for on a mesh of parametric volume `volume`.
 fn scale_of(sizing: &Sizing, volume: &Rational) -> Rational {
     match sizing {
@@ -178,6 +202,15 @@ impl Quantized {
             .map(|b| BlockSigma::new(complex, &layout, b, &lengths))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Quantized { layout, lengths, sigmas })
+    }
+
+    /// Per arc, its quantized length: its segments' sum.
+    pub fn arc_lengths(&self) -> Vec<u64> {
+        self.layout
+            .arc_segments
+            .iter()
+            .map(|segments| segments.iter().map(|&s| self.lengths[s]).sum())
+            .collect()
     }
 
     /// The hexes, after P3.
@@ -219,34 +252,41 @@ pub(crate) fn hexmesh_of<M: Embedded>(
 ) -> Result<HexMeshResult, InternalError> {
     let mut seconds = HexMeshSeconds::default();
     let t = Instant::now();
-    let layout = Layout::new(mesh, complex)?;
+    let sides = Sides::new(mesh, complex)?;
     seconds.layout = t.elapsed().as_secs_f64();
-
-    let t = Instant::now();
     let scale = scale_of(&options.sizing, &mesh.total_volume());
-    let problem = Problem {
-        lengths: layout.segments.iter().map(|s| s.length.clone()).collect(),
-        scale: scale.clone(),
-        equalities: layout
-            .equalities
-            .iter()
-            .map(|[lhs, rhs]| Equality { lhs: lhs.clone(), rhs: rhs.clone() })
-            .collect(),
+    // Quantize, and again with arcs cut into pieces wherever lengths of 1
+    // would glue hexes that are no neighbours.
+    let mut pieces = vec![1u32; complex.arcs.len()];
+    let mut rounds = 0;
+    let (solved, quantized) = loop {
+        let t = Instant::now();
+        let layout = Layout::of(&sides, complex, &pieces)?;
+        seconds.layout += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let solved = solve(&layout, &scale, options.solver_time)?;
+        seconds.quantize += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let quantized = Quantized::new(complex, layout, solved.lengths.clone())?;
+        seconds.extract += t.elapsed().as_secs_f64();
+        let short = too_short(complex, &sides, &quantized.arc_lengths(), &quantized.sigmas);
+        rounds += 1;
+        if short.is_empty() {
+            break (solved, quantized);
+        }
+        if rounds == MAX_ROUNDS {
+            return Err(InternalError::new(
+                "quantization",
+                format!("lengths still glue hexes after {MAX_ROUNDS} rounds"),
+            ));
+        }
+        for (a, n) in short {
+            pieces[a] = pieces[a].max(n);
+        }
     };
-    let solved = quantize::solve(
-        &problem,
-        &SolveOptions {
-            time_limit: Some(options.solver_time),
-            ..SolveOptions::default()
-        },
-    )
-    .map_err(|e| InternalError::new("quantization", e.to_string()))?;
-    seconds.quantize = t.elapsed().as_secs_f64();
-
     let t = Instant::now();
-    let quantized = Quantized::new(complex, layout, solved.lengths.clone())?;
     let out = quantized.extract(mesh, complex)?;
-    seconds.extract = t.elapsed().as_secs_f64();
+    seconds.extract += t.elapsed().as_secs_f64();
 
     let t = Instant::now();
     let expected = expected(mesh, complex, &out);

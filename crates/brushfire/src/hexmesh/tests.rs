@@ -190,3 +190,27 @@ fn smoothing_never_lowers_the_worst_hex() {
     let s = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics;
     assert!(s.smoothed.unwrap().min >= s.quality.min);
 }
+
+#[test]
+fn vertices_no_tet_uses_do_not_count_in_the_euler_characteristic() {
+    // Found on fancy_ring.hexex, whose file lists 873 vertices no tet uses.
+    let mesh = generate::cube().hex_mesh(2).unwrap();
+    let mut raw = tetrahedralize(&mesh, PathBuf::from("t.hexex"));
+    raw.positions.push([9.0, 9.0, 9.0]);
+    let input = ParamInput::build(raw).unwrap();
+    let run = crate::param::pipeline::run(&input, &options()).unwrap();
+    assert_eq!(super::euler_characteristics(&run.mesh).volume, 1);
+    let o = HexMeshOptions { sizing: Sizing::Coarsest, ..HexMeshOptions::default() };
+    assert_eq!(hexmesh_of(&run.mesh, None, &run.complexes.mc_plus, &o).unwrap().statistics.hexes, 1);
+}
+
+#[test]
+fn a_block_that_meets_itself_gets_three_hexes_around() {
+    // Without halving, the torus is one block glued to itself across its
+    // cut: around it three hexes at least, or two would share their corners.
+    let mesh = generate::torus(8, 0).hex_mesh(2).unwrap();
+    let out = hex::run(&mesh, &Options::default()).unwrap();
+    assert_eq!(out.mc.self_adjacent_block_count(), 1);
+    let o = HexMeshOptions { sizing: Sizing::Coarsest, complex: QuantizedComplex::Mc, ..HexMeshOptions::default() };
+    assert_eq!(hexmesh_of(&mesh, None, &out.mc, &o).unwrap().statistics.hexes, 3);
+}
