@@ -159,7 +159,7 @@ fn stats_goes_on_past_failures() {
     let rows: Vec<&str> = table.lines().collect();
     assert_eq!(rows.len(), 3, "{table}");
     // The columns are the library's, derived from its statistics struct.
-    assert_eq!(rows[0], brushfire::Statistics::csv_header());
+    assert_eq!(rows[0], brushfire::Statistics::csv_header(false));
     assert!(rows[0].starts_with(
         "input,error,kind,vertices,cells,singular_edges,tets,tets_after_trace,tet_splits,features,sanitized,blocks_bc,"
     ));

@@ -39,10 +39,6 @@ mod fire;
 mod frame;
 pub mod generate;
 mod hex;
-// Hex meshing from the complex (issue 11): not yet behind the front door;
-// its quantization benchmark reaches it here.
-#[allow(dead_code)]
-#[doc(hidden)]
 pub mod hexmesh;
 pub mod ids;
 mod io;
@@ -67,6 +63,9 @@ pub use api::{
 pub use complex::Complex;
 pub use error::{Error, Result};
 pub use exact::Rational;
+pub use hexmesh::{
+    BlockMesh, HexMeshOptions, HexMeshResult, HexMeshStatistics, QuantizedComplex, Sizing,
+};
 pub use param::sanitize::SanitizeReport;
 pub use pipeline::Options;
 pub use stats::Statistics;

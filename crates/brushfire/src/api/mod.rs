@@ -1,6 +1,7 @@
 //! The front door: read an input, run the pipeline, validate and write the
 //! complexes. Everything a caller needs is re-exported at the crate root.
 
+mod hexmesh;
 mod input;
 pub(crate) mod invariants;
 mod output;

@@ -55,7 +55,7 @@ impl Format {
     }
 }
 
-fn unsupported(path: &Path, what: &str) -> Error {
+pub(super) fn unsupported(path: &Path, what: &str) -> Error {
     InputError::new(
         path,
         Location::File,
@@ -169,6 +169,12 @@ impl<'a> Outputs<'a> {
         let bytes = bytes.into();
         let fill = move |out: &mut dyn Write| out.write_all(&bytes);
         self.files.push((path.as_ref().to_path_buf(), Box::new(fill)));
+        self
+    }
+
+    /// Add a file `fill` writes.
+    pub(super) fn push(&mut self, path: &Path, fill: Fill<'a>) -> &mut Outputs<'a> {
+        self.files.push((path.to_path_buf(), fill));
         self
     }
 

@@ -61,6 +61,7 @@ impl Statistics {
             },
             peak_rss_bytes: peak_rss_bytes(),
             warnings: run.warnings.clone(),
+            hexmesh: None,
         }
     }
 

@@ -80,7 +80,7 @@ impl Expected {
 }
 
 /// What a passing mesh is made of.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct CheckReport {
     /// Vertices.
     pub vertices: usize,

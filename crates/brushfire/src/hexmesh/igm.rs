@@ -14,7 +14,6 @@
 //! chart, so the copies of a point computed in two blocks are one vertex.
 
 use std::collections::HashMap;
-use std::path::Path;
 
 use rayon::prelude::*;
 
@@ -26,7 +25,7 @@ use super::layout::Layout;
 use super::sigma::BlockSigma;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::error::{Error, InternalError};
+use crate::error::InternalError;
 use crate::exact::{Approx, Rational, Sum};
 use crate::ids::{CellId, VertexId};
 use crate::io::hexex::{render, Numbers};
@@ -343,9 +342,4 @@ fn triangulate(
 /// ψ at their corners (`numbers` says how; exact rationals keep it exact).
 pub(crate) fn igm_text(igm: &Igm, numbers: Numbers) -> String {
     render(&igm.positions, &igm.tets, &igm.params, None, None, numbers)
-}
-
-/// Write [`igm_text`] to `path` atomically.
-pub(crate) fn write_igm(igm: &Igm, path: &Path, numbers: Numbers) -> Result<(), Error> {
-    crate::io::write::write_atomic(path, igm_text(igm, numbers).as_bytes())
 }

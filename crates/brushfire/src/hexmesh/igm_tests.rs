@@ -250,7 +250,7 @@ fn the_written_igm_is_exact_and_the_same_on_every_run() {
     let dir = std::env::temp_dir().join(format!("brushfire-igm-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("staircase.hexex");
-    super::write_igm(&igm, &path, Numbers::Exact).unwrap();
+    crate::io::write::write_atomic(&path, igm_text(&igm, Numbers::Exact).as_bytes()).unwrap();
     let text = std::fs::read_to_string(&path).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
     assert_eq!(text, igm_text(&again, Numbers::Exact));

@@ -48,18 +48,25 @@ pub use check::{
     check, euler_characteristics, singular_edges, CheckReport, EulerCharacteristics, Expected,
 };
 pub use failure::{Check, CheckFailure, EdgeValence};
-pub(crate) use embed::Embedded;
-pub(crate) use extract::Extracted;
+#[cfg(test)]
+use embed::Embedded;
+#[cfg(test)]
+use extract::Extracted;
 pub use geometry::geometry;
-pub(crate) use igm::{materialize, write_igm};
-pub(crate) use igm_map::{Igm, IgmDefect};
-pub(crate) use layout::Layout;
+pub(crate) use igm::igm_text;
+#[cfg(test)]
+use igm::materialize;
+#[cfg(test)]
+use igm_map::{Igm, IgmDefect};
+#[cfg(test)]
+use layout::Layout;
 pub use parametric::ParametricViolation;
 pub use run::{HexMeshOptions, HexMeshResult, HexMeshSeconds, HexMeshStatistics, QuantizedComplex, Sizing};
 pub(crate) use run::hexmesh_of;
 pub use mesh::BlockMesh;
 pub use quality::{scaled_jacobian, scaled_jacobians, QualityStats};
-pub(crate) use sigma::BlockSigma;
+#[cfg(test)]
+use sigma::BlockSigma;
 pub use smooth::{smooth, BoundarySurface, SmoothReport};
 
 /// The hexes of `complex` over `mesh` when its segments are `lengths` long

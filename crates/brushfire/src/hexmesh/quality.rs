@@ -89,7 +89,7 @@ pub fn scaled_jacobians(mesh: &BlockMesh) -> Vec<f64> {
 }
 
 /// Scaled Jacobian statistics over a mesh (HexaLab's conventions).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct QualityStats {
     /// The number of hexes.
     pub hexes: usize,

@@ -40,10 +40,11 @@ pub enum Sizing {
 }
 
 /// Which complex is quantized.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum QuantizedComplex {
     /// The MC⁺ (walls at singularities kept), with no block meeting itself.
+    #[default]
     McPlus,
     /// The fully reduced MC: fewer blocks, arcs of T-junctions everywhere.
     Mc,
@@ -79,7 +80,7 @@ impl Default for HexMeshOptions {
 }
 
 /// Seconds per step.
-#[derive(Clone, Copy, Debug, Default, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct HexMeshSeconds {
     /// Reading the complex as rectangles.
     pub layout: f64,
@@ -95,8 +96,9 @@ pub struct HexMeshSeconds {
     pub igm: f64,
 }
 
-/// The `hexmesh` statistics.
-#[derive(Clone, Debug, Serialize)]
+/// The `hexmesh` statistics (the same fields whatever was asked for, so
+/// that they flatten into fixed CSV columns).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct HexMeshStatistics {
     /// The complex quantized.
     pub complex: QuantizedComplex,
@@ -129,10 +131,16 @@ pub struct HexMeshStatistics {
     pub check: CheckReport,
     /// Scaled Jacobians as extracted.
     pub quality: QualityStats,
-    /// Scaled Jacobians after smoothing, when asked for.
-    pub smoothed: Option<QualityStats>,
+    /// Rounds of smoothing run.
+    pub smooth_rounds: usize,
+    /// Scaled Jacobians after smoothing (as extracted when no round ran).
+    pub smoothed: QualityStats,
     /// Tets of the integer-grid map, when made.
     pub igm_tets: Option<usize>,
+    /// Tets of the tet mesh the integer-grid map had to split.
+    pub igm_split_tets: Option<usize>,
+    /// Blocks on which σ is affine, whose tets are kept whole.
+    pub igm_whole_blocks: Option<usize>,
     /// Seconds per step.
     pub seconds: HexMeshSeconds,
 }
@@ -308,9 +316,9 @@ pub(crate) fn hexmesh_of<M: Embedded>(
         let surface = BoundarySurface::of_cell_mesh(mesh);
         let r = smooth(&mut hexes, options.smooth, &surface)
             .map_err(|f| InternalError::new("smoothing", f.to_string()))?;
-        Some(r.after)
+        r.after
     } else {
-        None
+        quality
     };
     seconds.smooth = t.elapsed().as_secs_f64();
 
@@ -343,8 +351,11 @@ pub(crate) fn hexmesh_of<M: Embedded>(
         vertices: hexes.vertex_count(),
         check: report,
         quality,
+        smooth_rounds: options.smooth,
         smoothed,
         igm_tets: igm.as_ref().map(|g| g.tets.len()),
+        igm_split_tets: igm.as_ref().map(|g| g.split_tets),
+        igm_whole_blocks: igm.as_ref().map(|g| g.whole_blocks),
         seconds,
     };
     Ok(HexMeshResult {

@@ -191,7 +191,8 @@ fn smoothing_never_lowers_the_worst_hex() {
     let out = crate::pipeline::run(&mesh, &options()).unwrap();
     let o = HexMeshOptions { sizing: Sizing::Coarsest, smooth: 3, ..HexMeshOptions::default() };
     let s = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics;
-    assert!(s.smoothed.unwrap().min >= s.quality.min);
+    assert_eq!(s.smooth_rounds, 3);
+    assert!(s.smoothed.min >= s.quality.min);
 }
 
 #[test]

@@ -220,7 +220,7 @@ mod tests {
             ..Statistics::default()
         };
         let json: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();
-        let header = Statistics::csv_header();
+        let header = Statistics::csv_header(false);
         let columns: Vec<&str> = header.split(',').collect();
         // Every JSON leaf is a column, in the same order.
         let mut leaves = Vec::new();
@@ -240,8 +240,27 @@ mod tests {
         assert!(row.starts_with("\"a,b\",,"), "{row}");
         assert!(row.ends_with(",one; two"), "{row}");
         assert_eq!(
-            Statistics::csv_error_row("x", "bad").split(',').count(),
+            Statistics::csv_error_row("x", "bad", false).split(',').count(),
             columns.len()
         );
+    }
+
+    #[test]
+    fn a_hex_mesh_adds_its_columns_at_the_end() {
+        let s = Statistics {
+            hexmesh: Some(crate::hexmesh::HexMeshStatistics::default()),
+            ..Statistics::default()
+        };
+        let header = Statistics::csv_header(true);
+        let columns = header.split(',').count();
+        assert_eq!(s.csv_row().split(',').count(), columns);
+        assert_eq!(Statistics::csv_error_row("x", "bad", true).split(',').count(), columns);
+        assert!(header.starts_with(&Statistics::csv_header(false)));
+        assert!(header.ends_with(",hexmesh_seconds_igm"), "{header}");
+        let json: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();
+        assert!(json["hexmesh"]["quality"]["min"].is_number());
+        let without: serde_json::Value =
+            serde_json::from_str(&Statistics::default().to_json()).unwrap();
+        assert!(without.get("hexmesh").is_none());
     }
 }

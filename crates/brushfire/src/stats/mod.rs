@@ -3,6 +3,8 @@
 
 use serde::Serialize;
 
+use crate::hexmesh::HexMeshStatistics;
+
 mod flatten;
 
 /// Block counts of the five complexes; the base complex and its reduction
@@ -89,6 +91,10 @@ pub struct Statistics {
     pub peak_rss_bytes: Option<u64>,
     /// What could not be computed, and why (e.g. a base complex too large).
     pub warnings: Vec<String>,
+    /// The hex mesh made from the complex, when one was asked for
+    /// (`stats --hexmesh`, `hexmesh --json`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hexmesh: Option<HexMeshStatistics>,
 }
 
 impl Statistics {
@@ -98,19 +104,26 @@ impl Statistics {
     }
 
     /// The CSV header: `input`, `error`, then every other field of the JSON
-    /// schema with nested keys joined by `_` (`blocks_mc`, `seconds_total`).
+    /// schema with nested keys joined by `_` (`blocks_mc`, `seconds_total`);
+    /// with `hexmesh`, the hex mesh's columns after them (`hexmesh_hexes`).
     ///
     /// ```
     /// use brushfire::Statistics;
     ///
-    /// let header = Statistics::csv_header();
+    /// let header = Statistics::csv_header(false);
     /// assert!(header.starts_with("input,error,kind,vertices,"));
     /// assert!(header.contains(",blocks_mc_plus,blocks_mc,"));
+    /// assert!(Statistics::csv_header(true).starts_with(&header));
+    /// assert!(Statistics::csv_header(true).contains(",hexmesh_hexes,"));
     /// ```
-    pub fn csv_header() -> String {
+    pub fn csv_header(hexmesh: bool) -> String {
+        let like = Statistics {
+            hexmesh: hexmesh.then(HexMeshStatistics::default),
+            ..Statistics::default()
+        };
         let mut names = vec!["input".to_string(), "error".to_string()];
         names.extend(
-            flatten::fields(&Statistics::default())
+            flatten::fields(&like)
                 .into_iter()
                 .skip(1)
                 .map(|(name, _)| name),
@@ -118,7 +131,8 @@ impl Statistics {
         names.join(",")
     }
 
-    /// This input's CSV row, in [`Statistics::csv_header`]'s columns.
+    /// This input's CSV row, in [`Statistics::csv_header`]'s columns (with
+    /// the hex mesh's when it has them).
     pub fn csv_row(&self) -> String {
         let fields = flatten::fields(self);
         let mut row = vec![csv_field(&fields[0].1), String::new()];
@@ -127,9 +141,10 @@ impl Statistics {
     }
 
     /// The CSV row of an input that failed with `error`: its name, the
-    /// error, and empty columns.
-    pub fn csv_error_row(input: &str, error: &str) -> String {
-        let columns = Statistics::csv_header().split(',').count();
+    /// error, and empty columns (as many as [`Statistics::csv_header`]
+    /// has with `hexmesh`).
+    pub fn csv_error_row(input: &str, error: &str, hexmesh: bool) -> String {
+        let columns = Statistics::csv_header(hexmesh).split(',').count();
         let mut row = vec![csv_field(input), csv_field(error)];
         row.resize(columns, String::new());
         row.join(",")
