@@ -4,8 +4,8 @@
 //! coarsest` and `hexmesh scale 1` are `run` followed by `hex_mesh` of the
 //! MC⁺ at that sizing. The setup prints, once per case, the hex count and
 //! the seconds of each step of one call. The inputs are read from
-//! `$BRUSHFIRE_DATA` (default `/work/shared/data`); a missing file is named
-//! and skipped.
+//! the development data folder `$BRUSHFIRE_DATA` (default: `shared/data`
+//! beside the repository); a missing file is named and skipped.
 //!
 //! `cargo bench -p brushfire --bench hexmesh_pipeline`
 
@@ -22,8 +22,10 @@ const INPUTS: [&str; 3] = [
 ];
 
 fn data_dir() -> PathBuf {
-    std::env::var_os("BRUSHFIRE_DATA")
-        .map_or_else(|| PathBuf::from("/work/shared/data"), PathBuf::from)
+    std::env::var_os("BRUSHFIRE_DATA").map_or_else(
+        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"),
+        PathBuf::from,
+    )
 }
 
 fn pipeline(c: &mut Criterion) {
