@@ -64,14 +64,14 @@ pub const BAD_FORMAT: u8 = 4;
 /// The input is well-formed but not a valid mesh for this tool.
 pub const BAD_MESH: u8 = 5;
 /// The input or the work would exceed a limit (the tets a fire may make, the
-/// size of an exact number).
+/// hexes a hex mesh may have, the size of an exact number).
 pub const LIMIT: u8 = 6;
 /// A bug: an invariant broke inside brushfire.
 pub const INTERNAL: u8 = 70;
 
 /// The text shown under `--help`.
 pub const EXIT_CODES_HELP: &str = "Exit codes: 0 success, 1 some inputs failed (stats), 2 usage error, \
-3 file not readable or writable, 4 malformed input, 5 invalid mesh, 6 limit reached (--max-tets, exact numbers of over 1500 digits), 70 internal error (please report).";
+3 file not readable or writable, 4 malformed input, 5 invalid mesh, 6 limit reached (--max-tets, --max-hexes, exact numbers of over 1500 digits), 70 internal error (please report).";
 
 /// The exit code for an error.
 pub fn code(e: &Error) -> u8 {
@@ -80,7 +80,7 @@ pub fn code(e: &Error) -> u8 {
         Error::Input(i) if i.kind.is_limit() => LIMIT,
         Error::Input(i) if i.kind.is_format() => BAD_FORMAT,
         Error::Input(_) => BAD_MESH,
-        Error::Limit { .. } => LIMIT,
+        Error::Limit { .. } | Error::HexLimit { .. } => LIMIT,
         Error::Internal(_) => INTERNAL,
     }
 }

@@ -38,6 +38,9 @@ enum Command {
     /// Compute all five complexes for many inputs and tabulate them.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Stats(StatsArgs),
+    /// Make a hex mesh from the motorcycle complex (quantization, paper Sec. 7.1).
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Hexmesh(commands::HexMeshArgs),
     /// Build every complex of an input and run the validator on each.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Validate(ValidateArgs),
@@ -156,6 +159,12 @@ pub struct StatsArgs {
     /// Leave no block adjacent to itself (see `complex --help`).
     #[arg(long)]
     pub split_self_adjacent: bool,
+    /// Also make each input's hex mesh from its MC⁺ (as `hexmesh`; implies
+    /// --split-self-adjacent) and add its columns.
+    #[arg(long)]
+    pub hexmesh: bool,
+    #[command(flatten)]
+    pub sizing: commands::SizingFlags,
     #[command(flatten)]
     pub sanitize: SanitizeFlags,
 }
@@ -185,6 +194,7 @@ impl Command {
                 all.join(" ")
             }
             Command::Validate(a) => a.input.display().to_string(),
+            Command::Hexmesh(a) => a.input.display().to_string(),
             Command::Demo(a) => a.dir.display().to_string(),
             Command::Render(a) => a.input.input.display().to_string(),
             Command::View(a) => a.input.input.display().to_string(),
@@ -197,6 +207,7 @@ impl Command {
             Command::Complex(a) => commands::complex(&a),
             Command::Stats(a) => commands::stats(&a),
             Command::Validate(a) => commands::validate(&a),
+            Command::Hexmesh(a) => commands::hexmesh(&a),
             Command::Demo(a) => commands::demo(&a),
             Command::Render(a) => commands::render(&a),
             Command::View(a) => commands::view(&a),

@@ -4,8 +4,8 @@
 
 use std::time::Duration;
 
-use brushfire::Rational;
 use brushfire::hexmesh::quantize::{solve, synthetic::tiling, Problem, SolveOptions};
+use brushfire::Rational;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 fn bench(c: &mut Criterion) {

@@ -173,7 +173,8 @@ pub enum InputErrorKind {
     /// A singular edge that is not aligned with a parameter axis.
     #[error(
         "not aligned: singular edge {} is not aligned with a parameter axis{}",
-        vertices(edge), off_by(off)
+        vertices(edge),
+        off_by(off)
     )]
     SingularEdgeNotAligned {
         /// The edge's vertices.
@@ -473,14 +474,36 @@ pub enum Error {
         /// The limit ([`Options::max_tets`](crate::Options::max_tets)).
         max_tets: usize,
     },
+    /// The quantized lengths would make more hexes than the options allow.
+    #[error(
+        "{}: the hex mesh would have {hexes} hexes, more than {max_hexes} (--max-hexes; a smaller --scale or --target-hexes makes fewer)",
+        path.display()
+    )]
+    HexLimit {
+        /// The input.
+        path: PathBuf,
+        /// The hexes the lengths make.
+        hexes: u128,
+        /// The limit ([`HexMeshOptions::max_hexes`](crate::HexMeshOptions::max_hexes)).
+        max_hexes: u64,
+    },
 }
 
 impl Error {
-    /// The same error; an internal one names `file` as the input unless it
-    /// names one already.
+    /// The same error; an internal one or a hex limit names `file` as the
+    /// input unless it names one already.
     pub fn in_file(self, file: &Path) -> Error {
         match self {
             Error::Internal(e) => Error::Internal(e.in_file(file)),
+            Error::HexLimit {
+                path,
+                hexes,
+                max_hexes,
+            } if path.as_os_str().is_empty() => Error::HexLimit {
+                path: file.to_path_buf(),
+                hexes,
+                max_hexes,
+            },
             other => other,
         }
     }

@@ -237,7 +237,12 @@ fn given_walls<'a, T: Terrain>(
         return Ok(None);
     };
     let refused = |why: String| -> Error {
-        InputError::new(terrain.path(), Location::File, InputErrorKind::BadWalls(why)).into()
+        InputError::new(
+            terrain.path(),
+            Location::File,
+            InputErrorKind::BadWalls(why),
+        )
+        .into()
     };
     let complex = match discover(&*mesh, &walls) {
         Ok(Discovered::Complex(c)) => *c,

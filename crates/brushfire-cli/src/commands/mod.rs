@@ -2,6 +2,7 @@
 
 mod complex;
 mod demo;
+mod hexmesh;
 mod render;
 mod sanitize;
 mod stats;
@@ -10,6 +11,7 @@ mod view;
 
 pub use complex::complex;
 pub use demo::demo;
+pub use hexmesh::{hexmesh, HexMeshArgs, SizingFlags};
 pub use render::{parse_factor, render, RenderArgs};
 pub use sanitize::sanitize;
 pub use stats::stats;

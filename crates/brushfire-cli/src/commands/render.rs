@@ -8,6 +8,7 @@ use brushfire::render::{self, Geometry, Panel, Show, Style, View};
 use brushfire::{run, write_file, Complexes, Error, Input, Options, Which};
 use clap::{Args, ValueEnum};
 
+use super::SizingFlags;
 use crate::exit::Failure;
 use crate::outputs::{self, Output};
 use crate::{exit, SanitizeFlags};
@@ -72,10 +73,12 @@ pub struct InputArgs {
 }
 
 impl InputArgs {
-    /// Run the pipeline, with the base complex when asked.
-    pub fn run(&self, base_complex: bool) -> Result<Complexes, Error> {
+    /// Run the pipeline, with the base complex when asked; for a hex mesh,
+    /// with no block meeting itself.
+    pub fn run(&self, base_complex: bool, hexmesh: bool) -> Result<Complexes, Error> {
         let options = Options {
             base_complex,
+            split_self_adjacent: hexmesh,
             input_walls: self.input_walls,
             max_tets: self.max_tets,
             ..Options::default()
@@ -123,9 +126,15 @@ pub struct RenderArgs {
     #[arg(long, value_enum, default_value = "mc")]
     pub complex: ComplexArg,
     /// Draw the base complex and the motorcycle complex next to each other,
-    /// each with its block count.
+    /// each with its block count (with --hexmesh: the MC⁺ and its hex mesh).
     #[arg(long)]
     pub side_by_side: bool,
+    /// Draw the hex mesh made from the MC⁺ (as `hexmesh`): blocks coloured,
+    /// hex edges drawn.
+    #[arg(long)]
+    pub hexmesh: bool,
+    #[command(flatten)]
+    pub sizing: SizingFlags,
 }
 
 /// An explosion factor: a number from 0 to 100.
@@ -182,8 +191,9 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode, Failure> {
     };
     outputs::check(&[&args.input.input], &[output])?;
     let which = args.complex.which();
-    let base = args.side_by_side || matches!(which, Which::Bc | Which::BcReduced);
-    let c = args.input.run(base)?;
+    let base =
+        !args.hexmesh && (args.side_by_side || matches!(which, Which::Bc | Which::BcReduced));
+    let c = args.input.run(base, args.hexmesh)?;
     let style = Style {
         show: match args.show {
             ShowArg::Blocks => Show::Blocks,
@@ -198,7 +208,28 @@ pub fn render(args: &RenderArgs) -> Result<ExitCode, Failure> {
         height: args.size.1,
     };
     let start = Instant::now();
-    let image = if args.side_by_side {
+    let image = if args.hexmesh {
+        let made = c.hex_mesh(&args.sizing.options())?;
+        let hexes = Geometry::of_hex_mesh(&made.mesh)?;
+        if args.side_by_side {
+            let mc = args.input.geometry(&c, Which::McPlus)?;
+            render::side_by_side(
+                &[
+                    Panel {
+                        geometry: &mc,
+                        caption: caption("MC⁺", mc.block_count()),
+                    },
+                    Panel {
+                        geometry: &hexes,
+                        caption: format!("hex mesh: {} hexes", made.statistics.hexes),
+                    },
+                ],
+                &style,
+            )
+        } else {
+            render::render(&hexes, &style)
+        }
+    } else if args.side_by_side {
         let bc = args.input.geometry(&c, Which::Bc)?;
         let mc = args.input.geometry(&c, Which::Mc)?;
         render::side_by_side(

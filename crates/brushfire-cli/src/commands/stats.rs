@@ -44,7 +44,8 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), Error> {
     Ok(())
 }
 
-/// Compute all five complexes for every input; one row each. A file that
+/// Compute all five complexes (and with `--hexmesh` the hex mesh) for
+/// every input; one row each. A file that
 /// fails (even by a panic) gets a row with its error, and the batch goes on.
 pub fn stats(args: &StatsArgs) -> Result<ExitCode, Failure> {
     let files = collect(&args.inputs)?;
@@ -61,30 +62,34 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Failure> {
     let options = Options {
         base_complex: true,
         max_tets: args.max_tets,
-        split_self_adjacent: args.split_self_adjacent,
+        split_self_adjacent: args.split_self_adjacent || args.hexmesh,
         ..Options::default()
     };
+    let hex_options = args.sizing.options();
     let read = args.sanitize.read_options();
-    let mut rows = vec![Statistics::csv_header()];
+    let mut rows = vec![Statistics::csv_header(args.hexmesh)];
     let mut lines = Vec::new();
     let mut failed = 0;
     for (i, file) in files.iter().enumerate() {
         progress.step(i, &file.display().to_string());
         Statistics::reset_peak_rss();
         let name = file.display().to_string();
-        let outcome = guarded(&name, || {
-            Input::read(file, &read)
-                .and_then(|input| run(&input, &options))
-                .map_err(|e| e.to_string())
+        let outcome = guarded(&name, || -> Result<Statistics, Error> {
+            let c = run(&Input::read(file, &read)?, &options)?;
+            let mut statistics = c.statistics().clone();
+            if args.hexmesh {
+                statistics.hexmesh = Some(c.hex_mesh(&hex_options)?.statistics);
+            }
+            Ok(statistics)
         });
-        match outcome.and_then(|r| r) {
-            Ok(c) => {
-                rows.push(c.statistics().csv_row());
-                lines.push(table::row(c.statistics()));
+        match outcome.and_then(|r| r.map_err(|e| e.to_string())) {
+            Ok(s) => {
+                rows.push(s.csv_row());
+                lines.push(table::row(&s));
             }
             Err(msg) => {
                 failed += 1;
-                rows.push(Statistics::csv_error_row(&name, &msg));
+                rows.push(Statistics::csv_error_row(&name, &msg, args.hexmesh));
                 lines.push(format!("{name:<44} error: {msg}"));
             }
         }

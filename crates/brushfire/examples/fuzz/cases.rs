@@ -50,7 +50,13 @@ pub struct Seed {
 /// outward: by the rule of that order (corner `k` at `x = 1` for `k % 4` in
 /// 1, 2, at `y = 1` for `k % 4` in 2, 3, at `z = 1` for `k >= 4`).
 fn hex_faces() -> [[usize; 4]; 6] {
-    let corner = |k: usize| [(k % 4 == 1 || k % 4 == 2) as i32, (k % 4 >= 2) as i32, (k / 4) as i32];
+    let corner = |k: usize| {
+        [
+            (k % 4 == 1 || k % 4 == 2) as i32,
+            (k % 4 >= 2) as i32,
+            (k / 4) as i32,
+        ]
+    };
     std::array::from_fn(|f| {
         let (axis, side) = (f / 2, (f % 2) as i32);
         let mut on: Vec<usize> = (0..8).filter(|&k| corner(k)[axis] == side).collect();
@@ -177,13 +183,7 @@ pub fn seeds(dir: &Path) -> Vec<Seed> {
             name: format!("{}-features.hexex", layout.name),
             text: format!(
                 "{}1 1 1\n{}\n{} {}\n{} {} {}\n",
-                exact,
-                t[3],
-                t[0],
-                t[1],
-                t[0],
-                t[1],
-                t[2]
+                exact, t[3], t[0], t[1], t[0], t[1], t[2]
             ),
         });
         // The MC with its walls, for --input-walls.

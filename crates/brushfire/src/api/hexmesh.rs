@@ -7,10 +7,13 @@ use std::path::Path;
 
 use super::output::{unsupported, Outputs, WriteOptions};
 use super::run::{with_mesh, Complexes, MeshRef};
-use crate::error::{Error, Result};
+use crate::error::{InternalError, Result};
 use crate::hexmesh::write::{to_string, BlockMeshFormat};
-use crate::hexmesh::{hexmesh_of, igm_text, BlockMesh, HexMeshOptions, HexMeshResult, QuantizedComplex};
+use crate::hexmesh::{
+    geometry, hexmesh_of, igm_text, BlockMesh, HexMeshOptions, HexMeshResult, QuantizedComplex,
+};
 use crate::io::hexex::Numbers;
+use crate::render::Geometry;
 
 impl Complexes {
     /// The hex mesh of the MC⁺ (or the MC, by [`HexMeshOptions::complex`]):
@@ -18,7 +21,9 @@ impl Complexes {
     /// `Σ (ℓ − s·‖a‖)²` for the sizing's `s`, each block an `L_u × L_v × L_w`
     /// grid of hexes, conforming across walls and T-junctions. Every check
     /// (the lengths' equations, the counts, C1–C5) runs on the result; a
-    /// failure is an [`Error::Internal`] naming it.
+    /// failure is an [`Error::Internal`](crate::Error::Internal) naming it. Lengths that would make
+    /// more than [`HexMeshOptions::max_hexes`] hexes are an
+    /// [`Error::HexLimit`](crate::Error::HexLimit), before any hex is made.
     ///
     /// Compute the complexes with [`Options::split_self_adjacent`] to keep
     /// blocks from meeting themselves, as `brushfire hexmesh` does.
@@ -34,7 +39,7 @@ impl Complexes {
     /// let hexes = complexes.hex_mesh(&coarsest)?;
     /// // Five blocks around the singular edge; coarsest, one hex each.
     /// assert_eq!(hexes.statistics.hexes, 5);
-    /// assert_eq!(hexes.statistics.check.irregular_edges, 1);
+    /// assert_eq!(hexes.statistics.quality.non_positive, 0);
     /// # Ok::<(), brushfire::Error>(())
     /// ```
     ///
@@ -49,7 +54,7 @@ impl Complexes {
             MeshRef::Hex(_) => None,
         };
         let made = with_mesh!(complex.mesh(), m => hexmesh_of(m, tets, complex.complex(), options));
-        made.map_err(|e| Error::Internal(e.in_file(Path::new(self.input().name()))))
+        made.map_err(|e| e.in_file(Path::new(self.input().name())))
     }
 }
 
@@ -57,7 +62,11 @@ impl<'a> Outputs<'a> {
     /// Add a hex mesh, in the format its path's extension names: `.mesh`,
     /// `.vtk`, `.vtu` or `.ovm`, with per hex its block and grid position,
     /// per vertex whether it lies on a singular arc.
-    pub fn hex_mesh(&mut self, mesh: &'a BlockMesh, path: impl AsRef<Path>) -> Result<&mut Outputs<'a>> {
+    pub fn hex_mesh(
+        &mut self,
+        mesh: &'a BlockMesh,
+        path: impl AsRef<Path>,
+    ) -> Result<&mut Outputs<'a>> {
         let path = path.as_ref();
         let format = BlockMeshFormat::of(path)?;
         let fill = move |out: &mut dyn Write| {
@@ -81,11 +90,26 @@ impl<'a> Outputs<'a> {
         let Some(igm) = result.igm.as_ref() else {
             return Err(unsupported(path, "an integer-grid map where none was made (HexMeshOptions::igm, parametrizations only)"));
         };
-        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("hexex")) {
+        if !path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("hexex"))
+        {
             return Err(unsupported(path, "integer-grid map extension (use .hexex)"));
         }
-        let numbers = if options.float { Numbers::Float } else { Numbers::Exact };
+        let numbers = if options.float {
+            Numbers::Float
+        } else {
+            Numbers::Exact
+        };
         let fill = move |out: &mut dyn Write| out.write_all(igm_text(igm, numbers).as_bytes());
         Ok(self.push(path, Box::new(fill)))
+    }
+}
+
+impl Geometry {
+    /// Flatten a hex mesh for drawing: its blocks coloured, every hex edge
+    /// a segment.
+    pub fn of_hex_mesh(mesh: &BlockMesh) -> Result<Geometry> {
+        geometry(mesh).map_err(|f| InternalError::new("drawing", f.to_string()).into())
     }
 }

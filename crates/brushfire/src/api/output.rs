@@ -168,7 +168,8 @@ impl<'a> Outputs<'a> {
     pub fn bytes(&mut self, path: impl AsRef<Path>, bytes: impl Into<Vec<u8>>) -> &mut Outputs<'a> {
         let bytes = bytes.into();
         let fill = move |out: &mut dyn Write| out.write_all(&bytes);
-        self.files.push((path.as_ref().to_path_buf(), Box::new(fill)));
+        self.files
+            .push((path.as_ref().to_path_buf(), Box::new(fill)));
         self
     }
 

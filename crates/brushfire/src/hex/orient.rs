@@ -16,8 +16,8 @@ use std::path::Path;
 use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Approx, Field, Rational};
-use crate::topology::{check_shared_facets, NO_CELL};
 use crate::shapes::hex::HEX_FACES;
+use crate::topology::{check_shared_facets, NO_CELL};
 
 /// Reorders corners so that the hex's orientation is reversed.
 pub const FLIP: [usize; 8] = [4, 5, 6, 7, 0, 1, 2, 3];

@@ -40,7 +40,11 @@ pub(crate) fn too_short(
     groups.sort();
     for mut unit in groups {
         // All but the shortest (then the lowest id) take two hex edges.
-        unit.sort_by(|&a, &b| sides.arc_length[a].cmp(&sides.arc_length[b]).then(a.cmp(&b)));
+        unit.sort_by(|&a, &b| {
+            sides.arc_length[a]
+                .cmp(&sides.arc_length[b])
+                .then(a.cmp(&b))
+        });
         out.extend(unit[1..].iter().map(|&a| (a, 2)));
     }
     out.extend(rings(complex, sides, sigmas));
@@ -86,7 +90,11 @@ fn rings(complex: &Complex, sides: &Sides, sigmas: &[BlockSigma]) -> Vec<(usize,
         } else {
             [b, c]
                 .iter()
-                .map(|&x| mine.iter().find(|r| r.0 == x).map_or(1, |r| sigmas[x].size[r.2]))
+                .map(|&x| {
+                    mine.iter()
+                        .find(|r| r.0 == x)
+                        .map_or(1, |r| sigmas[x].size[r.2])
+                })
                 .sum()
         };
         if around >= 3 {

@@ -6,16 +6,16 @@
 //! corner's position exactly (so a mesh at its own unit comes back bit for
 //! bit).
 
+use super::sigma::Combination;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::exact::Rational;
 use crate::frame::Transition;
-use crate::shapes::hex::CORNER_PARAMS;
 use crate::hex::HexMesh;
 use crate::ids::CellId;
 use crate::param::geom::{volume6, P3};
 use crate::param::mesh::TetMesh;
-use super::sigma::Combination;
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// A cell mesh whose charts can be inverted pointwise.
 pub(crate) trait Embedded: CellMesh + Sync {
@@ -81,7 +81,9 @@ impl Embedded for TetMesh {
     }
 
     fn depth(&self, c: CellId, u: [f64; 3]) -> f64 {
-        tet_weights(self, c, u).into_iter().fold(f64::INFINITY, f64::min)
+        tet_weights(self, c, u)
+            .into_iter()
+            .fold(f64::INFINITY, f64::min)
     }
 
     fn interpolate(&self, c: CellId, u: [f64; 3]) -> ([f64; 3], usize, f64) {
@@ -142,7 +144,9 @@ impl Embedded for HexMesh {
     }
 
     fn depth(&self, _c: CellId, u: [f64; 3]) -> f64 {
-        u.iter().map(|&x| x.min(1.0 - x)).fold(f64::INFINITY, f64::min)
+        u.iter()
+            .map(|&x| x.min(1.0 - x))
+            .fold(f64::INFINITY, f64::min)
     }
 
     fn interpolate(&self, c: CellId, u: [f64; 3]) -> ([f64; 3], usize, f64) {
@@ -221,7 +225,11 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
                 let image = back.rotation.apply_int([0, 1, 2].map(|i| 10 + i));
                 let m = image.map(|x| ((x.unsigned_abs() - 10) as usize, x.signum() as f64));
                 let s = back.shift.each_ref().map(Rational::to_f64);
-                Member { cell, back, back_f64: (m, s) }
+                Member {
+                    cell,
+                    back,
+                    back_f64: (m, s),
+                }
             })
             .collect();
         let mut this = BlockCells {
@@ -291,10 +299,11 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
         };
         let near = |i: usize| at[i].saturating_sub(1)..=(at[i] + 1).min(self.bins[i] - 1);
         let found = deepest(&mut std::iter::once(self.bin_index(at))).or_else(|| {
-            let mut around = near(0).flat_map(|x| {
-                near(1).flat_map(move |y| near(2).map(move |z| [x, y, z]))
-            });
-            deepest(&mut std::iter::from_fn(|| around.next().map(|b| self.bin_index(b))))
+            let mut around =
+                near(0).flat_map(|x| near(1).flat_map(move |y| near(2).map(move |z| [x, y, z])));
+            deepest(&mut std::iter::from_fn(|| {
+                around.next().map(|b| self.bin_index(b))
+            }))
         });
         let Some((_, k)) = found else {
             let exact = p.exact();

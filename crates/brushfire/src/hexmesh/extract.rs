@@ -126,9 +126,12 @@ impl<M: Embedded> Extraction<'_, M> {
 
     /// The space position of continuous point `p` of block `b`.
     fn place(&self, b: usize, p: &Combination) -> Result<[f64; 3], InternalError> {
-        self.cells[b]
-            .place(p)
-            .ok_or_else(|| broken(format!("no cell of block b{b} holds the point {:?}", p.exact())))
+        self.cells[b].place(p).ok_or_else(|| {
+            broken(format!(
+                "no cell of block b{b} holds the point {:?}",
+                p.exact()
+            ))
+        })
     }
 
     fn nodes(&mut self, mesh: &M) {

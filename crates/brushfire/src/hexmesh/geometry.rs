@@ -6,11 +6,11 @@
 
 use std::collections::HashMap;
 
-use super::failure::CheckFailure;
 use super::connectivity::{sorted_pair, Connectivity, NONE};
+use super::failure::CheckFailure;
 use super::mesh::BlockMesh;
-use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, FACE_EDGES, HEX_EDGES};
 use crate::render::{BlockInfo, Face, Geometry, Segment};
+use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, FACE_EDGES, HEX_EDGES};
 
 /// The drawable geometry of `mesh`. Walls are numbered per pair of blocks
 /// (or block and boundary) in order of first appearance; segments carry no

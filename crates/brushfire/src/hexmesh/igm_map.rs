@@ -2,8 +2,8 @@
 //! data: its tets with ψ at their corners, where each of its vertices lies
 //! in the mesh, and what its checks can find wrong with it.
 
-use crate::param::geom::P3;
 use crate::exact::Rational;
+use crate::param::geom::P3;
 
 /// Where a vertex of the refinement lies in the mesh: the lowest-dimensional
 /// element holding it, by its vertices (sorted), or the tet it is inside.

@@ -177,7 +177,10 @@ fn an_inverted_tet_is_named() {
     let t = igm.tets.len() / 2;
     igm.params[t].swap(0, 1);
     igm.tets[t].swap(0, 1);
-    assert_eq!(verify(&igm, &*run.mesh), Err(IgmDefect::Inverted { tet: t }));
+    assert_eq!(
+        verify(&igm, &*run.mesh),
+        Err(IgmDefect::Inverted { tet: t })
+    );
 }
 
 #[test]

@@ -142,12 +142,22 @@ impl Sides {
         for (b, block) in complex.blocks.iter().enumerate() {
             for (d, sides) in block.faces.iter().enumerate() {
                 for ws in sides {
-                    patches.push(patch(mesh, complex, ws.wall, ws.side, Dir::from_index(d), b)?);
+                    patches.push(patch(
+                        mesh,
+                        complex,
+                        ws.wall,
+                        ws.side,
+                        Dir::from_index(d),
+                        b,
+                    )?);
                 }
             }
         }
         let arc_length = arc_lengths(complex, &patches)?;
-        Ok(Sides { patches, arc_length })
+        Ok(Sides {
+            patches,
+            arc_length,
+        })
     }
 
     /// The longest arc (then the lowest id) along `axis` of block `b`.
@@ -170,7 +180,11 @@ impl Layout {
     /// Read every wall of `complex` as rectangles in each block it bounds.
     #[cfg(test)]
     pub fn new<M: CellMesh>(mesh: &M, complex: &Complex) -> Result<Layout, InternalError> {
-        Layout::of(&Sides::new(mesh, complex)?, complex, &vec![1; complex.arcs.len()])
+        Layout::of(
+            &Sides::new(mesh, complex)?,
+            complex,
+            &vec![1; complex.arcs.len()],
+        )
     }
 
     /// The rectangles of `complex`'s wall sides, with arc `a` cut into
@@ -249,24 +263,36 @@ fn patch<M: CellMesh>(
 ) -> Result<Patch, InternalError> {
     let wall = &complex.walls[w.index()];
     if wall.sides[usize::from(side)].is_none_or(|bf| bf.block.index() != b || bf.face != face) {
-        return Err(broken(format!("wall {w} side {side} is listed on block b{b} but lies elsewhere")));
+        return Err(broken(format!(
+            "wall {w} side {side} is listed on block b{b} but lies elsewhere"
+        )));
     }
     let mut lo: Option<P3> = None;
     let mut hi: Option<P3> = None;
     // Per arc edge on this side's boundary: its ends (vertex, position),
     // once per facet that holds it.
-    let mut along: HashMap<crate::ids::EdgeId, Vec<[(crate::ids::VertexId, P3); 2]>> = HashMap::new();
+    let mut along: HashMap<crate::ids::EdgeId, Vec<[(crate::ids::VertexId, P3); 2]>> =
+        HashMap::new();
     for &f in &wall.facets {
         let halves = mesh.facet_half_facets(f);
         let first_on_side_1 = complex.facet_flip[f.index()];
-        let h = if (side == 1) == first_on_side_1 { halves[0] } else { halves[1] }
-            .ok_or_else(|| broken(format!("wall {w} has no side {side} at facet {f}")))?;
+        let h = if (side == 1) == first_on_side_1 {
+            halves[0]
+        } else {
+            halves[1]
+        }
+        .ok_or_else(|| broken(format!("wall {w} has no side {side} at facet {f}")))?;
         let c = mesh.half_facet_cell(h);
         let chart = &complex.cell_chart[c.index()];
         let corners = mesh.local_facet_corners(mesh.half_facet_local(h));
         let at: Vec<(crate::ids::VertexId, P3)> = corners
             .iter()
-            .map(|&k| (mesh.cell_vertices(c)[k], chart.apply(&mesh.corner_param(c, k))))
+            .map(|&k| {
+                (
+                    mesh.cell_vertices(c)[k],
+                    chart.apply(&mesh.corner_param(c, k)),
+                )
+            })
             .collect();
         for (_, p) in &at {
             grow(&mut lo, &mut hi, p);
@@ -287,7 +313,10 @@ fn patch<M: CellMesh>(
             }
         }
     }
-    let (lo, hi) = (lo.expect("a wall has facets"), hi.expect("a wall has facets"));
+    let (lo, hi) = (
+        lo.expect("a wall has facets"),
+        hi.expect("a wall has facets"),
+    );
     if lo[face.axis().index()] != hi[face.axis().index()] {
         return Err(broken(format!("wall {w} side {side} is not flat")));
     }
@@ -299,7 +328,9 @@ fn patch<M: CellMesh>(
         runs.extend(found);
     }
     if used != along.values().map(Vec::len).sum::<usize>() {
-        return Err(broken(format!("wall {w} side {side} has arc edges off its arcs' runs")));
+        return Err(broken(format!(
+            "wall {w} side {side} has arc edges off its arcs' runs"
+        )));
     }
     Ok(Patch {
         wall: w,
@@ -315,7 +346,10 @@ fn patch<M: CellMesh>(
 
 /// Widen the box `[lo, hi]` to hold `p`.
 fn grow(lo: &mut Option<P3>, hi: &mut Option<P3>, p: &P3) {
-    let (l, h) = (lo.get_or_insert_with(|| p.clone()), hi.get_or_insert_with(|| p.clone()));
+    let (l, h) = (
+        lo.get_or_insert_with(|| p.clone()),
+        hi.get_or_insert_with(|| p.clone()),
+    );
     for i in 0..3 {
         if p[i] < l[i] {
             l[i] = p[i].clone();
@@ -350,14 +384,25 @@ fn arc_runs(
                 .get(&e)
                 .and_then(|segs| segs.iter().find(|s| s[0] == at || s[1] == at))
                 .ok_or_else(missing)?;
-            at = if next[0] == at { next[1].clone() } else { next[0].clone() };
+            at = if next[0] == at {
+                next[1].clone()
+            } else {
+                next[0].clone()
+            };
         }
         let end = at.1;
         let moving: Vec<usize> = (0..3).filter(|&i| start[i] != end[i]).collect();
         let &[axis] = &moving[..] else {
-            return Err(broken(format!("arc {a} is not a straight run along wall {w}")));
+            return Err(broken(format!(
+                "arc {a} is not a straight run along wall {w}"
+            )));
         };
-        runs.push(ArcRun { arc: a, axis, start, end });
+        runs.push(ArcRun {
+            arc: a,
+            axis,
+            start,
+            end,
+        });
     }
     Ok(runs)
 }
@@ -385,7 +430,10 @@ fn arc_lengths(complex: &Complex, patches: &[Patch]) -> Result<Vec<Rational>, In
         match &length[run.arc.index()] {
             None => length[run.arc.index()] = Some(l),
             Some(old) if *old != l => {
-                return Err(broken(format!("arc {} has lengths {old} and {l} in two blocks", run.arc)))
+                return Err(broken(format!(
+                    "arc {} has lengths {old} and {l} in two blocks",
+                    run.arc
+                )))
             }
             Some(_) => {}
         }
@@ -443,7 +491,10 @@ fn cut(p: &Patch, splits: &mut [Vec<Rational>]) -> Result<Vec<[P3; 2]>, Internal
         .runs
         .iter()
         .enumerate()
-        .map(|(k, r)| Side { ends: [flat(&r.start, axes), flat(&r.end, axes)], tag: k })
+        .map(|(k, r)| Side {
+            ends: [flat(&r.start, axes), flat(&r.end, axes)],
+            tag: k,
+        })
         .collect();
     let mut out = Vec::new();
     for [from, to] in tiles::cuts(&sides).cuts {
@@ -467,7 +518,11 @@ fn cut(p: &Patch, splits: &mut [Vec<Rational>]) -> Result<Vec<[P3; 2]>, Internal
 fn on_run(r: &ArcRun, x: &P3) -> bool {
     (0..3).all(|i| {
         if i == r.axis {
-            let (lo, hi) = if r.start[i] < r.end[i] { (&r.start[i], &r.end[i]) } else { (&r.end[i], &r.start[i]) };
+            let (lo, hi) = if r.start[i] < r.end[i] {
+                (&r.start[i], &r.end[i])
+            } else {
+                (&r.end[i], &r.start[i])
+            };
             *lo <= x[i] && x[i] <= *hi
         } else {
             r.start[i] == x[i]
@@ -494,7 +549,10 @@ fn arc_pieces(
         let mut ids = Vec::new();
         for w in bounds.windows(2) {
             ids.push(segments.len());
-            segments.push(Segment { length: &w[1] - &w[0], owner: Owner::Arc(ArcId::new(a)) });
+            segments.push(Segment {
+                length: &w[1] - &w[0],
+                owner: Owner::Arc(ArcId::new(a)),
+            });
         }
         bounds.pop();
         arc_segments.push(ids);
@@ -508,11 +566,20 @@ fn arc_pieces(
 type Piece = (usize, P3, P3);
 
 /// The pieces of every run of patch `p`.
-fn pieces_of(p: &Patch, arc_segments: &[Vec<usize>], starts: &[Vec<Rational>], arc_length: &[Rational]) -> Vec<Piece> {
+fn pieces_of(
+    p: &Patch,
+    arc_segments: &[Vec<usize>],
+    starts: &[Vec<Rational>],
+    arc_length: &[Rational],
+) -> Vec<Piece> {
     let mut out = Vec::new();
     for r in &p.runs {
         let a = r.arc.index();
-        let sign = if r.end[r.axis] > r.start[r.axis] { Rational::ONE } else { -Rational::ONE };
+        let sign = if r.end[r.axis] > r.start[r.axis] {
+            Rational::ONE
+        } else {
+            -Rational::ONE
+        };
         let point = |d: &Rational| {
             let mut x = r.start.clone();
             x[r.axis] = &x[r.axis] + &(&sign * d);
@@ -527,16 +594,33 @@ fn pieces_of(p: &Patch, arc_segments: &[Vec<usize>], starts: &[Vec<Rational>], a
 }
 
 /// The tiles of patch `p`: its edges counter-clockwise from the low corner.
-fn tile(p: &Patch, pieces: &[Piece], first_cut: usize) -> Result<Vec<Vec<TileEdge>>, InternalError> {
+fn tile(
+    p: &Patch,
+    pieces: &[Piece],
+    first_cut: usize,
+) -> Result<Vec<Vec<TileEdge>>, InternalError> {
     let axes = plane_axes(p.face);
     let sides: Vec<Side<usize>> = pieces
         .iter()
         .enumerate()
-        .map(|(k, (_, a, b))| Side { ends: [flat(a, axes), flat(b, axes)], tag: k })
+        .map(|(k, (_, a, b))| Side {
+            ends: [flat(a, axes), flat(b, axes)],
+            tag: k,
+        })
         .collect();
-    let cuts = tiles::Cuts { cuts: p.cuts.iter().map(|(_, [a, b])| [flat(a, axes), flat(b, axes)]).collect() };
-    let rects = tiles::rectangles(&sides, &cuts)
-        .ok_or_else(|| broken(format!("wall {} side {} does not cut into rectangles", p.wall, p.side)))?;
+    let cuts = tiles::Cuts {
+        cuts: p
+            .cuts
+            .iter()
+            .map(|(_, [a, b])| [flat(a, axes), flat(b, axes)])
+            .collect(),
+    };
+    let rects = tiles::rectangles(&sides, &cuts).ok_or_else(|| {
+        broken(format!(
+            "wall {} side {} does not cut into rectangles",
+            p.wall, p.side
+        ))
+    })?;
     Ok(rects
         .into_iter()
         .map(|r| {
@@ -547,7 +631,12 @@ fn tile(p: &Patch, pieces: &[Piece], first_cut: usize) -> Result<Vec<Vec<TileEdg
                         Edge::Boundary(k) => (pieces[k].0, flat(&pieces[k].1, axes) == from),
                         Edge::Cut(k) => (first_cut + p.cuts[k].0, true),
                     };
-                    TileEdge { segment, from: lift(&from, p), to: lift(&to, p), forward }
+                    TileEdge {
+                        segment,
+                        from: lift(&from, p),
+                        to: lift(&to, p),
+                        forward,
+                    }
                 })
                 .collect()
         })
@@ -560,7 +649,11 @@ fn tile_equalities(t: &Tile) -> [[Vec<usize>; 2]; 2] {
     let mut by_heading: [Vec<usize>; 4] = Default::default();
     for e in &t.edges {
         let h = if e.from[axes[1]] == e.to[axes[1]] {
-            if e.to[axes[0]] > e.from[axes[0]] { 0 } else { 2 }
+            if e.to[axes[0]] > e.from[axes[0]] {
+                0
+            } else {
+                2
+            }
         } else if e.to[axes[1]] > e.from[axes[1]] {
             1
         } else {

@@ -22,8 +22,8 @@ mod layout;
 mod mesh;
 mod nearest;
 mod parametric;
-pub mod quantize;
 mod quality;
+pub mod quantize;
 mod run;
 mod sigma;
 mod smooth;
@@ -47,11 +47,11 @@ use crate::error::InternalError;
 pub use check::{
     check, euler_characteristics, singular_edges, CheckReport, EulerCharacteristics, Expected,
 };
-pub use failure::{Check, CheckFailure, EdgeValence};
 #[cfg(test)]
 use embed::Embedded;
 #[cfg(test)]
 use extract::Extracted;
+pub use failure::{Check, CheckFailure, EdgeValence};
 pub use geometry::geometry;
 pub(crate) use igm::igm_text;
 #[cfg(test)]
@@ -60,11 +60,13 @@ use igm::materialize;
 use igm_map::{Igm, IgmDefect};
 #[cfg(test)]
 use layout::Layout;
-pub use parametric::ParametricViolation;
-pub use run::{HexMeshOptions, HexMeshResult, HexMeshSeconds, HexMeshStatistics, QuantizedComplex, Sizing};
-pub(crate) use run::hexmesh_of;
 pub use mesh::BlockMesh;
+pub use parametric::ParametricViolation;
 pub use quality::{scaled_jacobian, scaled_jacobians, QualityStats};
+pub(crate) use run::hexmesh_of;
+pub use run::{
+    HexMeshOptions, HexMeshResult, HexMeshSeconds, HexMeshStatistics, QuantizedComplex, Sizing,
+};
 #[cfg(test)]
 use sigma::BlockSigma;
 pub use smooth::{smooth, BoundarySurface, SmoothReport};

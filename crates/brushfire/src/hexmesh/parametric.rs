@@ -62,7 +62,10 @@ impl fmt::Display for ParametricViolation {
                 sums[0], sums[1]
             ),
             Self::HexCount { expected, found } => {
-                write!(f, "P3: {found} hexes where the blocks' sizes make {expected}")
+                write!(
+                    f,
+                    "P3: {found} hexes where the blocks' sizes make {expected}"
+                )
             }
             Self::VertexCount { expected, found } => write!(
                 f,
@@ -87,7 +90,11 @@ pub(crate) fn check_lengths(layout: &Layout, lengths: &[u64]) -> Result<(), Para
         let axes = t.plane_axes();
         for e in &t.edges {
             let k = if e.from[axes[1]] == e.to[axes[1]] {
-                if e.to[axes[0]] > e.from[axes[0]] { 0 } else { 2 }
+                if e.to[axes[0]] > e.from[axes[0]] {
+                    0
+                } else {
+                    2
+                }
             } else if e.to[axes[1]] > e.from[axes[1]] {
                 1
             } else {

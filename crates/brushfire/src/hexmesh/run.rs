@@ -7,10 +7,10 @@ use std::time::{Duration, Instant};
 use serde::Serialize;
 
 use super::check::{check, euler_characteristics, CheckReport, Expected};
-use super::failure::EdgeValence;
+use super::collapse::too_short;
 use super::embed::Embedded;
 use super::extract::{extract, Extracted};
-use super::collapse::too_short;
+use super::failure::EdgeValence;
 use super::igm::materialize;
 use super::igm_map::Igm;
 use super::layout::{Layout, Sides};
@@ -22,7 +22,7 @@ use super::sigma::BlockSigma;
 use super::smooth::{smooth, BoundarySurface};
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::error::InternalError;
+use crate::error::{Error, InternalError};
 use crate::exact::Rational;
 use crate::param::mesh::TetMesh;
 
@@ -63,8 +63,11 @@ pub struct HexMeshOptions {
     /// solution found (and reports the gap to its bound).
     pub solver_time: Duration,
     /// Also make the integer-grid map ψ = σ∘φ on a refinement of the tet
-    /// mesh (parametrizations only).
+    /// mesh (parametrizations only; a hex mesh is its own).
     pub igm: bool,
+    /// The most hexes to make: lengths that would make more are refused
+    /// before any hex is made ([`Error::HexLimit`]).
+    pub max_hexes: u64,
 }
 
 impl Default for HexMeshOptions {
@@ -75,6 +78,7 @@ impl Default for HexMeshOptions {
             smooth: 0,
             solver_time: Duration::from_secs(60),
             igm: false,
+            max_hexes: 20_000_000,
         }
     }
 }
@@ -111,6 +115,11 @@ pub struct HexMeshStatistics {
     /// The quantization's unknowns: arcs, pieces of arcs where boundary
     /// walls are cut into rectangles, and those cuts.
     pub segments: usize,
+    /// Times the quantization ran: more than once when lengths of 1 would
+    /// have glued hexes that are no neighbours (a ring of one or two
+    /// blocks, a closed arc, parallel unit arcs) and arcs were cut into
+    /// pieces that must each be at least 1.
+    pub rounds: usize,
     /// Independent subproblems after merging segments forced equal.
     pub subproblems: usize,
     /// Unknowns after that merging.
@@ -171,10 +180,16 @@ fn solve(
         equalities: layout
             .equalities
             .iter()
-            .map(|[lhs, rhs]| Equality { lhs: lhs.clone(), rhs: rhs.clone() })
+            .map(|[lhs, rhs]| Equality {
+                lhs: lhs.clone(),
+                rhs: rhs.clone(),
+            })
             .collect(),
     };
-    let options = SolveOptions { time_limit: Some(time), ..SolveOptions::default() };
+    let options = SolveOptions {
+        time_limit: Some(time),
+        ..SolveOptions::default()
+    };
     quantize::solve(&problem, &options)
         .map_err(|e| InternalError::new("quantization", e.to_string()))
 }
@@ -206,12 +221,32 @@ pub(crate) struct Quantized {
 impl Quantized {
     /// σ of every block of `complex` for the segment lengths `lengths`,
     /// after P1.
-    pub fn new(complex: &Complex, layout: Layout, lengths: Vec<u64>) -> Result<Self, InternalError> {
+    pub fn new(
+        complex: &Complex,
+        layout: Layout,
+        lengths: Vec<u64>,
+    ) -> Result<Self, InternalError> {
         check_lengths(&layout, &lengths).map_err(failed)?;
         let sigmas = (0..complex.blocks.len())
             .map(|b| BlockSigma::new(complex, &layout, b, &lengths))
             .collect::<Result<Vec<_>, _>>()?;
-        Ok(Quantized { layout, lengths, sigmas })
+        Ok(Quantized {
+            layout,
+            lengths,
+            sigmas,
+        })
+    }
+
+    /// The hexes the lengths make, `Σ_b L_u·L_v·L_w` (saturating).
+    pub fn hex_count(&self) -> u128 {
+        self.sigmas
+            .iter()
+            .map(|s| {
+                s.size
+                    .iter()
+                    .fold(1u128, |p, &l| p.saturating_mul(l as u128))
+            })
+            .fold(0, u128::saturating_add)
     }
 
     /// Per arc, its quantized length: its segments' sum.
@@ -224,7 +259,11 @@ impl Quantized {
     }
 
     /// The hexes, after P3.
-    pub fn extract<M: Embedded>(&self, mesh: &M, complex: &Complex) -> Result<Extracted, InternalError> {
+    pub fn extract<M: Embedded>(
+        &self,
+        mesh: &M,
+        complex: &Complex,
+    ) -> Result<Extracted, InternalError> {
         let out = extract(mesh, complex, &self.layout, &self.sigmas, &self.lengths)?;
         check_counts(complex, &self.layout, &self.sigmas, &self.lengths, &out).map_err(failed)?;
         Ok(out)
@@ -242,7 +281,13 @@ fn expected<M: CellMesh>(mesh: &M, complex: &Complex, out: &Extracted) -> Expect
         .map(|&(a, edge)| {
             let arc = &complex.arcs[a.index()];
             let valence = arc.sectors.iter().map(|s| s.quarter_turns).sum();
-            (edge, EdgeValence { valence, boundary: arc.boundary })
+            (
+                edge,
+                EdgeValence {
+                    valence,
+                    boundary: arc.boundary,
+                },
+            )
         })
         .collect();
     Expected {
@@ -259,7 +304,7 @@ pub(crate) fn hexmesh_of<M: Embedded>(
     tets: Option<&TetMesh>,
     complex: &Complex,
     options: &HexMeshOptions,
-) -> Result<HexMeshResult, InternalError> {
+) -> Result<HexMeshResult, Error> {
     let mut seconds = HexMeshSeconds::default();
     let t = Instant::now();
     let sides = Sides::new(mesh, complex)?;
@@ -288,12 +333,21 @@ pub(crate) fn hexmesh_of<M: Embedded>(
             return Err(InternalError::new(
                 "quantization",
                 format!("lengths still glue hexes after {MAX_ROUNDS} rounds"),
-            ));
+            )
+            .into());
         }
         for (a, n) in short {
             pieces[a] = pieces[a].max(n);
         }
     };
+    let hexes = quantized.hex_count();
+    if hexes > u128::from(options.max_hexes) {
+        return Err(Error::HexLimit {
+            path: Default::default(),
+            hexes,
+            max_hexes: options.max_hexes,
+        });
+    }
     let t = Instant::now();
     let out = quantized.extract(mesh, complex)?;
     seconds.extract += t.elapsed().as_secs_f64();
@@ -307,7 +361,8 @@ pub(crate) fn hexmesh_of<M: Embedded>(
         hex_grid: out.hex_grid,
         vertex_singular: out.vertex_singular,
     };
-    let report = check(&hexes, &expected).map_err(|f| InternalError::new("hex meshing", f.to_string()))?;
+    let report =
+        check(&hexes, &expected).map_err(|f| InternalError::new("hex meshing", f.to_string()))?;
     let quality = QualityStats::of(&hexes);
     seconds.check = t.elapsed().as_secs_f64();
 
@@ -324,7 +379,12 @@ pub(crate) fn hexmesh_of<M: Embedded>(
 
     let t = Instant::now();
     let igm = match (options.igm, tets) {
-        (true, Some(tets)) => Some(materialize(tets, complex, &quantized.layout, &quantized.sigmas)?),
+        (true, Some(tets)) => Some(materialize(
+            tets,
+            complex,
+            &quantized.layout,
+            &quantized.sigmas,
+        )?),
         _ => None,
     };
     seconds.igm = t.elapsed().as_secs_f64();
@@ -337,6 +397,7 @@ pub(crate) fn hexmesh_of<M: Embedded>(
         scale: scale.to_f64(),
         arcs: complex.arcs.len(),
         segments: quantized.layout.segments.len(),
+        rounds,
         subproblems: solved.subproblems,
         variables: solved.variables,
         objective,

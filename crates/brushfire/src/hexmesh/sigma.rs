@@ -141,7 +141,12 @@ impl BlockSigma {
             faces[t.face.index()].push(fan(t, i, &q, b)?);
         }
         let centre = dims.each_ref().map(|d| d * &half());
-        Ok(BlockSigma { dims, centre, size, faces })
+        Ok(BlockSigma {
+            dims,
+            centre,
+            size,
+            faces,
+        })
     }
 
     /// The fan of tile `tile`.
@@ -187,7 +192,11 @@ impl BlockSigma {
         self.faces[face.index()]
             .iter()
             .find_map(|fan| fan.preimage(x))
-            .ok_or_else(|| broken(format!("no tile of face {face:?} holds the quantized point {x:?}")))
+            .ok_or_else(|| {
+                broken(format!(
+                    "no tile of face {face:?} holds the quantized point {x:?}"
+                ))
+            })
     }
 
     /// The tile of face `face` whose closed quantized rectangle holds `q`.
@@ -199,7 +208,11 @@ impl BlockSigma {
 
     /// The meta-tets, each oriented positively in the continuous box.
     pub fn meta_tets(&self) -> Vec<MetaTet> {
-        self.faces.iter().flatten().flat_map(|fan| self.fan_meta_tets(fan)).collect()
+        self.faces
+            .iter()
+            .flatten()
+            .flat_map(|fan| self.fan_meta_tets(fan))
+            .collect()
     }
 
     /// The meta-tets over one tile's fan, in the order of its ring.
@@ -248,7 +261,11 @@ impl Fan {
             if wa.signum() < 0 || wb.signum() < 0 || wc.signum() < 0 {
                 continue;
             }
-            return Some(Combination(vec![(wc, &self.centre), (wa, &a.0), (wb, &b.0)]));
+            return Some(Combination(vec![
+                (wc, &self.centre),
+                (wa, &a.0),
+                (wb, &b.0),
+            ]));
         }
         None
     }
@@ -266,10 +283,16 @@ fn quantized_points(
     for e in tiles.iter().flat_map(|t| &t.edges) {
         let l = i64::try_from(lengths[e.segment])
             .map_err(|_| broken(format!("segment {} is too long", e.segment)))?;
-        let axis = (0..3).find(|&i| e.from[i] != e.to[i]).expect("edges have length");
+        let axis = (0..3)
+            .find(|&i| e.from[i] != e.to[i])
+            .expect("edges have length");
         let sign = if e.to[axis] > e.from[axis] { 1 } else { -1 };
-        next.entry(&e.from).or_default().push((&e.to, axis, sign * l));
-        next.entry(&e.to).or_default().push((&e.from, axis, -sign * l));
+        next.entry(&e.from)
+            .or_default()
+            .push((&e.to, axis, sign * l));
+        next.entry(&e.to)
+            .or_default()
+            .push((&e.from, axis, -sign * l));
     }
     let origin: P3 = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
     if !next.contains_key(&origin) {
@@ -310,9 +333,12 @@ fn quantized_points(
 /// The fan of tile `t` (index `index` in its block).
 fn fan(t: &Tile, index: usize, q: &HashMap<P3, Q3>, b: usize) -> Result<Fan, InternalError> {
     let quantized = |x: &P3| {
-        q.get(x)
-            .copied()
-            .ok_or_else(|| broken(format!("block b{b}: a corner of wall {}'s tile is unreached", t.wall)))
+        q.get(x).copied().ok_or_else(|| {
+            broken(format!(
+                "block b{b}: a corner of wall {}'s tile is unreached",
+                t.wall
+            ))
+        })
     };
     let mut lo = t.edges[0].from.clone();
     let mut hi = lo.clone();
@@ -332,7 +358,12 @@ fn fan(t: &Tile, index: usize, q: &HashMap<P3, Q3>, b: usize) -> Result<Fan, Int
     for e in &t.edges {
         let (from, to) = (quantized(&e.from)?, quantized(&e.to)?);
         ring.push((e.from.clone(), from));
-        edges.push(FanEdge { segment: e.segment, from, to, forward: e.forward });
+        edges.push(FanEdge {
+            segment: e.segment,
+            from,
+            to,
+            forward: e.forward,
+        });
     }
     Ok(Fan {
         tile: index,

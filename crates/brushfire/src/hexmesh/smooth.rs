@@ -14,8 +14,8 @@
 
 use serde::Serialize;
 
-use super::failure::CheckFailure;
 use super::connectivity::{vertex_corners, Connectivity};
+use super::failure::CheckFailure;
 use super::mesh::BlockMesh;
 use super::nearest::{NearestIndex, Segment, Triangle};
 use super::quality::{scaled_jacobian, QualityStats};

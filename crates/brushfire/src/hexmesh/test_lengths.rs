@@ -5,6 +5,7 @@
 
 use num_traits::ToPrimitive;
 
+use super::igm_tests::ParamRun;
 use super::tests::lengths;
 use super::Layout;
 use crate::cells::CellMesh;
@@ -12,7 +13,6 @@ use crate::complex::Complex;
 use crate::exact::{over_common_denominator, Rational};
 use crate::hex::HexMesh;
 use crate::param::geom::P3;
-use super::igm_tests::ParamRun;
 
 /// A stretch of a polycube along space axes: `(axis, lo, hi, factor)`
 /// makes the slab `lo ≤ x_axis ≤ hi` `factor` times as long.

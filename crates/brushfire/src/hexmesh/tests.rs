@@ -5,10 +5,12 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use super::{hexmesh_of, realize, Embedded, Extracted, HexMeshOptions, Layout, QuantizedComplex, Sizing};
-use crate::exact::Rational;
+use super::{
+    hexmesh_of, realize, Embedded, Extracted, HexMeshOptions, Layout, QuantizedComplex, Sizing,
+};
 use crate::cells::CellMesh;
 use crate::complex::Complex;
+use crate::exact::Rational;
 use crate::generate::{self, tetrahedralize_mesh as tetrahedralize};
 use crate::hex::HexMesh;
 use crate::ids::{CellId, VertexId};
@@ -33,13 +35,21 @@ pub(super) fn lengths(layout: &Layout, unit: i64) -> Vec<u64> {
         assert!(Rational::from_int(n) <= *x && *x < Rational::from_int(n + 1));
         (n, x.is_integer())
     };
-    let mut out: Vec<u64> = layout.segments.iter().map(|s| int(&s.length).0 as u64).collect();
+    let mut out: Vec<u64> = layout
+        .segments
+        .iter()
+        .map(|s| int(&s.length).0 as u64)
+        .collect();
     for segments in &layout.arc_segments {
-        let total: Rational = segments.iter().map(|&s| layout.segments[s].length.clone()).sum();
+        let total: Rational = segments
+            .iter()
+            .map(|&s| layout.segments[s].length.clone())
+            .sum();
         let (whole, exact) = int(&total);
         assert!(exact, "arc length {total} is not a multiple of {unit}");
         let rest = whole as u64 - segments.iter().map(|&s| out[s]).sum::<u64>();
-        *out.get_mut(*segments.last().expect("an arc has a segment")).unwrap() += rest;
+        *out.get_mut(*segments.last().expect("an arc has a segment"))
+            .unwrap() += rest;
     }
     out
 }
@@ -129,14 +139,33 @@ fn both_ways(mesh: &HexMesh, sizing: Sizing) -> Vec<usize> {
     let out = crate::pipeline::run(mesh, &options()).unwrap();
     let input = ParamInput::build(tetrahedralize(mesh, PathBuf::from("t.hexex"))).unwrap();
     let run = crate::pipeline::run(&input, &options()).unwrap();
-    for (complex, which) in [(&out.mc_plus, QuantizedComplex::McPlus), (&out.mc, QuantizedComplex::Mc)] {
-        let o = HexMeshOptions { sizing: sizing.clone(), complex: which, ..HexMeshOptions::default() };
-        counts.push(hexmesh_of(mesh, None, complex, &o).unwrap().statistics.hexes);
+    for (complex, which) in [
+        (&out.mc_plus, QuantizedComplex::McPlus),
+        (&out.mc, QuantizedComplex::Mc),
+    ] {
+        let o = HexMeshOptions {
+            sizing: sizing.clone(),
+            complex: which,
+            ..HexMeshOptions::default()
+        };
+        counts.push(
+            hexmesh_of(mesh, None, complex, &o)
+                .unwrap()
+                .statistics
+                .hexes,
+        );
     }
     for complex in [&run.mc_plus, &run.mc] {
-        let o = HexMeshOptions { sizing: sizing.clone(), igm: true, ..HexMeshOptions::default() };
+        let o = HexMeshOptions {
+            sizing: sizing.clone(),
+            igm: true,
+            ..HexMeshOptions::default()
+        };
         let r = hexmesh_of(&*run.mesh, Some(&*run.mesh), complex, &o).unwrap();
-        assert_eq!(r.igm.as_ref().map(|g| g.hexes), Some(r.statistics.hexes as u64));
+        assert_eq!(
+            r.igm.as_ref().map(|g| g.hexes),
+            Some(r.statistics.hexes as u64)
+        );
         counts.push(r.statistics.hexes);
     }
     counts
@@ -144,7 +173,10 @@ fn both_ways(mesh: &HexMesh, sizing: Sizing) -> Vec<usize> {
 
 #[test]
 fn a_cube_is_one_hex_at_its_coarsest() {
-    assert_eq!(both_ways(&generate::cube().hex_mesh(3).unwrap(), Sizing::Coarsest), [1, 1, 1, 1]);
+    assert_eq!(
+        both_ways(&generate::cube().hex_mesh(3).unwrap(), Sizing::Coarsest),
+        [1, 1, 1, 1]
+    );
 }
 
 #[test]
@@ -158,10 +190,21 @@ fn at_the_unit_the_whole_chain_gives_the_mesh_back() {
 fn coarsest_keeps_the_singular_edge_and_stays_below_the_base_complex() {
     for model in [generate::wedges(5, 1), generate::bracket()] {
         let mesh = model.hex_mesh(2).unwrap();
-        let bc = crate::pipeline::run(&mesh, &Options { base_complex: true, ..options() }).unwrap();
+        let bc = crate::pipeline::run(
+            &mesh,
+            &Options {
+                base_complex: true,
+                ..options()
+            },
+        )
+        .unwrap();
         let bc_blocks = bc.bc().unwrap().blocks.len();
         for hexes in both_ways(&mesh, Sizing::Coarsest) {
-            assert!(hexes <= bc_blocks, "{}: {hexes} hexes, {bc_blocks} base-complex blocks", model.name);
+            assert!(
+                hexes <= bc_blocks,
+                "{}: {hexes} hexes, {bc_blocks} base-complex blocks",
+                model.name
+            );
         }
     }
 }
@@ -171,7 +214,13 @@ fn a_ring_of_blocks_gets_three_hexes_at_least() {
     // The twisted torus is cut into two blocks, each meeting the other
     // across both its ends: at 1 each, two hexes would share all eight
     // vertices (its base complex has two blocks), so one block gets 2.
-    assert_eq!(both_ways(&generate::torus(8, 1).hex_mesh(2).unwrap(), Sizing::Coarsest), [3, 3, 3, 3]);
+    assert_eq!(
+        both_ways(
+            &generate::torus(8, 1).hex_mesh(2).unwrap(),
+            Sizing::Coarsest
+        ),
+        [3, 3, 3, 3]
+    );
 }
 
 #[test]
@@ -179,9 +228,18 @@ fn a_target_lands_near_it() {
     let mesh = generate::bracket().hex_mesh(2).unwrap();
     let out = crate::pipeline::run(&mesh, &options()).unwrap();
     for target in [500u64, 4000] {
-        let o = HexMeshOptions { sizing: Sizing::TargetHexes(target), ..HexMeshOptions::default() };
-        let hexes = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics.hexes as f64;
-        assert!(hexes > 0.5 * target as f64 && hexes < 2.0 * target as f64, "{hexes} for {target}");
+        let o = HexMeshOptions {
+            sizing: Sizing::TargetHexes(target),
+            ..HexMeshOptions::default()
+        };
+        let hexes = hexmesh_of(&mesh, None, &out.mc_plus, &o)
+            .unwrap()
+            .statistics
+            .hexes as f64;
+        assert!(
+            hexes > 0.5 * target as f64 && hexes < 2.0 * target as f64,
+            "{hexes} for {target}"
+        );
     }
 }
 
@@ -189,8 +247,14 @@ fn a_target_lands_near_it() {
 fn smoothing_never_lowers_the_worst_hex() {
     let mesh = generate::bracket().hex_mesh(2).unwrap();
     let out = crate::pipeline::run(&mesh, &options()).unwrap();
-    let o = HexMeshOptions { sizing: Sizing::Coarsest, smooth: 3, ..HexMeshOptions::default() };
-    let s = hexmesh_of(&mesh, None, &out.mc_plus, &o).unwrap().statistics;
+    let o = HexMeshOptions {
+        sizing: Sizing::Coarsest,
+        smooth: 3,
+        ..HexMeshOptions::default()
+    };
+    let s = hexmesh_of(&mesh, None, &out.mc_plus, &o)
+        .unwrap()
+        .statistics;
     assert_eq!(s.smooth_rounds, 3);
     assert!(s.smoothed.min >= s.quality.min);
 }
@@ -204,8 +268,17 @@ fn vertices_no_tet_uses_do_not_count_in_the_euler_characteristic() {
     let input = ParamInput::build(raw).unwrap();
     let run = crate::pipeline::run(&input, &options()).unwrap();
     assert_eq!(super::euler_characteristics(&*run.mesh).volume, 1);
-    let o = HexMeshOptions { sizing: Sizing::Coarsest, ..HexMeshOptions::default() };
-    assert_eq!(hexmesh_of(&*run.mesh, None, &run.mc_plus, &o).unwrap().statistics.hexes, 1);
+    let o = HexMeshOptions {
+        sizing: Sizing::Coarsest,
+        ..HexMeshOptions::default()
+    };
+    assert_eq!(
+        hexmesh_of(&*run.mesh, None, &run.mc_plus, &o)
+            .unwrap()
+            .statistics
+            .hexes,
+        1
+    );
 }
 
 #[test]
@@ -215,6 +288,16 @@ fn a_block_that_meets_itself_gets_three_hexes_around() {
     let mesh = generate::torus(8, 0).hex_mesh(2).unwrap();
     let out = crate::pipeline::run(&mesh, &Options::default()).unwrap();
     assert_eq!(out.mc.self_adjacent_block_count(), 1);
-    let o = HexMeshOptions { sizing: Sizing::Coarsest, complex: QuantizedComplex::Mc, ..HexMeshOptions::default() };
-    assert_eq!(hexmesh_of(&mesh, None, &out.mc, &o).unwrap().statistics.hexes, 3);
+    let o = HexMeshOptions {
+        sizing: Sizing::Coarsest,
+        complex: QuantizedComplex::Mc,
+        ..HexMeshOptions::default()
+    };
+    assert_eq!(
+        hexmesh_of(&mesh, None, &out.mc, &o)
+            .unwrap()
+            .statistics
+            .hexes,
+        3
+    );
 }

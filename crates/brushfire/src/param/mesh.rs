@@ -329,9 +329,7 @@ impl TetMesh {
                     return Err(error(
                         &self.path,
                         locate(t0),
-                        InputErrorKind::Holonomy {
-                            edge: [v0.0, v1.0],
-                        },
+                        InputErrorKind::Holonomy { edge: [v0.0, v1.0] },
                     ));
                 }
             }

@@ -240,7 +240,9 @@ mod tests {
         assert!(row.starts_with("\"a,b\",,"), "{row}");
         assert!(row.ends_with(",one; two"), "{row}");
         assert_eq!(
-            Statistics::csv_error_row("x", "bad", false).split(',').count(),
+            Statistics::csv_error_row("x", "bad", false)
+                .split(',')
+                .count(),
             columns.len()
         );
     }
@@ -254,7 +256,12 @@ mod tests {
         let header = Statistics::csv_header(true);
         let columns = header.split(',').count();
         assert_eq!(s.csv_row().split(',').count(), columns);
-        assert_eq!(Statistics::csv_error_row("x", "bad", true).split(',').count(), columns);
+        assert_eq!(
+            Statistics::csv_error_row("x", "bad", true)
+                .split(',')
+                .count(),
+            columns
+        );
         assert!(header.starts_with(&Statistics::csv_header(false)));
         assert!(header.ends_with(",hexmesh_seconds_igm"), "{header}");
         let json: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();

@@ -7,8 +7,7 @@ use std::collections::HashMap;
 use crate::generate;
 use crate::hex::HexMesh;
 use crate::hexmesh::{
-    check, euler_characteristics, BlockMesh, Check, CheckFailure, EdgeValence,
-    Expected,
+    check, euler_characteristics, BlockMesh, Check, CheckFailure, EdgeValence, Expected,
 };
 use crate::param::input::ParamInput;
 use crate::pipeline::Options;
@@ -148,7 +147,8 @@ fn euler_characteristics_agree_between_hexes_and_their_tets() {
             "{}",
             layout.name
         );
-        let tets = ParamInput::build(generate::tetrahedralize_mesh(&mesh, "t.hexex".into())).unwrap();
+        let tets =
+            ParamInput::build(generate::tetrahedralize_mesh(&mesh, "t.hexex".into())).unwrap();
         assert_eq!(
             euler_characteristics(&tets.mesh),
             e,

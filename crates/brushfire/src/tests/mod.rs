@@ -2,6 +2,7 @@
 //! integration tests beside the crate use only its public API).
 
 mod hexmesh_check;
+mod hexmesh_dataset;
 mod hexmesh_smooth;
 mod hexmesh_write;
 mod param;

@@ -160,7 +160,14 @@ fn a_face_that_is_not_seamless_is_named() {
     raw.params[0][3] = [half.clone(), half, Rational::new(3, 5).unwrap()];
     let e = ParamInput::build(raw).expect_err("not seamless");
     assert!(
-        matches!(e.kind, InputErrorKind::NotSeamless { tets: [0, _], off: None, .. }),
+        matches!(
+            e.kind,
+            InputErrorKind::NotSeamless {
+                tets: [0, _],
+                off: None,
+                ..
+            }
+        ),
         "{e}"
     );
     let msg = e.to_string();
@@ -260,7 +267,10 @@ fn broken_hexex_files_name_the_line_and_the_fault() {
             retoken(l, 13 + k, &t[4 + k]);
         }
     });
-    assert!(matches!(e.kind, InputErrorKind::InvertedChart { .. }), "{e}");
+    assert!(
+        matches!(e.kind, InputErrorKind::InvertedChart { .. }),
+        "{e}"
+    );
     assert_eq!(e.location, Location::Line(line), "{e}");
     let e = with(&|l| retoken(l, 5, "zero"));
     assert!(matches!(e.kind, InputErrorKind::Syntax { .. }), "{e}");

@@ -185,7 +185,13 @@ fn a_boundary_face_off_its_plane_is_refused() {
     }
     let e = sanitized(&raw).expect_err("not aligned");
     assert!(
-        matches!(e.kind, InputErrorKind::BoundaryNotAligned { spread: Some(_), .. }),
+        matches!(
+            e.kind,
+            InputErrorKind::BoundaryNotAligned {
+                spread: Some(_),
+                ..
+            }
+        ),
         "{e}"
     );
     assert!(e.to_string().contains("boundary face"), "{e}");

@@ -19,7 +19,10 @@ pub use scene::Scene;
 
 /// Write `bytes` to `path` atomically (see [`write_files`]).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
-    write_files(vec![(path, Box::new(|w: &mut dyn Write| w.write_all(bytes)))])
+    write_files(vec![(
+        path,
+        Box::new(|w: &mut dyn Write| w.write_all(bytes)),
+    )])
 }
 
 /// What writes one output's content into a writer (called once).
