@@ -229,8 +229,7 @@ pub enum InputErrorKind {
     #[error("the mesh has no cells")]
     Empty,
     /// An exact number too large to compute with: its numerator or
-    /// denominator would have more than [`MAX_DIGITS`](crate::exact::MAX_DIGITS)
-    /// decimal digits.
+    /// denominator would have more than 1,500 decimal digits.
     #[error(
         "too large: {what}: a number of {digits} digits, more than the {} allowed for the numerator or denominator of an exact number",
         crate::exact::MAX_DIGITS

@@ -18,7 +18,7 @@ pub enum ParseError {
     #[error("not a number (integer, decimal or n/d)")]
     NotANumber,
     /// A number whose numerator or denominator would have more than
-    /// [`MAX_DIGITS`] decimal digits (about as many as given).
+    /// 1,500 decimal digits (about as many as given).
     #[error(
         "a number of {digits} digits, more than the {MAX_DIGITS} allowed for the \
          numerator or denominator of an exact number"

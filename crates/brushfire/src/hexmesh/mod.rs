@@ -4,7 +4,7 @@
 //! materialized on a refinement of the tet mesh as an exact integer-grid map.
 //! The result is a value, a block-structured mesh ([`BlockMesh`]) with its
 //! combinatorial checks ([`check`]), quality ([`QualityStats`]), smoothing
-//! ([`smooth`]), writers ([`write`]) and drawing ([`geometry`]).
+//! ([`smooth`]), writers ([`write`](mod@write)) and drawing ([`geometry`]).
 
 mod check;
 mod clip;
