@@ -318,6 +318,12 @@ pub(crate) fn hexmesh_of<M: Embedded>(
         let t = Instant::now();
         let layout = Layout::of(&sides, complex, &pieces)?;
         seconds.layout += t.elapsed().as_secs_f64();
+        log::info!(
+            "hex mesh: quantizing {} segments of {} arcs (round {})",
+            layout.segments.len(),
+            complex.arcs.len(),
+            rounds + 1
+        );
         let t = Instant::now();
         let solved = solve(&layout, &scale, options.solver_time)?;
         seconds.quantize += t.elapsed().as_secs_f64();
@@ -348,6 +354,7 @@ pub(crate) fn hexmesh_of<M: Embedded>(
             max_hexes: options.max_hexes,
         });
     }
+    log::info!("hex mesh: extracting {hexes} hexes");
     let t = Instant::now();
     let out = quantized.extract(mesh, complex)?;
     seconds.extract += t.elapsed().as_secs_f64();
@@ -366,6 +373,9 @@ pub(crate) fn hexmesh_of<M: Embedded>(
     let quality = QualityStats::of(&hexes);
     seconds.check = t.elapsed().as_secs_f64();
 
+    if options.smooth > 0 {
+        log::info!("hex mesh: smoothing, {} rounds", options.smooth);
+    }
     let t = Instant::now();
     let smoothed = if options.smooth > 0 {
         let surface = BoundarySurface::of_cell_mesh(mesh);
@@ -377,6 +387,9 @@ pub(crate) fn hexmesh_of<M: Embedded>(
     };
     seconds.smooth = t.elapsed().as_secs_f64();
 
+    if options.igm && tets.is_some() {
+        log::info!("hex mesh: the integer-grid map");
+    }
     let t = Instant::now();
     let igm = match (options.igm, tets) {
         (true, Some(tets)) => Some(materialize(
