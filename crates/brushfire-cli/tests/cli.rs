@@ -1,22 +1,15 @@
 //! The `brushfire` binary: subcommands, files, exit codes.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+mod common;
+
+use common::{brushfire, text};
 
 use brushfire::{generate, run, write, Options, WriteOptions};
 
-fn brushfire(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_brushfire"))
-        .args(args)
-        .output()
-        .expect("run brushfire")
-}
-
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("brushfire-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::dir("cli", name)
 }
 
 /// A valid input file: the staircase model written by our own MEDIT writer.
@@ -26,10 +19,6 @@ fn staircase(at: &Path) -> String {
     let path = at.join("staircase.mesh");
     write(&c.mc(), &path, &WriteOptions::default()).unwrap();
     path.to_str().unwrap().to_string()
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
 }
 
 #[test]

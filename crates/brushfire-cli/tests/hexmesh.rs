@@ -3,28 +3,17 @@
 //! are refused before any work, with nothing written.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+mod common;
+
+use common::{brushfire, s};
 
 use brushfire::{
     generate, run, validate, write, Input, Options, ReadOptions, Statistics, WriteOptions,
 };
 
-fn brushfire(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_brushfire"))
-        .args(args)
-        .output()
-        .expect("run brushfire")
-}
-
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("brushfire-hexmesh-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    common::dir("hexmesh", name)
 }
 
 /// The crate's shipped five-wedge parametrization.

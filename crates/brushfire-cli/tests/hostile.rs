@@ -6,10 +6,12 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+mod common;
 #[path = "../../brushfire/tests/common/hostile.rs"]
 mod hostile_cases;
 
 use brushfire::{generate, Parametrization, Rational, WriteOptions};
+use common::{s, text};
 use hostile_cases::{MEDIT, OVM, VTK};
 
 /// Run the binary, killing it after `limit` (a hang fails the test).
@@ -36,18 +38,7 @@ fn brushfire(args: &[&str]) -> Output {
 }
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("brushfire-hostile-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    common::dir("hostile", name)
 }
 
 /// The exit code, and standard error checked to be one line naming `file`.

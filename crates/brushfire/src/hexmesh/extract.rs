@@ -17,6 +17,7 @@ use crate::frame::{Axis, Dir};
 use crate::ids::{ArcId, BlockId, NodeId, WallId};
 
 use crate::param::geom::P3;
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// What a hex vertex is made for: the element of the complex whose inside
 /// holds it, and where in that element.
@@ -237,23 +238,13 @@ impl<M: Embedded> Extraction<'_, M> {
 
     /// Every block's unit cells, their corners looked up by what holds them.
     fn hexes(&mut self) -> Result<(), InternalError> {
-        const CORNERS: [[i64; 3]; 8] = [
-            [0, 0, 0],
-            [1, 0, 0],
-            [1, 1, 0],
-            [0, 1, 0],
-            [0, 0, 1],
-            [1, 0, 1],
-            [1, 1, 1],
-            [0, 1, 1],
-        ];
         for b in 0..self.complex.blocks.len() {
             let size = self.sigmas[b].size;
             for x in 0..size[0] {
                 for y in 0..size[1] {
                     for z in 0..size[2] {
                         let mut hex = [0u32; 8];
-                        for (k, d) in CORNERS.iter().enumerate() {
+                        for (k, d) in CORNER_PARAMS.iter().enumerate() {
                             let q = [x + d[0], y + d[1], z + d[2]];
                             let key = self.key(b, q)?;
                             hex[k] = *self.ids.get(&key).ok_or_else(|| {

@@ -37,7 +37,7 @@ mod igm_timing;
 #[cfg(test)]
 mod test_lengths;
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 
 #[cfg(test)]
 use crate::complex::Complex;

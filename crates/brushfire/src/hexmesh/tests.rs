@@ -54,25 +54,37 @@ pub(super) fn lengths(layout: &Layout, unit: i64) -> Vec<u64> {
     out
 }
 
-/// The hexes of `out` as sets of `mesh`'s vertices, matched by position.
-fn hexes_as_input_vertices(mesh: &HexMesh, out: &Extracted) -> Vec<[u32; 8]> {
+/// The hexes `hexes` over `positions` as sorted sets of `mesh`'s vertices,
+/// matched by the exact bits of their positions, sorted; `None` when a
+/// position is not one of `mesh`'s.
+pub(crate) fn hexes_by_position(
+    mesh: &HexMesh,
+    positions: &[[f64; 3]],
+    hexes: &[[u32; 8]],
+) -> Option<Vec<[u32; 8]>> {
     let by_position: HashMap<[u64; 3], u32> = (0..mesh.vertex_count())
         .map(|v| (mesh.position(VertexId::new(v)).map(f64::to_bits), v as u32))
         .collect();
-    let mut hexes: Vec<[u32; 8]> = out
-        .hexes
-        .iter()
-        .map(|h| {
-            let mut s = h.map(|v| by_position[&out.positions[v as usize].map(f64::to_bits)]);
-            s.sort_unstable();
-            s
-        })
-        .collect();
-    hexes.sort_unstable();
-    hexes
+    let mut out = Vec::with_capacity(hexes.len());
+    for h in hexes {
+        let mut s = [0u32; 8];
+        for (k, &v) in h.iter().enumerate() {
+            s[k] = *by_position.get(&positions[v as usize].map(f64::to_bits))?;
+        }
+        s.sort_unstable();
+        out.push(s);
+    }
+    out.sort_unstable();
+    Some(out)
 }
 
-fn input_hexes(mesh: &HexMesh) -> Vec<[u32; 8]> {
+/// The hexes of `out` as sets of `mesh`'s vertices, matched by position.
+fn hexes_as_input_vertices(mesh: &HexMesh, out: &Extracted) -> Vec<[u32; 8]> {
+    hexes_by_position(mesh, &out.positions, &out.hexes).expect("every position is an input vertex")
+}
+
+/// `mesh`'s hexes as sorted sets of their vertices, sorted.
+pub(crate) fn input_hexes(mesh: &HexMesh) -> Vec<[u32; 8]> {
     let mut hexes: Vec<[u32; 8]> = (0..mesh.cell_count())
         .map(|c| {
             let vs = mesh.cell_vertices(CellId::new(c));

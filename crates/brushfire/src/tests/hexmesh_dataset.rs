@@ -11,9 +11,8 @@ use std::path::{Path, PathBuf};
 use super::data_dir;
 use crate::api::Source;
 use crate::cells::CellMesh;
-use crate::hex::HexMesh;
+use crate::hexmesh::tests::{hexes_by_position, input_hexes};
 use crate::hexmesh::{BlockMesh, HexMeshOptions, HexMeshStatistics, Sizing};
-use crate::ids::{CellId, VertexId};
 use crate::{run, Complexes, Input, Options, Rational, ReadOptions};
 
 /// Dev parametrizations the hex mesher does not take, with the reason.
@@ -86,38 +85,6 @@ fn reference_bc(data: &Path, table: &str) -> HashMap<String, usize> {
             Some((f[0].to_string(), f.get(bc)?.parse().ok()?))
         })
         .collect()
-}
-
-/// The hexes of `out` as sorted sets of `mesh`'s vertices, matched by the
-/// exact bits of their positions; `None` when a position is not a vertex.
-fn as_input_hexes(mesh: &HexMesh, out: &BlockMesh) -> Option<Vec<[u32; 8]>> {
-    let by_position: HashMap<[u64; 3], u32> = (0..mesh.vertex_count())
-        .map(|v| (mesh.position(VertexId::new(v)).map(f64::to_bits), v as u32))
-        .collect();
-    let mut hexes = Vec::with_capacity(out.hex_count());
-    for h in &out.hexes {
-        let mut s = [0u32; 8];
-        for (k, &v) in h.iter().enumerate() {
-            s[k] = *by_position.get(&out.positions[v as usize].map(f64::to_bits))?;
-        }
-        s.sort_unstable();
-        hexes.push(s);
-    }
-    hexes.sort_unstable();
-    Some(hexes)
-}
-
-fn input_hexes(mesh: &HexMesh) -> Vec<[u32; 8]> {
-    let mut hexes: Vec<[u32; 8]> = (0..mesh.cell_count())
-        .map(|c| {
-            let vs = mesh.cell_vertices(CellId::new(c));
-            let mut s: [u32; 8] = std::array::from_fn(|k| vs[k].0);
-            s.sort_unstable();
-            s
-        })
-        .collect();
-    hexes.sort_unstable();
-    hexes
 }
 
 /// Why a coarsest mesh may have more hexes than the base complex has
@@ -195,7 +162,7 @@ fn dev_hex_meshes_come_back_at_scale_1_and_coarsen_to_at_most_the_base_complex()
         assert_eq!(back.hex_count(), input.cell_count(), "{rel}");
         assert_eq!(back.vertex_count(), input.vertex_count(), "{rel}");
         assert_eq!(
-            as_input_hexes(input, &back),
+            hexes_by_position(input, &back.positions, &back.hexes),
             Some(input_hexes(input)),
             "{rel}"
         );
