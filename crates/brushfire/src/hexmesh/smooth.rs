@@ -1,5 +1,5 @@
 //! Boundary-projected Laplacian smoothing that never lowers the smallest
-//! scaled Jacobian.
+//! scaled Jacobian and never adds an inverted hex.
 //!
 //! Each vertex gets a constraint from the mesh's own irregular edges (its
 //! singular arcs): an end or junction of arcs is fixed; a vertex inside an
@@ -9,8 +9,10 @@
 //! moves each towards the mean of its neighbours (along its arc, on the
 //! surface or in the volume), projected back onto its constraint, taking the
 //! full step, a half or a quarter, whichever first keeps the smallest scaled
-//! Jacobian of its hexes at least what it was. Other hexes do not change, so
-//! the mesh's minimum never decreases. Sequential, hence deterministic.
+//! Jacobian of its hexes at least what it was and the number of them with
+//! one ≤ 0 at most what it was. Other hexes do not change, so the mesh's
+//! minimum never decreases and its count of hexes ≤ 0 never grows.
+//! Sequential, hence deterministic.
 
 use serde::Serialize;
 
@@ -105,7 +107,8 @@ pub struct SmoothReport {
 }
 
 /// Run `rounds` rounds of smoothing on `mesh`, projecting boundary vertices
-/// onto `surface`. The mesh's smallest scaled Jacobian never decreases.
+/// onto `surface`. The mesh's smallest scaled Jacobian never decreases, and
+/// its count of inverted or degenerate hexes never grows.
 pub fn smooth(
     mesh: &mut BlockMesh,
     rounds: usize,
@@ -116,11 +119,15 @@ pub fn smooth(
     let (constraint, chains) = constraints(mesh, &c);
     let neighbours = neighbours(mesh, &c, &constraint);
     let (offsets, corners) = vertex_corners(mesh);
-    let local_min = |mesh: &BlockMesh, v: usize| {
+    // The smallest scaled Jacobian of the hexes around `v`, and how many
+    // of them are not positive.
+    let local = |mesh: &BlockMesh, v: usize| {
         corners[offsets[v] as usize..offsets[v + 1] as usize]
             .iter()
             .map(|&k| scaled_jacobian(&mesh.corners(k as usize / 8)))
-            .fold(f64::INFINITY, f64::min)
+            .fold((f64::INFINITY, 0usize), |(m, n), j| {
+                (m.min(j), n + usize::from(j <= 0.0))
+            })
     };
     let mut moves = 0;
     for _ in 0..rounds {
@@ -141,7 +148,7 @@ pub fn smooth(
                 }
             }
             let old = mesh.positions[v];
-            let floor = local_min(mesh, v);
+            let (floor, inverted) = local(mesh, v);
             for step in [1.0, 0.5, 0.25] {
                 let p = project(std::array::from_fn(|i| {
                     old[i] + step * (target[i] - old[i])
@@ -150,7 +157,8 @@ pub fn smooth(
                     continue;
                 }
                 mesh.positions[v] = p;
-                if local_min(mesh, v) >= floor {
+                let (min, now_inverted) = local(mesh, v);
+                if min >= floor && now_inverted <= inverted {
                     moves += 1;
                     break;
                 }

@@ -236,34 +236,40 @@ fn dev_parametrizations_at_the_coarsest() {
     assert!(checked >= 20, "{checked} parametrizations meshed");
 }
 
-/// Coarser meshes of dev hex meshes: about an eighth of the hexes, with
-/// every singular edge's valence kept (C5) and smoothing never lowering
-/// the minimum scaled Jacobian.
+/// Coarser meshes of dev hex meshes, at about an eighth of the hexes and at
+/// the coarsest, with every singular edge's valence kept (C5) and smoothing
+/// never lowering the minimum scaled Jacobian nor adding inverted hexes
+/// (the coarsest HANGER went from 7 to 15 with a guard on the minimum
+/// alone).
 #[test]
 #[ignore = "needs dev data"]
-fn dev_hex_meshes_coarsened_to_a_target() {
+fn dev_hex_meshes_coarsened_and_smoothed() {
     let data = data_dir();
     for rel in [
         "hex/hexalab/2012_li_srf/impeller.vtk",
+        "hex/hexalab/2012_li_srf/hanger.vtk",
         "hex/planarhexmeshes/pinion.mesh",
         "hex/hexalab/2019_takayama_dualsheet/double-torus.vtk",
     ] {
         let c = complexes(&data.join(rel));
         let target = (c.input().cell_count() as u64 / 8).max(1);
-        let made = c
-            .hex_mesh(&HexMeshOptions {
-                sizing: Sizing::TargetHexes(target),
-                smooth: 5,
-                ..HexMeshOptions::default()
-            })
-            .unwrap_or_else(|e| panic!("{rel}: {e}"));
-        let s = &made.statistics;
-        eprintln!(
-            "{rel}: {} hexes for a target of {target}; scaled Jacobian min {:.3} mean {:.3}, smoothed min {:.3} mean {:.3}",
-            s.hexes, s.quality.min, s.quality.mean, s.smoothed.min, s.smoothed.mean
-        );
-        assert!(s.smoothed.min >= s.quality.min, "{rel}");
-        assert!(s.hexes <= c.input().cell_count(), "{rel}");
+        for sizing in [Sizing::TargetHexes(target), Sizing::Coarsest] {
+            let made = c
+                .hex_mesh(&HexMeshOptions {
+                    sizing: sizing.clone(),
+                    smooth: 10,
+                    ..HexMeshOptions::default()
+                })
+                .unwrap_or_else(|e| panic!("{rel}: {e}"));
+            let (q, sm) = (&made.statistics.quality, &made.statistics.smoothed);
+            eprintln!(
+                "{rel} {sizing:?}: {} hexes; scaled Jacobian min {:.3} mean {:.3}, {} ≤ 0; smoothed min {:.3} mean {:.3}, {} ≤ 0",
+                made.statistics.hexes, q.min, q.mean, q.non_positive, sm.min, sm.mean, sm.non_positive
+            );
+            assert!(sm.min >= q.min, "{rel}");
+            assert!(sm.non_positive <= q.non_positive, "{rel}");
+            assert!(made.statistics.hexes <= c.input().cell_count(), "{rel}");
+        }
     }
 }
 
