@@ -104,7 +104,7 @@ pub struct HexMeshArgs {
     #[arg(long, value_name = "STATS.json")]
     pub json: Option<PathBuf>,
     /// Rounds of boundary-projected smoothing (never lowers the minimum
-    /// scaled Jacobian).
+    /// scaled Jacobian, never adds an inverted hex).
     #[arg(long, value_name = "K", default_value_t = 0)]
     pub smooth: usize,
     /// How long the quantization may search for a proven optimum before it
