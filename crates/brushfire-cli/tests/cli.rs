@@ -186,10 +186,14 @@ fn demo_writes_its_files() {
         "bracket.mc.png",
         "bracket.bc-mc.png",
         "bracket.html",
+        "bracket.hexes-coarsest.vtu",
+        "bracket.hexmesh.png",
+        "wedges-5-tets.hexes.vtu",
     ] {
         assert!(d.join(f).is_file(), "{f}");
     }
     assert!(text(&out.stdout).contains("all complexes validated"));
+    assert!(text(&out.stdout).contains("wedges-5-tets: MC+ 5 blocks, scale 1.0000: 40 hexes"));
     assert!(text(&out.stdout).contains("bracket.html in a browser"));
 }
 

@@ -6,7 +6,8 @@ use std::process::ExitCode;
 use brushfire::render::{self, Geometry, Panel, Style};
 use brushfire::view::{self, Shown};
 use brushfire::{
-    generate, run, write, write_file, Complexes, Error, Input, Options, ReadOptions, WriteOptions,
+    generate, run, write, write_file, Complexes, Error, HexMeshOptions, Input, Options, Outputs,
+    ReadOptions, Sizing, WriteOptions,
 };
 
 use crate::{exit, table, DemoArgs};
@@ -97,6 +98,54 @@ fn pictures(c: &Complexes, base: &Path) -> Result<Vec<PathBuf>, Error> {
     Ok(vec![exploded, pair, html])
 }
 
+/// Hex meshes (paper Sec. 7.1): the bracket as coarse as its MC⁺ allows,
+/// with a picture of the two side by side, and the wedges' parametrization
+/// at its own scale.
+fn hex_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
+    let bracket = super::hexmesh::complexes(&generate::bracket().input(3)?, 4_000_000)?;
+    let coarsest = HexMeshOptions {
+        sizing: Sizing::Coarsest,
+        ..HexMeshOptions::default()
+    };
+    let coarse = bracket.hex_mesh(&coarsest)?;
+    println!("bracket: {}", super::hexmesh::summary(&coarse.statistics));
+    let wedges = super::hexmesh::complexes(
+        &Input::read(dir.join("wedges-5-tets.hexex"), &ReadOptions::default())?,
+        4_000_000,
+    )?;
+    let unit = wedges.hex_mesh(&HexMeshOptions::default())?;
+    println!("wedges-5-tets: {}", super::hexmesh::summary(&unit.statistics));
+    let mc_plus = Geometry::of(&bracket.mc_plus());
+    let hexes = Geometry::of_hex_mesh(&coarse.mesh)?;
+    let panels = [
+        Panel {
+            geometry: &mc_plus,
+            caption: super::render::caption("MC⁺", mc_plus.block_count()),
+        },
+        Panel {
+            geometry: &hexes,
+            caption: format!("coarsest: {} hexes", coarse.statistics.hexes),
+        },
+    ];
+    let wide = Style {
+        width: 1400,
+        height: 600,
+        ..Style::default()
+    };
+    let paths = [
+        dir.join("bracket.hexes-coarsest.vtu"),
+        dir.join("bracket.hexmesh.png"),
+        dir.join("wedges-5-tets.hexes.vtu"),
+    ];
+    let png = render::side_by_side(&panels, &wide).to_png();
+    let mut files = Outputs::new();
+    files.hex_mesh(&coarse.mesh, &paths[0])?;
+    files.bytes(&paths[1], png);
+    files.hex_mesh(&unit.mesh, &paths[2])?;
+    files.write()?;
+    Ok(paths.to_vec())
+}
+
 /// Generate the built-in models, run the pipeline, write files, print the table.
 pub fn demo(args: &DemoArgs) -> Result<ExitCode, crate::exit::Failure> {
     std::fs::create_dir_all(&args.dir).map_err(|e| Error::io(&args.dir, e))?;
@@ -124,14 +173,16 @@ pub fn demo(args: &DemoArgs) -> Result<ExitCode, crate::exit::Failure> {
     }
     written.extend(param_demo(&args.dir)?);
     println!("all complexes validated");
+    written.extend(hex_demo(&args.dir)?);
     for w in &written {
         println!("wrote {}", w.display());
     }
     let bracket = args.dir.join("bracket");
     println!(
-        "pictures: {} and {}; viewer: open {} in a browser",
+        "pictures: {}, {} and {}; viewer: open {} in a browser",
         bracket.with_extension("mc.png").display(),
         bracket.with_extension("bc-mc.png").display(),
+        bracket.with_extension("hexmesh.png").display(),
         bracket.with_extension("html").display()
     );
     Ok(ExitCode::from(exit::OK))

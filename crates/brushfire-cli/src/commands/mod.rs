@@ -2,7 +2,7 @@
 
 mod complex;
 mod demo;
-mod hexmesh;
+pub(crate) mod hexmesh;
 mod render;
 mod sanitize;
 mod stats;
