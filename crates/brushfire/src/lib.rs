@@ -21,10 +21,15 @@
 //! # Ok::<(), brushfire::Error>(())
 //! ```
 //!
+//! A complex becomes a hex mesh with [`Complexes::hex_mesh`] (paper
+//! Sec. 7.1): integer arc lengths, one grid of hexes per block, every check
+//! run on the result ([`HexMeshOptions`], [`BlockMesh`]).
+//!
 //! The parts beyond the front door: [`error`] (what can go wrong, typed),
 //! [`stats`] (the statistics' parts), [`generate`] (built-in models),
-//! [`render`] (PNG pictures), [`view`] (an HTML viewer page) and [`ids`]
-//! (the element ids violations name).
+//! [`render`] (PNG pictures), [`view`] (an HTML viewer page), [`ids`]
+//! (the element ids violations name) and [`hexmesh`] (the mesher's parts:
+//! checks, quality, smoothing, writers, the quantization).
 
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
