@@ -1,12 +1,59 @@
 //! The same input gives the same bytes: run twice, and on one thread and on
-//! two (every complex written, statistics without their times).
+//! two (every complex written, its hex meshes too, statistics without their
+//! times).
 
-use brushfire::{generate, run, write_to, Format, Input, Options, ReadOptions, WriteOptions};
+use brushfire::{
+    generate, run, write_to, Format, HexMeshOptions, Input, Options, Outputs, ReadOptions, Sizing,
+    WriteOptions,
+};
 
 /// Everything a run produces that must not depend on timing: the
 /// statistics' JSON (times and memory left out) and every complex as `.vtu`
-/// (and `.hexex` for a parametrization).
+/// (and `.hexex` for a parametrization); and the hex meshes of the MC⁺ at
+/// scale 1 and at the coarsest, written (with the integer-grid map for a
+/// parametrization).
 fn outputs(input: &Input) -> Vec<Vec<u8>> {
+    let mut out = complexes(input);
+    let options = Options {
+        split_self_adjacent: true,
+        ..Options::default()
+    };
+    let c = run(input, &options).unwrap();
+    let dir = std::env::temp_dir().join(format!(
+        "brushfire-determinism-{}-{:?}",
+        std::process::id(),
+        std::thread::current().id()
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    for sizing in [HexMeshOptions::default().sizing, Sizing::Coarsest] {
+        let made = c
+            .hex_mesh(&HexMeshOptions {
+                sizing,
+                smooth: 2,
+                igm: input.is_parametrization(),
+                ..HexMeshOptions::default()
+            })
+            .unwrap();
+        let (mesh, igm) = (dir.join("h.vtu"), dir.join("h.hexex"));
+        let mut files = Outputs::new();
+        files.hex_mesh(&made.mesh, &mesh).unwrap();
+        if input.is_parametrization() {
+            files
+                .integer_grid_map(&made, &igm, &WriteOptions::default())
+                .unwrap();
+        }
+        files.write().unwrap();
+        out.push(std::fs::read(&mesh).unwrap());
+        if input.is_parametrization() {
+            out.push(std::fs::read(&igm).unwrap());
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+    out
+}
+
+/// The statistics and every complex, as bytes.
+fn complexes(input: &Input) -> Vec<Vec<u8>> {
     let options = Options {
         base_complex: true,
         ..Options::default()

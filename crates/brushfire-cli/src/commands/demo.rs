@@ -114,7 +114,10 @@ fn hex_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
         4_000_000,
     )?;
     let unit = wedges.hex_mesh(&HexMeshOptions::default())?;
-    println!("wedges-5-tets: {}", super::hexmesh::summary(&unit.statistics));
+    println!(
+        "wedges-5-tets: {}",
+        super::hexmesh::summary(&unit.statistics)
+    );
     let mc_plus = Geometry::of(&bracket.mc_plus());
     let hexes = Geometry::of_hex_mesh(&coarse.mesh)?;
     let panels = [
