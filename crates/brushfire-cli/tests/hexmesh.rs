@@ -158,6 +158,8 @@ fn bad_requests_are_refused_before_any_work_and_write_nothing() {
         (&["--scale", "50", "--max-hexes", "1000"], 6, "--max-hexes"),
         (&["--target-hexes", "0"], 2, "target-hexes"),
         (&["--solver-seconds", "nan"], 2, "seconds"),
+        (&["--smooth", "100000"], 2, "--smooth"),
+        (&["--max-hexes", "0"], 2, "--max-hexes"),
     ];
     for (extra, code, says) in cases {
         let mut args = vec!["hexmesh", s(&input), "-o", s(&out)];

@@ -35,7 +35,7 @@ pub struct SizingFlags {
     pub coarsest: bool,
     /// The most hexes to make; lengths that would make more are refused
     /// (exit 6) before any hex is made.
-    #[arg(long, value_name = "N", default_value_t = 20_000_000)]
+    #[arg(long, value_name = "N", default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_hexes: u64,
 }
 
@@ -103,10 +103,10 @@ pub struct HexMeshArgs {
     /// Write the statistics (with their `hexmesh` object) as JSON here.
     #[arg(long, value_name = "STATS.json")]
     pub json: Option<PathBuf>,
-    /// Rounds of boundary-projected smoothing (never lowers the minimum
-    /// scaled Jacobian, never adds an inverted hex).
-    #[arg(long, value_name = "K", default_value_t = 0)]
-    pub smooth: usize,
+    /// Rounds of boundary-projected smoothing, at most 1000 (never lowers
+    /// the minimum scaled Jacobian, never adds an inverted hex).
+    #[arg(long, value_name = "K", default_value_t = 0, value_parser = clap::value_parser!(u16).range(0..=1000))]
+    pub smooth: u16,
     /// How long the quantization may search for a proven optimum before it
     /// takes the best solution found (its gap is reported).
     #[arg(long, value_name = "T", default_value = "60", value_parser = parse_seconds)]
@@ -219,7 +219,7 @@ pub fn hexmesh(args: &HexMeshArgs) -> Result<ExitCode, Failure> {
             HexComplexArg::McPlus => QuantizedComplex::McPlus,
             HexComplexArg::Mc => QuantizedComplex::Mc,
         },
-        smooth: args.smooth,
+        smooth: usize::from(args.smooth),
         solver_time: args.solver_seconds,
         igm: args.igm.is_some(),
         ..args.sizing.options()
