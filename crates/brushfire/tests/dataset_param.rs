@@ -95,9 +95,7 @@ fn options(input_walls: bool) -> Options {
 /// Every exact parametrization runs with the validator passing on every
 /// complex; our MC⁺ and MC are no larger than MC3D's, our base complex (where
 /// both finished) is the same, and the walls stored in each MC3D-samples file
-/// give the block count MC3D reports for them. One known exception: on
-/// HANGER our MC⁺ keeps one wall more than MC3D's (29 against 28, from the
-/// same raw count of 29); our MC is 7 against its 10.
+/// give the block count MC3D reports for them.
 #[test]
 #[ignore = "needs dev data"]
 fn against_the_reference_implementation() {
@@ -125,8 +123,10 @@ fn against_the_reference_implementation() {
             row["bc_blocks"]
         );
         a.check_invariants(false).unwrap();
-        let plus_limit = n("mc_plus_blocks").unwrap() + usize::from(file.ends_with("hanger.hexex"));
-        assert!(b.mc_plus <= plus_limit, "{file}: MC+ above MC3D's");
+        assert!(
+            b.mc_plus <= n("mc_plus_blocks").unwrap(),
+            "{file}: MC+ above MC3D's"
+        );
         assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
         if let (Some(ours), Some(theirs)) = (b.bc, n("bc_blocks")) {
             assert_eq!(ours, theirs, "{file}: the base complex is unique");
@@ -142,6 +142,21 @@ fn against_the_reference_implementation() {
         checked += 1;
     }
     assert_eq!(checked, 22);
+}
+
+/// HANGER's boundary has 316 convex and 98 concave singular edges. Where a
+/// chain of concave edges bends at a convex edge, no singular node is: the
+/// walls that touch singularities only at such points may go in the MC⁺
+/// (when they counted, no wall of the 29 raw blocks could go).
+#[test]
+#[ignore = "needs dev data"]
+fn hanger_mc_plus_removes_walls_at_bends_of_concave_edges() {
+    let data = common::data_dir();
+    let file = "param/mc3d-samples/metamesh-guided-hexalab/2019_takayama_dualsheet__hanger.hexex";
+    let a = analyze(&data.join(file), &options(false)).unwrap_or_else(|e| panic!("{file}: {e}"));
+    a.check_invariants(false).unwrap();
+    let b = &a.statistics().blocks;
+    assert_eq!([b.raw, b.mc_plus, b.mc], [29, 25, 7]);
 }
 
 /// The float files, sanitized first (as MC3D does), through the whole

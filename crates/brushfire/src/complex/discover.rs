@@ -29,12 +29,23 @@ pub enum Discovered {
     Tori(Vec<ToroidalBlock>),
 }
 
-/// Per vertex: true when other than 0 or 2 singular edges meet there.
+/// True for a convex boundary edge: a quarter turn of cells around it.
+/// It is singular, but it bounds one block in every complex, so a point on
+/// it is always on a block edge and never ends up inside a block's face.
+fn is_convex_boundary<M: CellMesh>(mesh: &M, e: EdgeId) -> bool {
+    let fan = mesh.edge_fan(e);
+    fan.is_boundary() && mesh.sector_quarter_turns(e, 0, fan.cells.len()) == 1
+}
+
+/// Per vertex: true when other than 0 or 2 singular edges meet there, not
+/// counting convex boundary edges (nor does MC3D when it leaves them out of
+/// its singular edges): a corner of the boundary is no singular node, nor is
+/// a point where a chain of concave edges bends at a convex edge.
 fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
     let mut count = vec![0u32; mesh.vertex_count()];
     for e in 0..mesh.edge_count() {
         let e = EdgeId::new(e);
-        if mesh.is_singular(e) {
+        if mesh.is_singular(e) && !is_convex_boundary(mesh, e) {
             for v in mesh.edge_vertices(e) {
                 count[v.index()] += 1;
             }

@@ -93,7 +93,8 @@ pub struct Wall {
     /// Its parametric area.
     pub area: Rational,
     /// True when it touches a singular arc or a singular node (a node where
-    /// other than 0 or 2 singular edges meet): such walls stay in the MC⁺.
+    /// other than 0 or 2 singular edges meet, convex boundary edges not
+    /// counted): such walls stay in the MC⁺.
     pub touches_singularity: bool,
     /// True when it holds a feature facet or touches a feature edge or
     /// vertex: such walls are never removed (as MC3D preserves features).
@@ -153,7 +154,8 @@ pub struct Node {
     pub vertex: VertexId,
     /// The arcs that end here.
     pub arcs: Vec<ArcId>,
-    /// True when other than 0 or 2 singular edges meet here.
+    /// True when other than 0 or 2 singular edges meet here, not counting
+    /// convex boundary edges.
     pub singular: bool,
 }
 
@@ -253,7 +255,7 @@ impl Complex {
     }
 
     /// The number of singular nodes: where other than 0 or 2 singular
-    /// edges meet.
+    /// edges meet, convex boundary edges not counted.
     pub fn singular_node_count(&self) -> usize {
         self.nodes.iter().filter(|n| n.singular).count()
     }

@@ -324,3 +324,57 @@ fn a_feature_edge_in_a_flat_given_wall_is_an_arc_for_the_validator_too() {
     assert_eq!(out.raw.blocks.len(), 2);
     out.check_invariants("cube with a given wall and features", false);
 }
+
+#[test]
+fn walls_touching_a_bend_of_concave_edges_at_a_convex_one_go_in_the_mc_plus() {
+    // A 2 × 2 × 1 tower on the corner of a 4 × 4 × 1 slab, in its global
+    // chart, with the walls z = 1 under the tower and x = 2, y = 2 right
+    // across the slab given: 5 blocks (the tower and four slab quarters).
+    // The tower's two concave edges (x = 2 and y = 2 at height 1) meet at
+    // (2, 2, 1), where the tower's convex vertical edge starts: a bend of
+    // the concave chain, no singular node (a convex boundary edge does not
+    // count). The far halves of x = 2 and y = 2 touch the concave edges
+    // only there, so the MC⁺ removes one of them (then the other is part of
+    // a face of two walls): 4 blocks. Counting the convex edge kept all 5.
+    // Fully reduced: the slab in one block, the tower on it.
+    let mut cells = Vec::new();
+    for x in 0..4 {
+        for y in 0..4 {
+            cells.push([x, y, 0]);
+            if x < 2 && y < 2 {
+                cells.push([x, y, 1]);
+            }
+        }
+    }
+    let mut raw = param_of(&generate::polycube("tower", &cells), 1);
+    global_chart(&mut raw, &|_| None);
+    let (one, two) = (Rational::from_int(1), Rational::from_int(2));
+    let mut walls = Vec::new();
+    for (t, p) in raw.tets.iter().zip(&raw.params) {
+        for f in [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]] {
+            let all = |on: &dyn Fn(&[Rational; 3]) -> bool| f.iter().all(|&i| on(&p[i]));
+            let under_tower = all(&|q| q[2] == one && q[0] <= two && q[1] <= two);
+            let across = |a: usize| all(&|q| q[a] == two && q[2] <= one);
+            if under_tower || across(0) || across(1) {
+                let mut w = f.map(|i| t[i]);
+                w.sort_unstable();
+                walls.push((w, Rational::ZERO));
+            }
+        }
+    }
+    walls.sort_by_key(|w| w.0);
+    walls.dedup();
+    raw.walls = Some(walls);
+    let input = ParamInput::build(raw).expect("a polycube's global chart, iso walls");
+    let options = Options {
+        input_walls: true,
+        ..Options::default()
+    };
+    let out = run(&input, &options).unwrap_or_else(|e| panic!("{e}"));
+    out.check_invariants("tower with given walls", false);
+    let counts = [&out.raw, &out.mc_plus, &out.mc].map(|c| c.blocks.len());
+    assert_eq!(counts, [5, 4, 2]);
+    let at = |v: crate::ids::VertexId| out.mesh.positions[v.index()] == [2.0, 2.0, 1.0];
+    let bend = out.raw.nodes.iter().find(|n| at(n.vertex));
+    assert!(!bend.expect("a node at the bend").singular);
+}
