@@ -156,4 +156,94 @@ pub trait CellMesh {
     /// before jobs on several threads share the mesh (a job must never wait
     /// on a cache whose filling runs on the same thread pool).
     fn fill_caches(&self) {}
+    /// The mesh's elements in an order its numbering does not change (see
+    /// [`Canonical`]), computed when first asked for.
+    fn canonical(&self) -> &Canonical;
+}
+
+/// An order of a mesh's elements that renumbering the input does not
+/// change, for the stages that must break ties (the fires, torus cuts,
+/// discovery): vertices by position, compared exactly and lexicographically
+/// (coincident vertices, which nothing else tells apart, by id); every
+/// edge, facet and cell by the ranks of its corners, sorted, compared
+/// lexicographically. A conforming mesh has no two such elements with the
+/// same corners, so their order depends on positions alone.
+#[derive(Clone, Debug)]
+pub struct Canonical {
+    /// Per edge, its rank.
+    pub edge_rank: Vec<u32>,
+    /// Per facet, its rank.
+    pub facet_rank: Vec<u32>,
+    /// Per cell, its rank.
+    pub cell_rank: Vec<u32>,
+    /// The facets in rank order.
+    pub facets: Vec<FacetId>,
+    /// The cells in rank order.
+    pub cells: Vec<CellId>,
+}
+
+impl Canonical {
+    /// The canonical order of `mesh`.
+    pub fn of<M: CellMesh + ?Sized>(mesh: &M) -> Canonical {
+        let mut vertices: Vec<u32> = (0..mesh.vertex_count() as u32).collect();
+        let position = |v: u32| mesh.position(VertexId(v));
+        vertices.sort_by(|&a, &b| {
+            let (p, q) = (position(a), position(b));
+            (p[0].total_cmp(&q[0]))
+                .then(p[1].total_cmp(&q[1]))
+                .then(p[2].total_cmp(&q[2]))
+                .then(a.cmp(&b))
+        });
+        let mut vertex_rank = vec![0u32; vertices.len()];
+        for (r, &v) in vertices.iter().enumerate() {
+            vertex_rank[v as usize] = r as u32;
+        }
+        let rank_of = |sorted: &[u32]| {
+            let mut rank = vec![0u32; sorted.len()];
+            for (r, &x) in sorted.iter().enumerate() {
+                rank[x as usize] = r as u32;
+            }
+            rank
+        };
+        let edges: Vec<[VertexId; 2]> = (0..mesh.edge_count())
+            .map(|e| mesh.edge_vertices(EdgeId::new(e)))
+            .collect();
+        let edges = by_corners(&vertex_rank, edges.len(), |e| &edges[e]);
+        let facets = by_corners(&vertex_rank, mesh.facet_count(), |f| {
+            mesh.facet_vertices(FacetId::new(f))
+        });
+        let cells = by_corners(&vertex_rank, mesh.cell_count(), |c| {
+            mesh.cell_vertices(CellId::new(c))
+        });
+        Canonical {
+            edge_rank: rank_of(&edges),
+            facet_rank: rank_of(&facets),
+            cell_rank: rank_of(&cells),
+            facets: facets.into_iter().map(FacetId).collect(),
+            cells: cells.into_iter().map(CellId).collect(),
+        }
+    }
+}
+
+/// The ids `0..count` sorted by their elements' corners: the corners' ranks
+/// sorted, compared lexicographically (then by id, for elements with the
+/// same corners, which a conforming mesh does not have).
+fn by_corners<'m>(
+    vertex_rank: &[u32],
+    count: usize,
+    corners: impl Fn(usize) -> &'m [VertexId],
+) -> Vec<u32> {
+    let keys: Vec<[u32; 8]> = (0..count)
+        .map(|i| {
+            let mut k = [u32::MAX; 8];
+            for (slot, v) in k.iter_mut().zip(corners(i)) {
+                *slot = vertex_rank[v.index()];
+            }
+            k.sort_unstable();
+            k
+        })
+        .collect();
+    let mut ids: Vec<u32> = (0..count as u32).collect();
+    ids.sort_unstable_by(|&a, &b| keys[a as usize].cmp(&keys[b as usize]).then(a.cmp(&b)));
+    ids
 }

@@ -12,11 +12,12 @@ pub enum FireRule {
 
 /// The order in which singular edges are ignited. Fronts that meet at the
 /// same distance are resolved by queue order, so the two orders give two
-/// equally valid raw complexes.
+/// equally valid raw complexes. Both follow the mesh's canonical order
+/// ([`crate::cells::Canonical`]: by position), never its numbering.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Ignition {
-    /// Singular edges in increasing id order.
+    /// Singular edges in increasing canonical order.
     Forward,
-    /// Singular edges in decreasing id order.
+    /// Singular edges in decreasing canonical order.
     Reverse,
 }

@@ -397,8 +397,7 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
         }
         let axis = a.face.axis();
         let mid = &c.blocks[a.block.index()].dims[axis.index()] / &Rational::from_int(2);
-        let mut cells: Vec<CellId> = (0..mesh.cell_count())
-            .map(CellId::new)
+        let mut cells: Vec<CellId> = (mesh.canonical().cells.iter().copied())
             .filter(|x| c.cell_block[x.index()] == a.block)
             .collect();
         let spans_mid = |x: &CellId| {

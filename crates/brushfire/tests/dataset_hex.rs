@@ -133,8 +133,26 @@ fn every_dev_hex_mesh() {
     }
 }
 
+/// Meshes where our raw complex or MC⁺ is above MC3D's since ties go by
+/// position instead of by id (renumbering invariance, issue 13 item 3), with
+/// our raw, MC⁺ and MC, asserted exactly so that they cannot silently grow:
+/// the id order of these files happened to suit them (before: raw 128 and
+/// MC⁺ 121 on the first, raw 215 and MC⁺ 167 on the second). The search
+/// over orders is to bring them back.
+const ABOVE_THE_REFERENCE: &[(&str, [usize; 3])] = &[
+    (
+        "hex/hexalab/2016_cherchi_pcsimp/rockerarm_polycube_out.mesh",
+        [129, 123, 33],
+    ),
+    (
+        "hex/hexalab/2019_cherchi_selpad/Lego_L2.mesh",
+        [251, 185, 52],
+    ),
+];
+
 /// The base complex is unique: ours equals MC3D's on every mesh it ran on,
-/// and our raw, MC⁺ and MC are no larger than its.
+/// and our raw, MC⁺ and MC are no larger than its (but on the files of
+/// [`ABOVE_THE_REFERENCE`], whose counts are asserted instead).
 #[test]
 #[ignore = "needs dev data"]
 fn against_the_reference_implementation() {
@@ -164,6 +182,11 @@ fn against_the_reference_implementation() {
             f[file], want["bc"], want["raw"], want["mc+"], want["mc"]
         );
         assert_eq!(b, want["bc"], "{}: base complex", f[file]);
+        if let Some((_, ours)) = ABOVE_THE_REFERENCE.iter().find(|(n, _)| *n == f[file]) {
+            assert_eq!([r, p, m], *ours, "{}: raw, MC⁺, MC", f[file]);
+            checked += 1;
+            continue;
+        }
         assert!(
             r <= want["raw"] && p <= want["mc+"] && m <= want["mc"],
             "{}: more blocks than MC3D",

@@ -41,14 +41,17 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
     let mut shapes = Vec::new();
     let mut tori = Vec::new();
     let mut members: Vec<CellId> = Vec::new();
-    for root in 0..nc {
-        if cell_block[root].0 != u32::MAX {
+    // Blocks are numbered, and developed from, the lowest cell in the
+    // canonical order, so that neither depends on the mesh's numbering.
+    let canonical = mesh.canonical();
+    for &root in &canonical.cells {
+        if cell_block[root.index()].0 != u32::MAX {
             continue;
         }
         let b = BlockId::new(shapes.len());
         members.clear();
-        members.push(CellId::new(root));
-        cell_block[root] = b;
+        members.push(root);
+        cell_block[root.index()] = b;
         let mut holonomy: Option<Transition> = None;
         let mut next = 0;
         while next < members.len() {
@@ -88,13 +91,16 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
                     format!("block {b} has a holonomy {h:?} that is not a torus's"),
                 )
             })?;
-            let charts = members
+            // The cells in canonical order: torus cuts seed from the first.
+            let mut cells = members.clone();
+            cells.sort_unstable_by_key(|c| canonical.cell_rank[c.index()]);
+            let charts = cells
                 .iter()
                 .map(|c| cell_chart[c.index()].clone())
                 .collect();
             tori.push(ToroidalBlock {
                 block: b,
-                cells: members.clone(),
+                cells,
                 charts,
                 axis,
             });

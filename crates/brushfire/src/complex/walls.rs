@@ -95,8 +95,9 @@ pub(super) fn components<M: CellMesh>(
     let mut facet_flip = vec![false; nf];
     let mut wall_facets = Vec::new();
     let mut stack = Vec::new();
-    for start in 0..nf {
-        let start = FacetId::new(start);
+    // Walls are numbered in the canonical order of their first facets, so
+    // that ties broken by wall id do not depend on the mesh's numbering.
+    for &start in &mesh.canonical().facets {
         if !walls.is_tagged(start) || facet_wall[start.index()].is_some() {
             continue;
         }

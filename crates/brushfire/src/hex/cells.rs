@@ -4,7 +4,7 @@
 use std::borrow::Cow;
 
 use super::mesh::{split_half, HexMesh};
-use crate::cells::{CellMesh, EdgeFan};
+use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::exact::Rational;
 use crate::frame::{Dir, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
@@ -78,6 +78,10 @@ impl CellMesh for HexMesh {
 
     fn position(&self, v: VertexId) -> [f64; 3] {
         self.positions[v.index()]
+    }
+
+    fn canonical(&self) -> &Canonical {
+        self.canonical.get_or_init(|| Canonical::of(self))
     }
 
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {

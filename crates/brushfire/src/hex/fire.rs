@@ -30,24 +30,34 @@ impl HexMesh {
     /// Run the fire from every singular edge (paper Alg. 1). Entries are
     /// processed in order of distance, ties in order of insertion: a FIFO
     /// queue, since every push is one step farther than the entry that made
-    /// it. Boundary facets are tagged at the end.
+    /// it. Insertion follows the mesh's canonical order, not its numbering:
+    /// singular edges by rank (in reverse for [`Ignition::Reverse`]), the
+    /// facets one entry pushes by rank. Boundary facets are tagged at the end.
     pub fn burn(&self, rule: FireRule, ignition: Ignition) -> Walls {
+        let canonical = self.canonical();
+        let facet_rank = |f: FacetId| canonical.facet_rank[f.index()];
         let mut walls = Walls::new(self.facet_count());
         let mut tags_at_edge = vec![0u8; self.edge_count()];
         let mut queue: VecDeque<(EdgeId, FacetId, u32)> = VecDeque::new();
-        let mut ignite = |e: usize| {
-            let e = EdgeId::new(e);
-            if self.is_singular(e) {
-                for &f in self.edge_fan(e).facets {
-                    if self.facet_half_facets(f)[1].is_some() {
-                        queue.push_back((e, f, 0));
-                    }
-                }
-            }
-        };
-        match ignition {
-            Ignition::Forward => (0..self.edge_count()).for_each(&mut ignite),
-            Ignition::Reverse => (0..self.edge_count()).rev().for_each(&mut ignite),
+        let mut sources: Vec<EdgeId> = (0..self.edge_count())
+            .map(EdgeId::new)
+            .filter(|&e| self.is_singular(e))
+            .collect();
+        sources.sort_unstable_by_key(|e| canonical.edge_rank[e.index()]);
+        if ignition == Ignition::Reverse {
+            sources.reverse();
+        }
+        let mut pushes: Vec<(EdgeId, FacetId)> = Vec::new();
+        for e in sources {
+            pushes.extend(
+                self.edge_fan(e)
+                    .facets
+                    .iter()
+                    .filter(|&&f| self.facet_half_facets(f)[1].is_some())
+                    .map(|&f| (e, f)),
+            );
+            pushes.sort_unstable_by_key(|&(_, f)| facet_rank(f));
+            queue.extend(pushes.drain(..).map(|(e, f)| (e, f, 0)));
         }
         while let Some((e, f, d)) = queue.pop_front() {
             if walls.is_tagged(f) {
@@ -67,9 +77,11 @@ impl HexMesh {
                 }
                 let opp = self.opposite_facet(next, f);
                 if !walls.is_tagged(opp) {
-                    queue.push_back((next, opp, d + 1));
+                    pushes.push((next, opp));
                 }
             }
+            pushes.sort_unstable_by_key(|&(_, g)| facet_rank(g));
+            queue.extend(pushes.drain(..).map(|(e, g)| (e, g, d + 1)));
         }
         walls.tag_boundary(self);
         walls

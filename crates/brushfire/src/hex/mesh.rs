@@ -28,6 +28,8 @@ pub struct HexMesh {
     /// chart to the second's, and back (identity on boundary facets).
     pub(crate) facet_transition: Vec<[HexTransition; 2]>,
     pub(crate) edge_singular: Vec<bool>,
+    /// The numbering-free order of the elements, computed when first asked for.
+    pub(crate) canonical: std::sync::OnceLock<crate::cells::Canonical>,
     /// Things worth telling the user about the input (dropped vertices,
     /// reoriented or tangled hexes, relabelled cells).
     pub notes: Vec<String>,
@@ -96,6 +98,7 @@ impl HexMesh {
             conn,
             facet_transition: Vec::new(),
             edge_singular,
+            canonical: std::sync::OnceLock::new(),
             notes,
         };
         mesh.build_transitions();

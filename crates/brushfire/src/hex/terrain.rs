@@ -72,12 +72,20 @@ fn cut_tori(
         if cut[t] {
             continue;
         }
-        let seed = tori[t].cells.iter().find_map(|&c| {
-            mesh.cell_facets(c)
-                .iter()
-                .copied()
-                .find(|&f| !walls.is_tagged(f) && across_axis(c, f) == Some(t))
-        });
+        // The seed is the torus's facet across its axis of lowest canonical
+        // rank, so that the cut does not depend on the mesh's numbering.
+        let rank = &mesh.canonical().facet_rank;
+        let tagged = &*walls;
+        let seed = tori[t]
+            .cells
+            .iter()
+            .flat_map(|&c| {
+                mesh.cell_facets(c)
+                    .iter()
+                    .copied()
+                    .filter(move |&f| !tagged.is_tagged(f) && across_axis(c, f) == Some(t))
+            })
+            .min_by_key(|f| rank[f.index()]);
         let seed = seed.ok_or_else(|| {
             InternalError::new(
                 "torus splitting",

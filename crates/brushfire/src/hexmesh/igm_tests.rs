@@ -128,10 +128,12 @@ fn halving_every_arc_scales_psi_and_cuts_nothing() {
 }
 
 /// The staircase's complex has a block two voxels long with a T-node on
-/// two of its faces, where the walls between the voxel columns x ∈ [0, 1]
-/// and [1, 2] meet it. Twice as long across x ∈ [1, 2], the T-node sits at
-/// a third of the block's quantized length instead of half of it.
-const STAIRCASE: &Stretch = &[(0, 1.0, 2.0, 2)];
+/// two of its faces, where the walls between the voxel rows y ∈ [0, 1] and
+/// [1, 2] meet it. Twice as long across y ∈ [1, 2], the T-node sits at a
+/// third of the block's quantized length instead of half of it. (The
+/// staircase is symmetric under x ↔ y; which of its two crossing fronts
+/// goes on, and so which way the T points, is the fire's tie rule's choice.)
+const STAIRCASE: &Stretch = &[(1, 1.0, 2.0, 2)];
 
 /// The bracket stretched along all three axes, across T-junctions on
 /// inner walls and the cut torus.

@@ -380,10 +380,16 @@ impl Arena {
             .ok_or_else(|| broken(format!("the edge to split, {:?}, does not exist", [x, y])))?;
         let fan = self.fan([x, y], start)?;
         let m = self.positions.len() as u32;
+        // The new position, interpolated from the lower end by position (not
+        // by id), so that renumbering the input does not move it.
         let (px, py) = (self.positions[x as usize], self.positions[y as usize]);
-        let l = lambda.to_f64();
+        let ((pa, pb), l) = if lexicographic(&px, &py).is_le() {
+            ((px, py), lambda.to_f64())
+        } else {
+            ((py, px), (&Rational::ONE - lambda).to_f64())
+        };
         self.positions
-            .push(std::array::from_fn(|i| px[i] + l * (py[i] - px[i])));
+            .push(std::array::from_fn(|i| pa[i] + l * (pb[i] - pa[i])));
         // Second children, appended in fan order.
         let first_new = self.tets.len() as u32;
         let second: FxHashMap<u32, u32> = fan
@@ -515,4 +521,11 @@ impl Arena {
     pub fn flat_tets(&self) -> Vec<VertexId> {
         self.tets.iter().flatten().map(|&v| VertexId(v)).collect()
     }
+}
+
+/// Positions compared exactly, coordinate by coordinate.
+pub(crate) fn lexicographic(p: &[f64; 3], q: &[f64; 3]) -> std::cmp::Ordering {
+    (p[0].total_cmp(&q[0]))
+        .then(p[1].total_cmp(&q[1]))
+        .then(p[2].total_cmp(&q[2]))
 }

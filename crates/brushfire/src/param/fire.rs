@@ -5,8 +5,11 @@
 //! travelled, the direction of travel, and the iso-plane it burns in (axis
 //! and value, in one input tet's chart). Entries whose edge lies inside one
 //! input tet come first, so that a front crosses an input tet at once; then
-//! nearer ones; ties go by insertion order. An entry naming an edge or face
-//! that has since been split is replaced by its live pieces when it is taken.
+//! nearer ones; ties go by insertion order, and entries made together (by one
+//! ignited edge, one burnt face, one split) are inserted in the order of
+//! their faces' and edges' positions, which renumbering does not change. An
+//! entry naming an edge or face that has since been split is replaced by its
+//! live pieces when it is taken.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -20,6 +23,12 @@ use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition};
 use crate::frame::{Axis, Dir, Rotation};
 use crate::topology::NO_CELL;
+
+/// An integer that orders like `x` (IEEE 754's total order).
+fn ordered(x: f64) -> i64 {
+    let b = x.to_bits() as i64;
+    b ^ (((b >> 63) as u64) >> 1) as i64
+}
 
 /// An iso-plane: coordinate `axis` equals `value`, in the chart of input tet `chart`.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -38,7 +47,12 @@ struct Entry {
     /// 0 when the edge lies inside one input tet, else 1.
     rank: u8,
     distance: Rational,
+    /// The order of insertion.
     seq: u64,
+    /// The positions of the face's corners and then the edge's, each sorted:
+    /// entries made together are inserted in this order, which renumbering
+    /// the input does not change.
+    place: [[i64; 3]; 5],
     edge: Edge,
     face: Face,
     /// The direction of travel, in the plane's chart.
@@ -55,6 +69,8 @@ pub struct Fire<'a> {
     input: &'a ParamInput,
     rule: FireRule,
     queue: BinaryHeap<Reverse<Entry>>,
+    /// Entries made since the last [`Fire::flush`], not yet numbered.
+    batch: Vec<Entry>,
     seq: u64,
     /// Edge splits made.
     pub splits: usize,
@@ -68,6 +84,7 @@ impl<'a> Fire<'a> {
             input,
             rule,
             queue: BinaryHeap::new(),
+            batch: Vec::new(),
             seq: 0,
             splits: 0,
         })
@@ -120,18 +137,30 @@ impl<'a> Fire<'a> {
     ) -> Result<(), InternalError> {
         let fan = self.arena.fan(edge, self.tet_with(&edge, hint)?)?;
         let rank = u8::from(!self.inside_one_tet(&fan));
-        self.seq += 1;
-        self.queue.push(Reverse(Entry {
+        self.batch.push(Entry {
             rank,
             distance,
-            seq: self.seq,
+            seq: 0,
+            place: self.place(&edge, &face),
             edge,
             face,
             dir,
             plane,
             hint,
-        }));
+        });
         Ok(())
+    }
+
+    /// Number the entries made since the last flush in the order of their
+    /// places, and queue them.
+    fn flush(&mut self) {
+        let mut batch = std::mem::take(&mut self.batch);
+        batch.sort_by(|a, b| a.place.cmp(&b.place));
+        for mut e in batch {
+            self.seq += 1;
+            e.seq = self.seq;
+            self.queue.push(Reverse(e));
+        }
     }
 
     /// In tet `t`, the face on edge `(a, b)` that lies in the plane
@@ -183,6 +212,13 @@ impl<'a> Fire<'a> {
             .collect();
         sources.sort_unstable();
         sources.dedup();
+        // Ignite by place, not by id.
+        let place = |e: &Edge| {
+            let mut p = e.map(|v| self.arena.positions[v as usize].map(ordered));
+            p.sort_unstable();
+            p
+        };
+        sources.sort_by_cached_key(place);
         if ignition == Ignition::Reverse {
             sources.reverse();
         }
@@ -200,6 +236,7 @@ impl<'a> Fire<'a> {
                     break;
                 }
             }
+            self.flush();
         }
         Ok(())
     }
@@ -280,9 +317,19 @@ impl<'a> Fire<'a> {
     }
 
     fn requeue(&mut self, mut e: Entry) {
-        self.seq += 1;
-        e.seq = self.seq;
-        self.queue.push(Reverse(e));
+        e.place = self.place(&e.edge, &e.face);
+        self.batch.push(e);
+    }
+
+    /// An entry's place: its face's corners and its edge's by position,
+    /// each sorted, as integers that order like the coordinates.
+    fn place(&self, edge: &Edge, face: &Face) -> [[i64; 3]; 5] {
+        let key = |v: u32| self.arena.positions[v as usize].map(ordered);
+        let mut f = face.map(key);
+        f.sort_unstable();
+        let mut e = edge.map(key);
+        e.sort_unstable();
+        [f[0], f[1], f[2], e[0], e[1]]
     }
 
     /// The number of wall faces around an interior edge.
@@ -299,7 +346,11 @@ impl<'a> Fire<'a> {
     /// `max_tets` tets.
     pub fn run(&mut self, ignition: Ignition, max_tets: usize) -> Result<bool, InternalError> {
         self.ignite(ignition)?;
-        while let Some(Reverse(entry)) = self.queue.pop() {
+        loop {
+            self.flush();
+            let Some(Reverse(entry)) = self.queue.pop() else {
+                break;
+            };
             if self.arena.tet_count() > max_tets {
                 return Ok(false);
             }

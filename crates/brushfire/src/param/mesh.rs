@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use super::geom::{aligned_axis, area2, fit, orientation, sub, volume6, P3};
 use super::turns::{quarter_turns_about, sweep};
-use crate::cells::{CellMesh, EdgeFan};
+use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::Rational;
 use crate::frame::{Axis, Dir, Rotation, Transition};
@@ -54,6 +54,8 @@ pub struct TetMesh {
     facet_feature: Vec<bool>,
     /// Per vertex, true for a feature vertex.
     vertex_feature: Vec<bool>,
+    /// The numbering-free order of the elements, computed when first asked for.
+    canonical: std::sync::OnceLock<Canonical>,
     /// Per tet, its parametric volume, computed when first asked for.
     volumes: std::sync::OnceLock<Vec<Rational>>,
     /// The parametric volume of the whole mesh (a refined mesh's is its
@@ -135,6 +137,7 @@ impl TetMesh {
             edge_feature: Vec::new(),
             facet_feature: Vec::new(),
             vertex_feature: Vec::new(),
+            canonical: std::sync::OnceLock::new(),
             volumes: std::sync::OnceLock::new(),
             total_volume: std::sync::OnceLock::new(),
             areas: std::sync::OnceLock::new(),
@@ -416,6 +419,7 @@ impl TetMesh {
             edge_feature: self.edge_feature.clone(),
             facet_feature: self.facet_feature.clone(),
             vertex_feature: self.vertex_feature.clone(),
+            canonical: self.canonical.clone(),
             volumes: self.volumes.clone(),
             total_volume: self.total_volume.clone(),
             areas: self.areas.clone(),
@@ -549,6 +553,10 @@ impl CellMesh for TetMesh {
 
     fn position(&self, v: VertexId) -> [f64; 3] {
         self.positions[v.index()]
+    }
+
+    fn canonical(&self) -> &Canonical {
+        self.canonical.get_or_init(|| Canonical::of(self))
     }
 
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {

@@ -7,6 +7,7 @@ mod hexmesh_smooth;
 mod hexmesh_write;
 mod param;
 mod render;
+mod renumber;
 mod sanitize;
 mod synthetic;
 mod validator;
