@@ -75,7 +75,7 @@ fn code(text: &str) -> String {
         if t.starts_with("#[cfg(test)]")
             && lines
                 .peek()
-                .is_some_and(|next| next.trim_start().starts_with("mod "))
+                .is_some_and(|next| module_name(next.trim_start()).is_some())
         {
             break;
         }
@@ -137,6 +137,13 @@ fn references(module: &[String], code: &str, modules: &BTreeSet<Vec<String>>) ->
         .collect()
 }
 
+/// What follows `mod ` in a module declaration, of any visibility.
+fn module_name(line: &str) -> Option<&str> {
+    ["mod ", "pub(crate) mod ", "pub(super) mod ", "pub mod "]
+        .iter()
+        .find_map(|p| line.strip_prefix(p))
+}
+
 /// The modules a file declares as test modules (`#[cfg(test)]` before
 /// `mod name;`), as module paths below `module`.
 fn test_modules(module: &[String], text: &str) -> Vec<Vec<String>> {
@@ -147,7 +154,7 @@ fn test_modules(module: &[String], text: &str) -> Vec<Vec<String>> {
             continue;
         }
         let Some(next) = lines.peek() else { break };
-        if let Some(name) = next.strip_prefix("mod ").and_then(|n| n.strip_suffix(';')) {
+        if let Some(name) = module_name(next).and_then(|n| n.strip_suffix(';')) {
             let mut m = module.to_vec();
             m.push(name.to_string());
             out.push(m);
