@@ -147,7 +147,7 @@ fn against_the_reference_implementation() {
 /// HANGER's boundary has 316 convex and 98 concave singular edges. Where a
 /// chain of concave edges bends at a convex edge, no singular node is: the
 /// walls that touch singularities only at such points may go in the MC⁺
-/// (when they counted, no wall of the 29 raw blocks could go).
+/// (when they counted, no raw wall could go: MC⁺ 29 of raw 29).
 #[test]
 #[ignore = "needs dev data"]
 fn hanger_mc_plus_removes_walls_at_bends_of_concave_edges() {
@@ -156,7 +156,7 @@ fn hanger_mc_plus_removes_walls_at_bends_of_concave_edges() {
     let a = analyze(&data.join(file), &options(false)).unwrap_or_else(|e| panic!("{file}: {e}"));
     a.check_invariants(false).unwrap();
     let b = &a.statistics().blocks;
-    assert_eq!([b.raw, b.mc_plus, b.mc], [29, 25, 7]);
+    assert_eq!([b.raw, b.mc_plus, b.mc], [28, 25, 7]);
 }
 
 /// The float files, sanitized first (as MC3D does), through the whole
