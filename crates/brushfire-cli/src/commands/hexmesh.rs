@@ -46,7 +46,7 @@ impl SizingFlags {
             (_, _, true) => Sizing::Coarsest,
             (_, Some(n), _) => Sizing::TargetHexes(n),
             (Some(s), _, _) => Sizing::Scale(s.clone()),
-            (None, None, false) => Sizing::Scale(Rational::ONE),
+            (None, None, false) => HexMeshOptions::default().sizing,
         }
     }
 
