@@ -46,6 +46,16 @@ impl Rational {
         Some(Self::from_i128(num as i128, den as i128))
     }
 
+    /// `num / den` already in lowest terms with `den > 0` (not checked in
+    /// release builds).
+    pub(crate) fn new_reduced(num: i64, den: i64) -> Rational {
+        debug_assert!(den > 0 && gcd_u128(num.unsigned_abs() as u128, den as u128) == 1);
+        if num == 0 {
+            return Rational::ZERO;
+        }
+        Rational(Repr::Small { num, den })
+    }
+
     /// `num / den` from arbitrary-precision parts. Returns `None` when `den` is zero.
     pub(crate) fn from_big(num: BigInt, den: BigInt) -> Option<Rational> {
         if den.is_zero() {
@@ -364,7 +374,10 @@ impl PartialEq for Rational {
     fn eq(&self, other: &Self) -> bool {
         match (&self.0, &other.0) {
             (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) => a == c && b == d,
-            (Repr::Big(a), Repr::Big(b)) => a == b,
+            // Canonical form: equal values have equal parts. (`BigRational`'s
+            // own `==` expands both into continued fractions, a big division
+            // per step.)
+            (Repr::Big(a), Repr::Big(b)) => a.numer() == b.numer() && a.denom() == b.denom(),
             // Canonical form: an inline value never equals a big one.
             _ => false,
         }
@@ -382,8 +395,11 @@ impl Hash for Rational {
                 den.hash(state);
             }
             Repr::Big(b) => {
+                // The parts, not `BigRational`'s hash (a continued fraction,
+                // a big division per term); canonical, so equal values agree.
                 1u8.hash(state);
-                b.hash(state);
+                b.numer().hash(state);
+                b.denom().hash(state);
             }
         }
     }
@@ -400,13 +416,16 @@ impl Ord for Rational {
                     (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
                 }
             }
-            _ => {
-                let ((a, b), (c, d)) = (self.big_parts(), other.big_parts());
-                match self.signum().cmp(&other.signum()) {
-                    Ordering::Equal => (a * d).cmp(&(c * b)),
-                    unequal => unequal,
+            _ => match self.signum().cmp(&other.signum()) {
+                Ordering::Equal => {
+                    if let Some(order) = approximate_order(self, other) {
+                        return order;
+                    }
+                    let ((a, b), (c, d)) = (self.big_parts(), other.big_parts());
+                    (a * d).cmp(&(c * b))
                 }
-            }
+                unequal => unequal,
+            },
         }
     }
 }
@@ -455,11 +474,41 @@ impl Neg for Rational {
     }
 }
 
+/// The order of `x` and `y` (of one sign) from their nearest doubles, when
+/// these decide it: each is within a few ulps of its value (relative error
+/// below 2⁻⁵⁰, see [`big_to_f64`]), so a relative gap above 2⁻³⁰ is the
+/// values' own. `None` (decide exactly) when they are that close, or
+/// outside the normal range of doubles.
+fn approximate_order(x: &Rational, y: &Rational) -> Option<Ordering> {
+    let (a, b) = (x.to_f64(), y.to_f64());
+    let normal = |v: f64| v.is_finite() && v.abs() >= 1e-290 && v.abs() <= 1e290;
+    if !(normal(a) && normal(b)) {
+        return None;
+    }
+    let gap = (a - b).abs();
+    (gap > a.abs().max(b.abs()) * (1.0 / (1u64 << 30) as f64)).then(|| a.total_cmp(&b))
+}
+
 /// The top 64 bits of `x` as `(bits, shift)` with `x ≈ bits · 2^shift`
 /// (relative error below 2⁻⁶³).
 fn top_bits(x: &num_bigint::BigUint) -> (u64, i64) {
     let shift = x.bits().saturating_sub(64);
-    let top = (x >> shift).iter_u64_digits().next().unwrap_or(0);
+    // The two highest 64-bit digits hold the top 64 bits: read them in
+    // place (`x >> shift` would allocate a copy of `x`).
+    let mut digits = x.iter_u64_digits().rev();
+    let Some(high) = digits.next() else {
+        return (0, 0);
+    };
+    if shift == 0 {
+        return (high, 0);
+    }
+    let used = 64 - high.leading_zeros();
+    let low = digits.next().unwrap_or(0);
+    let top = if used == 64 {
+        high
+    } else {
+        (high << (64 - used)) | (low >> used)
+    };
     (top, shift as i64)
 }
 
@@ -707,6 +756,45 @@ mod tests {
 
     fn r(n: i64, d: i64) -> Rational {
         Rational::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn top_bits_are_those_of_the_shifted_value() {
+        use num_bigint::BigUint;
+        let mut x = BigUint::from(0x9e37_79b9_7f4a_7c15u64);
+        for k in 0..200u32 {
+            let shift = x.bits().saturating_sub(64);
+            let expected = (&x >> shift).iter_u64_digits().next().unwrap_or(0);
+            assert_eq!(top_bits(&x), (expected, shift as i64), "{x}");
+            x = &x * 3u32 + k;
+        }
+        assert_eq!(top_bits(&BigUint::from(0u8)), (0, 0));
+        assert_eq!(top_bits(&(BigUint::from(1u8) << 128)), (1 << 63, 65));
+    }
+
+    #[test]
+    fn wide_values_compare_hash_and_equal_by_their_parts() {
+        use std::collections::hash_map::DefaultHasher;
+        let hash = |x: &Rational| {
+            let mut h = DefaultHasher::new();
+            x.hash(&mut h);
+            h.finish()
+        };
+        let third = r(1, 3);
+        let mut a = Rational::from_big(BigInt::from(7), BigInt::from(3).pow(50)).unwrap();
+        for _ in 0..3 {
+            let b = &(&a * &third) * &Rational::from_int(3);
+            assert!(!a.is_inline());
+            assert_eq!(a, b);
+            assert_eq!(hash(&a), hash(&b));
+            let c = &a + &Rational::from_big(BigInt::from(1), BigInt::from(3).pow(90)).unwrap();
+            assert_ne!(a, c);
+            assert_eq!(a.cmp(&c), Ordering::Less);
+            assert_eq!(c.cmp(&a), Ordering::Greater);
+            assert_eq!((-&c).cmp(&-&a), Ordering::Less);
+            assert_eq!(a.cmp(&r(1, 2)), a.to_big().cmp(&r(1, 2).to_big()));
+            a = &a * &Rational::from_big(BigInt::from(10).pow(30), BigInt::from(11)).unwrap();
+        }
     }
 
     #[test]
