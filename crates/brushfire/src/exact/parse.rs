@@ -91,24 +91,45 @@ fn decimal(s: &str) -> Result<Rational, ParseError> {
     {
         return Err(ParseError::NotANumber);
     }
-    let all = format!("{int}{frac}");
     let scale = exp.saturating_sub(frac.len() as i64);
-    // The value is `all · 10^scale`: check the size of both parts first.
-    let numerator = significant(&all);
+    // The value is `int frac · 10^scale`: check the size of both parts first.
+    let lead = int
+        .bytes()
+        .chain(frac.bytes())
+        .take_while(|&b| b == b'0')
+        .count();
+    let numerator = (int.len() + frac.len() - lead) as u64;
     if numerator > 0 {
         check_size(numerator.saturating_add(scale.max(0) as u64))?;
         check_size(scale.min(0).unsigned_abs())?;
     }
-    if all.len() <= 18 && (-18..=0).contains(&scale) {
-        // Fast path: fits i64 over a power of ten.
-        let n: i64 = all.parse().map_err(|_| ParseError::NotANumber)?;
-        return Rational::new(n, 10i64.pow((-scale) as u32)).ok_or(ParseError::NotANumber);
-    }
     if numerator == 0 {
         return Ok(Rational::ZERO);
     }
-    let n: BigInt = all.parse().map_err(|_| ParseError::NotANumber)?;
+    let digits = || int.bytes().chain(frac.bytes()).skip(lead);
+    if numerator <= 18 && (-18..=0).contains(&scale) {
+        // Fast path: fits i64 over a power of ten, read without allocating.
+        let n = digits().fold(0i64, |n, b| n * 10 + i64::from(b - b'0'));
+        return Ok(over_power_of_ten(n, (-scale) as u32));
+    }
+    let bytes: Vec<u8> = digits().map(|b| b - b'0').collect();
+    let n =
+        BigInt::from_radix_be(num_bigint::Sign::Plus, &bytes, 10).ok_or(ParseError::NotANumber)?;
     Ok(&Rational::from_big(n, BigInt::from(1u8)).expect("non-zero") * &pow10(scale))
+}
+
+/// `n / 10^k` (`n > 0`, `k ≤ 18`) in lowest terms: only twos and fives can
+/// cancel, so no gcd is needed.
+fn over_power_of_ten(mut n: i64, k: u32) -> Rational {
+    let twos = n.trailing_zeros().min(k);
+    n >>= twos;
+    let mut fives = 0;
+    while fives < k && n % 5 == 0 {
+        n /= 5;
+        fives += 1;
+    }
+    let den = (1i64 << (k - twos)) * 5i64.pow(k - fives);
+    Rational::new_reduced(n, den)
 }
 
 impl Rational {
@@ -212,6 +233,38 @@ mod tests {
         );
         assert_eq!(p(&format!("{}1", "0".repeat(5000))), Rational::ONE);
         assert_eq!(p("0e999999999"), Rational::ZERO);
+    }
+
+    #[test]
+    fn short_decimals_are_reduced_like_long_ones() {
+        // The allocation-free path (at most 18 digits over at most 10^18)
+        // against the value built from big integers.
+        let slow = |int: &str, frac: &str, exp: i64| {
+            let n: BigInt = format!("{int}{frac}").parse().unwrap();
+            &Rational::from_big(n, BigInt::from(1u8)).unwrap() * &pow10(exp - frac.len() as i64)
+        };
+        for (int, frac) in [
+            ("0", "5"),
+            ("12", "340"),
+            ("0", "000125"),
+            ("3", "2"),
+            ("123456789", "012345678"),
+            ("999999999999999999", ""),
+            ("1234567890123456789", ""),
+            (
+                "0",
+                "1000000000000000055511151231257827021181583404541015625",
+            ),
+            ("7", "8125"),
+            ("640", ""),
+            ("0", "0000000000000000001"),
+        ] {
+            for exp in [-20, -3, 0, 2, 5] {
+                let token = format!("{int}.{frac}e{exp}");
+                assert_eq!(p(&token), slow(int, frac, exp), "{token}");
+                assert_eq!(p(&format!("-{token}")), -slow(int, frac, exp), "-{token}");
+            }
+        }
     }
 
     #[test]

@@ -104,7 +104,86 @@ fn coordinate(lx: &mut Lexer) -> Result<f64, InputError> {
 }
 
 /// Parse a `.hexex` file's text.
+///
+/// The parameters, most of the work, are parsed in parallel chunks once the
+/// file's structure has been read; a file with anything wrong is read again
+/// in order by [`parse_in_order`], so that the error reported is the first
+/// one in the file, whatever the thread count.
 pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
+    match parse_parallel(text, path) {
+        Some(m) => Ok(m),
+        None => parse_in_order(text, path),
+    }
+}
+
+/// Parameter tokens per tet.
+const TET_PARAMETERS: usize = 12;
+
+/// [`parse`] for a well-formed file: the structure in order, the start of
+/// each tet's parameters kept as a byte offset, then the parameters in
+/// parallel. `None` at anything unexpected (an error, a comment among the
+/// parameters, a file too large for `u32` offsets).
+fn parse_parallel(text: &str, path: &Path) -> Option<RawParamMesh> {
+    use rayon::prelude::*;
+    u32::try_from(text.len()).ok()?;
+    let mut lx = Lexer::new(text, path, Some(b'#'));
+    let mut m = RawParamMesh {
+        path: path.to_path_buf(),
+        ..RawParamMesh::default()
+    };
+    let nv = lx.expect_count("").ok()?;
+    m.positions.reserve(lx.capacity(nv, 6));
+    for _ in 0..nv {
+        let mut p = [0.0; 3];
+        for x in &mut p {
+            *x = coordinate(&mut lx).ok()?;
+        }
+        m.positions.push(p);
+    }
+    let nt = lx.expect_count("").ok()?;
+    let room = lx.capacity(nt, 32);
+    m.tets.reserve(room);
+    m.tet_lines.reserve(room);
+    let mut starts: Vec<u32> = Vec::with_capacity(room);
+    for _ in 0..nt {
+        let mut tet = [0u32; 4];
+        for v in &mut tet {
+            *v = lx.expect_index("", 0, nv).ok()?;
+        }
+        m.tet_lines.push(lx.line());
+        let first = lx.expect_token("").ok()?;
+        starts.push((first.as_ptr() as usize - text.as_ptr() as usize) as u32);
+        for _ in 1..TET_PARAMETERS {
+            lx.expect_token("").ok()?;
+        }
+        m.tets.push(tet);
+    }
+    m.params = starts
+        .par_iter()
+        .with_min_len(1024)
+        .map(|&start| {
+            let mut tokens = text[start as usize..].split_ascii_whitespace();
+            let mut p: [[Rational; 3]; 4] = Default::default();
+            for x in p.iter_mut().flatten() {
+                let t = tokens.next()?;
+                if t.starts_with('#') {
+                    return None;
+                }
+                *x = Rational::parse(t).ok()?;
+            }
+            Some(p)
+        })
+        .collect::<Option<Vec<_>>>()?;
+    let mut rest: Vec<(&str, usize)> = Vec::new();
+    while let Some(t) = lx.next_token() {
+        rest.push((t, lx.line()));
+    }
+    read_tail(&rest, nv, &mut m, &lx).ok()?;
+    Some(m)
+}
+
+/// [`parse`] token by token in file order, stopping at the first error.
+fn parse_in_order(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
     let mut lx = Lexer::new(text, path, Some(b'#'));
     let mut m = RawParamMesh {
         path: path.to_path_buf(),
