@@ -62,8 +62,8 @@ mod walls;
 mod tests;
 
 pub use api::{
-    run, validate, write, write_file, write_to, Complexes, Format, Input, MeshComplex, Outputs,
-    Parametrization, ReadOptions, Sanitize, Which, WriteOptions, INPUT_EXTENSIONS,
+    run, validate, write, write_file, write_to, Complexes, Format, Input, MeshArrays, MeshComplex,
+    Outputs, Parametrization, ReadOptions, Sanitize, Which, WriteOptions, INPUT_EXTENSIONS,
 };
 pub use complex::Complex;
 pub use error::{Error, Result};

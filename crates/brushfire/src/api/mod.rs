@@ -1,6 +1,7 @@
 //! The front door: read an input, run the pipeline, validate and write the
 //! complexes. Everything a caller needs is re-exported at the crate root.
 
+mod arrays;
 mod hexmesh;
 mod input;
 pub(crate) mod invariants;
@@ -8,6 +9,7 @@ mod output;
 pub(crate) mod run;
 mod statistics;
 
+pub use arrays::MeshArrays;
 pub(crate) use input::Source;
 pub use input::{Input, Parametrization, ReadOptions, Sanitize, INPUT_EXTENSIONS};
 pub use output::{write, write_file, write_to, Format, Outputs, WriteOptions};
