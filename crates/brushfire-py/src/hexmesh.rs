@@ -65,14 +65,16 @@ impl PyHexMesh {
     }
 
     /// A meshio.Mesh with the cell data "block" and "grid" and the point
-    /// data "singular" (needs meshio).
+    /// data "singular" (0 or 1; needs meshio).
     fn to_meshio<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let meshio = py.import("meshio")?;
         let cell_data = PyDict::new(py);
         cell_data.set_item("block", vec![self.block(py)])?;
         cell_data.set_item("grid", vec![self.grid(py)?])?;
         let point_data = PyDict::new(py);
-        point_data.set_item("singular", self.singular(py))?;
+        // 0 or 1: meshio's VTU writer takes no booleans.
+        let singular: Vec<u8> = self.made.mesh.vertex_singular.iter().map(|&s| u8::from(s)).collect();
+        point_data.set_item("singular", vector(py, singular))?;
         let kwargs = PyDict::new(py);
         kwargs.set_item("cell_data", cell_data)?;
         kwargs.set_item("point_data", point_data)?;

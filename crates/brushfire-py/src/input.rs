@@ -475,3 +475,39 @@ pub fn _sanitize(py: Python<'_>, source: &Bound<'_, PyAny>) -> PyResult<PyParame
         sanitize: Sanitize::Never,
     })
 }
+
+/// One of the models `brushfire demo` generates: "bracket" (a stepped
+/// bracket of voxels with concave edges and a tunnel), "wedges-5" (five
+/// wedges around a singular edge of valence 5) or "torus-12-1" (a twisted
+/// solid torus), refined as the demo refines it; with parametrization=True
+/// the wedges as the demo's exactly seamless tet mesh instead.
+#[pyfunction]
+#[pyo3(signature = (name, parametrization = false))]
+pub fn demo_model(py: Python<'_>, name: &str, parametrization: bool) -> PyResult<PyInput> {
+    use brushfire::generate;
+    let (layout, refine) = match name {
+        "bracket" => (generate::bracket(), 3),
+        "wedges-5" if parametrization => (generate::wedges(5, 1), 2),
+        "wedges-5" => (generate::wedges(5, 2), 3),
+        "torus-12-1" => (generate::torus(12, 1), 2),
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "name must be 'bracket', 'wedges-5' or 'torus-12-1', not {name:?}"
+            )))
+        }
+    };
+    if parametrization && name != "wedges-5" {
+        return Err(PyValueError::new_err(
+            "the demo's parametrization is of 'wedges-5'",
+        ));
+    }
+    let input = guarded(py, move || {
+        if parametrization {
+            let tets = layout.parametrization(refine)?;
+            Input::from_parametrization(tets, &ReadOptions::default())
+        } else {
+            layout.input(refine)
+        }
+    })?;
+    Ok(PyInput::new(input))
+}

@@ -30,6 +30,7 @@ fn _brushfire(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(input::_from_hexes, m)?)?;
     m.add_function(wrap_pyfunction!(input::_parametrization, m)?)?;
     m.add_function(wrap_pyfunction!(input::_sanitize, m)?)?;
+    m.add_function(wrap_pyfunction!(input::demo_model, m)?)?;
     m.add_function(wrap_pyfunction!(hexmesh::_hexmesh, m)?)?;
     m.add_function(wrap_pyfunction!(errors::_panic_inside_guard, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

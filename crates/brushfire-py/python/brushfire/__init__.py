@@ -33,6 +33,7 @@ from ._brushfire import (
     LimitError,
     Parametrization,
     __version__,
+    demo_model,
     read,
 )
 from . import _brushfire
@@ -47,6 +48,7 @@ __all__ = [
     "InternalError",
     "LimitError",
     "Parametrization",
+    "demo_model",
     "from_hexes",
     "from_parametrization",
     "hexmesh",
