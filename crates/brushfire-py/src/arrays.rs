@@ -17,7 +17,9 @@ pub fn rows_array<'py, const N: usize, T: Copy + Into<i64>>(
     rows: &[[T; N]],
 ) -> PyResult<Bound<'py, PyAny>> {
     let flat: Vec<i64> = rows.iter().flatten().map(|&v| v.into()).collect();
-    Ok(PyArray1::from_vec(py, flat).reshape([rows.len(), N])?.into_any())
+    Ok(PyArray1::from_vec(py, flat)
+        .reshape([rows.len(), N])?
+        .into_any())
 }
 
 /// Flat values as an (m, width) array.
@@ -27,7 +29,9 @@ pub fn flat_array<'py, T: numpy::Element>(
     width: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
     let rows = flat.len().checked_div(width).unwrap_or(0);
-    Ok(PyArray1::from_vec(py, flat).reshape([rows, width])?.into_any())
+    Ok(PyArray1::from_vec(py, flat)
+        .reshape([rows, width])?
+        .into_any())
 }
 
 /// Values as a 1-D array.

@@ -124,10 +124,7 @@ impl PyComplex {
                 .map(|d| d.clone().map(|x| x.to_string()))
                 .collect(),
             cell_counts: vector(py, cells.iter().map(|c| c.len() as i64).collect()).unbind(),
-            cells: cells
-                .into_iter()
-                .map(|c| vector(py, c).unbind())
-                .collect(),
+            cells: cells.into_iter().map(|c| vector(py, c).unbind()).collect(),
         })
     }
 

@@ -3,8 +3,7 @@
 use std::time::Duration;
 
 use brushfire::{
-    BlockMesh, HexMeshOptions, HexMeshResult, Options, Outputs, QuantizedComplex, Rational,
-    Sizing,
+    BlockMesh, HexMeshOptions, HexMeshResult, Options, Outputs, QuantizedComplex, Rational, Sizing,
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -38,7 +37,15 @@ impl PyHexMesh {
     /// Per hex, its block, (m,) int64.
     #[getter]
     fn block<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        vector(py, self.made.mesh.hex_block.iter().map(|&b| i64::from(b)).collect())
+        vector(
+            py,
+            self.made
+                .mesh
+                .hex_block
+                .iter()
+                .map(|&b| i64::from(b))
+                .collect(),
+        )
     }
 
     /// Per hex, the integer position of its lowest corner in its block,
@@ -73,7 +80,13 @@ impl PyHexMesh {
         cell_data.set_item("grid", vec![self.grid(py)?])?;
         let point_data = PyDict::new(py);
         // 0 or 1: meshio's VTU writer takes no booleans.
-        let singular: Vec<u8> = self.made.mesh.vertex_singular.iter().map(|&s| u8::from(s)).collect();
+        let singular: Vec<u8> = self
+            .made
+            .mesh
+            .vertex_singular
+            .iter()
+            .map(|&s| u8::from(s))
+            .collect();
         point_data.set_item("singular", vector(py, singular))?;
         let kwargs = PyDict::new(py);
         kwargs.set_item("cell_data", cell_data)?;

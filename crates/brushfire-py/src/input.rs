@@ -47,7 +47,15 @@ impl PyInput {
             .lock()
             .expect("not poisoned")
             .iter()
-            .find(|(k, _)| *k == key || (k.base_complex && *k == RunKey { base_complex: true, ..key }))
+            .find(|(k, _)| {
+                *k == key
+                    || (k.base_complex
+                        && *k
+                            == RunKey {
+                                base_complex: true,
+                                ..key
+                            })
+            })
             .map(|(_, c)| c.clone());
         if let Some(c) = found {
             return Ok(c);
@@ -201,7 +209,10 @@ fn vertex_index(value: i64, cell: usize, count: usize) -> Result<u32, LibInputEr
                     kind: "cell",
                     index: cell,
                 },
-                InputErrorKind::IndexOutOfRange { index: value, count },
+                InputErrorKind::IndexOutOfRange {
+                    index: value,
+                    count,
+                },
             )
         })
 }
@@ -432,7 +443,11 @@ impl PyParametrization {
             "<brushfire.Parametrization: {} tets, {} vertices{}>",
             self.data.tets.len(),
             self.data.positions.len(),
-            if self.report.is_some() { ", sanitized" } else { "" }
+            if self.report.is_some() {
+                ", sanitized"
+            } else {
+                ""
+            }
         )
     }
 }
@@ -445,10 +460,7 @@ fn self_write(
     data.write(path, options)
 }
 
-fn report_dict<'py>(
-    py: Python<'py>,
-    r: &brushfire::SanitizeReport,
-) -> PyResult<Bound<'py, PyAny>> {
+fn report_dict<'py>(py: Python<'py>, r: &brushfire::SanitizeReport) -> PyResult<Bound<'py, PyAny>> {
     let d = pyo3::types::PyDict::new(py);
     d.set_item("max_change", r.max_change)?;
     d.set_item("cut_sheets", r.cut_sheets)?;
