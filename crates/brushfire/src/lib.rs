@@ -61,6 +61,8 @@ mod walls;
 #[cfg(test)]
 mod tests;
 
+pub use api::structure;
+pub use api::structure::Structure;
 pub use api::{
     run, validate, write, write_file, write_to, Complexes, Format, Input, MeshComplex, Outputs,
     Parametrization, ReadOptions, Sanitize, Which, WriteOptions, INPUT_EXTENSIONS,

@@ -199,6 +199,7 @@ fn burn_and_discover<'a, T: Terrain>(
                 };
                 if halve.is_empty() {
                     c.torus_splits = splits;
+                    c.facet_cut = walls.cut_facets().to_vec();
                     stages.build += t.elapsed();
                     let splits = terrain.splits(&fire);
                     return Ok(Some(Burnt {

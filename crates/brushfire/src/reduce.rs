@@ -462,6 +462,7 @@ fn realize<M: CellMesh>(
         ));
     }
     reduced.torus_splits = complex.torus_splits;
+    reduced.facet_cut = complex.facet_cut.clone();
     Ok(reduced)
 }
 

@@ -12,6 +12,8 @@ pub struct Walls {
     /// Feature facets: walls before any fire, never removed.
     feature: Vec<bool>,
     distance: Vec<Rational>,
+    /// Facets a torus cut tagged (empty until one does).
+    cut: Vec<bool>,
     burnt: usize,
 }
 
@@ -22,6 +24,7 @@ impl Walls {
             tagged: vec![false; facets],
             feature: vec![false; facets],
             distance: vec![Rational::ZERO; facets],
+            cut: Vec::new(),
             burnt: 0,
         }
     }
@@ -39,6 +42,20 @@ impl Walls {
     pub fn mark_feature(&mut self, f: FacetId) {
         self.tagged[f.index()] = true;
         self.feature[f.index()] = true;
+    }
+
+    /// Tag `f` as burnt by a torus cut (at distance zero).
+    pub fn burn_cut(&mut self, f: FacetId) {
+        self.burn(f, Rational::ZERO);
+        if self.cut.is_empty() {
+            self.cut = vec![false; self.tagged.len()];
+        }
+        self.cut[f.index()] = true;
+    }
+
+    /// Per facet, true when a torus cut tagged it (empty when none did).
+    pub fn cut_facets(&self) -> &[bool] {
+        &self.cut
     }
 
     /// True when `f` is a feature facet.

@@ -119,5 +119,6 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         edge_arc: arc_parts.edge_arc,
         vertex_node: arc_parts.vertex_node,
         torus_splits: 0,
+        facet_cut: Vec::new(),
     })))
 }

@@ -201,6 +201,8 @@ pub struct Complex {
     pub(crate) vertex_node: Vec<Option<NodeId>>,
     /// How many toroidal blocks were cut on the way to this complex.
     pub(crate) torus_splits: usize,
+    /// Per facet, true when a torus cut tagged it (empty when none did).
+    pub(crate) facet_cut: Vec<bool>,
 }
 
 impl Complex {
@@ -271,6 +273,11 @@ impl Complex {
             .iter()
             .filter(|b| b.is_self_adjacent(&self.walls))
             .count()
+    }
+
+    /// True when a torus cut made facet `f` a wall facet.
+    pub(crate) fn is_cut_facet(&self, f: FacetId) -> bool {
+        self.facet_cut.get(f.index()).copied().unwrap_or(false)
     }
 
     /// The wall facets, as a tagging of all facets.

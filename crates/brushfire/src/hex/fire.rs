@@ -127,7 +127,7 @@ impl HexMesh {
             }
         }
         for &f in &cut {
-            walls.burn(f, Rational::ZERO);
+            walls.burn_cut(f);
         }
         cut
     }
