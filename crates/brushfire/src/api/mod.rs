@@ -8,6 +8,7 @@ pub(crate) mod invariants;
 mod output;
 pub(crate) mod run;
 mod statistics;
+pub mod structure;
 
 pub use arrays::MeshArrays;
 pub(crate) use input::Source;
