@@ -3,7 +3,7 @@
 
 use super::run::{with_mesh, MeshComplex};
 use crate::cells::CellMesh;
-use crate::ids::{CellId, VertexId};
+use crate::ids::{CellId, FacetId, VertexId};
 
 /// Vertex positions and cells of the mesh a complex lives on: the input's
 /// hex mesh as brushfire holds it (unused vertices dropped, hexes
@@ -36,6 +36,26 @@ impl MeshComplex<'_> {
     /// The mesh this complex lives on, as arrays.
     pub fn mesh_arrays(&self) -> MeshArrays {
         with_mesh!(self.mesh(), m => arrays(m))
+    }
+
+    /// The vertices of facet `f` of the mesh it lives on (indices into
+    /// [`MeshArrays::positions`]), in cyclic order as its first cell sees
+    /// it: 4 for a hex mesh, 3 for tets. The facets of a wall are in
+    /// [`Structure`](crate::Structure)'s `Wall::facets`.
+    ///
+    /// ```
+    /// use brushfire::{generate, run, Options};
+    ///
+    /// let complexes = run(&generate::staircase().input(2)?, &Options::default())?;
+    /// let mc = complexes.mc();
+    /// let wall = &mc.structure()?.walls[0];
+    /// assert_eq!(mc.facet_vertices(wall.facets[0]).len(), 4);
+    /// # Ok::<(), brushfire::Error>(())
+    /// ```
+    ///
+    /// Panics when `f` is not a facet of the mesh.
+    pub fn facet_vertices(&self, f: FacetId) -> Vec<u32> {
+        with_mesh!(self.mesh(), m => m.facet_vertices(f).iter().map(|v| v.0).collect())
     }
 }
 
