@@ -1,15 +1,16 @@
 //! One complex of a run, with numpy arrays of its blocks and of the mesh it
 //! lives on.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
-use brushfire::{Complexes, MeshComplex, Which, WriteOptions};
+use brushfire::{Complexes, MeshComplex, Structure, Which, WriteOptions};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::arrays::{flat_array, points_array, vector};
 use crate::errors::{guarded, guarded_ok};
+use crate::structure::{self, PyArcs, PyNodes, PyWalls};
 
 /// The kinds `complex(kind=...)` takes, with the complex each names.
 const KINDS: [(&str, Which); 5] = [
@@ -47,17 +48,33 @@ fn kind_name(which: Which) -> &'static str {
 pub struct PyComplex {
     complexes: Arc<Complexes>,
     which: Which,
+    /// Its structure, made when first asked for.
+    structure: OnceLock<Structure>,
 }
 
 impl PyComplex {
     pub fn new(complexes: Arc<Complexes>, which: Which) -> PyComplex {
-        PyComplex { complexes, which }
+        PyComplex {
+            complexes,
+            which,
+            structure: OnceLock::new(),
+        }
     }
 
     fn get(&self) -> MeshComplex<'_> {
         self.complexes
             .get(self.which)
             .expect("checked when the complex was made")
+    }
+
+    /// Its structure: nodes, arcs, walls and blocks with their incidences.
+    fn made_structure(&self, py: Python<'_>) -> PyResult<&Structure> {
+        if let Some(s) = self.structure.get() {
+            return Ok(s);
+        }
+        let complex = self.get();
+        let made = guarded(py, move || complex.structure())?;
+        Ok(self.structure.get_or_init(|| made))
     }
 }
 
@@ -126,6 +143,37 @@ impl PyComplex {
             cell_counts: vector(py, cells.iter().map(|c| c.len() as i64).collect()).unbind(),
             cells: cells.into_iter().map(|c| vector(py, c).unbind()).collect(),
         })
+    }
+
+    /// The nodes: positions, vertices, flags and the arcs at each.
+    #[getter]
+    fn nodes(&self, py: Python<'_>) -> PyResult<PyNodes> {
+        structure::nodes(py, self.made_structure(py)?)
+    }
+
+    /// The arcs: each as a polyline of points, with its end nodes, exact
+    /// length, valence, flags and the walls around it.
+    #[getter]
+    fn arcs(&self, py: Python<'_>) -> PyResult<PyArcs> {
+        structure::arcs(py, self.made_structure(py)?)
+    }
+
+    /// The walls: each as polygons (its mesh facets) over points, with the
+    /// blocks on its sides, flags, area, fire distance and bounding arcs.
+    #[getter]
+    fn walls(&self, py: Python<'_>) -> PyResult<PyWalls> {
+        structure::walls(py, self.made_structure(py)?, &self.get())
+    }
+
+    /// Everything about the complex's structure as a dict: the JSON of the
+    /// library's `Structure`, version `schema_version` (nodes, arcs, walls with
+    /// their sides' rectangles in block charts, blocks with their faces,
+    /// corner nodes, neighbours and chart transitions; exact numbers as
+    /// text).
+    #[getter]
+    fn structure<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let json = self.made_structure(py)?.to_json();
+        py.import("json")?.call_method1("loads", (json,))
     }
 
     /// Vertex positions of the mesh it lives on, (n, 3) float64: the

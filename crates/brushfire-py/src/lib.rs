@@ -11,6 +11,7 @@ mod complex;
 mod errors;
 mod hexmesh;
 mod input;
+mod structure;
 
 use pyo3::prelude::*;
 
@@ -26,6 +27,9 @@ fn _brushfire(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<complex::PyComplex>()?;
     m.add_class::<complex::PyBlocks>()?;
     m.add_class::<hexmesh::PyHexMesh>()?;
+    m.add_class::<structure::PyNodes>()?;
+    m.add_class::<structure::PyArcs>()?;
+    m.add_class::<structure::PyWalls>()?;
     m.add_function(wrap_pyfunction!(input::read, m)?)?;
     m.add_function(wrap_pyfunction!(input::_from_hexes, m)?)?;
     m.add_function(wrap_pyfunction!(input::_parametrization, m)?)?;

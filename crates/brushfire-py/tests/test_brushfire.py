@@ -92,8 +92,63 @@ def test_dev_hex_mesh_through_meshio_matches_the_cli(cli, dev_file, tmp_path):
         c = part.complex(kind=kind)
         assert c.block_count == expected["blocks"][kind]
         assert_valid(c)
+        assert_structure(c)
     # The same from the file, read by brushfire.
     assert counts(brushfire.read(path).complex(kind="bc").stats) == counts(expected)
+
+
+def boundary_facet_count(cells):
+    """Facets of a hex mesh in only one cell, from its (m, 8) cells."""
+    local = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]]
+    faces = np.sort(cells[:, local].reshape(-1, 4), axis=1)
+    _, seen = np.unique(faces, axis=0, return_counts=True)
+    return int((seen == 1).sum())
+
+
+def assert_structure(c):
+    nodes, arcs, walls = c.nodes, c.arcs, c.walls
+    assert (len(nodes), len(arcs), len(walls)) == (c.node_count, c.arc_count, c.wall_count)
+    assert np.array_equal(nodes.positions, c.points[nodes.vertices])
+    for a, (first, last) in enumerate(arcs.nodes):
+        line = arcs.polylines[a]
+        assert line.shape[1] == 3 and len(line) == len(arcs.vertices[a]) >= 2
+        assert np.array_equal(line, c.points[arcs.vertices[a]])
+        assert np.array_equal(line[0], nodes.positions[first])
+        assert np.array_equal(line[-1], nodes.positions[last])
+        assert a in nodes.arcs[first] and a in nodes.arcs[last]
+    block = c.block_of_cell
+    for w in range(len(walls)):
+        faces = walls.faces[w]
+        assert faces.shape == (len(walls.facets[w]), {8: 4, 4: 3}[c.cells.shape[1]])
+        assert faces.max() < len(c.points)
+        sides = walls.blocks[w]
+        assert (sides[1] == -1) == walls.boundary[w] and 0 <= sides[0] < c.block_count
+        for a in walls.arcs[w]:
+            assert w in arcs.walls[a]
+    assert (walls.areas > 0).all() and (arcs.lengths > 0).all()
+    s = c.structure
+    assert len(s["blocks"]) == c.block_count and s["schema_version"] >= 1
+    for b, info in enumerate(s["blocks"]):
+        assert np.array_equal(np.array(info["cells"]), c.blocks.cells[b])
+        assert info["dims"] == c.blocks.dims_exact[b]
+    return nodes, arcs, walls
+
+
+def test_nodes_arcs_and_walls():
+    part = brushfire.read(DATA / "wedges-5.mesh")
+    raw = part.complex(kind="raw")
+    nodes, arcs, walls = assert_structure(raw)
+    # The five wedges meet at one inner singular arc of valence 5, with 5 walls around it.
+    inner = np.flatnonzero(arcs.singular & ~arcs.boundary)
+    assert len(inner) == 1 and arcs.valence[inner[0]] == 5 and len(arcs.walls[inner[0]]) == 5
+    # The boundary walls' facets are the mesh's boundary facets, each once.
+    on_boundary = sum(len(walls.faces[w]) for w in np.flatnonzero(walls.boundary))
+    assert on_boundary == boundary_facet_count(raw.cells)
+    mc = part.complex()
+    assert_structure(mc)
+    assert (mc.node_count, mc.arc_count, mc.wall_count) == (
+        mc.stats["nodes"], mc.stats["arcs"], mc.stats["walls"])
+    assert_structure(brushfire.read(DATA / "wedges-5.hexex").complex())
 
 
 def test_dev_parametrization_matches_the_cli(cli, dev_file, tmp_path):

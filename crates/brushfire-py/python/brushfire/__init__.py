@@ -3,7 +3,8 @@
 Read an input (``read``), or make one from arrays (``from_hexes``,
 ``from_parametrization``); ``Input.complex()`` computes its motorcycle
 complex (or base complex) and returns a ``Complex`` with numpy arrays: the
-block of every cell, the blocks' dimensions and cells, the mesh it lives on,
+block of every cell, the blocks' dimensions and cells, the nodes, the arcs as
+polylines, the walls as polygons, the mesh it lives on,
 the statistics, ``to_meshio()`` and ``write()``. ``hexmesh`` makes a hex mesh
 from the complex; ``sanitize`` makes a nearly seamless parametrization
 exactly seamless.
@@ -23,6 +24,7 @@ from typing import Any, Optional, Union
 import numpy as np
 
 from ._brushfire import (
+    Arcs,
     Blocks,
     BrushfireError,
     Complex,
@@ -31,7 +33,9 @@ from ._brushfire import (
     InputError,
     InternalError,
     LimitError,
+    Nodes,
     Parametrization,
+    Walls,
     __version__,
     demo_model,
     read,
@@ -39,6 +43,7 @@ from ._brushfire import (
 from . import _brushfire
 
 __all__ = [
+    "Arcs",
     "Blocks",
     "BrushfireError",
     "Complex",
@@ -47,7 +52,9 @@ __all__ = [
     "InputError",
     "InternalError",
     "LimitError",
+    "Nodes",
     "Parametrization",
+    "Walls",
     "demo_model",
     "from_hexes",
     "from_parametrization",

@@ -51,6 +51,54 @@ class Blocks:
     """Each block's cells, ascending indices into the complex's cells."""
     def __len__(self) -> int: ...
 
+class Nodes:
+    """The nodes of a complex: mesh vertices where arcs meet."""
+
+    positions: npt.NDArray[np.float64]
+    """(k, 3)."""
+    vertices: npt.NDArray[np.int64]
+    """(k,): indices into the complex's points."""
+    singular: npt.NDArray[np.bool_]
+    feature: npt.NDArray[np.bool_]
+    arcs: List[List[int]]
+    """Per node, the arcs that end there."""
+    def __len__(self) -> int: ...
+
+class Arcs:
+    """The arcs of a complex: chains of mesh edges where walls meet."""
+
+    polylines: List[npt.NDArray[np.float64]]
+    """Per arc, a (p, 3) polyline from its first node to its second."""
+    vertices: List[npt.NDArray[np.int64]]
+    nodes: npt.NDArray[np.int64]
+    """(a, 2): end nodes (equal for a closed arc)."""
+    lengths: npt.NDArray[np.float64]
+    lengths_exact: List[str]
+    valence: npt.NDArray[np.int64]
+    """Quarter turns of cells around a singular arc; 0 for a regular one."""
+    singular: npt.NDArray[np.bool_]
+    boundary: npt.NDArray[np.bool_]
+    t_arc: npt.NDArray[np.bool_]
+    walls: List[List[int]]
+    """Per arc, the walls around it in cyclic order."""
+    def __len__(self) -> int: ...
+
+class Walls:
+    """The walls of a complex, boundary walls included."""
+
+    faces: List[npt.NDArray[np.int64]]
+    """Per wall, (f, 4) quads or (f, 3) triangles over the complex's points."""
+    facets: List[npt.NDArray[np.int64]]
+    blocks: npt.NDArray[np.int64]
+    """(w, 2): the blocks on its sides; -1 for a boundary wall's missing side."""
+    boundary: npt.NDArray[np.bool_]
+    singular: npt.NDArray[np.bool_]
+    torus_cut: npt.NDArray[np.bool_]
+    areas: npt.NDArray[np.float64]
+    distances: npt.NDArray[np.float64]
+    arcs: List[List[int]]
+    def __len__(self) -> int: ...
+
 class Complex:
     """One complex of an input, with the mesh it lives on."""
 
@@ -62,6 +110,11 @@ class Complex:
     block_of_cell: npt.NDArray[np.int64]
     """(m,): the block of each cell of `cells`."""
     blocks: Blocks
+    nodes: Nodes
+    arcs: Arcs
+    walls: Walls
+    structure: Dict[str, Any]
+    """The library's Structure as a dict (nodes, arcs, walls, blocks with charts and neighbours)."""
     points: npt.NDArray[np.float64]
     """(n, 3): vertex positions of the mesh it lives on."""
     cells: npt.NDArray[np.int64]
