@@ -53,6 +53,7 @@ mod reduce;
 pub mod render;
 mod shapes;
 pub mod stats;
+mod tmesh;
 mod topology;
 mod validate;
 pub mod view;
@@ -74,6 +75,7 @@ pub use hexmesh::{
 pub use param::sanitize::SanitizeReport;
 pub use pipeline::Options;
 pub use stats::Statistics;
+pub use tmesh::{Conformity, TMesh, TMeshCell, TMeshComplex, TMeshOptions, TMeshStatistics};
 pub use validate::{Validation, Violation};
 
 #[doc = include_str!("../../../README.md")]

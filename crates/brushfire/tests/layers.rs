@@ -33,6 +33,7 @@ const LAYERS: &[&str] = &[
     "io::write",
     "view",
     "hexmesh",
+    "tmesh",
     "stats",
     "api",
     "generate",

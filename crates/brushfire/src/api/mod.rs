@@ -7,6 +7,7 @@ pub(crate) mod invariants;
 mod output;
 pub(crate) mod run;
 mod statistics;
+mod tmesh;
 
 pub(crate) use input::Source;
 pub use input::{Input, Parametrization, ReadOptions, Sanitize, INPUT_EXTENSIONS};

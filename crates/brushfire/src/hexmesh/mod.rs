@@ -47,8 +47,7 @@ use crate::error::InternalError;
 pub use check::{
     check, euler_characteristics, singular_edges, CheckReport, EulerCharacteristics, Expected,
 };
-#[cfg(test)]
-use embed::Embedded;
+pub(crate) use embed::{BlockCells, Embedded};
 #[cfg(test)]
 use extract::Extracted;
 pub use failure::{Check, CheckFailure, EdgeValence};
@@ -69,6 +68,7 @@ pub use run::{
 };
 #[cfg(test)]
 use sigma::BlockSigma;
+pub(crate) use sigma::Combination;
 pub use smooth::{smooth, BoundarySurface, SmoothReport};
 
 /// The hexes of `complex` over `mesh` when its segments are `lengths` long
