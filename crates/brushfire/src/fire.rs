@@ -20,4 +20,7 @@ pub enum Ignition {
     Forward,
     /// Singular edges in decreasing canonical order.
     Reverse,
+    /// Sparse serial construction ([`crate::Options::serial`]): one source
+    /// at a time, each traced to exhaustion, unnecessary ones skipped.
+    Serial,
 }

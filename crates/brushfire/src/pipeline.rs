@@ -40,6 +40,11 @@ pub struct Options {
     /// self-adjacent once more (halving it), and never remove a wall whose
     /// removal would make a block meet itself.
     pub split_self_adjacent: bool,
+    /// Sparse serial construction (paper Sec. 4.2 remark; hex meshes only):
+    /// fire sources one at a time, each traced to exhaustion, a source
+    /// skipped unless needed to keep every sector at 180° or less. Replaces
+    /// the search over ignition orders.
+    pub serial: bool,
 }
 
 impl Default for Options {
@@ -51,6 +56,7 @@ impl Default for Options {
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
+            serial: false,
         }
     }
 }
@@ -287,7 +293,9 @@ fn run_stages<'a, T: Terrain>(
     } else {
         &[TieBreak::ReachLowId]
     };
-    let ignitions: &[Ignition] = if options.search && !T::REFINES {
+    let ignitions: &[Ignition] = if options.serial {
+        &[Ignition::Serial]
+    } else if options.search && !T::REFINES {
         &[Ignition::Forward, Ignition::Reverse]
     } else {
         &[Ignition::Forward]

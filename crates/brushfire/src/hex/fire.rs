@@ -12,12 +12,12 @@ use crate::walls::Walls;
 
 impl HexMesh {
     /// True for an interior edge with four hexes.
-    fn is_regular_interior(&self, e: EdgeId) -> bool {
+    pub(super) fn is_regular_interior(&self, e: EdgeId) -> bool {
         !self.conn.edge_boundary[e.index()] && !self.edge_singular[e.index()]
     }
 
     /// The facet across regular interior edge `e` from `f`, in the same sheet.
-    fn opposite_facet(&self, e: EdgeId, f: FacetId) -> FacetId {
+    pub(super) fn opposite_facet(&self, e: EdgeId, f: FacetId) -> FacetId {
         let fan = self.edge_fan(e);
         let i = fan
             .facets

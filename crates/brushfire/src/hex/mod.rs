@@ -5,6 +5,7 @@ mod cells;
 mod fire;
 mod mesh;
 mod orient;
+mod serial;
 mod terrain;
 
 pub use crate::io::RawHexMesh;

@@ -31,6 +31,17 @@ impl Terrain for HexMesh {
         ignition: Ignition,
         _max_cells: usize,
     ) -> Result<Option<((), &HexMesh, Walls)>, InternalError> {
+        if ignition == Ignition::Serial && rule == FireRule::Motorcycle {
+            let (walls, count) = self.burn_serial();
+            log::info!(
+                "sparse serial fire: {} sources, {} traced, {} skipped, {} already burnt",
+                count.sources,
+                count.traced,
+                count.skipped,
+                count.burnt
+            );
+            return Ok(Some(((), self, walls)));
+        }
         Ok(Some(((), self, HexMesh::burn(self, rule, ignition))))
     }
 
