@@ -41,6 +41,9 @@ enum Command {
     /// Make a hex mesh from the motorcycle complex (quantization, paper Sec. 7.1).
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Hexmesh(commands::HexMeshArgs),
+    /// Make a T-mesh: ring refinement around the singular arcs (paper Sec. 7.2).
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Tmesh(commands::TMeshArgs),
     /// Build every complex of an input and run the validator on each.
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Validate(ValidateArgs),
@@ -139,6 +142,11 @@ pub struct ComplexArgs {
     /// leaves self-adjacent, and keep walls whose removal would make one.
     #[arg(long)]
     pub split_self_adjacent: bool,
+    /// Sparse serial construction (hex meshes): fire sources one at a time,
+    /// each traced to the end, a source skipped unless needed to keep every
+    /// sector at 180° or less; the raw complex is then reduced as usual.
+    #[arg(long)]
+    pub serial: bool,
     #[command(flatten)]
     pub sanitize: SanitizeFlags,
 }
@@ -159,6 +167,9 @@ pub struct StatsArgs {
     /// Leave no block adjacent to itself (see `complex --help`).
     #[arg(long)]
     pub split_self_adjacent: bool,
+    /// Sparse serial construction (see `complex --help`).
+    #[arg(long)]
+    pub serial: bool,
     /// Also make each input's hex mesh from its MC⁺ (as `hexmesh`; implies
     /// --split-self-adjacent) and add its columns.
     #[arg(long)]
@@ -195,6 +206,7 @@ impl Command {
             }
             Command::Validate(a) => a.input.display().to_string(),
             Command::Hexmesh(a) => a.input.display().to_string(),
+            Command::Tmesh(a) => a.input.display().to_string(),
             Command::Demo(a) => a.dir.display().to_string(),
             Command::Render(a) => a.input.input.display().to_string(),
             Command::View(a) => a.input.input.display().to_string(),
@@ -208,6 +220,7 @@ impl Command {
             Command::Stats(a) => commands::stats(&a),
             Command::Validate(a) => commands::validate(&a),
             Command::Hexmesh(a) => commands::hexmesh(&a),
+            Command::Tmesh(a) => commands::tmesh(&a),
             Command::Demo(a) => commands::demo(&a),
             Command::Render(a) => commands::render(&a),
             Command::View(a) => commands::view(&a),

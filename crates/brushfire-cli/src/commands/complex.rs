@@ -55,6 +55,7 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
         max_tets: args.max_tets,
         validate: !args.no_validate,
         split_self_adjacent: args.split_self_adjacent,
+        serial: args.serial,
         ..Options::default()
     };
     let input = Input::read(&args.input, &args.sanitize.read_options())?;

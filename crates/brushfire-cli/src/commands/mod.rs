@@ -6,6 +6,7 @@ pub(crate) mod hexmesh;
 mod render;
 mod sanitize;
 mod stats;
+mod tmesh;
 mod validate;
 mod view;
 
@@ -15,6 +16,7 @@ pub use hexmesh::{hexmesh, HexMeshArgs, SizingFlags};
 pub use render::{parse_factor, render, RenderArgs};
 pub use sanitize::sanitize;
 pub use stats::stats;
+pub use tmesh::{tmesh, TMeshArgs};
 pub use validate::validate;
 pub use view::{view, ViewArgs};
 

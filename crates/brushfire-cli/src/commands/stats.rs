@@ -63,6 +63,7 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Failure> {
         base_complex: true,
         max_tets: args.max_tets,
         split_self_adjacent: args.split_self_adjacent || args.hexmesh,
+        serial: args.serial,
         ..Options::default()
     };
     let hex_options = args.sizing.options();
