@@ -14,18 +14,7 @@ use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::hexmesh::{BlockCells, Combination, Embedded};
 use crate::render::{BlockInfo, Face, Geometry, Segment};
-
-/// The corners of a unit cube in VTK's hexahedron order.
-const VTK_CORNERS: [[usize; 3]; 8] = [
-    [0, 0, 0],
-    [1, 0, 0],
-    [1, 1, 0],
-    [0, 1, 0],
-    [0, 0, 1],
-    [1, 0, 1],
-    [1, 1, 1],
-    [0, 1, 1],
-];
+use crate::shapes::hex::CORNER_PARAMS;
 
 /// Place a point of block `b`'s chart in space.
 fn placer<'a, M: CellMesh + Embedded>(
@@ -93,10 +82,10 @@ pub(crate) fn vtu(t: &TMesh) -> String {
     }
     for cell in t.cells() {
         let n = t.cuts[cell.block].each_ref().map(|c| c.len() + 2);
-        let ids: Vec<String> = VTK_CORNERS
+        let ids: Vec<String> = CORNER_PARAMS
             .iter()
             .map(|o| {
-                let g: [usize; 3] = std::array::from_fn(|i| cell.grid[i] + o[i]);
+                let g: [usize; 3] = std::array::from_fn(|i| cell.grid[i] + o[i] as usize);
                 (base[cell.block] + (g[2] * n[1] + g[1]) * n[0] + g[0]).to_string()
             })
             .collect();
@@ -191,7 +180,7 @@ fn steps(x: &Rational) -> usize {
 
 /// A drawing of `t` over `mesh`: each block's box surface as quads cut at
 /// the cells (subdivided to follow curved blocks), coloured by block; the
-/// cells' edges on it as fine lines, the block edges as arcs, those on
+/// cells' edges on it drawn as arcs (so the rings show), the block edges on
 /// singular arcs singular.
 pub(crate) fn geometry<M: CellMesh + Embedded>(
     mesh: &M,
@@ -297,7 +286,7 @@ pub(crate) fn geometry<M: CellMesh + Embedded>(
                     arc: u32::MAX,
                     singular,
                     boundary: boundary && singular,
-                    fine: on_edge.is_none(),
+                    fine: false,
                 });
             };
             for (j, (_, cell_line)) in vs.iter().enumerate() {
