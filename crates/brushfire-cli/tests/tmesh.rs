@@ -19,7 +19,10 @@ fn staircase(at: &std::path::Path) -> (String, brushfire::Complexes) {
     let path = at.join("staircase.mesh");
     write(&c.mc(), &path, &WriteOptions::default()).unwrap();
     let read = brushfire::Input::read(&path, &Default::default()).unwrap();
-    (path.to_str().unwrap().to_string(), run(&read, &Options::default()).unwrap())
+    (
+        path.to_str().unwrap().to_string(),
+        run(&read, &Options::default()).unwrap(),
+    )
 }
 
 #[test]
@@ -66,8 +69,15 @@ fn serial_runs_on_hex_meshes_and_refuses_parametrizations() {
     let (input, _) = staircase(&d);
     let out = brushfire(&["complex", &input, "--serial"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    let hexex = concat!(env!("CARGO_MANIFEST_DIR"), "/../brushfire/data/wedges-5.hexex");
+    let hexex = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../brushfire/data/wedges-5.hexex"
+    );
     let out = brushfire(&["complex", hexex, "--serial"]);
     assert!(!out.status.success());
-    assert!(text(&out.stderr).contains("--serial"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("--serial"),
+        "{}",
+        text(&out.stderr)
+    );
 }

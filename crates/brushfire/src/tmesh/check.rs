@@ -24,14 +24,10 @@ pub(super) fn check(t: &TMesh) -> Result<(), String> {
     let mut volume = Rational::ZERO;
     let mut blocks = Rational::ZERO;
     for (b, dims) in t.dims.iter().enumerate() {
-        for i in 0..3 {
-            if let Some(x) = t.cuts[b][i]
-                .iter()
-                .find(|x| x.signum() <= 0 || **x >= dims[i])
-            {
+        for (i, (extent, cuts)) in dims.iter().zip(&t.cuts[b]).enumerate() {
+            if let Some(x) = cuts.iter().find(|x| x.signum() <= 0 || *x >= extent) {
                 return Err(format!(
-                    "block {b}: cut {x} across axis {i} outside (0, {})",
-                    dims[i]
+                    "block {b}: cut {x} across axis {i} outside (0, {extent})"
                 ));
             }
         }

@@ -102,12 +102,12 @@ impl Faces {
                         across,
                     });
                 for (_, p) in &s.corners {
-                    for i in 0..3 {
-                        if p[i] < piece.lo[i] {
-                            piece.lo[i] = p[i].clone();
+                    for ((x, lo), hi) in p.iter().zip(&mut piece.lo).zip(&mut piece.hi) {
+                        if x < lo {
+                            *lo = x.clone();
                         }
-                        if p[i] > piece.hi[i] {
-                            piece.hi[i] = p[i].clone();
+                        if x > hi {
+                            *hi = x.clone();
                         }
                     }
                 }

@@ -56,6 +56,9 @@ pub(super) fn place<M: CellMesh + Embedded>(
         .collect()
 }
 
+/// A field of a cell written to the `.vtu`.
+type CellField = fn(&super::TMeshCell) -> [Rational; 3];
+
 /// The `.vtu` text: per block its grid's vertices; per cell a hexahedron with
 /// `block`, `grid`, `box_min`, `box_max` (in the block's chart) and `knots`
 /// (its knot intervals along u, v, w).
@@ -117,7 +120,7 @@ pub(crate) fn vtu(t: &TMesh) -> String {
         let _ = writeln!(s, "{} {} {}", g[0], g[1], g[2]);
     }
     s.push_str("</DataArray>\n");
-    let fields: [(&str, fn(&super::TMeshCell) -> [Rational; 3]); 3] = [
+    let fields: [(&str, CellField); 3] = [
         ("box_min", |c| c.lo.clone()),
         ("box_max", |c| c.hi.clone()),
         ("knots", |c| c.knots()),
