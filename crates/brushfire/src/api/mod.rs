@@ -9,6 +9,7 @@ mod output;
 pub(crate) mod run;
 mod statistics;
 pub mod structure;
+mod tmesh;
 
 pub use arrays::MeshArrays;
 pub(crate) use input::Source;
