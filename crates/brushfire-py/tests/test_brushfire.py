@@ -347,14 +347,22 @@ def test_usage_errors_are_value_errors():
 def test_the_gil_is_released_during_a_run():
     model = brushfire.demo_model("bracket")
     done = threading.Event()
-    worker = threading.Thread(target=lambda: (model.complex(kind="bc"), done.set()))
+
+    def work():
+        model.complex(kind="bc")
+        brushfire.hexmesh(model, coarsest=True)
+        done.set()
+
+    worker = threading.Thread(target=work)
     ticks = 0
     worker.start()
     while not done.is_set():
         ticks += 1
         time.sleep(0.001)
     worker.join()
-    assert ticks > 20  # the main thread ran while the pipeline did
+    # Holding the GIL, the library would let this thread run once or twice
+    # at most (between the worker's Python steps); released, it runs on.
+    assert ticks >= 8
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGALRM")
