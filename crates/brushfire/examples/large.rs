@@ -1,0 +1,180 @@
+//! The large-mesh benchmark (a dataset-style runner): built-in models
+//! refined to about 100K, 1M and 10M hexes, written to files, then per size
+//! in one run: a Python token split of the same file (the baseline), the
+//! reader alone, reading with the mesh build, and the whole pipeline (all
+//! five complexes, validated), with the stage times the statistics report
+//! and the peak resident memory of each phase.
+//!
+//! `cargo run --release -p brushfire --example large -- [--sizes 100000,1000000]
+//! [--model bracket] [--format mesh|vtk] [--dir DIR] [--repeat R]`
+//!
+//! Files are made once in DIR (default: the system's temporary folder) and
+//! reused. Phases follow the library's progress lines (reading, fires,
+//! reducing and validating, the base complex); resident memory is sampled
+//! every 5 ms. Times are medians over the repeats.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use brushfire::{generate, run, Input, Options, ReadOptions};
+
+/// Progress lines with the time they came.
+struct Phases {
+    lines: Mutex<Vec<(Instant, String)>>,
+}
+
+impl log::Log for Phases {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        m.level() <= log::Level::Info
+    }
+    fn log(&self, r: &log::Record) {
+        if self.enabled(r.metadata()) {
+            let text = r.args().to_string();
+            let phase = text.rsplit(": ").next().unwrap_or("").to_string();
+            self.lines.lock().unwrap().push((Instant::now(), phase));
+        }
+    }
+    fn flush(&self) {}
+}
+
+/// Resident memory (bytes) sampled with the time.
+fn rss() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
+    let pages: u64 = status
+        .split_whitespace()
+        .nth(1)
+        .and_then(|p| p.parse().ok())
+        .unwrap_or(0);
+    pages * 4096
+}
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+fn python_split(path: &Path) -> Option<f64> {
+    let t = Instant::now();
+    let out = std::process::Command::new("python3")
+        .args([
+            "-c",
+            "import sys; print(len(open(sys.argv[1], 'rb').read().split()))",
+        ])
+        .arg(path)
+        .output()
+        .ok()?;
+    out.status.success().then(|| t.elapsed().as_secs_f64())
+}
+
+fn main() -> Result<(), brushfire::Error> {
+    let mut sizes = vec![100_000u64, 1_000_000];
+    let mut model = "bracket".to_string();
+    let mut format = "mesh".to_string();
+    let mut dir = std::env::temp_dir();
+    let mut repeat = 1usize;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let value = args.next().expect("every option takes a value");
+        match a.as_str() {
+            "--sizes" => {
+                sizes = value
+                    .split(',')
+                    .map(|s| s.parse().expect("sizes are hex counts"))
+                    .collect()
+            }
+            "--model" => model = value,
+            "--format" => format = value,
+            "--dir" => dir = PathBuf::from(value),
+            "--repeat" => repeat = value.parse().expect("a count"),
+            other => panic!("unknown option {other}"),
+        }
+    }
+    let phases: &'static Phases = Box::leak(Box::new(Phases {
+        lines: Mutex::new(Vec::new()),
+    }));
+    log::set_logger(phases).expect("one logger");
+    log::set_max_level(log::LevelFilter::Info);
+    let layout = generate::model(&model).expect("a built-in model");
+    println!(
+        "| hexes | file MB | python split s | parse s | parse MB/s | read+build s | fire s | discovery s | reduce s | validate s | total s | µs/hex | peak MB: read, fires, reduce+validate, base |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for &cells in &sizes {
+        let n = layout.refinement_for(cells);
+        let path = dir.join(format!("brushfire-{model}-{n}.{format}"));
+        if !path.exists() {
+            layout.write_refined(n, &path)?;
+        }
+        let mb = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0) as f64 / 1e6;
+        let (mut py, mut parse, mut read) = (Vec::new(), Vec::new(), Vec::new());
+        let mut stages: Vec<[f64; 5]> = Vec::new();
+        let mut peaks = [0u64; 4];
+        let mut hexes = 0;
+        for _ in 0..repeat {
+            py.push(python_split(&path).unwrap_or(f64::NAN));
+            let t = Instant::now();
+            let (_, h) = generate::parse_only(&path)?;
+            parse.push(t.elapsed().as_secs_f64());
+            hexes = h;
+            phases.lines.lock().unwrap().clear();
+            let samples = Arc::new(Mutex::new(Vec::new()));
+            let stop = Arc::new(AtomicBool::new(false));
+            let sampler = {
+                let (samples, stop) = (samples.clone(), stop.clone());
+                std::thread::spawn(move || {
+                    while !stop.load(Ordering::Relaxed) {
+                        samples.lock().unwrap().push((Instant::now(), rss()));
+                        std::thread::sleep(Duration::from_millis(5));
+                    }
+                })
+            };
+            let t = Instant::now();
+            let input = Input::read(&path, &ReadOptions::default())?;
+            read.push(t.elapsed().as_secs_f64());
+            let options = Options {
+                base_complex: true,
+                ..Options::default()
+            };
+            let complexes = run(&input, &options)?;
+            stop.store(true, Ordering::Relaxed);
+            sampler.join().unwrap();
+            let s = &complexes.statistics().seconds;
+            stages.push([s.trace, s.build, s.reduce, s.validate, s.total]);
+            // Attribute each sample to the phase whose line came last.
+            let lines = phases.lines.lock().unwrap().clone();
+            let phase_of = |at: Instant| {
+                let last = lines.iter().rev().find(|(t, _)| *t <= at);
+                match last.map(|(_, p)| p.as_str()) {
+                    None | Some("reading") => 0,
+                    Some(p) if p.starts_with("motorcycle") || p.starts_with("cutting") => 1,
+                    Some(p) if p.starts_with("reducing") => 2,
+                    Some(_) => 3,
+                }
+            };
+            for &(at, bytes) in samples.lock().unwrap().iter() {
+                let p = phase_of(at);
+                peaks[p] = peaks[p].max(bytes);
+            }
+            drop(complexes);
+            drop(input);
+        }
+        let col = |i: usize| median(stages.iter().map(|s| s[i]).collect());
+        let (read_s, total) = (median(read.clone()), col(4));
+        println!(
+            "| {hexes} | {mb:.1} | {:.2} | {:.2} | {:.0} | {read_s:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} |",
+            median(py),
+            median(parse.clone()),
+            mb / median(parse),
+            col(0),
+            col(1),
+            col(2),
+            col(3),
+            total,
+            total / hexes as f64 * 1e6,
+            peaks.map(|p| format!("{:.0}", p as f64 / 1e6)).join(", ")
+        );
+    }
+    Ok(())
+}
