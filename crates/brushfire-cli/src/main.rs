@@ -56,6 +56,9 @@ enum Command {
     /// Make a nearly seamless parametrization exactly seamless (paper Sec. 6).
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Sanitize(SanitizeArgs),
+    /// Write a built-in model refined to about N hexes (.mesh or .vtk).
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Generate(commands::GenerateArgs),
 }
 
 /// When to sanitize a parametrization, for the commands that read one.
@@ -199,6 +202,7 @@ impl Command {
             Command::Render(a) => a.input.input.display().to_string(),
             Command::View(a) => a.input.input.display().to_string(),
             Command::Sanitize(a) => a.input.display().to_string(),
+            Command::Generate(a) => a.model.clone(),
         }
     }
 
@@ -212,6 +216,7 @@ impl Command {
             Command::Render(a) => commands::render(&a),
             Command::View(a) => commands::view(&a),
             Command::Sanitize(a) => commands::sanitize(&a),
+            Command::Generate(a) => commands::generate(&a),
         }
     }
 }

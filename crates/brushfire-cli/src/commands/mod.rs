@@ -2,6 +2,7 @@
 
 mod complex;
 mod demo;
+mod generate;
 pub(crate) mod hexmesh;
 mod render;
 mod sanitize;
@@ -11,6 +12,7 @@ mod view;
 
 pub use complex::complex;
 pub use demo::demo;
+pub use generate::{generate, GenerateArgs};
 pub use hexmesh::{hexmesh, HexMeshArgs, SizingFlags};
 pub use render::{parse_factor, render, RenderArgs};
 pub use sanitize::sanitize;

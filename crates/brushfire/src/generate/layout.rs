@@ -6,8 +6,9 @@
 //! coarse vertices, so fine vertices on shared coarse faces and edges are
 //! shared, whatever corner order each coarse hex uses.
 
-use std::collections::HashMap;
 use std::path::PathBuf;
+
+use rustc_hash::FxHashMap;
 
 use crate::api::{Input, Parametrization};
 use crate::error::{InputError, Result};
@@ -25,6 +26,10 @@ pub struct Layout {
     /// Coarse hexes (VTK corner order) over `vertices`.
     pub hexes: Vec<[u32; 8]>,
 }
+
+/// The nonzero weights of a lattice point on a coarse hex's surface,
+/// sorted, padded with `(u32::MAX, 0)`.
+type SurfaceKey = [(u32, u32); 4];
 
 /// Trilinear weights of corner `c` (VTK order) at lattice point (i, j, k) of n.
 fn weight(c: usize, [i, j, k]: [u32; 3], n: u32) -> u32 {
@@ -54,33 +59,57 @@ impl Layout {
     }
 
     /// The hexes of this layout refined `n` times along each axis.
+    ///
+    /// Fine vertices are numbered by first appearance, coarse hex by coarse
+    /// hex in lattice order. Only lattice points on a coarse hex's surface
+    /// can be shared; they are looked up by their (at most four) nonzero
+    /// weights, interior points are new, so the work is linear.
     pub(crate) fn refine(&self, n: u32) -> RawHexMesh {
         assert!(n >= 1, "refinement must be at least 1");
-        let mut index: HashMap<Vec<(u32, u32)>, u32> = HashMap::new();
-        let mut positions = Vec::new();
-        let mut hexes = Vec::with_capacity(self.hexes.len() * (n * n * n) as usize);
-        let total = (n * n * n) as f64;
+        let mut index: FxHashMap<SurfaceKey, u32> = FxHashMap::default();
+        let per_hex = (n as usize).pow(3);
+        let mut positions = Vec::with_capacity(self.hexes.len() * per_hex + 1);
+        let mut hexes = Vec::with_capacity(self.hexes.len() * per_hex);
+        let total = f64::from(n).powi(3);
+        let side = n + 1;
+        let mut lattice = vec![0u32; (side as usize).pow(3)];
+        let at = |i: u32, j: u32, k: u32| (i + side * (j + side * k)) as usize;
         for coarse in &self.hexes {
-            let mut lattice = vec![0u32; ((n + 1) * (n + 1) * (n + 1)) as usize];
-            let at = |i: u32, j: u32, k: u32| (i + (n + 1) * (j + (n + 1) * k)) as usize;
             for k in 0..=n {
                 for j in 0..=n {
                     for i in 0..=n {
-                        let mut key: Vec<(u32, u32)> = (0..8)
-                            .map(|c| (coarse[c], weight(c, [i, j, k], n)))
-                            .filter(|&(_, w)| w > 0)
-                            .collect();
+                        let mut key = [(u32::MAX, 0u32); 8];
+                        let mut len = 0;
+                        for (c, &v) in coarse.iter().enumerate() {
+                            let w = weight(c, [i, j, k], n);
+                            if w > 0 {
+                                key[len] = (v, w);
+                                len += 1;
+                            }
+                        }
+                        let key = &mut key[..len];
                         key.sort_unstable();
-                        let id = *index.entry(key).or_insert_with_key(|key| {
+                        let position = |key: &[(u32, u32)]| {
                             let mut p = [0.0; 3];
                             for &(v, w) in key {
                                 for (a, x) in p.iter_mut().enumerate() {
-                                    *x += self.vertices[v as usize][a] * w as f64 / total;
+                                    *x += self.vertices[v as usize][a] * f64::from(w) / total;
                                 }
                             }
-                            positions.push(p);
+                            p
+                        };
+                        let on_surface = [i, j, k].iter().any(|&t| t == 0 || t == n);
+                        let id = if on_surface {
+                            let mut surface = [(u32::MAX, 0u32); 4];
+                            surface[..len].copy_from_slice(key);
+                            *index.entry(surface).or_insert_with(|| {
+                                positions.push(position(key));
+                                (positions.len() - 1) as u32
+                            })
+                        } else {
+                            positions.push(position(key));
                             (positions.len() - 1) as u32
-                        });
+                        };
                         lattice[at(i, j, k)] = id;
                     }
                 }
@@ -108,6 +137,25 @@ impl Layout {
             hexes,
             notes: Vec::new(),
         }
+    }
+
+    /// The refinement `n` whose n×n×n split of every coarse hex gives the
+    /// hex count nearest to `cells` (at least 1).
+    ///
+    /// ```
+    /// let bracket = brushfire::generate::bracket();
+    /// let n = bracket.refinement_for(1_000_000);
+    /// let hexes = bracket.hexes.len() as u64 * u64::from(n).pow(3);
+    /// assert!((900_000..1_100_000).contains(&hexes), "{hexes}");
+    /// ```
+    pub fn refinement_for(&self, cells: u64) -> u32 {
+        let coarse = self.hexes.len().max(1) as u64;
+        let count = |n: u64| coarse.saturating_mul(n.saturating_pow(3));
+        let mut n = ((cells as f64 / coarse as f64).cbrt().floor() as u64).max(1);
+        if cells.abs_diff(count(n + 1)) < cells.abs_diff(count(n)) {
+            n += 1;
+        }
+        n.min(u64::from(u32::MAX)) as u32
     }
 
     /// The layout refined `n` times as a block mesh, each coarse hex a block

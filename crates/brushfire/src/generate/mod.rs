@@ -12,13 +12,15 @@
 //! # Ok::<(), brushfire::Error>(())
 //! ```
 
+mod file;
 mod layout;
 mod models;
 mod noise;
 mod tets;
 
+pub use file::{parse_only, GENERATED_EXTENSIONS, MAX_GENERATED_HEXES};
 pub use layout::Layout;
-pub use models::{bracket, cube, l_shape, polycube, staircase, torus, wedges};
+pub use models::{bracket, cube, l_shape, model, polycube, staircase, torus, wedges, MODELS};
 pub use noise::perturbed;
 pub use tets::tetrahedralize;
 #[cfg(test)]

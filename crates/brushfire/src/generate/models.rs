@@ -154,3 +154,28 @@ pub fn bracket() -> Layout {
     cells.push([0, 1, 3]);
     polycube("bracket", &cells)
 }
+
+/// The built-in models by name, as `model` takes them.
+pub const MODELS: &[&str] = &["bracket", "wedges", "torus", "staircase", "l-shape", "cube"];
+
+/// A built-in model by name (one of [`MODELS`]): `bracket` (T-arcs and a
+/// block winding around a tunnel), `wedges` (five wedges two coarse hexes
+/// high: an interior singular edge of valence 5), `torus` (twelve segments
+/// with a quarter twist: a torus to cut), `staircase`, `l-shape`, `cube`.
+///
+/// ```
+/// let wedges = brushfire::generate::model("wedges").unwrap();
+/// assert_eq!(wedges.hexes.len(), 10);
+/// assert!(brushfire::generate::model("teapot").is_none());
+/// ```
+pub fn model(name: &str) -> Option<Layout> {
+    Some(match name {
+        "bracket" => bracket(),
+        "wedges" => wedges(5, 2),
+        "torus" => torus(12, 1),
+        "staircase" => staircase(),
+        "l-shape" => l_shape(),
+        "cube" => cube(),
+        _ => return None,
+    })
+}

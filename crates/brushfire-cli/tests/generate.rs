@@ -1,0 +1,108 @@
+//! `brushfire generate`: built-in models refined to about N hexes, written
+//! as files that read back to the same complexes as the model in memory.
+
+mod common;
+
+use common::{brushfire, s, text};
+
+use brushfire::{generate, run, Options};
+
+#[test]
+fn generated_files_have_the_models_complexes() {
+    let d = common::dir("generate", "complexes");
+    for (model, file) in [
+        ("bracket", "b.mesh"),
+        ("wedges", "w.vtk"),
+        ("torus", "t.mesh"),
+    ] {
+        let layout = generate::model(model).unwrap();
+        let n = layout.refinement_for(3000);
+        let out = d.join(file);
+        let o = brushfire(&["generate", model, "--cells", "3000", "-o", s(&out)]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let hexes = layout.hexes.len() * (n as usize).pow(3);
+        assert!(
+            text(&o.stderr).contains(&format!("{hexes} hexes")),
+            "{}",
+            text(&o.stderr)
+        );
+        let options = Options {
+            base_complex: true,
+            ..Options::default()
+        };
+        let from_file = run(
+            &brushfire::Input::read(&out, &Default::default()).unwrap(),
+            &options,
+        )
+        .unwrap();
+        let in_memory = run(&layout.input(n).unwrap(), &options).unwrap();
+        assert_eq!(from_file.statistics().cells, hexes);
+        assert_eq!(
+            from_file.statistics().blocks,
+            in_memory.statistics().blocks,
+            "{model}"
+        );
+        assert_eq!(
+            from_file.statistics().t_arcs,
+            in_memory.statistics().t_arcs,
+            "{model}"
+        );
+        assert_eq!(
+            from_file.statistics().torus_splits,
+            in_memory.statistics().torus_splits,
+            "{model}"
+        );
+    }
+}
+
+#[test]
+fn the_bytes_do_not_depend_on_the_thread_count() {
+    let d = common::dir("generate", "threads");
+    let (one, two) = (d.join("one.mesh"), d.join("two.mesh"));
+    for (threads, out) in [("1", &one), ("2", &two)] {
+        let o = brushfire(&[
+            "--threads",
+            threads,
+            "generate",
+            "wedges",
+            "--cells",
+            "150000",
+            "-o",
+            s(out),
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+    assert_eq!(std::fs::read(&one).unwrap(), std::fs::read(&two).unwrap());
+}
+
+#[test]
+fn bad_requests_are_usage_errors_and_write_nothing() {
+    let d = common::dir("generate", "refused");
+    let cases: [(&[&str], &str); 4] = [
+        (&["teapot", "-o", "x.mesh"], "unknown model"),
+        (&["cube", "-o", "x.vtu"], "must end in .mesh, .vtk"),
+        (&["cube", "--cells", "0", "-o", "x.mesh"], "--cells"),
+        (&["cube", "-o", "sub/"], "is a folder"),
+    ];
+    std::fs::create_dir_all(d.join("sub")).unwrap();
+    for (args, says) in cases {
+        let mut all = vec!["generate"];
+        all.extend_from_slice(args);
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_brushfire"))
+            .args(&all)
+            .current_dir(&d)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stderr));
+        assert!(
+            text(&o.stderr).contains(says),
+            "{args:?}: {}",
+            text(&o.stderr)
+        );
+    }
+    let left: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left, vec![std::ffi::OsString::from("sub")]);
+}
