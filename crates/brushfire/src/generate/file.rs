@@ -162,7 +162,7 @@ fn write_vtk(mesh: &RawHexMesh, out: &mut dyn Write) -> std::io::Result<()> {
         push_point(text, p);
         text.push(b'\n');
     })?;
-    write!(out, "CELLS {} {}\n", mesh.hexes.len(), mesh.hexes.len() * 9)?;
+    writeln!(out, "CELLS {} {}", mesh.hexes.len(), mesh.hexes.len() * 9)?;
     write_chunked(out, &mesh.hexes, |text, h| {
         text.push(b'8');
         for &v in h {
@@ -171,7 +171,7 @@ fn write_vtk(mesh: &RawHexMesh, out: &mut dyn Write) -> std::io::Result<()> {
         }
         text.push(b'\n');
     })?;
-    write!(out, "CELL_TYPES {}\n", mesh.hexes.len())?;
+    writeln!(out, "CELL_TYPES {}", mesh.hexes.len())?;
     write_chunked(out, &mesh.hexes, |text, _| text.extend_from_slice(b"12\n"))
 }
 
