@@ -2,7 +2,15 @@
 
 use std::path::Path;
 
+use rayon::prelude::*;
+
 use crate::error::{InputError, InputErrorKind, Location};
+
+/// Lines per parallel chunk of [`Lexer::parallel_lines`].
+const LINES_PER_CHUNK: usize = 1 << 15;
+
+/// The most tokens a line of [`Lexer::parallel_lines`] may hold.
+pub const MAX_LINE_TOKENS: usize = 9;
 
 /// Splits a text into whitespace-separated tokens, tracking the line of each.
 /// `\r` counts as whitespace, so CRLF files read like LF files.
@@ -77,6 +85,86 @@ impl<'a> Lexer<'a> {
             self.pos += 1;
         }
         Some(&self.text[start..self.pos])
+    }
+
+    /// The next `n` entries read in parallel chunks, when the rest of the
+    /// current line is blank and each of the next `n` lines holds exactly
+    /// `tokens` tokens (at most [`MAX_LINE_TOKENS`]) that `parse` accepts.
+    /// Otherwise `None`, with nothing consumed: the caller reads the
+    /// entries one token at a time, which finds the fault and names its
+    /// line. The result is what token-by-token reading gives, and the lexer
+    /// ends where it would (after the last entry's last token). Allocation
+    /// grows with the lines actually there, whatever `n` says.
+    pub fn parallel_lines<T: Send>(
+        &mut self,
+        n: usize,
+        tokens: usize,
+        parse: impl Fn(&[&str]) -> Option<T> + Sync,
+    ) -> Option<Vec<T>> {
+        if n == 0 || tokens == 0 || tokens > MAX_LINE_TOKENS {
+            return None;
+        }
+        let bytes = self.text.as_bytes();
+        let mut at = self.pos;
+        while at < bytes.len() && bytes[at] != b'\n' {
+            if !bytes[at].is_ascii_whitespace() {
+                return None;
+            }
+            at += 1;
+        }
+        // Chunk starts, then the end of the last line (its line break).
+        let mut starts = Vec::new();
+        let mut line_end = at;
+        for i in 0..n {
+            if line_end >= bytes.len() {
+                return None;
+            }
+            if i % LINES_PER_CHUNK == 0 {
+                starts.push(line_end + 1);
+            }
+            line_end += 1;
+            while line_end < bytes.len() && bytes[line_end] != b'\n' {
+                line_end += 1;
+            }
+        }
+        starts.push(line_end + 1);
+        let text = self.text;
+        let chunks: Option<Vec<Vec<T>>> = starts
+            .par_windows(2)
+            .map(|w| {
+                let chunk = &text[w[0]..(w[1] - 1).min(text.len())];
+                let mut out = Vec::new();
+                let mut fields = [""; MAX_LINE_TOKENS];
+                for line in chunk.split('\n') {
+                    let mut count = 0;
+                    for t in line.split_ascii_whitespace() {
+                        if count == tokens {
+                            return None;
+                        }
+                        fields[count] = t;
+                        count += 1;
+                    }
+                    if count != tokens {
+                        return None;
+                    }
+                    out.push(parse(&fields[..tokens])?);
+                }
+                Some(out)
+            })
+            .collect();
+        let chunks = chunks?;
+        let mut all = Vec::with_capacity(n);
+        for chunk in chunks {
+            all.extend(chunk);
+        }
+        // After the last token of the last line, as token-by-token reading.
+        let mut end = line_end;
+        while end > 0 && bytes[end - 1].is_ascii_whitespace() {
+            end -= 1;
+        }
+        self.pos = end;
+        self.line += n;
+        Some(all)
     }
 
     /// The next token without consuming it.
@@ -195,6 +283,19 @@ impl<'a> Lexer<'a> {
     }
 }
 
+/// A token as a finite floating-point number, as [`Lexer::expect_float`]
+/// accepts it.
+pub fn float(token: &str) -> Option<f64> {
+    token.parse::<f64>().ok().filter(|x| x.is_finite())
+}
+
+/// A token as a 0-based index into `count` elements, written `base`-based,
+/// as [`Lexer::expect_index`] accepts it.
+pub fn index(token: &str, base: i64, count: usize) -> Option<u32> {
+    let zero_based = token.parse::<i64>().ok()?.checked_sub(base)?;
+    (zero_based >= 0 && (zero_based as u64) < count as u64).then_some(zero_based as u32)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -209,6 +310,33 @@ mod tests {
         assert_eq!(lx.next_token(), Some("c"));
         assert_eq!(lx.line(), 4);
         assert_eq!(lx.next_token(), None);
+    }
+
+    #[test]
+    fn parallel_lines_read_what_tokens_read_or_nothing() {
+        let path = Path::new("t");
+        let text = "2\n1 2\r\n3 4\nEnd\n";
+        let pair = |t: &[&str]| Some((t[0].parse::<u32>().ok()?, t[1].parse::<u32>().ok()?));
+        let mut lx = Lexer::new(text, path, Some(b'#'));
+        let n = lx.expect_count("n").unwrap();
+        assert_eq!(lx.parallel_lines(n, 2, pair), Some(vec![(1, 2), (3, 4)]));
+        assert_eq!(lx.line(), 3);
+        assert_eq!(lx.next_token(), Some("End"));
+        assert_eq!(lx.line(), 4);
+        for bad in [
+            "2\n1 2\n3\n",
+            "2\n1 2 # c\n3 4\n",
+            "2\n1 2\n\n3 4\n",
+            "2\n1 x\n3 4\n",
+            "2 9\n1 2\n3 4\n",
+            "3\n1 2\n3 4\n",
+        ] {
+            let mut lx = Lexer::new(bad, path, Some(b'#'));
+            let n = lx.expect_count("n").unwrap();
+            let before = (lx.pos, lx.line());
+            assert_eq!(lx.parallel_lines(n, 2, pair), None, "{bad:?}");
+            assert_eq!((lx.pos, lx.line()), before, "{bad:?}");
+        }
     }
 
     #[test]

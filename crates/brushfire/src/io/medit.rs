@@ -9,7 +9,7 @@
 
 use std::path::Path;
 
-use super::lexer::Lexer;
+use super::lexer::{float, index, Lexer};
 use super::RawHexMesh;
 use crate::error::{InputError, InputErrorKind};
 
@@ -68,10 +68,17 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 }
                 let n = lx.expect_count("the number of vertices")?;
                 // A vertex is at least four one-digit numbers with spaces.
-                mesh.positions.reserve(lx.capacity(n, 8));
-                for _ in 0..n {
-                    mesh.positions.push(lx.expect_point("a vertex coordinate")?);
-                    lx.expect_int("a vertex reference")?;
+                if let Some(points) = lx.parallel_lines(n, 4, |t| {
+                    t[3].parse::<i64>().ok()?;
+                    Some([float(t[0])?, float(t[1])?, float(t[2])?])
+                }) {
+                    mesh.positions = points;
+                } else {
+                    mesh.positions.reserve(lx.capacity(n, 8));
+                    for _ in 0..n {
+                        mesh.positions.push(lx.expect_point("a vertex coordinate")?);
+                        lx.expect_int("a vertex reference")?;
+                    }
                 }
                 have_vertices = true;
             }
@@ -84,14 +91,25 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                 }
                 let n = lx.expect_count("the number of hexahedra")?;
                 let nv = mesh.positions.len();
-                mesh.hexes.reserve(lx.capacity(n, 18));
-                for _ in 0..n {
+                if let Some(hexes) = lx.parallel_lines(n, 9, |t| {
+                    t[8].parse::<i64>().ok()?;
                     let mut h = [0u32; 8];
-                    for c in &mut h {
-                        *c = lx.expect_index("a vertex index", 1, nv)?;
+                    for (c, token) in h.iter_mut().zip(t) {
+                        *c = index(token, 1, nv)?;
                     }
-                    lx.expect_int("a hexahedron reference")?;
-                    mesh.hexes.push(h);
+                    Some(h)
+                }) {
+                    mesh.hexes = hexes;
+                } else {
+                    mesh.hexes.reserve(lx.capacity(n, 18));
+                    for _ in 0..n {
+                        let mut h = [0u32; 8];
+                        for c in &mut h {
+                            *c = lx.expect_index("a vertex index", 1, nv)?;
+                        }
+                        lx.expect_int("a hexahedron reference")?;
+                        mesh.hexes.push(h);
+                    }
                 }
                 have_hexes = true;
             }

@@ -12,7 +12,7 @@
 
 use std::path::Path;
 
-use super::lexer::Lexer;
+use super::lexer::{float, index, Lexer};
 use super::RawHexMesh;
 use crate::error::{InputError, InputErrorKind, Location};
 
@@ -65,18 +65,30 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
                     return Err(lx.error(InputErrorKind::Unsupported(format!("point type {ty}"))));
                 }
                 // A point is at least three one-digit numbers and their spaces.
-                mesh.positions.reserve(lx.capacity(n, 6));
-                for _ in 0..n {
-                    mesh.positions.push(lx.expect_point("a point coordinate")?);
+                if let Some(points) =
+                    lx.parallel_lines(n, 3, |t| Some([float(t[0])?, float(t[1])?, float(t[2])?]))
+                {
+                    mesh.positions = points;
+                } else {
+                    mesh.positions.reserve(lx.capacity(n, 6));
+                    for _ in 0..n {
+                        mesh.positions.push(lx.expect_point("a point coordinate")?);
+                    }
                 }
             }
             "CELLS" => cells = Some(read_cells(&mut lx, mesh.positions.len())?),
             "CELL_TYPES" => {
                 let n = lx.expect_count("the number of cell types")?;
-                let mut t = Vec::with_capacity(lx.capacity(n, 2));
-                for _ in 0..n {
-                    t.push(lx.expect_int("a cell type")?);
-                }
+                let t = match lx.parallel_lines(n, 1, |t| t[0].parse::<i64>().ok()) {
+                    Some(t) => t,
+                    None => {
+                        let mut t = Vec::with_capacity(lx.capacity(n, 2));
+                        for _ in 0..n {
+                            t.push(lx.expect_int("a cell type")?);
+                        }
+                        t
+                    }
+                };
                 types = Some(t);
             }
             "CELL_DATA" | "POINT_DATA" | "FIELD" => break,
@@ -178,6 +190,28 @@ fn read_cells(lx: &mut Lexer, nv: usize) -> Result<CellList, InputError> {
             ));
         }
         return Ok(CellList { offsets, indices });
+    }
+    // The common case: every cell a hexahedron on a line of its own.
+    if let Some(hexes) = lx.parallel_lines(n, 9, |t| {
+        if t[0] != "8" {
+            return None;
+        }
+        let mut h = [0u32; 8];
+        for (c, token) in h.iter_mut().zip(&t[1..]) {
+            *c = index(token, 0, nv)?;
+        }
+        Some(h)
+    }) {
+        if n.checked_mul(9) != Some(size) {
+            return Err(lx.syntax(
+                &format!("a cell list of size {size}"),
+                &format!("size {}", n.saturating_mul(9)),
+            ));
+        }
+        return Ok(CellList {
+            offsets: (0..=n).map(|c| 8 * c).collect(),
+            indices: hexes.into_iter().flatten().collect(),
+        });
     }
     // A cell is at least its count and one index, each with a space.
     let mut offsets = Vec::with_capacity(lx.capacity(n, 4).saturating_add(1));
