@@ -13,6 +13,8 @@
 use std::borrow::Cow;
 use std::path::Path;
 
+use rayon::prelude::*;
+
 use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Approx, Field, Rational};
@@ -192,7 +194,12 @@ pub fn orient(
     check_shared_facets(&across, 6, path)?;
     let positions = unit_scaled(positions);
     let corners = |hex: &[u32; 8]| hex.map(|v| positions[v as usize]);
-    let signs: Vec<HexSigns> = hexes.iter().map(|h| HexSigns::of(&corners(h))).collect();
+    // Independent per hex: in parallel, in order.
+    let signs: Vec<HexSigns> = hexes
+        .par_iter()
+        .with_min_len(1024)
+        .map(|h| HexSigns::of(&corners(h)))
+        .collect();
     let mut flip = vec![false; n];
     let mut seen = vec![false; n];
     let mut stack = Vec::new();
