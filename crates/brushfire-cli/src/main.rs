@@ -239,15 +239,18 @@ fn init_logging(cli: &Cli) {
         (_, 1) => default.max(log::LevelFilter::Info),
         _ => log::LevelFilter::Debug,
     };
-    env_logger::Builder::new()
+    let mut builder = env_logger::Builder::new();
+    builder
         .filter_level(level)
         .format(|out, record| match record.level() {
             log::Level::Error => writeln!(out, "error: {}", record.args()),
             log::Level::Warn => writeln!(out, "warning: {}", record.args()),
             _ => writeln!(out, "{}", record.args()),
         })
-        .parse_default_env()
-        .init();
+        .parse_default_env();
+    let logger = progress::StageLogger::new(builder.build());
+    log::set_max_level(logger.inner_level());
+    let _ = log::set_boxed_logger(Box::new(logger));
 }
 
 fn main() -> ExitCode {
@@ -263,6 +266,7 @@ fn main() -> ExitCode {
     let inputs = cli.command.inputs();
     let result = crash::guarded(&inputs, || cli.command.run())
         .unwrap_or_else(|crash| Err(exit::Failure::Crash(crash)));
+    progress::end_stage();
     match result {
         Ok(code) => code,
         Err(e) => {

@@ -60,6 +60,7 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
     let input = Input::read(&args.input, &args.sanitize.read_options())?;
     super::print_notes(&args.input, input.notes());
     let c = run(&input, &options)?;
+    crate::progress::end_stage();
     println!("{}", table::header());
     println!("{}", table::row(c.statistics()));
     let mut files = Outputs::new();

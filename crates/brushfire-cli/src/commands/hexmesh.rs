@@ -225,6 +225,7 @@ pub fn hexmesh(args: &HexMeshArgs) -> Result<ExitCode, Failure> {
         ..args.sizing.options()
     };
     let made: HexMeshResult = c.hex_mesh(&options)?;
+    crate::progress::end_stage();
     println!("{}: {}", input.name(), summary(&made.statistics));
     let mut files = Outputs::new();
     files.hex_mesh(&made.mesh, &args.output)?;

@@ -86,6 +86,7 @@ impl InputArgs {
         let input = Input::read(&self.input, &self.sanitize.read_options())?;
         super::print_notes(&self.input, input.notes());
         let c = run(&input, &options)?;
+        crate::progress::end_stage();
         Ok(c)
     }
 

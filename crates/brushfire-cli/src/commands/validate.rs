@@ -30,6 +30,7 @@ pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Failure> {
         ..Options::default()
     };
     let c = run(&input, &options)?;
+    crate::progress::end_stage();
     let mut valid = true;
     if input.is_parametrization() && c.bc().is_none() {
         println!("base-complex fire: not run to the end (see the warning)");
