@@ -6,7 +6,7 @@
 //! and the peak resident memory of each phase.
 //!
 //! `cargo run --release -p brushfire --example large -- [--sizes 100000,1000000]
-//! [--model bracket] [--format mesh|vtk] [--dir DIR] [--repeat R]`
+//! [--model bracket] [--format mesh|vtk] [--dir DIR] [--repeat R] [--parse-only true]`
 //!
 //! Files are made once in DIR (default: the system's temporary folder) and
 //! reused. Phases follow the library's progress lines (reading, fires,
@@ -74,6 +74,7 @@ fn main() -> Result<(), brushfire::Error> {
     let mut format = "mesh".to_string();
     let mut dir = std::env::temp_dir();
     let mut repeat = 1usize;
+    let mut parse_only = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let value = args.next().expect("every option takes a value");
@@ -88,6 +89,7 @@ fn main() -> Result<(), brushfire::Error> {
             "--format" => format = value,
             "--dir" => dir = PathBuf::from(value),
             "--repeat" => repeat = value.parse().expect("a count"),
+            "--parse-only" => parse_only = value == "true",
             other => panic!("unknown option {other}"),
         }
     }
@@ -118,6 +120,9 @@ fn main() -> Result<(), brushfire::Error> {
             let (_, h) = generate::parse_only(&path)?;
             parse.push(t.elapsed().as_secs_f64());
             hexes = h;
+            if parse_only {
+                continue;
+            }
             phases.lines.lock().unwrap().clear();
             let samples = Arc::new(Mutex::new(Vec::new()));
             let stop = Arc::new(AtomicBool::new(false));
@@ -159,6 +164,15 @@ fn main() -> Result<(), brushfire::Error> {
             }
             drop(complexes);
             drop(input);
+        }
+        if parse_only {
+            let parse = median(parse);
+            println!(
+                "| {hexes} | {mb:.1} | {:.2} | {parse:.2} | {:.0} | (parse only) |",
+                median(py),
+                mb / parse
+            );
+            continue;
         }
         let col = |i: usize| median(stages.iter().map(|s| s[i]).collect());
         let (read_s, total) = (median(read.clone()), col(4));
