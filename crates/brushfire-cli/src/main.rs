@@ -59,6 +59,9 @@ enum Command {
     /// Make a nearly seamless parametrization exactly seamless (paper Sec. 6).
     #[command(after_help = exit::EXIT_CODES_HELP)]
     Sanitize(SanitizeArgs),
+    /// Write a built-in model refined to about N hexes (.mesh or .vtk).
+    #[command(after_help = exit::EXIT_CODES_HELP)]
+    Generate(commands::GenerateArgs),
 }
 
 /// When to sanitize a parametrization, for the commands that read one.
@@ -211,6 +214,7 @@ impl Command {
             Command::Render(a) => a.input.input.display().to_string(),
             Command::View(a) => a.input.input.display().to_string(),
             Command::Sanitize(a) => a.input.display().to_string(),
+            Command::Generate(a) => a.model.clone(),
         }
     }
 
@@ -225,6 +229,7 @@ impl Command {
             Command::Render(a) => commands::render(&a),
             Command::View(a) => commands::view(&a),
             Command::Sanitize(a) => commands::sanitize(&a),
+            Command::Generate(a) => commands::generate(&a),
         }
     }
 }
@@ -247,15 +252,18 @@ fn init_logging(cli: &Cli) {
         (_, 1) => default.max(log::LevelFilter::Info),
         _ => log::LevelFilter::Debug,
     };
-    env_logger::Builder::new()
+    let mut builder = env_logger::Builder::new();
+    builder
         .filter_level(level)
         .format(|out, record| match record.level() {
             log::Level::Error => writeln!(out, "error: {}", record.args()),
             log::Level::Warn => writeln!(out, "warning: {}", record.args()),
             _ => writeln!(out, "{}", record.args()),
         })
-        .parse_default_env()
-        .init();
+        .parse_default_env();
+    let logger = progress::StageLogger::new(builder.build());
+    log::set_max_level(logger.inner_level());
+    let _ = log::set_boxed_logger(Box::new(logger));
 }
 
 fn main() -> ExitCode {
@@ -271,6 +279,7 @@ fn main() -> ExitCode {
     let inputs = cli.command.inputs();
     let result = crash::guarded(&inputs, || cli.command.run())
         .unwrap_or_else(|crash| Err(exit::Failure::Crash(crash)));
+    progress::end_stage();
     match result {
         Ok(code) => code,
         Err(e) => {
