@@ -84,6 +84,31 @@ impl SanitizeFlags {
     }
 }
 
+/// How hard to search for fewer blocks, for the commands that run the pipeline.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct SearchFlags {
+    /// How many fire and reduction orders to try, keeping the fewest blocks:
+    /// `fast` (one of each, the paper's algorithms), `default`, or `best`
+    /// (also fires with seeded start delays per singular arc and seeded tie
+    /// orders; several times the default's time).
+    #[arg(long, value_name = "LEVEL", default_value = "default")]
+    pub effort: brushfire::Effort,
+    /// The seed of `--effort best`'s start delays and tie orders.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub seed: u64,
+}
+
+impl SearchFlags {
+    /// `options` with this search.
+    pub fn apply(&self, options: brushfire::Options) -> brushfire::Options {
+        brushfire::Options {
+            effort: self.effort,
+            seed: self.seed,
+            ..options
+        }
+    }
+}
+
 /// Arguments of `brushfire sanitize`.
 #[derive(Args)]
 pub struct SanitizeArgs {
@@ -140,6 +165,8 @@ pub struct ComplexArgs {
     #[arg(long)]
     pub split_self_adjacent: bool,
     #[command(flatten)]
+    pub search: SearchFlags,
+    #[command(flatten)]
     pub sanitize: SanitizeFlags,
 }
 
@@ -165,6 +192,8 @@ pub struct StatsArgs {
     pub hexmesh: bool,
     #[command(flatten)]
     pub sizing: commands::SizingFlags,
+    #[command(flatten)]
+    pub search: SearchFlags,
     #[command(flatten)]
     pub sanitize: SanitizeFlags,
 }

@@ -7,7 +7,7 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use brushfire::{generate, run, Input, Options, ReadOptions};
+use brushfire::{generate, run, Effort, Input, Options, ReadOptions};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 fn data_dir() -> Option<PathBuf> {
@@ -49,11 +49,11 @@ fn pipeline(c: &mut Criterion) {
     let mut g = c.benchmark_group("all five complexes");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     for (name, mesh) in inputs() {
-        for (label, search) in [("search", true), ("one order", false)] {
+        for (label, effort) in [("search", Effort::Default), ("one order", Effort::Fast)] {
             let options = Options {
                 base_complex: true,
                 validate: true,
-                search,
+                effort,
                 ..Options::default()
             };
             g.bench_with_input(BenchmarkId::new(label, &name), &mesh, |b, m| {

@@ -51,6 +51,8 @@ mod param;
 mod pipeline;
 mod reduce;
 pub mod render;
+mod search;
+mod seeded;
 mod shapes;
 pub mod stats;
 mod topology;
@@ -73,6 +75,7 @@ pub use hexmesh::{
 };
 pub use param::sanitize::SanitizeReport;
 pub use pipeline::Options;
+pub use search::Effort;
 pub use stats::Statistics;
 pub use validate::{Validation, Violation};
 

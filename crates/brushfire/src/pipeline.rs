@@ -15,6 +15,7 @@ use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition};
 use crate::ids::CellId;
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
+use crate::search::{orders, Effort};
 use crate::walls::Walls;
 
 /// What to compute.
@@ -24,10 +25,11 @@ pub struct Options {
     pub base_complex: bool,
     /// Run the validator on every complex (on by default; it is cheap).
     pub validate: bool,
-    /// Explore both fire ignition orders and every reduction tie order, and
-    /// keep the smallest complexes (on by default). Off: one fire, one order,
-    /// as the paper states the algorithms.
-    pub search: bool,
+    /// How many fire and reduction orders to try, keeping the smallest
+    /// complexes ([`Effort`]; `Fast` is the paper's algorithms with one order).
+    pub effort: Effort,
+    /// The seed of `Effort::Best`'s pseudo-random start delays and tie orders.
+    pub seed: u64,
     /// For parametrizations: build the raw complex from the walls the file
     /// lists instead of a fire (MC3D's `--input-has-walls`).
     pub input_walls: bool,
@@ -47,7 +49,8 @@ impl Default for Options {
         Options {
             base_complex: false,
             validate: true,
-            search: true,
+            effort: Effort::Default,
+            seed: 0,
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
@@ -263,10 +266,11 @@ fn given_walls<'a, T: Terrain>(
 /// Compute the raw motorcycle complex, its reductions MC⁺ and MC, and (when
 /// asked) the base complex and its reduction, validating each.
 ///
-/// With `options.search`, a terrain that does not refine burns in both
-/// ignition orders, and each reduction tries every tie order; the raw
-/// complex, the MC⁺ and the MC reported are each the smallest found (so the
-/// MC⁺ and MC may come from different raw complexes). With
+/// The fires and tie orders tried follow `options.effort` ([`orders`]). On a
+/// terrain that does not refine, the raw complex, the MC⁺ and the MC
+/// reported are each the smallest found (so the MC⁺ and MC may come from
+/// different raw complexes); where each fire refines a mesh of its own, the
+/// fire whose MC⁺ and MC add up to the fewest blocks is kept whole. With
 /// `options.input_walls`, the raw complex is that of the walls the input
 /// lists instead of a fire's. Internal errors name the input.
 pub(crate) fn run<'a, T: Terrain>(
@@ -282,16 +286,41 @@ fn run_stages<'a, T: Terrain>(
     options: &Options,
 ) -> Result<Run<T::Mesh<'a>>, Error> {
     let mut stages = Stages::default();
-    let ties: &[TieBreak] = if options.search {
-        &TieBreak::ALL
-    } else {
-        &[TieBreak::ReachLowId]
-    };
-    let ignitions: &[Ignition] = if options.search && !T::REFINES {
-        &[Ignition::Forward, Ignition::Reverse]
-    } else {
-        &[Ignition::Forward]
-    };
+    let orders = orders(options.effort, options.seed, T::REFINES);
+    let (ignitions, ties) = (&orders.ignitions[..], &orders.ties[..]);
+    if T::REFINES && ignitions.len() > 1 && !options.input_walls {
+        let mut best: Option<(Burnt<T::Mesh<'a>>, Complex, Complex)> = None;
+        for &ignition in ignitions {
+            let fire = burn_and_discover(
+                terrain,
+                FireRule::Motorcycle,
+                ignition,
+                options,
+                &mut stages,
+            )?;
+            let Some(mut raw) = fire else {
+                return Err(Error::Limit {
+                    path: terrain.path().to_path_buf(),
+                    fire: "motorcycle fire",
+                    max_tets: options.max_tets,
+                });
+            };
+            if options.validate {
+                terrain.check_refinement(&mut raw.mesh)?;
+            }
+            let candidates = [(&raw.complex, &raw.walls)];
+            let (plus, mc) = reduce_both(&*raw.mesh, &candidates, ties, options, &mut stages)?;
+            let size = |p: &Complex, m: &Complex| (p.blocks.len() + m.blocks.len(), p.blocks.len());
+            if best
+                .as_ref()
+                .is_none_or(|(_, p, m)| size(&plus, &mc) < size(p, m))
+            {
+                best = Some((raw, plus, mc));
+            }
+        }
+        let (raw, mc_plus, mc) = best.expect("at least one fire");
+        return finish(terrain, raw, mc_plus, mc, ties, options, stages);
+    }
     let limit = || Error::Limit {
         path: terrain.path().to_path_buf(),
         fire: "motorcycle fire",
@@ -333,6 +362,20 @@ fn run_stages<'a, T: Terrain>(
         .min_by_key(|&i| raws[i].complex.blocks.len())
         .unwrap_or(0);
     let raw = raws.swap_remove(smallest);
+    finish(terrain, raw, mc_plus, mc, ties, options, stages)
+}
+
+/// The run of the fire `raw` was burnt by, with its reductions: the base
+/// complex added when asked for.
+fn finish<'a, T: Terrain>(
+    terrain: &'a T,
+    raw: Burnt<T::Mesh<'a>>,
+    mc_plus: Complex,
+    mc: Complex,
+    ties: &[TieBreak],
+    options: &Options,
+    mut stages: Stages,
+) -> Result<Run<T::Mesh<'a>>, Error> {
     let mut warnings = Vec::new();
     let base = if options.base_complex {
         match burn_and_discover(

@@ -42,6 +42,10 @@ pub enum TieBreak {
     LowId,
     /// Smaller area first, then lower wall id.
     SmallArea,
+    /// A pseudo-random order drawn from the seed and the lowest wall id
+    /// (ids are canonical: discovery numbers walls by position); farthest
+    /// reach first for even seeds.
+    Random(u64),
 }
 
 impl TieBreak {
@@ -243,6 +247,11 @@ impl Retraction {
             TieBreak::ReachHighId => (Second::Rank(reach), id),
             TieBreak::LowId => (Second::Rank(0), low),
             TieBreak::SmallArea => (Second::Area(-&self.area[r]), low),
+            TieBreak::Random(seed) => {
+                let first = if seed % 2 == 0 { reach } else { 0 };
+                let shuffled = (crate::seeded::mix(seed, id as u64) >> 1) as i64;
+                (Second::Rank(first), shuffled)
+            }
         };
         Key {
             distance: self.distance[r],

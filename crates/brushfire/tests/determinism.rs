@@ -3,8 +3,8 @@
 //! times).
 
 use brushfire::{
-    generate, run, write_to, Format, HexMeshOptions, Input, Options, Outputs, ReadOptions, Sizing,
-    WriteOptions,
+    generate, run, write_to, Effort, Format, HexMeshOptions, Input, Options, Outputs, ReadOptions,
+    Sizing, WriteOptions,
 };
 
 /// Everything a run produces that must not depend on timing: the
@@ -54,8 +54,14 @@ fn outputs(input: &Input) -> Vec<Vec<u8>> {
 
 /// The statistics and every complex, as bytes.
 fn complexes(input: &Input) -> Vec<Vec<u8>> {
+    complexes_at(input, Effort::Default)
+}
+
+/// The statistics and every complex at `effort`, as bytes.
+fn complexes_at(input: &Input, effort: Effort) -> Vec<Vec<u8>> {
     let options = Options {
         base_complex: true,
+        effort,
         ..Options::default()
     };
     let c = run(input, &options).unwrap();
@@ -117,5 +123,21 @@ fn one_thread_and_two_give_the_same_bytes() {
                 input.name()
             );
         }
+    }
+}
+
+/// The best effort's extra fires and tie orders run on any number of
+/// threads and keep the first best: the same bytes on one thread and two.
+#[test]
+fn the_best_effort_gives_the_same_bytes_on_one_thread_and_two() {
+    for input in inputs() {
+        let on = |n: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap();
+            pool.install(|| complexes_at(&input, Effort::Best))
+        };
+        assert!(on(1) == on(2), "{}: threads change the bytes", input.name());
     }
 }

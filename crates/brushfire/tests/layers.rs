@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 const LAYERS: &[&str] = &[
     "exact",
     "ids",
+    "seeded",
     "csr",
     "error",
     "frame",
@@ -26,6 +27,7 @@ const LAYERS: &[&str] = &[
     "complex",
     "reduce",
     "validate",
+    "search",
     "pipeline",
     "hex",
     "param",

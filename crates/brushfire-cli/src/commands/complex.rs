@@ -49,14 +49,14 @@ fn check_outputs(args: &ComplexArgs) -> Result<(), Failure> {
 /// (every output or none, once everything else has succeeded).
 pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
     check_outputs(args)?;
-    let options = Options {
+    let options = args.search.apply(Options {
         base_complex: args.base_complex,
         input_walls: args.input_walls,
         max_tets: args.max_tets,
         validate: !args.no_validate,
         split_self_adjacent: args.split_self_adjacent,
         ..Options::default()
-    };
+    });
     let input = Input::read(&args.input, &args.sanitize.read_options())?;
     super::print_notes(&args.input, input.notes());
     let c = run(&input, &options)?;

@@ -102,8 +102,7 @@ fn pictures(c: &Complexes, base: &Path) -> Result<Vec<PathBuf>, Error> {
 /// with a picture of the two side by side, and the wedges' parametrization
 /// at its own scale.
 fn hex_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
-    let bracket =
-        super::hexmesh::complexes(&generate::bracket().input(3)?, Options::default().max_tets)?;
+    let bracket = super::hexmesh::complexes(&generate::bracket().input(3)?, Options::default())?;
     let coarsest = HexMeshOptions {
         sizing: Sizing::Coarsest,
         ..HexMeshOptions::default()
@@ -112,7 +111,7 @@ fn hex_demo(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     println!("bracket: {}", super::hexmesh::summary(&coarse.statistics));
     let wedges = super::hexmesh::complexes(
         &Input::read(dir.join("wedges-5-tets.hexex"), &ReadOptions::default())?,
-        Options::default().max_tets,
+        Options::default(),
     )?;
     let unit = wedges.hex_mesh(&HexMeshOptions::default())?;
     println!(

@@ -13,7 +13,7 @@ use clap::{Args, ValueEnum};
 
 use crate::exit::{self, Failure};
 use crate::outputs::{self, is_hexex, Output};
-use crate::SanitizeFlags;
+use crate::{SanitizeFlags, SearchFlags};
 
 /// The hex mesh formats.
 const HEX_MESH_OUTPUTS: &[&str] = &["mesh", "vtk", "vtu", "ovm"];
@@ -123,6 +123,8 @@ pub struct HexMeshArgs {
     #[arg(long, value_name = "N", default_value_t = 4_000_000)]
     pub max_tets: usize,
     #[command(flatten)]
+    pub search: SearchFlags,
+    #[command(flatten)]
     pub sanitize: SanitizeFlags,
 }
 
@@ -136,12 +138,12 @@ fn parse_seconds(s: &str) -> Result<Duration, String> {
         .ok_or_else(|| format!("expected seconds from 0 to 86400, found `{s}`"))
 }
 
-/// The complexes a hex mesh is made from: no block meets itself.
-pub fn complexes(input: &Input, max_tets: usize) -> Result<Complexes, brushfire::Error> {
+/// The complexes a hex mesh is made from (`options`, with no block meeting
+/// itself).
+pub fn complexes(input: &Input, options: Options) -> Result<Complexes, brushfire::Error> {
     let options = Options {
         split_self_adjacent: true,
-        max_tets,
-        ..Options::default()
+        ..options
     };
     run(input, &options)
 }
@@ -213,7 +215,11 @@ pub fn hexmesh(args: &HexMeshArgs) -> Result<ExitCode, Failure> {
     outputs::check(&[&args.input], &list)?;
     let input = Input::read(&args.input, &args.sanitize.read_options())?;
     super::print_notes(&args.input, input.notes());
-    let c = complexes(&input, args.max_tets)?;
+    let options = Options {
+        max_tets: args.max_tets,
+        ..Options::default()
+    };
+    let c = complexes(&input, args.search.apply(options))?;
     let options = HexMeshOptions {
         complex: match args.complex {
             HexComplexArg::McPlus => QuantizedComplex::McPlus,

@@ -59,12 +59,12 @@ pub fn stats(args: &StatsArgs) -> Result<ExitCode, Failure> {
         outputs::check(&inputs, &[csv])?;
     }
     let progress = Progress::new(files.len());
-    let options = Options {
+    let options = args.search.apply(Options {
         base_complex: true,
         max_tets: args.max_tets,
         split_self_adjacent: args.split_self_adjacent || args.hexmesh,
         ..Options::default()
-    };
+    });
     let hex_options = args.sizing.options();
     let read = args.sanitize.read_options();
     let mut rows = vec![Statistics::csv_header(args.hexmesh)];

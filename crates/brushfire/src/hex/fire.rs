@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 use super::mesh::HexMesh;
 use crate::cells::CellMesh;
 use crate::exact::Rational;
-use crate::fire::{FireRule, Ignition};
+use crate::fire::{chain_keys, FireRule, Fronts, Ignition};
 use crate::ids::{EdgeId, FacetId};
 use crate::walls::Walls;
 
@@ -32,23 +32,30 @@ impl HexMesh {
     /// queue, since every push is one step farther than the entry that made
     /// it. Insertion follows the mesh's canonical order, not its numbering:
     /// singular edges by rank (in reverse for [`Ignition::Reverse`]), the
-    /// facets one entry pushes by rank. Boundary facets are tagged at the end.
+    /// facets one entry pushes by rank. With [`Ignition::Delayed`], each
+    /// chain of singular edges starts that many layers late (keyed by its
+    /// lowest edge rank). Boundary facets are tagged at the end.
     pub fn burn(&self, rule: FireRule, ignition: Ignition) -> Walls {
         let canonical = self.canonical();
         let facet_rank = |f: FacetId| canonical.facet_rank[f.index()];
         let mut walls = Walls::new(self.facet_count());
         let mut tags_at_edge = vec![0u8; self.edge_count()];
-        let mut queue: VecDeque<(EdgeId, FacetId, u32)> = VecDeque::new();
+        let mut queue: Fronts<(EdgeId, FacetId)> = Fronts::default();
         let mut sources: Vec<EdgeId> = (0..self.edge_count())
             .map(EdgeId::new)
             .filter(|&e| self.is_singular(e))
             .collect();
         sources.sort_unstable_by_key(|e| canonical.edge_rank[e.index()]);
-        if ignition == Ignition::Reverse {
+        if ignition.is_reversed() {
             sources.reverse();
         }
+        let ends: Vec<[u32; 2]> = (sources.iter())
+            .map(|&e| self.edge_vertices(e).map(|v| v.0))
+            .collect();
+        let chains = chain_keys(&ends, |i| canonical.edge_rank[sources[i].index()]);
         let mut pushes: Vec<(EdgeId, FacetId)> = Vec::new();
-        for e in sources {
+        for (e, chain) in sources.into_iter().zip(chains) {
+            let delay = ignition.delay(u64::from(chain)) as u32;
             pushes.extend(
                 self.edge_fan(e)
                     .facets
@@ -57,9 +64,11 @@ impl HexMesh {
                     .map(|&f| (e, f)),
             );
             pushes.sort_unstable_by_key(|&(_, f)| facet_rank(f));
-            queue.extend(pushes.drain(..).map(|(e, f)| (e, f, 0)));
+            for push in pushes.drain(..) {
+                queue.push(delay, push);
+            }
         }
-        while let Some((e, f, d)) = queue.pop_front() {
+        while let Some((d, (e, f))) = queue.pop() {
             if walls.is_tagged(f) {
                 continue;
             }
@@ -81,7 +90,9 @@ impl HexMesh {
                 }
             }
             pushes.sort_unstable_by_key(|&(_, g)| facet_rank(g));
-            queue.extend(pushes.drain(..).map(|(e, g)| (e, g, d + 1)));
+            for push in pushes.drain(..) {
+                queue.push(d + 1, push);
+            }
         }
         walls.tag_boundary(self);
         walls

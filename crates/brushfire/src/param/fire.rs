@@ -20,7 +20,7 @@ use super::arena::{broken, edge, face, Arena, Edge, Face, Fan};
 use super::input::ParamInput;
 use crate::error::InternalError;
 use crate::exact::Rational;
-use crate::fire::{FireRule, Ignition};
+use crate::fire::{chain_keys, FireRule, Ignition};
 use crate::frame::{Axis, Dir, Rotation};
 use crate::topology::NO_CELL;
 
@@ -219,10 +219,11 @@ impl<'a> Fire<'a> {
             p
         };
         sources.sort_by_cached_key(place);
-        if ignition == Ignition::Reverse {
+        if ignition.is_reversed() {
             sources.reverse();
         }
-        for e in sources {
+        let delays = self.delays(&sources, ignition, place);
+        for (e, delay) in sources.into_iter().zip(delays) {
             // A plane may split a tet around the edge, which the other plane
             // must then see in both pieces: go round again until nothing splits.
             let mut lit = FxHashSet::default();
@@ -230,7 +231,7 @@ impl<'a> Fire<'a> {
                 let before = self.splits;
                 let start = self.tet_with(&e, 0)?;
                 for t in self.arena.fan(e, start)?.tets {
-                    self.ignite_in(e, t, &mut lit)?;
+                    self.ignite_in(e, t, &mut lit, &delay)?;
                 }
                 if self.splits == before {
                     break;
@@ -241,11 +242,53 @@ impl<'a> Fire<'a> {
         Ok(())
     }
 
+    /// Per source, its start distance: 0, or with [`Ignition::Delayed`] its
+    /// chain's delay in steps of the sources' mean parametric length rounded
+    /// to a power of two (chains keyed by their lowest place).
+    fn delays(
+        &self,
+        sources: &[Edge],
+        ignition: Ignition,
+        place: impl Fn(&Edge) -> [[i64; 3]; 2],
+    ) -> Vec<Rational> {
+        if !matches!(ignition, Ignition::Delayed(_)) {
+            return vec![Rational::ZERO; sources.len()];
+        }
+        let mut length = 0.0;
+        for e in sources {
+            let t = self.arena.tet_with(e, 0);
+            let p = t.and_then(|t| {
+                Some((
+                    self.arena.param(t, e[0]).ok()?,
+                    self.arena.param(t, e[1]).ok()?,
+                ))
+            });
+            if let Some((p, q)) = p {
+                length += (0..3).map(|k| (&p[k] - &q[k]).to_f64().abs()).sum::<f64>();
+            }
+        }
+        let mean = length / sources.len().max(1) as f64;
+        let step = if mean > 0.0 && mean.is_finite() {
+            Rational::from_f64(2f64.powi(mean.log2().round().clamp(-60.0, 60.0) as i32))
+                .unwrap_or(Rational::ONE)
+        } else {
+            Rational::ONE
+        };
+        let keys = chain_keys(sources, |i| place(&sources[i]));
+        keys.iter()
+            .map(|k| {
+                let key = crate::seeded::mix_all(0, k.iter().flatten().map(|&x| x as u64));
+                &step * &Rational::from_int(ignition.delay(key) as i64)
+            })
+            .collect()
+    }
+
     fn ignite_in(
         &mut self,
         e: Edge,
         t: u32,
         lit: &mut FxHashSet<Face>,
+        delay: &Rational,
     ) -> Result<(), InternalError> {
         let (pa, pb) = (
             self.arena.param(t, e[0])?.clone(),
@@ -283,7 +326,7 @@ impl<'a> Fire<'a> {
                 value: pa[k].clone(),
                 chart: self.arena.original[t as usize],
             };
-            self.push(e, f, Rational::ZERO, dir, plane, t)?;
+            self.push(e, f, delay.clone(), dir, plane, t)?;
         }
         Ok(())
     }

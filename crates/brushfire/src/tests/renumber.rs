@@ -11,7 +11,7 @@ use crate::frame::Rotation;
 use crate::io::hexex::RawParamMesh;
 use crate::io::RawHexMesh;
 use crate::shapes::hex::CORNER_PARAMS;
-use crate::{generate, run, Input, Options, ReadOptions};
+use crate::{generate, run, Effort, Input, Options, ReadOptions};
 
 /// How many renumberings each input gets.
 const RENUMBERINGS: u64 = 5;
@@ -135,17 +135,18 @@ fn renumber_param(raw: &RawParamMesh, seed: u64) -> RawParamMesh {
     out
 }
 
-fn options() -> Options {
+fn options(effort: Effort) -> Options {
     Options {
         base_complex: true,
         max_tets: 1_000_000,
+        effort,
         ..Options::default()
     }
 }
 
-/// BC, BC⁻, raw, MC⁺ and MC of `input`, each complex validated.
-fn counts(input: &Input) -> [usize; 5] {
-    let c = run(input, &options()).unwrap_or_else(|e| panic!("{}: {e}", input.name()));
+/// BC, BC⁻, raw, MC⁺ and MC of `input` at `effort`, each complex validated.
+fn counts(input: &Input, effort: Effort) -> [usize; 5] {
+    let c = run(input, &options(effort)).unwrap_or_else(|e| panic!("{}: {e}", input.name()));
     c.check_invariants(false).unwrap();
     let b = &c.statistics().blocks;
     [
@@ -159,25 +160,26 @@ fn counts(input: &Input) -> [usize; 5] {
 
 /// The counts of a hex mesh and of its renumberings, "" when they agree,
 /// else a line naming what moved.
-fn hex_mesh_moves(name: &str, raw: &RawHexMesh) -> String {
-    let first = counts(&Input::from_hexes(raw.positions.clone(), raw.hexes.clone()).unwrap());
+fn hex_mesh_moves(name: &str, raw: &RawHexMesh, effort: Effort) -> String {
+    let input = Input::from_hexes(raw.positions.clone(), raw.hexes.clone()).unwrap();
+    let first = counts(&input, effort);
     let others: Vec<[usize; 5]> = (1..=RENUMBERINGS)
         .map(|seed| {
             let (p, h) = renumber_hexes(raw, seed);
-            counts(&Input::from_hexes(p, h).unwrap())
+            counts(&Input::from_hexes(p, h).unwrap(), effort)
         })
         .collect();
     report(name, first, &others)
 }
 
-fn param_moves(name: &str, raw: &RawParamMesh) -> String {
+fn param_moves(name: &str, raw: &RawParamMesh, effort: Effort) -> String {
     let read = |p: RawParamMesh| {
         Input::from_parametrization(p, &ReadOptions::default())
             .unwrap_or_else(|e| panic!("{name}: {e}"))
     };
-    let first = counts(&read(raw.clone()));
+    let first = counts(&read(raw.clone()), effort);
     let others: Vec<[usize; 5]> = (1..=RENUMBERINGS)
-        .map(|seed| counts(&read(renumber_param(raw, seed))))
+        .map(|seed| counts(&read(renumber_param(raw, seed)), effort))
         .collect();
     report(name, first, &others)
 }
@@ -231,12 +233,25 @@ fn generated_models_keep_their_counts_under_renumbering() {
         (generate::wedges(5, 2), 1),
         (generate::torus(8, 1), 1),
     ] {
-        moved += &hex_mesh_moves(&layout.name, &layout.refine(n));
+        moved += &hex_mesh_moves(&layout.name, &layout.refine(n), Effort::Default);
     }
     for (layout, n) in [(generate::bracket(), 1), (generate::wedges(5, 1), 1)] {
         let p = layout.parametrization(n).unwrap();
-        moved += &param_moves(&format!("{} (tets)", &layout.name), &p);
+        moved += &param_moves(&format!("{} (tets)", &layout.name), &p, Effort::Default);
     }
+    assert_none_moved(moved);
+}
+
+/// The best effort's start delays and tie orders are keyed by positions and
+/// canonical ranks, so its counts do not move either.
+#[test]
+fn the_best_effort_keeps_its_counts_under_renumbering() {
+    let mut moved = String::new();
+    for (layout, n) in [(generate::bracket(), 2), (generate::staircase(), 2)] {
+        moved += &hex_mesh_moves(&layout.name, &layout.refine(n), Effort::Best);
+    }
+    let p = generate::bracket().parametrization(1).unwrap();
+    moved += &param_moves("bracket (tets)", &p, Effort::Best);
     assert_none_moved(moved);
 }
 
@@ -255,6 +270,11 @@ const DEV_HEX: &[&str] = &[
     "hex/medialhex/genus3.mesh",
     "hex/medialhex/armchair.mesh",
     "hex/planarhexmeshes/pinion.mesh",
+];
+/// Dev hex meshes renumbered at the best effort too.
+const DEV_BEST: &[&str] = &[
+    "hex/medialhex/hanger.mesh",
+    "hex/hexalab/2012_li_srf/fandisk.vtk",
 ];
 const DEV_PARAM: &[&str] = &[
     "param/mc3d-samples/hex-me/s01c_cube.hexex",
@@ -277,7 +297,11 @@ fn dev_hex_meshes_keep_their_counts_under_renumbering() {
     let mut moved = String::new();
     for name in DEV_HEX {
         let raw = crate::io::read_hex_mesh(&data.join(name)).unwrap();
-        moved += &hex_mesh_moves(name, &raw);
+        moved += &hex_mesh_moves(name, &raw, Effort::Default);
+    }
+    for name in DEV_BEST {
+        let raw = crate::io::read_hex_mesh(&data.join(name)).unwrap();
+        moved += &hex_mesh_moves(&format!("{name} (best)"), &raw, Effort::Best);
     }
     assert_none_moved(moved);
 }
@@ -289,7 +313,10 @@ fn dev_parametrizations_keep_their_counts_under_renumbering() {
     let mut moved = String::new();
     for name in DEV_PARAM {
         let raw = RawParamMesh::read(Path::new(&data.join(name))).unwrap();
-        moved += &param_moves(name, &raw);
+        moved += &param_moves(name, &raw, Effort::Default);
     }
+    let name = DEV_PARAM[2];
+    let raw = RawParamMesh::read(Path::new(&data.join(name))).unwrap();
+    moved += &param_moves(&format!("{name} (best)"), &raw, Effort::Best);
     assert_none_moved(moved);
 }
