@@ -96,6 +96,10 @@ pub struct SearchFlags {
     /// The seed of `--effort best`'s start delays and tie orders.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub seed: u64,
+    /// Keep in the MC⁺ only walls a singular arc bounds, as MC3D does, not
+    /// also walls at singular nodes (the paper's rule, the default).
+    #[arg(long)]
+    pub mc3d_mc_plus: bool,
 }
 
 impl SearchFlags {
@@ -104,6 +108,7 @@ impl SearchFlags {
         brushfire::Options {
             effort: self.effort,
             seed: self.seed,
+            mc3d_mc_plus: self.mc3d_mc_plus,
             ..options
         }
     }

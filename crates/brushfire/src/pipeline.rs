@@ -30,6 +30,11 @@ pub struct Options {
     pub effort: Effort,
     /// The seed of `Effort::Best`'s pseudo-random start delays and tie orders.
     pub seed: u64,
+    /// Keep in the MC⁺ only the walls a singular arc bounds, as MC3D's
+    /// reducer does, and not also those at a singular node (the paper's
+    /// rule, Sec. 4.2, the default): fewer MC⁺ blocks where arcs of the
+    /// complex meet at singular nodes without singular arcs on the wall.
+    pub mc3d_mc_plus: bool,
     /// For parametrizations: build the raw complex from the walls the file
     /// lists instead of a fire (MC3D's `--input-has-walls`).
     pub input_walls: bool,
@@ -51,6 +56,7 @@ impl Default for Options {
             validate: true,
             effort: Effort::Default,
             seed: 0,
+            mc3d_mc_plus: false,
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
@@ -494,6 +500,11 @@ fn reduce_both<M: CellMesh + Sync>(
     if options.validate {
         mesh.fill_caches();
     }
+    let plus_rule = if options.mc3d_mc_plus {
+        ReductionRule::KeepSingularArcWalls
+    } else {
+        ReductionRule::KeepSingularWalls
+    };
     let raw = || {
         let mut own = Stages::default();
         candidates
@@ -502,7 +513,7 @@ fn reduce_both<M: CellMesh + Sync>(
             .map(|()| own)
     };
     let ((raw, plus), full) = rayon::join(
-        || rayon::join(raw, || one(ReductionRule::KeepSingularWalls, "MC+")),
+        || rayon::join(raw, || one(plus_rule, "MC+")),
         || one(ReductionRule::Full, "MC"),
     );
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);

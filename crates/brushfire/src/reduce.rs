@@ -25,6 +25,9 @@ use crate::walls::Walls;
 pub enum ReductionRule {
     /// Keep walls that touch a singular arc or node (the MC⁺).
     KeepSingularWalls,
+    /// Keep walls that a singular arc bounds, whatever their nodes (MC3D's
+    /// MC⁺).
+    KeepSingularArcWalls,
     /// Remove every removable wall (the MC, and BC⁻ from the base complex).
     Full,
 }
@@ -152,7 +155,10 @@ impl Retraction {
             protected: complex
                 .walls
                 .iter()
-                .map(|w| w.touches_singularity)
+                .map(|w| match rule {
+                    ReductionRule::KeepSingularArcWalls => w.touches_singular_arc,
+                    _ => w.touches_singularity,
+                })
                 .collect(),
             fixed: complex.walls.iter().map(|w| w.feature).collect(),
             keep_apart: false,
@@ -206,7 +212,7 @@ impl Retraction {
             return None;
         }
         if self.fixed[root.index()]
-            || (self.rule == ReductionRule::KeepSingularWalls && self.protected[root.index()])
+            || (self.rule != ReductionRule::Full && self.protected[root.index()])
         {
             return None;
         }

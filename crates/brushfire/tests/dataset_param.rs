@@ -10,7 +10,7 @@ use std::path::Path;
 
 use brushfire::error::{Error, InputErrorKind, Location};
 use brushfire::generate::tetrahedralize;
-use brushfire::{run, Complexes, Input, Options, ReadOptions, Sanitize};
+use brushfire::{run, Complexes, Effort, Input, Options, ReadOptions, Sanitize};
 
 fn load(path: &Path) -> Result<Input, Error> {
     Input::read(path, &ReadOptions::default())
@@ -92,10 +92,37 @@ fn options(input_walls: bool) -> Options {
     }
 }
 
+/// Files whose MC⁺ is above the smaller of MC3D's two MC⁺ counts at the
+/// default effort, with our raw, MC⁺ and MC asserted exactly so that they
+/// cannot silently grow, and why. MC3D's reducer protects only walls with a
+/// singular arc on their boundary; ours also protects walls at a singular
+/// node, as the paper defines the MC⁺ (Sec. 4.2). Without the node rule
+/// these give MC3D's counts (HANGER 22, HAND_Q 40); FANDISK (LI) reaches 24
+/// at `Effort::Best` (see the test below).
+const ABOVE_THE_REFERENCE: &[(&str, [usize; 3], &str)] = &[
+    (
+        "param/mc3d-tests/hand_q.hexex",
+        [46, 46, 12],
+        "MC⁺ 46 against 40: the node rule (40 without it)",
+    ),
+    (
+        "param/mc3d-samples/metamesh-guided-hexalab/2019_takayama_dualsheet__hanger.hexex",
+        [28, 25, 7],
+        "MC⁺ 25 against 22: the node rule (22 without it)",
+    ),
+    (
+        "param/mc3d-samples/metamesh-guided-hexalab/2012_li_srf__fandisk.hexex",
+        [33, 26, 10],
+        "MC⁺ 26 against 25: the order (24 at the best effort)",
+    ),
+];
+
 /// Every exact parametrization runs with the validator passing on every
-/// complex; our MC⁺ and MC are no larger than MC3D's, our base complex (where
-/// both finished) is the same, and the walls stored in each MC3D-samples file
-/// give the block count MC3D reports for them.
+/// complex; our MC⁺ is no larger than the smaller of MC3D's two MC⁺ counts
+/// and our MC no larger than its MC (but on the files of
+/// [`ABOVE_THE_REFERENCE`], whose counts are asserted instead), our base
+/// complex (where both finished) is the same, and the walls stored in each
+/// MC3D-samples file give the block count MC3D reports for them.
 #[test]
 #[ignore = "needs dev data"]
 fn against_the_reference_implementation() {
@@ -123,11 +150,16 @@ fn against_the_reference_implementation() {
             row["bc_blocks"]
         );
         a.check_invariants(false).unwrap();
-        assert!(
-            b.mc_plus <= n("mc_plus_blocks").unwrap(),
-            "{file}: MC+ above MC3D's"
-        );
-        assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
+        let plus = n("mc_plus_blocks")
+            .unwrap()
+            .min(n("mc_plus_blocks_2025").unwrap());
+        if let Some((_, ours, why)) = ABOVE_THE_REFERENCE.iter().find(|(f, ..)| f == file) {
+            assert_eq!([b.raw, b.mc_plus, b.mc], *ours, "{file}: {why}");
+            assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
+        } else {
+            assert!(b.mc_plus <= plus, "{file}: MC+ above MC3D's {plus}");
+            assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
+        }
         if let (Some(ours), Some(theirs)) = (b.bc, n("bc_blocks")) {
             assert_eq!(ours, theirs, "{file}: the base complex is unique");
         }
@@ -142,6 +174,23 @@ fn against_the_reference_implementation() {
         checked += 1;
     }
     assert_eq!(checked, 22);
+}
+
+/// The best effort's delayed fires and seeded tie orders bring FANDISK
+/// (LI)'s MC⁺ from 26 to 24, below MC3D's 25 (the default tries one fire).
+#[test]
+#[ignore = "needs dev data"]
+fn the_best_effort_brings_fandisk_below_the_reference() {
+    let data = common::data_dir();
+    let file = "param/mc3d-samples/metamesh-guided-hexalab/2012_li_srf__fandisk.hexex";
+    let best = Options {
+        effort: Effort::Best,
+        ..options(false)
+    };
+    let a = analyze(&data.join(file), &best).unwrap_or_else(|e| panic!("{file}: {e}"));
+    a.check_invariants(false).unwrap();
+    let b = &a.statistics().blocks;
+    assert_eq!([b.raw, b.mc_plus, b.mc], [27, 24, 10]);
 }
 
 /// HANGER's boundary has 316 convex and 98 concave singular edges. Where a
@@ -208,10 +257,13 @@ fn sanitized_float_files_against_the_reference() {
                 "{file}: MC3D's counts"
             );
         } else {
-            // Known gap: our sanitization keeps the file's own values (it is
-            // exactly seamless as written), MC3D's moves them; on its values
-            // MC3D finds 111 / 70 / 14, on ours we find 133 / 72 / 22.
-            assert!(b.mc <= 22, "{file}: MC grew");
+            // Above the reference (raw 111, MC⁺ 70 and 55, MC 14), listed
+            // with our exact counts: our sanitization keeps the file's own
+            // values (it is exactly seamless as written) where MC3D's moves
+            // them, and on those values our fire's raw complex is 20 % larger;
+            // the MC⁺ also keeps walls at singular nodes (the paper's rule,
+            // not MC3D's).
+            assert_eq!([b.raw, b.mc_plus, b.mc], [133, 72, 20], "{file}");
         }
     }
 }

@@ -96,6 +96,9 @@ pub struct Wall {
     /// other than 0 or 2 singular edges meet, convex boundary edges not
     /// counted): such walls stay in the MC⁺.
     pub touches_singularity: bool,
+    /// True when a singular arc bounds it (MC3D's rule for the MC⁺, which
+    /// does not look at nodes).
+    pub touches_singular_arc: bool,
     /// True when it holds a feature facet or touches a feature edge or
     /// vertex: such walls are never removed (as MC3D preserves features).
     pub feature: bool,

@@ -169,7 +169,7 @@ pub(super) fn assemble<M: CellMesh>(
         let mut distance: Option<Rational> = None;
         let mut reach = Rational::ZERO;
         let mut area = crate::exact::Sum::default();
-        let mut touches = false;
+        let (mut touches, mut on_arc) = (false, false);
         for (k, &f) in facets.iter().enumerate() {
             let flip = parts.facet_flip[f.index()];
             let halves = mesh.facet_half_facets(f);
@@ -218,8 +218,9 @@ pub(super) fn assemble<M: CellMesh>(
                 reach = d.clone();
             }
             area.add(&mesh.facet_area(halves[0].expect("a facet has a first half")));
-            touches = touches
-                || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e))
+            on_arc = on_arc || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e));
+            touches = on_arc
+                || touches
                 || mesh
                     .facet_vertices(f)
                     .iter()
@@ -239,6 +240,7 @@ pub(super) fn assemble<M: CellMesh>(
             reach,
             area: area.value(),
             touches_singularity: touches,
+            touches_singular_arc: on_arc,
             feature: facets.iter().any(|&f| {
                 walls.is_feature(f)
                     || mesh.facet_edges(f).iter().any(|&e| mesh.is_feature_edge(e))
