@@ -292,8 +292,9 @@ fn run_stages<'a, T: Terrain>(
     options: &Options,
 ) -> Result<Run<T::Mesh<'a>>, Error> {
     let mut stages = Stages::default();
-    let orders = orders(options.effort, options.seed, T::REFINES);
-    let (ignitions, ties) = (&orders.ignitions[..], &orders.ties[..]);
+    let mut orders = orders(options.effort, options.seed, T::REFINES);
+    let (ignitions, ties) = (orders.ignitions.clone(), orders.ties.clone());
+    let (ignitions, ties) = (&ignitions[..], &ties[..]);
     if T::REFINES && ignitions.len() > 1 && !options.input_walls {
         let mut best: Option<(Burnt<T::Mesh<'a>>, Complex, Complex)> = None;
         for &ignition in ignitions {
@@ -339,17 +340,23 @@ fn run_stages<'a, T: Terrain>(
                 .ok_or_else(|| InternalError::new("discovery", "the input lists no walls"))?,
         );
     } else {
-        for &ignition in ignitions {
+        let mut i = 0;
+        while i < orders.ignitions.len() {
             let burnt = burn_and_discover(
                 terrain,
                 FireRule::Motorcycle,
-                ignition,
+                orders.ignitions[i],
                 options,
                 &mut stages,
             )?;
             raws.push(burnt.ok_or_else(limit)?);
+            if i == 0 {
+                orders.fit(raws[0].complex.blocks.len());
+            }
+            i += 1;
         }
     }
+    let ties = &orders.ties[..];
     if options.validate {
         terrain.check_refinement(&mut raws[0].mesh)?;
     }

@@ -69,12 +69,33 @@ const DELAYED_PARAM_FIRES: u64 = 3;
 /// Pseudo-random tie orders `best` adds to the four fixed ones.
 const RANDOM_TIES: u64 = 24;
 
+/// The most reductions (fires × tie orders) times raw blocks `best` plays
+/// per rule: a complex of 8,000 blocks gets 25 games instead of 336 (the
+/// games dominate the time there, and their gains are on small complexes).
+const GAME_BUDGET: usize = 200_000;
+
 /// The orders one run tries.
 pub(crate) struct Orders {
     /// The fires, in the order tried.
     pub ignitions: Vec<Ignition>,
     /// The reductions' tie orders, in the order tried.
     pub ties: Vec<TieBreak>,
+}
+
+impl Orders {
+    /// Drop orders beyond the game budget for a raw complex of `blocks`
+    /// blocks: random tie orders first, then delayed fires, never below the
+    /// default's two fires and four tie orders.
+    pub(crate) fn fit(&mut self, blocks: usize) {
+        let games = (GAME_BUDGET / blocks.max(1)).max(8);
+        let fixed = TieBreak::ALL.len().min(self.ties.len());
+        while self.ignitions.len() * self.ties.len() > games && self.ties.len() > fixed {
+            self.ties.pop();
+        }
+        while self.ignitions.len() * self.ties.len() > games && self.ignitions.len() > 2 {
+            self.ignitions.pop();
+        }
+    }
 }
 
 /// What `effort` tries, from `seed`, on a terrain whose fires refine the
@@ -132,6 +153,14 @@ mod tests {
             assert_eq!(e.name().parse::<Effort>(), Ok(e));
         }
         assert!("most".parse::<Effort>().is_err());
+        let mut big = orders(Effort::Best, 0, false);
+        big.fit(8_000);
+        assert_eq!((big.ignitions.len(), big.ties.len()), (6, 4));
+        big.fit(1_000_000);
+        assert_eq!((big.ignitions.len(), big.ties.len()), (2, 4));
+        let mut small = orders(Effort::Best, 0, false);
+        small.fit(100);
+        assert_eq!((small.ignitions.len(), small.ties.len()), (12, 28));
         assert_ne!(
             orders(Effort::Best, 1, false).ignitions,
             orders(Effort::Best, 2, false).ignitions
