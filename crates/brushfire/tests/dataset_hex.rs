@@ -137,8 +137,10 @@ fn every_dev_hex_mesh() {
 /// position instead of by id (renumbering invariance, issue 13 item 3), with
 /// our raw, MC⁺ and MC, asserted exactly so that they cannot silently grow:
 /// the id order of these files happened to suit them (before: raw 128 and
-/// MC⁺ 121 on the first, raw 215 and MC⁺ 167 on the second). The search
-/// over orders is to bring them back.
+/// MC⁺ 121 on the first, raw 215 and MC⁺ 167 on the second). `Effort::Best`
+/// does not bring them back: it gives raw, MC⁺ and MC 129 / 121 / 30 and
+/// 251 / 179 / 52 (its delayed fires never give a smaller raw complex here,
+/// and MC3D's raw complexes come from its id order).
 const ABOVE_THE_REFERENCE: &[(&str, [usize; 3])] = &[
     (
         "hex/hexalab/2016_cherchi_pcsimp/rockerarm_polycube_out.mesh",

@@ -193,6 +193,31 @@ fn the_best_effort_brings_fandisk_below_the_reference() {
     assert_eq!([b.raw, b.mc_plus, b.mc], [27, 24, 10]);
 }
 
+/// With MC3D's MC⁺ rule (walls a singular arc bounds kept, walls only at
+/// singular nodes free), the two files whose MC⁺ the node rule keeps above
+/// MC3D's give MC3D's counts: the node rule is the whole gap.
+#[test]
+#[ignore = "needs dev data"]
+fn mc3d_mc_plus_rule_gives_mc3d_counts_on_hanger_and_hand_q() {
+    let data = common::data_dir();
+    for (file, want) in [
+        (
+            "param/mc3d-samples/metamesh-guided-hexalab/2019_takayama_dualsheet__hanger.hexex",
+            [28, 22, 7],
+        ),
+        ("param/mc3d-tests/hand_q.hexex", [46, 40, 12]),
+    ] {
+        let mc3d = Options {
+            mc3d_mc_plus: true,
+            ..options(false)
+        };
+        let a = analyze(&data.join(file), &mc3d).unwrap_or_else(|e| panic!("{file}: {e}"));
+        a.check_invariants(false).unwrap();
+        let b = &a.statistics().blocks;
+        assert_eq!([b.raw, b.mc_plus, b.mc], want, "{file}");
+    }
+}
+
 /// HANGER's boundary has 316 convex and 98 concave singular edges. Where a
 /// chain of concave edges bends at a convex edge, no singular node is: the
 /// walls that touch singularities only at such points may go in the MC⁺
