@@ -15,6 +15,7 @@ use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition};
 use crate::ids::CellId;
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
+use crate::search::{orders, Effort};
 use crate::walls::Walls;
 
 /// What to compute.
@@ -24,10 +25,16 @@ pub struct Options {
     pub base_complex: bool,
     /// Run the validator on every complex (on by default; it is cheap).
     pub validate: bool,
-    /// Explore both fire ignition orders and every reduction tie order, and
-    /// keep the smallest complexes (on by default). Off: one fire, one order,
-    /// as the paper states the algorithms.
-    pub search: bool,
+    /// How many fire and reduction orders to try, keeping the smallest
+    /// complexes ([`Effort`]; `Fast` is the paper's algorithms with one order).
+    pub effort: Effort,
+    /// The seed of `Effort::Best`'s pseudo-random start delays and tie orders.
+    pub seed: u64,
+    /// Keep in the MC⁺ only the walls a singular arc bounds, as MC3D's
+    /// reducer does, and not also those at a singular node (the paper's
+    /// rule, Sec. 4.2, the default): fewer MC⁺ blocks where arcs of the
+    /// complex meet at singular nodes without singular arcs on the wall.
+    pub mc3d_mc_plus: bool,
     /// For parametrizations: build the raw complex from the walls the file
     /// lists instead of a fire (MC3D's `--input-has-walls`).
     pub input_walls: bool,
@@ -52,7 +59,9 @@ impl Default for Options {
         Options {
             base_complex: false,
             validate: true,
-            search: true,
+            effort: Effort::Default,
+            seed: 0,
+            mc3d_mc_plus: false,
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
@@ -270,10 +279,11 @@ fn given_walls<'a, T: Terrain>(
 /// Compute the raw motorcycle complex, its reductions MC⁺ and MC, and (when
 /// asked) the base complex and its reduction, validating each.
 ///
-/// With `options.search`, a terrain that does not refine burns in both
-/// ignition orders, and each reduction tries every tie order; the raw
-/// complex, the MC⁺ and the MC reported are each the smallest found (so the
-/// MC⁺ and MC may come from different raw complexes). With
+/// The fires and tie orders tried follow `options.effort` ([`orders`]). On a
+/// terrain that does not refine, the raw complex, the MC⁺ and the MC
+/// reported are each the smallest found (so the MC⁺ and MC may come from
+/// different raw complexes); where each fire refines a mesh of its own, the
+/// fire whose MC⁺ and MC add up to the fewest blocks is kept whole. With
 /// `options.input_walls`, the raw complex is that of the walls the input
 /// lists instead of a fire's. Internal errors name the input.
 pub(crate) fn run<'a, T: Terrain>(
@@ -289,18 +299,45 @@ fn run_stages<'a, T: Terrain>(
     options: &Options,
 ) -> Result<Run<T::Mesh<'a>>, Error> {
     let mut stages = Stages::default();
-    let ties: &[TieBreak] = if options.search {
-        &TieBreak::ALL
-    } else {
-        &[TieBreak::ReachLowId]
-    };
-    let ignitions: &[Ignition] = if options.serial {
-        &[Ignition::Serial]
-    } else if options.search && !T::REFINES {
-        &[Ignition::Forward, Ignition::Reverse]
-    } else {
-        &[Ignition::Forward]
-    };
+    let mut orders = orders(options.effort, options.seed, T::REFINES);
+    if options.serial {
+        orders.ignitions = vec![Ignition::Serial];
+    }
+    let (ignitions, ties) = (orders.ignitions.clone(), orders.ties.clone());
+    let (ignitions, ties) = (&ignitions[..], &ties[..]);
+    if T::REFINES && ignitions.len() > 1 && !options.input_walls {
+        let mut best: Option<(Burnt<T::Mesh<'a>>, Complex, Complex)> = None;
+        for &ignition in ignitions {
+            let fire = burn_and_discover(
+                terrain,
+                FireRule::Motorcycle,
+                ignition,
+                options,
+                &mut stages,
+            )?;
+            let Some(mut raw) = fire else {
+                return Err(Error::Limit {
+                    path: terrain.path().to_path_buf(),
+                    fire: "motorcycle fire",
+                    max_tets: options.max_tets,
+                });
+            };
+            if options.validate {
+                terrain.check_refinement(&mut raw.mesh)?;
+            }
+            let candidates = [(&raw.complex, &raw.walls)];
+            let (plus, mc) = reduce_both(&*raw.mesh, &candidates, ties, options, &mut stages)?;
+            let size = |p: &Complex, m: &Complex| (p.blocks.len() + m.blocks.len(), p.blocks.len());
+            if best
+                .as_ref()
+                .is_none_or(|(_, p, m)| size(&plus, &mc) < size(p, m))
+            {
+                best = Some((raw, plus, mc));
+            }
+        }
+        let (raw, mc_plus, mc) = best.expect("at least one fire");
+        return finish(terrain, raw, mc_plus, mc, ties, options, stages);
+    }
     let limit = || Error::Limit {
         path: terrain.path().to_path_buf(),
         fire: "motorcycle fire",
@@ -313,17 +350,23 @@ fn run_stages<'a, T: Terrain>(
                 .ok_or_else(|| InternalError::new("discovery", "the input lists no walls"))?,
         );
     } else {
-        for &ignition in ignitions {
+        let mut i = 0;
+        while i < orders.ignitions.len() {
             let burnt = burn_and_discover(
                 terrain,
                 FireRule::Motorcycle,
-                ignition,
+                orders.ignitions[i],
                 options,
                 &mut stages,
             )?;
             raws.push(burnt.ok_or_else(limit)?);
+            if i == 0 {
+                orders.fit(raws[0].complex.blocks.len());
+            }
+            i += 1;
         }
     }
+    let ties = &orders.ties[..];
     if options.validate {
         terrain.check_refinement(&mut raws[0].mesh)?;
     }
@@ -342,6 +385,20 @@ fn run_stages<'a, T: Terrain>(
         .min_by_key(|&i| raws[i].complex.blocks.len())
         .unwrap_or(0);
     let raw = raws.swap_remove(smallest);
+    finish(terrain, raw, mc_plus, mc, ties, options, stages)
+}
+
+/// The run of the fire `raw` was burnt by, with its reductions: the base
+/// complex added when asked for.
+fn finish<'a, T: Terrain>(
+    terrain: &'a T,
+    raw: Burnt<T::Mesh<'a>>,
+    mc_plus: Complex,
+    mc: Complex,
+    ties: &[TieBreak],
+    options: &Options,
+    mut stages: Stages,
+) -> Result<Run<T::Mesh<'a>>, Error> {
     let mut warnings = Vec::new();
     let base = if options.base_complex {
         match burn_and_discover(
@@ -460,6 +517,11 @@ fn reduce_both<M: CellMesh + Sync>(
     if options.validate {
         mesh.fill_caches();
     }
+    let plus_rule = if options.mc3d_mc_plus {
+        ReductionRule::KeepSingularArcWalls
+    } else {
+        ReductionRule::KeepSingularWalls
+    };
     let raw = || {
         let mut own = Stages::default();
         candidates
@@ -468,7 +530,7 @@ fn reduce_both<M: CellMesh + Sync>(
             .map(|()| own)
     };
     let ((raw, plus), full) = rayon::join(
-        || rayon::join(raw, || one(ReductionRule::KeepSingularWalls, "MC+")),
+        || rayon::join(raw, || one(plus_rule, "MC+")),
         || one(ReductionRule::Full, "MC"),
     );
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);

@@ -25,6 +25,9 @@ use crate::walls::Walls;
 pub enum ReductionRule {
     /// Keep walls that touch a singular arc or node (the MC⁺).
     KeepSingularWalls,
+    /// Keep walls that a singular arc bounds, whatever their nodes (MC3D's
+    /// MC⁺).
+    KeepSingularArcWalls,
     /// Remove every removable wall (the MC, and BC⁻ from the base complex).
     Full,
 }
@@ -42,6 +45,10 @@ pub enum TieBreak {
     LowId,
     /// Smaller area first, then lower wall id.
     SmallArea,
+    /// A pseudo-random order drawn from the seed and the lowest wall id
+    /// (ids are canonical: discovery numbers walls by position); farthest
+    /// reach first for even seeds.
+    Random(u64),
 }
 
 impl TieBreak {
@@ -148,7 +155,10 @@ impl Retraction {
             protected: complex
                 .walls
                 .iter()
-                .map(|w| w.touches_singularity)
+                .map(|w| match rule {
+                    ReductionRule::KeepSingularArcWalls => w.touches_singular_arc,
+                    _ => w.touches_singularity,
+                })
                 .collect(),
             fixed: complex.walls.iter().map(|w| w.feature).collect(),
             keep_apart: false,
@@ -202,7 +212,7 @@ impl Retraction {
             return None;
         }
         if self.fixed[root.index()]
-            || (self.rule == ReductionRule::KeepSingularWalls && self.protected[root.index()])
+            || (self.rule != ReductionRule::Full && self.protected[root.index()])
         {
             return None;
         }
@@ -243,6 +253,11 @@ impl Retraction {
             TieBreak::ReachHighId => (Second::Rank(reach), id),
             TieBreak::LowId => (Second::Rank(0), low),
             TieBreak::SmallArea => (Second::Area(-&self.area[r]), low),
+            TieBreak::Random(seed) => {
+                let first = if seed % 2 == 0 { reach } else { 0 };
+                let shuffled = (crate::seeded::mix(seed, id as u64) >> 1) as i64;
+                (Second::Rank(first), shuffled)
+            }
         };
         Key {
             distance: self.distance[r],

@@ -49,7 +49,7 @@ fn check_outputs(args: &ComplexArgs) -> Result<(), Failure> {
 /// (every output or none, once everything else has succeeded).
 pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
     check_outputs(args)?;
-    let options = Options {
+    let options = args.search.apply(Options {
         base_complex: args.base_complex,
         input_walls: args.input_walls,
         max_tets: args.max_tets,
@@ -57,7 +57,7 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
         split_self_adjacent: args.split_self_adjacent,
         serial: args.serial,
         ..Options::default()
-    };
+    });
     let input = Input::read(&args.input, &args.sanitize.read_options())?;
     super::print_notes(&args.input, input.notes());
     let c = run(&input, &options)?;
