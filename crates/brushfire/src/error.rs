@@ -249,6 +249,11 @@ pub enum InputErrorKind {
         /// Why sanitizing failed.
         why: Box<InputErrorKind>,
     },
+    /// A complex's file (`--complex-json`) that is not a complex of this
+    /// mesh: an id out of range, an element listed twice, lists that
+    /// disagree.
+    #[error("not a complex of this mesh: {0}")]
+    BadComplex(String),
     /// A problem the exact check found after sanitizing (which keeps every
     /// boundary face on its plane).
     #[error("{0} (after sanitizing, which keeps every boundary face on its plane)")]
@@ -346,6 +351,7 @@ impl InputErrorKind {
             K::NonHexCell(m) => K::NonHexCell(abbreviate(&m)),
             K::DegenerateCell(m) => K::DegenerateCell(abbreviate(&m)),
             K::BadWalls(m) => K::BadWalls(abbreviate(&m)),
+            K::BadComplex(m) => K::BadComplex(abbreviate(&m)),
             K::NotSanitizable { found, why } => K::NotSanitizable {
                 found: Box::new(found.abbreviated()),
                 why: Box::new(why.abbreviated()),

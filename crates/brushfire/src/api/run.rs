@@ -45,6 +45,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 meshes: Meshes::Input,
                 parts,
                 statistics,
+                split_self_adjacent: options.split_self_adjacent,
             })
         }
         Source::Param(param) => {
@@ -65,6 +66,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 meshes: Meshes::Refined { mc, bc },
                 parts,
                 statistics,
+                split_self_adjacent: options.split_self_adjacent,
             })
         }
     }
@@ -168,6 +170,7 @@ pub struct Complexes {
     meshes: Meshes,
     parts: Parts,
     statistics: Statistics,
+    split_self_adjacent: bool,
 }
 
 impl Complexes {
@@ -195,6 +198,7 @@ impl Complexes {
             complex,
             mesh,
             input: &self.input,
+            split_self_adjacent: self.split_self_adjacent,
         })
     }
 
@@ -293,9 +297,33 @@ pub struct MeshComplex<'a> {
     complex: &'a Complex,
     mesh: MeshRef<'a>,
     input: &'a Input,
+    split_self_adjacent: bool,
 }
 
 impl<'a> MeshComplex<'a> {
+    /// A complex on its mesh, made by a run with or without
+    /// `split_self_adjacent`.
+    pub(crate) fn new(
+        which: Which,
+        complex: &'a Complex,
+        mesh: MeshRef<'a>,
+        input: &'a Input,
+        split_self_adjacent: bool,
+    ) -> MeshComplex<'a> {
+        MeshComplex {
+            which,
+            complex,
+            mesh,
+            input,
+            split_self_adjacent,
+        }
+    }
+
+    /// True when the run that made it split self-adjacent blocks.
+    pub(crate) fn split_self_adjacent(&self) -> bool {
+        self.split_self_adjacent
+    }
+
     /// Which complex this is.
     pub fn which(&self) -> Which {
         self.which

@@ -73,6 +73,8 @@ pub struct Arena {
     pub distance: Vec<Rational>,
     /// Per half-face, true when its face is (a piece of) a feature face.
     pub feature: Vec<bool>,
+    /// Per half-face, true when a torus cut tagged its face.
+    pub cut: Vec<bool>,
     /// Singular edges.
     pub singular: FxHashSet<Edge>,
     /// Feature edges.
@@ -118,6 +120,7 @@ impl Arena {
             tagged: vec![false; 4 * nt],
             distance: vec![Rational::ZERO; 4 * nt],
             feature: vec![false; 4 * nt],
+            cut: vec![false; 4 * nt],
             opposite,
             vertex_tet,
             tets,
@@ -328,6 +331,16 @@ impl Arena {
         }
     }
 
+    /// Tag the face of half-face `h` (and its opposite) as cut by a torus cut.
+    pub fn tag_cut(&mut self, h: u32) {
+        self.tag(h, Rational::ZERO);
+        self.cut[h as usize] = true;
+        let o = self.opposite[h as usize];
+        if o != NO_CELL {
+            self.cut[o as usize] = true;
+        }
+    }
+
     /// Tag the face of half-face `h` (and its opposite) as a feature face.
     pub fn tag_feature(&mut self, h: u32) {
         self.tag(h, Rational::ZERO);
@@ -356,6 +369,7 @@ impl Arena {
         self.tagged[to] = self.tagged[from];
         self.distance[to] = self.distance[from].clone();
         self.feature[to] = self.feature[from];
+        self.cut[to] = self.cut[from];
     }
 
     /// Tag every boundary face (distance zero).
@@ -418,6 +432,7 @@ impl Arena {
             self.tagged.extend([false; 4]);
             self.distance.extend(std::iter::repeat_n(Rational::ZERO, 4));
             self.feature.extend([false; 4]);
+            self.cut.extend([false; 4]);
         }
         for &t in &fan.tets {
             let t2 = second[&t];
@@ -437,6 +452,7 @@ impl Arena {
             for h in [h1(iy), h2(ix)] {
                 self.tagged[h as usize] = false;
                 self.feature[h as usize] = false;
+                self.cut[h as usize] = false;
             }
             // Faces holding the edge split in two: the first child keeps its
             // neighbour's first child (same slots); the second child meets

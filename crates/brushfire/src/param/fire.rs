@@ -526,7 +526,7 @@ impl<'a> Fire<'a> {
                 .arena
                 .half_face(g, 0)
                 .ok_or_else(|| broken(format!("the cut face {g:?} does not exist")))?;
-            self.arena.tag(h, Rational::ZERO);
+            self.arena.tag_cut(h);
         }
         Ok(live)
     }

@@ -117,6 +117,8 @@ pub(crate) fn snapshot(arena: &Arena, input: &TetMesh) -> Result<(TetMesh, Walls
         let [h, other] = mesh.conn.facet_halves[f];
         if arena.feature[h as usize] {
             walls.mark_feature(FacetId::new(f));
+        } else if other != crate::topology::NO_CELL && arena.cut[h as usize] {
+            walls.burn_cut(FacetId::new(f));
         } else if other != crate::topology::NO_CELL && arena.tagged[h as usize] {
             walls.burn(FacetId::new(f), arena.distance[h as usize].clone());
         }

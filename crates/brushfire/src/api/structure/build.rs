@@ -47,7 +47,7 @@ impl MeshComplex<'_> {
         };
         with_mesh!(self.mesh(), m => {
             let mesh_hash = if refined { super::hash::mesh_sha256(m) } else { input_hash };
-            of(m, self.complex(), self.which().name(), info, refined, mesh_hash)
+            of(m, self.complex(), self.which().name(), info, refined, mesh_hash, self.split_self_adjacent())
         })
         .map_err(Into::into)
     }
@@ -60,6 +60,11 @@ fn broken(message: String) -> InternalError {
 /// The public face of a direction.
 pub(super) fn face(d: Dir) -> Face {
     Face::ALL[d.index()]
+}
+
+/// The direction of a public face.
+pub(super) fn face_dir(f: Face) -> Dir {
+    Dir::from_index(f.index())
 }
 
 /// A chart map as written.
@@ -111,6 +116,7 @@ fn of<M: CellMesh>(
     input: InputInfo,
     refined: bool,
     sha256: String,
+    split_self_adjacent: bool,
 ) -> std::result::Result<Structure, InternalError> {
     let arcs = arcs(mesh, complex);
     let nodes = complex
@@ -148,6 +154,7 @@ fn of<M: CellMesh>(
             facets: mesh.facet_count(),
             cells: mesh.cell_count(),
             sha256,
+            split_self_adjacent,
         },
         torus_splits: complex.torus_splits,
         nodes,

@@ -34,6 +34,9 @@
 mod build;
 mod exact_str;
 pub(crate) mod hash;
+mod read;
+
+pub use read::{load, parse, read, Collection, Loaded};
 
 use serde::{Deserialize, Serialize};
 
@@ -101,6 +104,10 @@ pub struct Mesh {
     /// SHA-256 of this mesh, as [`InputInfo::sha256`] (the same value when
     /// it is not refined).
     pub sha256: String,
+    /// True when the run left no block adjacent to itself
+    /// ([`Options::split_self_adjacent`](crate::Options::split_self_adjacent)),
+    /// which changes a refinement: a reader remakes it with the same option.
+    pub split_self_adjacent: bool,
 }
 
 /// One of the six faces of a block, by its outward normal in the block's
@@ -229,7 +236,9 @@ pub struct Arc {
     /// from `nodes[0]` to `nodes[1]`, as the mesh's edge fans turn).
     pub walls: Vec<WallId>,
     /// The sectors between consecutive walls: `sectors[i]` lies between
-    /// `walls[i]` and `walls[i + 1]` (cyclically).
+    /// `walls[i]` and `walls[i + 1]`, cyclically around an inner arc (as
+    /// many sectors as walls); around a boundary arc the walls run from
+    /// boundary wall to boundary wall (one sector fewer).
     pub sectors: Vec<Sector>,
 }
 
@@ -394,3 +403,6 @@ impl Structure {
         s
     }
 }
+
+#[cfg(test)]
+mod tests;
