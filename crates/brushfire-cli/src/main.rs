@@ -110,6 +110,13 @@ pub struct ComplexArgs {
     /// Write the statistics as JSON here.
     #[arg(long, value_name = "STATS.json")]
     pub json: Option<PathBuf>,
+    /// Write the structure of the MC (or the MC⁺ with --keep-singular-walls)
+    /// as JSON here: nodes, arcs, walls and blocks (docs/complex.schema.json).
+    #[arg(long, value_name = "OUT.json")]
+    pub complex_json: Option<PathBuf>,
+    /// With --complex-json: write every complex computed, not one.
+    #[arg(long, requires = "complex_json")]
+    pub all: bool,
     /// Also compute the base complex (BC) and its reduction (BC⁻).
     #[arg(long)]
     pub base_complex: bool,
@@ -174,6 +181,10 @@ pub struct StatsArgs {
 pub struct ValidateArgs {
     /// The input: a hex mesh (.mesh, .vtk, .ovm) or a parametrization (.hexex).
     pub input: PathBuf,
+    /// Validate the complexes in this file (as `complex --complex-json`
+    /// writes them) over the input, instead of computing them.
+    #[arg(long, value_name = "C.json")]
+    pub complex_json: Option<PathBuf>,
 }
 
 /// Arguments of `brushfire demo`.

@@ -42,6 +42,13 @@ fn check_outputs(args: &ComplexArgs) -> Result<(), Failure> {
             extensions: &["json"],
         });
     }
+    if let Some(json) = &args.complex_json {
+        list.push(Output {
+            option: "--complex-json",
+            path: json,
+            extensions: &["json"],
+        });
+    }
     outputs::check(&[&args.input], &list)
 }
 
@@ -82,6 +89,28 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
     }
     if let Some(json) = &args.json {
         files.bytes(json, c.statistics().to_json() + "\n");
+        written.push(json);
+    }
+    if let Some(json) = &args.complex_json {
+        let text = if args.all {
+            let complexes = c.iter().map(|m| m.structure()).collect::<Result<_, _>>()?;
+            brushfire::structure::Collection {
+                schema_version: brushfire::structure::SCHEMA_VERSION,
+                complexes,
+            }
+            .to_json()
+        } else {
+            let which = if args.keep_singular_walls {
+                Which::McPlus
+            } else {
+                Which::Mc
+            };
+            c.get(which)
+                .expect("the motorcycle complexes are always computed")
+                .structure()?
+                .to_json()
+        };
+        files.bytes(json, text);
         written.push(json);
     }
     files.write()?;

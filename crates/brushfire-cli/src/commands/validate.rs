@@ -22,6 +22,9 @@ fn name(which: Which) -> &'static str {
 pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Failure> {
     let input = Input::read(&args.input, &ReadOptions::default())?;
     super::print_notes(&args.input, input.notes());
+    if let Some(path) = &args.complex_json {
+        return validate_file(&input, path);
+    }
     // Validation is done here, complex by complex, so that every report is
     // shown (a refined mesh's exact volume included).
     let options = Options {
@@ -71,5 +74,41 @@ pub fn validate(args: &ValidateArgs) -> Result<ExitCode, Failure> {
         exit::OK
     } else {
         exit::INTERNAL
+    }))
+}
+
+/// Load the complexes of a `--complex-json` file over the input and
+/// validate each; where the validator accepts one, check the fields it
+/// implies (positions, lengths, corners, neighbours) against the file's.
+fn validate_file(input: &Input, path: &std::path::Path) -> Result<ExitCode, Failure> {
+    let text = std::fs::read_to_string(path).map_err(|e| brushfire::Error::Io {
+        path: path.to_path_buf(),
+        source: e,
+    })?;
+    let files = brushfire::structure::parse(path, &text)?;
+    let loaded = brushfire::structure::load(input, path, &text)?;
+    let mut valid = true;
+    for (file, complex) in files.iter().zip(&loaded) {
+        let got = complex.get();
+        let report = check(&got);
+        let blocks = got.complex().block_count();
+        let label = name(got.which());
+        if !report.is_valid() {
+            valid = false;
+            println!("{label}: INVALID, {} violations", report.count());
+            for v in report.violations() {
+                println!("  {v}");
+            }
+        } else if let Err(e) = complex.check_derived(file, path) {
+            valid = false;
+            println!("{label}: INVALID, {e}");
+        } else {
+            println!("{label}: valid ({blocks} blocks)");
+        }
+    }
+    Ok(ExitCode::from(if valid {
+        exit::OK
+    } else {
+        exit::BAD_MESH
     }))
 }

@@ -32,7 +32,9 @@ fn round_trip(input: &Input, c: &Complexes) {
             input.name(),
             mc.which().name()
         );
-        loaded[0].check_derived(&s, "c.json".as_ref()).unwrap();
+        let file = &super::parse("c.json".as_ref(), &json).unwrap()[0];
+        assert_eq!(file, &s, "read back as written");
+        loaded[0].check_derived(file, "c.json".as_ref()).unwrap();
         assert_eq!(got.complex().block_count(), mc.complex().block_count());
     }
 }
@@ -59,9 +61,7 @@ fn refined_parametrizations_round_trip() {
     let input = generate::tetrahedralize(&generate::staircase().input(1).unwrap()).unwrap();
     let input = Input::from_parametrization(input, &Default::default()).unwrap();
     let c = complexes(&input, false);
-    let s = c.mc().structure().unwrap();
     round_trip(&input, &c);
-    let _ = s;
 }
 
 #[test]
