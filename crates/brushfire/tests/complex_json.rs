@@ -176,6 +176,8 @@ fn every_dev_hex_mesh_round_trips() {
     let mut list = Vec::new();
     files(&common::data_dir().join("hex"), "mesh|vtk|ovm", &mut list);
     let mut checked = 0;
+    // The one refused file outside `negative/` (dataset_hex.rs checks its error).
+    list.retain(|p| !p.ends_with("ovm/NonManifold.ovm"));
     for path in &list {
         let input = Input::read(path, &ReadOptions::default())
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()));

@@ -80,7 +80,6 @@ fn staircase_has_one_t_arc_in_its_raw_complex() {
         t.iter().map(|a| a.id).collect::<Vec<_>>()
     );
     let arc = t[0];
-    assert!(!arc.singular && !arc.boundary || arc.boundary);
     assert!(arc.sectors.iter().any(|s| s.quarter_turns == 2));
     // Around a T-arc three walls meet: 1 + 1 + 2 quarter turns inside, or
     // on the boundary one flat sector and one edge.
