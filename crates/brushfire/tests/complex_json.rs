@@ -115,7 +115,12 @@ fn the_bracket_mc_has_seven_blocks() {
 fn the_readme_python_snippet_reads_the_file() {
     let readme =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")).unwrap();
-    let start = readme.find("```python\n").expect("a Python snippet") + "```python\n".len();
+    let section = readme
+        .find("## The complex as data")
+        .expect("the README's JSON section");
+    let start = section
+        + readme[section..].find("```python\n").expect("a Python snippet")
+        + "```python\n".len();
     let snippet = &readme[start..start + readme[start..].find("```").unwrap()];
     let dir = std::env::temp_dir().join(format!("brushfire-json-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

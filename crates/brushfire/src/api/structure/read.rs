@@ -442,6 +442,10 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
             reach: wall.distance.clone(),
             area: wall.area.clone(),
             touches_singularity: wall.singular,
+            touches_singular_arc: wall
+                .facets
+                .iter()
+                .any(|&f| mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e))),
             feature: wall.feature,
             arcs: wall.arcs.clone(),
         });
