@@ -119,7 +119,9 @@ fn the_readme_python_snippet_reads_the_file() {
         .find("## The complex as data")
         .expect("the README's JSON section");
     let start = section
-        + readme[section..].find("```python\n").expect("a Python snippet")
+        + readme[section..]
+            .find("```python\n")
+            .expect("a Python snippet")
         + "```python\n".len();
     let snippet = &readme[start..start + readme[start..].find("```").unwrap()];
     let dir = std::env::temp_dir().join(format!("brushfire-json-{}", std::process::id()));
