@@ -157,31 +157,19 @@ fn the_readme_python_snippet_reads_the_file() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-fn files(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() && !p.ends_with("negative") {
-            files(&p, ext, out);
-        } else if p
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| ext.split('|').any(|x| x == e))
-        {
-            out.push(p);
-        }
-    }
+/// The dev files below `folder` with one of `extensions`, but those under
+/// `negative/` (refused by design; the dataset tests check their errors).
+fn dev_files(folder: &str, extensions: &[&str]) -> Vec<PathBuf> {
+    let mut list = common::files_below(&common::data_dir().join(folder), extensions);
+    list.retain(|p| !p.components().any(|c| c.as_os_str() == "negative"));
+    list
 }
 
 #[test]
 #[ignore = "needs dev data"]
 fn every_dev_hex_mesh_round_trips() {
     let schema = schema();
-    let mut list = Vec::new();
-    files(&common::data_dir().join("hex"), "mesh|vtk|ovm", &mut list);
+    let mut list = dev_files("hex", &["mesh", "vtk", "ovm"]);
     let mut checked = 0;
     // The one refused file outside `negative/` (dataset_hex.rs checks its error).
     list.retain(|p| !p.ends_with("ovm/NonManifold.ovm"));
@@ -201,8 +189,7 @@ fn every_dev_hex_mesh_round_trips() {
 #[ignore = "needs dev data"]
 fn every_exact_dev_parametrization_round_trips() {
     let schema = schema();
-    let mut list = Vec::new();
-    files(&common::data_dir().join("param"), "hexex", &mut list);
+    let list = dev_files("param", &["hexex"]);
     let exact = ReadOptions {
         sanitize: Sanitize::Never,
     };

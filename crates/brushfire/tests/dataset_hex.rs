@@ -5,7 +5,7 @@
 mod common;
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use brushfire::error::{Error, InputErrorKind, Location};
 use brushfire::{Complexes, Input, ReadOptions};
@@ -16,24 +16,6 @@ const REFUSED: &[(&str, &str)] = &[
     ("hex/negative/ref_elements.vtk", "wedge"),
     ("hex/ovm/NonManifold.ovm", "polyhedron with 5 faces"),
 ];
-
-fn hex_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            hex_files(&p, out);
-        } else if matches!(
-            p.extension().and_then(|e| e.to_str()),
-            Some("mesh" | "vtk" | "ovm")
-        ) {
-            out.push(p);
-        }
-    }
-}
 
 fn load(path: &Path) -> Result<Input, Error> {
     Input::read(path, &ReadOptions::default())
@@ -110,8 +92,7 @@ fn dev_mesh_statistics_are_deterministic() {
 #[ignore = "needs dev data"]
 fn every_dev_hex_mesh() {
     let data = common::data_dir();
-    let mut files = Vec::new();
-    hex_files(&data.join("hex"), &mut files);
+    let files = common::files_below(&data.join("hex"), &["mesh", "vtk", "ovm"]);
     assert!(
         files.len() > 100,
         "the dev data has {} hex files",

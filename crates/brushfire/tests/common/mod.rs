@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use brushfire::{run, Complexes, Input, Options};
 
@@ -19,6 +19,33 @@ pub fn data_dir() -> PathBuf {
         dir.display()
     );
     dir
+}
+
+/// Every file below `dir` whose extension is one of `extensions`, in
+/// sorted path order (folders included, `negative/` ones too).
+pub fn files_below(dir: &Path, extensions: &[&str]) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    collect(dir, extensions, &mut out);
+    out
+}
+
+fn collect(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            collect(&p, extensions, out);
+        } else if p
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| extensions.contains(&e))
+        {
+            out.push(p);
+        }
+    }
 }
 
 /// All five complexes.
