@@ -1,11 +1,16 @@
 //! What every fire shares, whatever it burns: the stopping rule, the
-//! order in which singularities are ignited, and their start delays.
+//! order in which singularities are ignited, their start delays, and the
+//! sparse serial rule ([`serial`]).
 
 use std::collections::VecDeque;
 
 use rustc_hash::FxHashMap;
 
 use crate::seeded::mix;
+
+pub mod serial;
+
+pub use serial::SerialCount;
 
 /// Which fire to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

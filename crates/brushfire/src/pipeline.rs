@@ -12,7 +12,7 @@ use crate::cells::CellMesh;
 use crate::complex::{discover, Complex, Discovered, ToroidalBlock};
 use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::exact::Rational;
-use crate::fire::{FireRule, Ignition};
+use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
 use crate::reduce::{reduce_best, ReductionRule, TieBreak};
 use crate::search::{orders, Effort};
@@ -47,10 +47,10 @@ pub struct Options {
     /// self-adjacent once more (halving it), and never remove a wall whose
     /// removal would make a block meet itself.
     pub split_self_adjacent: bool,
-    /// Sparse serial construction (paper Sec. 4.2 remark; hex meshes only):
-    /// fire sources one at a time, each traced to exhaustion, a source
-    /// skipped unless needed to keep every sector at 180° or less. Replaces
-    /// the search over ignition orders.
+    /// Sparse serial construction (paper Sec. 4.2 remark; hex meshes and
+    /// parametrizations): fire sources one at a time, each traced to
+    /// exhaustion, a source skipped unless needed to keep every sector at
+    /// 180° or less. Replaces the search over ignition orders.
     pub serial: bool,
 }
 
@@ -94,6 +94,8 @@ pub(crate) struct Burnt<M> {
     pub walls: Walls,
     /// Edges the fire and the cuts split.
     pub splits: usize,
+    /// What a sparse serial fire did with its sources.
+    pub serial: Option<SerialCount>,
 }
 
 /// The complexes of one input, on the meshes they live on.
@@ -113,6 +115,8 @@ pub(crate) struct Run<M> {
     pub facets_tagged: usize,
     /// Edge splits made by the motorcycle fire and its torus cuts.
     pub edge_splits: usize,
+    /// What the motorcycle fire did with its sources, when it was sparse serial.
+    pub serial: Option<SerialCount>,
     /// What could not be computed, and why.
     pub warnings: Vec<String>,
     /// Time per stage.
@@ -164,6 +168,10 @@ pub(crate) trait Terrain: Sync {
     fn splits(&self, _fire: &Self::Fire<'_>) -> usize {
         0
     }
+    /// What `fire` did with its sources, when it was sparse serial.
+    fn serial_count(&self, _fire: &Self::Fire<'_>) -> Option<SerialCount> {
+        None
+    }
     /// The mesh and walls of the walls the input lists (MC3D's
     /// `--input-has-walls`), when it lists any. A listed wall that cannot
     /// be one is the input's error.
@@ -202,6 +210,17 @@ fn burn_and_discover<'a, T: Terrain>(
     let Some((mut fire, mut mesh, mut walls)) = burnt else {
         return Ok(None);
     };
+    let serial = terrain.serial_count(&fire);
+    if let Some(c) = serial {
+        log::info!(
+            "{}: sparse serial fire: {} sources, {} traced, {} skipped, {} already burnt",
+            terrain.path().display(),
+            c.sources,
+            c.traced,
+            c.skipped,
+            c.burnt
+        );
+    }
     let t = Instant::now();
     let mut splits = 0;
     for _ in 0..MAX_CUT_ROUNDS {
@@ -222,6 +241,7 @@ fn burn_and_discover<'a, T: Terrain>(
                         complex: *c,
                         walls,
                         splits,
+                        serial,
                     }));
                 }
                 halve
@@ -273,6 +293,7 @@ fn given_walls<'a, T: Terrain>(
         complex,
         walls,
         splits: 0,
+        serial: None,
     }))
 }
 
@@ -444,6 +465,7 @@ fn finish<'a, T: Terrain>(
         base,
         facets_tagged: raw.walls.burnt_count(),
         edge_splits: raw.splits,
+        serial: raw.serial,
         warnings,
         stages,
     })

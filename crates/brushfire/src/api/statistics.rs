@@ -9,7 +9,7 @@ use crate::ids::EdgeId;
 use crate::param::input::ParamInput;
 use crate::param::mesh::TetMesh;
 use crate::pipeline::Run;
-use crate::stats::{peak_rss_bytes, BlockCounts, Seconds, Statistics};
+use crate::stats::{peak_rss_bytes, BlockCounts, Seconds, SerialSources, Statistics};
 
 impl Statistics {
     /// The statistics of a run over `mesh` (the input's), started at `start`.
@@ -50,6 +50,14 @@ impl Statistics {
             nodes: c.nodes.len(),
             torus_splits: run.raw.torus_splits,
             facets_tagged: run.facets_tagged,
+            serial: run
+                .serial
+                .map_or_else(SerialSources::default, |c| SerialSources {
+                    sources: Some(c.sources),
+                    traced: Some(c.traced),
+                    skipped: Some(c.skipped),
+                    already_burnt: Some(c.burnt),
+                }),
             seconds: Seconds {
                 read: input.read_seconds(),
                 sanitize: None,

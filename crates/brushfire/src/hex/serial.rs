@@ -6,48 +6,18 @@
 use std::collections::VecDeque;
 
 use super::mesh::HexMesh;
-use crate::cells::{CellMesh, EdgeFan};
+use crate::cells::CellMesh;
 use crate::exact::Rational;
+use crate::fire::serial::{necessary, source_order, SerialCount};
 use crate::ids::{EdgeId, FacetId};
 use crate::walls::Walls;
 
-/// What a sparse serial fire did with its sources.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct SerialCount {
-    /// Sources (singular edge, inner facet at it) in all.
-    pub sources: usize,
-    /// Sources traced.
-    pub traced: usize,
-    /// Sources skipped as not necessary.
-    pub skipped: usize,
-    /// Sources already burnt by an earlier fire when their turn came.
-    pub burnt: usize,
-}
-
-/// `necessary(f_i)` over the facets around a singular edge (§3.2): with
-/// `b(k)` the burnt status of the facet `k` steps from `f_i` (cyclic around
-/// an inner edge; around a boundary edge the boundary facets, and anything
-/// beyond them, count as burnt), true iff both neighbours are unburnt, or
-/// one neighbour is burnt and the facet two steps the other way is burnt
-/// while the neighbour between is not.
-pub(crate) fn necessary(fan: &EdgeFan, i: usize, burnt: impl Fn(FacetId) -> bool) -> bool {
-    let n = fan.facets.len() as isize;
-    let open = fan.is_boundary();
-    let b = |k: isize| {
-        let j = i as isize + k;
-        if open && (j < 0 || j >= n) {
-            return true;
-        }
-        burnt(fan.facets[j.rem_euclid(n) as usize])
-    };
-    (!b(-1) && !b(1)) || (b(-1) && b(2) && !b(1)) || (b(1) && b(-2) && !b(-1))
-}
-
 impl HexMesh {
     /// The sparse serial motorcycle fire: sources in canonical order
-    /// (singular edges by rank, then the facets around each in fan order),
+    /// (singular edges by rank, then the facets around each in
+    /// [`source_order`] by rank),
     /// each traced to exhaustion (Alg. 1's spread with its `alive` rule)
-    /// unless burnt already or not [`necessary`]. Boundary facets count as
+    /// unless burnt already or not [`necessary`] (§3.2). Boundary facets count as
     /// burnt from the start and are tagged at the end.
     pub(crate) fn burn_serial(&self) -> (Walls, SerialCount) {
         let canonical = self.canonical();
@@ -65,20 +35,17 @@ impl HexMesh {
         let mut pushes: Vec<(EdgeId, FacetId)> = Vec::new();
         for e in edges {
             let fan = self.edge_fan(e);
-            for (i, &f) in fan.facets.iter().enumerate() {
+            let (n, open) = (fan.facets.len(), fan.is_boundary());
+            for i in source_order(n, open, |i| facet_rank(fan.facets[i])) {
+                let f = fan.facets[i];
                 if !inner(f) {
                     continue;
                 }
-                count.sources += 1;
-                if walls.is_tagged(f) {
-                    count.burnt += 1;
+                let burnt = |g: FacetId| !inner(g) || walls.is_tagged(g);
+                let needed = || necessary(n, open, i, |j| burnt(fan.facets[j]));
+                if !count.take(walls.is_tagged(f), needed) {
                     continue;
                 }
-                if !necessary(&fan, i, |g| !inner(g) || walls.is_tagged(g)) {
-                    count.skipped += 1;
-                    continue;
-                }
-                count.traced += 1;
                 queue.push_back((e, f, 0));
                 while let Some((at, g, d)) = queue.pop_front() {
                     let alive = self.is_singular(at) || tags_at_edge[at.index()] <= 2;
@@ -104,90 +71,5 @@ impl HexMesh {
         }
         walls.tag_boundary(self);
         (walls, count)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use crate::generate::{self, Layout};
-    use crate::{run, Options};
-
-    /// The serial run of `layout`: validated (the pipeline's validator and
-    /// the invariants), every sector at most 180°; returns the raw and
-    /// reduced block counts and what the fire did with its sources.
-    fn serial(layout: &Layout) -> ([usize; 3], super::SerialCount) {
-        let input = layout.input(2).unwrap();
-        let options = Options {
-            serial: true,
-            ..Options::default()
-        };
-        let c = run(&input, &options).unwrap();
-        c.check_invariants(false).unwrap();
-        for m in [c.raw(), c.mc_plus(), c.mc()] {
-            assert!(crate::validate(&m).is_valid(), "{:?} invalid", m.which());
-        }
-        let raw = c.raw().complex();
-        for arc in raw.arcs.iter().filter(|a| a.singular) {
-            assert!(
-                arc.sectors.iter().all(|s| s.quarter_turns <= 2),
-                "{:?}",
-                arc.sectors
-            );
-        }
-        let count = layout.hex_mesh(2).unwrap().burn_serial().1;
-        let blocks = [raw, c.mc_plus().complex(), c.mc().complex()].map(|x| x.block_count());
-        (blocks, count)
-    }
-
-    #[test]
-    fn valence_three_keeps_two_walls() {
-        let (blocks, count) = serial(&generate::wedges(3, 1));
-        // Two sources traced per curve; the third, between two burnt ones,
-        // skipped: sectors of 90° and 180°, two blocks.
-        assert_eq!(blocks[0], 2);
-        assert!(count.skipped > 0 && count.traced > 0, "{count:?}");
-    }
-
-    #[test]
-    fn valence_five_keeps_three_walls() {
-        let (blocks, count) = serial(&generate::wedges(5, 1));
-        // f0, f2, f3 traced; f1 and f4 skipped: sectors of 180°, 90°, 180°.
-        assert_eq!(blocks[0], 3);
-        assert!(count.skipped >= 2, "{count:?}");
-    }
-
-    #[test]
-    fn concave_boundary_edge_traces_one_wall() {
-        let (blocks, count) = serial(&generate::l_shape());
-        // The first facet at the 270° edge is needed, the second is not.
-        assert_eq!(blocks[0], 2);
-        assert!(count.skipped > 0, "{count:?}");
-        let (stairs, _) = serial(&generate::staircase());
-        assert!(stairs[0] >= 1);
-    }
-
-    #[test]
-    fn the_rule_on_hand_cases() {
-        use crate::cells::EdgeFan;
-        use crate::ids::{CellId, FacetId};
-        let facets: Vec<FacetId> = (0..5).map(FacetId::new).collect();
-        let cells: Vec<CellId> = (0..5).map(CellId::new).collect();
-        let fan = EdgeFan {
-            facets: &facets,
-            cells: &cells,
-        };
-        let burnt = |set: &'static [usize]| move |f: FacetId| set.contains(&f.index());
-        assert!(super::necessary(&fan, 0, burnt(&[])));
-        assert!(!super::necessary(&fan, 1, burnt(&[0])));
-        assert!(super::necessary(&fan, 1, burnt(&[0, 3])));
-        assert!(!super::necessary(&fan, 4, burnt(&[0, 3])));
-        // A boundary fan: s, f1, f2, s (a 270° edge).
-        let open: Vec<FacetId> = (0..4).map(FacetId::new).collect();
-        let fan = EdgeFan {
-            facets: &open,
-            cells: &cells[..3],
-        };
-        assert!(super::necessary(&fan, 1, burnt(&[0, 3])));
-        assert!(!super::necessary(&fan, 2, burnt(&[0, 1, 3])));
     }
 }

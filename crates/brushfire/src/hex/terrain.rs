@@ -9,7 +9,7 @@ use super::mesh::HexMesh;
 use crate::cells::CellMesh;
 use crate::complex::ToroidalBlock;
 use crate::error::InternalError;
-use crate::fire::{FireRule, Ignition};
+use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::frame::Transition;
 use crate::ids::{CellId, FacetId};
 use crate::pipeline::Terrain;
@@ -18,7 +18,8 @@ use crate::walls::Walls;
 impl Terrain for HexMesh {
     type Cells = HexMesh;
     type Mesh<'a> = &'a HexMesh;
-    type Fire<'a> = ();
+    /// What a sparse serial fire did (nothing else is kept).
+    type Fire<'a> = Option<SerialCount>;
     const REFINES: bool = false;
 
     fn path(&self) -> &Path {
@@ -30,24 +31,21 @@ impl Terrain for HexMesh {
         rule: FireRule,
         ignition: Ignition,
         _max_cells: usize,
-    ) -> Result<Option<((), &HexMesh, Walls)>, InternalError> {
+    ) -> Result<Option<(Option<SerialCount>, &HexMesh, Walls)>, InternalError> {
         if ignition == Ignition::Serial && rule == FireRule::Motorcycle {
             let (walls, count) = self.burn_serial();
-            log::info!(
-                "sparse serial fire: {} sources, {} traced, {} skipped, {} already burnt",
-                count.sources,
-                count.traced,
-                count.skipped,
-                count.burnt
-            );
-            return Ok(Some(((), self, walls)));
+            return Ok(Some((Some(count), self, walls)));
         }
-        Ok(Some(((), self, HexMesh::burn(self, rule, ignition))))
+        Ok(Some((None, self, HexMesh::burn(self, rule, ignition))))
+    }
+
+    fn serial_count(&self, fire: &Option<SerialCount>) -> Option<SerialCount> {
+        *fire
     }
 
     fn cut_tori<'a>(
         &'a self,
-        _fire: &mut (),
+        _fire: &mut Option<SerialCount>,
         _mesh: &mut &'a HexMesh,
         walls: &mut Walls,
         tori: &[ToroidalBlock],

@@ -23,6 +23,23 @@ pub struct BlockCounts {
     pub mc: usize,
 }
 
+/// What the sparse serial fire (`--serial`, [`Options::serial`](crate::Options::serial))
+/// did with its sources: a singular edge and an inner face (a hex mesh) or
+/// a half-plane (a parametrization) at it. Every field is `None` for the
+/// simultaneous fire.
+#[derive(Clone, Debug, Default, Serialize, PartialEq, Eq)]
+pub struct SerialSources {
+    /// Sources in all (`traced + skipped + already_burnt`).
+    pub sources: Option<usize>,
+    /// Sources traced, each to exhaustion.
+    pub traced: Option<usize>,
+    /// Sources skipped as not necessary (their neighbours around the edge
+    /// already keep every sector at 180° or less).
+    pub skipped: Option<usize>,
+    /// Sources an earlier source's fire had burnt when their turn came.
+    pub already_burnt: Option<usize>,
+}
+
 /// Seconds per stage.
 #[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct Seconds {
@@ -85,6 +102,8 @@ pub struct Statistics {
     pub torus_splits: usize,
     /// Facets burnt by the MC fire (and its torus cuts).
     pub facets_tagged: usize,
+    /// The sparse serial fire's sources (all `None` without `--serial`).
+    pub serial: SerialSources,
     /// Time per stage.
     pub seconds: Seconds,
     /// Peak resident memory of the process, where the system reports it.
