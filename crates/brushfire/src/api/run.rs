@@ -49,16 +49,6 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
             })
         }
         Source::Param(param) => {
-            if options.serial {
-                return Err(InputError::new(
-                    param.path(),
-                    Location::File,
-                    InputErrorKind::Unsupported(
-                        "--serial: sparse serial construction is for hex meshes only".into(),
-                    ),
-                )
-                .into());
-            }
             if options.input_walls && param.walls.is_none() {
                 return Err(InputError::new(
                     param.path(),

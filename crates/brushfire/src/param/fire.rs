@@ -20,7 +20,7 @@ use super::arena::{broken, edge, face, Arena, Edge, Face, Fan};
 use super::input::ParamInput;
 use crate::error::InternalError;
 use crate::exact::Rational;
-use crate::fire::{chain_keys, FireRule, Ignition};
+use crate::fire::{chain_keys, FireRule, Ignition, SerialCount};
 use crate::frame::{Axis, Dir, Rotation};
 use crate::topology::NO_CELL;
 
@@ -43,7 +43,7 @@ pub struct Plane {
 
 /// A front waiting in the queue.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
-struct Entry {
+pub(super) struct Entry {
     /// 0 when the edge lies inside one input tet, else 1.
     rank: u8,
     distance: Rational,
@@ -52,14 +52,14 @@ struct Entry {
     /// The positions of the face's corners and then the edge's, each sorted:
     /// entries made together are inserted in this order, which renumbering
     /// the input does not change.
-    place: [[i64; 3]; 5],
-    edge: Edge,
-    face: Face,
+    pub(super) place: [[i64; 3]; 5],
+    pub(super) edge: Edge,
+    pub(super) face: Face,
     /// The direction of travel, in the plane's chart.
     dir: Dir,
     plane: Plane,
     /// A tet that had the face when the entry was made.
-    hint: u32,
+    pub(super) hint: u32,
 }
 
 /// The fire's state: the arena and the queue.
@@ -70,10 +70,12 @@ pub struct Fire<'a> {
     rule: FireRule,
     queue: BinaryHeap<Reverse<Entry>>,
     /// Entries made since the last [`Fire::flush`], not yet numbered.
-    batch: Vec<Entry>,
+    pub(super) batch: Vec<Entry>,
     seq: u64,
     /// Edge splits made.
     pub splits: usize,
+    /// What a sparse serial fire did with its sources ([`Fire::run_serial`]).
+    pub serial: Option<SerialCount>,
 }
 
 impl<'a> Fire<'a> {
@@ -87,6 +89,7 @@ impl<'a> Fire<'a> {
             batch: Vec::new(),
             seq: 0,
             splits: 0,
+            serial: None,
         })
     }
 
@@ -203,6 +206,21 @@ impl<'a> Fire<'a> {
     /// Start fronts at every singular and feature edge: in each tet around
     /// it, along each iso-plane that holds the edge.
     fn ignite(&mut self, ignition: Ignition) -> Result<(), InternalError> {
+        // Ignite by place, not by id.
+        let mut sources = self.sources_by_place();
+        if ignition.is_reversed() {
+            sources.reverse();
+        }
+        let delays = self.delays(&sources, ignition, |e| self.edge_place(e));
+        for (e, delay) in sources.into_iter().zip(delays) {
+            self.ignite_edge(e, &delay)?;
+            self.flush();
+        }
+        Ok(())
+    }
+
+    /// The singular and feature edges, by place (not by id).
+    pub(super) fn sources_by_place(&self) -> Vec<Edge> {
         let mut sources: Vec<Edge> = self
             .arena
             .singular
@@ -212,34 +230,34 @@ impl<'a> Fire<'a> {
             .collect();
         sources.sort_unstable();
         sources.dedup();
-        // Ignite by place, not by id.
-        let place = |e: &Edge| {
-            let mut p = e.map(|v| self.arena.positions[v as usize].map(ordered));
-            p.sort_unstable();
-            p
-        };
-        sources.sort_by_cached_key(place);
-        if ignition.is_reversed() {
-            sources.reverse();
-        }
-        let delays = self.delays(&sources, ignition, place);
-        for (e, delay) in sources.into_iter().zip(delays) {
-            // A plane may split a tet around the edge, which the other plane
-            // must then see in both pieces: go round again until nothing splits.
-            let mut lit = FxHashSet::default();
-            loop {
-                let before = self.splits;
-                let start = self.tet_with(&e, 0)?;
-                for t in self.arena.fan(e, start)?.tets {
-                    self.ignite_in(e, t, &mut lit, &delay)?;
-                }
-                if self.splits == before {
-                    break;
-                }
+        sources.sort_by_cached_key(|e| self.edge_place(e));
+        sources
+    }
+
+    /// An edge's corners by position, sorted, as integers that order like
+    /// the coordinates.
+    pub(super) fn edge_place(&self, e: &Edge) -> [[i64; 3]; 2] {
+        let mut p = e.map(|v| self.arena.positions[v as usize].map(ordered));
+        p.sort_unstable();
+        p
+    }
+
+    /// Make the entries (unqueued, in [`Fire::batch`]) that start fronts at
+    /// `e` at distance `delay`: one per iso-face on `e` in the tets around it.
+    pub(super) fn ignite_edge(&mut self, e: Edge, delay: &Rational) -> Result<(), InternalError> {
+        // A plane may split a tet around the edge, which the other plane
+        // must then see in both pieces: go round again until nothing splits.
+        let mut lit = FxHashSet::default();
+        loop {
+            let before = self.splits;
+            let start = self.tet_with(&e, 0)?;
+            for t in self.arena.fan(e, start)?.tets {
+                self.ignite_in(e, t, &mut lit, delay)?;
             }
-            self.flush();
+            if self.splits == before {
+                return Ok(());
+            }
         }
-        Ok(())
     }
 
     /// Per source, its start distance: 0, or with [`Ignition::Delayed`] its
@@ -366,7 +384,7 @@ impl<'a> Fire<'a> {
 
     /// An entry's place: its face's corners and its edge's by position,
     /// each sorted, as integers that order like the coordinates.
-    fn place(&self, edge: &Edge, face: &Face) -> [[i64; 3]; 5] {
+    pub(super) fn place(&self, edge: &Edge, face: &Face) -> [[i64; 3]; 5] {
         let key = |v: u32| self.arena.positions[v as usize].map(ordered);
         let mut f = face.map(key);
         f.sort_unstable();
@@ -389,6 +407,16 @@ impl<'a> Fire<'a> {
     /// `max_tets` tets.
     pub fn run(&mut self, ignition: Ignition, max_tets: usize) -> Result<bool, InternalError> {
         self.ignite(ignition)?;
+        if !self.burn_queue(max_tets)? {
+            return Ok(false);
+        }
+        self.arena.tag_boundary();
+        Ok(true)
+    }
+
+    /// Burn until the queue (and the batch) is empty. Returns false when the
+    /// mesh would grow beyond `max_tets` tets.
+    pub(super) fn burn_queue(&mut self, max_tets: usize) -> Result<bool, InternalError> {
         loop {
             self.flush();
             let Some(Reverse(entry)) = self.queue.pop() else {
@@ -416,7 +444,6 @@ impl<'a> Fire<'a> {
             self.arena.tag(h, entry.distance.clone());
             self.spread(&entry, t)?;
         }
-        self.arena.tag_boundary();
         Ok(true)
     }
 

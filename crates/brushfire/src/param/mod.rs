@@ -10,5 +10,6 @@ pub mod input;
 pub mod mesh;
 pub mod output;
 pub mod sanitize;
+mod serial;
 mod terrain;
 pub mod turns;

@@ -14,7 +14,7 @@ use super::mesh::{Singularities, TetMesh};
 use crate::cells::CellMesh;
 use crate::complex::ToroidalBlock;
 use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
-use crate::fire::{FireRule, Ignition};
+use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::FacetId;
 use crate::pipeline::Terrain;
 use crate::walls::Walls;
@@ -36,7 +36,12 @@ impl Terrain for ParamInput {
         max_cells: usize,
     ) -> Result<Option<(Fire<'_>, Box<TetMesh>, Walls)>, InternalError> {
         let mut fire = Fire::new(self, rule)?;
-        if !fire.run(ignition, max_cells)? {
+        let finished = if ignition == Ignition::Serial && rule == FireRule::Motorcycle {
+            fire.run_serial(max_cells)?
+        } else {
+            fire.run(ignition, max_cells)?
+        };
+        if !finished {
             return Ok(None);
         }
         let (mesh, walls) = snapshot(&fire.arena, &self.mesh)?;
@@ -58,6 +63,10 @@ impl Terrain for ParamInput {
 
     fn splits(&self, fire: &Fire<'_>) -> usize {
         fire.splits
+    }
+
+    fn serial_count(&self, fire: &Fire<'_>) -> Option<SerialCount> {
+        fire.serial
     }
 
     /// A wall triangle that is no iso-surface is named as the input's error.

@@ -9,6 +9,7 @@ mod param;
 mod render;
 mod renumber;
 mod sanitize;
+mod serial;
 mod synthetic;
 mod validator;
 

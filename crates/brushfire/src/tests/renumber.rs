@@ -81,7 +81,7 @@ fn tet_rotations() -> Vec<[usize; 4]> {
 
 /// `positions` and `hexes` renumbered: vertices and hexes shuffled, each
 /// hex's corners rotated by a random cube rotation.
-fn renumber_hexes(raw: &RawHexMesh, seed: u64) -> (Vec<[f64; 3]>, Vec<[u32; 8]>) {
+pub(super) fn renumber_hexes(raw: &RawHexMesh, seed: u64) -> (Vec<[f64; 3]>, Vec<[u32; 8]>) {
     let mut rng = Lcg::new(seed);
     let rotations = hex_rotations();
     let new_of = rng.permutation(raw.positions.len());
@@ -104,7 +104,7 @@ fn renumber_hexes(raw: &RawHexMesh, seed: u64) -> (Vec<[f64; 3]>, Vec<[u32; 8]>)
 /// `raw` renumbered: vertices and tets shuffled, each tet's corners (with
 /// their parameters) turned by a random even permutation; its walls and
 /// features follow the vertices.
-fn renumber_param(raw: &RawParamMesh, seed: u64) -> RawParamMesh {
+pub(super) fn renumber_param(raw: &RawParamMesh, seed: u64) -> RawParamMesh {
     let mut rng = Lcg::new(seed);
     let rotations = tet_rotations();
     let new_of = rng.permutation(raw.positions.len());
