@@ -71,7 +71,7 @@ pub const INTERNAL: u8 = 70;
 
 /// The text shown under `--help`.
 pub const EXIT_CODES_HELP: &str = "Exit codes: 0 success, 1 some inputs failed (stats), 2 usage error, \
-3 file not readable or writable, 4 malformed input, 5 invalid mesh, 6 limit reached (--max-tets, --max-hexes, exact numbers of over 1500 digits), 70 internal error (please report).";
+3 file not readable or writable, 4 malformed input, 5 invalid mesh, 6 limit reached (--max-tets, --max-hexes, a T-mesh of over 50 million cells, exact numbers of over 1500 digits), 70 internal error (please report).";
 
 /// The exit code for an error.
 pub fn code(e: &Error) -> u8 {
@@ -80,7 +80,32 @@ pub fn code(e: &Error) -> u8 {
         Error::Input(i) if i.kind.is_limit() => LIMIT,
         Error::Input(i) if i.kind.is_format() => BAD_FORMAT,
         Error::Input(_) => BAD_MESH,
-        Error::Limit { .. } | Error::HexLimit { .. } => LIMIT,
+        Error::Limit { .. } | Error::HexLimit { .. } | Error::TMeshLimit { .. } => LIMIT,
         Error::Internal(_) => INTERNAL,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_limit_exits_with_the_limit_code() {
+        let path = std::path::PathBuf::from("in.mesh");
+        let tmesh = Error::TMeshLimit {
+            path: path.clone(),
+            cells: 45,
+            max_cells: 44,
+        };
+        assert_eq!(code(&tmesh), LIMIT);
+        assert!(tmesh
+            .to_string()
+            .starts_with("in.mesh: the T-mesh would have 45 cells"));
+        let hexes = Error::HexLimit {
+            path,
+            hexes: 10,
+            max_hexes: 9,
+        };
+        assert_eq!(code(&hexes), LIMIT);
     }
 }

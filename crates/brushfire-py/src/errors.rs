@@ -99,7 +99,9 @@ pub fn to_py(py: Python<'_>, e: Error) -> PyErr {
             Some(code) => PyOSError::new_err((code, message, path.display().to_string())),
             None => PyOSError::new_err(message),
         },
-        Error::Limit { .. } | Error::HexLimit { .. } => LimitError::new_err(message),
+        Error::Limit { .. } | Error::HexLimit { .. } | Error::TMeshLimit { .. } => {
+            LimitError::new_err(message)
+        }
     }
 }
 

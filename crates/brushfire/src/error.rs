@@ -479,6 +479,19 @@ pub enum Error {
         /// The limit ([`Options::max_tets`](crate::Options::max_tets)).
         max_tets: usize,
     },
+    /// A T-mesh would have more cells than the options allow.
+    #[error(
+        "{}: the T-mesh would have {cells} cells or more, more than {max_cells} (TMeshOptions::max_cells; fewer --layers make fewer)",
+        path.display()
+    )]
+    TMeshLimit {
+        /// The input.
+        path: PathBuf,
+        /// The cells it would have at least (the count when refinement stopped).
+        cells: u64,
+        /// The limit ([`TMeshOptions::max_cells`](crate::TMeshOptions::max_cells)).
+        max_cells: u64,
+    },
     /// The quantized lengths would make more hexes than the options allow.
     #[error(
         "{}: the hex mesh would have {hexes} hexes, more than {max_hexes} (--max-hexes; a smaller --scale or --target-hexes makes fewer)",
@@ -495,8 +508,8 @@ pub enum Error {
 }
 
 impl Error {
-    /// The same error; an internal one or a hex limit names `file` as the
-    /// input unless it names one already.
+    /// The same error; an internal one, a hex limit or a T-mesh limit names
+    /// `file` as the input unless it names one already.
     pub fn in_file(self, file: &Path) -> Error {
         match self {
             Error::Internal(e) => Error::Internal(e.in_file(file)),
@@ -508,6 +521,15 @@ impl Error {
                 path: file.to_path_buf(),
                 hexes,
                 max_hexes,
+            },
+            Error::TMeshLimit {
+                path,
+                cells,
+                max_cells,
+            } if path.as_os_str().is_empty() => Error::TMeshLimit {
+                path: file.to_path_buf(),
+                cells,
+                max_cells,
             },
             other => other,
         }

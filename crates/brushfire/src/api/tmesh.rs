@@ -48,7 +48,7 @@ impl Complexes {
             })?,
         };
         let made = with_mesh!(complex.mesh(), m => t_mesh_of(m, complex.complex(), options));
-        made.map_err(|e| e.in_file(file).into())
+        made.map_err(|e| e.in_file(file))
     }
 
     /// A T-mesh made from these complexes ([`Complexes::t_mesh`]) for

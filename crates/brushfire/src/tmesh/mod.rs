@@ -22,7 +22,7 @@ use serde::Serialize;
 
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::error::InternalError;
+use crate::error::{Error, InternalError};
 use crate::exact::Rational;
 use crate::hexmesh::Embedded;
 use faces::Faces;
@@ -232,12 +232,14 @@ fn grid_cells(axes: &[std::collections::BTreeSet<Rational>; 3]) -> usize {
     axes.iter().map(|s| s.len() + 1).product()
 }
 
-/// An error for too many cells.
-fn too_many(cells: u64, max: u64) -> InternalError {
-    InternalError::new(
-        "T-mesh",
-        format!("the refinement makes {cells} cells, more than the limit of {max}"),
-    )
+/// The limit error for a T-mesh of at least `cells` cells, more than `max`
+/// (the input is named by the front door).
+pub(super) fn too_many(cells: u64, max: u64) -> Error {
+    Error::TMeshLimit {
+        path: std::path::PathBuf::new(),
+        cells,
+        max_cells: max,
+    }
 }
 
 /// Refine `complex` over `mesh` as `options` ask, and check the result.
@@ -245,7 +247,7 @@ pub(crate) fn t_mesh_of<M: CellMesh + Embedded>(
     mesh: &M,
     complex: &Complex,
     options: &TMeshOptions,
-) -> Result<TMesh, InternalError> {
+) -> Result<TMesh, Error> {
     let faces = Faces::of(mesh, complex);
     let rings = rings::ring_walls(mesh, complex, &faces);
     let dims: Vec<[Rational; 3]> = complex.blocks.iter().map(|b| b.dims.clone()).collect();

@@ -9,7 +9,7 @@ use std::collections::BTreeSet;
 use super::faces::Faces;
 use crate::cells::CellMesh;
 use crate::complex::Complex;
-use crate::error::InternalError;
+use crate::error::Error;
 use crate::exact::Rational;
 use crate::frame::Dir;
 use crate::ids::{ArcId, FacetId};
@@ -167,13 +167,13 @@ pub(super) fn ring_walls<M: CellMesh>(mesh: &M, c: &Complex, faces: &Faces) -> V
 
 /// The ring cuts of depth `layers` around every ring wall, with the fix-up
 /// (every ring's traces made equal from both sides) run to a fixpoint; more
-/// than `max_cuts` cuts in all is an error.
+/// than `max_cuts` cuts in all (cells are at least cuts + 1) is a limit error.
 pub(super) fn ring_cuts(
     dims: &[[Rational; 3]],
     walls: &[RingWall],
     layers: u32,
     max_cuts: usize,
-) -> Result<Cuts, InternalError> {
+) -> Result<Cuts, Error> {
     let mut cuts: Cuts = vec![std::array::from_fn(|_| BTreeSet::new()); dims.len()];
     let parts = Rational::from_int(i64::from(layers) + 1);
     for w in walls {
@@ -199,10 +199,7 @@ pub(super) fn ring_cuts(
         }
         let total: usize = cuts.iter().flatten().map(BTreeSet::len).sum();
         if total > max_cuts {
-            return Err(InternalError::new(
-                "T-mesh",
-                format!("the ring fix-up made more than {max_cuts} cuts"),
-            ));
+            return Err(super::too_many(total as u64 + 1, max_cuts as u64));
         }
     }
 }

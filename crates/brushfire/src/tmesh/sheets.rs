@@ -4,7 +4,7 @@
 
 use super::faces::{Faces, Piece};
 use super::rings::Cuts;
-use crate::error::InternalError;
+use crate::error::Error;
 use crate::exact::Rational;
 use crate::frame::{Dir, Transition};
 
@@ -23,12 +23,8 @@ pub(super) fn crosses(piece: &Piece, axis: usize, value: &Rational) -> bool {
 }
 
 /// Propagate every cut of `cuts` as a sheet. More than `max_cuts` cuts in
-/// all is an error (a sheet that would not close).
-pub(super) fn propagate(
-    faces: &Faces,
-    cuts: &mut Cuts,
-    max_cuts: usize,
-) -> Result<(), InternalError> {
+/// all is a limit error (cells are at least cuts + 1).
+pub(super) fn propagate(faces: &Faces, cuts: &mut Cuts, max_cuts: usize) -> Result<(), Error> {
     let mut queue: Vec<(usize, usize, Rational)> = Vec::new();
     for (b, axes) in cuts.iter().enumerate() {
         for (i, set) in axes.iter().enumerate() {
@@ -52,10 +48,7 @@ pub(super) fn propagate(
                 if cuts[*other][j].insert(y.clone()) {
                     total += 1;
                     if total > max_cuts {
-                        return Err(InternalError::new(
-                            "T-mesh",
-                            format!("conforming cuts did not close within {max_cuts} cuts"),
-                        ));
+                        return Err(super::too_many(total as u64 + 1, max_cuts as u64));
                     }
                     queue.push((*other, j, y));
                 }

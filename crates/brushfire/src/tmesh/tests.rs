@@ -69,3 +69,34 @@ fn worked_example_outputs() {
     let image = crate::render::render(&g, &crate::render::Style::default());
     assert!(!image.to_png().is_empty());
 }
+
+/// A T-mesh over `max_cells` is a limit error naming the input, not a bug;
+/// the early stops (ring fix-up, conforming sheets) are limits too.
+#[test]
+fn too_many_cells_is_a_limit_error() {
+    let c = complexes(&notched_l());
+    let at = |complex, max_cells| {
+        c.t_mesh(&TMeshOptions {
+            complex,
+            max_cells,
+            ..TMeshOptions::default()
+        })
+    };
+    // The MC⁺'s 5 blocks and 40 added cells at L = 2.
+    assert!(at(TMeshComplex::McPlus, 45).is_ok());
+    match at(TMeshComplex::McPlus, 44) {
+        Err(crate::Error::TMeshLimit {
+            path,
+            cells,
+            max_cells,
+        }) => {
+            assert_eq!((cells, max_cells), (45, 44));
+            assert!(!path.as_os_str().is_empty());
+        }
+        other => panic!("{:?}", other.map(|t| t.statistics().added)),
+    }
+    for max_cells in [1, 5, 20] {
+        let e = at(TMeshComplex::Bc, max_cells).map(|t| t.statistics().added);
+        assert!(matches!(e, Err(crate::Error::TMeshLimit { .. })), "{e:?}");
+    }
+}
