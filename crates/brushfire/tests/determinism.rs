@@ -64,7 +64,12 @@ fn complexes_at(input: &Input, effort: Effort) -> Vec<Vec<u8>> {
         effort,
         ..Options::default()
     };
-    let c = run(input, &options).unwrap();
+    complexes_with(input, &options)
+}
+
+/// The statistics and every complex with `options`, as bytes.
+fn complexes_with(input: &Input, options: &Options) -> Vec<Vec<u8>> {
+    let c = run(input, options).unwrap();
     let mut s = c.statistics().clone();
     s.seconds = Default::default();
     s.peak_rss_bytes = None;
@@ -84,11 +89,16 @@ fn complexes_at(input: &Input, effort: Effort) -> Vec<Vec<u8>> {
 }
 
 fn on_threads(n: usize, input: &Input) -> Vec<Vec<u8>> {
+    on_pool(n, || outputs(input))
+}
+
+/// `f` run on a pool of `n` threads.
+fn on_pool<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> T {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(n)
         .build()
         .unwrap();
-    pool.install(|| outputs(input))
+    pool.install(f)
 }
 
 fn inputs() -> Vec<Input> {
@@ -131,13 +141,24 @@ fn one_thread_and_two_give_the_same_bytes() {
 #[test]
 fn the_best_effort_gives_the_same_bytes_on_one_thread_and_two() {
     for input in inputs() {
-        let on = |n: usize| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .unwrap();
-            pool.install(|| complexes_at(&input, Effort::Best))
-        };
+        let on = |n: usize| on_pool(n, || complexes_at(&input, Effort::Best));
+        assert!(on(1) == on(2), "{}: threads change the bytes", input.name());
+    }
+}
+
+/// Sparse serial construction, on both kinds of input: the same bytes on
+/// one thread and two.
+#[test]
+fn sparse_serial_gives_the_same_bytes_on_one_thread_and_two() {
+    let options = Options {
+        serial: true,
+        ..Options::default()
+    };
+    let mut all = inputs();
+    let tets = generate::bracket().parametrization(1).unwrap();
+    all.push(Input::from_parametrization(tets, &ReadOptions::default()).unwrap());
+    for input in all {
+        let on = |n: usize| on_pool(n, || complexes_with(&input, &options));
         assert!(on(1) == on(2), "{}: threads change the bytes", input.name());
     }
 }
