@@ -182,9 +182,11 @@ pub struct ComplexArgs {
     /// leaves self-adjacent, and keep walls whose removal would make one.
     #[arg(long)]
     pub split_self_adjacent: bool,
-    /// Sparse serial construction (hex meshes): fire sources one at a time,
-    /// each traced to the end, a source skipped unless needed to keep every
-    /// sector at 180° or less; the raw complex is then reduced as usual.
+    /// Sparse serial construction: fire sources (a singular edge and a face
+    /// or half-plane at it) one at a time, each traced to the end, a source
+    /// skipped unless needed to keep every sector at 180° or less; the raw
+    /// complex is then reduced as usual. The JSON's `serial` object counts
+    /// the sources traced, skipped and already burnt.
     #[arg(long)]
     pub serial: bool,
     #[command(flatten)]

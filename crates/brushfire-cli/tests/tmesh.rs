@@ -64,20 +64,39 @@ fn tmesh_refuses_an_unknown_extension_before_work() {
 }
 
 #[test]
-fn serial_runs_on_hex_meshes_and_refuses_parametrizations() {
+fn serial_runs_on_both_inputs_and_counts_its_sources() {
     let d = dir("serial");
     let (input, _) = staircase(&d);
-    let out = brushfire(&["complex", &input, "--serial"]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
     let hexex = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../brushfire/data/wedges-5.hexex"
     );
-    let out = brushfire(&["complex", hexex, "--serial"]);
-    assert!(!out.status.success());
-    assert!(
-        text(&out.stderr).contains("--serial"),
-        "{}",
-        text(&out.stderr)
-    );
+    let json = d.join("s.json");
+    for file in [input.as_str(), hexex] {
+        let out = brushfire(&[
+            "complex",
+            file,
+            "--serial",
+            "--json",
+            json.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{file}: {}", text(&out.stderr));
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let n = |k: &str| {
+            s["serial"][k]
+                .as_u64()
+                .unwrap_or_else(|| panic!("{file}: {k}"))
+        };
+        assert!(n("skipped") > 0 && n("traced") > 0, "{file}: {s}");
+        assert_eq!(
+            n("sources"),
+            n("traced") + n("skipped") + n("already_burnt")
+        );
+    }
+    let out = brushfire(&["complex", hexex, "--json", json.to_str().unwrap()]);
+    assert!(out.status.success());
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(s["serial"]["skipped"].is_null(), "{s}");
 }
