@@ -511,7 +511,14 @@ fn reduce_both<M: CellMesh + Sync>(
         let t = std::time::Instant::now();
         let c = reduce_best(mesh, candidates, rule, ties, options.split_self_adjacent)?;
         own.reduce += t.elapsed();
-        check(mesh, &c, what, options, &mut own)?;
+        check(
+            mesh,
+            &c,
+            what,
+            rule != ReductionRule::Full,
+            options,
+            &mut own,
+        )?;
         Ok::<_, InternalError>((c, own))
     };
     if options.validate {
@@ -526,7 +533,9 @@ fn reduce_both<M: CellMesh + Sync>(
         let mut own = Stages::default();
         candidates
             .iter()
-            .try_for_each(|(raw, _)| check(mesh, raw, "raw motorcycle complex", options, &mut own))
+            .try_for_each(|(raw, _)| {
+                check(mesh, raw, "raw motorcycle complex", true, options, &mut own)
+            })
             .map(|()| own)
     };
     let ((raw, plus), full) = rayon::join(
@@ -551,7 +560,7 @@ fn reduce_base<M: CellMesh>(
     options: &Options,
     stages: &mut Stages,
 ) -> Result<Complex, InternalError> {
-    check(mesh, bc, "base complex", options, stages)?;
+    check(mesh, bc, "base complex", true, options, stages)?;
     let t = std::time::Instant::now();
     let reduced = reduce_best(
         mesh,
@@ -562,15 +571,25 @@ fn reduce_base<M: CellMesh>(
     );
     stages.reduce += t.elapsed();
     let reduced = reduced?;
-    check(mesh, &reduced, "reduced base complex", options, stages)?;
+    check(
+        mesh,
+        &reduced,
+        "reduced base complex",
+        false,
+        options,
+        stages,
+    )?;
     Ok(reduced)
 }
 
-/// Validate `complex` when `options` ask for it, adding the time to `stages`.
+/// Validate `complex` when `options` ask for it (with `singular_on_edges`,
+/// also that its singularities lie on block edges), adding the time to
+/// `stages`.
 fn check<M: CellMesh>(
     mesh: &M,
     complex: &Complex,
     what: &str,
+    singular_on_edges: bool,
     options: &Options,
     stages: &mut Stages,
 ) -> Result<(), InternalError> {
@@ -578,7 +597,12 @@ fn check<M: CellMesh>(
         return Ok(());
     }
     let t = std::time::Instant::now();
-    let r = crate::validate::validate(mesh, complex).into_result(what);
+    let report = if singular_on_edges {
+        crate::validate::validate_singular_on_edges(mesh, complex)
+    } else {
+        crate::validate::validate(mesh, complex)
+    };
+    let r = report.into_result(what);
     stages.validate += t.elapsed();
     r
 }

@@ -7,7 +7,7 @@ use crate::generate;
 use crate::hex::HexMesh;
 use crate::ids::{BlockId, VertexId};
 use crate::pipeline::Options;
-use crate::validate::{validate, Violation};
+use crate::validate::{validate, validate_singular_on_edges, Violation};
 
 fn staircase() -> (HexMesh, Complex) {
     let mesh = generate::staircase().hex_mesh(2).unwrap();
@@ -129,5 +129,69 @@ fn notices_a_wall_facet_dropped() {
         v.iter()
             .any(|x| matches!(x, Violation::BlocksMeetWithoutWall { facet, .. } if *facet == f)),
         "{v:?}"
+    );
+}
+
+#[test]
+fn notices_a_singular_arc_inside_a_block_face() {
+    // Wedges of valence 3 around a singular edge: the MC merges two of the
+    // three blocks, so the singular arc lies inside a face of the merged one.
+    let mesh = generate::wedges(3, 1).hex_mesh(2).unwrap();
+    let run = crate::pipeline::run(&mesh, &Options::default()).unwrap();
+    assert_eq!((run.mc_plus.blocks.len(), run.mc.blocks.len()), (3, 2));
+    assert!(validate_singular_on_edges(&mesh, &run.raw).is_valid());
+    assert!(validate_singular_on_edges(&mesh, &run.mc_plus).is_valid());
+    // The MC is a valid complex, but not one whose singularities lie on
+    // block edges.
+    assert!(validate(&mesh, &run.mc).is_valid());
+    let r = validate_singular_on_edges(&mesh, &run.mc);
+    let v = r.violations();
+    assert!(
+        v.iter().any(|x| matches!(
+            x,
+            Violation::SingularArcOffBlockEdge {
+                quarter_turns: 2,
+                ..
+            }
+        )),
+        "{v:?}"
+    );
+}
+
+#[test]
+fn notices_a_singular_node_inside_a_block_face() {
+    // The MC of the bracket has nodes inside block faces (T-junctions).
+    // With no node marked singular, no node is reported; a node marked
+    // singular must be reported when it lies inside a face, and no other.
+    let mesh = generate::bracket().hex_mesh(2).unwrap();
+    let mut mc = crate::pipeline::run(&mesh, &Options::default()).unwrap().mc;
+    mc.nodes.iter_mut().for_each(|n| n.singular = false);
+    let nodes_reported = |c: &Complex| -> Vec<(usize, usize)> {
+        let r = validate_singular_on_edges(&mesh, c);
+        assert!(r.count() < 20, "{r}");
+        r.violations()
+            .iter()
+            .filter_map(|x| match x {
+                Violation::SingularNodeOffBlockEdge { node, bounds, .. } => {
+                    Some((node.index(), *bounds))
+                }
+                _ => None,
+            })
+            .collect()
+    };
+    assert!(nodes_reported(&mc).is_empty());
+    let mut reported = 0;
+    for n in 0..mc.nodes.len() {
+        let mut c = mc.clone();
+        c.nodes[n].singular = true;
+        for (node, bounds) in nodes_reported(&c) {
+            assert_eq!(node, n);
+            assert!(bounds < 2);
+            reported += 1;
+        }
+    }
+    assert!(
+        reported > 0,
+        "no node of the bracket's MC lies inside a face"
     );
 }

@@ -14,11 +14,16 @@
 //! - arcs are chains of edges between nodes with the same walls and sectors
 //!   all along, exactly the singular, branching or bent edges are arc edges,
 //!   and every singular edge lies on a singular arc;
-//! - every cell is positively oriented in the parametrization.
+//! - every cell is positively oriented in the parametrization;
+//! - in the raw complex, the MC⁺ and the base complex (not in the MC or the
+//!   BC⁻): every singular arc is an edge of each block around it and every
+//!   singular node lies on an edge of each block around it, never inside a
+//!   block's face ([`validate_singular_on_edges`]).
 
 mod arcs;
 mod blocks;
 mod corners;
+mod singular;
 mod violation;
 
 pub use violation::Violation;
@@ -122,5 +127,16 @@ pub(crate) fn validate<M: CellMesh>(mesh: &M, complex: &Complex) -> Report {
     blocks::check_walls(mesh, complex, &mut report);
     arcs::check_edges(mesh, complex, &mut report);
     arcs::check_arcs(mesh, complex, &mut report);
+    report
+}
+
+/// Check `complex` against `mesh` like [`validate`], and that its
+/// singularities lie on block edges: the raw complex, the MC⁺ and the base
+/// complex must pass this.
+pub(crate) fn validate_singular_on_edges<M: CellMesh>(mesh: &M, complex: &Complex) -> Report {
+    let mut report = validate(mesh, complex);
+    if report.violations.first() != Some(&Violation::MapSizes) {
+        singular::check_on_block_edges(mesh, complex, &mut report);
+    }
     report
 }

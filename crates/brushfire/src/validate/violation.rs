@@ -304,4 +304,27 @@ pub enum Violation {
         /// The block.
         block: BlockId,
     },
+    /// A singular arc that is not an edge of some block around it (it lies
+    /// inside the block's face): allowed in the MC, not in the raw complex,
+    /// the MC⁺ or the base complex.
+    #[error("singular arc {arc} is no edge of block {block} (a sector of {quarter_turns} quarter turns)")]
+    SingularArcOffBlockEdge {
+        /// The arc.
+        arc: ArcId,
+        /// The block.
+        block: BlockId,
+        /// The sector's angle in that block.
+        quarter_turns: u32,
+    },
+    /// A singular node inside a face of a block, or inside the block:
+    /// allowed in the MC, not in the raw complex, the MC⁺ or the base complex.
+    #[error("singular node {node} lies inside a face or the inside of block {block} (on {bounds} of its box's bounds)")]
+    SingularNodeOffBlockEdge {
+        /// The node.
+        node: NodeId,
+        /// The block.
+        block: BlockId,
+        /// On how many of the box's bounds it lies (0 or 1).
+        bounds: usize,
+    },
 }
