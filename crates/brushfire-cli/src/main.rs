@@ -102,10 +102,12 @@ pub struct SearchFlags {
     /// The seed of `--effort best`'s start delays and tie orders.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub seed: u64,
-    /// Keep in the MC⁺ only walls a singular arc bounds, as MC3D does, not
-    /// also walls at singular nodes (the paper's rule, the default).
-    #[arg(long)]
-    pub mc3d_mc_plus: bool,
+    /// Which walls the MC⁺ keeps: `arc`, those a singular arc bounds (as
+    /// MC3D does), or `arc-or-node`, also those that touch a singular node
+    /// (the paper's words taken literally; more blocks). Either way every
+    /// singular arc and node lies on block edges (checked).
+    #[arg(long, value_name = "RULE", default_value = "arc")]
+    pub mc_plus_rule: brushfire::McPlusRule,
 }
 
 impl SearchFlags {
@@ -114,7 +116,7 @@ impl SearchFlags {
         brushfire::Options {
             effort: self.effort,
             seed: self.seed,
-            mc3d_mc_plus: self.mc3d_mc_plus,
+            mc_plus_rule: self.mc_plus_rule,
             ..options
         }
     }

@@ -78,6 +78,7 @@ pub use hexmesh::{
 };
 pub use param::sanitize::SanitizeReport;
 pub use pipeline::Options;
+pub use reduce::McPlusRule;
 pub use search::Effort;
 pub use stats::Statistics;
 pub use tmesh::{Conformity, TMesh, TMeshCell, TMeshComplex, TMeshOptions, TMeshStatistics};

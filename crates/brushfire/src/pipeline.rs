@@ -14,7 +14,7 @@ use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition};
 use crate::ids::CellId;
-use crate::reduce::{reduce_best, ReductionRule, TieBreak};
+use crate::reduce::{reduce_best, McPlusRule, ReductionRule, TieBreak};
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
 
@@ -30,11 +30,9 @@ pub struct Options {
     pub effort: Effort,
     /// The seed of `Effort::Best`'s pseudo-random start delays and tie orders.
     pub seed: u64,
-    /// Keep in the MC⁺ only the walls a singular arc bounds, as MC3D's
-    /// reducer does, and not also those at a singular node (the paper's
-    /// rule, Sec. 4.2, the default): fewer MC⁺ blocks where arcs of the
-    /// complex meet at singular nodes without singular arcs on the wall.
-    pub mc3d_mc_plus: bool,
+    /// Which walls the MC⁺ keeps ([`McPlusRule`]): those a singular arc
+    /// bounds (the default), or also those at a singular node.
+    pub mc_plus_rule: McPlusRule,
     /// For parametrizations: build the raw complex from the walls the file
     /// lists instead of a fire (MC3D's `--input-has-walls`).
     pub input_walls: bool,
@@ -61,7 +59,7 @@ impl Default for Options {
             validate: true,
             effort: Effort::Default,
             seed: 0,
-            mc3d_mc_plus: false,
+            mc_plus_rule: McPlusRule::Arc,
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
@@ -524,11 +522,7 @@ fn reduce_both<M: CellMesh + Sync>(
     if options.validate {
         mesh.fill_caches();
     }
-    let plus_rule = if options.mc3d_mc_plus {
-        ReductionRule::KeepSingularArcWalls
-    } else {
-        ReductionRule::KeepSingularWalls
-    };
+    let plus_rule = ReductionRule::McPlus(options.mc_plus_rule);
     let raw = || {
         let mut own = Stages::default();
         candidates

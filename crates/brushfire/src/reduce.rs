@@ -20,14 +20,72 @@ use crate::frame::{Dir, Rotation};
 use crate::ids::{ArcId, BlockId, WallId};
 use crate::walls::Walls;
 
+/// Which walls the MC⁺ keeps (paper Sec. 4.2: singularities lie only at
+/// block edges, never inside a block's face).
+///
+/// Both rules keep every singular arc on block edges. A wall that touches a
+/// singular node only at points, with no singular arc on its boundary, can
+/// go without putting the node inside a face: the singular arcs at the node
+/// stay edges of every block around them, and a node on block edges all
+/// around lies on an edge of each of its blocks. The validator checks this
+/// on every MC⁺ either rule builds.
+///
+/// ```
+/// use brushfire::{generate, run, McPlusRule, Options};
+///
+/// let input = generate::wedges(5, 2).input(2)?;
+/// for rule in [McPlusRule::Arc, McPlusRule::ArcOrNode] {
+///     let options = Options { mc_plus_rule: rule, ..Options::default() };
+///     let complexes = run(&input, &options)?;
+///     assert!(brushfire::validate(&complexes.mc_plus()).is_valid());
+/// }
+/// # Ok::<(), brushfire::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum McPlusRule {
+    /// Keep the walls a singular arc bounds (the default; MC3D's reducer
+    /// does the same).
+    #[default]
+    Arc,
+    /// Also keep the walls that touch a singular node (the paper's words
+    /// taken literally: walls "incident to any singular node or arc").
+    ArcOrNode,
+}
+
+impl McPlusRule {
+    /// Both rules, the default first.
+    pub const ALL: [McPlusRule; 2] = [McPlusRule::Arc, McPlusRule::ArcOrNode];
+
+    /// The rule's name, as the command line spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            McPlusRule::Arc => "arc",
+            McPlusRule::ArcOrNode => "arc-or-node",
+        }
+    }
+}
+
+impl std::fmt::Display for McPlusRule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for McPlusRule {
+    type Err = String;
+    fn from_str(s: &str) -> Result<McPlusRule, String> {
+        McPlusRule::ALL
+            .into_iter()
+            .find(|r| r.name() == s)
+            .ok_or_else(|| format!("expected arc or arc-or-node, found `{s}`"))
+    }
+}
+
 /// Which walls reduction may remove.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ReductionRule {
-    /// Keep walls that touch a singular arc or node (the MC⁺).
-    KeepSingularWalls,
-    /// Keep walls that a singular arc bounds, whatever their nodes (MC3D's
-    /// MC⁺).
-    KeepSingularArcWalls,
+    /// Keep the walls the MC⁺'s rule keeps.
+    McPlus(McPlusRule),
     /// Remove every removable wall (the MC, and BC⁻ from the base complex).
     Full,
 }
@@ -156,8 +214,8 @@ impl Retraction {
                 .walls
                 .iter()
                 .map(|w| match rule {
-                    ReductionRule::KeepSingularArcWalls => w.touches_singular_arc,
-                    _ => w.touches_singularity,
+                    ReductionRule::McPlus(McPlusRule::ArcOrNode) => w.touches_singularity,
+                    _ => w.touches_singular_arc,
                 })
                 .collect(),
             fixed: complex.walls.iter().map(|w| w.feature).collect(),

@@ -114,18 +114,21 @@ fn every_dev_hex_mesh() {
     }
 }
 
-/// Meshes where our raw complex or MC⁺ is above MC3D's since ties go by
-/// position instead of by id (renumbering invariance, issue 13 item 3), with
-/// our raw, MC⁺ and MC, asserted exactly so that they cannot silently grow:
-/// the id order of these files happened to suit them (before: raw 128 and
-/// MC⁺ 121 on the first, raw 215 and MC⁺ 167 on the second). `Effort::Best`
-/// does not bring them back: it gives raw, MC⁺ and MC 129 / 121 / 30 and
-/// 251 / 179 / 52 (its delayed fires never give a smaller raw complex here,
-/// and MC3D's raw complexes come from its id order).
+/// Meshes where our raw complex or MC⁺ is above MC3D's, with our raw, MC⁺
+/// and MC asserted exactly so that they cannot silently grow. Ties go by
+/// position instead of by id (renumbering invariance, issue 13 item 3), and
+/// the id order of these files happened to suit MC3D (with ids: raw 128 and
+/// MC⁺ 121 on the first, raw 215 and MC⁺ 167 on the second).
+/// - ROCKERARM: only the raw complex is above (129 against 128); MC⁺ 116
+///   and MC 33 are below MC3D's 123 and 47.
+/// - LEGO_L2: raw 251 and MC⁺ 185 against 215 and 167 (MC 52 is below
+///   59). The MC⁺ rule makes no difference here (185 with either).
+///   `Effort::Best` gave 251 / 179 / 52 under the paper's literal rule: its
+///   delayed fires never give a smaller raw complex here.
 const ABOVE_THE_REFERENCE: &[(&str, [usize; 3])] = &[
     (
         "hex/hexalab/2016_cherchi_pcsimp/rockerarm_polycube_out.mesh",
-        [129, 123, 33],
+        [129, 116, 33],
     ),
     (
         "hex/hexalab/2019_cherchi_selpad/Lego_L2.mesh",

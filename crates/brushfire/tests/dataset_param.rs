@@ -10,7 +10,7 @@ use std::path::Path;
 
 use brushfire::error::{Error, InputErrorKind, Location};
 use brushfire::generate::tetrahedralize;
-use brushfire::{run, Complexes, Effort, Input, Options, ReadOptions, Sanitize};
+use brushfire::{run, Complexes, Effort, Input, McPlusRule, Options, ReadOptions, Sanitize};
 
 fn load(path: &Path) -> Result<Input, Error> {
     Input::read(path, &ReadOptions::default())
@@ -92,36 +92,11 @@ fn options(input_walls: bool) -> Options {
     }
 }
 
-/// Files whose MC⁺ is above the smaller of MC3D's two MC⁺ counts at the
-/// default effort, with our raw, MC⁺ and MC asserted exactly so that they
-/// cannot silently grow, and why. MC3D's reducer protects only walls with a
-/// singular arc on their boundary; ours also protects walls at a singular
-/// node, as the paper defines the MC⁺ (Sec. 4.2). Without the node rule
-/// these give MC3D's counts (HANGER 22, HAND_Q 40); FANDISK (LI) reaches 24
-/// at `Effort::Best` (see the test below).
-const ABOVE_THE_REFERENCE: &[(&str, [usize; 3], &str)] = &[
-    (
-        "param/mc3d-tests/hand_q.hexex",
-        [46, 46, 12],
-        "MC⁺ 46 against 40: the node rule (40 without it)",
-    ),
-    (
-        "param/mc3d-samples/metamesh-guided-hexalab/2019_takayama_dualsheet__hanger.hexex",
-        [28, 25, 7],
-        "MC⁺ 25 against 22: the node rule (22 without it)",
-    ),
-    (
-        "param/mc3d-samples/metamesh-guided-hexalab/2012_li_srf__fandisk.hexex",
-        [33, 26, 10],
-        "MC⁺ 26 against 25: the order (24 at the best effort)",
-    ),
-];
-
 /// Every exact parametrization runs with the validator passing on every
 /// complex; our MC⁺ is no larger than the smaller of MC3D's two MC⁺ counts
-/// and our MC no larger than its MC (but on the files of
-/// [`ABOVE_THE_REFERENCE`], whose counts are asserted instead), our base
-/// complex (where both finished) is the same, and the walls stored in each
+/// and our MC no larger than its MC (HANGER, HAND_Q and FANDISK (LI) reach
+/// MC3D's MC⁺ by the default MC⁺ rule, [`McPlusRule::Arc`]; HAND, a float
+/// file still above, is in the sanitized test below), our base complex (where both finished) is the same, and the walls stored in each
 /// MC3D-samples file give the block count MC3D reports for them.
 #[test]
 #[ignore = "needs dev data"]
@@ -153,13 +128,8 @@ fn against_the_reference_implementation() {
         let plus = n("mc_plus_blocks")
             .unwrap()
             .min(n("mc_plus_blocks_2025").unwrap());
-        if let Some((_, ours, why)) = ABOVE_THE_REFERENCE.iter().find(|(f, ..)| f == file) {
-            assert_eq!([b.raw, b.mc_plus, b.mc], *ours, "{file}: {why}");
-            assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
-        } else {
-            assert!(b.mc_plus <= plus, "{file}: MC+ above MC3D's {plus}");
-            assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
-        }
+        assert!(b.mc_plus <= plus, "{file}: MC+ above MC3D's {plus}");
+        assert!(b.mc <= n("mc_blocks").unwrap(), "{file}: MC above MC3D's");
         if let (Some(ours), Some(theirs)) = (b.bc, n("bc_blocks")) {
             assert_eq!(ours, theirs, "{file}: the base complex is unique");
         }
@@ -177,7 +147,7 @@ fn against_the_reference_implementation() {
 }
 
 /// The best effort's delayed fires and seeded tie orders bring FANDISK
-/// (LI)'s MC⁺ from 26 to 24, below MC3D's 25 (the default tries one fire).
+/// (LI)'s MC⁺ from the reference's 25 (the default's) to 24.
 #[test]
 #[ignore = "needs dev data"]
 fn the_best_effort_brings_fandisk_below_the_reference() {
@@ -193,44 +163,37 @@ fn the_best_effort_brings_fandisk_below_the_reference() {
     assert_eq!([b.raw, b.mc_plus, b.mc], [27, 24, 10]);
 }
 
-/// With MC3D's MC⁺ rule (walls a singular arc bounds kept, walls only at
-/// singular nodes free), the two files whose MC⁺ the node rule keeps above
-/// MC3D's give MC3D's counts: the node rule is the whole gap.
+/// The paper's rule taken literally ([`McPlusRule::ArcOrNode`]: walls that
+/// touch a singular node kept too) against the default ([`McPlusRule::Arc`],
+/// MC3D's rule): the node rule alone keeps HANGER's and HAND_Q's MC⁺ above
+/// MC3D's, and both MC⁺ pass the validator's check that singular arcs and
+/// nodes lie on block edges.
 #[test]
 #[ignore = "needs dev data"]
-fn mc3d_mc_plus_rule_gives_mc3d_counts_on_hanger_and_hand_q() {
+fn the_mc_plus_rules_on_hanger_and_hand_q() {
     let data = common::data_dir();
-    for (file, want) in [
+    for (file, arc, arc_or_node) in [
         (
             "param/mc3d-samples/metamesh-guided-hexalab/2019_takayama_dualsheet__hanger.hexex",
             [28, 22, 7],
+            [28, 25, 7],
         ),
-        ("param/mc3d-tests/hand_q.hexex", [46, 40, 12]),
+        ("param/mc3d-tests/hand_q.hexex", [46, 40, 12], [46, 46, 12]),
     ] {
-        let mc3d = Options {
-            mc3d_mc_plus: true,
-            ..options(false)
-        };
-        let a = analyze(&data.join(file), &mc3d).unwrap_or_else(|e| panic!("{file}: {e}"));
-        a.check_invariants(false).unwrap();
-        let b = &a.statistics().blocks;
-        assert_eq!([b.raw, b.mc_plus, b.mc], want, "{file}");
+        for (rule, want) in [(McPlusRule::Arc, arc), (McPlusRule::ArcOrNode, arc_or_node)] {
+            let options = Options {
+                mc_plus_rule: rule,
+                ..options(false)
+            };
+            let a = analyze(&data.join(file), &options).unwrap_or_else(|e| panic!("{file}: {e}"));
+            let plus = a.mc_plus();
+            let report = brushfire::validate(&plus);
+            assert!(report.is_valid(), "{file} ({rule}): {report}");
+            a.check_invariants(false).unwrap();
+            let b = &a.statistics().blocks;
+            assert_eq!([b.raw, b.mc_plus, b.mc], want, "{file} ({rule})");
+        }
     }
-}
-
-/// HANGER's boundary has 316 convex and 98 concave singular edges. Where a
-/// chain of concave edges bends at a convex edge, no singular node is: the
-/// walls that touch singularities only at such points may go in the MC⁺
-/// (when they counted, no raw wall could go: MC⁺ 29 of raw 29).
-#[test]
-#[ignore = "needs dev data"]
-fn hanger_mc_plus_removes_walls_at_bends_of_concave_edges() {
-    let data = common::data_dir();
-    let file = "param/mc3d-samples/metamesh-guided-hexalab/2019_takayama_dualsheet__hanger.hexex";
-    let a = analyze(&data.join(file), &options(false)).unwrap_or_else(|e| panic!("{file}: {e}"));
-    a.check_invariants(false).unwrap();
-    let b = &a.statistics().blocks;
-    assert_eq!([b.raw, b.mc_plus, b.mc], [28, 25, 7]);
 }
 
 /// The float files, sanitized first (as MC3D does), through the whole
@@ -284,11 +247,11 @@ fn sanitized_float_files_against_the_reference() {
         } else {
             // Above the reference (raw 111, MC⁺ 70 and 55, MC 14), listed
             // with our exact counts: our sanitization keeps the file's own
-            // values (it is exactly seamless as written) where MC3D's moves
-            // them, and on those values our fire's raw complex is 20 % larger;
-            // the MC⁺ also keeps walls at singular nodes (the paper's rule,
-            // not MC3D's).
-            assert_eq!([b.raw, b.mc_plus, b.mc], [133, 72, 20], "{file}");
+            // values (it is exactly seamless as written), and on them our
+            // fire's raw complex is 20 % larger than MC3D's (whose fire also
+            // refines to 413,610 tets where ours refines to 310,551). No tie
+            // order or delayed fire of the best effort changes raw or MC.
+            assert_eq!([b.raw, b.mc_plus, b.mc], [133, 59, 20], "{file}");
         }
     }
 }

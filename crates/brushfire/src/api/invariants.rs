@@ -1,15 +1,16 @@
 //! What every run must keep, checked from the outside (for tests).
 
 use crate::complex::Complex;
-use crate::reduce::{removable_walls, ReductionRule};
+use crate::reduce::{removable_walls, McPlusRule, ReductionRule};
 
 /// MC ≤ MC⁺ ≤ raw, BC⁻ ≤ BC, raw ≤ BC without torus cuts, and the reduced
-/// complexes irreducible under their rules (with `keep_apart`, under the
+/// complexes irreducible under their rules (the MC⁺ under `mc_plus_rule`) (with `keep_apart`, under the
 /// rule that no removal makes a block meet itself).
 pub(crate) fn check(
     name: &str,
     [raw, plus, mc]: [&Complex; 3],
     base: Option<(&Complex, &Complex)>,
+    mc_plus_rule: McPlusRule,
     keep_apart: bool,
 ) -> Result<(), String> {
     let [r, p, m] = [raw, plus, mc].map(|x| x.blocks.len());
@@ -31,7 +32,7 @@ pub(crate) fn check(
     if !removable_walls(mc, ReductionRule::Full, keep_apart).is_empty() {
         return Err(format!("{name}: MC is reducible"));
     }
-    if !removable_walls(plus, ReductionRule::KeepSingularWalls, keep_apart).is_empty() {
+    if !removable_walls(plus, ReductionRule::McPlus(mc_plus_rule), keep_apart).is_empty() {
         return Err(format!("{name}: MC+ is reducible"));
     }
     Ok(())

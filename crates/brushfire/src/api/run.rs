@@ -46,6 +46,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 parts,
                 statistics,
                 split_self_adjacent: options.split_self_adjacent,
+                mc_plus_rule: options.mc_plus_rule,
             })
         }
         Source::Param(param) => {
@@ -77,6 +78,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 parts,
                 statistics,
                 split_self_adjacent: options.split_self_adjacent,
+                mc_plus_rule: options.mc_plus_rule,
             })
         }
     }
@@ -181,6 +183,8 @@ pub struct Complexes {
     parts: Parts,
     statistics: Statistics,
     split_self_adjacent: bool,
+    /// The rule the MC⁺ was reduced by.
+    mc_plus_rule: crate::McPlusRule,
 }
 
 impl Complexes {
@@ -273,6 +277,7 @@ impl Complexes {
             self.input.name(),
             [&p.raw, &p.mc_plus, &p.mc],
             base,
+            self.mc_plus_rule,
             keep_apart,
         )
     }

@@ -38,8 +38,14 @@ impl<M> Run<M> {
     /// Check the invariants every run keeps (see [`crate::api::invariants`]).
     pub(crate) fn check_invariants(&self, name: &str, keep_apart: bool) {
         let base = self.base.as_ref().map(|b| (&b.1, &b.2));
-        crate::api::invariants::check(name, [&self.raw, &self.mc_plus, &self.mc], base, keep_apart)
-            .unwrap();
+        crate::api::invariants::check(
+            name,
+            [&self.raw, &self.mc_plus, &self.mc],
+            base,
+            crate::McPlusRule::Arc,
+            keep_apart,
+        )
+        .unwrap();
     }
 }
 

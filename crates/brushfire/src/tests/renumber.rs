@@ -315,8 +315,9 @@ fn dev_parametrizations_keep_their_counts_under_renumbering() {
         let raw = RawParamMesh::read(Path::new(&data.join(name))).unwrap();
         moved += &param_moves(name, &raw, Effort::Default);
     }
-    let name = DEV_PARAM[2];
-    let raw = RawParamMesh::read(Path::new(&data.join(name))).unwrap();
-    moved += &param_moves(&format!("{name} (best)"), &raw, Effort::Best);
+    for name in &DEV_PARAM[2..4] {
+        let raw = RawParamMesh::read(Path::new(&data.join(name))).unwrap();
+        moved += &param_moves(&format!("{name} (best)"), &raw, Effort::Best);
+    }
     assert_none_moved(moved);
 }
