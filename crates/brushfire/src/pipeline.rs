@@ -14,7 +14,7 @@ use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
-use crate::reduce::{reduce_best, ReductionRule, TieBreak};
+use crate::reduce::{reduce_best, McPlusRule, ReductionRule, TieBreak};
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
 
@@ -30,11 +30,9 @@ pub struct Options {
     pub effort: Effort,
     /// The seed of `Effort::Best`'s pseudo-random start delays and tie orders.
     pub seed: u64,
-    /// Keep in the MC⁺ only the walls a singular arc bounds, as MC3D's
-    /// reducer does, and not also those at a singular node (the paper's
-    /// rule, Sec. 4.2, the default): fewer MC⁺ blocks where arcs of the
-    /// complex meet at singular nodes without singular arcs on the wall.
-    pub mc3d_mc_plus: bool,
+    /// Which walls the MC⁺ keeps ([`McPlusRule`]): those a singular arc
+    /// bounds (the default), or also those at a singular node.
+    pub mc_plus_rule: McPlusRule,
     /// For parametrizations: build the raw complex from the walls the file
     /// lists instead of a fire (MC3D's `--input-has-walls`).
     pub input_walls: bool,
@@ -61,7 +59,7 @@ impl Default for Options {
             validate: true,
             effort: Effort::Default,
             seed: 0,
-            mc3d_mc_plus: false,
+            mc_plus_rule: McPlusRule::Arc,
             input_walls: false,
             max_tets: 4_000_000,
             split_self_adjacent: false,
@@ -533,22 +531,27 @@ fn reduce_both<M: CellMesh + Sync>(
         let t = std::time::Instant::now();
         let c = reduce_best(mesh, candidates, rule, ties, options.split_self_adjacent)?;
         own.reduce += t.elapsed();
-        check(mesh, &c, what, options, &mut own)?;
+        check(
+            mesh,
+            &c,
+            what,
+            rule != ReductionRule::Full,
+            options,
+            &mut own,
+        )?;
         Ok::<_, InternalError>((c, own))
     };
     if options.validate {
         mesh.fill_caches();
     }
-    let plus_rule = if options.mc3d_mc_plus {
-        ReductionRule::KeepSingularArcWalls
-    } else {
-        ReductionRule::KeepSingularWalls
-    };
+    let plus_rule = ReductionRule::McPlus(options.mc_plus_rule);
     let raw = || {
         let mut own = Stages::default();
         candidates
             .iter()
-            .try_for_each(|(raw, _)| check(mesh, raw, "raw motorcycle complex", options, &mut own))
+            .try_for_each(|(raw, _)| {
+                check(mesh, raw, "raw motorcycle complex", true, options, &mut own)
+            })
             .map(|()| own)
     };
     let ((raw, plus), full) = rayon::join(
@@ -573,7 +576,7 @@ fn reduce_base<M: CellMesh>(
     options: &Options,
     stages: &mut Stages,
 ) -> Result<Complex, InternalError> {
-    check(mesh, bc, "base complex", options, stages)?;
+    check(mesh, bc, "base complex", true, options, stages)?;
     let t = std::time::Instant::now();
     let reduced = reduce_best(
         mesh,
@@ -584,15 +587,25 @@ fn reduce_base<M: CellMesh>(
     );
     stages.reduce += t.elapsed();
     let reduced = reduced?;
-    check(mesh, &reduced, "reduced base complex", options, stages)?;
+    check(
+        mesh,
+        &reduced,
+        "reduced base complex",
+        false,
+        options,
+        stages,
+    )?;
     Ok(reduced)
 }
 
-/// Validate `complex` when `options` ask for it, adding the time to `stages`.
+/// Validate `complex` when `options` ask for it (with `singular_on_edges`,
+/// also that its singularities lie on block edges), adding the time to
+/// `stages`.
 fn check<M: CellMesh>(
     mesh: &M,
     complex: &Complex,
     what: &str,
+    singular_on_edges: bool,
     options: &Options,
     stages: &mut Stages,
 ) -> Result<(), InternalError> {
@@ -600,7 +613,12 @@ fn check<M: CellMesh>(
         return Ok(());
     }
     let t = std::time::Instant::now();
-    let r = crate::validate::validate(mesh, complex).into_result(what);
+    let report = if singular_on_edges {
+        crate::validate::validate_singular_on_edges(mesh, complex)
+    } else {
+        crate::validate::validate(mesh, complex)
+    };
+    let r = report.into_result(what);
     stages.validate += t.elapsed();
     r
 }
