@@ -9,7 +9,7 @@
 use std::borrow::Cow;
 
 use crate::exact::Rational;
-use crate::frame::{Dir, Transition};
+use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 
 /// The facets and cells around an edge, in cyclic order.
@@ -115,6 +115,21 @@ pub trait CellMesh {
     /// The transition from the chart of `h`'s cell to the chart of the cell
     /// on the other side of its facet. Not defined for boundary half-facets.
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition>;
+    /// True when every chart of the mesh is integral (a hex mesh's unit
+    /// cubes): [`CellMesh::grid_transition`] and
+    /// [`CellMesh::grid_corner_param`] then answer, and discovery develops
+    /// blocks in machine integers.
+    const GRID_CHARTS: bool = false;
+    /// [`CellMesh::transition`] with an integer shift, when
+    /// [`CellMesh::GRID_CHARTS`]; `None` otherwise.
+    fn grid_transition(&self, _h: HalfFacetId) -> Option<GridTransition> {
+        None
+    }
+    /// [`CellMesh::corner_param`] in integers, when
+    /// [`CellMesh::GRID_CHARTS`]; `None` otherwise.
+    fn grid_corner_param(&self, _c: CellId, _local_corner: usize) -> Option<[i32; 3]> {
+        None
+    }
     /// The parameters of a cell's corner, in the cell's chart.
     fn corner_param(&self, c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]>;
     /// [`CellMesh::corner_param`] rounded to doubles, for filters.

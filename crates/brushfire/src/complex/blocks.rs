@@ -19,7 +19,7 @@ pub(super) struct BlockCharts {
 }
 
 /// The axis a holonomy translates or turns about.
-fn holonomy_axis(h: &Transition) -> Option<Axis> {
+pub(super) fn holonomy_axis(h: &Transition) -> Option<Axis> {
     if let Some(a) = h.rotation.fixed_axis() {
         return Some(a);
     }

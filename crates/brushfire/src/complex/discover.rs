@@ -1,6 +1,6 @@
 //! Discovery: from burnt facets to a complex.
 
-use super::{arcs, blocks, walls, Block, Complex};
+use super::{arcs, blocks, grid_blocks, walls, Block, Complex};
 use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::frame::{Axis, Transition};
@@ -56,7 +56,11 @@ fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
 
 /// Discover the complex that `walls` cut `mesh` into.
 pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, InternalError> {
-    let charts = blocks::develop(mesh, walls)?;
+    let charts = if M::GRID_CHARTS {
+        grid_blocks::develop(mesh, walls)?
+    } else {
+        blocks::develop(mesh, walls)?
+    };
     if !charts.tori.is_empty() {
         return Ok(Discovered::Tori(charts.tori));
     }

@@ -7,6 +7,7 @@
 mod arcs;
 mod blocks;
 mod discover;
+mod grid_blocks;
 mod walls;
 
 pub use discover::{discover, Discovered, ToroidalBlock};

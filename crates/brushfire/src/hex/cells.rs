@@ -6,7 +6,7 @@ use std::borrow::Cow;
 use super::mesh::{split_half, HexMesh};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::exact::Rational;
-use crate::frame::{Dir, Transition};
+use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
 use crate::topology::NO_CELL;
@@ -89,6 +89,22 @@ impl CellMesh for HexMesh {
         let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
         let (rot, shift) = self.facet_transition[f.index()][side];
         Cow::Owned(Transition::from_int(rot, shift.map(i64::from)))
+    }
+
+    const GRID_CHARTS: bool = true;
+
+    fn grid_transition(&self, h: HalfFacetId) -> Option<GridTransition> {
+        let f = self.half_facet_facet(h);
+        let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
+        let (rotation, shift) = self.facet_transition[f.index()][side];
+        Some(GridTransition {
+            rotation,
+            shift: shift.map(i32::from),
+        })
+    }
+
+    fn grid_corner_param(&self, _c: CellId, local_corner: usize) -> Option<[i32; 3]> {
+        Some(CORNER_PARAMS[local_corner].map(|x| x as i32))
     }
 
     fn corner_param(&self, _c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]> {

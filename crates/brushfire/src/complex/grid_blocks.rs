@@ -1,0 +1,160 @@
+//! Blocks developed in machine integers, for meshes whose charts are
+//! integral ([`CellMesh::GRID_CHARTS`]: hex meshes). The same flood fill,
+//! holonomy test and box check as [`super::blocks::develop`], on
+//! [`GridTransition`]s: no exact rational is made until the charts are
+//! handed over.
+
+use super::blocks::{holonomy_axis, BlockCharts};
+use super::ToroidalBlock;
+use crate::cells::CellMesh;
+use crate::error::InternalError;
+use crate::exact::Rational;
+use crate::frame::GridTransition;
+use crate::ids::{BlockId, CellId};
+use crate::walls::Walls;
+
+fn not_integral() -> InternalError {
+    InternalError::new("discovery", "a mesh with grid charts gave no integer chart")
+}
+
+/// Flood-fill the cells across untagged facets and develop each block's
+/// chart in integers; blocks numbered and developed from their lowest cell
+/// in the canonical order, as [`super::blocks::develop`] does.
+pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockCharts, InternalError> {
+    let nc = mesh.cell_count();
+    let mut cell_block = vec![BlockId(u32::MAX); nc];
+    let mut chart = vec![GridTransition::IDENTITY; nc];
+    let mut shapes = Vec::new();
+    let mut tori = Vec::new();
+    let mut members: Vec<CellId> = Vec::new();
+    let canonical = mesh.canonical();
+    for &root in &canonical.cells {
+        if cell_block[root.index()].0 != u32::MAX {
+            continue;
+        }
+        let b = BlockId::new(shapes.len());
+        members.clear();
+        members.push(root);
+        cell_block[root.index()] = b;
+        let mut holonomy: Option<GridTransition> = None;
+        let mut next = 0;
+        while next < members.len() {
+            let c = members[next];
+            next += 1;
+            let here = chart[c.index()];
+            for (local, &f) in mesh.cell_facets(c).iter().enumerate() {
+                if walls.is_tagged(f) {
+                    continue;
+                }
+                let h = mesh.half_facet(c, local);
+                let [h0, h1] = mesh.facet_half_facets(f);
+                let other = if h0 == Some(h) { h1 } else { h0 };
+                let Some(other) = other else { continue };
+                let d = mesh.half_facet_cell(other);
+                let step = mesh.grid_transition(other).ok_or_else(not_integral)?;
+                let via = step.then(&here);
+                if cell_block[d.index()] == b {
+                    if holonomy.is_none() && via != chart[d.index()] {
+                        holonomy = Some(chart[d.index()].inverse().then(&via));
+                    }
+                } else {
+                    cell_block[d.index()] = b;
+                    chart[d.index()] = via;
+                    members.push(d);
+                }
+            }
+        }
+        if let Some(h) = holonomy {
+            let h = h.to_exact();
+            let axis = holonomy_axis(&h).ok_or_else(|| {
+                InternalError::new(
+                    "discovery",
+                    format!("block {b} has a holonomy {h:?} that is not a torus's"),
+                )
+            })?;
+            let mut cells = members.clone();
+            cells.sort_unstable_by_key(|c| canonical.cell_rank[c.index()]);
+            let charts = cells.iter().map(|c| chart[c.index()].to_exact()).collect();
+            tori.push(ToroidalBlock {
+                block: b,
+                cells,
+                charts,
+                axis,
+            });
+            shapes.push((
+                [Rational::ZERO, Rational::ZERO, Rational::ZERO],
+                members.len(),
+            ));
+            continue;
+        }
+        let dims = normalize(mesh, walls, &members, &mut chart, b)?;
+        shapes.push((
+            dims.map(|x| Rational::from_int(i64::from(x))),
+            members.len(),
+        ));
+    }
+    Ok(BlockCharts {
+        cell_block,
+        cell_chart: chart.iter().map(GridTransition::to_exact).collect(),
+        shapes,
+        tori,
+    })
+}
+
+/// [`super::blocks`]' normalization in integers: shift the block's box to
+/// the origin, check that every boundary facet lies on the box face its
+/// outward normal points to, and return the box's extent.
+fn normalize<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    members: &[CellId],
+    chart: &mut [GridTransition],
+    b: BlockId,
+) -> Result<[i32; 3], InternalError> {
+    let mut lo = [i32::MAX; 3];
+    let mut hi = [i32::MIN; 3];
+    for &c in members {
+        for k in 0..M::CORNERS_PER_CELL {
+            let p = chart[c.index()].apply(mesh.grid_corner_param(c, k).ok_or_else(not_integral)?);
+            for i in 0..3 {
+                lo[i] = lo[i].min(p[i]);
+                hi[i] = hi[i].max(p[i]);
+            }
+        }
+    }
+    for &c in members {
+        let map = chart[c.index()];
+        for (local, &f) in mesh.cell_facets(c).iter().enumerate() {
+            if !walls.is_tagged(f) {
+                continue;
+            }
+            let fail = |what: &str| {
+                InternalError::new(
+                    "discovery",
+                    format!(
+                        "block {b} is not a cuboid: its boundary facet {} {what}",
+                        super::facet_name(mesh, f)
+                    ),
+                )
+            };
+            let normal = mesh
+                .half_facet_normal(mesh.half_facet(c, local))
+                .ok_or_else(|| fail("is not an iso-facet"))?;
+            let d = map.apply_dir(normal);
+            let i = d.axis().index();
+            let corner = mesh.local_facet_corners(local)[0];
+            let x = map.apply(mesh.grid_corner_param(c, corner).ok_or_else(not_integral)?)[i];
+            let face = if d.is_positive() { hi[i] } else { lo[i] };
+            if x != face {
+                return Err(fail(&format!(
+                    "lies inside its box (at {x} on axis {i}, the box's face is at {face})"
+                )));
+            }
+        }
+    }
+    let shift = lo.map(|x| -x);
+    for &c in members {
+        chart[c.index()] = chart[c.index()].shifted(shift);
+    }
+    Ok(std::array::from_fn(|i| hi[i] - lo[i]))
+}
