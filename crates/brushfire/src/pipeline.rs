@@ -468,7 +468,7 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
             .collect();
         let spans_mid = |x: &CellId| {
             let cell = mesh.cell_box(*x);
-            let chart = &c.cell_chart[x.index()];
+            let chart = c.cell_chart.get(x.index());
             let [p, q] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
             let (lo, hi) = (
                 p[axis.index()].clone().min(q[axis.index()].clone()),
@@ -481,7 +481,7 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
         }
         let charts = cells
             .iter()
-            .map(|x| c.cell_chart[x.index()].clone())
+            .map(|x| c.cell_chart.get(x.index()).into_owned())
             .collect();
         out.push(ToroidalBlock {
             block: a.block,

@@ -12,7 +12,7 @@ use crate::walls::Walls;
 /// The blocks of a wall tagging, each with its chart.
 pub(super) struct BlockCharts {
     pub cell_block: Vec<BlockId>,
-    pub cell_chart: Vec<Transition>,
+    pub cell_chart: super::CellCharts,
     /// Per block: dims and cell count.
     pub shapes: Vec<([Rational; 3], usize)>,
     pub tori: Vec<ToroidalBlock>,
@@ -115,7 +115,7 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
     }
     Ok(BlockCharts {
         cell_block,
-        cell_chart,
+        cell_chart: super::CellCharts::Exact(cell_chart),
         shapes,
         tori,
     })

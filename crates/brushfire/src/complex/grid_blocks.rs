@@ -95,7 +95,7 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
     }
     Ok(BlockCharts {
         cell_block,
-        cell_chart: chart.iter().map(GridTransition::to_exact).collect(),
+        cell_chart: super::CellCharts::Grid(chart),
         shapes,
         tori,
     })

@@ -6,15 +6,17 @@
 
 mod arcs;
 mod blocks;
+mod charts;
 mod discover;
 mod grid_blocks;
 mod walls;
 
+pub(crate) use charts::CellCharts;
 pub use discover::{discover, Discovered, ToroidalBlock};
 
 use crate::cells::CellMesh;
 use crate::exact::Rational;
-use crate::frame::{Dir, Rotation, Transition};
+use crate::frame::{Dir, Rotation};
 use crate::ids::{ArcId, BlockId, EdgeId, FacetId, NodeId, VertexId, WallId};
 
 /// A facet for messages: its id and its vertices.
@@ -194,7 +196,7 @@ pub struct Complex {
     /// Per cell, its block.
     pub(crate) cell_block: Vec<BlockId>,
     /// Per cell, the map from its chart to its block's chart.
-    pub(crate) cell_chart: Vec<Transition>,
+    pub(crate) cell_chart: CellCharts,
     /// Per facet, its wall.
     pub(crate) facet_wall: Vec<Option<WallId>>,
     /// Per facet, true when its first half-facet lies on side 1 of its wall.

@@ -4,7 +4,7 @@ use super::{BlockFace, Wall};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::error::InternalError;
 use crate::exact::Rational;
-use crate::frame::{Rotation, Transition};
+use crate::frame::Rotation;
 use crate::ids::{BlockId, EdgeId, FacetId, HalfFacetId, WallId};
 use crate::walls::Walls;
 
@@ -159,7 +159,7 @@ pub(super) fn assemble<M: CellMesh>(
     walls: &Walls,
     parts: &WallParts,
     cell_block: &[BlockId],
-    cell_chart: &[Transition],
+    cell_chart: &super::CellCharts,
     singular_vertex: &[bool],
 ) -> Result<Vec<Wall>, InternalError> {
     let mut out = Vec::with_capacity(parts.wall_facets.len());
@@ -180,7 +180,7 @@ pub(super) fn assemble<M: CellMesh>(
                 })?;
                 let here = BlockFace {
                     block: cell_block[c.index()],
-                    face: cell_chart[c.index()].apply_dir(normal),
+                    face: cell_chart.apply_dir(c.index(), normal),
                 };
                 let s = side_of(mesh, h, flip) as usize;
                 match sides[s] {
@@ -203,11 +203,11 @@ pub(super) fn assemble<M: CellMesh>(
                         (b, a)
                     };
                     let (c0, c1) = (mesh.half_facet_cell(s0), mesh.half_facet_cell(s1));
-                    side_rotation = cell_chart[c1.index()]
-                        .rotation
+                    side_rotation = cell_chart
+                        .rotation(c1.index())
                         .inverse()
                         .then(mesh.transition(s1).rotation)
-                        .then(cell_chart[c0.index()].rotation);
+                        .then(cell_chart.rotation(c0.index()));
                 }
             }
             let d = walls.distance(f);

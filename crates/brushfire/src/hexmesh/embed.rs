@@ -8,7 +8,7 @@
 
 use super::sigma::Combination;
 use crate::cells::CellMesh;
-use crate::complex::Complex;
+use crate::complex::{CellCharts, Complex};
 use crate::exact::Rational;
 use crate::frame::Transition;
 use crate::hex::HexMesh;
@@ -213,7 +213,7 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
             .collect()
     }
 
-    fn new(mesh: &'a M, charts: &[Transition], cells: Vec<CellId>, extent: [f64; 3]) -> Self {
+    fn new(mesh: &'a M, charts: &CellCharts, cells: Vec<CellId>, extent: [f64; 3]) -> Self {
         let n = cells.len().max(1) as f64;
         let volume: f64 = extent.iter().product::<f64>().max(f64::MIN_POSITIVE);
         let side = (volume / n).cbrt();
@@ -221,7 +221,7 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
         let members = cells
             .into_iter()
             .map(|cell| {
-                let back = charts[cell.index()].inverse();
+                let back = charts.get(cell.index()).inverse();
                 let image = back.rotation.apply_int([0, 1, 2].map(|i| 10 + i));
                 let m = image.map(|x| ((x.unsigned_abs() - 10) as usize, x.signum() as f64));
                 let s = back.shift.each_ref().map(Rational::to_f64);
@@ -241,7 +241,7 @@ impl<'a, M: Embedded> BlockCells<'a, M> {
         };
         for k in 0..this.members.len() {
             let c = this.members[k].cell;
-            let chart = &charts[c.index()];
+            let chart = charts.get(c.index());
             let cell = mesh.cell_box(c);
             let [a, b] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
             let lo: [usize; 3] =

@@ -54,7 +54,7 @@ fn defect(d: IgmDefect) -> InternalError {
 
 /// The corners of tet `c` in its block's chart.
 fn block_corners(mesh: &TetMesh, complex: &Complex, c: usize) -> [P3; 4] {
-    let chart = &complex.cell_chart[c];
+    let chart = complex.cell_chart.get(c);
     std::array::from_fn(|k| chart.apply(&mesh.corner_param(CellId::new(c), k)))
 }
 

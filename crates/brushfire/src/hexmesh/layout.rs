@@ -283,7 +283,7 @@ fn patch<M: CellMesh>(
         }
         .ok_or_else(|| broken(format!("wall {w} has no side {side} at facet {f}")))?;
         let c = mesh.half_facet_cell(h);
-        let chart = &complex.cell_chart[c.index()];
+        let chart = complex.cell_chart.get(c.index());
         let corners = mesh.local_facet_corners(mesh.half_facet_local(h));
         let at: Vec<(crate::ids::VertexId, P3)> = corners
             .iter()

@@ -112,7 +112,7 @@ impl BlockMesh {
             vertex_singular: vec![false; mesh.vertex_count()],
         };
         for c in 0..mesh.hex_count() {
-            let chart = &complex.cell_chart[c];
+            let chart = complex.cell_chart.get(c);
             let mut at = [[0i64; 3]; 8];
             for (k, p) in at.iter_mut().enumerate() {
                 let q = chart.apply_int(CORNER_PARAMS[k]);

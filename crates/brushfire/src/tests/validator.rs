@@ -56,7 +56,8 @@ fn notices_wrong_block_dimensions() {
 #[test]
 fn notices_a_chart_that_does_not_fit() {
     let (mesh, mut c) = staircase();
-    c.cell_chart[3].shift[1] = &c.cell_chart[3].shift[1] + &Rational::new(1, 2).unwrap();
+    let charts = c.cell_chart.exact_mut();
+    charts[3].shift[1] = &charts[3].shift[1] + &Rational::new(1, 2).unwrap();
     let v = violations(&mesh, &c);
     assert!(
         v.iter().any(|x| matches!(

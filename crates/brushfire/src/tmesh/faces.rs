@@ -55,7 +55,7 @@ fn seen<M: CellMesh>(mesh: &M, c: &Complex, f: FacetId) -> Vec<Seen> {
         .flatten()
         .filter_map(|h| {
             let cell = mesh.half_facet_cell(h);
-            let chart = &c.cell_chart[cell.index()];
+            let chart = c.cell_chart.get(cell.index());
             let face = chart.apply_dir(mesh.half_facet_normal(h)?);
             let vertices = mesh.cell_vertices(cell);
             let corners = mesh
@@ -87,10 +87,12 @@ impl Faces {
             for (k, s) in sides.iter().enumerate() {
                 let across = sides.get(1 - k).map(|o| {
                     let h = mesh.half_facet_of(f, s.cell);
-                    let map = complex.cell_chart[s.cell.index()]
+                    let map = complex
+                        .cell_chart
+                        .get(s.cell.index())
                         .inverse()
                         .then(&mesh.transition(h))
-                        .then(&complex.cell_chart[o.cell.index()]);
+                        .then(&complex.cell_chart.get(o.cell.index()));
                     (o.block, map)
                 });
                 let piece = pieces

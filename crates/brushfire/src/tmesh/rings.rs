@@ -110,7 +110,7 @@ fn emanating<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<RingWall> {
                     .find_map(|h| {
                         let cell = mesh.half_facet_cell(h);
                         cells.contains(&cell).then(|| {
-                            let chart = &c.cell_chart[cell.index()];
+                            let chart = c.cell_chart.get(cell.index());
                             mesh.half_facet_normal(h).map(|d| chart.apply_dir(d))
                         })?
                     })

@@ -2,10 +2,10 @@
 
 use super::{Report, Violation};
 use crate::cells::CellMesh;
-use crate::complex::{BlockFace, Complex, WallSide};
+use crate::complex::{BlockFace, CellCharts, Complex, WallSide};
 use crate::exact::Rational;
 use crate::frame::Dir;
-use crate::ids::{BlockId, CellId, FacetId, WallId};
+use crate::ids::{BlockId, CellId, FacetId, HalfFacetId, WallId};
 
 /// Cells, charts and boxes.
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
@@ -24,7 +24,7 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             r.fail(Violation::InvertedCell { cell: id });
         }
         let dims = &c.blocks[b.index()].dims;
-        match super::corners::corner_bounds(mesh, &c.cell_chart[cell], id, dims) {
+        match super::corners::corner_bounds(mesh, &c.cell_chart, id, dims) {
             Ok(bounds) => {
                 super::corners::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
             }
@@ -83,10 +83,7 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                         facet: f,
                         cells: [ca, cb],
                     });
-                } else if !mesh
-                    .transition(b)
-                    .then_is(&c.cell_chart[ca.index()], &c.cell_chart[cb.index()])
-                {
+                } else if !chart_agrees(mesh, &c.cell_chart, b, ca, cb) {
                     r.fail(Violation::ChartMismatch {
                         facet: f,
                         cells: [ca, cb],
@@ -96,6 +93,27 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             _ => r.fail(Violation::FacetWithoutCells { facet: f }),
         }
     }
+}
+
+/// True when cell `cb`'s chart is cell `ca`'s composed after the transition
+/// across `b` (`cb`'s half of their shared facet): in integers when both
+/// charts and the transition are, exactly otherwise.
+fn chart_agrees<M: CellMesh>(
+    mesh: &M,
+    charts: &CellCharts,
+    b: HalfFacetId,
+    ca: CellId,
+    cb: CellId,
+) -> bool {
+    if let (Some(step), Some(from), Some(to)) = (
+        mesh.grid_transition(b),
+        charts.grid(ca.index()),
+        charts.grid(cb.index()),
+    ) {
+        return step.then(&from) == to;
+    }
+    mesh.transition(b)
+        .then_is(&charts.get(ca.index()), &charts.get(cb.index()))
 }
 
 /// Walls: membership, sides, block faces.
@@ -141,7 +159,7 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                     continue;
                 };
                 let block = c.cell_block[cell.index()];
-                let chart = &c.cell_chart[cell.index()];
+                let chart = c.cell_chart.get(cell.index());
                 let here = BlockFace {
                     block,
                     face: chart.apply_dir(normal),

@@ -3,7 +3,7 @@
 
 use super::{Report, Violation};
 use crate::cells::CellMesh;
-use crate::complex::Complex;
+use crate::complex::{CellCharts, Complex};
 use crate::exact::Rational;
 use crate::ids::CellId;
 
@@ -29,10 +29,14 @@ fn error_bound(p: f64, s: f64, x: f64) -> f64 {
 /// the box's faces). `Err` names a corner outside the box.
 pub(super) fn corner_bounds<M: CellMesh>(
     mesh: &M,
-    chart: &crate::frame::Transition,
+    charts: &CellCharts,
     id: CellId,
     dims: &[Rational; 3],
 ) -> Result<[[Bound; 3]; 8], (usize, [Rational; 3])> {
+    if let Some(bounds) = grid_corner_bounds(mesh, charts, id, dims) {
+        return bounds;
+    }
+    let chart = &*charts.get(id.index());
     let shift = chart.shift.each_ref().map(Rational::to_f64);
     let extent = dims.each_ref().map(Rational::to_f64);
     let mut out = [[Bound::Inside; 3]; 8];
@@ -59,6 +63,38 @@ pub(super) fn corner_bounds<M: CellMesh>(
         }
     }
     Ok(out)
+}
+
+/// [`corner_bounds`] in integers, when the cell's chart and corners and the
+/// block's extent are integral; `None` otherwise.
+fn grid_corner_bounds<M: CellMesh>(
+    mesh: &M,
+    charts: &CellCharts,
+    id: CellId,
+    dims: &[Rational; 3],
+) -> Option<Result<[[Bound; 3]; 8], (usize, [Rational; 3])>> {
+    let chart = charts.grid(id.index())?;
+    let mut extent = [0i64; 3];
+    for i in 0..3 {
+        extent[i] = dims[i].to_i64()?;
+    }
+    let mut out = [[Bound::Inside; 3]; 8];
+    for (k, bounds) in out.iter_mut().enumerate().take(M::CORNERS_PER_CELL) {
+        let p = chart.apply(mesh.grid_corner_param(id, k)?);
+        for i in 0..3 {
+            let x = i64::from(p[i]);
+            bounds[i] = if x < 0 || x > extent[i] {
+                return Some(Err((k, p.map(|x| Rational::from_int(i64::from(x))))));
+            } else if x == 0 {
+                Bound::Low
+            } else if x == extent[i] {
+                Bound::High
+            } else {
+                Bound::Inside
+            };
+        }
+    }
+    Some(Ok(out))
 }
 
 /// Corners of a cell on corners of its block's box must be nodes, and its

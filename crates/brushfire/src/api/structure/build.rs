@@ -106,7 +106,10 @@ fn in_block<M: CellMesh>(mesh: &M, complex: &Complex, c: CellId, v: VertexId) ->
         .iter()
         .position(|&x| x == v)
         .expect("a vertex of the cell");
-    complex.cell_chart[c.index()].apply(&mesh.corner_param(c, k))
+    complex
+        .cell_chart
+        .get(c.index())
+        .apply(&mesh.corner_param(c, k))
 }
 
 fn of<M: CellMesh>(
@@ -179,8 +182,8 @@ fn arcs<M: CellMesh>(mesh: &M, complex: &Complex) -> Vec<Arc> {
                 vertices.push(at);
                 let c = mesh.edge_fan(e).cells[0];
                 let (p, q) = (
-                    complex.cell_chart[c.index()].apply(&corner(mesh, c, x)),
-                    complex.cell_chart[c.index()].apply(&corner(mesh, c, y)),
+                    complex.cell_chart.get(c.index()).apply(&corner(mesh, c, x)),
+                    complex.cell_chart.get(c.index()).apply(&corner(mesh, c, y)),
                 );
                 for k in 0..3 {
                     length = &length + &(&p[k] - &q[k]).abs();
@@ -381,7 +384,10 @@ fn block<M: CellMesh>(
             let Some(node) = complex.vertex_node[v.index()] else {
                 continue;
             };
-            let p = complex.cell_chart[c.index()].apply(&mesh.corner_param(c, k));
+            let p = complex
+                .cell_chart
+                .get(c.index())
+                .apply(&mesh.corner_param(c, k));
             let mut index = 0;
             let at_corner = (0..3).all(|i| {
                 if p[i] == block.dims[i] {
@@ -442,7 +448,7 @@ fn block<M: CellMesh>(
         neighbours,
         self_adjacent: block.is_self_adjacent(&complex.walls),
         torus_cut,
-        chart: transition(&complex.cell_chart[first.index()]),
+        chart: transition(&complex.cell_chart.get(first.index())),
         cells,
     })
 }
@@ -461,8 +467,10 @@ fn across<M: CellMesh>(
     let o = side_half(mesh, complex.facet_flip[f.index()], f, 1 - side)
         .ok_or_else(|| broken(format!("wall {w} has no side {} at facet {f}", 1 - side)))?;
     let (c, d) = (mesh.half_facet_cell(h), mesh.half_facet_cell(o));
-    Ok(complex.cell_chart[c.index()]
+    Ok(complex
+        .cell_chart
+        .get(c.index())
         .inverse()
         .then(&mesh.transition(h))
-        .then(&complex.cell_chart[d.index()]))
+        .then(&complex.cell_chart.get(d.index())))
 }

@@ -648,7 +648,7 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
         arcs,
         nodes,
         cell_block,
-        cell_chart,
+        cell_chart: crate::complex::CellCharts::Exact(cell_chart),
         facet_wall,
         facet_flip,
         edge_arc,
