@@ -51,7 +51,9 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
                 let other = if h0 == Some(h) { h1 } else { h0 };
                 let Some(other) = other else { continue };
                 let d = mesh.half_facet_cell(other);
-                let step = mesh.grid_transition(other).ok_or_else(not_integral)?;
+                // Across from `d` into `c`: the inverse of the step out of
+                // `c`, read from `c`'s own half-facets.
+                let step = mesh.grid_transition(h).ok_or_else(not_integral)?.inverse();
                 let via = step.then(&here);
                 if cell_block[d.index()] == b {
                     if holonomy.is_none() && via != chart[d.index()] {

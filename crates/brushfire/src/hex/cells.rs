@@ -85,18 +85,15 @@ impl CellMesh for HexMesh {
     }
 
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {
-        let f = self.half_facet_facet(h);
-        let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
-        let (rot, shift) = self.facet_transition[f.index()][side];
+        let (rot, shift) = self.half_transition[h.index()];
         Cow::Owned(Transition::from_int(rot, shift.map(i64::from)))
     }
 
     const GRID_CHARTS: bool = true;
 
+    #[inline]
     fn grid_transition(&self, h: HalfFacetId) -> Option<GridTransition> {
-        let f = self.half_facet_facet(h);
-        let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
-        let (rotation, shift) = self.facet_transition[f.index()][side];
+        let (rotation, shift) = self.half_transition[h.index()];
         Some(GridTransition {
             rotation,
             shift: shift.map(i32::from),

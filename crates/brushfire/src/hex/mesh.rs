@@ -24,9 +24,11 @@ pub struct HexMesh {
     /// Corners, eight per hex.
     pub(crate) hexes: Vec<VertexId>,
     pub(crate) conn: Connectivity,
-    /// Per interior facet: rotation and integer shift from the first cell's
-    /// chart to the second's, and back (identity on boundary facets).
-    pub(crate) facet_transition: Vec<[HexTransition; 2]>,
+    /// Per half-facet (six per hex, in the hex's face order): rotation and
+    /// integer shift from its hex's chart to the chart of the hex across
+    /// (identity on the boundary). Indexed by half-facet, so that a walk over
+    /// a hex's faces reads one run of memory.
+    pub(crate) half_transition: Vec<HexTransition>,
     pub(crate) edge_singular: Vec<bool>,
     /// The numbering-free order of the elements, computed when first asked for.
     pub(crate) canonical: std::sync::OnceLock<crate::cells::Canonical>,
@@ -96,7 +98,7 @@ impl HexMesh {
             file_vertex,
             hexes: corners,
             conn,
-            facet_transition: Vec::new(),
+            half_transition: Vec::new(),
             edge_singular,
             canonical: std::sync::OnceLock::new(),
             notes,
@@ -137,28 +139,25 @@ impl HexMesh {
 
     fn build_transitions(&mut self) {
         let table = transition_table();
-        self.facet_transition = self
-            .conn
-            .facet_halves
-            .iter()
-            .enumerate()
-            .map(|(f, &[a, b])| {
-                if b == NO_CELL {
-                    return [(Rotation::IDENTITY, [0; 3]); 2];
-                }
-                let (hb, fb) = (b as usize / 6, b as usize % 6);
-                let first_corner = self.conn.facet_vertices[4 * f];
-                let b_cycle = HEX_FACES[fb].map(|i| self.hex(hb)[i]);
-                let j = b_cycle
-                    .iter()
-                    .position(|v| *v == first_corner)
-                    .expect("shared corner");
-                let (rot, shift) = table[a as usize % 6][fb][j];
-                let inv = rot.inverse();
-                let back = inv.apply_int(shift.map(i64::from)).map(|x| -x as i8);
-                [(rot, shift), (inv, back)]
-            })
-            .collect();
+        let mut half = vec![(Rotation::IDENTITY, [0i8; 3]); self.conn.cell_facets.len()];
+        for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
+            if b == NO_CELL {
+                continue;
+            }
+            let (hb, fb) = (b as usize / 6, b as usize % 6);
+            let first_corner = self.conn.facet_vertices[4 * f];
+            let b_cycle = HEX_FACES[fb].map(|i| self.hex(hb)[i]);
+            let j = b_cycle
+                .iter()
+                .position(|v| *v == first_corner)
+                .expect("shared corner");
+            let (rot, shift) = table[a as usize % 6][fb][j];
+            let inv = rot.inverse();
+            let back = inv.apply_int(shift.map(i64::from)).map(|x| -x as i8);
+            half[a as usize] = (rot, shift);
+            half[b as usize] = (inv, back);
+        }
+        self.half_transition = half;
     }
 }
 

@@ -40,7 +40,9 @@ fn chart_to_space(run: &ParamRun, complex: &Complex, b: usize) -> impl Fn(&P3) -
     let x: [[f64; 3]; 4] =
         std::array::from_fn(|k| run.mesh.position(run.mesh.cell_vertices(cell)[k]));
     let u: [[f64; 3]; 4] = std::array::from_fn(|k| {
-        complex.cell_chart[c]
+        complex
+            .cell_chart
+            .get(c)
             .apply(&run.mesh.corner_param(cell, k))
             .map(|r| r.to_f64())
     });
