@@ -1,6 +1,8 @@
 //! The burnt facets left by a fire: the stage between a fire and discovery.
 
 use crate::cells::CellMesh;
+use std::borrow::Cow;
+
 use crate::exact::Rational;
 use crate::ids::FacetId;
 
@@ -11,7 +13,7 @@ pub struct Walls {
     tagged: Vec<bool>,
     /// Feature facets: walls before any fire, never removed.
     feature: Vec<bool>,
-    distance: Vec<Rational>,
+    distance: Distances,
     /// Facets a torus cut tagged (empty until one does).
     cut: Vec<bool>,
     burnt: usize,
@@ -23,7 +25,7 @@ impl Walls {
         Walls {
             tagged: vec![false; facets],
             feature: vec![false; facets],
-            distance: vec![Rational::ZERO; facets],
+            distance: Distances::Whole(vec![0; facets]),
             cut: Vec::new(),
             burnt: 0,
         }
@@ -33,7 +35,7 @@ impl Walls {
     pub fn burn(&mut self, f: FacetId, distance: Rational) {
         if !self.tagged[f.index()] {
             self.tagged[f.index()] = true;
-            self.distance[f.index()] = distance;
+            self.distance.set(f.index(), distance);
             self.burnt += 1;
         }
     }
@@ -86,12 +88,43 @@ impl Walls {
     }
 
     /// The distance recorded for a wall facet.
-    pub fn distance(&self, f: FacetId) -> &Rational {
-        &self.distance[f.index()]
+    pub fn distance(&self, f: FacetId) -> Cow<'_, Rational> {
+        match &self.distance {
+            Distances::Whole(d) => Cow::Owned(Rational::from_int(i64::from(d[f.index()]))),
+            Distances::Exact(d) => Cow::Borrowed(&d[f.index()]),
+        }
     }
 
     /// The number of facets the fire burnt (boundary facets excluded).
     pub fn burnt_count(&self) -> usize {
         self.burnt
+    }
+}
+
+/// Per facet, the distance a fire reached it at: whole numbers in 4 bytes
+/// while every distance is one (a hex fire's), exact rationals from the
+/// first that is not.
+#[derive(Clone, Debug)]
+enum Distances {
+    Whole(Vec<u32>),
+    Exact(Vec<Rational>),
+}
+
+impl Distances {
+    fn set(&mut self, f: usize, x: Rational) {
+        if let Distances::Whole(d) = self {
+            if let Some(w) = x.to_i64().and_then(|w| u32::try_from(w).ok()) {
+                d[f] = w;
+                return;
+            }
+            let exact = d
+                .iter()
+                .map(|&w| Rational::from_int(i64::from(w)))
+                .collect();
+            *self = Distances::Exact(exact);
+        }
+        if let Distances::Exact(d) = self {
+            d[f] = x;
+        }
     }
 }

@@ -211,11 +211,11 @@ pub(super) fn assemble<M: CellMesh>(
                 }
             }
             let d = walls.distance(f);
-            if distance.as_ref().is_none_or(|x| d < x) {
-                distance = Some(d.clone());
+            if distance.as_ref().is_none_or(|x| *d < *x) {
+                distance = Some(d.clone().into_owned());
             }
             if *d > reach {
-                reach = d.clone();
+                reach = d.into_owned();
             }
             area.add(&mesh.facet_area(halves[0].expect("a facet has a first half")));
             on_arc = on_arc || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e));
