@@ -6,7 +6,7 @@ use std::borrow::Cow;
 use super::mesh::{split_half, HexMesh};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::exact::Rational;
-use crate::frame::{Dir, Transition};
+use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
 use crate::topology::NO_CELL;
@@ -85,10 +85,23 @@ impl CellMesh for HexMesh {
     }
 
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {
-        let f = self.half_facet_facet(h);
-        let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
-        let (rot, shift) = self.facet_transition[f.index()][side];
+        let (rot, shift) = self.half_transition[h.index()];
         Cow::Owned(Transition::from_int(rot, shift.map(i64::from)))
+    }
+
+    const GRID_CHARTS: bool = true;
+
+    #[inline]
+    fn grid_transition(&self, h: HalfFacetId) -> Option<GridTransition> {
+        let (rotation, shift) = self.half_transition[h.index()];
+        Some(GridTransition {
+            rotation,
+            shift: shift.map(i32::from),
+        })
+    }
+
+    fn grid_corner_param(&self, _c: CellId, local_corner: usize) -> Option<[i32; 3]> {
+        Some(CORNER_PARAMS[local_corner].map(|x| x as i32))
     }
 
     fn corner_param(&self, _c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]> {
