@@ -8,5 +8,5 @@ mod sum;
 
 pub use filter::{decide, Approx, Field};
 pub use parse::{ParseError, MAX_DIGITS};
-pub use rational::{dyadic_parts, over_common_denominator, Rational};
+pub use rational::{dyadic_parts, over_common_denominator, over_dyadic_denominator, Rational};
 pub use sum::Sum;

@@ -3,7 +3,9 @@
 
 use num_bigint::BigInt;
 
-use crate::exact::{decide, over_common_denominator, Approx, Field, Rational};
+use crate::exact::{
+    decide, over_common_denominator, over_dyadic_denominator, Approx, Field, Rational,
+};
 use crate::frame::{Rotation, Transition};
 
 /// A point or vector in a chart.
@@ -37,14 +39,41 @@ pub fn volume6(p: &[P3; 4]) -> Rational {
             &cross(&sub(&p[2], &p[0]), &sub(&p[3], &p[0])),
         );
     }
+    scaled_volume(p, false)
+}
+
+/// The signed volume of the tet `p`.
+pub fn volume(p: &[P3; 4]) -> Rational {
+    if p.iter().flatten().all(Rational::is_inline) {
+        return &volume6(p) / &Rational::from_int(6);
+    }
+    scaled_volume(p, true)
+}
+
+/// The determinant of a tet of wide parameters over one common denominator
+/// (`/ 6` when `sixth`): factored when the denominators' odd parts allow,
+/// so that reducing it takes no gcd of big numbers.
+fn scaled_volume(p: &[P3; 4], sixth: bool) -> Rational {
     let values: Vec<&Rational> = p.iter().flatten().collect();
+    if let Some((n, twos, odd)) = over_dyadic_denominator(&values) {
+        let mut factors: Vec<u128> = odd.iter().flat_map(|&o| [o; 3]).collect();
+        if sixth {
+            factors.push(3);
+        }
+        return Rational::from_factored(determinant(&n), 3 * twos + u64::from(sixth), &factors);
+    }
     let (n, den) = over_common_denominator(&values);
+    let den = if sixth { den.pow(3) * 6 } else { den.pow(3) };
+    Rational::from_big(determinant(&n), den).expect("nonzero denominator")
+}
+
+/// `det [p1 − p0, p2 − p0, p3 − p0]` of four integer points given flat.
+fn determinant(n: &[BigInt]) -> BigInt {
     let at = |k: usize, i: usize| &n[3 * k + i];
     let e: [[BigInt; 3]; 3] =
         std::array::from_fn(|k| std::array::from_fn(|i| at(k + 1, i) - at(0, i)));
     let c = |i: usize, j: usize| &e[1][i] * &e[2][j] - &e[1][j] * &e[2][i];
-    let det = &e[0][0] * c(1, 2) + &e[0][1] * c(2, 0) + &e[0][2] * c(0, 1);
-    Rational::from_big(det, den.pow(3)).expect("nonzero denominator")
+    &e[0][0] * c(1, 2) + &e[0][1] * c(2, 0) + &e[0][2] * c(0, 1)
 }
 
 /// Twice the signed area of the triangle `[a, b, c]` projected on the plane
@@ -57,9 +86,17 @@ pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
         let (u, v) = (sub(b, a), sub(c, a));
         return &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
     }
-    let (n, den) = over_common_denominator(&[&a[i], &a[j], &b[i], &b[j], &c[i], &c[j]]);
-    let (ui, uj, vi, vj) = (&n[2] - &n[0], &n[3] - &n[1], &n[4] - &n[0], &n[5] - &n[1]);
-    Rational::from_big(ui * vj - uj * vi, den.pow(2)).expect("nonzero denominator")
+    let values = [&a[i], &a[j], &b[i], &b[j], &c[i], &c[j]];
+    let cross = |n: &[BigInt]| {
+        let (ui, uj, vi, vj) = (&n[2] - &n[0], &n[3] - &n[1], &n[4] - &n[0], &n[5] - &n[1]);
+        ui * vj - uj * vi
+    };
+    if let Some((n, twos, odd)) = over_dyadic_denominator(&values) {
+        let factors: Vec<u128> = odd.iter().flat_map(|&o| [o; 2]).collect();
+        return Rational::from_factored(cross(&n), 2 * twos, &factors);
+    }
+    let (n, den) = over_common_denominator(&values);
+    Rational::from_big(cross(&n), den.pow(2)).expect("nonzero denominator")
 }
 
 /// The transition that maps the triangle `a` onto the triangle `b` corner by
@@ -186,10 +223,25 @@ mod tests {
         );
         assert!(!tet[1][0].is_inline());
         assert_eq!(volume6(&tet), plain);
+        assert_eq!(volume(&tet), &plain / &Rational::from_int(6));
         let (u, v) = (sub(&tet[1], &tet[0]), sub(&tet[2], &tet[0]));
         assert_eq!(
             area2(&tet[0], &tet[1], &tet[2], 0, 2),
             &(&u[0] * &v[2]) - &(&u[2] * &v[0])
+        );
+        // A denominator whose odd part is beyond u128 takes the general path.
+        let mut wider = tet.clone();
+        wider[3][1] = w(&format!("1/{}", num_bigint::BigInt::from(3).pow(90)));
+        let plain = dot(
+            &sub(&wider[1], &wider[0]),
+            &cross(&sub(&wider[2], &wider[0]), &sub(&wider[3], &wider[0])),
+        );
+        assert_eq!(volume6(&wider), plain);
+        assert_eq!(volume(&wider), &plain / &Rational::from_int(6));
+        let (u, v) = (sub(&wider[1], &wider[3]), sub(&wider[2], &wider[3]));
+        assert_eq!(
+            area2(&wider[3], &wider[1], &wider[2], 0, 1),
+            &(&u[0] * &v[1]) - &(&u[1] * &v[0])
         );
     }
 

@@ -11,7 +11,7 @@ use rayon::prelude::*;
 use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
-use super::geom::{aligned_axis, area2, fit, orientation, sub, volume6, P3};
+use super::geom::{aligned_axis, area2, fit, orientation, sub, volume, volume6, P3};
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
@@ -439,7 +439,6 @@ impl TetMesh {
     /// Take the volumes of tets that `input` (which this mesh refines) has
     /// unchanged from it, computing only the others.
     pub fn inherit_volumes(&mut self, input: &TetMesh) {
-        let sixth = Rational::new(1, 6).expect("nonzero");
         // The input's volumes first (computed once, in parallel), then ours.
         input.cell_volume(CellId::new(0));
         let volumes = (0..self.tet_count())
@@ -449,7 +448,7 @@ impl TetMesh {
                 if self.unchanged_from(input, t) {
                     input.cell_volume(CellId::new(t)).into_owned()
                 } else {
-                    &volume6(&self.params[t]) * &sixth
+                    volume(&self.params[t])
                 }
             })
             .collect();
@@ -610,11 +609,10 @@ impl CellMesh for TetMesh {
 
     fn cell_volume(&self, c: CellId) -> Cow<'_, Rational> {
         let volumes = self.volumes.get_or_init(|| {
-            let sixth = Rational::new(1, 6).expect("nonzero");
             self.params
                 .par_iter()
                 .with_min_len(PAR_CHUNK)
-                .map(|p| &volume6(p) * &sixth)
+                .map(volume)
                 .collect()
         });
         Cow::Borrowed(&volumes[c.index()])
