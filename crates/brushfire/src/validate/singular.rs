@@ -43,7 +43,7 @@ pub(super) fn check_on_block_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut R
         let Some(dims) = c.blocks.get(block.index()).map(|b| &b.dims) else {
             continue; // reported by the cell checks
         };
-        let Ok(bounds) = corner_bounds(mesh, &c.cell_chart[cell], id, dims) else {
+        let Ok(bounds) = corner_bounds(mesh, &c.cell_chart, id, dims) else {
             continue; // reported by the cell checks
         };
         for (k, v) in vertices.iter().enumerate() {
