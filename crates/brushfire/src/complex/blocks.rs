@@ -182,33 +182,70 @@ fn check_boundary_facets<M: CellMesh>(
     [lo, hi]: [&[Rational; 3]; 2],
     b: BlockId,
 ) -> Result<(), InternalError> {
-    for local in 0..M::FACETS_PER_CELL {
-        let f = mesh.cell_facets(c)[local];
+    for (local, &f) in mesh.cell_facets(c).iter().enumerate() {
         if !walls.is_tagged(f) {
             continue;
         }
-        let fail = |what: &str| {
-            InternalError::new(
-                "discovery",
-                format!(
-                    "block {b} is not a cuboid: its boundary facet {} {what}",
-                    super::facet_name(mesh, f)
-                ),
-            )
-        };
-        let normal = mesh
-            .half_facet_normal(mesh.half_facet(c, local))
-            .ok_or_else(|| fail("is not an iso-facet"))?;
-        let d = chart.apply_dir(normal);
-        let i = d.axis().index();
-        let corner = mesh.local_facet_corners(local)[0];
+        let (i, positive, corner) = facing(mesh, c, local, chart.rotation, b)?;
         let x = chart.apply_coordinate(&mesh.corner_param(c, corner), i);
-        let face = if d.is_positive() { &hi[i] } else { &lo[i] };
+        let face = if positive { &hi[i] } else { &lo[i] };
         if x != *face {
-            return Err(fail(&format!(
-                "lies inside its box (at {x} on axis {i}, the box's face is at {face})"
-            )));
+            return Err(off_face(mesh, b, f, &x, i, face));
         }
     }
     Ok(())
+}
+
+/// The box face a boundary facet of cell `c` (its local facet `local`)
+/// must lie on, under a chart turning by `rotation`: the axis, whether the
+/// face is the high one, and a corner of the facet.
+pub(super) fn facing<M: CellMesh>(
+    mesh: &M,
+    c: CellId,
+    local: usize,
+    rotation: crate::frame::Rotation,
+    b: BlockId,
+) -> Result<(usize, bool, usize), InternalError> {
+    let normal = mesh
+        .half_facet_normal(mesh.half_facet(c, local))
+        .ok_or_else(|| not_cuboid(mesh, b, mesh.cell_facets(c)[local], "is not an iso-facet"))?;
+    let d = rotation.apply_dir(normal);
+    Ok((
+        d.axis().index(),
+        d.is_positive(),
+        mesh.local_facet_corners(local)[0],
+    ))
+}
+
+/// A boundary facet inside its block's box: at `x` on axis `i`, where the
+/// box's face is at `face`.
+pub(super) fn off_face<M: CellMesh>(
+    mesh: &M,
+    b: BlockId,
+    f: crate::ids::FacetId,
+    x: &dyn std::fmt::Display,
+    i: usize,
+    face: &dyn std::fmt::Display,
+) -> InternalError {
+    not_cuboid(
+        mesh,
+        b,
+        f,
+        &format!("lies inside its box (at {x} on axis {i}, the box's face is at {face})"),
+    )
+}
+
+fn not_cuboid<M: CellMesh>(
+    mesh: &M,
+    b: BlockId,
+    f: crate::ids::FacetId,
+    what: &str,
+) -> InternalError {
+    InternalError::new(
+        "discovery",
+        format!(
+            "block {b} is not a cuboid: its boundary facet {} {what}",
+            super::facet_name(mesh, f)
+        ),
+    )
 }

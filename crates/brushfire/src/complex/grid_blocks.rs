@@ -4,7 +4,7 @@
 //! [`GridTransition`]s: no exact rational is made until the charts are
 //! handed over.
 
-use super::blocks::{holonomy_axis, BlockCharts};
+use super::blocks::{facing, holonomy_axis, off_face, BlockCharts};
 use super::ToroidalBlock;
 use crate::cells::CellMesh;
 use crate::error::InternalError;
@@ -130,27 +130,11 @@ fn normalize<M: CellMesh>(
             if !walls.is_tagged(f) {
                 continue;
             }
-            let fail = |what: &str| {
-                InternalError::new(
-                    "discovery",
-                    format!(
-                        "block {b} is not a cuboid: its boundary facet {} {what}",
-                        super::facet_name(mesh, f)
-                    ),
-                )
-            };
-            let normal = mesh
-                .half_facet_normal(mesh.half_facet(c, local))
-                .ok_or_else(|| fail("is not an iso-facet"))?;
-            let d = map.apply_dir(normal);
-            let i = d.axis().index();
-            let corner = mesh.local_facet_corners(local)[0];
+            let (i, positive, corner) = facing(mesh, c, local, map.rotation, b)?;
             let x = map.apply(mesh.grid_corner_param(c, corner).ok_or_else(not_integral)?)[i];
-            let face = if d.is_positive() { hi[i] } else { lo[i] };
+            let face = if positive { hi[i] } else { lo[i] };
             if x != face {
-                return Err(fail(&format!(
-                    "lies inside its box (at {x} on axis {i}, the box's face is at {face})"
-                )));
+                return Err(off_face(mesh, b, f, &x, i, &face));
             }
         }
     }
