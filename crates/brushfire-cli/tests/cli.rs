@@ -359,3 +359,20 @@ fn saved_complexes_render_and_view_and_explode_in_vtu() {
         text(&out.stderr)
     );
 }
+
+#[test]
+fn the_mc_plus_rule_is_chosen_by_name() {
+    let d = dir("mc-plus-rule");
+    let input = staircase(&d);
+    for rule in ["arc", "arc-or-node"] {
+        let out = brushfire(&["stats", &input, "--mc-plus-rule", rule]);
+        assert!(out.status.success(), "{rule}: {}", text(&out.stderr));
+    }
+    let out = brushfire(&["stats", &input, "--mc-plus-rule", "node"]);
+    assert_eq!(out.status.code(), Some(2), "a usage error");
+    assert!(
+        text(&out.stderr).contains("arc-or-node"),
+        "{}",
+        text(&out.stderr)
+    );
+}
