@@ -513,7 +513,7 @@ fn reduce_both<M: CellMesh + Sync>(
             mesh,
             &c,
             what,
-            rule != ReductionRule::Full,
+            rule != ReductionRule::Full && !options.serial,
             options,
             &mut own,
         )?;
@@ -528,7 +528,17 @@ fn reduce_both<M: CellMesh + Sync>(
         candidates
             .iter()
             .try_for_each(|(raw, _)| {
-                check(mesh, raw, "raw motorcycle complex", true, options, &mut own)
+                // Sparse serial construction may leave a singular arc
+                // inside a face (sectors up to 180°).
+                let on_edges = !options.serial;
+                check(
+                    mesh,
+                    raw,
+                    "raw motorcycle complex",
+                    on_edges,
+                    options,
+                    &mut own,
+                )
             })
             .map(|()| own)
     };

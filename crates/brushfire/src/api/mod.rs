@@ -42,14 +42,14 @@ impl Geometry {
 /// # Ok::<(), brushfire::Error>(())
 /// ```
 ///
-/// On the raw complex, the MC⁺ and the base complex it also checks that
-/// every singular arc and singular node lies on block edges, never inside a
+/// On the raw complex, the MC⁺ (both unless built by sparse serial
+/// construction) and the base complex of a run it also checks that every
+/// singular arc and singular node lies on block edges, never inside a
 /// block's face (the MC and the BC⁻ may put them there). On a
 /// parametrization's refined mesh it also checks that the pieces of every
 /// input tet add up to its exact parametric volume.
 pub fn validate(complex: &MeshComplex<'_>) -> Validation {
-    let keeps_singularities = matches!(complex.which(), Which::Raw | Which::McPlus | Which::Bc);
-    let mut report = run::with_mesh!(complex.mesh(), m => if keeps_singularities {
+    let mut report = run::with_mesh!(complex.mesh(), m => if complex.singular_on_edges() {
         crate::validate::validate_singular_on_edges(m, complex.complex())
     } else {
         crate::validate::validate(m, complex.complex())

@@ -47,6 +47,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 statistics,
                 split_self_adjacent: options.split_self_adjacent,
                 mc_plus_rule: options.mc_plus_rule,
+                serial: options.serial,
             })
         }
         Source::Param(param) => {
@@ -79,6 +80,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 statistics,
                 split_self_adjacent: options.split_self_adjacent,
                 mc_plus_rule: options.mc_plus_rule,
+                serial: options.serial,
             })
         }
     }
@@ -185,6 +187,8 @@ pub struct Complexes {
     split_self_adjacent: bool,
     /// The rule the MC⁺ was reduced by.
     mc_plus_rule: crate::McPlusRule,
+    /// True for a sparse serial construction.
+    serial: bool,
 }
 
 impl Complexes {
@@ -213,6 +217,8 @@ impl Complexes {
             mesh,
             input: &self.input,
             split_self_adjacent: self.split_self_adjacent,
+            singular_on_edges: which == Which::Bc
+                || (!self.serial && matches!(which, Which::Raw | Which::McPlus)),
         })
     }
 
@@ -313,6 +319,10 @@ pub struct MeshComplex<'a> {
     mesh: MeshRef<'a>,
     input: &'a Input,
     split_self_adjacent: bool,
+    /// True when its singular arcs and nodes must lie on block edges (the
+    /// raw complex and the MC⁺ of a run without sparse serial construction,
+    /// and the base complex).
+    singular_on_edges: bool,
 }
 
 impl<'a> MeshComplex<'a> {
@@ -331,7 +341,13 @@ impl<'a> MeshComplex<'a> {
             mesh,
             input,
             split_self_adjacent,
+            singular_on_edges: false,
         }
+    }
+
+    /// True when its singular arcs and nodes must lie on block edges.
+    pub(crate) fn singular_on_edges(&self) -> bool {
+        self.singular_on_edges
     }
 
     /// True when the run that made it split self-adjacent blocks.
