@@ -513,7 +513,7 @@ fn reduce_both<M: CellMesh + Sync>(
             mesh,
             &c,
             what,
-            rule != ReductionRule::Full && !options.serial,
+            rule != ReductionRule::Full && !options.serial && !options.input_walls,
             options,
             &mut own,
         )?;
@@ -530,7 +530,7 @@ fn reduce_both<M: CellMesh + Sync>(
             .try_for_each(|(raw, _)| {
                 // Sparse serial construction may leave a singular arc
                 // inside a face (sectors up to 180°).
-                let on_edges = !options.serial;
+                let on_edges = !options.serial && !options.input_walls;
                 check(
                     mesh,
                     raw,

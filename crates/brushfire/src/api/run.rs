@@ -48,6 +48,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 split_self_adjacent: options.split_self_adjacent,
                 mc_plus_rule: options.mc_plus_rule,
                 serial: options.serial,
+                input_walls: options.input_walls,
             })
         }
         Source::Param(param) => {
@@ -81,6 +82,7 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 split_self_adjacent: options.split_self_adjacent,
                 mc_plus_rule: options.mc_plus_rule,
                 serial: options.serial,
+                input_walls: options.input_walls,
             })
         }
     }
@@ -189,6 +191,8 @@ pub struct Complexes {
     mc_plus_rule: crate::McPlusRule,
     /// True for a sparse serial construction.
     serial: bool,
+    /// True when the raw complex came from the input's walls.
+    input_walls: bool,
 }
 
 impl Complexes {
@@ -218,7 +222,9 @@ impl Complexes {
             input: &self.input,
             split_self_adjacent: self.split_self_adjacent,
             singular_on_edges: which == Which::Bc
-                || (!self.serial && matches!(which, Which::Raw | Which::McPlus)),
+                || (!self.serial
+                    && !self.input_walls
+                    && matches!(which, Which::Raw | Which::McPlus)),
         })
     }
 
