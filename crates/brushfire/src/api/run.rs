@@ -47,6 +47,8 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 statistics,
                 split_self_adjacent: options.split_self_adjacent,
                 mc_plus_rule: options.mc_plus_rule,
+                serial: options.serial,
+                input_walls: options.input_walls,
             })
         }
         Source::Param(param) => {
@@ -69,6 +71,8 @@ pub fn run(input: &Input, options: &Options) -> Result<Complexes> {
                 statistics,
                 split_self_adjacent: options.split_self_adjacent,
                 mc_plus_rule: options.mc_plus_rule,
+                serial: options.serial,
+                input_walls: options.input_walls,
             })
         }
     }
@@ -175,6 +179,10 @@ pub struct Complexes {
     split_self_adjacent: bool,
     /// The rule the MC⁺ was reduced by.
     mc_plus_rule: crate::McPlusRule,
+    /// True for a sparse serial construction.
+    serial: bool,
+    /// True when the raw complex came from the input's walls.
+    input_walls: bool,
 }
 
 impl Complexes {
@@ -203,6 +211,10 @@ impl Complexes {
             mesh,
             input: &self.input,
             split_self_adjacent: self.split_self_adjacent,
+            singular_on_edges: which == Which::Bc
+                || (!self.serial
+                    && !self.input_walls
+                    && matches!(which, Which::Raw | Which::McPlus)),
         })
     }
 
@@ -303,6 +315,10 @@ pub struct MeshComplex<'a> {
     mesh: MeshRef<'a>,
     input: &'a Input,
     split_self_adjacent: bool,
+    /// True when its singular arcs and nodes must lie on block edges (the
+    /// raw complex and the MC⁺ of a run without sparse serial construction,
+    /// and the base complex).
+    singular_on_edges: bool,
 }
 
 impl<'a> MeshComplex<'a> {
@@ -321,7 +337,13 @@ impl<'a> MeshComplex<'a> {
             mesh,
             input,
             split_self_adjacent,
+            singular_on_edges: false,
         }
+    }
+
+    /// True when its singular arcs and nodes must lie on block edges.
+    pub(crate) fn singular_on_edges(&self) -> bool {
+        self.singular_on_edges
     }
 
     /// True when the run that made it split self-adjacent blocks.
