@@ -2,11 +2,11 @@
 //! chart by composing transitions across its facets.
 
 use super::ToroidalBlock;
-use crate::cells::CellMesh;
+use crate::cells::{Canonical, CellMesh};
 use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::{Axis, Transition};
-use crate::ids::{BlockId, CellId};
+use crate::ids::{BlockId, CellId, HalfFacetId};
 use crate::walls::Walls;
 
 /// The blocks of a wall tagging, each with its chart.
@@ -49,61 +49,32 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
             continue;
         }
         let b = BlockId::new(shapes.len());
-        members.clear();
-        members.push(root);
-        cell_block[root.index()] = b;
         let mut holonomy: Option<Transition> = None;
-        let mut next = 0;
-        while next < members.len() {
-            let c = members[next];
-            next += 1;
-            for local in 0..M::FACETS_PER_CELL {
-                let f = mesh.cell_facets(c)[local];
-                if walls.is_tagged(f) {
-                    continue;
-                }
-                let h = mesh.half_facet(c, local);
-                let [h0, h1] = mesh.facet_half_facets(f);
-                let other = if h0 == Some(h) { h1 } else { h0 };
-                let Some(other) = other else { continue };
-                let d = mesh.half_facet_cell(other);
+        flood(
+            mesh,
+            walls,
+            root,
+            b,
+            &mut cell_block,
+            &mut members,
+            |c, _, other, d, new| {
                 let step = mesh.transition(other);
-                if cell_block[d.index()] == b {
-                    if holonomy.is_some() {
-                        continue;
-                    }
-                    if !step.then_is(&cell_chart[c.index()], &cell_chart[d.index()]) {
-                        let via = step.then(&cell_chart[c.index()]);
-                        holonomy = Some(cell_chart[d.index()].inverse().then(&via));
-                    }
-                } else {
+                if new {
+                    cell_chart[d.index()] = step.then(&cell_chart[c.index()]);
+                } else if holonomy.is_none()
+                    && !step.then_is(&cell_chart[c.index()], &cell_chart[d.index()])
+                {
                     let via = step.then(&cell_chart[c.index()]);
-                    cell_block[d.index()] = b;
-                    cell_chart[d.index()] = via;
-                    members.push(d);
+                    holonomy = Some(cell_chart[d.index()].inverse().then(&via));
                 }
-            }
-        }
+                Ok(())
+            },
+        )?;
         if let Some(h) = holonomy {
-            let axis = holonomy_axis(&h).ok_or_else(|| {
-                InternalError::new(
-                    "discovery",
-                    format!("block {b} has a holonomy {h:?} that is not a torus's"),
-                )
+            let torus = torus(b, &h, &members, canonical, |c| {
+                cell_chart[c.index()].clone()
             })?;
-            // The cells in canonical order: torus cuts seed from the first.
-            let mut cells = members.clone();
-            cells.sort_unstable_by_key(|c| canonical.cell_rank[c.index()]);
-            let charts = cells
-                .iter()
-                .map(|c| cell_chart[c.index()].clone())
-                .collect();
-            tori.push(ToroidalBlock {
-                block: b,
-                cells,
-                charts,
-                axis,
-            });
+            tori.push(torus);
             shapes.push((
                 [Rational::ZERO, Rational::ZERO, Rational::ZERO],
                 members.len(),
@@ -118,6 +89,73 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
         cell_chart: super::CellCharts::Exact(cell_chart),
         shapes,
         tori,
+    })
+}
+
+/// Flood-fill block `b` from `root` across untagged facets, breadth first,
+/// into `members` (cleared first), marking `cell_block`. `step(c, h, other,
+/// d, new)` sees every step from a member `c` through its half-facet `h`
+/// into the cell `d` across (`other` the half-facet on `d`'s side); `new`
+/// when `d` joins the block by that step.
+pub(super) fn flood<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    root: CellId,
+    b: BlockId,
+    cell_block: &mut [BlockId],
+    members: &mut Vec<CellId>,
+    mut step: impl FnMut(CellId, HalfFacetId, HalfFacetId, CellId, bool) -> Result<(), InternalError>,
+) -> Result<(), InternalError> {
+    members.clear();
+    members.push(root);
+    cell_block[root.index()] = b;
+    let mut next = 0;
+    while next < members.len() {
+        let c = members[next];
+        next += 1;
+        for (local, &f) in mesh.cell_facets(c).iter().enumerate() {
+            if walls.is_tagged(f) {
+                continue;
+            }
+            let h = mesh.half_facet(c, local);
+            let [h0, h1] = mesh.facet_half_facets(f);
+            let other = if h0 == Some(h) { h1 } else { h0 };
+            let Some(other) = other else { continue };
+            let d = mesh.half_facet_cell(other);
+            let new = cell_block[d.index()] != b;
+            if new {
+                cell_block[d.index()] = b;
+                members.push(d);
+            }
+            step(c, h, other, d, new)?;
+        }
+    }
+    Ok(())
+}
+
+/// The toroidal block `b` of `members` with holonomy `h`: its cells in
+/// canonical order (torus cuts seed from the first) with their charts.
+pub(super) fn torus(
+    b: BlockId,
+    h: &Transition,
+    members: &[CellId],
+    canonical: &Canonical,
+    chart: impl Fn(CellId) -> Transition,
+) -> Result<ToroidalBlock, InternalError> {
+    let axis = holonomy_axis(h).ok_or_else(|| {
+        InternalError::new(
+            "discovery",
+            format!("block {b} has a holonomy {h:?} that is not a torus's"),
+        )
+    })?;
+    let mut cells = members.to_vec();
+    cells.sort_unstable_by_key(|c| canonical.cell_rank[c.index()]);
+    let charts = cells.iter().map(|&c| chart(c)).collect();
+    Ok(ToroidalBlock {
+        block: b,
+        cells,
+        charts,
+        axis,
     })
 }
 

@@ -4,8 +4,7 @@
 //! [`GridTransition`]s: no exact rational is made until the charts are
 //! handed over.
 
-use super::blocks::{facing, holonomy_axis, off_face, BlockCharts};
-use super::ToroidalBlock;
+use super::blocks::{facing, flood, off_face, torus, BlockCharts};
 use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::exact::Rational;
@@ -33,56 +32,32 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
             continue;
         }
         let b = BlockId::new(shapes.len());
-        members.clear();
-        members.push(root);
-        cell_block[root.index()] = b;
         let mut holonomy: Option<GridTransition> = None;
-        let mut next = 0;
-        while next < members.len() {
-            let c = members[next];
-            next += 1;
-            let here = chart[c.index()];
-            for (local, &f) in mesh.cell_facets(c).iter().enumerate() {
-                if walls.is_tagged(f) {
-                    continue;
-                }
-                let h = mesh.half_facet(c, local);
-                let [h0, h1] = mesh.facet_half_facets(f);
-                let other = if h0 == Some(h) { h1 } else { h0 };
-                let Some(other) = other else { continue };
-                let d = mesh.half_facet_cell(other);
+        flood(
+            mesh,
+            walls,
+            root,
+            b,
+            &mut cell_block,
+            &mut members,
+            |c, h, _, d, new| {
                 // Across from `d` into `c`: the inverse of the step out of
                 // `c`, read from `c`'s own half-facets.
                 let step = mesh.grid_transition(h).ok_or_else(not_integral)?.inverse();
-                let via = step.then(&here);
-                if cell_block[d.index()] == b {
-                    if holonomy.is_none() && via != chart[d.index()] {
-                        holonomy = Some(chart[d.index()].inverse().then(&via));
-                    }
-                } else {
-                    cell_block[d.index()] = b;
+                let via = step.then(&chart[c.index()]);
+                if new {
                     chart[d.index()] = via;
-                    members.push(d);
+                } else if holonomy.is_none() && via != chart[d.index()] {
+                    holonomy = Some(chart[d.index()].inverse().then(&via));
                 }
-            }
-        }
+                Ok(())
+            },
+        )?;
         if let Some(h) = holonomy {
-            let h = h.to_exact();
-            let axis = holonomy_axis(&h).ok_or_else(|| {
-                InternalError::new(
-                    "discovery",
-                    format!("block {b} has a holonomy {h:?} that is not a torus's"),
-                )
+            let torus = torus(b, &h.to_exact(), &members, canonical, |c| {
+                chart[c.index()].to_exact()
             })?;
-            let mut cells = members.clone();
-            cells.sort_unstable_by_key(|c| canonical.cell_rank[c.index()]);
-            let charts = cells.iter().map(|c| chart[c.index()].to_exact()).collect();
-            tori.push(ToroidalBlock {
-                block: b,
-                cells,
-                charts,
-                axis,
-            });
+            tori.push(torus);
             shapes.push((
                 [Rational::ZERO, Rational::ZERO, Rational::ZERO],
                 members.len(),
