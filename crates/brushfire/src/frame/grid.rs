@@ -69,7 +69,7 @@ impl GridTransition {
     }
 
     /// The same map with exact coordinates.
-    pub fn to_exact(&self) -> Transition {
+    pub fn to_exact(self) -> Transition {
         Transition::new(
             self.rotation,
             self.shift.map(|c| Rational::from_int(i64::from(c))),

@@ -24,6 +24,10 @@ fn error_bound(p: f64, s: f64, x: f64) -> f64 {
     8.0 * f64::EPSILON * (p.abs() + s.abs() + x.abs()) + f64::MIN_POSITIVE
 }
 
+/// Each corner's bound per axis, or the first corner outside the box with
+/// its coordinates.
+pub(super) type CornerBounds = Result<[[Bound; 3]; 8], (usize, [Rational; 3])>;
+
 /// The bounds of cell `id`'s corners in its block's chart: decided in
 /// floating point where the margin is clear, exactly where it is not (on
 /// the box's faces). `Err` names a corner outside the box.
@@ -32,7 +36,7 @@ pub(super) fn corner_bounds<M: CellMesh>(
     charts: &CellCharts,
     id: CellId,
     dims: &[Rational; 3],
-) -> Result<[[Bound; 3]; 8], (usize, [Rational; 3])> {
+) -> CornerBounds {
     if let Some(bounds) = grid_corner_bounds(mesh, charts, id, dims) {
         return bounds;
     }
@@ -72,7 +76,7 @@ fn grid_corner_bounds<M: CellMesh>(
     charts: &CellCharts,
     id: CellId,
     dims: &[Rational; 3],
-) -> Option<Result<[[Bound; 3]; 8], (usize, [Rational; 3])>> {
+) -> Option<CornerBounds> {
     let chart = charts.grid(id.index())?;
     let mut extent = [0i64; 3];
     for i in 0..3 {
