@@ -62,7 +62,7 @@ impl CellCharts {
     #[cfg(test)]
     pub fn exact_mut(&mut self) -> &mut Vec<Transition> {
         if let CellCharts::Grid(v) = self {
-            *self = CellCharts::Exact(v.iter().map(GridTransition::to_exact).collect());
+            *self = CellCharts::Exact(v.iter().copied().map(GridTransition::to_exact).collect());
         }
         match self {
             CellCharts::Exact(v) => v,
