@@ -141,7 +141,7 @@ fn a_parametrization_gives_hexes_and_an_integer_grid_map_that_reads_back() {
     assert!(map.cell_count() >= 960);
     let c = brushfire::run(&map, &Options::default()).unwrap();
     assert!(c.iter().all(|m| validate(&m).is_valid()));
-    assert_eq!(c.statistics().singular_edges > 0, true);
+    assert!(c.statistics().singular_edges > 0);
 }
 
 #[test]

@@ -418,11 +418,9 @@ pub fn judge(
                 .map(|s| s.to_string())
                 .or_else(|| p.downcast_ref::<String>().cloned())
                 .unwrap_or_default();
-            return Err(Bad::Panic(msg));
+            Err(Bad::Panic(msg))
         }
-        Ok(Err(e @ (Error::Internal(_) | Error::Io { .. }))) => {
-            return Err(Bad::Error(e.to_string()))
-        }
+        Ok(Err(e @ (Error::Internal(_) | Error::Io { .. }))) => Err(Bad::Error(e.to_string())),
         Ok(r) if took <= limit => Ok(r.is_ok()),
         Ok(_) => Err(Bad::Slow(took)),
     }

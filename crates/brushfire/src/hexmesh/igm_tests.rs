@@ -68,7 +68,7 @@ fn materialized(run: &ParamRun, complex: &Complex, lens: &dyn Fn(&Layout) -> Vec
     let layout = Layout::new(&*run.mesh, complex).unwrap();
     let lens = lens(&layout);
     let igm = materialize(
-        &*run.mesh,
+        &run.mesh,
         complex,
         &layout,
         &sigmas(complex, &layout, &lens),
@@ -179,10 +179,7 @@ fn an_inverted_tet_is_named() {
     let t = igm.tets.len() / 2;
     igm.params[t].swap(0, 1);
     igm.tets[t].swap(0, 1);
-    assert_eq!(
-        verify(&igm, &*run.mesh),
-        Err(IgmDefect::Inverted { tet: t })
-    );
+    assert_eq!(verify(&igm, &run.mesh), Err(IgmDefect::Inverted { tet: t }));
 }
 
 #[test]
@@ -191,7 +188,7 @@ fn a_missing_tet_breaks_the_hex_volume() {
     igm.tets.pop();
     igm.params.pop();
     assert!(matches!(
-        verify(&igm, &*run.mesh),
+        verify(&igm, &run.mesh),
         Err(IgmDefect::HexVolume { hexes: 8, .. })
     ));
 }
@@ -208,7 +205,7 @@ fn a_block_off_the_grid_breaks_the_integer_transitions() {
         }
     }
     assert!(matches!(
-        verify(&igm, &*run.mesh),
+        verify(&igm, &run.mesh),
         Err(IgmDefect::Translation { .. })
     ));
 }
@@ -229,7 +226,7 @@ fn a_vertex_moved_in_one_tet_breaks_seamlessness() {
     let step = Rational::new(1, 1000).unwrap();
     let p = igm.params[t].clone();
     igm.params[t][k] = std::array::from_fn(|i| &p[k][i] + &(&step * &(&p[a][i] - &p[b][i])));
-    let found = verify(&igm, &*run.mesh);
+    let found = verify(&igm, &run.mesh);
     assert!(matches!(found, Err(IgmDefect::NotSeamless(_))), "{found:?}");
 }
 

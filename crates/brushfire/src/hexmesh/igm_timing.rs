@@ -92,7 +92,7 @@ fn timed_and_cross_checked(name: &str, out: &ParamRun, lens: &dyn Fn(&Layout) ->
     let complex = &out.mc_plus;
     let layout = Layout::new(&*out.mesh, complex).unwrap();
     let lens = lens(&layout);
-    let igm = time(name, &*out.mesh, complex, &lens);
+    let igm = time(name, &out.mesh, complex, &lens);
     let extracted = realize(&*out.mesh, complex, &layout, &lens).unwrap();
     assert_eq!(
         extracted.hexes.len() as u64,
@@ -134,14 +134,14 @@ fn materialize_on_generated_models() {
         let layout = Layout::new(&*run.mesh, complex).unwrap();
         time(
             &format!("bracket n={n} halved"),
-            &*run.mesh,
+            &run.mesh,
             complex,
             &lengths(&layout, 2),
         );
         let stretched = stretched_lengths(&run, complex, n, BRACKET)(&layout);
         time(
             &format!("bracket n={n} stretched"),
-            &*run.mesh,
+            &run.mesh,
             complex,
             &stretched,
         );
@@ -150,7 +150,7 @@ fn materialize_on_generated_models() {
         let stretched = stretched_lengths(&run, mc, n, BRACKET)(&layout);
         time(
             &format!("bracket n={n} stretched, MC"),
-            &*run.mesh,
+            &run.mesh,
             mc,
             &stretched,
         );

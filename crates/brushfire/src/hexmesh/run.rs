@@ -188,7 +188,6 @@ fn solve(
     };
     let options = SolveOptions {
         time_limit: Some(time),
-        ..SolveOptions::default()
     };
     quantize::solve(&problem, &options)
         .map_err(|e| InternalError::new("quantization", e.to_string()))

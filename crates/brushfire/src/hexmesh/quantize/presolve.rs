@@ -188,7 +188,7 @@ pub(crate) fn presolve(
     let mut subproblem_of_root = vec![usize::MAX; classes.len()];
     let mut subproblems: Vec<Subproblem> = Vec::new();
     let mut local = vec![0; classes.len()];
-    for c in 0..classes.len() {
+    for (c, local_index) in local.iter_mut().enumerate() {
         let root = components.find(c);
         if subproblem_of_root[root] == usize::MAX {
             subproblem_of_root[root] = subproblems.len();
@@ -198,7 +198,7 @@ pub(crate) fn presolve(
             });
         }
         let s = &mut subproblems[subproblem_of_root[root]];
-        local[c] = s.classes.len();
+        *local_index = s.classes.len();
         s.classes.push(c);
     }
     for row in class_rows {

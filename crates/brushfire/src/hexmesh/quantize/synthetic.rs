@@ -88,9 +88,9 @@ fn tiles(
 fn walls_3d(tiles: &[Cuboid], ends: &[Rational; 3]) -> Vec<Cuboid> {
     let mut walls = Vec::new();
     for (i, a) in tiles.iter().enumerate() {
-        for k in 0..3 {
+        for (k, end) in ends.iter().enumerate() {
             for face in [&a.lo[k], &a.hi[k]] {
-                if face.is_zero() || *face == ends[k] {
+                if face.is_zero() || face == end {
                     let mut w = a.clone();
                     (w.lo[k], w.hi[k]) = (face.clone(), face.clone());
                     walls.push(w);
