@@ -95,8 +95,8 @@ fn options(input_walls: bool) -> Options {
 /// Every exact parametrization runs with the validator passing on every
 /// complex; our MC⁺ is no larger than the smaller of MC3D's two MC⁺ counts
 /// and our MC no larger than its MC (HANGER, HAND_Q and FANDISK (LI) reach
-/// MC3D's MC⁺ by the default MC⁺ rule, [`McPlusRule::Arc`]; HAND, a float
-/// file still above, is in the sanitized test below), our base complex (where both finished) is the same, and the walls stored in each
+/// MC3D's MC⁺ by the default MC⁺ rule, [`McPlusRule::Arc`]; the float files
+/// HAND and FANCY_RING are in the sanitized test below), our base complex (where both finished) is the same, and the walls stored in each
 /// MC3D-samples file give the block count MC3D reports for them.
 #[test]
 #[ignore = "needs dev data"]
@@ -198,7 +198,7 @@ fn the_mc_plus_rules_on_hanger_and_hand_q() {
 
 /// The float files, sanitized first (as MC3D does), through the whole
 /// pipeline with the validator on: raw, MC⁺ and MC. FANCY_RING matches
-/// MC3D's counts; HAND does not (see the assertion below).
+/// MC3D's counts; HAND's MC⁺ and MC are no larger than MC3D's.
 #[test]
 #[ignore = "needs dev data"]
 fn sanitized_float_files_against_the_reference() {
@@ -245,13 +245,12 @@ fn sanitized_float_files_against_the_reference() {
                 "{file}: MC3D's counts"
             );
         } else {
-            // Above the reference (raw 111, MC⁺ 70 and 55, MC 14), listed
-            // with our exact counts: our sanitization keeps the file's own
-            // values (it is exactly seamless as written), and on them our
-            // fire's raw complex is 20 % larger than MC3D's (whose fire also
-            // refines to 413,610 tets where ours refines to 310,551). No tie
-            // order or delayed fire of the best effort changes raw or MC.
-            assert_eq!([b.raw, b.mc_plus, b.mc], [133, 59, 20], "{file}");
+            // HAND: 112 / 55 / 14 against MC3D's 111 / 55 (2025) / 14. It
+            // was 133 / 59 / 20 while a step of the tet fire back towards
+            // its source cost nothing (see `param::fire`).
+            let plus = n("mc_plus_blocks").min(n("mc_plus_blocks_2025"));
+            assert!(b.mc_plus <= plus, "{file}: MC⁺ above MC3D's {plus}");
+            assert!(b.mc <= n("mc_blocks"), "{file}: MC above MC3D's");
         }
     }
 }

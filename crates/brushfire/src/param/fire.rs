@@ -517,11 +517,18 @@ impl<'a> Fire<'a> {
         let rear = |arena: &Arena, e: Edge| -> Result<Rational, InternalError> {
             Ok(along(arena, e[0])?.min(along(arena, e[1])?))
         };
+        // A step's extent is the travel along the direction counted either
+        // way (MC3D counts it so too): a front that turns back towards its
+        // source around an obstacle pays for the way back instead of running
+        // it for free (clamped at 0) or gaining distance (signed), so it no
+        // longer outruns the walls ahead of it. HAND: raw / MC⁺ / MC 112 /
+        // 55 / 14 against 133 / 59 / 20 clamped and 134 / 59 / 19 signed
+        // (MC3D: 111 / 55 / 14).
         let start = rear(&self.arena, from.edge)?;
         let mut reach: Vec<(Edge, Rational)> = Vec::with_capacity(2);
         for e in edges.into_iter().filter(|e| *e != from.edge) {
             let extent = &rear(&self.arena, e)? - &start;
-            reach.push((e, &from.distance + &extent.max(Rational::ZERO)));
+            reach.push((e, &from.distance + &extent.abs()));
         }
         for (e, d) in reach {
             if self.arena.is_special(&e) {
