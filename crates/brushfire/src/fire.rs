@@ -35,6 +35,11 @@ pub enum Ignition {
     /// Sparse serial construction ([`crate::Options::serial`]): one source
     /// at a time, each traced to exhaustion, unnecessary ones skipped.
     Serial,
+    /// Chain by chain, the chains of singular edges with the most edges
+    /// first (then by their lowest canonical key; canonical order within a
+    /// chain), so that fronts meeting at equal distance stop in favour of
+    /// the longest singular arcs' walls ([`longest_chains_first`]).
+    LongestFirst,
     /// Increasing canonical order, each chain of singular edges starting
     /// late by a pseudo-random number of steps (0 to [`MAX_DELAY`]) drawn
     /// from this seed and the chain's position ([`Ignition::delay`]).
@@ -98,6 +103,19 @@ pub fn chain_keys<K: Ord + Copy>(edges: &[[u32; 2]], key: impl Fn(usize) -> K) -
         .collect()
 }
 
+/// The order in which to take items whose chains are `chains` (per item,
+/// its chain's key, from [`chain_keys`]): the chains with the most items
+/// first, then by key, each chain's items in their given order.
+pub fn longest_chains_first<K: Ord + Copy + std::hash::Hash>(chains: &[K]) -> Vec<usize> {
+    let mut size: FxHashMap<K, usize> = FxHashMap::default();
+    for &k in chains {
+        *size.entry(k).or_default() += 1;
+    }
+    let mut order: Vec<usize> = (0..chains.len()).collect();
+    order.sort_by_key(|&i| (std::cmp::Reverse(size[&chains[i]]), chains[i]));
+    order
+}
+
 /// A queue of fronts by whole distance, first in first out among equals:
 /// with every source at distance 0 it pops exactly as one FIFO queue does
 /// (every push is one step farther than the entry that made it), and with
@@ -148,6 +166,13 @@ mod tests {
         let edges = [[0, 1], [1, 2], [4, 5], [5, 6], [5, 7]];
         let keys = chain_keys(&edges, |i| [10, 3, 7, 2, 9][i]);
         assert_eq!(keys, vec![3, 3, 7, 2, 9]);
+    }
+
+    #[test]
+    fn longest_chains_go_first_in_their_own_order() {
+        // Chains keyed 3 (two items), 7 (three) and 2 (one).
+        let chains = [3, 7, 2, 7, 3, 7];
+        assert_eq!(longest_chains_first(&chains), vec![1, 3, 5, 0, 4, 2]);
     }
 
     #[test]
