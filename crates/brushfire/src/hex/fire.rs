@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 use super::mesh::HexMesh;
 use crate::cells::CellMesh;
 use crate::exact::Rational;
-use crate::fire::{chain_keys, FireRule, Fronts, Ignition};
+use crate::fire::{chain_keys, longest_chains_first, FireRule, Fronts, Ignition};
 use crate::ids::{EdgeId, FacetId};
 use crate::walls::Walls;
 
@@ -32,7 +32,8 @@ impl HexMesh {
     /// queue, since every push is one step farther than the entry that made
     /// it. Insertion follows the mesh's canonical order, not its numbering:
     /// singular edges by rank (in reverse for [`Ignition::Reverse`]), the
-    /// facets one entry pushes by rank. With [`Ignition::Delayed`], each
+    /// facets one entry pushes by rank ([`Ignition::LongestFirst`]: chain
+    /// by chain, the longest first). With [`Ignition::Delayed`], each
     /// chain of singular edges starts that many layers late (keyed by its
     /// lowest edge rank). Boundary facets are tagged at the end.
     pub fn burn(&self, rule: FireRule, ignition: Ignition) -> Walls {
@@ -52,7 +53,12 @@ impl HexMesh {
         let ends: Vec<[u32; 2]> = (sources.iter())
             .map(|&e| self.edge_vertices(e).map(|v| v.0))
             .collect();
-        let chains = chain_keys(&ends, |i| canonical.edge_rank[sources[i].index()]);
+        let mut chains = chain_keys(&ends, |i| canonical.edge_rank[sources[i].index()]);
+        if ignition == Ignition::LongestFirst {
+            let order = longest_chains_first(&chains);
+            sources = order.iter().map(|&i| sources[i]).collect();
+            chains = order.iter().map(|&i| chains[i]).collect();
+        }
         let mut pushes: Vec<(EdgeId, FacetId)> = Vec::new();
         for (e, chain) in sources.into_iter().zip(chains) {
             let delay = ignition.delay(u64::from(chain)) as u32;

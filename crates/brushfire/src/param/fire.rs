@@ -20,7 +20,7 @@ use super::arena::{broken, edge, face, Arena, Edge, Face, Fan};
 use super::input::ParamInput;
 use crate::error::InternalError;
 use crate::exact::Rational;
-use crate::fire::{chain_keys, FireRule, Ignition, SerialCount};
+use crate::fire::{chain_keys, longest_chains_first, FireRule, Ignition, SerialCount};
 use crate::frame::{Axis, Dir, Rotation};
 use crate::topology::NO_CELL;
 
@@ -210,6 +210,11 @@ impl<'a> Fire<'a> {
         let mut sources = self.sources_by_place();
         if ignition.is_reversed() {
             sources.reverse();
+        }
+        if ignition == Ignition::LongestFirst {
+            let chains = chain_keys(&sources, |i| self.edge_place(&sources[i]));
+            let order = longest_chains_first(&chains);
+            sources = order.iter().map(|&i| sources[i]).collect();
         }
         let delays = self.delays(&sources, ignition, |e| self.edge_place(e));
         for (e, delay) in sources.into_iter().zip(delays) {
