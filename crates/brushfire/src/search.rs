@@ -20,14 +20,17 @@ use crate::seeded::mix;
 pub enum Effort {
     /// One fire, one tie order: the paper's algorithms as stated.
     Fast,
-    /// A hex mesh burns in both ignition orders and each reduction plays
-    /// the four fixed tie orders; a parametrization burns once (its fire
-    /// refines the mesh, the dominant cost) with the four tie orders.
+    /// A hex mesh burns in three ignition orders (singular edges in
+    /// canonical order, reversed, and the longest chains of singular edges
+    /// first) and each reduction plays the four fixed tie orders; a
+    /// parametrization burns once (its fire refines the mesh, the dominant
+    /// cost) with the four tie orders.
     #[default]
     Default,
     /// Also fires whose singular arcs start after seeded pseudo-random
     /// delays (propagation-delay variation, per chain of singular edges), on
-    /// both kinds of input, and reductions with seeded pseudo-random tie
+    /// both kinds of input (and on a parametrization the three ignition
+    /// orders of a hex mesh's default), and reductions with seeded pseudo-random tie
     /// orders. Each fire is a full trace: several times the default's time.
     Best,
 }
@@ -62,7 +65,7 @@ impl FromStr for Effort {
     }
 }
 
-/// Delayed fires `best` adds on a hex mesh (to the two ignition orders).
+/// Delayed fires `best` adds on a hex mesh (to the three ignition orders).
 const DELAYED_HEX_FIRES: u64 = 10;
 /// Delayed fires `best` adds on a parametrization (each refines its own mesh).
 const DELAYED_PARAM_FIRES: u64 = 3;
@@ -85,14 +88,14 @@ pub(crate) struct Orders {
 impl Orders {
     /// Drop orders beyond the game budget for a raw complex of `blocks`
     /// blocks: random tie orders first, then delayed fires, never below the
-    /// default's two fires and four tie orders.
+    /// default's three fires and four tie orders.
     pub(crate) fn fit(&mut self, blocks: usize) {
         let games = (GAME_BUDGET / blocks.max(1)).max(8);
         let fixed = TieBreak::ALL.len().min(self.ties.len());
         while self.ignitions.len() * self.ties.len() > games && self.ties.len() > fixed {
             self.ties.pop();
         }
-        while self.ignitions.len() * self.ties.len() > games && self.ignitions.len() > 2 {
+        while self.ignitions.len() * self.ties.len() > games && self.ignitions.len() > 3 {
             self.ignitions.pop();
         }
     }
@@ -110,7 +113,7 @@ pub(crate) fn orders(effort: Effort, seed: u64, refines: bool) -> Orders {
             ignitions: if refines {
                 vec![Ignition::Forward]
             } else {
-                vec![Ignition::Forward, Ignition::Reverse]
+                vec![Ignition::Forward, Ignition::Reverse, Ignition::LongestFirst]
             },
             ties: TieBreak::ALL.to_vec(),
         },
@@ -120,7 +123,7 @@ pub(crate) fn orders(effort: Effort, seed: u64, refines: bool) -> Orders {
             } else {
                 DELAYED_HEX_FIRES
             };
-            let mut ignitions = vec![Ignition::Forward, Ignition::Reverse];
+            let mut ignitions = vec![Ignition::Forward, Ignition::Reverse, Ignition::LongestFirst];
             ignitions.extend((0..delayed).map(|i| Ignition::Delayed(mix(seed, i))));
             let mut ties = TieBreak::ALL.to_vec();
             ties.extend((0..RANDOM_TIES).map(|i| TieBreak::Random(mix(seed, 1000 + i))));
@@ -157,10 +160,10 @@ mod tests {
         big.fit(8_000);
         assert_eq!((big.ignitions.len(), big.ties.len()), (6, 4));
         big.fit(1_000_000);
-        assert_eq!((big.ignitions.len(), big.ties.len()), (2, 4));
+        assert_eq!((big.ignitions.len(), big.ties.len()), (3, 4));
         let mut small = orders(Effort::Best, 0, false);
         small.fit(100);
-        assert_eq!((small.ignitions.len(), small.ties.len()), (12, 28));
+        assert_eq!((small.ignitions.len(), small.ties.len()), (13, 28));
         assert_ne!(
             orders(Effort::Best, 1, false).ignitions,
             orders(Effort::Best, 2, false).ignitions

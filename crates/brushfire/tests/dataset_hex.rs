@@ -117,24 +117,15 @@ fn every_dev_hex_mesh() {
 /// Meshes where our raw complex or MC⁺ is above MC3D's, with our raw, MC⁺
 /// and MC asserted exactly so that they cannot silently grow. Ties go by
 /// position instead of by id (renumbering invariance, issue 13 item 3), and
-/// the id order of these files happened to suit MC3D (with ids: raw 128 and
-/// MC⁺ 121 on the first, raw 215 and MC⁺ 167 on the second).
-/// - ROCKERARM: only the raw complex is above (129 against 128); MC⁺ 116
-///   and MC 33 are below MC3D's 123 and 47.
-/// - LEGO_L2: raw 251 and MC⁺ 185 against 215 and 167 (MC 52 is below
-///   59). The MC⁺ rule makes no difference here (185 with either).
-///   `Effort::Best` gave 251 / 179 / 52 under the paper's literal rule: its
-///   delayed fires never give a smaller raw complex here.
-const ABOVE_THE_REFERENCE: &[(&str, [usize; 3])] = &[
-    (
-        "hex/hexalab/2016_cherchi_pcsimp/rockerarm_polycube_out.mesh",
-        [129, 116, 33],
-    ),
-    (
-        "hex/hexalab/2019_cherchi_selpad/Lego_L2.mesh",
-        [251, 185, 52],
-    ),
-];
+/// the id order of this file happened to suit MC3D (with ids: raw 128 and
+/// MC⁺ 121). Only the raw complex is above (129 against 128); MC⁺ 116 and
+/// MC 33 are below MC3D's 123 and 47. (LEGO_L2 was here, at raw 251 and MC⁺
+/// 185 against 215 and 167, until the default effort added the fire that
+/// ignites the longest chains of singular edges first: 215 / 167 / 52.)
+const ABOVE_THE_REFERENCE: &[(&str, [usize; 3])] = &[(
+    "hex/hexalab/2016_cherchi_pcsimp/rockerarm_polycube_out.mesh",
+    [129, 116, 33],
+)];
 
 /// The base complex is unique: ours equals MC3D's on every mesh it ran on,
 /// and our raw, MC⁺ and MC are no larger than its (but on the files of
