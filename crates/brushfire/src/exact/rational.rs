@@ -2,14 +2,19 @@
 //!
 //! Values whose numerator and denominator fit in `i64` are stored inline and
 //! computed with `i128` intermediates; anything larger falls back to an
-//! arbitrary-precision [`BigRational`]. The representation is canonical (a
-//! value that fits inline is always inline, fractions are always reduced, the
-//! denominator is positive), so structural equality and hashing are exact.
+//! arbitrary-precision [`BigRational`], shared by reference count: copies of
+//! a wide value (a split point's parameter in every piece of a tet, the
+//! refined mesh's copy of the arena's parameters) share one allocation, so a
+//! clone neither allocates nor copies digits. The representation is
+//! canonical (a value that fits inline is always inline, fractions are
+//! always reduced, the denominator is positive), so structural equality and
+//! hashing are exact.
 
 use std::cmp::Ordering;
 use std::fmt;
 use std::hash::{Hash, Hasher};
 use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::sync::Arc;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -21,8 +26,8 @@ pub struct Rational(Repr);
 enum Repr {
     /// `num / den` with `den > 0` and `gcd(num, den) == 1`.
     Small { num: i64, den: i64 },
-    /// Only for values that do not fit `Small`.
-    Big(Box<BigRational>),
+    /// Only for values that do not fit `Small`; immutable and shared.
+    Big(Arc<BigRational>),
 }
 
 use super::gcd::{gcd, gcd_u128};
@@ -90,7 +95,7 @@ impl Rational {
         }
         match (i64::try_from(num), i64::try_from(den)) {
             (Ok(num), Ok(den)) => Rational(Repr::Small { num, den }),
-            _ => Rational(Repr::Big(Box::new(BigRational::new_raw(
+            _ => Rational(Repr::Big(Arc::new(BigRational::new_raw(
                 BigInt::from(num),
                 BigInt::from(den),
             )))),
@@ -141,31 +146,21 @@ impl Rational {
         if let (Some(num), Some(den)) = (r.numer().to_i64(), r.denom().to_i64()) {
             return Rational(Repr::Small { num, den });
         }
-        Rational(Repr::Big(Box::new(r)))
+        Rational(Repr::Big(Arc::new(r)))
     }
 
-    /// `(m, k)` with `self == m / (3 · 2^k)`, when the denominator is a
-    /// power of two or three times one (as volumes of dyadic tets are).
-    pub(super) fn third_dyadic_parts(&self) -> Option<(BigInt, u64)> {
+    /// `(n, odd, k)` with `self == n / (odd · 2^k)` and `odd` odd.
+    pub(super) fn odd_and_twos(&self) -> (BigInt, num_bigint::BigUint, u64) {
         match &self.0 {
             Repr::Small { num, den } => {
                 let k = den.trailing_zeros();
-                match den >> k {
-                    1 => Some((BigInt::from(*num) * 3, u64::from(k))),
-                    3 => Some((BigInt::from(*num), u64::from(k))),
-                    _ => None,
-                }
+                let odd = num_bigint::BigUint::from((den >> k) as u64);
+                (BigInt::from(*num), odd, u64::from(k))
             }
             Repr::Big(b) => {
-                let d = b.denom();
+                let d = b.denom().magnitude();
                 let k = d.trailing_zeros().unwrap_or(0);
-                if d.bits() == k + 1 {
-                    Some((b.numer() * 3, k))
-                } else if d.bits() == k + 2 && (d >> k) == BigInt::from(3) {
-                    Some((b.numer().clone(), k))
-                } else {
-                    None
-                }
+                (b.numer().clone(), d >> k, k)
             }
         }
     }
@@ -231,6 +226,15 @@ impl Rational {
                 BigRational::new_raw(BigInt::from(*num), BigInt::from(*den))
             }
             Repr::Big(b) => (**b).clone(),
+        }
+    }
+
+    /// `(numerator, denominator)` when the value is stored inline.
+    #[inline]
+    pub(crate) fn inline_parts(&self) -> Option<(i64, i64)> {
+        match self.0 {
+            Repr::Small { num, den } => Some((num, den)),
+            Repr::Big(_) => None,
         }
     }
 
@@ -424,7 +428,9 @@ impl PartialEq for Rational {
             // Canonical form: equal values have equal parts. (`BigRational`'s
             // own `==` expands both into continued fractions, a big division
             // per step.)
-            (Repr::Big(a), Repr::Big(b)) => a.numer() == b.numer() && a.denom() == b.denom(),
+            (Repr::Big(a), Repr::Big(b)) => {
+                Arc::ptr_eq(a, b) || (a.numer() == b.numer() && a.denom() == b.denom())
+            }
             // Canonical form: an inline value never equals a big one.
             _ => false,
         }
@@ -463,6 +469,7 @@ impl Ord for Rational {
                     (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
                 }
             }
+            (Repr::Big(a), Repr::Big(b)) if Arc::ptr_eq(a, b) => Ordering::Equal,
             _ => match self.signum().cmp(&other.signum()) {
                 Ordering::Equal => {
                     if let Some(order) = approximate_order(self, other) {

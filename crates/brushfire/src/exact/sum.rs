@@ -1,28 +1,26 @@
 //! Exact sums of many rationals.
 //!
 //! Adding rationals one by one reduces every partial sum by a gcd of ever
-//! larger numbers. Parameters written from doubles are dyadic (their
-//! denominators are powers of two), and the areas and volumes made from
-//! them have denominators `2^k` or `3 · 2^k` (a tet's volume carries a
-//! sixth): those terms are gathered as one integer over `3 · 2^k`, with
-//! shifts and no gcd at all. The other terms (with the odd denominators of
-//! points where the fire split an edge) are kept apart and added pairwise as
-//! unreduced fractions, so that a comparison needs no gcd of the large
-//! numbers a partial sum of them can have.
+//! larger numbers. Instead, terms are gathered by the odd part of their
+//! denominators: terms that share one (all dyadic ones, whose odd part is 1;
+//! a tet's volume carries a sixth, odd part 3; the pieces of one split tet,
+//! whose points share their denominators' odd factors) add up as one
+//! integer over `odd · 2^k`, with shifts and no gcd at all. The groups are
+//! then added pairwise as unreduced fractions, so that a comparison needs no
+//! gcd of the large numbers such a sum can have.
 
-use num_bigint::BigInt;
+use num_bigint::{BigInt, BigUint};
 use num_traits::Zero;
+use rustc_hash::FxHashMap;
 
 use super::Rational;
 
 /// A running exact sum.
 #[derive(Clone, Debug, Default)]
 pub struct Sum {
-    /// The terms of denominator `2^k` or `3 · 2^k`: `dyadic / (3 · 2^exponent)`.
-    dyadic: BigInt,
-    exponent: u64,
-    /// The other terms.
-    rest: Vec<Rational>,
+    /// Per odd part `o` of the terms' denominators: their sum as
+    /// `numerator / (o · 2^exponent)`.
+    groups: FxHashMap<BigUint, (BigInt, u64)>,
     /// Terms small enough to add inline, while their sum stays so.
     inline: Rational,
 }
@@ -37,28 +35,29 @@ impl Sum {
             self.inline = &self.inline + x;
             return;
         }
-        let Some((num, k)) = x.third_dyadic_parts() else {
-            self.rest.push(x.clone());
-            return;
-        };
-        if k > self.exponent {
-            if !self.dyadic.is_zero() {
-                self.dyadic <<= k - self.exponent;
+        let (num, odd, k) = x.odd_and_twos();
+        let (sum, exponent) = self
+            .groups
+            .entry(odd)
+            .or_insert_with(|| (BigInt::zero(), k));
+        if k > *exponent {
+            if !sum.is_zero() {
+                *sum <<= k - *exponent;
             }
-            self.exponent = k;
+            *exponent = k;
         }
-        self.dyadic += num << (self.exponent - k);
+        *sum += num << (*exponent - k);
     }
 
     /// The sum so far as an unreduced fraction `(numerator, denominator > 0)`.
     fn fraction(&self) -> (BigInt, BigInt) {
-        let mut terms: Vec<(BigInt, BigInt)> = self
-            .rest
-            .iter()
-            .chain([&self.inline])
-            .map(Rational::big_parts)
-            .collect();
-        terms.push((self.dyadic.clone(), BigInt::from(3) << self.exponent));
+        // Any order of the groups gives the same exact value.
+        let mut terms: Vec<(BigInt, BigInt)> = vec![self.inline.big_parts()];
+        terms.extend(
+            self.groups
+                .iter()
+                .map(|(odd, (n, k))| (n.clone(), BigInt::from(odd.clone()) << *k)),
+        );
         while terms.len() > 1 {
             let mut next = Vec::with_capacity(terms.len().div_ceil(2));
             let mut pairs = terms.into_iter();
