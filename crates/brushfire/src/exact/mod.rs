@@ -5,8 +5,10 @@ mod gcd;
 mod parse;
 mod rational;
 mod sum;
+mod word;
 
 pub use filter::{decide, Approx, Field};
 pub use parse::{ParseError, MAX_DIGITS};
 pub use rational::{dyadic_parts, over_common_denominator, over_dyadic_denominator, Rational};
 pub use sum::Sum;
+pub use word::{over_word_denominator, over_word_power};

@@ -4,7 +4,8 @@
 use num_bigint::BigInt;
 
 use crate::exact::{
-    decide, over_common_denominator, over_dyadic_denominator, Approx, Field, Rational,
+    decide, over_common_denominator, over_dyadic_denominator, over_word_denominator,
+    over_word_power, Approx, Field, Rational,
 };
 use crate::frame::{Rotation, Transition};
 
@@ -30,24 +31,36 @@ pub fn cross(a: &P3, b: &P3) -> P3 {
     ]
 }
 
-/// Six times the signed volume of the tet `p`. Wide parameters are brought
-/// to one denominator and the determinant taken in integers.
+/// Six times the signed volume of the tet `p`. Parameters are brought to
+/// one denominator and the determinant taken in integers.
 pub fn volume6(p: &[P3; 4]) -> Rational {
-    if p.iter().flatten().all(Rational::is_inline) {
-        return dot(
-            &sub(&p[1], &p[0]),
-            &cross(&sub(&p[2], &p[0]), &sub(&p[3], &p[0])),
-        );
-    }
-    scaled_volume(p, false)
+    word_volume(p, false).unwrap_or_else(|| scaled_volume(p, false))
 }
 
 /// The signed volume of the tet `p`.
 pub fn volume(p: &[P3; 4]) -> Rational {
-    if p.iter().flatten().all(Rational::is_inline) {
-        return &volume6(p) / &Rational::from_int(6);
-    }
-    scaled_volume(p, true)
+    word_volume(p, true).unwrap_or_else(|| scaled_volume(p, true))
+}
+
+/// The determinant of a tet whose parameters share a machine-word
+/// denominator (`/ 6` when `sixth`): differences and 2×2 minors in `i128`,
+/// only the last products in big integers. `None` when a value is wide or
+/// a minor overflows.
+fn word_volume(p: &[P3; 4], sixth: bool) -> Option<Rational> {
+    let values: [&Rational; 12] = std::array::from_fn(|k| &p[k / 3][k % 3]);
+    let (n, den) = over_word_denominator(values)?;
+    let e: [[i128; 3]; 3] =
+        std::array::from_fn(|k| std::array::from_fn(|i| n[3 * (k + 1) + i] as i128 - n[i] as i128));
+    let minor = |i: usize, j: usize| {
+        e[1][i]
+            .checked_mul(e[2][j])?
+            .checked_sub(e[1][j].checked_mul(e[2][i])?)
+    };
+    let c = [minor(1, 2)?, minor(2, 0)?, minor(0, 1)?];
+    let det = (0..3)
+        .map(|i| BigInt::from(e[0][i]) * BigInt::from(c[i]))
+        .sum::<BigInt>();
+    Some(over_word_power(det, den, 3, sixth))
 }
 
 /// The determinant of a tet of wide parameters over one common denominator
@@ -79,14 +92,16 @@ fn determinant(n: &[BigInt]) -> BigInt {
 /// Twice the signed area of the triangle `[a, b, c]` projected on the plane
 /// of axes `i` and `j`.
 pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
-    if [a, b, c]
-        .iter()
-        .all(|p| p[i].is_inline() && p[j].is_inline())
-    {
-        let (u, v) = (sub(b, a), sub(c, a));
-        return &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
-    }
     let values = [&a[i], &a[j], &b[i], &b[j], &c[i], &c[j]];
+    if let Some((n, den)) = over_word_denominator(values) {
+        let d = |k: usize| n[k] as i128 - n[k % 2] as i128;
+        let cross = (d(2).checked_mul(d(5)))
+            .zip(d(3).checked_mul(d(4)))
+            .and_then(|(x, y)| x.checked_sub(y));
+        if let Some(cross) = cross {
+            return over_word_power(BigInt::from(cross), den, 2, false);
+        }
+    }
     let cross = |n: &[BigInt]| {
         let (ui, uj, vi, vj) = (&n[2] - &n[0], &n[3] - &n[1], &n[4] - &n[0], &n[5] - &n[1]);
         ui * vj - uj * vi
@@ -243,6 +258,61 @@ mod tests {
             area2(&wider[3], &wider[1], &wider[2], 0, 1),
             &(&u[0] * &v[1]) - &(&u[1] * &v[0])
         );
+    }
+
+    #[test]
+    fn word_volumes_and_areas_match_term_by_term_arithmetic() {
+        let w = |s: &str| Rational::parse(s).unwrap();
+        // Inline values over dyadic, decimal and mixed denominators, with
+        // minors near the top of i128 and a numerator at the edge of i64.
+        let tets: [[P3; 4]; 3] = [
+            [
+                [
+                    w("-70502439/4194304"),
+                    w("8455942321775/2199023255552"),
+                    w("0"),
+                ],
+                [w("33520254591437/8796093022208"), w("1/3"), w("-5")],
+                [w("7"), w("-154935164288427/17592186044416"), w("1/7")],
+                [w("63067446563843/4398046511104"), w("2/5"), w("9/17")],
+            ],
+            [
+                [w("0.40781000000000001"), w("-0.00413097000000003"), w("1")],
+                [
+                    w("0.40786600000000001"),
+                    w("-0.040320399999999999"),
+                    w("-0.190272"),
+                ],
+                [w("0.39493099999999998"), w("0"), w("-0.17783599999999999")],
+                [
+                    w("-3"),
+                    w("-0.040712199999999997"),
+                    w("-0.17780599999999999"),
+                ],
+            ],
+            [
+                [w("4611686018427387903"), w("0"), w("0")],
+                [w("-4611686018427387903"), w("1"), w("0")],
+                [w("0"), w("-4611686018427387903"), w("1")],
+                [w("0"), w("0"), w("4611686018427387903")],
+            ],
+        ];
+        for tet in &tets {
+            assert!(tet.iter().flatten().all(Rational::is_inline));
+            let plain = dot(
+                &sub(&tet[1], &tet[0]),
+                &cross(&sub(&tet[2], &tet[0]), &sub(&tet[3], &tet[0])),
+            );
+            assert_eq!(volume6(tet), plain);
+            assert_eq!(volume(tet), &plain / &Rational::from_int(6));
+            for (i, j) in [(0, 1), (1, 2), (2, 0)] {
+                let (u, v) = (sub(&tet[1], &tet[3]), sub(&tet[2], &tet[3]));
+                assert_eq!(
+                    area2(&tet[3], &tet[1], &tet[2], i, j),
+                    &(&u[i] * &v[j]) - &(&u[j] * &v[i])
+                );
+            }
+        }
     }
 
     #[test]
