@@ -460,20 +460,27 @@ impl TetMesh {
     /// its parametric volume in `input` (which this mesh refines). An input
     /// tet kept whole, with the same parameters, keeps its volume.
     pub fn volume_mismatch(&self, input: &TetMesh) -> Option<usize> {
-        let mut sums = vec![crate::exact::Sum::default(); input.tet_count()];
         let mut pieces = vec![0usize; input.tet_count()];
         for t in 0..self.tet_count() {
             pieces[self.original[t] as usize] += 1;
         }
+        // Only the input tets that were split (or changed) need a sum.
+        let mut sums: FxHashMap<usize, crate::exact::Sum> = FxHashMap::default();
         for t in 0..self.tet_count() {
             let o = self.original[t] as usize;
             if pieces[o] == 1 && o == t && self.unchanged_from(input, t) {
-                sums[o].add(&input.cell_volume(CellId::new(o)));
                 continue;
             }
-            sums[o].add(&self.cell_volume(CellId::new(t)));
+            sums.entry(o)
+                .or_default()
+                .add(&self.cell_volume(CellId::new(t)));
         }
-        (0..input.tet_count()).find(|&o| !sums[o].equals(&input.cell_volume(CellId::new(o))))
+        (0..input.tet_count()).find(|&o| {
+            pieces[o] == 0
+                || sums
+                    .get(&o)
+                    .is_some_and(|s| !s.equals(&input.cell_volume(CellId::new(o))))
+        })
     }
 }
 
