@@ -95,7 +95,8 @@ pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
     let values = [&a[i], &a[j], &b[i], &b[j], &c[i], &c[j]];
     if let Some((n, den)) = over_word_denominator(values) {
         let d = |k: usize| n[k] as i128 - n[k % 2] as i128;
-        let cross = (d(2).checked_mul(d(5)))
+        let cross = d(2)
+            .checked_mul(d(5))
             .zip(d(3).checked_mul(d(4)))
             .and_then(|(x, y)| x.checked_sub(y));
         if let Some(cross) = cross {
