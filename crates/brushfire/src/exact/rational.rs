@@ -193,22 +193,28 @@ impl Rational {
         let shift = num.trailing_zeros().unwrap_or(0).min(twos);
         let mut num = num >> shift;
         let mut den = BigInt::one();
+        // The denominator's product, gathered in a word while it fits.
+        let mut word: u128 = 1;
         for &f in odd_factors {
             debug_assert!(f % 2 == 1);
             let mut f = f;
             while f > 1 {
-                let r = (num.magnitude() % f)
-                    .to_u128()
-                    .expect("a remainder below f");
-                let g = gcd_u128(r, f);
+                let g = gcd_u128(remainder(num.magnitude(), f), f);
                 if g == 1 {
                     break;
                 }
                 num /= g;
                 f /= g;
             }
-            den *= f;
+            match word.checked_mul(f) {
+                Some(p) => word = p,
+                None => {
+                    den *= word;
+                    word = f;
+                }
+            }
         }
+        den *= word;
         Self::from_reduced_parts(num, den << (twos - shift))
     }
 
@@ -374,6 +380,19 @@ impl Rational {
             self
         }
     }
+}
+
+/// `x mod f` for `f > 0`: digit by digit in `u128` when `f` fits a word
+/// (no big division, no allocation), else by big division.
+fn remainder(x: &num_bigint::BigUint, f: u128) -> u128 {
+    if let Ok(small) = u64::try_from(f) {
+        let small = u128::from(small);
+        return x
+            .iter_u64_digits()
+            .rev()
+            .fold(0u128, |r, d| ((r << 64) | u128::from(d)) % small);
+    }
+    (x % f).to_u128().expect("a remainder below f")
 }
 
 /// `(m, e)` with `|x| = m · 2^e` for a finite double `x`: its mantissa (with
@@ -851,6 +870,23 @@ mod tests {
 
     fn r(n: i64, d: i64) -> Rational {
         Rational::new(n, d).unwrap()
+    }
+
+    #[test]
+    fn remainders_by_words_and_wide_factors() {
+        let x: num_bigint::BigUint = num_bigint::BigUint::from(3u8).pow(200) + 12345u32;
+        for f in [
+            1u128,
+            3,
+            7,
+            (1 << 45) + 7,
+            u64::MAX as u128,
+            (1 << 64) + 13,
+            u128::MAX,
+        ] {
+            assert_eq!(remainder(&x, f), (&x % f).to_u128().unwrap(), "mod {f}");
+        }
+        assert_eq!(remainder(&num_bigint::BigUint::from(0u8), 5), 0);
     }
 
     #[test]
