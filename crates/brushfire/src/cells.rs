@@ -8,6 +8,8 @@
 
 use std::borrow::Cow;
 
+use rayon::prelude::*;
+
 use crate::exact::Rational;
 use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
@@ -35,7 +37,7 @@ impl EdgeFan<'_> {
 }
 
 /// A cell mesh with a parametrization, as seen by the mesh-independent stages.
-pub trait CellMesh {
+pub trait CellMesh: Sync {
     /// Facets per cell: 6 for hexahedra, 4 for tetrahedra.
     const FACETS_PER_CELL: usize;
     /// Corners per cell: 8 or 4.
@@ -198,21 +200,25 @@ pub struct Canonical {
 }
 
 impl Canonical {
-    /// The canonical order of `mesh`.
+    /// The canonical order of `mesh`. The sorts run in parallel on keys
+    /// stored beside the ids; every key is distinct (ties go by id), so
+    /// the order is the same with any thread count.
     pub fn of<M: CellMesh + ?Sized>(mesh: &M) -> Canonical {
-        let mut vertices: Vec<u32> = (0..mesh.vertex_count() as u32).collect();
-        let position = |v: u32| mesh.position(VertexId(v));
-        vertices.sort_by(|&a, &b| {
-            let (p, q) = (position(a), position(b));
+        let mut vertices: Vec<([f64; 3], u32)> = (0..mesh.vertex_count() as u32)
+            .into_par_iter()
+            .map(|v| (mesh.position(VertexId(v)), v))
+            .collect();
+        vertices.par_sort_unstable_by(|(p, a), (q, b)| {
             (p[0].total_cmp(&q[0]))
                 .then(p[1].total_cmp(&q[1]))
                 .then(p[2].total_cmp(&q[2]))
-                .then(a.cmp(&b))
+                .then(a.cmp(b))
         });
         let mut vertex_rank = vec![0u32; vertices.len()];
-        for (r, &v) in vertices.iter().enumerate() {
+        for (r, &(_, v)) in vertices.iter().enumerate() {
             vertex_rank[v as usize] = r as u32;
         }
+        drop(vertices);
         let rank_of = |sorted: &[u32]| {
             let mut rank = vec![0u32; sorted.len()];
             for (r, &x) in sorted.iter().enumerate() {
@@ -220,15 +226,14 @@ impl Canonical {
             }
             rank
         };
-        let edges: Vec<[VertexId; 2]> = (0..mesh.edge_count())
-            .map(|e| mesh.edge_vertices(EdgeId::new(e)))
-            .collect();
-        let edges = by_corners(&vertex_rank, edges.len(), |e| &edges[e]);
-        let facets = by_corners(&vertex_rank, mesh.facet_count(), |f| {
-            mesh.facet_vertices(FacetId::new(f))
+        let edges = by_corners::<2, _>(mesh.edge_count(), |e, key| {
+            fill_key(&vertex_rank, &mesh.edge_vertices(EdgeId::new(e)), key)
         });
-        let cells = by_corners(&vertex_rank, mesh.cell_count(), |c| {
-            mesh.cell_vertices(CellId::new(c))
+        let facets = by_corners::<4, _>(mesh.facet_count(), |f, key| {
+            fill_key(&vertex_rank, mesh.facet_vertices(FacetId::new(f)), key)
+        });
+        let cells = by_corners::<8, _>(mesh.cell_count(), |c, key| {
+            fill_key(&vertex_rank, mesh.cell_vertices(CellId::new(c)), key)
         });
         Canonical {
             edge_rank: rank_of(&edges),
@@ -240,25 +245,32 @@ impl Canonical {
     }
 }
 
+/// Write the ranks of `corners` into `key` (unused slots stay `u32::MAX`).
+fn fill_key(vertex_rank: &[u32], corners: &[VertexId], key: &mut [u32]) {
+    assert!(corners.len() <= key.len(), "more corners than a key holds");
+    for (slot, v) in key.iter_mut().zip(corners) {
+        *slot = vertex_rank[v.index()];
+    }
+}
+
 /// The ids `0..count` sorted by their elements' corners: the corners' ranks
+/// (written by `corners` into a key of `K` slots, the rest `u32::MAX`)
 /// sorted, compared lexicographically (then by id, for elements with the
-/// same corners, which a conforming mesh does not have).
-fn by_corners<'m>(
-    vertex_rank: &[u32],
-    count: usize,
-    corners: impl Fn(usize) -> &'m [VertexId],
-) -> Vec<u32> {
-    let keys: Vec<[u32; 8]> = (0..count)
+/// same corners, which a conforming mesh does not have). Padding every key
+/// with `u32::MAX` makes the order that of the corner ranks alone.
+fn by_corners<const K: usize, F>(count: usize, corners: F) -> Vec<u32>
+where
+    F: Fn(usize, &mut [u32; K]) + Sync,
+{
+    let mut keyed: Vec<([u32; K], u32)> = (0..count)
+        .into_par_iter()
         .map(|i| {
-            let mut k = [u32::MAX; 8];
-            for (slot, v) in k.iter_mut().zip(corners(i)) {
-                *slot = vertex_rank[v.index()];
-            }
+            let mut k = [u32::MAX; K];
+            corners(i, &mut k);
             k.sort_unstable();
-            k
+            (k, i as u32)
         })
         .collect();
-    let mut ids: Vec<u32> = (0..count as u32).collect();
-    ids.sort_unstable_by(|&a, &b| keys[a as usize].cmp(&keys[b as usize]).then(a.cmp(&b)));
-    ids
+    keyed.par_sort_unstable();
+    keyed.into_iter().map(|(_, i)| i).collect()
 }
