@@ -1,10 +1,13 @@
 //! Blocks developed in machine integers, for meshes whose charts are
-//! integral ([`CellMesh::GRID_CHARTS`]: hex meshes). The same flood fill,
-//! holonomy test and box check as [`super::blocks::develop`], on
-//! [`GridTransition`]s: no exact rational is made until the charts are
+//! integral ([`CellMesh::GRID_CHARTS`]: hex meshes). The same blocks,
+//! charts, holonomy test and box check as [`super::blocks::develop`], on
+//! [`GridTransition`]s, with the cells joined by a union-find over the
+//! facets in memory order: no exact rational is made until the charts are
 //! handed over.
 
 use super::blocks::{facing, flood, off_face, torus, BlockCharts};
+use super::union_find::Labelled;
+use super::ToroidalBlock;
 use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::exact::Rational;
@@ -16,47 +19,87 @@ fn not_integral() -> InternalError {
     InternalError::new("discovery", "a mesh with grid charts gave no integer chart")
 }
 
-/// Flood-fill the cells across untagged facets and develop each block's
-/// chart in integers; blocks numbered and developed from their lowest cell
-/// in the canonical order, as [`super::blocks::develop`] does.
+/// Develop each block's chart in integers: blocks numbered, and developed
+/// from, their lowest cell in the canonical order, as
+/// [`super::blocks::develop`] does, with the same charts.
+///
+/// Instead of a flood fill from each block's root, one pass over the facets
+/// joins the cells across every untagged interior facet in a union-find
+/// that keeps, per cell, the map into its set's representative (the facets
+/// are read in memory order, which a breadth-first walk is not). A facet
+/// closing a cycle whose maps disagree is holonomy: its block is a torus,
+/// and is developed again by the flood fill, so that a torus's charts are
+/// the ones a walk from its root gives (the torus cut reads them). In every
+/// other block the development does not depend on the path, so the chart of
+/// cell `c` is its map into the representative followed by the inverse of
+/// the root's.
 pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockCharts, InternalError> {
     let nc = mesh.cell_count();
-    let mut cell_block = vec![BlockId(u32::MAX); nc];
-    let mut chart = vec![GridTransition::IDENTITY; nc];
-    let mut shapes = Vec::new();
-    let mut tori = Vec::new();
-    let mut members: Vec<CellId> = Vec::new();
-    let canonical = mesh.canonical();
-    for &root in &canonical.cells {
-        if cell_block[root.index()].0 != u32::MAX {
+    let mut sets = Labelled::<GridTransition>::new(nc);
+    // Representatives whose sets have holonomy.
+    let mut winding = vec![false; nc];
+    for f in 0..mesh.facet_count() {
+        let f = crate::ids::FacetId::new(f);
+        if walls.is_tagged(f) {
             continue;
         }
-        let b = BlockId::new(shapes.len());
-        let mut holonomy: Option<GridTransition> = None;
-        flood(
-            mesh,
-            walls,
-            root,
-            b,
-            &mut cell_block,
-            &mut members,
-            |c, h, _, d, new| {
-                // Across from `d` into `c`: the inverse of the step out of
-                // `c`, read from `c`'s own half-facets.
-                let step = mesh.grid_transition(h).ok_or_else(not_integral)?.inverse();
-                let via = step.then(&chart[c.index()]);
-                if new {
-                    chart[d.index()] = via;
-                } else if holonomy.is_none() && via != chart[d.index()] {
-                    holonomy = Some(chart[d.index()].inverse().then(&via));
-                }
-                Ok(())
-            },
-        )?;
-        if let Some(h) = holonomy {
-            let torus = torus(b, &h.to_exact(), &members, canonical, |c| {
-                chart[c.index()].to_exact()
-            })?;
+        let [Some(ha), Some(hb)] = mesh.facet_half_facets(f) else {
+            continue;
+        };
+        let step = mesh.grid_transition(ha).ok_or_else(not_integral)?;
+        let (a, b) = (mesh.half_facet_cell(ha), mesh.half_facet_cell(hb));
+        if let Some(root) = sets.join(a.index(), b.index(), step) {
+            winding[root] = true;
+        }
+    }
+    let canonical = mesh.canonical();
+    let mut cell_block = vec![BlockId(u32::MAX); nc];
+    // Per representative: its block.
+    let mut block_of = vec![u32::MAX; nc];
+    // Per block: its root cell and whether it winds.
+    let mut roots: Vec<(CellId, bool)> = Vec::new();
+    for &c in &canonical.cells {
+        let r = sets.find(c.index());
+        if block_of[r] == u32::MAX {
+            block_of[r] = roots.len() as u32;
+            roots.push((c, winding[r]));
+        }
+        cell_block[c.index()] = BlockId(block_of[r]);
+    }
+    drop(block_of);
+    drop(winding);
+    let mut up = sets.into_labels();
+    // `up[c]` is now cell c's map into its representative; a block's chart
+    // is that followed by the inverse of its root's map.
+    let root_inverse: Vec<GridTransition> = roots
+        .iter()
+        .map(|&(r, _)| up[r.index()].inverse())
+        .collect();
+    for (c, map) in up.iter_mut().enumerate() {
+        *map = map.then(&root_inverse[cell_block[c].index()]);
+    }
+    let mut chart = up;
+    let mut shapes = Vec::with_capacity(roots.len());
+    let mut tori = Vec::new();
+    let mut members: Vec<CellId> = Vec::new();
+    let block_cells = crate::csr::Csr::build(
+        roots.len(),
+        (0..nc).map(|c| (cell_block[c].index(), c as u32)),
+    );
+    for (b, &(root, winds)) in roots.iter().enumerate() {
+        let b = BlockId::new(b);
+        if winds {
+            let cells = block_cells.row(b.index());
+            let torus = develop_torus(
+                mesh,
+                walls,
+                root,
+                cells,
+                b,
+                &mut cell_block,
+                &mut members,
+                &mut chart,
+            )?;
             tori.push(torus);
             shapes.push((
                 [Rational::ZERO, Rational::ZERO, Rational::ZERO],
@@ -64,6 +107,8 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
             ));
             continue;
         }
+        members.clear();
+        members.extend(block_cells.row(b.index()).iter().map(|&c| CellId(c)));
         let dims = normalize(mesh, walls, &members, &mut chart, b)?;
         shapes.push((
             dims.map(|x| Rational::from_int(i64::from(x))),
@@ -75,6 +120,55 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
         cell_chart: super::CellCharts::Grid(chart),
         shapes,
         tori,
+    })
+}
+
+/// Develop the toroidal block `b` (of `cells`) from `root` by the flood
+/// fill (its cells into `members`, in the order reached), as [`super::blocks::develop`] walks it, and describe it.
+fn develop_torus<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    root: CellId,
+    cells: &[u32],
+    b: BlockId,
+    cell_block: &mut [BlockId],
+    members: &mut Vec<CellId>,
+    chart: &mut [GridTransition],
+) -> Result<ToroidalBlock, InternalError> {
+    // The flood marks the cells it reaches: unmark the block's cells first.
+    for &c in cells {
+        cell_block[c as usize] = BlockId(u32::MAX);
+    }
+    chart[root.index()] = GridTransition::IDENTITY;
+    let mut holonomy: Option<GridTransition> = None;
+    flood(
+        mesh,
+        walls,
+        root,
+        b,
+        cell_block,
+        members,
+        |c, h, _, d, new| {
+            // Across from `d` into `c`: the inverse of the step out of
+            // `c`, read from `c`'s own half-facets.
+            let step = mesh.grid_transition(h).ok_or_else(not_integral)?.inverse();
+            let via = step.then(&chart[c.index()]);
+            if new {
+                chart[d.index()] = via;
+            } else if holonomy.is_none() && via != chart[d.index()] {
+                holonomy = Some(chart[d.index()].inverse().then(&via));
+            }
+            Ok(())
+        },
+    )?;
+    let h = holonomy.ok_or_else(|| {
+        InternalError::new(
+            "discovery",
+            format!("block {b} winds in one development only"),
+        )
+    })?;
+    torus(b, &h.to_exact(), members, mesh.canonical(), |c| {
+        chart[c.index()].to_exact()
     })
 }
 
@@ -91,8 +185,16 @@ fn normalize<M: CellMesh>(
     let mut lo = [i32::MAX; 3];
     let mut hi = [i32::MIN; 3];
     for &c in members {
+        // The image of an axis-aligned box is the box of its two corners' images.
+        let (mut own_lo, mut own_hi) = ([i32::MAX; 3], [i32::MIN; 3]);
         for k in 0..M::CORNERS_PER_CELL {
-            let p = chart[c.index()].apply(mesh.grid_corner_param(c, k).ok_or_else(not_integral)?);
+            let p = mesh.grid_corner_param(c, k).ok_or_else(not_integral)?;
+            for i in 0..3 {
+                own_lo[i] = own_lo[i].min(p[i]);
+                own_hi[i] = own_hi[i].max(p[i]);
+            }
+        }
+        for p in [own_lo, own_hi].map(|p| chart[c.index()].apply(p)) {
             for i in 0..3 {
                 lo[i] = lo[i].min(p[i]);
                 hi[i] = hi[i].max(p[i]);

@@ -9,6 +9,7 @@ mod blocks;
 mod charts;
 mod discover;
 mod grid_blocks;
+mod union_find;
 mod walls;
 
 pub(crate) use charts::CellCharts;
