@@ -1,5 +1,8 @@
 //! Arc edges, and walls as the components of burnt facets between them.
 
+use rayon::prelude::*;
+
+use super::union_find::Labelled;
 use super::{BlockFace, Wall};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::error::InternalError;
@@ -10,71 +13,105 @@ use crate::walls::Walls;
 
 /// The positions (indices into `fan.facets`) of the tagged facets around an edge.
 pub(super) fn tagged_positions(fan: &EdgeFan, walls: &Walls) -> Vec<usize> {
-    (0..fan.facets.len())
-        .filter(|&i| walls.is_tagged(fan.facets[i]))
-        .collect()
+    let mut out = Vec::new();
+    tagged_into(fan, walls, &mut out);
+    out
+}
+
+/// [`tagged_positions`] into `out` (cleared first), reusing its memory.
+fn tagged_into(fan: &EdgeFan, walls: &Walls, out: &mut Vec<usize>) {
+    out.clear();
+    out.extend((0..fan.facets.len()).filter(|&i| walls.is_tagged(fan.facets[i])));
 }
 
 /// The sectors between consecutive tagged facets: (first cell index, cell
 /// count) each. For a boundary fan, the gap outside the mesh is no sector.
-pub(super) fn sectors(fan: &EdgeFan, tagged: &[usize]) -> Vec<(usize, usize)> {
+pub(super) fn sectors<'a>(
+    fan: &EdgeFan,
+    tagged: &'a [usize],
+) -> impl Iterator<Item = (usize, usize)> + 'a {
     let n = fan.cells.len();
-    if fan.is_boundary() {
-        tagged.windows(2).map(|w| (w[0], w[1] - w[0])).collect()
+    let count = if fan.is_boundary() {
+        tagged.len().saturating_sub(1)
     } else {
-        (0..tagged.len())
-            .map(|i| {
-                let (a, b) = (tagged[i], tagged[(i + 1) % tagged.len()]);
-                (a, (b + n - a - 1) % n + 1)
-            })
-            .collect()
-    }
+        tagged.len()
+    };
+    let boundary = fan.is_boundary();
+    (0..count).map(move |i| {
+        let (a, b) = (tagged[i], tagged[(i + 1) % tagged.len()]);
+        if boundary {
+            (a, b - a)
+        } else {
+            (a, (b + n - a - 1) % n + 1)
+        }
+    })
 }
+
+/// Edges per parallel task in the passes over all edges.
+const EDGE_CHUNK: usize = 1 << 14;
 
 /// Classify every edge: an arc edge is singular or a feature edge, or has three or more wall
 /// facets, or has two that meet at an angle. An edge with a single wall facet
-/// would be an open wall end, which no fire leaves.
+/// would be an open wall end, which no fire leaves. Runs in parallel chunks
+/// of edges; the error reported is the one at the lowest edge.
 pub(super) fn classify_edges<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
 ) -> Result<Vec<bool>, InternalError> {
     let mut is_arc = vec![false; mesh.edge_count()];
-    for (e, arc) in is_arc.iter_mut().enumerate() {
-        let e = EdgeId::new(e);
-        let fan = mesh.edge_fan(e);
-        let tagged = tagged_positions(&fan, walls);
-        match tagged.len() {
-            0 if mesh.is_singular(e) || mesh.is_feature_edge(e) => {
-                return Err(InternalError::new(
-                    "discovery",
-                    format!(
-                        "singular or feature edge {} lies inside a block",
-                        super::edge_name(mesh, e)
-                    ),
-                ))
+    let outcomes: Vec<Result<(), InternalError>> = is_arc
+        .par_chunks_mut(EDGE_CHUNK)
+        .enumerate()
+        .map(|(k, chunk)| {
+            let mut tagged = Vec::new();
+            for (i, arc) in chunk.iter_mut().enumerate() {
+                *arc = is_arc_edge(mesh, walls, EdgeId::new(k * EDGE_CHUNK + i), &mut tagged)?;
             }
-            0 => {}
-            1 => {
-                return Err(InternalError::new(
-                    "discovery",
-                    format!("edge {} is an open wall end", super::edge_name(mesh, e)),
-                ))
-            }
-            t => {
-                let bent = sectors(&fan, &tagged)
-                    .iter()
-                    .any(|&(first, count)| mesh.sector_quarter_turns(e, first, count) != 2);
-                *arc = mesh.is_singular(e) || mesh.is_feature_edge(e) || t >= 3 || bent;
-            }
+            Ok(())
+        })
+        .collect();
+    outcomes.into_iter().collect::<Result<(), _>>()?;
+    Ok(is_arc)
+}
+
+/// Whether `e` is an arc edge ([`classify_edges`]), `tagged` a scratch buffer.
+fn is_arc_edge<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    e: EdgeId,
+    tagged: &mut Vec<usize>,
+) -> Result<bool, InternalError> {
+    let fan = mesh.edge_fan(e);
+    tagged_into(&fan, walls, tagged);
+    match tagged.len() {
+        0 if mesh.is_singular(e) || mesh.is_feature_edge(e) => Err(InternalError::new(
+            "discovery",
+            format!(
+                "singular or feature edge {} lies inside a block",
+                super::edge_name(mesh, e)
+            ),
+        )),
+        0 => Ok(false),
+        1 => Err(InternalError::new(
+            "discovery",
+            format!("edge {} is an open wall end", super::edge_name(mesh, e)),
+        )),
+        t => {
+            let bent = sectors(&fan, tagged)
+                .any(|(first, count)| mesh.sector_quarter_turns(e, first, count) != 2);
+            Ok(mesh.is_singular(e) || mesh.is_feature_edge(e) || t >= 3 || bent)
         }
     }
-    Ok(is_arc)
+}
+
+/// True when half-facet `h` is its facet's first.
+fn is_first<M: CellMesh>(mesh: &M, h: HalfFacetId) -> bool {
+    mesh.facet_half_facets(mesh.half_facet_facet(h))[0] == Some(h)
 }
 
 /// Which side of its wall a half-facet is on, given its facet's flip bit.
 fn side_of<M: CellMesh>(mesh: &M, h: HalfFacetId, flip: bool) -> u8 {
-    let first = mesh.facet_half_facets(mesh.half_facet_facet(h))[0] == Some(h);
-    u8::from(first == flip)
+    u8::from(is_first(mesh, h) == flip)
 }
 
 /// Walls as components of tagged facets across non-arc edges, with a
@@ -85,65 +122,82 @@ pub(super) struct WallParts {
     pub wall_facets: Vec<Vec<FacetId>>,
 }
 
+/// Across a non-arc edge with two wall facets, the two facets lie in one
+/// wall, and their flip bits differ exactly when the sector between them
+/// leaves one through its first half-facet and enters the other through
+/// its first (or neither): each edge gives the two facets and that parity.
+fn joins<M: CellMesh>(mesh: &M, walls: &Walls, is_arc: &[bool]) -> Vec<(u32, u32, bool)> {
+    let ne = mesh.edge_count();
+    let chunks: Vec<Vec<(u32, u32, bool)>> = (0..ne.div_ceil(EDGE_CHUNK))
+        .into_par_iter()
+        .map(|k| {
+            let mut tagged = Vec::new();
+            let mut out = Vec::new();
+            for e in k * EDGE_CHUNK..((k + 1) * EDGE_CHUNK).min(ne) {
+                if is_arc[e] {
+                    continue;
+                }
+                let fan = mesh.edge_fan(EdgeId::new(e));
+                tagged_into(&fan, walls, &mut tagged);
+                let &[p, q] = &tagged[..] else { continue };
+                // The sector that runs from facet p to facet q.
+                let n = fan.cells.len();
+                let h_p = mesh.half_facet_of(fan.facets[p], fan.cells[p]);
+                let h_q = mesh.half_facet_of(fan.facets[q], fan.cells[(q + n - 1) % n]);
+                let differ = is_first(mesh, h_p) != is_first(mesh, h_q);
+                out.push((fan.facets[p].0, fan.facets[q].0, differ));
+            }
+            out
+        })
+        .collect();
+    chunks.concat()
+}
+
+/// Walls as the components of tagged facets joined across non-arc edges
+/// ([`joins`]), in a parity union-find. Walls are numbered in the canonical
+/// order of their first facets, so that ties broken by wall id do not
+/// depend on the mesh's numbering; a wall's first facet has flip bit
+/// `false`, and its facets are listed in increasing id order.
 pub(super) fn components<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
     is_arc: &[bool],
 ) -> Result<WallParts, InternalError> {
     let nf = mesh.facet_count();
-    let mut facet_wall = vec![None; nf];
-    let mut facet_flip = vec![false; nf];
-    let mut wall_facets = Vec::new();
-    let mut stack = Vec::new();
-    // Walls are numbered in the canonical order of their first facets, so
-    // that ties broken by wall id do not depend on the mesh's numbering.
+    let mut sides = Labelled::<bool>::new(nf);
+    for (f, g, differ) in joins(mesh, walls, is_arc) {
+        if sides.join(f as usize, g as usize, differ).is_some() {
+            return Err(InternalError::new(
+                "discovery",
+                format!("a wall is not two-sided at facet {}", FacetId(g)),
+            ));
+        }
+    }
+    // Per representative: its wall.
+    let mut wall_of = vec![u32::MAX; nf];
+    // Per wall: the parity of its first facet.
+    let mut first_parity = Vec::new();
     for &start in &mesh.canonical().facets {
-        if !walls.is_tagged(start) || facet_wall[start.index()].is_some() {
+        if !walls.is_tagged(start) {
             continue;
         }
-        let w = WallId::new(wall_facets.len());
-        let mut members = vec![start];
-        facet_wall[start.index()] = Some(w);
-        stack.push(start);
-        while let Some(f) = stack.pop() {
-            for &e in mesh.facet_edges(f) {
-                if is_arc[e.index()] {
-                    continue;
-                }
-                let fan = mesh.edge_fan(e);
-                let tagged = tagged_positions(&fan, walls);
-                let &[p, q] = &tagged[..] else { continue };
-                // The sector that runs from facet p to facet q.
-                let n = fan.cells.len();
-                let h_p = mesh.half_facet_of(fan.facets[p], fan.cells[p]);
-                let h_q = mesh.half_facet_of(fan.facets[q], fan.cells[(q + n - 1) % n]);
-                let (mine, theirs, g) = if fan.facets[p] == f {
-                    (h_p, h_q, fan.facets[q])
-                } else {
-                    (h_q, h_p, fan.facets[p])
-                };
-                let side = side_of(mesh, mine, facet_flip[f.index()]);
-                let g_first = mesh.facet_half_facets(g)[0] == Some(theirs);
-                let g_flip = (side == 1) == g_first;
-                match facet_wall[g.index()] {
-                    None => {
-                        facet_wall[g.index()] = Some(w);
-                        facet_flip[g.index()] = g_flip;
-                        members.push(g);
-                        stack.push(g);
-                    }
-                    Some(_) if facet_flip[g.index()] != g_flip => {
-                        return Err(InternalError::new(
-                            "discovery",
-                            format!("wall {w} is not two-sided at facet {g}"),
-                        ))
-                    }
-                    Some(_) => {}
-                }
-            }
+        let r = sides.find(start.index());
+        if wall_of[r] == u32::MAX {
+            wall_of[r] = first_parity.len() as u32;
+            first_parity.push(sides.label(start.index()));
         }
-        members.sort_unstable();
-        wall_facets.push(members);
+    }
+    let mut facet_wall = vec![None; nf];
+    let mut facet_flip = vec![false; nf];
+    let mut wall_facets = vec![Vec::new(); first_parity.len()];
+    for f in 0..nf {
+        if !walls.is_tagged(FacetId::new(f)) {
+            continue;
+        }
+        let w = wall_of[sides.find(f)] as usize;
+        facet_wall[f] = Some(WallId::new(w));
+        facet_flip[f] = sides.label(f) != first_parity[w];
+        wall_facets[w].push(FacetId::new(f));
     }
     Ok(WallParts {
         facet_wall,
