@@ -6,67 +6,93 @@ use crate::complex::Complex;
 use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
 
 /// What is around an edge: its walls (in fan order) and sectors
-/// (block, quarter turns), from the complex's facet map.
-fn around<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId) -> (Vec<WallId>, Vec<(BlockId, u32)>) {
-    let fan = mesh.edge_fan(e);
-    let tagged: Vec<usize> = (0..fan.facets.len())
-        .filter(|&i| c.facet_wall[fan.facets[i].index()].is_some())
-        .collect();
-    let walls = tagged
-        .iter()
-        .map(|&i| c.facet_wall[fan.facets[i].index()].expect("tagged"))
-        .collect();
-    let n = fan.cells.len();
-    let mut sectors = Vec::new();
-    let count = if fan.is_boundary() {
-        tagged.len().saturating_sub(1)
-    } else {
-        tagged.len()
-    };
-    for i in 0..count {
-        let a = tagged[i];
-        let b = tagged[(i + 1) % tagged.len()];
-        let cells = if fan.is_boundary() {
-            b - a
+/// (block, quarter turns), from the complex's facet map. Kept between edges
+/// to reuse its memory.
+#[derive(Default)]
+struct Around {
+    tagged: Vec<usize>,
+    walls: Vec<WallId>,
+    sectors: Vec<(BlockId, u32)>,
+}
+
+impl Around {
+    /// Read what is around `e`.
+    fn read<M: CellMesh>(&mut self, mesh: &M, c: &Complex, e: EdgeId) {
+        let fan = mesh.edge_fan(e);
+        let Around {
+            tagged,
+            walls,
+            sectors,
+        } = self;
+        tagged.clear();
+        walls.clear();
+        sectors.clear();
+        for (i, f) in fan.facets.iter().enumerate() {
+            if let Some(w) = c.facet_wall[f.index()] {
+                tagged.push(i);
+                walls.push(w);
+            }
+        }
+        let n = fan.cells.len();
+        let count = if fan.is_boundary() {
+            tagged.len().saturating_sub(1)
         } else {
-            (b + n - a - 1) % n + 1
+            tagged.len()
         };
-        let block = c.cell_block[fan.cells[a].index()];
-        sectors.push((block, mesh.sector_quarter_turns(e, a, cells)));
+        for i in 0..count {
+            let a = tagged[i];
+            let b = tagged[(i + 1) % tagged.len()];
+            let cells = if fan.is_boundary() {
+                b - a
+            } else {
+                (b + n - a - 1) % n + 1
+            };
+            let block = c.cell_block[fan.cells[a].index()];
+            sectors.push((block, mesh.sector_quarter_turns(e, a, cells)));
+        }
     }
-    (walls, sectors)
 }
 
 /// Arc edges are exactly the singular, feature, branching and bent ones; block
 /// edges and corners are on arcs and nodes.
 pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
-    for e in 0..mesh.edge_count() {
-        let e = EdgeId::new(e);
-        let (walls, sectors) = around(mesh, c, e);
-        let singular = mesh.is_singular(e);
-        if walls.len() == 1 {
-            r.fail(Violation::OpenWallEnd { edge: e });
-        }
-        if walls.is_empty() && singular {
-            r.fail(Violation::SingularEdgeInsideBlock { edge: e });
-        }
-        let bent = sectors.iter().any(|s| s.1 != 2);
-        // Feature edges are arcs wherever walls meet them, as in discovery.
-        let special = singular || mesh.is_feature_edge(e);
-        let expected = !walls.is_empty() && (special || walls.len() >= 3 || bent);
-        let arc = c.edge_arc[e.index()];
-        if expected != arc.is_some() {
-            r.fail(Violation::ArcMembership {
-                edge: e,
-                arc,
-                expected,
-            });
-        }
-        if singular {
-            if let Some(a) = arc {
-                if !c.arcs[a.index()].singular {
-                    r.fail(Violation::SingularEdgeOnRegularArc { edge: e, arc: a });
-                }
+    super::in_chunks(
+        r,
+        mesh.edge_count(),
+        super::CHUNK,
+        Around::default,
+        |around, e, r| check_edge(mesh, c, EdgeId::new(e), around, r),
+    );
+}
+
+/// Edge `e`: an arc edge exactly when singular, a feature, branching or
+/// bent; never an open wall end nor a singular edge inside a block.
+fn check_edge<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId, around: &mut Around, r: &mut Report) {
+    around.read(mesh, c, e);
+    let (walls, sectors) = (&around.walls, &around.sectors);
+    let singular = mesh.is_singular(e);
+    if walls.len() == 1 {
+        r.fail(Violation::OpenWallEnd { edge: e });
+    }
+    if walls.is_empty() && singular {
+        r.fail(Violation::SingularEdgeInsideBlock { edge: e });
+    }
+    let bent = sectors.iter().any(|s| s.1 != 2);
+    // Feature edges are arcs wherever walls meet them, as in discovery.
+    let special = singular || mesh.is_feature_edge(e);
+    let expected = !walls.is_empty() && (special || walls.len() >= 3 || bent);
+    let arc = c.edge_arc[e.index()];
+    if expected != arc.is_some() {
+        r.fail(Violation::ArcMembership {
+            edge: e,
+            arc,
+            expected,
+        });
+    }
+    if singular {
+        if let Some(a) = arc {
+            if !c.arcs[a.index()].singular {
+                r.fail(Violation::SingularEdgeOnRegularArc { edge: e, arc: a });
             }
         }
     }
@@ -126,11 +152,12 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             .collect();
         walls.sort_unstable();
         sectors.sort_unstable();
+        let mut around = Around::default();
         for &e in &arc.edges {
-            let (mut w, mut s) = around(mesh, c, e);
-            w.sort_unstable();
-            s.sort_unstable();
-            if w != walls || s != sectors {
+            around.read(mesh, c, e);
+            around.walls.sort_unstable();
+            around.sectors.sort_unstable();
+            if around.walls != walls || around.sectors != sectors {
                 r.fail(Violation::ArcChanges { arc: aid, edge: e });
                 break;
             }

@@ -10,31 +10,17 @@ use crate::ids::{BlockId, CellId, FacetId, HalfFacetId, WallId};
 /// Cells, charts and boxes.
 pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     let nb = c.blocks.len();
+    super::in_chunks(
+        r,
+        mesh.cell_count(),
+        super::CHUNK,
+        || (),
+        |_, cell, r| check_cell(mesh, c, CellId::new(cell), r),
+    );
     let mut count = vec![0usize; nb];
-    for cell in 0..mesh.cell_count() {
-        let id = CellId::new(cell);
-        let b = c.cell_block[cell];
-        if b.index() >= nb {
-            r.fail(Violation::CellWithoutBlock { cell: id });
-            continue;
-        }
-        count[b.index()] += 1;
-        let v = mesh.cell_volume(id);
-        if v.signum() <= 0 {
-            r.fail(Violation::InvertedCell { cell: id });
-        }
-        let dims = &c.blocks[b.index()].dims;
-        match super::corners::corner_bounds(mesh, &c.cell_chart, id, dims) {
-            Ok(bounds) => {
-                super::corners::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
-            }
-            Err((k, p)) => r.fail(Violation::CornerOutsideBlock {
-                cell: id,
-                corner: k,
-                at: p,
-                block: b,
-                dims: dims.clone(),
-            }),
+    for b in &c.cell_block {
+        if let Some(n) = count.get_mut(b.index()) {
+            *n += 1;
         }
     }
     let mut boxes = crate::exact::Sum::default();
@@ -65,33 +51,69 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
             mesh: total.into_owned(),
         });
     }
-    for f in 0..mesh.facet_count() {
-        let f = FacetId::new(f);
-        match mesh.facet_half_facets(f) {
-            [Some(_), None] => {
-                if c.facet_wall[f.index()].is_none() {
-                    r.fail(Violation::BoundaryFacetNotWall { facet: f });
-                }
-            }
-            [Some(a), Some(b)] => {
-                if c.facet_wall[f.index()].is_some() {
-                    continue;
-                }
-                let (ca, cb) = (mesh.half_facet_cell(a), mesh.half_facet_cell(b));
-                if c.cell_block[ca.index()] != c.cell_block[cb.index()] {
-                    r.fail(Violation::BlocksMeetWithoutWall {
-                        facet: f,
-                        cells: [ca, cb],
-                    });
-                } else if !chart_agrees(mesh, &c.cell_chart, b, ca, cb) {
-                    r.fail(Violation::ChartMismatch {
-                        facet: f,
-                        cells: [ca, cb],
-                    });
-                }
-            }
-            _ => r.fail(Violation::FacetWithoutCells { facet: f }),
+    super::in_chunks(
+        r,
+        mesh.facet_count(),
+        super::CHUNK,
+        || (),
+        |_, f, r| check_facet(mesh, c, FacetId::new(f), r),
+    );
+}
+
+/// Cell `id`: in a block, positive, inside its block's box, with its corners
+/// and edges on the box's corners and edges at nodes and arcs.
+fn check_cell<M: CellMesh>(mesh: &M, c: &Complex, id: CellId, r: &mut Report) {
+    let b = c.cell_block[id.index()];
+    if b.index() >= c.blocks.len() {
+        r.fail(Violation::CellWithoutBlock { cell: id });
+        return;
+    }
+    let v = mesh.cell_volume(id);
+    if v.signum() <= 0 {
+        r.fail(Violation::InvertedCell { cell: id });
+    }
+    let dims = &c.blocks[b.index()].dims;
+    match super::corners::corner_bounds(mesh, &c.cell_chart, id, dims) {
+        Ok(bounds) => {
+            super::corners::check_cell_on_box(mesh, c, id, &bounds[..M::CORNERS_PER_CELL], r)
         }
+        Err((k, p)) => r.fail(Violation::CornerOutsideBlock {
+            cell: id,
+            corner: k,
+            at: p,
+            block: b,
+            dims: dims.clone(),
+        }),
+    }
+}
+
+/// Facet `f`: a wall on the boundary; elsewhere, when no wall, between cells
+/// of one block whose charts agree.
+fn check_facet<M: CellMesh>(mesh: &M, c: &Complex, f: FacetId, r: &mut Report) {
+    match mesh.facet_half_facets(f) {
+        [Some(_), None] => {
+            if c.facet_wall[f.index()].is_none() {
+                r.fail(Violation::BoundaryFacetNotWall { facet: f });
+            }
+        }
+        [Some(a), Some(b)] => {
+            if c.facet_wall[f.index()].is_some() {
+                return;
+            }
+            let (ca, cb) = (mesh.half_facet_cell(a), mesh.half_facet_cell(b));
+            if c.cell_block[ca.index()] != c.cell_block[cb.index()] {
+                r.fail(Violation::BlocksMeetWithoutWall {
+                    facet: f,
+                    cells: [ca, cb],
+                });
+            } else if !chart_agrees(mesh, &c.cell_chart, b, ca, cb) {
+                r.fail(Violation::ChartMismatch {
+                    facet: f,
+                    cells: [ca, cb],
+                });
+            }
+        }
+        _ => r.fail(Violation::FacetWithoutCells { facet: f }),
     }
 }
 
@@ -120,109 +142,19 @@ fn chart_agrees<M: CellMesh>(
 ///
 /// Face coverage needs no sums of areas: with every cell inside its box and
 /// positive, charts agreeing across every other facet and every wall facet
-/// on the face its side names ([`check_cells`] and the loop below), each
+/// on the face its side names ([`check_cells`] and [`check_wall`]), each
 /// block's development is a covering of its box, hence one-to-one, so its
 /// wall facets tile the box's faces (and the boxes' volumes, checked in
 /// [`check_cells`], add up to the mesh's).
 pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
-    for (w, wall) in c.walls.iter().enumerate() {
-        let wid = WallId::new(w);
-        if wall.facets.is_empty() {
-            r.fail(Violation::EmptyWall { wall: wid });
-        }
-        for &f in &wall.facets {
-            if c.facet_wall[f.index()] != Some(wid) {
-                r.fail(Violation::FacetMapping {
-                    facet: f,
-                    wall: wid,
-                    mapped: c.facet_wall[f.index()],
-                });
-            }
-            let flip = c.facet_flip[f.index()];
-            for (k, h) in mesh.facet_half_facets(f).into_iter().enumerate() {
-                let Some(h) = h else {
-                    if wall.sides[1].is_some() {
-                        r.fail(Violation::BoundaryFacetInInteriorWall {
-                            facet: f,
-                            wall: wid,
-                        });
-                    }
-                    continue;
-                };
-                let side = usize::from((k == 1) != flip);
-                let cell = mesh.half_facet_cell(h);
-                let Some(normal) = mesh.half_facet_normal(h) else {
-                    r.fail(Violation::UnalignedWallFacet {
-                        facet: f,
-                        wall: wid,
-                    });
-                    continue;
-                };
-                let block = c.cell_block[cell.index()];
-                let chart = c.cell_chart.get(cell.index());
-                let here = BlockFace {
-                    block,
-                    face: chart.apply_dir(normal),
-                };
-                if wall.sides[side] != Some(here) {
-                    r.fail(Violation::WrongWallSide {
-                        facet: f,
-                        wall: wid,
-                        side: side as u8,
-                        block,
-                        face: here.face.name(),
-                    });
-                    continue;
-                }
-                let dims = &c.blocks[block.index()].dims;
-                let axis = here.face.axis().index();
-                let level = if here.face.is_positive() {
-                    dims[axis].clone()
-                } else {
-                    Rational::ZERO
-                };
-                let corners = mesh.local_facet_corners(mesh.half_facet_local(h));
-                let local_axis = normal.axis().index();
-                let flat = corners.iter().all(|&k| {
-                    mesh.corner_param(cell, k)[local_axis]
-                        == mesh.corner_param(cell, corners[0])[local_axis]
-                });
-                if !flat
-                    || chart.apply_coordinate(&mesh.corner_param(cell, corners[0]), axis) != level
-                {
-                    r.fail(Violation::WallFacetOffFace {
-                        facet: f,
-                        wall: wid,
-                        block,
-                        face: here.face.name(),
-                    });
-                }
-            }
-        }
-        for (s, side) in wall.sides.iter().enumerate() {
-            if let Some(bf) = side {
-                let listed = c.blocks[bf.block.index()]
-                    .face(bf.face)
-                    .iter()
-                    .filter(|x| {
-                        **x == WallSide {
-                            wall: wid,
-                            side: s as u8,
-                        }
-                    })
-                    .count();
-                if listed != 1 {
-                    r.fail(Violation::WallSideListed {
-                        wall: wid,
-                        side: s as u8,
-                        block: bf.block,
-                        face: bf.face.name(),
-                        times: listed,
-                    });
-                }
-            }
-        }
-    }
+    // A wall a task: walls are few, some large.
+    super::in_chunks(
+        r,
+        c.walls.len(),
+        1,
+        || (),
+        |_, w, r| check_wall(mesh, c, WallId::new(w), r),
+    );
     for (b, block) in c.blocks.iter().enumerate() {
         for face in Dir::ALL {
             for ws in block.face(face) {
@@ -243,6 +175,106 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                         side: ws.side,
                     });
                 }
+            }
+        }
+    }
+}
+
+/// Wall `wid`: its facets mapped to it, on the block faces its sides name,
+/// each side listed once on its block face.
+fn check_wall<M: CellMesh>(mesh: &M, c: &Complex, wid: WallId, r: &mut Report) {
+    let wall = &c.walls[wid.index()];
+    if wall.facets.is_empty() {
+        r.fail(Violation::EmptyWall { wall: wid });
+    }
+    for &f in &wall.facets {
+        if c.facet_wall[f.index()] != Some(wid) {
+            r.fail(Violation::FacetMapping {
+                facet: f,
+                wall: wid,
+                mapped: c.facet_wall[f.index()],
+            });
+        }
+        let flip = c.facet_flip[f.index()];
+        for (k, h) in mesh.facet_half_facets(f).into_iter().enumerate() {
+            let Some(h) = h else {
+                if wall.sides[1].is_some() {
+                    r.fail(Violation::BoundaryFacetInInteriorWall {
+                        facet: f,
+                        wall: wid,
+                    });
+                }
+                continue;
+            };
+            let side = usize::from((k == 1) != flip);
+            let cell = mesh.half_facet_cell(h);
+            let Some(normal) = mesh.half_facet_normal(h) else {
+                r.fail(Violation::UnalignedWallFacet {
+                    facet: f,
+                    wall: wid,
+                });
+                continue;
+            };
+            let block = c.cell_block[cell.index()];
+            let chart = c.cell_chart.get(cell.index());
+            let here = BlockFace {
+                block,
+                face: chart.apply_dir(normal),
+            };
+            if wall.sides[side] != Some(here) {
+                r.fail(Violation::WrongWallSide {
+                    facet: f,
+                    wall: wid,
+                    side: side as u8,
+                    block,
+                    face: here.face.name(),
+                });
+                continue;
+            }
+            let dims = &c.blocks[block.index()].dims;
+            let axis = here.face.axis().index();
+            let level = if here.face.is_positive() {
+                dims[axis].clone()
+            } else {
+                Rational::ZERO
+            };
+            let corners = mesh.local_facet_corners(mesh.half_facet_local(h));
+            let local_axis = normal.axis().index();
+            let flat = corners.iter().all(|&k| {
+                mesh.corner_param(cell, k)[local_axis]
+                    == mesh.corner_param(cell, corners[0])[local_axis]
+            });
+            if !flat || chart.apply_coordinate(&mesh.corner_param(cell, corners[0]), axis) != level
+            {
+                r.fail(Violation::WallFacetOffFace {
+                    facet: f,
+                    wall: wid,
+                    block,
+                    face: here.face.name(),
+                });
+            }
+        }
+    }
+    for (s, side) in wall.sides.iter().enumerate() {
+        if let Some(bf) = side {
+            let listed = c.blocks[bf.block.index()]
+                .face(bf.face)
+                .iter()
+                .filter(|x| {
+                    **x == WallSide {
+                        wall: wid,
+                        side: s as u8,
+                    }
+                })
+                .count();
+            if listed != 1 {
+                r.fail(Violation::WallSideListed {
+                    wall: wid,
+                    side: s as u8,
+                    block: bf.block,
+                    face: bf.face.name(),
+                    times: listed,
+                });
             }
         }
     }

@@ -28,6 +28,8 @@ mod violation;
 
 pub use violation::Violation;
 
+use rayon::prelude::*;
+
 use crate::cells::CellMesh;
 use crate::complex::Complex;
 use crate::error::InternalError;
@@ -80,6 +82,15 @@ impl Validation {
         self.count += 1;
     }
 
+    /// Add the violations of `later`, found after this report's: the same
+    /// report as if they had been found here.
+    fn absorb(&mut self, later: Validation) {
+        let room = KEPT.saturating_sub(self.violations.len());
+        self.violations
+            .extend(later.violations.into_iter().take(room));
+        self.count += later.count;
+    }
+
     /// `Ok` for a valid complex, otherwise an internal error naming what is
     /// broken (a complex the engine built must be valid).
     pub(crate) fn into_result(self, what: &str) -> Result<(), InternalError> {
@@ -107,6 +118,36 @@ impl std::fmt::Display for Validation {
             write!(f, "{v}")?;
         }
         Ok(())
+    }
+}
+
+/// Elements per parallel task in the validator's passes over cells, facets
+/// and edges.
+const CHUNK: usize = 1 << 14;
+
+/// Run `check` on every element of `0..n` in parallel chunks of `chunk`,
+/// each with a scratch state from `scratch` and a report of its own, and
+/// add the reports to `r` in order: the same report as one pass in order,
+/// with any number of threads.
+fn in_chunks<S>(
+    r: &mut Report,
+    n: usize,
+    chunk: usize,
+    scratch: impl Fn() -> S + Sync,
+    check: impl Fn(&mut S, usize, &mut Report) + Sync,
+) {
+    let parts: Vec<Report> = (0..n.div_ceil(chunk))
+        .into_par_iter()
+        .map(|k| {
+            let (mut state, mut part) = (scratch(), Report::default());
+            for i in k * chunk..((k + 1) * chunk).min(n) {
+                check(&mut state, i, &mut part);
+            }
+            part
+        })
+        .collect();
+    for part in parts {
+        r.absorb(part);
     }
 }
 

@@ -33,31 +33,38 @@ pub(super) fn check_on_block_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut R
     if singular_node.iter().all(Option::is_none) {
         return;
     }
-    for cell in 0..mesh.cell_count() {
-        let id = CellId::new(cell);
-        let vertices = mesh.cell_vertices(id);
-        if !vertices.iter().any(|v| singular_node[v.index()].is_some()) {
-            continue;
-        }
-        let block = c.cell_block[cell];
-        let Some(dims) = c.blocks.get(block.index()).map(|b| &b.dims) else {
-            continue; // reported by the cell checks
-        };
-        let Ok(bounds) = corner_bounds(mesh, &c.cell_chart, id, dims) else {
-            continue; // reported by the cell checks
-        };
-        for (k, v) in vertices.iter().enumerate() {
-            let Some(node) = singular_node[v.index()] else {
-                continue;
-            };
-            let on = bounds[k].iter().filter(|&&b| b != Bound::Inside).count();
-            if on < 2 {
-                r.fail(Violation::SingularNodeOffBlockEdge {
-                    node,
-                    block,
-                    bounds: on,
-                });
+    let singular_node = &singular_node;
+    super::in_chunks(
+        r,
+        mesh.cell_count(),
+        super::CHUNK,
+        || (),
+        |_, cell, r| {
+            let id = CellId::new(cell);
+            let vertices = mesh.cell_vertices(id);
+            if !vertices.iter().any(|v| singular_node[v.index()].is_some()) {
+                return;
             }
-        }
-    }
+            let block = c.cell_block[cell];
+            let Some(dims) = c.blocks.get(block.index()).map(|b| &b.dims) else {
+                return; // reported by the cell checks
+            };
+            let Ok(bounds) = corner_bounds(mesh, &c.cell_chart, id, dims) else {
+                return; // reported by the cell checks
+            };
+            for (k, v) in vertices.iter().enumerate() {
+                let Some(node) = singular_node[v.index()] else {
+                    continue;
+                };
+                let on = bounds[k].iter().filter(|&&b| b != Bound::Inside).count();
+                if on < 2 {
+                    r.fail(Violation::SingularNodeOffBlockEdge {
+                        node,
+                        block,
+                        bounds: on,
+                    });
+                }
+            }
+        },
+    );
 }
