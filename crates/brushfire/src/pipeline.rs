@@ -129,7 +129,7 @@ pub(crate) trait Terrain: Sync {
     type Cells: CellMesh + Sync;
     /// A handle on the mesh the complexes live on: the input itself, or a
     /// refinement of it.
-    type Mesh<'a>: std::ops::Deref<Target = Self::Cells>
+    type Mesh<'a>: std::ops::Deref<Target = Self::Cells> + Send
     where
         Self: 'a;
     /// The state of one fire, kept for cutting tori.
@@ -176,6 +176,10 @@ pub(crate) trait Terrain: Sync {
     fn given_walls(&self) -> Result<Option<(Self::Mesh<'_>, Walls)>, Error> {
         Ok(None)
     }
+    /// Fill the caches the fires share (the canonical order), before fires
+    /// run as parallel tasks: a task must never wait on a cache whose
+    /// filling runs on the same thread pool.
+    fn before_parallel_fires(&self) {}
     /// Check that a refined mesh keeps the input's exact volume (before its
     /// complexes are validated).
     fn check_refinement(&self, _mesh: &mut Self::Mesh<'_>) -> Result<(), InternalError> {
@@ -257,6 +261,37 @@ fn burn_and_discover<'a, T: Terrain>(
         "discovery",
         format!("toroidal blocks remain after {MAX_CUT_ROUNDS} rounds of cutting"),
     ))
+}
+
+/// [`burn_and_discover`] with the motorcycle rule for each ignition order,
+/// as parallel tasks, their results in order; the stage times add up the
+/// tasks'. The terrain's shared caches must be filled before.
+#[allow(clippy::type_complexity)]
+fn burn_all<'a, T: Terrain>(
+    terrain: &'a T,
+    ignitions: &[Ignition],
+    options: &Options,
+    stages: &mut Stages,
+) -> Vec<Result<Option<Burnt<T::Mesh<'a>>>, InternalError>> {
+    use rayon::prelude::*;
+    let one = |&ignition: &Ignition| {
+        let mut own = Stages::default();
+        let burnt = burn_and_discover(terrain, FireRule::Motorcycle, ignition, options, &mut own);
+        (burnt, own)
+    };
+    // A single fire (a parametrization's) runs on the calling thread.
+    let runs: Vec<_> = if ignitions.len() > 1 {
+        ignitions.par_iter().map(one).collect()
+    } else {
+        ignitions.iter().map(one).collect()
+    };
+    runs.into_iter()
+        .map(|(burnt, own)| {
+            stages.trace += own.trace;
+            stages.build += own.build;
+            burnt
+        })
+        .collect()
 }
 
 /// The complex of the walls the input lists. Walls that do not cut the
@@ -369,20 +404,16 @@ fn run_stages<'a, T: Terrain>(
                 .ok_or_else(|| InternalError::new("discovery", "the input lists no walls"))?,
         );
     } else {
-        let mut i = 0;
-        while i < orders.ignitions.len() {
-            let burnt = burn_and_discover(
-                terrain,
-                FireRule::Motorcycle,
-                orders.ignitions[i],
-                options,
-                &mut stages,
-            )?;
-            raws.push(burnt.ok_or_else(limit)?);
-            if i == 0 {
-                orders.fit(raws[0].complex.blocks.len());
-            }
-            i += 1;
+        // The fires do not refine the mesh, so they run side by side: the
+        // first two (which `fit` never drops), then the rest.
+        terrain.before_parallel_fires();
+        let first = orders.ignitions.len().min(2);
+        for burnt in burn_all(terrain, &orders.ignitions[..first], options, &mut stages) {
+            raws.push(burnt?.ok_or_else(limit)?);
+        }
+        orders.fit(raws[0].complex.blocks.len());
+        for burnt in burn_all(terrain, &orders.ignitions[first..], options, &mut stages) {
+            raws.push(burnt?.ok_or_else(limit)?);
         }
     }
     let ties = &orders.ties[..];

@@ -39,6 +39,10 @@ impl Terrain for HexMesh {
         Ok(Some((None, self, HexMesh::burn(self, rule, ignition))))
     }
 
+    fn before_parallel_fires(&self) {
+        self.canonical();
+    }
+
     fn serial_count(&self, fire: &Option<SerialCount>) -> Option<SerialCount> {
         *fire
     }
