@@ -162,3 +162,22 @@ fn sparse_serial_gives_the_same_bytes_on_one_thread_and_two() {
         assert!(on(1) == on(2), "{}: threads change the bytes", input.name());
     }
 }
+
+/// Inputs large enough that the fires run side by side and discovery and
+/// validation split their passes over cells, facets and edges into several
+/// parallel chunks (16K elements each): the same bytes on one, two and
+/// three threads. The torus model has its tori cut first.
+#[test]
+fn chunked_passes_give_the_same_bytes_on_any_thread_count() {
+    let inputs = [
+        generate::bracket().input(8).unwrap(),
+        generate::torus(12, 1).input(12).unwrap(),
+    ];
+    for input in inputs {
+        assert!(input.cell_count() > 16_384, "{}: too small", input.name());
+        let on = |n: usize| on_pool(n, || complexes(&input));
+        let one = on(1);
+        assert!(one == on(2), "{}: 1 and 2 threads differ", input.name());
+        assert!(one == on(3), "{}: 1 and 3 threads differ", input.name());
+    }
+}
