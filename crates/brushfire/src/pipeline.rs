@@ -81,6 +81,16 @@ pub struct Stages {
     pub validate: Duration,
 }
 
+impl Stages {
+    /// Add the times of `other` (a task that ran beside this one).
+    fn add(&mut self, other: Stages) {
+        self.trace += other.trace;
+        self.build += other.build;
+        self.reduce += other.reduce;
+        self.validate += other.validate;
+    }
+}
+
 /// What a fire leaves: the mesh it burnt (refined, for a parametrization),
 /// the complex discovered after the torus cuts, and its walls.
 pub(crate) struct Burnt<M> {
@@ -287,8 +297,7 @@ fn burn_all<'a, T: Terrain>(
     };
     runs.into_iter()
         .map(|(burnt, own)| {
-            stages.trace += own.trace;
-            stages.build += own.build;
+            stages.add(own);
             burnt
         })
         .collect()
@@ -390,7 +399,8 @@ fn run_stages<'a, T: Terrain>(
             }
         }
         let (raw, mc_plus, mc) = best.expect("at least one fire");
-        return finish(terrain, raw, mc_plus, mc, ties, options, stages);
+        let base = base_complex(terrain, ties, options, &mut stages)?;
+        return Ok(finish::<T, _>(raw, mc_plus, mc, base, stages));
     }
     let limit = || Error::Limit {
         path: terrain.path().to_path_buf(),
@@ -430,63 +440,85 @@ fn run_stages<'a, T: Terrain>(
             ""
         }
     );
-    let (mc_plus, mc) = reduce_both(&*raws[0].mesh, &candidates, ties, options, &mut stages)?;
+    let mut base_stages = Stages::default();
+    let mesh: &T::Cells = &raws[0].mesh;
+    let (reduced, base) = if T::REFINES {
+        // One refined mesh at a time.
+        let reduced = reduce_both(mesh, &candidates, ties, options, &mut stages);
+        (
+            reduced,
+            base_complex(terrain, ties, options, &mut base_stages),
+        )
+    } else {
+        // The base complex burns the same mesh: it runs beside the reductions.
+        rayon::join(
+            || reduce_both(mesh, &candidates, ties, options, &mut stages),
+            || base_complex(terrain, ties, options, &mut base_stages),
+        )
+    };
+    let (mc_plus, mc) = reduced?;
+    let base = base?;
+    stages.add(base_stages);
+    drop(candidates);
     let smallest = (0..raws.len())
         .min_by_key(|&i| raws[i].complex.blocks.len())
         .unwrap_or(0);
     let raw = raws.swap_remove(smallest);
-    finish(terrain, raw, mc_plus, mc, ties, options, stages)
+    Ok(finish::<T, _>(raw, mc_plus, mc, base, stages))
 }
 
-/// The run of the fire `raw` was burnt by, with its reductions: the base
-/// complex added when asked for.
-fn finish<'a, T: Terrain>(
+/// The base complex and its reduction on their mesh, when asked for and
+/// computed, with the warnings of a base complex that could not be.
+type Base<M> = (Option<(M, Complex, Complex)>, Vec<String>);
+
+/// The base complex and its reduction, when `options` ask for them.
+fn base_complex<'a, T: Terrain>(
     terrain: &'a T,
-    raw: Burnt<T::Mesh<'a>>,
-    mc_plus: Complex,
-    mc: Complex,
     ties: &[TieBreak],
     options: &Options,
-    mut stages: Stages,
-) -> Result<Run<T::Mesh<'a>>, Error> {
+    stages: &mut Stages,
+) -> Result<Base<T::Mesh<'a>>, Error> {
     let mut warnings = Vec::new();
-    let base = if options.base_complex {
-        match burn_and_discover(
-            terrain,
-            FireRule::BaseComplex,
-            Ignition::Forward,
-            options,
-            &mut stages,
-        )? {
-            Some(mut bc) => {
-                if options.validate {
-                    terrain.check_refinement(&mut bc.mesh)?;
-                }
-                let reduced = reduce_base(
-                    &*bc.mesh,
-                    &bc.complex,
-                    &bc.walls,
-                    ties,
-                    options,
-                    &mut stages,
-                )?;
-                Some((bc.mesh, bc.complex, reduced))
+    if !options.base_complex {
+        return Ok((None, warnings));
+    }
+    match burn_and_discover(
+        terrain,
+        FireRule::BaseComplex,
+        Ignition::Forward,
+        options,
+        stages,
+    )? {
+        Some(mut bc) => {
+            if options.validate {
+                terrain.check_refinement(&mut bc.mesh)?;
             }
-            None => {
-                let warning = format!(
-                    "base complex not computed: its fire would refine the mesh beyond {} tets \
-                     (walls of a parametrization that is not integer-grid need not close)",
-                    options.max_tets
-                );
-                log::warn!("{}: {warning}", terrain.path().display());
-                warnings.push(warning);
-                None
-            }
+            let reduced = reduce_base(&*bc.mesh, &bc.complex, &bc.walls, ties, options, stages)?;
+            Ok((Some((bc.mesh, bc.complex, reduced)), warnings))
         }
-    } else {
-        None
-    };
-    Ok(Run {
+        None => {
+            let warning = format!(
+                "base complex not computed: its fire would refine the mesh beyond {} tets \
+                 (walls of a parametrization that is not integer-grid need not close)",
+                options.max_tets
+            );
+            log::warn!("{}: {warning}", terrain.path().display());
+            warnings.push(warning);
+            Ok((None, warnings))
+        }
+    }
+}
+
+/// The run of the fire `raw` was burnt by, with its reductions and the
+/// base complex.
+fn finish<T: Terrain + ?Sized, M>(
+    raw: Burnt<M>,
+    mc_plus: Complex,
+    mc: Complex,
+    (base, warnings): Base<M>,
+    stages: Stages,
+) -> Run<M> {
+    Run {
         mesh: raw.mesh,
         raw: raw.complex,
         mc_plus,
@@ -497,7 +529,7 @@ fn finish<'a, T: Terrain>(
         serial: raw.serial,
         warnings,
         stages,
-    })
+    }
 }
 
 /// The blocks of `c` that meet themselves across a wall, described for a
