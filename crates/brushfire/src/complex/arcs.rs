@@ -197,7 +197,6 @@ fn describe<M: CellMesh>(
         .map(|&p| facet_wall[fan.facets[p].index()].expect("tagged facets have walls"))
         .collect();
     let sectors_around = sectors(&fan, &tagged)
-        .into_iter()
         .map(|(first, count)| Sector {
             block: cell_block[fan.cells[first].index()],
             quarter_turns: mesh.sector_quarter_turns(e, first, count),

@@ -95,7 +95,6 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
                 walls,
                 root,
                 cells,
-                b,
                 &mut cell_block,
                 &mut members,
                 &mut chart,
@@ -123,18 +122,19 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
     })
 }
 
-/// Develop the toroidal block `b` (of `cells`) from `root` by the flood
-/// fill (its cells into `members`, in the order reached), as [`super::blocks::develop`] walks it, and describe it.
+/// Develop the toroidal block of `root` (its cells `cells`) from `root` by
+/// the flood fill (its cells into `members`, in the order reached), as
+/// [`super::blocks::develop`] walks it, and describe it.
 fn develop_torus<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
     root: CellId,
     cells: &[u32],
-    b: BlockId,
     cell_block: &mut [BlockId],
     members: &mut Vec<CellId>,
     chart: &mut [GridTransition],
 ) -> Result<ToroidalBlock, InternalError> {
+    let b = cell_block[root.index()];
     // The flood marks the cells it reaches: unmark the block's cells first.
     for &c in cells {
         cell_block[c as usize] = BlockId(u32::MAX);

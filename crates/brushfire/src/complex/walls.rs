@@ -133,11 +133,10 @@ fn joins<M: CellMesh>(mesh: &M, walls: &Walls, is_arc: &[bool]) -> Vec<(u32, u32
         .map(|k| {
             let mut tagged = Vec::new();
             let mut out = Vec::new();
-            for e in k * EDGE_CHUNK..((k + 1) * EDGE_CHUNK).min(ne) {
-                if is_arc[e] {
-                    continue;
-                }
-                let fan = mesh.edge_fan(EdgeId::new(e));
+            let first = k * EDGE_CHUNK;
+            let chunk = &is_arc[first..(first + EDGE_CHUNK).min(ne)];
+            for (i, _) in chunk.iter().enumerate().filter(|(_, &arc)| !arc) {
+                let fan = mesh.edge_fan(EdgeId::new(first + i));
                 tagged_into(&fan, walls, &mut tagged);
                 let &[p, q] = &tagged[..] else { continue };
                 // The sector that runs from facet p to facet q.
