@@ -1,11 +1,18 @@
 //! Connectivity of a conforming cell mesh, for any cell shape: facets shared
 //! by at most two cells, edges, and per edge its fan of facets and cells in
 //! counter-clockwise order; with the manifold checks every input needs.
+//!
+//! Facets and edges are found around their lowest vertex (from the cells at
+//! each vertex), in parallel tasks of vertices, so that grouping sorts only
+//! the few facets or edges at one vertex; ids follow first appearance in the
+//! cells, as the tasks' results are combined in order.
 
 use std::path::Path;
 
+use rayon::prelude::*;
+
 use crate::cells::EdgeFan;
-use crate::csr::{group_by_key, Csr};
+use crate::csr::Csr;
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::ids::{CellId, EdgeId, FacetId, VertexId};
 
@@ -94,199 +101,239 @@ impl Connectivity {
         path: &Path,
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
+        let at = cells_at_vertices(shape, cells, vertex_count);
+        let across = pair_facets(shape, cells, &at, path, file_vertex)?;
+        Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)
+    }
+
+    /// The rest of the connectivity once facets are paired: `across` holds per
+    /// half-facet the half-facet on the other side ([`pair_facets`], for the
+    /// cells as they are now) and `at` the cells at each vertex
+    /// ([`cells_at_vertices`]). Each is dropped once used, to keep the peak
+    /// low. A non-manifold edge is reported before a non-manifold vertex.
+    pub(crate) fn from_pairs(
+        shape: &Shape,
+        cells: &[VertexId],
+        at: Csr,
+        across: Vec<u32>,
+        path: &Path,
+        file_vertex: &dyn Fn(VertexId) -> usize,
+    ) -> Result<Connectivity, InputError> {
         let mut c = Connectivity::default();
-        c.build_facets(shape, cells, path, file_vertex)?;
-        c.build_edges(shape, cells);
-        c.build_fans(shape, cells, path, file_vertex)?;
-        c.check_vertex_manifold(shape, cells, vertex_count, path, file_vertex)?;
+        c.number_facets(shape, cells, &across);
+        drop(across);
+        let bad_vertex = c.first_non_manifold_vertex(shape, cells, &at);
+        let (by_vertex, order) = c.build_edges(shape, cells, &at);
+        drop(at);
+        c.build_fans(shape, cells, &by_vertex, &order)
+            .map_err(|e| {
+                let [a, b] = c.edge_vertices[e];
+                InputError::new(
+                    path,
+                    Location::File,
+                    InputErrorKind::NonManifoldEdge {
+                        a: file_vertex(a),
+                        b: file_vertex(b),
+                    },
+                )
+            })?;
+        drop((by_vertex, order));
+        if let Some(v) = bad_vertex {
+            let fv = file_vertex(v);
+            return Err(InputError::new(
+                path,
+                Location::Element {
+                    kind: "vertex",
+                    index: fv,
+                },
+                InputErrorKind::NonManifoldVertex(fv),
+            ));
+        }
         Ok(c)
     }
 
-    fn build_facets(
-        &mut self,
-        shape: &Shape,
-        cells: &[VertexId],
-        path: &Path,
-        file_vertex: &dyn Fn(VertexId) -> usize,
-    ) -> Result<(), InputError> {
-        let (nc, fpc) = (cells.len() / shape.corners, shape.facets.len());
-        let mut keyed: Vec<([u32; 4], u32)> = Vec::with_capacity(nc * fpc);
-        for c in 0..nc {
-            let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
-            for (f, local) in shape.facets.iter().enumerate() {
-                let mut key = [u32::MAX; 4];
-                for (k, &i) in local.iter().enumerate() {
-                    key[k] = corners[i].0;
-                }
-                key.sort_unstable();
-                keyed.push((key, (c * fpc + f) as u32));
+    /// Facets in the order of their first half-facet, from the pairing.
+    fn number_facets(&mut self, shape: &Shape, cells: &[VertexId], across: &[u32]) {
+        let fpc = shape.facets.len();
+        self.cell_facets = vec![FacetId(0); across.len()];
+        for (s, &other) in across.iter().enumerate() {
+            if other != NO_CELL && (other as usize) < s {
+                continue;
             }
+            let f = FacetId::new(self.facet_halves.len());
+            self.cell_facets[s] = f;
+            if other != NO_CELL {
+                self.cell_facets[other as usize] = f;
+            }
+            self.facet_halves.push([s as u32, other]);
         }
-        let groups = group_by_key(keyed);
-        let nf = groups.slots.rows();
-        self.cell_facets = vec![FacetId(0); nc * fpc];
-        self.facet_halves = Vec::with_capacity(nf);
-        for f in 0..nf {
-            let slots = groups.slots.row(f);
-            if slots.len() > 2 {
-                return Err(InputError::new(
-                    path,
-                    Location::Element {
-                        kind: "cell",
-                        index: slots[0] as usize / fpc,
-                    },
-                    InputErrorKind::NonManifoldFacet {
-                        vertices: groups.keys[f]
-                            .iter()
-                            .filter(|&&v| v != u32::MAX)
-                            .map(|&v| file_vertex(VertexId(v)))
-                            .collect(),
-                        cells: slots.len(),
-                    },
-                ));
-            }
-            for &s in slots {
-                self.cell_facets[s as usize] = FacetId::new(f);
-            }
-            let first = slots[0] as usize;
-            let corners = &cells[(first / fpc) * shape.corners..];
-            self.facet_vertices
-                .extend(shape.facets[first % fpc].iter().map(|&i| corners[i]));
-            self.facet_halves
-                .push([slots[0], slots.get(1).copied().unwrap_or(NO_CELL)]);
-        }
-        let mut across = vec![NO_CELL; nc * fpc];
-        for &[a, b] in &self.facet_halves {
-            if b != NO_CELL {
-                across[a as usize] = b;
-                across[b as usize] = a;
-            }
-        }
-        check_shared_facets(&across, fpc, path)
+        self.facet_vertices = self
+            .facet_halves
+            .par_iter()
+            .with_min_len(1 << 12)
+            .flat_map_iter(|&[s, _]| {
+                let (c, f) = (s as usize / fpc, s as usize % fpc);
+                let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
+                shape.facets[f].iter().map(move |&i| corners[i])
+            })
+            .collect();
     }
 
-    fn build_edges(&mut self, shape: &Shape, cells: &[VertexId]) {
-        let (nc, epc, fpc) = (
-            cells.len() / shape.corners,
-            shape.edges.len(),
-            shape.facets.len(),
-        );
-        let mut keyed: Vec<([u32; 2], u32)> = Vec::with_capacity(nc * epc);
-        for c in 0..nc {
-            let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
-            for (e, [a, b]) in shape.edges.iter().enumerate() {
-                let (x, y) = (corners[*a].0, corners[*b].0);
-                keyed.push(([x.min(y), x.max(y)], (c * epc + e) as u32));
-            }
-        }
-        let groups = group_by_key(keyed);
-        self.cell_edges = vec![EdgeId(0); nc * epc];
-        self.edge_vertices = groups
-            .keys
-            .iter()
-            .map(|k| [VertexId(k[0]), VertexId(k[1])])
+    /// Edges in the order of their first slot (`cell · edges per cell +
+    /// local`), found around each vertex. Returns the slots of each edge,
+    /// ascending, in rows in the order the edges were found, and per edge id
+    /// its row.
+    fn build_edges(&mut self, shape: &Shape, cells: &[VertexId], at: &Csr) -> (Csr, Vec<u32>) {
+        let (epc, fpc) = (shape.edges.len(), shape.facets.len());
+        let corner_edges = corner_items(shape.corners, shape.edges.iter().map(|e| &e[..]));
+        // Per task of vertices: each edge's higher vertex and slots, edges
+        // ordered by their higher vertex.
+        let found: Vec<(Vec<[VertexId; 2]>, Vec<u32>, Vec<u32>)> = vertex_tasks(at.rows())
+            .map(|range| {
+                let (mut keys, mut counts, mut slots) = (Vec::new(), Vec::new(), Vec::new());
+                let mut near: Vec<(u32, u32)> = Vec::new();
+                for v in range {
+                    near.clear();
+                    for_corners_at(at, cells, shape.corners, v, |c, k| {
+                        for &e in &corner_edges[k] {
+                            let [a, b] = shape.edges[e];
+                            let w = cells[c * shape.corners + a + b - k].0;
+                            // An edge of a cell that repeats `v` is found once.
+                            if w as usize > v || (w as usize == v && k == a) {
+                                near.push((w, (c * epc + e) as u32));
+                            }
+                        }
+                    });
+                    near.sort_unstable();
+                    for run in near.chunk_by(|x, y| x.0 == y.0) {
+                        keys.push([VertexId::new(v), VertexId(run[0].0)]);
+                        counts.push(run.len() as u32);
+                        slots.extend(run.iter().map(|x| x.1));
+                    }
+                }
+                (keys, counts, slots)
+            })
             .collect();
-        for id in 0..groups.slots.rows() {
-            for &s in groups.slots.row(id) {
-                self.cell_edges[s as usize] = EdgeId::new(id);
+        let ne: usize = found.iter().map(|t| t.0.len()).sum();
+        let mut start = Vec::with_capacity(ne + 1);
+        start.push(0u32);
+        let mut values = Vec::with_capacity(cells.len() / shape.corners * epc);
+        let mut keys = Vec::with_capacity(ne);
+        for (k, counts, slots) in found {
+            keys.extend(k);
+            for n in counts {
+                start.push(start[start.len() - 1] + n);
+            }
+            values.extend(slots);
+        }
+        let by_vertex = Csr::from_parts(start, values);
+        // Number edges by their first slot (every edge has one, distinct):
+        // mark each edge at its first slot, then read the marks in order.
+        let mut cell_edges = vec![0u32; by_vertex.values().len()];
+        for t in 0..ne {
+            cell_edges[by_vertex.row(t)[0] as usize] = t as u32 + 1;
+        }
+        let order: Vec<u32> = cell_edges
+            .iter()
+            .filter(|&&t| t > 0)
+            .map(|&t| t - 1)
+            .collect();
+        self.edge_vertices = order.par_iter().map(|&t| keys[t as usize]).collect();
+        drop(keys);
+        for (e, &t) in order.iter().enumerate() {
+            for &s in by_vertex.row(t as usize) {
+                cell_edges[s as usize] = e as u32;
             }
         }
+        self.cell_edges = cell_edges.into_iter().map(EdgeId).collect();
         self.facet_edges = self
             .facet_halves
-            .iter()
-            .flat_map(|&[s, _]| {
+            .par_iter()
+            .with_min_len(1 << 12)
+            .flat_map_iter(|&[s, _]| {
                 let (c, f) = (s as usize / fpc, s as usize % fpc);
-                shape.facet_edges[f].iter().map(move |&le| (c, le))
+                let edges = &self.cell_edges[c * epc..(c + 1) * epc];
+                shape.facet_edges[f].iter().map(move |&le| edges[le])
             })
-            .map(|(c, le)| self.cell_edges[c * epc + le])
             .collect();
+        (by_vertex, order)
     }
 
     /// Order the facets and cells around every edge, counter-clockwise about
-    /// the edge's direction from its lower to its higher vertex.
+    /// the edge's direction from its lower to its higher vertex. Row
+    /// `row[e]` of `slots` holds edge `e`'s slots, ascending. Fails with the
+    /// first edge whose cells do not form one fan.
     fn build_fans(
         &mut self,
         shape: &Shape,
         cells: &[VertexId],
-        path: &Path,
-        file_vertex: &dyn Fn(VertexId) -> usize,
-    ) -> Result<(), InputError> {
-        let (ne, epc, fpc) = (
-            self.edge_vertices.len(),
-            shape.edges.len(),
-            shape.facets.len(),
-        );
-        let slots = Csr::build(
-            ne,
-            self.cell_edges
-                .iter()
-                .enumerate()
-                .map(|(s, e)| (e.index(), s as u32)),
-        );
-        self.fan_offsets = vec![0];
-        self.fan_facet_offsets = vec![0];
-        self.edge_boundary = vec![false; ne];
-        let mut items: Vec<(FacetId, CellId, FacetId)> = Vec::new();
-        let mut order: Vec<usize> = Vec::new();
-        let non_manifold = |e: usize| {
-            let [a, b] = self.edge_vertices[e];
-            InputError::new(
-                path,
-                Location::File,
-                InputErrorKind::NonManifoldEdge {
-                    a: file_vertex(a),
-                    b: file_vertex(b),
-                },
-            )
-        };
-        for e in 0..ne {
-            let [lo, _] = self.edge_vertices[e];
-            items.clear();
-            for &s in slots.row(e) {
-                let (c, l) = (s as usize / epc, s as usize % epc);
-                let forward = cells[c * shape.corners + shape.edges[l][0]] == lo;
-                let [a, b] = shape.edge_facets[l];
-                let (entry, exit) = if forward { (a, b) } else { (b, a) };
-                items.push((
-                    self.cell_facets[c * fpc + entry],
-                    CellId::new(c),
-                    self.cell_facets[c * fpc + exit],
-                ));
-            }
-            let k = items.len();
-            let next = |i: usize| items.iter().position(|it| it.0 == items[i].2);
-            let starts: Vec<usize> = (0..k)
-                .filter(|&i| !items.iter().any(|it| it.2 == items[i].0))
+        slots: &Csr,
+        row: &[u32],
+    ) -> Result<(), usize> {
+        let (ne, epc, fpc) = (slots.rows(), shape.edges.len(), shape.facets.len());
+        self.fan_offsets = Vec::with_capacity(ne + 1);
+        self.fan_facet_offsets = Vec::with_capacity(ne + 1);
+        self.fan_offsets.push(0);
+        self.fan_facet_offsets.push(0);
+        self.fan_cells = Vec::with_capacity(slots.values().len());
+        self.fan_facets = Vec::with_capacity(slots.values().len());
+        self.edge_boundary = Vec::with_capacity(ne);
+        let cell_facets = &self.cell_facets;
+        let edge_vertices = &self.edge_vertices;
+        // One fan per edge, in parallel tasks; tasks are appended in order, a
+        // few at a time, so that only those few are held twice.
+        let batch = EDGES_PER_TASK * 4 * rayon::current_num_threads().max(1);
+        for first in (0..ne).step_by(batch) {
+            let last = (first + batch).min(ne);
+            let tasks: Vec<Result<Fans, usize>> = (first..last)
+                .step_by(EDGES_PER_TASK)
+                .collect::<Vec<_>>()
+                .into_par_iter()
+                .map(|from| {
+                    let mut out = Fans::default();
+                    let mut items: Vec<(FacetId, CellId, FacetId)> = Vec::new();
+                    let mut order: Vec<usize> = Vec::new();
+                    for e in from..(from + EDGES_PER_TASK).min(last) {
+                        let lo = edge_vertices[e][0];
+                        items.clear();
+                        for &s in slots.row(row[e] as usize) {
+                            let (c, l) = (s as usize / epc, s as usize % epc);
+                            let forward = cells[c * shape.corners + shape.edges[l][0]] == lo;
+                            let [a, b] = shape.edge_facets[l];
+                            let (entry, exit) = if forward { (a, b) } else { (b, a) };
+                            items.push((
+                                cell_facets[c * fpc + entry],
+                                CellId::new(c),
+                                cell_facets[c * fpc + exit],
+                            ));
+                        }
+                        let boundary = fan_order(&items, &mut order).ok_or(e)?;
+                        out.facets.extend(order.iter().map(|&i| items[i].0));
+                        out.cells.extend(order.iter().map(|&i| items[i].1));
+                        if boundary {
+                            out.facets.push(items[order[order.len() - 1]].2);
+                        }
+                        out.sizes.push((order.len() as u32, boundary));
+                    }
+                    Ok(out)
+                })
                 .collect();
-            let start = match starts.len() {
-                0 => 0,
-                1 => starts[0],
-                _ => return Err(non_manifold(e)),
-            };
-            order.clear();
-            let mut i = start;
-            loop {
-                order.push(i);
-                match next(i) {
-                    Some(j) if j == start => break,
-                    Some(j) if order.len() < k => i = j,
-                    Some(_) => return Err(non_manifold(e)),
-                    None => break,
+            for task in tasks {
+                let task = task?;
+                for (n, boundary) in task.sizes {
+                    let (cells_end, facets_end) = (
+                        self.fan_offsets[self.fan_offsets.len() - 1] + n,
+                        self.fan_facet_offsets[self.fan_facet_offsets.len() - 1]
+                            + n
+                            + u32::from(boundary),
+                    );
+                    self.fan_offsets.push(cells_end);
+                    self.fan_facet_offsets.push(facets_end);
+                    self.edge_boundary.push(boundary);
                 }
+                self.fan_cells.extend(task.cells);
+                self.fan_facets.extend(task.facets);
             }
-            if order.len() != k {
-                return Err(non_manifold(e));
-            }
-            for &i in &order {
-                self.fan_facets.push(items[i].0);
-                self.fan_cells.push(items[i].1);
-            }
-            if !starts.is_empty() {
-                self.fan_facets.push(items[order[k - 1]].2);
-                self.edge_boundary[e] = true;
-            }
-            self.fan_offsets.push(self.fan_cells.len() as u32);
-            self.fan_facet_offsets.push(self.fan_facets.len() as u32);
         }
         Ok(())
     }
@@ -299,62 +346,52 @@ impl Connectivity {
         (other != NO_CELL).then_some(other as usize / fpc)
     }
 
-    /// Every vertex's cells must be connected through facets at the vertex.
-    fn check_vertex_manifold(
+    /// The first vertex whose cells are not connected through facets at the
+    /// vertex (every vertex's must be).
+    fn first_non_manifold_vertex(
         &self,
         shape: &Shape,
         cells: &[VertexId],
-        vertex_count: usize,
-        path: &Path,
-        file_vertex: &dyn Fn(VertexId) -> usize,
-    ) -> Result<(), InputError> {
-        let (nc, fpc) = (cells.len() / shape.corners, shape.facets.len());
-        let corners = Csr::build(
-            vertex_count,
-            cells.iter().enumerate().map(|(s, v)| (v.index(), s as u32)),
-        );
-        let mut stamp = vec![u32::MAX; nc];
-        let mut stack = Vec::new();
-        for v in 0..vertex_count {
-            let around = corners.row(v);
+        at: &Csr,
+    ) -> Option<VertexId> {
+        let fpc = shape.facets.len();
+        let corner_facets = corner_items(shape.corners, shape.facets.iter().copied());
+        let connected = |v: usize, reached: &mut Vec<bool>, stack: &mut Vec<usize>| {
+            let around = at.row(v);
             let Some(&first) = around.first() else {
-                continue;
+                return true;
             };
-            let first = first as usize / shape.corners;
-            stamp[first] = v as u32;
-            stack.push(first);
-            let mut reached = 1;
+            reached.clear();
+            reached.resize(around.len(), false);
+            reached[0] = true;
+            let mut count = 1;
+            stack.push(first as usize);
             while let Some(c) = stack.pop() {
-                let k = cells[c * shape.corners..(c + 1) * shape.corners]
-                    .iter()
-                    .position(|x| x.index() == v)
-                    .expect("corner");
-                for (f, local) in shape.facets.iter().enumerate() {
-                    if !local.contains(&k) {
-                        continue;
-                    }
-                    if let Some(g) = self.neighbour(fpc, c, f) {
-                        if stamp[g] != v as u32 {
-                            stamp[g] = v as u32;
-                            reached += 1;
-                            stack.push(g);
+                let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
+                for k in (0..shape.corners).filter(|&k| corners[k].index() == v) {
+                    for &f in &corner_facets[k] {
+                        let Some(g) = self.neighbour(fpc, c, f) else {
+                            continue;
+                        };
+                        if let Ok(i) = around.binary_search(&(g as u32)) {
+                            if !reached[i] {
+                                reached[i] = true;
+                                count += 1;
+                                stack.push(g);
+                            }
                         }
                     }
                 }
             }
-            if reached != around.len() {
-                let fv = file_vertex(VertexId::new(v));
-                return Err(InputError::new(
-                    path,
-                    Location::Element {
-                        kind: "vertex",
-                        index: fv,
-                    },
-                    InputErrorKind::NonManifoldVertex(fv),
-                ));
-            }
-        }
-        Ok(())
+            count == around.len()
+        };
+        let bad = vertex_tasks(at.rows())
+            .filter_map(|mut range| {
+                let (mut reached, mut stack) = (Vec::new(), Vec::new());
+                range.find(|&v| !connected(v, &mut reached, &mut stack))
+            })
+            .min();
+        bad.map(VertexId::new)
     }
 
     /// The fan around edge `e`.
@@ -366,5 +403,211 @@ impl Connectivity {
             facets: &self.fan_facets[facets],
             cells: &self.fan_cells[cells],
         }
+    }
+}
+
+/// Vertices per parallel task of the passes around vertices.
+const VERTICES_PER_TASK: usize = 1 << 13;
+
+/// Edges per parallel task of the fan pass.
+const EDGES_PER_TASK: usize = 1 << 14;
+
+/// The fans of a run of edges: per edge its cell count and whether it is on
+/// the boundary, and the facets and cells of all, edge after edge.
+#[derive(Default)]
+struct Fans {
+    sizes: Vec<(u32, bool)>,
+    facets: Vec<FacetId>,
+    cells: Vec<CellId>,
+}
+
+/// The order of `items` (entry facet, cell, exit facet) around their edge,
+/// into `order`: one cycle, or one path from the item whose entry is no
+/// item's exit. `Some(true)` for a path (a boundary edge), `None` when the
+/// items form neither (a non-manifold edge).
+fn fan_order(items: &[(FacetId, CellId, FacetId)], order: &mut Vec<usize>) -> Option<bool> {
+    let k = items.len();
+    let next = |i: usize| items.iter().position(|it| it.0 == items[i].2);
+    let mut starts = (0..k).filter(|&i| !items.iter().any(|it| it.2 == items[i].0));
+    let start = starts.next();
+    if starts.next().is_some() {
+        return None;
+    }
+    let begin = start.unwrap_or(0);
+    order.clear();
+    let mut i = begin;
+    loop {
+        order.push(i);
+        match next(i) {
+            Some(j) if j == begin => break,
+            Some(j) if order.len() < k => i = j,
+            Some(_) => return None,
+            None => break,
+        }
+    }
+    (order.len() == k).then_some(start.is_some())
+}
+
+/// Ranges of vertices `0..n`, one per parallel task, in order.
+fn vertex_tasks(n: usize) -> impl IndexedParallelIterator<Item = std::ops::Range<usize>> {
+    (0..n.div_ceil(VERTICES_PER_TASK))
+        .into_par_iter()
+        .map(move |t| t * VERTICES_PER_TASK..((t + 1) * VERTICES_PER_TASK).min(n))
+}
+
+/// Per local corner, the local items (facets or edges, by their corners)
+/// that contain it.
+fn corner_items<'a>(corners: usize, items: impl Iterator<Item = &'a [usize]>) -> Vec<Vec<usize>> {
+    let mut out = vec![Vec::new(); corners];
+    for (i, item) in items.enumerate() {
+        for &k in item {
+            out[k].push(i);
+        }
+    }
+    out
+}
+
+/// Call `f(cell, local corner)` for every corner at vertex `v`.
+fn for_corners_at(
+    at: &Csr,
+    cells: &[VertexId],
+    corners: usize,
+    v: usize,
+    mut f: impl FnMut(usize, usize),
+) {
+    for &c in at.row(v) {
+        let c = c as usize;
+        for k in (0..corners).filter(|&k| cells[c * corners + k].index() == v) {
+            f(c, k);
+        }
+    }
+}
+
+/// Per vertex (below `vertex_count`), the cells with it as a corner,
+/// ascending, each once.
+pub(crate) fn cells_at_vertices(shape: &Shape, cells: &[VertexId], vertex_count: usize) -> Csr {
+    let n = shape.corners;
+    Csr::build(
+        vertex_count,
+        cells
+            .chunks_exact(n)
+            .enumerate()
+            .flat_map(move |(c, corners)| {
+                (0..n)
+                    .filter(move |&k| !corners[..k].contains(&corners[k]))
+                    .map(move |k| (corners[k].index(), c as u32))
+            }),
+    )
+}
+
+/// Pair the facets of `cells`: per half-facet (`cell · facets per cell +
+/// local`), the half-facet with the same corners in another cell, or
+/// [`NO_CELL`]. Facets are grouped around their lowest vertex (`at`: the
+/// cells at each vertex, [`cells_at_vertices`]), in parallel. Refuses a facet
+/// of more than two cells (the one whose first half-facet is lowest) and two
+/// cells sharing more than one facet.
+pub(crate) fn pair_facets(
+    shape: &Shape,
+    cells: &[VertexId],
+    at: &Csr,
+    path: &Path,
+    file_vertex: &dyn Fn(VertexId) -> usize,
+) -> Result<Vec<u32>, InputError> {
+    let fpc = shape.facets.len();
+    let corner_facets = corner_items(shape.corners, shape.facets.iter().copied());
+    type Crowded = (u32, usize, [u32; 4]);
+    let tasks: Vec<(Vec<[u32; 2]>, Option<Crowded>)> = vertex_tasks(at.rows())
+        .map(|range| {
+            let mut pairs = Vec::new();
+            let mut crowded: Option<Crowded> = None;
+            let mut near: Vec<([u32; 4], u32)> = Vec::new();
+            for v in range {
+                near.clear();
+                for_corners_at(at, cells, shape.corners, v, |c, k| {
+                    let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
+                    for &f in &corner_facets[k] {
+                        let local = shape.facets[f];
+                        // Once per facet: at its lowest vertex, first corner there.
+                        if local.iter().any(|&i| corners[i].index() < v)
+                            || local.iter().find(|&&i| corners[i].index() == v) != Some(&k)
+                        {
+                            continue;
+                        }
+                        let mut key = [u32::MAX; 4];
+                        for (x, &i) in key.iter_mut().zip(local) {
+                            *x = corners[i].0;
+                        }
+                        key.sort_unstable();
+                        near.push((key, (c * fpc + f) as u32));
+                    }
+                });
+                near.sort_unstable();
+                for run in near.chunk_by(|x, y| x.0 == y.0) {
+                    match *run {
+                        [(_, a)] => pairs.push([a, NO_CELL]),
+                        [(_, a), (_, b)] => pairs.push([a, b]),
+                        _ => {
+                            if crowded.is_none_or(|(s, _, _)| run[0].1 < s) {
+                                crowded = Some((run[0].1, run.len(), run[0].0));
+                            }
+                        }
+                    }
+                }
+            }
+            (pairs, crowded)
+        })
+        .collect();
+    if let Some((first, count, key)) = tasks.iter().filter_map(|t| t.1).min() {
+        return Err(InputError::new(
+            path,
+            Location::Element {
+                kind: "cell",
+                index: first as usize / fpc,
+            },
+            InputErrorKind::NonManifoldFacet {
+                vertices: key
+                    .iter()
+                    .filter(|&&v| v != u32::MAX)
+                    .map(|&v| file_vertex(VertexId(v)))
+                    .collect(),
+                cells: count,
+            },
+        ));
+    }
+    let mut across = vec![NO_CELL; cells.len() / shape.corners * fpc];
+    for (pairs, _) in tasks {
+        for [a, b] in pairs {
+            across[a as usize] = b;
+            if b != NO_CELL {
+                across[b as usize] = a;
+            }
+        }
+    }
+    check_shared_facets(&across, fpc, path)?;
+    Ok(across)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::generate::bracket;
+
+    /// The parallel passes give the same connectivity on one thread and on
+    /// several, with the same ids as first appearance in the cells: on a
+    /// mesh of many vertex tasks.
+    #[test]
+    fn the_same_connectivity_on_any_thread_count() {
+        let layout = bracket();
+        let build = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mesh = pool.install(|| layout.hex_mesh(10)).unwrap();
+            assert!(mesh.vertex_count() > 4 * super::VERTICES_PER_TASK);
+            format!("{:?}", mesh.conn)
+        };
+        let one = build(1);
+        assert_eq!(one, build(3));
+        assert_eq!(one, build(8));
     }
 }

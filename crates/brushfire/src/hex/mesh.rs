@@ -9,7 +9,7 @@ use crate::frame::{Dir, Rotation};
 use crate::ids::{EdgeId, HalfFacetId, VertexId};
 use crate::io::RawHexMesh;
 use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_FACES, SHAPE};
-use crate::topology::{Connectivity, NO_CELL};
+use crate::topology::{cells_at_vertices, pair_facets, Connectivity, NO_CELL};
 
 /// An all-hexahedral mesh, consistently and positively oriented, with its
 /// facets, edges and edge fans. Every hex is a unit cube in its own chart
@@ -45,7 +45,7 @@ impl HexMesh {
         let RawHexMesh {
             path,
             positions: file_positions,
-            mut hexes,
+            hexes,
             mut notes,
         } = raw;
         if hexes.is_empty() {
@@ -63,8 +63,12 @@ impl HexMesh {
             ));
         }
         check_distinct_corners(&hexes, &path)?;
-        let (positions, file_vertex) = compact_vertices(&mut hexes, &file_positions, &mut notes);
-        let orientation = orient(&mut hexes, &positions, &path)?;
+        let (positions, file_vertex, mut corners) =
+            compact_vertices(hexes, file_positions, &mut notes);
+        let file_index = |v: VertexId| file_vertex[v.index()] as usize;
+        let at = cells_at_vertices(&SHAPE, &corners, positions.len());
+        let mut across = pair_facets(&SHAPE, &corners, &at, &path, &file_index)?;
+        let orientation = orient(&mut corners, &positions, &mut across, &path)?;
         if orientation.flipped > 0 {
             notes.push(format!(
                 "{} hexahedra had their corner order reversed",
@@ -78,10 +82,7 @@ impl HexMesh {
                 orientation.tangled
             ));
         }
-        let corners: Vec<VertexId> = hexes.iter().flatten().map(|&v| VertexId(v)).collect();
-        let conn = Connectivity::build(&SHAPE, &corners, positions.len(), &path, &|v| {
-            file_vertex[v.index()] as usize
-        })?;
+        let conn = Connectivity::from_pairs(&SHAPE, &corners, at, across, &path, &file_index)?;
         let edge_singular = (0..conn.edge_vertices.len())
             .map(|e| {
                 let fan = conn.fan(EdgeId::new(e));
@@ -104,6 +105,13 @@ impl HexMesh {
             notes,
         };
         mesh.build_transitions();
+        log::debug!(
+            "{}: built the hex mesh ({} hexes, {} facets, {} edges)",
+            mesh.path.display(),
+            mesh.hex_count(),
+            mesh.conn.facet_halves.len(),
+            mesh.conn.edge_vertices.len()
+        );
         Ok(mesh)
     }
 
@@ -179,31 +187,32 @@ fn check_distinct_corners(hexes: &[[u32; 8]], path: &Path) -> Result<(), InputEr
     Ok(())
 }
 
-/// Drop unreferenced vertices, renumbering the hexes.
+/// Drop unreferenced vertices, renumbering the hexes: the kept positions,
+/// each kept vertex's index in the file, and the hexes' corners (eight per
+/// hex). The file's arrays are dropped on the way.
 fn compact_vertices(
-    hexes: &mut [[u32; 8]],
-    positions: &[[f64; 3]],
+    hexes: Vec<[u32; 8]>,
+    positions: Vec<[f64; 3]>,
     notes: &mut Vec<String>,
-) -> (Vec<[f64; 3]>, Vec<u32>) {
+) -> (Vec<[f64; 3]>, Vec<u32>, Vec<VertexId>) {
     let mut new_id = vec![u32::MAX; positions.len()];
-    let mut kept = Vec::new();
     let mut file_vertex = Vec::new();
-    for hex in hexes.iter_mut() {
-        for v in hex.iter_mut() {
-            let old = *v as usize;
-            if new_id[old] == u32::MAX {
-                new_id[old] = kept.len() as u32;
-                kept.push(positions[old]);
-                file_vertex.push(old as u32);
-            }
-            *v = new_id[old];
+    let mut corners = Vec::with_capacity(8 * hexes.len());
+    for v in hexes.iter().flatten() {
+        let old = *v as usize;
+        if new_id[old] == u32::MAX {
+            new_id[old] = file_vertex.len() as u32;
+            file_vertex.push(old as u32);
         }
+        corners.push(VertexId(new_id[old]));
     }
+    drop((hexes, new_id));
+    let kept: Vec<[f64; 3]> = file_vertex.iter().map(|&v| positions[v as usize]).collect();
     let dropped = positions.len() - kept.len();
     if dropped > 0 {
         notes.push(format!("{dropped} unreferenced vertices dropped"));
     }
-    (kept, file_vertex)
+    (kept, file_vertex, corners)
 }
 
 /// A transition between hex charts: rotation and integer shift.

@@ -15,52 +15,20 @@ use std::path::Path;
 
 use rayon::prelude::*;
 
-use crate::csr::{group_by_key, Groups};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Approx, Field, Rational};
+use crate::ids::VertexId;
 use crate::shapes::hex::HEX_FACES;
-use crate::topology::{check_shared_facets, NO_CELL};
+use crate::topology::NO_CELL;
 
 /// Reorders corners so that the hex's orientation is reversed.
 pub const FLIP: [usize; 8] = [4, 5, 6, 7, 0, 1, 2, 3];
 
-/// Group the faces of `hexes` (slots `6 · hex + local face`) by their corner
-/// sets. Fails on a face shared by more than two hexes. Groups are numbered
-/// by their first slot.
-pub fn group_faces(hexes: &[[u32; 8]], path: &Path) -> Result<Groups<[u32; 4]>, InputError> {
-    let mut keyed: Vec<([u32; 4], u32)> = Vec::with_capacity(hexes.len() * 6);
-    for (h, hex) in hexes.iter().enumerate() {
-        for (f, cyc) in HEX_FACES.iter().enumerate() {
-            let mut key = cyc.map(|i| hex[i]);
-            key.sort_unstable();
-            keyed.push((key, (6 * h + f) as u32));
-        }
-    }
-    let groups = group_by_key(keyed);
-    for g in 0..groups.slots.rows() {
-        let slots = groups.slots.row(g);
-        if slots.len() > 2 {
-            return Err(InputError::new(
-                path,
-                Location::Element {
-                    kind: "cell",
-                    index: slots[0] as usize / 6,
-                },
-                InputErrorKind::NonManifoldFacet {
-                    vertices: groups.keys[g].iter().map(|&v| v as usize).collect(),
-                    cells: slots.len(),
-                },
-            ));
-        }
-    }
-    Ok(groups)
-}
-
 /// True when the face at `slot_b` runs opposite to the face at `slot_a`
 /// (the same corners, reversed cycle): the two hexes agree in orientation.
 /// `None` when the corners are in an order that is neither.
-fn opposite_cycles(hexes: &[[u32; 8]], slot_a: u32, slot_b: u32) -> Option<bool> {
-    let cyc = |s: u32| HEX_FACES[s as usize % 6].map(|i| hexes[s as usize / 6][i]);
+fn opposite_cycles(hexes: &[VertexId], slot_a: u32, slot_b: u32) -> Option<bool> {
+    let cyc = |s: u32| HEX_FACES[s as usize % 6].map(|i| hexes[8 * (s as usize / 6) + i]);
     let (a, b) = (cyc(slot_a), cyc(slot_b));
     let j = b.iter().position(|&v| v == a[0])?;
     let reversed = (0..4).all(|k| b[(j + 4 - k) % 4] == a[k]);
@@ -95,31 +63,83 @@ fn corner_jacobian<T: Field>(p: &[[T; 3]; 8], c: usize) -> T {
     a[0].clone() * minor(1, 2) - a[1].clone() * minor(0, 2) + a[2].clone() * minor(0, 1)
 }
 
-/// A hex's signed volume proxy (the sum of its eight corner Jacobians)
-/// through the filter, and the exact sign of each corner Jacobian.
+/// A hex's signed volume proxy (the sum of its eight corner Jacobians) in
+/// doubles with a bound on its error (infinite when unknown), and the exact
+/// sign of each corner Jacobian.
 struct HexSigns {
-    volume: Approx,
+    volume: f64,
+    error: f64,
     corners: [i8; 8],
+}
+
+/// The unit roundoff of `f64`.
+const UNIT: f64 = f64::EPSILON / 2.0;
+
+/// Magnitudes between these (and zero) make no product of three of them
+/// underflow or overflow.
+const IN_RANGE: std::ops::RangeInclusive<f64> = 1e-75..=1e75;
+
+/// A corner Jacobian in doubles and a bound on its error, when every
+/// coordinate difference is zero or within [`IN_RANGE`]: the bound is
+/// Shewchuk's for `orient3d` (`(7 + 56u) u` times the permanent, here
+/// `8u`), which holds without underflow.
+fn fast_jacobian(p: &[[f64; 3]; 8], c: usize) -> Option<(f64, f64)> {
+    let o = p[c];
+    let [a, b, d] = NEIGHBOURS[c].map(|n| [0, 1, 2].map(|i| p[n][i] - o[i]));
+    if ![a, b, d]
+        .iter()
+        .flatten()
+        .all(|&x| x == 0.0 || IN_RANGE.contains(&x.abs()))
+    {
+        return None;
+    }
+    let minor = |i: usize, j: usize| b[i] * d[j] - b[j] * d[i];
+    let abs_minor = |i: usize, j: usize| (b[i] * d[j]).abs() + (b[j] * d[i]).abs();
+    let det = a[0] * minor(1, 2) - a[1] * minor(0, 2) + a[2] * minor(0, 1);
+    let permanent =
+        a[0].abs() * abs_minor(1, 2) + a[1].abs() * abs_minor(0, 2) + a[2].abs() * abs_minor(0, 1);
+    Some((det, 8.0 * UNIT * permanent))
 }
 
 impl HexSigns {
     fn of(p: &[[f64; 3]; 8]) -> HexSigns {
-        let approx = p.map(|q| q.map(Approx::exact));
         let mut exact: Option<[[Rational; 3]; 8]> = None;
-        let mut volume = Approx::ZERO;
+        let (mut volume, mut error, mut magnitude) = (0.0f64, 0.0f64, 0.0f64);
         let mut corners = [0i8; 8];
         for (c, sign) in corners.iter_mut().enumerate() {
-            let j = corner_jacobian(&approx, c);
-            volume = volume + j;
-            *sign = match j.sign() {
-                Some(s) => s as i8,
+            let fast = fast_jacobian(p, c);
+            let filtered = match fast {
+                Some((j, bound)) => {
+                    volume += j;
+                    error += bound;
+                    magnitude += j.abs();
+                    if j.abs() > bound {
+                        Some(j.signum() as i8)
+                    } else if bound == 0.0 {
+                        // Every product had a zero factor: exactly zero.
+                        Some(0)
+                    } else {
+                        None
+                    }
+                }
                 None => {
-                    let q = exact.get_or_insert_with(|| p.map(exact_point));
-                    corner_jacobian(q, c).signum() as i8
+                    error = f64::INFINITY;
+                    let approx = p.map(|q| q.map(Approx::exact));
+                    corner_jacobian(&approx, c).sign().map(|s| s as i8)
                 }
             };
+            *sign = filtered.unwrap_or_else(|| {
+                let q = exact.get_or_insert_with(|| p.map(exact_point));
+                corner_jacobian(q, c).signum() as i8
+            });
         }
-        HexSigns { volume, corners }
+        // Eight terms summed: at most 7u of their magnitudes, with a margin.
+        error += 8.0 * UNIT * magnitude;
+        HexSigns {
+            volume,
+            error,
+            corners,
+        }
     }
 
     /// True when some corner is inverted or flat, with the corners as given
@@ -175,30 +195,38 @@ pub struct Orientation {
     pub tangled: usize,
 }
 
-/// Orient `hexes` consistently and positively, in place.
+/// The face a hex's face `f` becomes when the hex is reversed by [`FLIP`]
+/// (the same corners).
+fn flipped_face(f: usize) -> usize {
+    let mut corners = HEX_FACES[f].map(|i| FLIP[i]);
+    corners.sort_unstable();
+    (0..6)
+        .find(|&g| {
+            let mut other = HEX_FACES[g];
+            other.sort_unstable();
+            other == corners
+        })
+        .expect("a reversed hex has the same faces")
+}
+
+/// Orient `hexes` (eight corners each) consistently and positively, in
+/// place. `across` pairs their faces ([`crate::topology::pair_facets`]); it
+/// is renumbered to the reoriented hexes' faces.
 pub fn orient(
-    hexes: &mut [[u32; 8]],
+    hexes: &mut [VertexId],
     positions: &[[f64; 3]],
+    across: &mut [u32],
     path: &Path,
 ) -> Result<Orientation, InputError> {
-    let groups = group_faces(hexes, path)?;
-    let n = hexes.len();
-    // Per slot, the slot on the other side of its face.
-    let mut across = vec![NO_CELL; 6 * n];
-    for g in 0..groups.slots.rows() {
-        if let &[a, b] = groups.slots.row(g) {
-            across[a as usize] = b;
-            across[b as usize] = a;
-        }
-    }
-    check_shared_facets(&across, 6, path)?;
+    let n = hexes.len() / 8;
     let positions = unit_scaled(positions);
-    let corners = |hex: &[u32; 8]| hex.map(|v| positions[v as usize]);
+    let corners =
+        |hexes: &[VertexId], h: usize| std::array::from_fn(|i| positions[hexes[8 * h + i].index()]);
     // Independent per hex: in parallel, in order.
-    let signs: Vec<HexSigns> = hexes
-        .par_iter()
+    let signs: Vec<HexSigns> = (0..n)
+        .into_par_iter()
         .with_min_len(1024)
-        .map(|h| HexSigns::of(&corners(h)))
+        .map(|h| HexSigns::of(&corners(hexes, h)))
         .collect();
     let mut flip = vec![false; n];
     let mut seen = vec![false; n];
@@ -249,26 +277,31 @@ pub fn orient(
         }
         // Turn the whole piece if its spatial volume is negative (reversing
         // a hex negates its volume).
-        let signed = |h: usize, v: Approx| if flip[h] { -v } else { v };
-        let volume = component
-            .iter()
-            .fold(Approx::ZERO, |sum, &h| sum + signed(h, signs[h].volume));
-        let negative = match volume.sign() {
-            Some(s) => s < 0,
-            None => {
-                let exact: Rational = component
-                    .iter()
-                    .map(|&h| {
-                        let v = exact_volume(&corners(&hexes[h]));
-                        if flip[h] {
-                            -v
-                        } else {
-                            v
-                        }
-                    })
-                    .sum();
-                exact.signum() < 0
-            }
+        let (mut volume, mut error, mut magnitude) = (0.0f64, 0.0f64, 0.0f64);
+        for &h in &component {
+            let s = &signs[h];
+            volume += if flip[h] { -s.volume } else { s.volume };
+            error += s.error;
+            magnitude += s.volume.abs();
+        }
+        // The sum's own rounding: at most (k - 1)u of its terms' magnitudes
+        // for k terms; a margin for rounding the bound itself.
+        let bound = 1.001 * (error + 2.0 * (component.len() as f64 + 2.0) * UNIT * magnitude);
+        let negative = if volume.abs() > bound {
+            volume < 0.0
+        } else {
+            let exact: Rational = component
+                .iter()
+                .map(|&h| {
+                    let v = exact_volume(&corners(hexes, h));
+                    if flip[h] {
+                        -v
+                    } else {
+                        v
+                    }
+                })
+                .sum();
+            exact.signum() < 0
         };
         if negative {
             for &h in &component {
@@ -277,13 +310,36 @@ pub fn orient(
         }
     }
     let mut tangled = 0;
-    for (h, hex) in hexes.iter_mut().enumerate() {
+    for (h, hex) in hexes.chunks_exact_mut(8).enumerate() {
         if flip[h] {
-            *hex = FLIP.map(|i| hex[i]);
+            let was: [VertexId; 8] = std::array::from_fn(|i| hex[i]);
+            for (i, corner) in hex.iter_mut().enumerate() {
+                *corner = was[FLIP[i]];
+            }
             flipped += 1;
         }
         if signs[h].tangled(flip[h]) {
             tangled += 1;
+        }
+    }
+    if flipped > 0 {
+        let faces: [usize; 6] = std::array::from_fn(flipped_face);
+        let moved = |s: u32| {
+            let (h, f) = (s as usize / 6, s as usize % 6);
+            if s == NO_CELL || !flip[h] {
+                s
+            } else {
+                (6 * h + faces[f]) as u32
+            }
+        };
+        across.par_iter_mut().for_each(|s| *s = moved(*s));
+        for (h, halves) in across.chunks_exact_mut(6).enumerate() {
+            if flip[h] {
+                let was: [u32; 6] = std::array::from_fn(|f| halves[f]);
+                for (f, &s) in was.iter().enumerate() {
+                    halves[faces[f]] = s;
+                }
+            }
         }
     }
     Ok(Orientation { flipped, tangled })
@@ -292,6 +348,29 @@ pub fn orient(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::shapes::hex::SHAPE;
+    use crate::topology::{cells_at_vertices, pair_facets};
+
+    /// Pair the faces and orient, as the mesh build does; checks that the
+    /// renumbered pairing is the pairing of the oriented hexes.
+    fn orient_hexes(
+        hexes: &mut [[u32; 8]],
+        p: &[[f64; 3]],
+        path: &Path,
+    ) -> Result<Orientation, InputError> {
+        let mut flat: Vec<VertexId> = hexes.iter().flatten().map(|&v| VertexId(v)).collect();
+        let pair = |flat: &[VertexId]| {
+            let at = cells_at_vertices(&SHAPE, flat, p.len());
+            pair_facets(&SHAPE, flat, &at, path, &|v| v.index())
+        };
+        let mut across = pair(&flat)?;
+        let o = orient(&mut flat, p, &mut across, path)?;
+        assert_eq!(across, pair(&flat).unwrap());
+        for (hex, corners) in hexes.iter_mut().zip(flat.chunks_exact(8)) {
+            *hex = std::array::from_fn(|i| corners[i].0);
+        }
+        Ok(o)
+    }
 
     fn two_cubes() -> (Vec<[f64; 3]>, Vec<[u32; 8]>) {
         let mut p = Vec::new();
@@ -322,7 +401,7 @@ mod tests {
     fn mixed_orientations_become_positive() {
         let (p, mut hexes) = two_cubes();
         hexes[1] = FLIP.map(|i| hexes[1][i]);
-        let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+        let o = orient_hexes(&mut hexes, &p, Path::new("t")).unwrap();
         assert_eq!(o.flipped, 1);
         assert_eq!(o.tangled, 0);
         let (_, expected) = two_cubes();
@@ -335,7 +414,7 @@ mod tests {
         for h in &mut hexes {
             *h = FLIP.map(|i| h[i]);
         }
-        let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+        let o = orient_hexes(&mut hexes, &p, Path::new("t")).unwrap();
         assert_eq!(o.flipped, 2);
         assert_eq!(o.tangled, 0);
     }
@@ -345,12 +424,12 @@ mod tests {
         for scale in [1e-300, 3e-310, 1e300, 8e307] {
             let (p, mut hexes) = two_cubes();
             let p: Vec<[f64; 3]> = p.iter().map(|q| q.map(|x| x * scale)).collect();
-            let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+            let o = orient_hexes(&mut hexes, &p, Path::new("t")).unwrap();
             assert_eq!((o.flipped, o.tangled), (0, 0), "scale {scale}");
             for h in &mut hexes {
                 *h = FLIP.map(|i| h[i]);
             }
-            let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+            let o = orient_hexes(&mut hexes, &p, Path::new("t")).unwrap();
             assert_eq!((o.flipped, o.tangled), (2, 0), "inverted, scale {scale}");
         }
         // A flat hex is tangled at every scale.
@@ -359,7 +438,7 @@ mod tests {
             q[2] *= 1e-300;
         }
         p[11][2] = 0.0;
-        let o = orient(&mut hexes, &p, Path::new("t")).unwrap();
+        let o = orient_hexes(&mut hexes, &p, Path::new("t")).unwrap();
         assert_eq!(o.tangled, 1);
     }
 }
