@@ -6,7 +6,12 @@
 //! and the peak resident memory of each phase.
 //!
 //! `cargo run --release -p brushfire --example large -- [--sizes 100000,1000000]
-//! [--model bracket] [--format mesh|vtk] [--dir DIR] [--repeat R] [--parse-only true]`
+//! [--model bracket] [--format mesh|vtk] [--dir DIR] [--repeat R] [--parse-only true]
+//! [--read-only true]`
+//!
+//! `--read-only true` reads and builds the mesh only (`Input::read`), with no
+//! separate parse before it, and reports the process's peak resident memory
+//! (`VmHWM`), which is then the read phase's own: run one size per process.
 //!
 //! Files are made once in DIR (default: the system's temporary folder) and
 //! reused. Phases follow the library's progress lines (reading, fires,
@@ -50,6 +55,17 @@ fn rss() -> u64 {
     pages * 4096
 }
 
+/// The process's peak resident memory (bytes), `VmHWM`.
+fn peak_rss() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+        .unwrap_or(0)
+        * 1024
+}
+
 fn median(mut xs: Vec<f64>) -> f64 {
     xs.sort_by(f64::total_cmp);
     xs[xs.len() / 2]
@@ -75,6 +91,7 @@ fn main() -> Result<(), brushfire::Error> {
     let mut dir = std::env::temp_dir();
     let mut repeat = 1usize;
     let mut parse_only = false;
+    let mut read_only = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let value = args.next().expect("every option takes a value");
@@ -90,6 +107,7 @@ fn main() -> Result<(), brushfire::Error> {
             "--dir" => dir = PathBuf::from(value),
             "--repeat" => repeat = value.parse().expect("a count"),
             "--parse-only" => parse_only = value == "true",
+            "--read-only" => read_only = value == "true",
             other => panic!("unknown option {other}"),
         }
     }
@@ -99,10 +117,15 @@ fn main() -> Result<(), brushfire::Error> {
     log::set_logger(phases).expect("one logger");
     log::set_max_level(log::LevelFilter::Info);
     let layout = generate::model(&model).expect("a built-in model");
-    println!(
+    if read_only {
+        println!("| hexes | file MB | python split s | read+build s | peak MB (VmHWM) |");
+        println!("|---|---|---|---|---|");
+    } else {
+        println!(
         "| hexes | file MB | python split s | parse s | parse MB/s | read+build s | fire s | discovery s | reduce s | validate s | total s | µs/hex | peak MB: read, fires, reduce+validate, base |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+        println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    }
     for &cells in &sizes {
         let n = layout.refinement_for(cells);
         let path = dir.join(format!("brushfire-{model}-{n}.{format}"));
@@ -114,6 +137,22 @@ fn main() -> Result<(), brushfire::Error> {
         let mut stages: Vec<[f64; 5]> = Vec::new();
         let mut peaks = [0u64; 4];
         let mut hexes = 0;
+        if read_only {
+            for _ in 0..repeat {
+                py.push(python_split(&path).unwrap_or(f64::NAN));
+                let t = Instant::now();
+                let input = Input::read(&path, &ReadOptions::default())?;
+                read.push(t.elapsed().as_secs_f64());
+                hexes = input.cell_count();
+            }
+            println!(
+                "| {hexes} | {mb:.1} | {:.2} | {:.2} | {:.0} |",
+                median(py),
+                median(read),
+                peak_rss() as f64 / 1e6
+            );
+            continue;
+        }
         for _ in 0..repeat {
             py.push(python_split(&path).unwrap_or(f64::NAN));
             let t = Instant::now();
