@@ -136,7 +136,7 @@ pub fn arcs(py: Python<'_>, s: &Structure) -> PyResult<PyArcs> {
     let ends: Vec<i64> = s
         .arcs
         .iter()
-        .flat_map(|a| a.nodes.map(|n| i64::from(n.0)))
+        .flat_map(|a| a.nodes.map(|n| n.index() as i64))
         .collect();
     Ok(PyArcs {
         polylines: s

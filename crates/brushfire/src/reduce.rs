@@ -238,25 +238,25 @@ impl Retraction {
     }
 
     fn root(&mut self, w: WallId) -> WallId {
-        let mut r = w.0;
+        let mut r = w.index() as u32;
         while self.parent[r as usize] != r {
             r = self.parent[r as usize];
         }
-        let mut x = w.0;
+        let mut x = w.index() as u32;
         while self.parent[x as usize] != r {
             let next = self.parent[x as usize];
             self.parent[x as usize] = r;
             x = next;
         }
-        WallId(r)
+        WallId::new(r as usize)
     }
 
     fn find(&self, w: WallId) -> WallId {
-        let mut r = w.0;
+        let mut r = w.index() as u32;
         while self.parent[r as usize] != r {
             r = self.parent[r as usize];
         }
-        WallId(r)
+        WallId::new(r as usize)
     }
 
     /// The removable wall on face `d` of block `b`, if there is one: the
@@ -304,7 +304,7 @@ impl Retraction {
 
     fn key(&self, g: &Group) -> Key {
         let r = self.find(g.walls[0]).index();
-        let id = g.walls.iter().min().expect("non-empty").0 as i64;
+        let id = g.walls.iter().min().expect("non-empty").index() as i64;
         let (reach, low) = (self.reach[r] as i64, -id);
         let (second, id) = match self.tie {
             TieBreak::ReachLowId => (Second::Rank(reach), low),
@@ -420,7 +420,7 @@ impl Retraction {
         let merged = if trivial {
             let (x, y) = (self.root(list[0].0), self.root(list[1].0));
             if x != y {
-                self.parent[y.index()] = x.0;
+                self.parent[y.index()] = x.index() as u32;
                 self.protected[x.index()] |= self.protected[y.index()];
                 self.fixed[x.index()] |= self.fixed[y.index()];
                 self.distance[x.index()] = self.distance[x.index()].min(self.distance[y.index()]);

@@ -156,7 +156,7 @@ impl Geometry {
                             segments.push(Segment {
                                 ends: [p.0, q.0],
                                 block,
-                                arc: a.0,
+                                arc: a.index() as u32,
                                 singular: arc.singular,
                                 boundary: arc.boundary,
                                 fine: false,

@@ -278,9 +278,9 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
         Ok(())
     };
     ids("block", &mut s.blocks.iter().map(|b| b.id.0))?;
-    ids("wall", &mut s.walls.iter().map(|w| w.id.0))?;
-    ids("arc", &mut s.arcs.iter().map(|a| a.id.0))?;
-    ids("node", &mut s.nodes.iter().map(|n| n.id.0))?;
+    ids("wall", &mut s.walls.iter().map(|w| w.id.index() as u32))?;
+    ids("arc", &mut s.arcs.iter().map(|a| a.id.index() as u32))?;
+    ids("node", &mut s.nodes.iter().map(|n| n.id.index() as u32))?;
     if nb == 0 {
         return Err(at(path, "block", 0, "the complex has no blocks".into()));
     }
@@ -362,7 +362,7 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
             r.check(w, side.block.0, "block", nb)?;
         }
         for a in &wall.arcs {
-            r.check(w, a.0, "arc", na)?;
+            r.check(w, a.index() as u32, "arc", na)?;
         }
     }
 
@@ -477,7 +477,7 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
                 ));
             }
             for ws in &face.walls {
-                let w = r.check(b, ws.wall.0, "wall", nw)?;
+                let w = r.check(b, ws.wall.index() as u32, "wall", nw)?;
                 let named = walls[w].sides.get(usize::from(ws.side)).copied().flatten();
                 if named
                     != Some(Bf {
@@ -539,10 +539,10 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
     let r = Range { path, kind: "arc" };
     for (a, arc) in s.arcs.iter().enumerate() {
         for n in arc.nodes {
-            r.check(a, n.0, "node", nn)?;
+            r.check(a, n.index() as u32, "node", nn)?;
         }
         for w in &arc.walls {
-            r.check(a, w.0, "wall", nw)?;
+            r.check(a, w.index() as u32, "wall", nw)?;
         }
         for sector in &arc.sectors {
             r.check(a, sector.block.0, "block", nb)?;
@@ -607,7 +607,7 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
         }
         vertex_node[v] = Some(NodeId::new(n));
         for a in &node.arcs {
-            r.check(n, a.0, "arc", na)?;
+            r.check(n, a.index() as u32, "arc", na)?;
         }
         nodes.push(complex::Node {
             vertex: VertexId::new(v),

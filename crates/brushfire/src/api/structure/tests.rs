@@ -214,7 +214,7 @@ fn broken_files_are_refused_or_invalid() {
     })
     .unwrap_err();
     assert!(e.to_string().contains("block 2"), "{e}");
-    let e = edited(|s| s.arcs[1].walls.push(crate::ids::WallId(999))).unwrap_err();
+    let e = edited(|s| s.arcs[1].walls.push(crate::ids::WallId::new(999))).unwrap_err();
     assert!(
         e.to_string().contains("arc 1") && e.to_string().contains("999"),
         "{e}"
