@@ -138,6 +138,7 @@ impl Connectivity {
                 )
             })?;
         drop((by_vertex, order));
+        c.build_facet_edges(shape);
         if let Some(v) = bad_vertex {
             let fv = file_vertex(v);
             return Err(InputError::new(
@@ -184,11 +185,12 @@ impl Connectivity {
     /// ascending, in rows in the order the edges were found, and per edge id
     /// its row.
     fn build_edges(&mut self, shape: &Shape, cells: &[VertexId], at: &Csr) -> (Csr, Vec<u32>) {
-        let (epc, fpc) = (shape.edges.len(), shape.facets.len());
+        let epc = shape.edges.len();
         let corner_edges = corner_items(shape.corners, shape.edges.iter().map(|e| &e[..]));
-        // Per task of vertices: each edge's higher vertex and slots, edges
-        // ordered by their higher vertex.
-        let found: Vec<(Vec<[VertexId; 2]>, Vec<u32>, Vec<u32>)> = vertex_tasks(at.rows())
+        // Per task of vertices: each edge's vertices, slot count and slots,
+        // edges ordered by their vertices.
+        type Found = (Vec<[VertexId; 2]>, Vec<u32>, Vec<u32>);
+        let found: Vec<Found> = vertex_tasks(at.rows())
             .map(|range| {
                 let (mut keys, mut counts, mut slots) = (Vec::new(), Vec::new(), Vec::new());
                 let mut near: Vec<(u32, u32)> = Vec::new();
@@ -246,6 +248,13 @@ impl Connectivity {
             }
         }
         self.cell_edges = cell_edges.into_iter().map(EdgeId).collect();
+        (by_vertex, order)
+    }
+
+    /// Each facet's edges, from its first cell's (after the fans, so that
+    /// they and the edge rows are not held at once).
+    fn build_facet_edges(&mut self, shape: &Shape) {
+        let (epc, fpc) = (shape.edges.len(), shape.facets.len());
         self.facet_edges = self
             .facet_halves
             .par_iter()
@@ -256,7 +265,6 @@ impl Connectivity {
                 shape.facet_edges[f].iter().map(move |&le| edges[le])
             })
             .collect();
-        (by_vertex, order)
     }
 
     /// Order the facets and cells around every edge, counter-clockwise about
@@ -276,7 +284,8 @@ impl Connectivity {
         self.fan_offsets.push(0);
         self.fan_facet_offsets.push(0);
         self.fan_cells = Vec::with_capacity(slots.values().len());
-        self.fan_facets = Vec::with_capacity(slots.values().len());
+        // A boundary edge has one facet more than cells.
+        self.fan_facets = Vec::with_capacity(slots.values().len() + ne);
         self.edge_boundary = Vec::with_capacity(ne);
         let cell_facets = &self.cell_facets;
         let edge_vertices = &self.edge_vertices;
