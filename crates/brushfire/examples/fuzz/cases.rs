@@ -303,14 +303,19 @@ fn mutate_once(text: &str, rng: &mut Rng) -> String {
         }
         4 => match numbers() {
             n if n.is_empty() => text.to_string(),
-            n => replace(*rng.pick(&n), *rng.pick(EXTREMES)),
+            n => {
+                let at = *rng.pick(&n);
+                let with = *rng.pick(EXTREMES);
+                replace(at, with)
+            }
         },
         5 => match numbers() {
             // Counts stand early on their lines: prefer the first tokens.
             n if n.is_empty() => text.to_string(),
             n => {
                 let k = rng.below(n.len()).min(rng.below(n.len()));
-                replace(n[k], *rng.pick(HUGE))
+                let with = *rng.pick(HUGE);
+                replace(n[k], with)
             }
         },
         6 => match numbers() {

@@ -212,7 +212,7 @@ mod tests {
             "1e99999999999999999999",
             "1/1e5",
             &format!("1/{}", "9".repeat(1501)),
-            &format!("{}", "9".repeat(1501)),
+            &"9".repeat(1501),
             &format!("1{}e1", "0".repeat(1500)),
         ] {
             let e = Rational::parse(s).unwrap_err();

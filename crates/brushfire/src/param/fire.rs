@@ -158,7 +158,7 @@ impl<'a> Fire<'a> {
     /// places, and queue them.
     fn flush(&mut self) {
         let mut batch = std::mem::take(&mut self.batch);
-        batch.sort_by(|a, b| a.place.cmp(&b.place));
+        batch.sort_by_key(|e| e.place);
         for mut e in batch {
             self.seq += 1;
             e.seq = self.seq;
