@@ -400,7 +400,7 @@ fn run_stages<'a, T: Terrain>(
         }
         let (raw, mc_plus, mc) = best.expect("at least one fire");
         let base = base_complex(terrain, ties, options, &mut stages)?;
-        return Ok(finish::<T, _>(raw, mc_plus, mc, base, stages));
+        return Ok(finish(raw, mc_plus, mc, base, stages));
     }
     let limit = || Error::Limit {
         path: terrain.path().to_path_buf(),
@@ -464,7 +464,7 @@ fn run_stages<'a, T: Terrain>(
         .min_by_key(|&i| raws[i].complex.blocks.len())
         .unwrap_or(0);
     let raw = raws.swap_remove(smallest);
-    Ok(finish::<T, _>(raw, mc_plus, mc, base, stages))
+    Ok(finish(raw, mc_plus, mc, base, stages))
 }
 
 /// The base complex and its reduction on their mesh, when asked for and
@@ -511,7 +511,7 @@ fn base_complex<'a, T: Terrain>(
 
 /// The run of the fire `raw` was burnt by, with its reductions and the
 /// base complex.
-fn finish<T: Terrain + ?Sized, M>(
+fn finish<M>(
     raw: Burnt<M>,
     mc_plus: Complex,
     mc: Complex,
