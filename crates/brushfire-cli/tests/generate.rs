@@ -1,5 +1,6 @@
-//! `brushfire generate`: built-in models refined to about N hexes, written
-//! as files that read back to the same complexes as the model in memory.
+//! `brushfire generate`: built-in models refined to about N hexes (or N
+//! tets), written as files that read back to the same complexes as the
+//! model in memory.
 
 mod common;
 
@@ -56,6 +57,43 @@ fn generated_files_have_the_models_complexes() {
 }
 
 #[test]
+fn generated_parametrizations_have_the_hex_models_complexes() {
+    let d = common::dir("generate", "tets");
+    for model in ["bracket", "wedges", "torus"] {
+        let layout = generate::model(model).unwrap();
+        let n = layout.refinement_for_tets(5000);
+        let out = d.join(format!("{model}.hexex"));
+        let o = brushfire(&["generate", model, "--tets", "5000", "-o", s(&out)]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let tets = 24 * layout.hexes.len() * (n as usize).pow(3);
+        assert!(
+            text(&o.stderr).contains(&format!("{tets} tets")),
+            "{}",
+            text(&o.stderr)
+        );
+        let options = Options {
+            base_complex: true,
+            ..Options::default()
+        };
+        let input = brushfire::Input::read(&out, &Default::default()).unwrap();
+        assert!(input.is_parametrization() && input.sanitized().is_none());
+        let from_file = run(&input, &options).unwrap();
+        let hexes = run(&layout.input(n).unwrap(), &options).unwrap();
+        let (p, h) = (from_file.statistics(), hexes.statistics());
+        assert_eq!(p.cells, tets, "{model}");
+        assert_eq!(
+            p.tets_after_trace,
+            Some(tets),
+            "{model}: walls on hex faces"
+        );
+        // The raw complex depends on the tie order (the hex pipeline tries
+        // three ignition orders); the base complex and the reductions agree.
+        let counts = |b: &brushfire::stats::BlockCounts| (b.bc, b.bc_reduced, b.mc_plus, b.mc);
+        assert_eq!(counts(&p.blocks), counts(&h.blocks), "{model}");
+    }
+}
+
+#[test]
 fn the_bytes_do_not_depend_on_the_thread_count() {
     let d = common::dir("generate", "threads");
     let (one, two) = (d.join("one.mesh"), d.join("two.mesh"));
@@ -78,9 +116,17 @@ fn the_bytes_do_not_depend_on_the_thread_count() {
 #[test]
 fn bad_requests_are_usage_errors_and_write_nothing() {
     let d = common::dir("generate", "refused");
-    let cases: [(&[&str], &str); 4] = [
+    let cases: [(&[&str], &str); 6] = [
         (&["teapot", "-o", "x.mesh"], "unknown model"),
         (&["cube", "-o", "x.vtu"], "must end in .mesh, .vtk"),
+        (
+            &["cube", "--tets", "100", "-o", "x.mesh"],
+            "must end in .hexex",
+        ),
+        (
+            &["cube", "--tets", "9", "--cells", "9", "-o", "x.hexex"],
+            "--cells",
+        ),
         (&["cube", "--cells", "0", "-o", "x.mesh"], "--cells"),
         (&["cube", "-o", "sub/"], "is a folder"),
     ];

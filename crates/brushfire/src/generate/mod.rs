@@ -22,6 +22,6 @@ pub use file::{parse_only, GENERATED_EXTENSIONS, MAX_GENERATED_HEXES};
 pub use layout::Layout;
 pub use models::{bracket, cube, l_shape, model, polycube, staircase, torus, wedges, MODELS};
 pub use noise::perturbed;
-pub use tets::tetrahedralize;
 #[cfg(test)]
 pub(crate) use tets::tetrahedralize_mesh;
+pub use tets::{tetrahedralize, MAX_GENERATED_TETS, TETS_PER_HEX};

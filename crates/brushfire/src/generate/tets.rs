@@ -4,16 +4,66 @@
 //! faces, so the tet fire (paper Alg. 2) must find what the hex fire finds.
 
 use std::collections::HashMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use crate::api::{Input, Parametrization, Source};
+use super::Layout;
+use crate::api::{write_file, Input, Parametrization, Source, WriteOptions};
 use crate::cells::CellMesh;
+use crate::error::{Error, Result};
 use crate::exact::Rational;
 use crate::hex::HexMesh;
 use crate::ids::CellId;
 use crate::io::hexex::RawParamMesh;
 use crate::param::geom::{orientation, P3};
 use crate::shapes::hex::{CORNER_PARAMS, HEX_FACES};
+
+/// Tets per hex in [`tetrahedralize`]: four per face, each face's four
+/// around its centre, coned to the hex's centre.
+pub const TETS_PER_HEX: u64 = 24;
+
+/// The most tets a generated parametrization may have: vertex and tet ids
+/// stay `u32`.
+pub const MAX_GENERATED_TETS: u64 = 1 << 30;
+
+impl Layout {
+    /// The refinement `n` whose 24-tet parametrization
+    /// ([`Layout::parametrization`]) has the tet count nearest to `tets`.
+    ///
+    /// ```
+    /// let bracket = brushfire::generate::bracket();
+    /// let n = bracket.refinement_for_tets(1_000_000);
+    /// let tets = 24 * bracket.hexes.len() as u64 * u64::from(n).pow(3);
+    /// assert!((800_000..1_200_000).contains(&tets), "{tets}");
+    /// ```
+    pub fn refinement_for_tets(&self, tets: u64) -> u32 {
+        self.refinement_for((tets + TETS_PER_HEX / 2) / TETS_PER_HEX)
+    }
+
+    /// Write the layout refined `n` times as its 24-tet parametrization
+    /// ([`Layout::parametrization`]) to `path`, a `.hexex` file with exact
+    /// parameters, atomically. Returns the tet count.
+    ///
+    /// ```no_run
+    /// let bracket = brushfire::generate::bracket();
+    /// let n = bracket.refinement_for_tets(100_000);
+    /// bracket.write_parametrization(n, std::path::Path::new("bracket-100k.hexex"))?;
+    /// # Ok::<(), brushfire::Error>(())
+    /// ```
+    pub fn write_parametrization(&self, n: u32, path: &Path) -> Result<u64> {
+        let hexes = self.hexes.len() as u128 * u128::from(n).pow(3);
+        let tets = u128::from(TETS_PER_HEX) * hexes;
+        if tets > u128::from(MAX_GENERATED_TETS) {
+            return Err(Error::HexLimit {
+                path: path.to_path_buf(),
+                hexes,
+                max_hexes: MAX_GENERATED_TETS / TETS_PER_HEX,
+            });
+        }
+        let p = self.parametrization(n)?;
+        write_file(path, p.to_hexex(&WriteOptions::default()).as_bytes())?;
+        Ok(p.tets.len() as u64)
+    }
+}
 
 /// The mean of some points.
 fn mean<const N: usize>(points: [[f64; 3]; N]) -> [f64; 3] {
