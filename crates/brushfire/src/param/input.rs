@@ -62,18 +62,20 @@ impl ParamInput {
         if unused > 0 {
             notes.push(format!("{unused} vertices are in no tet"));
         }
-        let edges: HashSet<[u32; 2]> = mesh
-            .conn
-            .edge_vertices
-            .iter()
-            .map(|[a, b]| [a.0, b.0])
-            .collect();
-        let faces: HashSet<[u32; 3]> = (0..mesh.facet_count())
-            .map(|f| {
-                let v = mesh.facet_vertices(FacetId::new(f));
-                sorted3([v[0].0, v[1].0, v[2].0])
-            })
-            .collect();
+        // The mesh's edges and faces, to look listed features and walls up
+        // in: only made when the file lists some (a million tets have
+        // three million of them).
+        let listed = raw.features.is_some() || raw.walls.is_some();
+        let (edges, faces): (HashSet<[u32; 2]>, HashSet<[u32; 3]>) = if listed {
+            let edges = mesh.conn.edge_vertices.iter();
+            let faces = (0..mesh.facet_count()).map(|f| mesh.facet_vertices(FacetId::new(f)));
+            (
+                edges.map(|[a, b]| [a.0, b.0]).collect(),
+                faces.map(|v| sorted3([v[0].0, v[1].0, v[2].0])).collect(),
+            )
+        } else {
+            Default::default()
+        };
         let mut feature_edges = HashSet::default();
         let mut feature_faces = HashSet::default();
         let mut feature_vertices = HashSet::default();
