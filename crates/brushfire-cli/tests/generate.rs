@@ -8,6 +8,14 @@ use common::{brushfire, s, text};
 
 use brushfire::{generate, run, Options};
 
+/// Run `brushfire generate MODEL FLAG COUNT -o OUT`, which must succeed
+/// and say `says`.
+fn generate_says(model: &str, flag: &str, count: &str, out: &std::path::Path, says: &str) {
+    let o = brushfire(&["generate", model, flag, count, "-o", s(out)]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains(says), "{}", text(&o.stderr));
+}
+
 #[test]
 fn generated_files_have_the_models_complexes() {
     let d = common::dir("generate", "complexes");
@@ -19,14 +27,8 @@ fn generated_files_have_the_models_complexes() {
         let layout = generate::model(model).unwrap();
         let n = layout.refinement_for(3000);
         let out = d.join(file);
-        let o = brushfire(&["generate", model, "--cells", "3000", "-o", s(&out)]);
-        assert!(o.status.success(), "{}", text(&o.stderr));
         let hexes = layout.hexes.len() * (n as usize).pow(3);
-        assert!(
-            text(&o.stderr).contains(&format!("{hexes} hexes")),
-            "{}",
-            text(&o.stderr)
-        );
+        generate_says(model, "--cells", "3000", &out, &format!("{hexes} hexes"));
         let options = Options {
             base_complex: true,
             ..Options::default()
@@ -63,14 +65,8 @@ fn generated_parametrizations_have_the_hex_models_complexes() {
         let layout = generate::model(model).unwrap();
         let n = layout.refinement_for_tets(5000);
         let out = d.join(format!("{model}.hexex"));
-        let o = brushfire(&["generate", model, "--tets", "5000", "-o", s(&out)]);
-        assert!(o.status.success(), "{}", text(&o.stderr));
         let tets = 24 * layout.hexes.len() * (n as usize).pow(3);
-        assert!(
-            text(&o.stderr).contains(&format!("{tets} tets")),
-            "{}",
-            text(&o.stderr)
-        );
+        generate_says(model, "--tets", "5000", &out, &format!("{tets} tets"));
         let options = Options {
             base_complex: true,
             ..Options::default()
@@ -96,21 +92,26 @@ fn generated_parametrizations_have_the_hex_models_complexes() {
 #[test]
 fn the_bytes_do_not_depend_on_the_thread_count() {
     let d = common::dir("generate", "threads");
-    let (one, two) = (d.join("one.mesh"), d.join("two.mesh"));
-    for (threads, out) in [("1", &one), ("2", &two)] {
-        let o = brushfire(&[
-            "--threads",
-            threads,
-            "generate",
-            "wedges",
-            "--cells",
-            "150000",
-            "-o",
-            s(out),
-        ]);
-        assert!(o.status.success(), "{}", text(&o.stderr));
+    for (model, size, count, ext) in [
+        ("wedges", "--cells", "150000", "mesh"),
+        ("torus", "--tets", "20000", "hexex"),
+    ] {
+        let (one, two) = (d.join(format!("one.{ext}")), d.join(format!("two.{ext}")));
+        for (threads, out) in [("1", &one), ("2", &two)] {
+            let o = brushfire(&[
+                "--threads",
+                threads,
+                "generate",
+                model,
+                size,
+                count,
+                "-o",
+                s(out),
+            ]);
+            assert!(o.status.success(), "{}", text(&o.stderr));
+        }
+        assert_eq!(std::fs::read(&one).unwrap(), std::fs::read(&two).unwrap());
     }
-    assert_eq!(std::fs::read(&one).unwrap(), std::fs::read(&two).unwrap());
 }
 
 #[test]
