@@ -20,6 +20,9 @@ use crate::frame::{Dir, Rotation};
 use crate::ids::{ArcId, BlockId, WallId};
 use crate::walls::Walls;
 
+mod lists;
+use lists::Lists;
+
 /// Which walls the MC⁺ keeps (paper Sec. 4.2: singularities lie only at
 /// block edges, never inside a block's face).
 ///
@@ -124,12 +127,113 @@ impl TieBreak {
 /// Marks the gap outside the mesh in a boundary arc's cyclic list.
 const OUTSIDE: u32 = u32::MAX;
 
-/// The retraction game on block faces, walls and arcs.
+/// What every game on one complex starts from, whatever its rule and tie
+/// order: the block faces as lists of wall sides, the walls' arcs, each
+/// arc's walls in cyclic order, and the ranks of the walls' distances and
+/// reaches. Made once per complex and copied into each game.
+struct Board {
+    /// The wall side of each face-list entry.
+    entry: Vec<WallSide>,
+    /// Per block face (`6 * block + face`): its wall sides.
+    faces: Lists,
+    sides: Vec<[Option<BlockFace>; 2]>,
+    rotation: Vec<Rotation>,
+    /// Per wall: true when a singular arc bounds it.
+    at_singular_arc: Vec<bool>,
+    /// Per wall: true when it touches a singular arc or node.
+    at_singularity: Vec<bool>,
+    /// Per wall: true when it holds feature facets (never removed).
+    feature: Vec<bool>,
+    /// Per wall: the rank of its distance among all walls' distances (ranks
+    /// order like the distances and make keys cheap to compare).
+    distance: Vec<u32>,
+    /// Per wall: the rank of its reach.
+    reach: Vec<u32>,
+    area: Vec<Rational>,
+    /// The arc of each wall-arc entry.
+    arc_of: Vec<ArcId>,
+    /// Per wall: its arcs.
+    wall_arcs: Lists,
+    /// Per arc, its walls in cyclic order, each with the quarter turns of
+    /// the sector after it (`OUTSIDE` for the gap of a boundary arc): arc
+    /// `a` holds `arc_walls[arc_start[a]..]`, `arc_len[a]` of them.
+    arc_walls: Vec<(WallId, u32)>,
+    arc_start: Vec<u32>,
+    arc_len: Vec<u32>,
+    /// Per arc: true when it never becomes trivial (singular or feature).
+    arc_kept: Vec<bool>,
+    blocks: usize,
+}
+
+/// Offsets of consecutive runs of the given lengths (one more than runs).
+fn starts(lengths: impl Iterator<Item = usize>) -> Vec<u32> {
+    let mut out = vec![0u32];
+    let mut at = 0u32;
+    for n in lengths {
+        at += n as u32;
+        out.push(at);
+    }
+    out
+}
+
+/// Ranks of `values`: equal values get equal ranks, larger values larger ones.
+fn ranks<'a>(values: impl Iterator<Item = &'a Rational> + Clone) -> Vec<u32> {
+    let mut sorted: Vec<&Rational> = values.clone().collect();
+    sorted.sort_unstable();
+    sorted.dedup();
+    values
+        .map(|v| sorted.binary_search(&v).expect("present") as u32)
+        .collect()
+}
+
+impl Board {
+    fn new(complex: &Complex) -> Board {
+        let face_lists = complex.blocks.iter().flat_map(|b| b.faces.iter());
+        let walls = &complex.walls;
+        let arcs = &complex.arcs;
+        Board {
+            entry: face_lists.clone().flatten().copied().collect(),
+            faces: Lists::from_ranges(&starts(face_lists.map(Vec::len))),
+            sides: walls.iter().map(|w| w.sides).collect(),
+            rotation: walls.iter().map(|w| w.side_rotation).collect(),
+            at_singular_arc: walls.iter().map(|w| w.touches_singular_arc).collect(),
+            at_singularity: walls.iter().map(|w| w.touches_singularity).collect(),
+            feature: walls.iter().map(|w| w.feature).collect(),
+            distance: ranks(walls.iter().map(|w| &w.distance)),
+            reach: ranks(walls.iter().map(|w| &w.reach)),
+            area: walls.iter().map(|w| w.area.clone()).collect(),
+            arc_of: walls.iter().flat_map(|w| w.arcs.iter().copied()).collect(),
+            wall_arcs: Lists::from_ranges(&starts(walls.iter().map(|w| w.arcs.len()))),
+            arc_walls: (arcs.iter())
+                .flat_map(|a| {
+                    (a.walls.iter().enumerate())
+                        .map(|(i, &w)| (w, a.sectors.get(i).map_or(OUTSIDE, |s| s.quarter_turns)))
+                })
+                .collect(),
+            arc_start: starts(arcs.iter().map(|a| a.walls.len())),
+            arc_len: arcs.iter().map(|a| a.walls.len() as u32).collect(),
+            arc_kept: arcs.iter().map(|a| a.singular || a.feature).collect(),
+            blocks: complex.blocks.len(),
+        }
+    }
+
+    fn blocks(&self) -> usize {
+        self.blocks
+    }
+}
+
+/// The list of face `d` of block `b`.
+fn slot(b: BlockId, d: Dir) -> usize {
+    6 * b.index() + d.index()
+}
+
+/// One play of the retraction game on block faces, walls and arcs.
 ///
 /// Walls are pieces that merge (union-find) when the arc between them
 /// becomes trivial: two walls left, flat on both sides, not singular.
-struct Retraction {
-    faces: Vec<[Vec<WallSide>; 6]>,
+struct Retraction<'a> {
+    board: &'a Board,
+    faces: Lists,
     sides: Vec<[Option<BlockFace>; 2]>,
     rotation: Vec<Rotation>,
     alive: Vec<bool>,
@@ -140,28 +244,29 @@ struct Retraction {
     fixed: Vec<bool>,
     /// Never remove a wall whose removal would leave a block meeting itself.
     keep_apart: bool,
-    /// Per wall root: the rank of its distance among all facet distances
-    /// (ranks order like the distances and make keys cheap to compare).
+    /// Per wall root: the rank of its distance.
     distance: Vec<u32>,
     /// Per wall root: the rank of its reach.
     reach: Vec<u32>,
+    /// Per wall root: its area (kept only for [`TieBreak::SmallArea`]).
     area: Vec<Rational>,
     /// Per block face: the key of the entry waiting in the heap for it.
-    pending: Vec<[Option<Key>; 6]>,
+    pending: Vec<Option<Key>>,
     tie: TieBreak,
-    wall_arcs: Vec<Vec<ArcId>>,
-    /// Per arc, its walls in cyclic order, each with the quarter turns of
-    /// the sector after it (`OUTSIDE` for the gap of a boundary arc).
-    arcs: Vec<Vec<(WallId, u32)>>,
-    /// Per arc: true when it never becomes trivial (singular or feature).
-    arc_kept: Vec<bool>,
+    /// Per wall root: its arcs (entries of `board.arc_of`).
+    wall_arcs: Lists,
+    /// Per arc: its walls and sectors, as in [`Board`], shrinking as walls go.
+    arc_walls: Vec<(WallId, u32)>,
+    arc_len: Vec<u32>,
     blocks: usize,
     rule: ReductionRule,
 }
 
-/// A removable wall: its pieces, and its two block faces.
+/// A removable wall: its first and lowest pieces on the near block face,
+/// and its two block faces.
 struct Group {
-    walls: Vec<WallId>,
+    first: WallId,
+    low: WallId,
     near: BlockFace,
     far: BlockFace,
 }
@@ -181,58 +286,35 @@ enum Second {
     Area(Rational),
 }
 
-/// Ranks of `values`: equal values get equal ranks, larger values larger ones.
-fn ranks<'a>(values: impl Iterator<Item = &'a Rational> + Clone) -> Vec<u32> {
-    let mut sorted: Vec<&Rational> = values.clone().collect();
-    sorted.sort_unstable();
-    sorted.dedup();
-    values
-        .map(|v| sorted.binary_search(&v).expect("present") as u32)
-        .collect()
-}
-
-impl Retraction {
-    fn new(complex: &Complex, rule: ReductionRule, tie: TieBreak) -> Retraction {
-        let arcs = complex
-            .arcs
-            .iter()
-            .map(|a| {
-                a.walls
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &w)| (w, a.sectors.get(i).map_or(OUTSIDE, |s| s.quarter_turns)))
-                    .collect()
-            })
-            .collect();
+impl<'a> Retraction<'a> {
+    fn new(board: &'a Board, rule: ReductionRule, tie: TieBreak) -> Retraction<'a> {
+        let walls = board.sides.len();
         Retraction {
-            faces: complex.blocks.iter().map(|b| b.faces.clone()).collect(),
-            sides: complex.walls.iter().map(|w| w.sides).collect(),
-            rotation: complex.walls.iter().map(|w| w.side_rotation).collect(),
-            alive: vec![true; complex.walls.len()],
-            parent: (0..complex.walls.len() as u32).collect(),
-            protected: complex
-                .walls
-                .iter()
-                .map(|w| match rule {
-                    ReductionRule::McPlus(McPlusRule::ArcOrNode) => w.touches_singularity,
-                    _ => w.touches_singular_arc,
-                })
-                .collect(),
-            fixed: complex.walls.iter().map(|w| w.feature).collect(),
+            board,
+            faces: board.faces.clone(),
+            sides: board.sides.clone(),
+            rotation: board.rotation.clone(),
+            alive: vec![true; walls],
+            parent: (0..walls as u32).collect(),
+            protected: match rule {
+                ReductionRule::McPlus(McPlusRule::ArcOrNode) => board.at_singularity.clone(),
+                _ => board.at_singular_arc.clone(),
+            },
+            fixed: board.feature.clone(),
             keep_apart: false,
-            distance: ranks(complex.walls.iter().map(|w| &w.distance)),
-            reach: ranks(complex.walls.iter().map(|w| &w.reach)),
-            area: complex.walls.iter().map(|w| w.area.clone()).collect(),
-            pending: vec![[None, None, None, None, None, None]; complex.blocks.len()],
+            distance: board.distance.clone(),
+            reach: board.reach.clone(),
+            area: if tie == TieBreak::SmallArea {
+                board.area.clone()
+            } else {
+                Vec::new()
+            },
+            pending: vec![None; 6 * board.blocks()],
             tie,
-            wall_arcs: complex.walls.iter().map(|w| w.arcs.clone()).collect(),
-            arcs,
-            arc_kept: complex
-                .arcs
-                .iter()
-                .map(|a| a.singular || a.feature)
-                .collect(),
-            blocks: complex.blocks.len(),
+            wall_arcs: board.wall_arcs.clone(),
+            arc_walls: board.arc_walls.clone(),
+            arc_len: board.arc_len.clone(),
+            blocks: board.blocks(),
             rule,
         }
     }
@@ -259,11 +341,16 @@ impl Retraction {
         WallId::new(r as usize)
     }
 
+    /// The wall sides on face `slot`.
+    fn face(&self, slot: usize) -> impl Iterator<Item = WallSide> + '_ {
+        self.faces.iter(slot).map(|e| self.board.entry[e])
+    }
+
     /// The removable wall on face `d` of block `b`, if there is one: the
     /// face must be one wall, which must be the whole opposite face too.
     fn group(&self, b: BlockId, d: Dir) -> Option<Group> {
-        let list = &self.faces[b.index()][d.index()];
-        let first = list.first()?;
+        let near = slot(b, d);
+        let first = self.board.entry[self.faces.first(near)?];
         let root = self.find(first.wall);
         let far = self.sides[first.wall.index()][1 - first.side as usize]?;
         if far.block == b {
@@ -274,20 +361,26 @@ impl Retraction {
         {
             return None;
         }
-        let far_list = &self.faces[far.block.index()][far.face.index()];
-        if far_list.len() != list.len() {
+        let far_slot = slot(far.block, far.face);
+        if self.faces.len(far_slot) != self.faces.len(near) {
             return None;
         }
-        let one_wall = |l: &[WallSide]| l.iter().all(|ws| self.find(ws.wall) == root);
-        if !one_wall(list) || !one_wall(far_list) {
+        let mut low = first.wall;
+        for ws in self.face(near) {
+            if self.find(ws.wall) != root {
+                return None;
+            }
+            low = low.min(ws.wall);
+        }
+        if !self.face(far_slot).all(|ws| self.find(ws.wall) == root) {
             return None;
         }
         if self.keep_apart && self.meet_elsewhere(b, far.block, root) {
             return None;
         }
-        let walls = list.iter().map(|ws| ws.wall).collect();
         Some(Group {
-            walls,
+            first: first.wall,
+            low,
             near: BlockFace { block: b, face: d },
             far,
         })
@@ -296,15 +389,19 @@ impl Retraction {
     /// True when blocks `a` and `b` also meet across a wall other than `root`
     /// (merging them would make the union meet itself there).
     fn meet_elsewhere(&self, a: BlockId, b: BlockId, root: WallId) -> bool {
-        self.faces[a.index()].iter().flatten().any(|ws| {
-            self.find(ws.wall) != root
-                && self.sides[ws.wall.index()][1 - ws.side as usize].is_some_and(|s| s.block == b)
-        })
+        Dir::ALL
+            .iter()
+            .flat_map(|&d| self.face(slot(a, d)))
+            .any(|ws| {
+                self.find(ws.wall) != root
+                    && self.sides[ws.wall.index()][1 - ws.side as usize]
+                        .is_some_and(|s| s.block == b)
+            })
     }
 
     fn key(&self, g: &Group) -> Key {
-        let r = self.find(g.walls[0]).index();
-        let id = g.walls.iter().min().expect("non-empty").index() as i64;
+        let r = self.find(g.first).index();
+        let id = g.low.index() as i64;
         let (reach, low) = (self.reach[r] as i64, -id);
         let (second, id) = match self.tie {
             TieBreak::ReachLowId => (Second::Rank(reach), low),
@@ -329,7 +426,7 @@ impl Retraction {
     /// block faces.
     fn offer(&mut self, heap: &mut BinaryHeap<(Key, BlockId, Dir)>, b: BlockId, d: Dir) {
         let Some(g) = self.group(b, d) else {
-            self.pending[b.index()][d.index()] = None;
+            self.pending[slot(b, d)] = None;
             return;
         };
         let (b, d) = if (g.far.block, g.far.face) < (b, d) {
@@ -338,9 +435,9 @@ impl Retraction {
             (b, d)
         };
         let key = self.key(&g);
-        let slot = &mut self.pending[b.index()][d.index()];
-        if slot.as_ref() != Some(&key) {
-            *slot = Some(key.clone());
+        let pending = &mut self.pending[slot(b, d)];
+        if pending.as_ref() != Some(&key) {
+            *pending = Some(key.clone());
             heap.push((key, b, d));
         }
     }
@@ -353,23 +450,25 @@ impl Retraction {
         } else {
             (g.far, g.near)
         };
-        let w = g.walls[0];
+        let w = g.first;
         // Q maps the chart of `gone` to the chart of `keep`.
         let q = match self.sides[w.index()][0] {
             Some(s0) if s0.block == keep.block => self.rotation[w.index()],
             _ => self.rotation[w.index()].inverse(),
         };
-        for &w in &g.walls {
-            self.alive[w.index()] = false;
+        for e in self.faces.iter(slot(g.near.block, g.near.face)) {
+            self.alive[self.board.entry[e].wall.index()] = false;
         }
-        let moved = std::mem::take(&mut self.faces[gone.block.index()]);
-        self.faces[keep.block.index()][keep.face.index()].clear();
+        self.faces.take(slot(gone.block, gone.face));
+        self.faces.take(slot(keep.block, keep.face));
         for d in Dir::ALL {
             if d == gone.face {
                 continue;
             }
             let d_keep = q.apply_dir(d);
-            for ws in &moved[d.index()] {
+            let from = slot(gone.block, d);
+            for e in self.faces.iter(from) {
+                let ws = self.board.entry[e];
                 let (x, s) = (ws.wall.index(), ws.side as usize);
                 self.sides[x][s] = Some(BlockFace {
                     block: keep.block,
@@ -380,14 +479,16 @@ impl Retraction {
                 } else {
                     q.inverse().then(self.rotation[x])
                 };
-                self.faces[keep.block.index()][d_keep.index()].push(*ws);
             }
+            self.faces.append(slot(keep.block, d_keep), from);
         }
         self.blocks -= 1;
         let mut touched = vec![keep.block];
         let root = self.root(w);
-        for a in std::mem::take(&mut self.wall_arcs[root.index()]) {
-            if let Some(merged) = self.retract_from_arc(a, root) {
+        let mut entry = self.wall_arcs.take(root.index());
+        while let Some(e) = entry {
+            entry = self.wall_arcs.next(e);
+            if let Some(merged) = self.retract_from_arc(self.board.arc_of[e], root) {
                 for side in self.sides[merged.index()].into_iter().flatten() {
                     touched.push(side.block);
                 }
@@ -400,57 +501,67 @@ impl Retraction {
     /// it. When the arc becomes trivial, merge its two walls; return the
     /// merged wall.
     fn retract_from_arc(&mut self, a: ArcId, root: WallId) -> Option<WallId> {
-        let mut list = std::mem::take(&mut self.arcs[a.index()]);
-        while let Some(i) = list.iter().position(|&(w, _)| self.find(w) == root) {
-            let prev = (i + list.len() - 1) % list.len();
-            let q = list[i].1;
-            list[prev].1 = if q == OUTSIDE || list[prev].1 == OUTSIDE {
+        let start = self.board.arc_start[a.index()] as usize;
+        let mut len = self.arc_len[a.index()] as usize;
+        while let Some(i) =
+            (self.arc_walls[start..start + len].iter()).position(|&(w, _)| self.find(w) == root)
+        {
+            let prev = start + (i + len - 1) % len;
+            let q = self.arc_walls[start + i].1;
+            let p = self.arc_walls[prev].1;
+            self.arc_walls[prev].1 = if q == OUTSIDE || p == OUTSIDE {
                 OUTSIDE
             } else {
-                list[prev].1 + q
+                p + q
             };
-            list.remove(i);
-            if list.is_empty() {
+            self.arc_walls
+                .copy_within(start + i + 1..start + len, start + i);
+            len -= 1;
+            if len == 0 {
                 break;
             }
         }
-        let trivial = !self.arc_kept[a.index()]
-            && list.len() == 2
+        let list = &self.arc_walls[start..start + len];
+        let trivial = !self.board.arc_kept[a.index()]
+            && len == 2
             && matches!((list[0].1, list[1].1), (2, 2) | (2, OUTSIDE) | (OUTSIDE, 2));
         let merged = if trivial {
-            let (x, y) = (self.root(list[0].0), self.root(list[1].0));
+            let (first, second) = (list[0].0, list[1].0);
+            let (x, y) = (self.root(first), self.root(second));
             if x != y {
-                self.parent[y.index()] = x.index() as u32;
-                self.protected[x.index()] |= self.protected[y.index()];
-                self.fixed[x.index()] |= self.fixed[y.index()];
-                self.distance[x.index()] = self.distance[x.index()].min(self.distance[y.index()]);
-                self.reach[x.index()] = self.reach[x.index()].max(self.reach[y.index()]);
-                self.area[x.index()] = &self.area[x.index()] + &self.area[y.index()];
-                let arcs = std::mem::take(&mut self.wall_arcs[y.index()]);
-                self.wall_arcs[x.index()].extend(arcs);
+                let (x, y) = (x.index(), y.index());
+                self.parent[y] = x as u32;
+                self.protected[x] |= self.protected[y];
+                self.fixed[x] |= self.fixed[y];
+                self.distance[x] = self.distance[x].min(self.distance[y]);
+                self.reach[x] = self.reach[x].max(self.reach[y]);
+                if !self.area.is_empty() {
+                    self.area[x] = &self.area[x] + &self.area[y];
+                }
+                self.wall_arcs.append(x, y);
             }
-            list.clear();
+            len = 0;
             Some(x)
         } else {
             None
         };
-        self.arcs[a.index()] = list;
+        self.arc_len[a.index()] = len as u32;
         merged
     }
 
     /// Play the game to the end; return how many blocks are left.
     fn run(&mut self) -> usize {
         let mut heap: BinaryHeap<(Key, BlockId, Dir)> = BinaryHeap::new();
-        for b in 0..self.faces.len() {
+        for b in 0..self.board.blocks() {
             for d in Dir::ALL {
                 self.offer(&mut heap, BlockId::new(b), d);
             }
         }
         while let Some((key, b, d)) = heap.pop() {
-            if self.pending[b.index()][d.index()].as_ref() != Some(&key) {
+            if self.pending[slot(b, d)].as_ref() != Some(&key) {
                 continue;
             }
-            self.pending[b.index()][d.index()] = None;
+            self.pending[slot(b, d)] = None;
             let Some(g) = self.group(b, d) else { continue };
             if self.key(&g) != key {
                 continue;
@@ -469,13 +580,14 @@ impl Retraction {
 /// irreducible complex); with `keep_apart`, not those whose removal would
 /// make a block meet itself.
 pub fn removable_walls(complex: &Complex, rule: ReductionRule, keep_apart: bool) -> Vec<WallId> {
-    let mut r = Retraction::new(complex, rule, TieBreak::ReachLowId);
+    let board = Board::new(complex);
+    let mut r = Retraction::new(&board, rule, TieBreak::ReachLowId);
     r.keep_apart = keep_apart;
     let mut out = Vec::new();
     for b in 0..complex.blocks.len() {
         for d in Dir::ALL {
-            if let Some(g) = r.group(BlockId::new(b), d) {
-                out.extend(g.walls);
+            if r.group(BlockId::new(b), d).is_some() {
+                out.extend(r.face(slot(BlockId::new(b), d)).map(|ws| ws.wall));
             }
         }
     }
@@ -490,8 +602,8 @@ struct Plan {
     alive: Vec<bool>,
 }
 
-fn plan(complex: &Complex, rule: ReductionRule, tie: TieBreak, keep_apart: bool) -> Plan {
-    let mut game = Retraction::new(complex, rule, tie);
+fn plan(board: &Board, rule: ReductionRule, tie: TieBreak, keep_apart: bool) -> Plan {
+    let mut game = Retraction::new(board, rule, tie);
     game.keep_apart = keep_apart;
     let blocks = game.run();
     Plan {
@@ -541,7 +653,8 @@ fn realize<M: CellMesh>(
 
 /// Reduce each candidate (a complex with the fire that made it) under
 /// `rule` with every tie order in `ties`, and keep the result with the fewest
-/// blocks (the first such in candidate, then tie order). Only that one is
+/// blocks (the first such in candidate, then tie order). The tie orders of
+/// a candidate are played as parallel tasks; only the result kept is
 /// rediscovered.
 pub fn reduce_best<M: CellMesh>(
     mesh: &M,
@@ -550,10 +663,15 @@ pub fn reduce_best<M: CellMesh>(
     ties: &[TieBreak],
     keep_apart: bool,
 ) -> Result<Complex, InternalError> {
+    use rayon::prelude::*;
     let mut best: Option<(usize, Plan)> = None;
     for (i, (complex, _)) in candidates.iter().enumerate() {
-        for &tie in ties {
-            let p = plan(complex, rule, tie, keep_apart);
+        let board = Board::new(complex);
+        let plans: Vec<Plan> = ties
+            .par_iter()
+            .map(|&tie| plan(&board, rule, tie, keep_apart))
+            .collect();
+        for p in plans {
             if best.as_ref().is_none_or(|(_, b)| p.blocks < b.blocks) {
                 best = Some((i, p));
             }
