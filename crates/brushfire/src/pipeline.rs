@@ -143,7 +143,7 @@ pub(crate) trait Terrain: Sync {
     where
         Self: 'a;
     /// The state of one fire, kept for cutting tori.
-    type Fire<'a>
+    type Fire<'a>: Send
     where
         Self: 'a;
     /// True when fires refine the mesh, so that every fire has a mesh of
@@ -200,6 +200,29 @@ pub(crate) trait Terrain: Sync {
 /// How many rounds of torus cutting to try before giving up.
 const MAX_CUT_ROUNDS: usize = 8;
 
+/// What [`burn`] leaves: the fire's state, the mesh it burnt and its walls.
+type Fire<'a, T> = (<T as Terrain>::Fire<'a>, <T as Terrain>::Mesh<'a>, Walls);
+
+/// Burn with `rule`, igniting in `ignition` order. `None` when the fire
+/// would refine the mesh beyond `options.max_tets`.
+fn burn<'a, T: Terrain>(
+    terrain: &'a T,
+    rule: FireRule,
+    ignition: Ignition,
+    options: &Options,
+    stages: &mut Stages,
+) -> Result<Option<Fire<'a, T>>, InternalError> {
+    let what = match rule {
+        FireRule::Motorcycle => "motorcycle fire",
+        FireRule::BaseComplex => "base-complex fire",
+    };
+    log::info!("{}: {what} ({ignition:?})", terrain.path().display());
+    let t = Instant::now();
+    let burnt = terrain.burn(rule, ignition, options.max_tets)?;
+    stages.trace += t.elapsed();
+    Ok(burnt)
+}
+
 /// Burn with `rule`, then discover, cutting toroidal blocks and
 /// discovering again until every block is a cuboid (and, with
 /// `split_self_adjacent`, until no block meets itself). `None` when the fire
@@ -211,17 +234,21 @@ fn burn_and_discover<'a, T: Terrain>(
     options: &Options,
     stages: &mut Stages,
 ) -> Result<Option<Burnt<T::Mesh<'a>>>, InternalError> {
-    let what = match rule {
-        FireRule::Motorcycle => "motorcycle fire",
-        FireRule::BaseComplex => "base-complex fire",
-    };
-    log::info!("{}: {what} ({ignition:?})", terrain.path().display());
-    let t = Instant::now();
-    let burnt = terrain.burn(rule, ignition, options.max_tets)?;
-    stages.trace += t.elapsed();
-    let Some((mut fire, mut mesh, mut walls)) = burnt else {
-        return Ok(None);
-    };
+    match burn(terrain, rule, ignition, options, stages)? {
+        Some(fire) => discover_cutting(terrain, fire, options, stages).map(Some),
+        None => Ok(None),
+    }
+}
+
+/// Discover the complex of a fire's walls, cutting toroidal blocks (and,
+/// with `split_self_adjacent`, self-adjacent ones) and discovering again
+/// until every block is a cuboid.
+fn discover_cutting<'a, T: Terrain>(
+    terrain: &'a T,
+    (mut fire, mut mesh, mut walls): Fire<'a, T>,
+    options: &Options,
+    stages: &mut Stages,
+) -> Result<Burnt<T::Mesh<'a>>, InternalError> {
     let serial = terrain.serial_count(&fire);
     if let Some(c) = serial {
         log::info!(
@@ -248,13 +275,13 @@ fn burn_and_discover<'a, T: Terrain>(
                     c.facet_cut = walls.cut_facets().to_vec();
                     stages.build += t.elapsed();
                     let splits = terrain.splits(&fire);
-                    return Ok(Some(Burnt {
+                    return Ok(Burnt {
                         mesh,
                         complex: *c,
                         walls,
                         splits,
                         serial,
-                    }));
+                    });
                 }
                 halve
             }
@@ -273,9 +300,13 @@ fn burn_and_discover<'a, T: Terrain>(
     ))
 }
 
-/// [`burn_and_discover`] with the motorcycle rule for each ignition order,
-/// as parallel tasks, their results in order; the stage times add up the
-/// tasks'. The terrain's shared caches must be filled before.
+/// The motorcycle fire for each ignition order, as parallel tasks, then
+/// the discovery of each fire whose walls no earlier fire left (a fire
+/// that burns the same facets at the same distances as an earlier one
+/// gives the same complexes, and the earlier one wins every tie), also as
+/// parallel tasks; results in order, one per fire discovered. The stage
+/// times add up the tasks'. The terrain's shared caches must be filled
+/// before.
 #[allow(clippy::type_complexity)]
 fn burn_all<'a, T: Terrain>(
     terrain: &'a T,
@@ -284,17 +315,42 @@ fn burn_all<'a, T: Terrain>(
     stages: &mut Stages,
 ) -> Vec<Result<Option<Burnt<T::Mesh<'a>>>, InternalError>> {
     use rayon::prelude::*;
-    let one = |&ignition: &Ignition| {
-        let mut own = Stages::default();
-        let burnt = burn_and_discover(terrain, FireRule::Motorcycle, ignition, options, &mut own);
-        (burnt, own)
-    };
-    // A single fire (a parametrization's) runs on the calling thread.
-    let runs: Vec<_> = if ignitions.len() > 1 {
-        ignitions.par_iter().map(one).collect()
-    } else {
-        ignitions.iter().map(one).collect()
-    };
+    let fires: Vec<_> = ignitions
+        .par_iter()
+        .map(|&ignition| {
+            let mut own = Stages::default();
+            let fire = burn(terrain, FireRule::Motorcycle, ignition, options, &mut own);
+            (fire, own)
+        })
+        .collect();
+    let mut distinct: Vec<Result<Option<Fire<'a, T>>, InternalError>> = Vec::new();
+    for (fire, own) in fires {
+        stages.add(own);
+        let seen =
+            |w: &Walls| (distinct.iter()).any(|d| matches!(d, Ok(Some((_, _, v))) if v == w));
+        if !matches!(&fire, Ok(Some((_, _, w))) if seen(w)) {
+            distinct.push(fire);
+        }
+    }
+    if distinct.len() < ignitions.len() {
+        log::info!(
+            "{}: {} of {} fires burnt alike",
+            terrain.path().display(),
+            ignitions.len() - distinct.len(),
+            ignitions.len()
+        );
+    }
+    let runs: Vec<_> = distinct
+        .into_par_iter()
+        .map(|fire| {
+            let mut own = Stages::default();
+            let burnt = match fire {
+                Ok(Some(fire)) => discover_cutting(terrain, fire, options, &mut own).map(Some),
+                other => other.map(|_| None),
+            };
+            (burnt, own)
+        })
+        .collect();
     runs.into_iter()
         .map(|(burnt, own)| {
             stages.add(own);
@@ -414,10 +470,15 @@ fn run_stages<'a, T: Terrain>(
                 .ok_or_else(|| InternalError::new("discovery", "the input lists no walls"))?,
         );
     } else {
-        // The fires do not refine the mesh, so they run side by side: the
-        // first two (which `fit` never drops), then the rest.
+        // The fires do not refine the mesh, so they run side by side: all
+        // of them when `fit` keeps every order, else the first two (which
+        // `fit` never drops), then the rest.
         terrain.before_parallel_fires();
-        let first = orders.ignitions.len().min(2);
+        let first = if orders.fit_keeps_all() {
+            orders.ignitions.len()
+        } else {
+            orders.ignitions.len().min(2)
+        };
         for burnt in burn_all(terrain, &orders.ignitions[..first], options, &mut stages) {
             raws.push(burnt?.ok_or_else(limit)?);
         }

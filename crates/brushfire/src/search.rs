@@ -86,6 +86,11 @@ pub(crate) struct Orders {
 }
 
 impl Orders {
+    /// True when [`Orders::fit`] keeps every order, whatever the blocks.
+    pub(crate) fn fit_keeps_all(&self) -> bool {
+        self.ignitions.len() <= 3 && self.ties.len() <= TieBreak::ALL.len()
+    }
+
     /// Drop orders beyond the game budget for a raw complex of `blocks`
     /// blocks: random tie orders first, then delayed fires, never below the
     /// default's three fires and four tie orders.
@@ -156,7 +161,9 @@ mod tests {
             assert_eq!(e.name().parse::<Effort>(), Ok(e));
         }
         assert!("most".parse::<Effort>().is_err());
+        assert!(orders(Effort::Default, 0, false).fit_keeps_all());
         let mut big = orders(Effort::Best, 0, false);
+        assert!(!big.fit_keeps_all());
         big.fit(8_000);
         assert_eq!((big.ignitions.len(), big.ties.len()), (6, 4));
         big.fit(1_000_000);

@@ -8,7 +8,7 @@ use crate::ids::FacetId;
 
 /// Which facets are walls, and for each wall facet its parametric distance
 /// from the fire's origin (used to order reduction, farthest first).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Walls {
     tagged: Vec<bool>,
     /// Feature facets: walls before any fire, never removed.
@@ -104,7 +104,7 @@ impl Walls {
 /// Per facet, the distance a fire reached it at: whole numbers in 4 bytes
 /// while every distance is one (a hex fire's), exact rationals from the
 /// first that is not.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 enum Distances {
     Whole(Vec<u32>),
     Exact(Vec<Rational>),
