@@ -119,5 +119,8 @@ pub fn complex(args: &ComplexArgs) -> Result<ExitCode, Failure> {
     for path in written {
         eprintln!("wrote {}", path.display());
     }
+    // The process ends here: the operating system takes back the complexes
+    // and the mesh at once, faster than dropping them piece by piece.
+    std::mem::forget((c, input));
     Ok(ExitCode::from(exit::OK))
 }
