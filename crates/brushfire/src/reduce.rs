@@ -619,6 +619,11 @@ fn realize<M: CellMesh>(
     fire: &Walls,
     plan: &Plan,
 ) -> Result<Complex, InternalError> {
+    if plan.alive.iter().all(|&a| a) {
+        // Nothing retracted: discovery of the same walls gives the complex
+        // back.
+        return Ok(complex.clone());
+    }
     let mut walls = fire.clone();
     for (w, wall) in complex.walls.iter().enumerate() {
         if !plan.alive[w] {
