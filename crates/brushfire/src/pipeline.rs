@@ -637,9 +637,10 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
     out
 }
 
-/// Validate the candidates (raw complexes with their fires) and compute
-/// their MC⁺ and MC, each the smallest over the tie orders, each validated.
-/// The three jobs (the candidates' validation, the MC⁺, the MC) run as
+/// Validate the smallest of the candidates (raw complexes with their fires:
+/// the one reported) and compute their MC⁺ and MC, each the smallest over
+/// the candidates and tie orders, each validated.
+/// The three jobs (the raw complex's validation, the MC⁺, the MC) run as
 /// parallel tasks: they share nothing but read-only data (the mesh's caches
 /// are filled before), so the result is the same as one after the other.
 /// Stage times add up the tasks.
@@ -669,10 +670,14 @@ fn reduce_both<M: CellMesh + Sync>(
         mesh.fill_caches();
     }
     let plus_rule = ReductionRule::McPlus(options.mc_plus_rule);
+    // Only the raw complex reported (the first with the fewest blocks, as
+    // `run_stages` picks it) is validated: the other candidates are only
+    // reduced, and their reductions are validated like any other.
+    let reported = candidates.iter().min_by_key(|(c, _)| c.blocks.len());
     let raw = || {
         let mut own = Stages::default();
-        candidates
-            .iter()
+        reported
+            .into_iter()
             .try_for_each(|(raw, _)| {
                 // Sparse serial construction may leave a singular arc
                 // inside a face (sectors up to 180°).
