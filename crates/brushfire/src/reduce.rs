@@ -566,7 +566,7 @@ impl<'a> Retraction<'a> {
             if self.key(&g) != key {
                 continue;
             }
-            for changed in self.remove(&g) {
+            for changed in last_occurrences(self.remove(&g)) {
                 for d in Dir::ALL {
                     self.offer(&mut heap, changed, d);
                 }
@@ -574,6 +574,22 @@ impl<'a> Retraction<'a> {
         }
         self.blocks
     }
+}
+
+/// `blocks` with each block kept only at its last place. Offering a
+/// block's faces between two removals only rewrites each face's waiting
+/// entry, the last write winning (older heap entries are skipped as stale),
+/// and the faces of a block are all offered again at its last place, so the
+/// earlier repeats change nothing.
+fn last_occurrences(blocks: Vec<BlockId>) -> Vec<BlockId> {
+    let mut once: Vec<BlockId> = Vec::with_capacity(blocks.len());
+    for &b in blocks.iter().rev() {
+        if !once.contains(&b) {
+            once.push(b);
+        }
+    }
+    once.reverse();
+    once
 }
 
 /// The walls that could be removed now under `rule` (empty for an
