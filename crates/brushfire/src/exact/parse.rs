@@ -112,10 +112,24 @@ fn decimal(s: &str) -> Result<Rational, ParseError> {
         let n = digits().fold(0i64, |n, b| n * 10 + i64::from(b - b'0'));
         return Ok(over_power_of_ten(n, (-scale) as u32));
     }
+    if numerator <= WORD_DIGITS as u64 && (-(WORD_DIGITS as i64)..=0).contains(&scale) {
+        // Up to 38 digits over up to 10^38: both fit `i128`, reduced by a
+        // word gcd, with no big integer unless the result is wide.
+        let n = word(digits());
+        return Ok(Rational::from_i128(n, 10i128.pow((-scale) as u32)));
+    }
     let bytes: Vec<u8> = digits().map(|b| b - b'0').collect();
     let n =
         BigInt::from_radix_be(num_bigint::Sign::Plus, &bytes, 10).ok_or(ParseError::NotANumber)?;
     Ok(&Rational::from_big(n, BigInt::from(1u8)).expect("non-zero") * &pow10(scale))
+}
+
+/// The most decimal digits that always fit `i128` (`10^38 < 2^127`).
+const WORD_DIGITS: usize = 38;
+
+/// The integer of at most [`WORD_DIGITS`] decimal digits.
+fn word(digits: impl Iterator<Item = u8>) -> i128 {
+    digits.fold(0i128, |n, b| n * 10 + i128::from(b - b'0'))
 }
 
 /// `n / 10^k` (`n > 0`, `k ≤ 18`) in lowest terms: only twos and fives can
@@ -146,12 +160,18 @@ impl Rational {
                 }
                 check_size(significant(n))?;
                 check_size(significant(d))?;
-                let v = match (n.parse::<i64>(), d.parse::<i64>()) {
-                    (Ok(n), Ok(d)) => Rational::new(n, d),
-                    _ => Rational::from_big(
+                let (n, d) = (n.trim_start_matches('0'), d.trim_start_matches('0'));
+                let v = if d.is_empty() {
+                    None
+                } else if n.is_empty() {
+                    Some(Rational::ZERO)
+                } else if n.len() <= WORD_DIGITS && d.len() <= WORD_DIGITS {
+                    Some(Rational::from_i128(word(n.bytes()), word(d.bytes())))
+                } else {
+                    Rational::from_big(
                         n.parse().map_err(|_| ParseError::NotANumber)?,
                         d.parse().map_err(|_| ParseError::NotANumber)?,
-                    ),
+                    )
                 };
                 let v = v.ok_or(ParseError::NotANumber)?;
                 if dneg {
@@ -265,6 +285,31 @@ mod tests {
                 assert_eq!(p(&format!("-{token}")), -slow(int, frac, exp), "-{token}");
             }
         }
+    }
+
+    #[test]
+    fn word_sized_fractions_are_reduced_like_big_ones() {
+        // Up to 38 digits each go through `i128`; beyond, through big integers.
+        let slow =
+            |n: &str, d: &str| Rational::from_big(n.parse().unwrap(), d.parse().unwrap()).unwrap();
+        for (n, d) in [
+            (
+                "4226375958665099568579296743",
+                "107831749118799754460921856",
+            ),
+            ("43034450401679863774825667", "35943916372933251486973952"),
+            ("99999999999999999999999999999999999999", "3"),
+            ("12", "99999999999999999999999999999999999999"),
+            ("170141183460469231731687303715884105727", "2"),
+            ("6", "4"),
+            ("0", "123456789012345678901234567890123456789"),
+            ("000000000000000000000000000000000000000000005", "0010"),
+        ] {
+            let token = format!("{n}/{d}");
+            assert_eq!(p(&token), slow(n, d), "{token}");
+            assert_eq!(p(&format!("-{token}")), -slow(n, d), "-{token}");
+        }
+        assert!(Rational::parse("5/000").is_err());
     }
 
     #[test]

@@ -69,8 +69,9 @@ impl Rational {
         Some(Self::from_big_parts(num, den))
     }
 
-    /// Reduce `num / den` (with `den != 0`) into canonical form.
-    fn from_i128(mut num: i128, mut den: i128) -> Rational {
+    /// Reduce `num / den` (with `den != 0`, neither `i128::MIN`) into
+    /// canonical form.
+    pub(super) fn from_i128(mut num: i128, mut den: i128) -> Rational {
         debug_assert!(den != 0);
         if den < 0 {
             // i128::MIN cannot arise from products of i64 values.
