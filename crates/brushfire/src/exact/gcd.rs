@@ -13,6 +13,33 @@ pub(super) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     if b == 0 {
         return a;
     }
+    if a > b {
+        std::mem::swap(&mut a, &mut b);
+    }
+    if let Ok(small) = u64::try_from(a) {
+        // One remainder brings a wide operand down to a word (a 90-bit
+        // numerator over a 45-bit odd denominator, as parameters often are).
+        return u128::from(gcd_u64(small, (b % a) as u64));
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+/// `gcd(a, b)` of `u64` values, for `a > 0`.
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if b == 0 {
+        return a;
+    }
     let shift = (a | b).trailing_zeros();
     a >>= a.trailing_zeros();
     loop {
@@ -133,6 +160,26 @@ mod tests {
         for (a, b) in &cases {
             assert_eq!(gcd(a, b), a.gcd(b), "gcd({a}, {b})");
             assert_eq!(gcd(b, a), a.gcd(b));
+        }
+    }
+
+    #[test]
+    fn word_gcd_matches_the_library_gcd() {
+        let odd = 24661261360943u128; // a parameter's 45-bit odd factor
+        let cases = [
+            (0, 0),
+            (0, 7),
+            (12, 18),
+            (odd * 3 << 50, odd * 5 << 3),
+            (odd * odd * 9, odd << 40),
+            (u128::MAX, u128::from(u64::MAX)),
+            (u128::MAX - 1, (u128::MAX >> 1) - 4),
+            ((1 << 100) + 1, 1 << 64),
+            (u128::from(u64::MAX) * 6, u128::from(u64::MAX) * 4),
+        ];
+        for (a, b) in cases {
+            assert_eq!(gcd_u128(a, b), a.gcd(&b), "gcd({a}, {b})");
+            assert_eq!(gcd_u128(b, a), a.gcd(&b));
         }
     }
 }
