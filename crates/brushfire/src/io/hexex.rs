@@ -279,15 +279,16 @@ fn read_tail(
     };
     let index = |i: usize| -> Result<u32, InputError> {
         let (t, line) = rest[i];
-        let at = InputError::new(
-            lx.file(),
-            Location::Line(line),
-            InputErrorKind::Syntax {
-                expected: "a vertex index".into(),
-                found: t.into(),
-            },
-        );
-        let v: i64 = t.parse().map_err(|_| at.clone())?;
+        let v: i64 = t.parse().map_err(|_| {
+            InputError::new(
+                lx.file(),
+                Location::Line(line),
+                InputErrorKind::Syntax {
+                    expected: "a vertex index".into(),
+                    found: t.into(),
+                },
+            )
+        })?;
         if v < 0 || v as usize >= nv {
             return Err(InputError::new(
                 lx.file(),
