@@ -28,7 +28,22 @@ impl Approx {
         if let Some(value) = r.exact_f64() {
             return Approx { value, error: 0.0 };
         }
-        let value = r.to_f64();
+        Approx::rounding(r.to_f64())
+    }
+
+    /// [`Approx::of`] for `r` whose [`Rational::to_f64`] is `rounded`
+    /// (kept from an earlier conversion): a wide value is not converted
+    /// again. Its bound is the inexact one even when `rounded` is exact.
+    pub fn of_rounded(r: &Rational, rounded: f64) -> Approx {
+        if r.is_inline() {
+            Approx::of(r)
+        } else {
+            Approx::rounding(rounded)
+        }
+    }
+
+    /// `value`, the rounding of some rational, with a bound covering it.
+    fn rounding(value: f64) -> Approx {
         if !value.is_finite() {
             return Approx {
                 value: 0.0,
@@ -144,6 +159,11 @@ pub trait Field:
     fn difference(a: &Rational, b: &Rational) -> Self {
         Self::of(a) - Self::of(b)
     }
+    /// `a − b`, given their roundings to `f64` (which a filter may use
+    /// instead of converting `a` and `b` again).
+    fn difference_rounded(a: &Rational, b: &Rational, _rounded: [f64; 2]) -> Self {
+        Self::difference(a, b)
+    }
 }
 
 impl Field for Approx {
@@ -158,6 +178,13 @@ impl Field for Approx {
             Approx::ZERO
         } else {
             Approx::of(a) - Approx::of(b)
+        }
+    }
+    fn difference_rounded(a: &Rational, b: &Rational, [ra, rb]: [f64; 2]) -> Self {
+        if a == b {
+            Approx::ZERO
+        } else {
+            Approx::of_rounded(a, ra) - Approx::of_rounded(b, rb)
         }
     }
 }
@@ -200,6 +227,26 @@ mod tests {
             None,
             "a difference below the resolution is left to exact arithmetic"
         );
+    }
+
+    #[test]
+    fn kept_roundings_give_bounds_as_sound_as_fresh_ones() {
+        let wide =
+            Rational::parse("4226375958665099568579296743/107831749118799754460921856").unwrap();
+        let small = Rational::new(-41357278404471, 8796093022208).unwrap();
+        for r in [&wide, &small] {
+            let kept = Approx::of_rounded(r, r.to_f64());
+            let fresh = Approx::of(r);
+            assert_eq!(kept.value, fresh.value);
+            assert!(kept.error >= fresh.error);
+        }
+        // Equal values still differ by an exact zero; others get a sign.
+        let d = <Approx as Field>::difference_rounded(&wide, &wide, [0.0, 1.0]);
+        assert_eq!(d.sign(), Some(0));
+        let d = Approx::difference_rounded(&wide, &small, [wide.to_f64(), small.to_f64()]);
+        assert_eq!(d.sign(), Some(1));
+        let huge = Rational::parse("1e400").unwrap();
+        assert_eq!(Approx::of_rounded(&huge, huge.to_f64()).sign(), None);
     }
 
     #[test]

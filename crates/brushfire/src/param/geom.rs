@@ -157,9 +157,10 @@ pub fn vcross<T: Field>(a: &V3<T>, b: &V3<T>) -> V3<T> {
 }
 
 /// `a − b` in a field, computed from the exact values (so that equal
-/// coordinates give an exact zero even in the filter).
-pub fn difference<T: Field>(a: &P3, b: &P3) -> V3<T> {
-    std::array::from_fn(|i| T::difference(&a[i], &b[i]))
+/// coordinates give an exact zero even in the filter), given both points
+/// rounded to doubles (`ra`, `rb`), which a filter need not convert again.
+pub fn difference_rounded<T: Field>(a: &P3, b: &P3, ra: [f64; 3], rb: [f64; 3]) -> V3<T> {
+    std::array::from_fn(|i| T::difference_rounded(&a[i], &b[i], [ra[i], rb[i]]))
 }
 
 /// An exact point in a field.

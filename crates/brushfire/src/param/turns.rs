@@ -1,9 +1,9 @@
 //! The parametric angle swept around an edge, counted exactly in quarter
 //! turns, and the rotation accumulated on the way.
 
-use super::geom::{difference, frame, quadrant, V3};
+use super::geom::{difference_rounded, frame, quadrant, V3};
 use crate::cells::CellMesh;
-use crate::exact::{decide, Approx, Field, Rational};
+use crate::exact::{Approx, Field, Rational};
 use crate::frame::{Axis, Dir, Rotation};
 use crate::ids::{CellId, EdgeId, FacetId, VertexId};
 
@@ -33,9 +33,12 @@ fn spoke<M: CellMesh, T: Field>(mesh: &M, c: CellId, f: FacetId, [v0, v1]: [Vert
         .iter()
         .find(|&&x| x != v0 && x != v1)
         .expect("a facet has a third corner");
-    difference(
-        &mesh.corner_param(c, corner_of(mesh, c, w)),
-        &mesh.corner_param(c, corner_of(mesh, c, v0)),
+    let (kw, k0) = (corner_of(mesh, c, w), corner_of(mesh, c, v0));
+    difference_rounded(
+        &mesh.corner_param(c, kw),
+        &mesh.corner_param(c, k0),
+        mesh.corner_param_f64(c, kw),
+        mesh.corner_param_f64(c, k0),
     )
 }
 
@@ -45,48 +48,42 @@ fn spoke<M: CellMesh, T: Field>(mesh: &M, c: CellId, f: FacetId, [v0, v1]: [Vert
 /// angle is below a half turn, so the quadrant of its exit spoke, minus that
 /// of its entry spoke, counts the quarter-turn boundaries it crosses; since
 /// the sweep starts and ends on facets related by a cube rotation, those
-/// counts add up to the swept angle exactly. Signs go through the
-/// floating-point filter first.
+/// counts add up to the swept angle exactly. Each spoke's quadrant goes
+/// through the floating-point filter first, and is computed exactly (in an
+/// exact frame, made once) only where the filter cannot tell.
 pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sweep {
-    decide(|exact| {
-        if exact {
-            sweep_in::<M, Rational>(mesh, e, first, count)
-        } else {
-            sweep_in::<M, Approx>(mesh, e, first, count)
-        }
-    })
-}
-
-fn sweep_in<M: CellMesh, T: Field>(
-    mesh: &M,
-    e: EdgeId,
-    first: usize,
-    count: usize,
-) -> Option<Sweep> {
     let fan = mesh.edge_fan(e);
     let (n, nf) = (fan.cells.len(), fan.facets.len());
     let ends = mesh.edge_vertices(e);
     let c0 = fan.cells[first % n];
-    let (p0, p1) = (
-        mesh.corner_param(c0, corner_of(mesh, c0, ends[0])),
-        mesh.corner_param(c0, corner_of(mesh, c0, ends[1])),
-    );
-    let least = least_aligned_axis(&p0, &p1);
-    let axes = frame(&difference::<T>(&p1, &p0), least);
+    let (k0, k1) = (corner_of(mesh, c0, ends[0]), corner_of(mesh, c0, ends[1]));
+    let (p0, p1) = (mesh.corner_param(c0, k0), mesh.corner_param(c0, k1));
+    let (r0, r1) = (mesh.corner_param_f64(c0, k0), mesh.corner_param_f64(c0, k1));
+    let least = least_aligned_axis(&p0, &p1, r0, r1);
+    let filtered = frame(&difference_rounded::<Approx>(&p1, &p0, r1, r0), least);
+    let exact = std::cell::OnceCell::new();
+    let quadrant_of = |c: CellId, f: FacetId, to_first: Rotation| {
+        quadrant(
+            &to_first.apply_to(&spoke::<M, Approx>(mesh, c, f, ends)),
+            &filtered,
+        )
+        .unwrap_or_else(|| {
+            let axes = exact
+                .get_or_init(|| frame(&difference_rounded::<Rational>(&p1, &p0, r1, r0), least));
+            let d = to_first.apply_to(&spoke::<M, Rational>(mesh, c, f, ends));
+            quadrant(&d, axes).expect("exact signs are always known")
+        })
+    };
     let mut to_first = Rotation::IDENTITY;
     let mut turns = 0;
     for i in 0..count {
         let j = (first + i) % n;
         let c = fan.cells[j];
         let (entry, exit) = (fan.facets[j], fan.facets[(j + 1) % nf]);
-        let q_in = quadrant(
-            &to_first.apply_to(&spoke::<M, T>(mesh, c, entry, ends)),
-            &axes,
-        )?;
-        let q_out = quadrant(
-            &to_first.apply_to(&spoke::<M, T>(mesh, c, exit, ends)),
-            &axes,
-        )?;
+        let (q_in, q_out) = (
+            quadrant_of(c, entry, to_first),
+            quadrant_of(c, exit, to_first),
+        );
         turns += (q_out + 4 - q_in) % 4;
         let wraps = !fan.is_boundary() && i + 1 == n;
         if i + 1 < count || wraps {
@@ -95,18 +92,19 @@ fn sweep_in<M: CellMesh, T: Field>(
             to_first = mesh.transition(h).rotation.then(to_first);
         }
     }
-    Some(Sweep {
+    Sweep {
         turns,
         rotation: to_first,
-    })
+    }
 }
 
 /// An axis the edge `p0 p1` does not run along, for a frame: the one it runs
 /// least along, by magnitude in floating point (a choice, not a decision),
 /// or exactly when the edge is too short for doubles to tell its direction.
-fn least_aligned_axis(p0: &[Rational; 3], p1: &[Rational; 3]) -> usize {
-    let size = |i: usize| (p1[i].to_f64() - p0[i].to_f64()).abs();
-    let scale = p0.iter().fold(1f64, |m, x| m.max(x.to_f64().abs()));
+/// `r0` and `r1` are the points rounded to doubles.
+fn least_aligned_axis(p0: &[Rational; 3], p1: &[Rational; 3], r0: [f64; 3], r1: [f64; 3]) -> usize {
+    let size = |i: usize| (r1[i] - r0[i]).abs();
+    let scale = r0.iter().fold(1f64, |m, x| m.max(x.abs()));
     if (0..3).map(size).fold(0f64, f64::max) > 1e-9 * scale {
         return (0..3)
             .min_by(|&i, &j| size(i).total_cmp(&size(j)))
@@ -147,7 +145,8 @@ mod tests {
         let tiny = Rational::from_big(1.into(), num_bigint::BigInt::from(10).pow(30)).unwrap();
         let p0 = [one.clone(), one.clone(), one.clone()];
         let p1 = [&one + &tiny, one.clone(), one];
-        assert_ne!(least_aligned_axis(&p0, &p1), 0);
+        let rounded = |p: &[Rational; 3]| p.each_ref().map(Rational::to_f64);
+        assert_ne!(least_aligned_axis(&p0, &p1, rounded(&p0), rounded(&p1)), 0);
     }
 
     #[test]
