@@ -162,6 +162,11 @@ pub trait CellMesh: Sync {
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir>;
     /// The parametric volume of a cell in its own chart.
     fn cell_volume(&self, c: CellId) -> Cow<'_, Rational>;
+    /// The sign of [`CellMesh::cell_volume`] (which a mesh may know without
+    /// computing the volume).
+    fn cell_orientation(&self, c: CellId) -> i32 {
+        self.cell_volume(c).signum()
+    }
     /// The parametric volume of the whole mesh.
     fn total_volume(&self) -> Cow<'_, Rational>;
     /// The parametric area of an aligned facet.

@@ -68,8 +68,7 @@ fn check_cell<M: CellMesh>(mesh: &M, c: &Complex, id: CellId, r: &mut Report) {
         r.fail(Violation::CellWithoutBlock { cell: id });
         return;
     }
-    let v = mesh.cell_volume(id);
-    if v.signum() <= 0 {
+    if mesh.cell_orientation(id) <= 0 {
         r.fail(Violation::InvertedCell { cell: id });
     }
     let dims = &c.blocks[b.index()].dims;
