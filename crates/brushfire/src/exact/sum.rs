@@ -36,6 +36,15 @@ impl Sum {
             return;
         }
         let (num, odd, k) = x.odd_and_twos();
+        self.add_fraction(num, odd, k);
+    }
+
+    /// Add `num / (odd · 2^k)`, for odd `odd`, reduced or not.
+    pub fn add_fraction(&mut self, num: BigInt, odd: BigUint, k: u64) {
+        debug_assert!(odd.bit(0));
+        if num.is_zero() {
+            return;
+        }
         let (sum, exponent) = self
             .groups
             .entry(odd)
@@ -47,6 +56,14 @@ impl Sum {
             *exponent = k;
         }
         *sum += num << (*exponent - k);
+    }
+
+    /// Add everything `other` has gathered.
+    pub fn merge(&mut self, other: Sum) {
+        self.add(&other.inline);
+        for (odd, (num, k)) in other.groups {
+            self.add_fraction(num, odd, k);
+        }
     }
 
     /// The sum so far as an unreduced fraction `(numerator, denominator > 0)`.
@@ -118,6 +135,16 @@ mod tests {
             assert!(total.equals(&expected));
             assert!(!total.equals(&(&expected + &r(1, 1 << 60))));
         }
+        // Unreduced fractions, and two sums merged, give the same value.
+        let mut halves = [Sum::default(), Sum::default()];
+        for (i, t) in terms.iter().chain([&big]).enumerate() {
+            let (num, odd, k) = t.odd_and_twos();
+            halves[i % 2].add_fraction(num * 15, odd * 5u32, k + 1);
+            halves[i % 2].add_fraction(BigInt::zero(), BigUint::from(1u8), 0);
+        }
+        let [mut first, second] = halves;
+        first.merge(second);
+        assert_eq!(first.value(), &expected * &Rational::new(3, 2).unwrap());
         let collected: Rational = terms.iter().sum();
         assert_eq!(collected, terms.iter().fold(Rational::ZERO, |a, t| &a + t));
     }
