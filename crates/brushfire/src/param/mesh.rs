@@ -11,11 +11,12 @@ use rayon::prelude::*;
 use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
-use super::geom::{aligned_axis, area2, fit, orientation, sub, volume, volume6, P3};
+use super::geom::{aligned_axis, area2, fit, orientation, sub, volume, volume6, volume_parts, P3};
+use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
-use crate::exact::Rational;
+use crate::exact::{Rational, Sum};
 use crate::frame::{Axis, Dir, Rotation, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 use crate::shapes::tet::{SHAPE, TET_EDGES, TET_FACETS};
@@ -32,6 +33,14 @@ pub enum Singularities<'a> {
     Given(&'a FxHashSet<[u32; 2]>, &'a TetMesh),
 }
 
+/// A facet's transitions as first fitted, before they are stored compactly.
+enum Fitted {
+    Identity,
+    /// From the first cell's chart to the second's, and back.
+    Other(Box<[Transition; 2]>),
+    NotSeamless,
+}
+
 /// A tet mesh with per-tet charts and exact transitions across its facets.
 #[derive(Debug)]
 pub struct TetMesh {
@@ -46,7 +55,7 @@ pub struct TetMesh {
     pub(crate) conn: Connectivity,
     /// Per facet, the transitions from its first cell's chart to its
     /// second's and back (identity on the boundary).
-    pub(crate) transitions: Vec<[Transition; 2]>,
+    pub(crate) transitions: FacetTransitions,
     pub(crate) edge_singular: Vec<bool>,
     /// Per edge, true for a feature edge.
     edge_feature: Vec<bool>,
@@ -56,8 +65,9 @@ pub struct TetMesh {
     vertex_feature: Vec<bool>,
     /// The numbering-free order of the elements, computed when first asked for.
     canonical: std::sync::OnceLock<Canonical>,
-    /// Per tet, its parametric volume, computed when first asked for.
-    volumes: std::sync::OnceLock<Vec<Rational>>,
+    /// Per tet, the sign of its parametric volume, computed when first
+    /// asked for.
+    orientations: std::sync::OnceLock<Vec<i8>>,
     /// The parametric volume of the whole mesh (a refined mesh's is its
     /// input's: [`TetMesh::volume_mismatch`] checks that its pieces add up).
     total_volume: std::sync::OnceLock<Rational>,
@@ -132,13 +142,13 @@ impl TetMesh {
             params,
             original,
             conn,
-            transitions: Vec::new(),
+            transitions: FacetTransitions::default(),
             edge_singular: Vec::new(),
             edge_feature: Vec::new(),
             facet_feature: Vec::new(),
             vertex_feature: Vec::new(),
             canonical: std::sync::OnceLock::new(),
-            volumes: std::sync::OnceLock::new(),
+            orientations: std::sync::OnceLock::new(),
             total_volume: std::sync::OnceLock::new(),
             areas: std::sync::OnceLock::new(),
             boxes: std::sync::OnceLock::new(),
@@ -191,7 +201,8 @@ impl TetMesh {
             let f = self.conn.cell_facets[h as usize].index();
             let [x, y] = self.conn.facet_halves[f];
             let other = if x == h { y } else { x };
-            (other != NO_CELL && other / 4 == b).then(|| &self.transitions[f][usize::from(x != h)])
+            (other != NO_CELL && other / 4 == b)
+                .then(|| self.transitions.get(f, usize::from(x != h)))
         })
     }
 
@@ -201,34 +212,36 @@ impl TetMesh {
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<(), InputError> {
         let this = &*self;
-        let fitted: Vec<Option<[Transition; 2]>> = (0..self.conn.facet_halves.len())
+        // Identities (most facets) stay unboxed in the parallel pass.
+        let fitted: Vec<Fitted> = (0..self.conn.facet_halves.len())
             .into_par_iter()
             .with_min_len(PAR_CHUNK)
-            .map(|f| {
-                this.facet_transition(f, input).map(|t| {
+            .map(|f| match this.facet_transition(f, input) {
+                None => Fitted::NotSeamless,
+                Some(t) if t.is_identity() => Fitted::Identity,
+                Some(t) => {
                     let back = t.inverse();
-                    [t, back]
-                })
+                    Fitted::Other(Box::new([t, back]))
+                }
             })
             .collect();
-        let mut out = Vec::with_capacity(fitted.len());
-        for (f, pair) in fitted.into_iter().enumerate() {
-            let Some(pair) = pair else {
-                let [a, b] = self.conn.facet_halves[f];
-                let (ta, tb) = (a as usize / 4, b as usize / 4);
-                return Err(error(
-                    &self.path,
-                    locate(ta),
-                    InputErrorKind::NotSeamless {
-                        face: self.facet_ids(f),
-                        tets: [ta, tb],
-                        off: None,
-                    },
-                ));
-            };
-            out.push(pair);
+        if let Some(f) = fitted.iter().position(|x| matches!(x, Fitted::NotSeamless)) {
+            let [a, b] = self.conn.facet_halves[f];
+            let (ta, tb) = (a as usize / 4, b as usize / 4);
+            return Err(error(
+                &self.path,
+                locate(ta),
+                InputErrorKind::NotSeamless {
+                    face: self.facet_ids(f),
+                    tets: [ta, tb],
+                    off: None,
+                },
+            ));
         }
-        self.transitions = out;
+        self.transitions = FacetTransitions::new(fitted.into_iter().map(|x| match x {
+            Fitted::Other(pair) => Some(*pair),
+            _ => None,
+        }));
         Ok(())
     }
 
@@ -420,7 +433,7 @@ impl TetMesh {
             facet_feature: self.facet_feature.clone(),
             vertex_feature: self.vertex_feature.clone(),
             canonical: self.canonical.clone(),
-            volumes: self.volumes.clone(),
+            orientations: self.orientations.clone(),
             total_volume: self.total_volume.clone(),
             areas: self.areas.clone(),
             boxes: self.boxes.clone(),
@@ -436,23 +449,9 @@ impl TetMesh {
             && self.params[t] == input.params[t]
     }
 
-    /// Take the volumes of tets that `input` (which this mesh refines) has
-    /// unchanged from it, computing only the others.
-    pub fn inherit_volumes(&mut self, input: &TetMesh) {
-        // The input's volumes first (computed once, in parallel), then ours.
-        input.cell_volume(CellId::new(0));
-        let volumes = (0..self.tet_count())
-            .into_par_iter()
-            .with_min_len(PAR_CHUNK)
-            .map(|t| {
-                if self.unchanged_from(input, t) {
-                    input.cell_volume(CellId::new(t)).into_owned()
-                } else {
-                    volume(&self.params[t])
-                }
-            })
-            .collect();
-        let _ = self.volumes.set(volumes);
+    /// Take the total volume of `input`, which this mesh refines (that the
+    /// refinement keeps it is what [`TetMesh::volume_mismatch`] checks).
+    pub fn inherit_total_volume(&mut self, input: &TetMesh) {
         let _ = self.total_volume.set(input.total_volume().into_owned());
     }
 
@@ -460,27 +459,39 @@ impl TetMesh {
     /// its parametric volume in `input` (which this mesh refines). An input
     /// tet kept whole, with the same parameters, keeps its volume.
     pub fn volume_mismatch(&self, input: &TetMesh) -> Option<usize> {
-        let mut pieces = vec![0usize; input.tet_count()];
-        for t in 0..self.tet_count() {
-            pieces[self.original[t] as usize] += 1;
+        // The pieces of each input tet, grouped by a counting sort.
+        let n = input.tet_count();
+        let mut start = vec![0u32; n + 1];
+        for &o in &self.original {
+            start[o as usize + 1] += 1;
         }
-        // Only the input tets that were split (or changed) need a sum.
-        let mut sums: FxHashMap<usize, crate::exact::Sum> = FxHashMap::default();
-        for t in 0..self.tet_count() {
-            let o = self.original[t] as usize;
-            if pieces[o] == 1 && o == t && self.unchanged_from(input, t) {
-                continue;
-            }
-            sums.entry(o)
-                .or_default()
-                .add(&self.cell_volume(CellId::new(t)));
+        for o in 0..n {
+            start[o + 1] += start[o];
         }
-        (0..input.tet_count()).find(|&o| {
-            pieces[o] == 0
-                || sums
-                    .get(&o)
-                    .is_some_and(|s| !s.equals(&input.cell_volume(CellId::new(o))))
-        })
+        let mut next = start.clone();
+        let mut pieces = vec![0u32; self.tet_count()];
+        for (t, &o) in self.original.iter().enumerate() {
+            pieces[next[o as usize] as usize] = t as u32;
+            next[o as usize] += 1;
+        }
+        (0..n)
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .find_first(
+                |&o| match &pieces[start[o] as usize..start[o + 1] as usize] {
+                    [] => true,
+                    // Only the input tets that were split (or changed) need a sum.
+                    &[t] if t as usize == o && self.unchanged_from(input, o) => false,
+                    mine => {
+                        let mut sum = Sum::default();
+                        for &t in mine {
+                            let (num, odd, twos) = volume_parts(&self.params[t as usize]);
+                            sum.add_fraction(num, odd, twos);
+                        }
+                        !sum.equals(&input.cell_volume(CellId::new(o)))
+                    }
+                },
+            )
     }
 }
 
@@ -568,7 +579,7 @@ impl CellMesh for TetMesh {
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {
         let f = self.half_facet_facet(h);
         let side = usize::from(self.conn.facet_halves[f.index()][0] != h.0);
-        Cow::Borrowed(&self.transitions[f.index()][side])
+        Cow::Borrowed(self.transitions.get(f.index(), side))
     }
 
     fn corner_param(&self, c: CellId, local_corner: usize) -> Cow<'_, [Rational; 3]> {
@@ -615,23 +626,36 @@ impl CellMesh for TetMesh {
     }
 
     fn cell_volume(&self, c: CellId) -> Cow<'_, Rational> {
-        let volumes = self.volumes.get_or_init(|| {
+        Cow::Owned(volume(&self.params[c.index()]))
+    }
+
+    fn cell_orientation(&self, c: CellId) -> i32 {
+        let signs = self.orientations.get_or_init(|| {
             self.params
                 .par_iter()
                 .with_min_len(PAR_CHUNK)
-                .map(volume)
+                .map(|p| orientation(p) as i8)
                 .collect()
         });
-        Cow::Borrowed(&volumes[c.index()])
+        i32::from(signs[c.index()])
     }
 
+    /// The sum of the tets' volumes, each left unreduced.
     fn total_volume(&self) -> Cow<'_, Rational> {
         Cow::Borrowed(self.total_volume.get_or_init(|| {
-            let mut sum = crate::exact::Sum::default();
-            for c in 0..self.tet_count() {
-                sum.add(&self.cell_volume(CellId::new(c)));
-            }
-            sum.value()
+            self.params
+                .par_iter()
+                .with_min_len(PAR_CHUNK)
+                .fold(Sum::default, |mut sum, p| {
+                    let (num, odd, twos) = volume_parts(p);
+                    sum.add_fraction(num, odd, twos);
+                    sum
+                })
+                .reduce(Sum::default, |mut a, b| {
+                    a.merge(b);
+                    a
+                })
+                .value()
         }))
     }
 

@@ -12,4 +12,5 @@ pub mod output;
 pub mod sanitize;
 mod serial;
 mod terrain;
+mod transitions;
 pub mod turns;

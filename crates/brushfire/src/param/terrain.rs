@@ -159,11 +159,10 @@ fn refined_mesh(arena: &Arena, input: &TetMesh) -> Result<TetMesh, InternalError
     Ok(mesh)
 }
 
-/// The exact volume must survive refinement. Only the validator needs the
-/// refined tets' volumes: they are computed here (those of unchanged tets
-/// taken from the input).
+/// The exact volume must survive refinement: the pieces of every split
+/// tet add up to it, so the refined mesh's total is the input's.
 fn check_volume(input: &TetMesh, refined: &mut TetMesh) -> Result<(), InternalError> {
-    refined.inherit_volumes(input);
+    refined.inherit_total_volume(input);
     if let Some(t) = refined.volume_mismatch(input) {
         return Err(InternalError::new(
             "refinement",
