@@ -39,8 +39,8 @@ impl Sum {
         self.add_fraction(num, odd, k);
     }
 
-    /// Add `num / (odd · 2^k)`, for odd `odd`, reduced or not.
-    pub fn add_fraction(&mut self, num: BigInt, odd: BigUint, k: u64) {
+    /// Add `num / (odd · 2^k)`, for odd `odd`.
+    fn add_fraction(&mut self, num: BigInt, odd: BigUint, k: u64) {
         debug_assert!(odd.bit(0));
         if num.is_zero() {
             return;

@@ -1,7 +1,7 @@
 //! Exact vector arithmetic on parameters, chart fitting, and the parametric
 //! angle around an edge counted in quarter turns.
 
-use num_bigint::{BigInt, BigUint};
+use num_bigint::BigInt;
 
 use crate::exact::{
     decide, over_common_denominator, over_dyadic_denominator, over_word_denominator,
@@ -68,27 +68,6 @@ fn word_determinant(p: &[P3; 4]) -> Option<(BigInt, i64)> {
         .map(|i| BigInt::from(e[0][i]) * BigInt::from(c[i]))
         .sum::<BigInt>();
     Some((det, den))
-}
-
-/// The signed volume of the tet `p` as a fraction `num / (odd · 2^twos)`,
-/// `odd` odd, not reduced: for sums, which need no reduced terms.
-pub fn volume_parts(p: &[P3; 4]) -> (BigInt, BigUint, u64) {
-    if let Some((det, den)) = word_determinant(p) {
-        let k = den.trailing_zeros();
-        let odd = BigUint::from((den >> k) as u64).pow(3) * 3u32;
-        return (det, odd, 3 * u64::from(k) + 1);
-    }
-    let values: Vec<&Rational> = p.iter().flatten().collect();
-    if let Some((n, twos, odd)) = over_dyadic_denominator(&values) {
-        let odd = odd
-            .iter()
-            .fold(BigUint::from(3u32), |all, &o| all * BigUint::from(o).pow(3));
-        return (determinant(&n), odd, 3 * twos + 1);
-    }
-    let (n, den) = over_common_denominator(&values);
-    let den: BigInt = den.pow(3) * 6;
-    let k = den.trailing_zeros().expect("a nonzero denominator");
-    (determinant(&n), (den >> k).into_parts().1, k)
 }
 
 /// The determinant of a tet of wide parameters over one common denominator
@@ -249,13 +228,6 @@ mod tests {
         [x, y, z].map(Rational::from_int)
     }
 
-    /// The value of [`volume_parts`]'s unreduced fraction.
-    fn parts_value(tet: &[P3; 4]) -> Rational {
-        let (n, odd, twos) = volume_parts(tet);
-        assert!(odd.bit(0), "odd part");
-        Rational::from_big(n, BigInt::from(odd) << twos).unwrap()
-    }
-
     #[test]
     fn wide_volumes_and_areas_match_term_by_term_arithmetic() {
         let w = |s: &str| Rational::parse(s).unwrap();
@@ -276,7 +248,6 @@ mod tests {
         assert!(!tet[1][0].is_inline());
         assert_eq!(volume6(&tet), plain);
         assert_eq!(volume(&tet), &plain / &Rational::from_int(6));
-        assert_eq!(parts_value(&tet), volume(&tet));
         let (u, v) = (sub(&tet[1], &tet[0]), sub(&tet[2], &tet[0]));
         assert_eq!(
             area2(&tet[0], &tet[1], &tet[2], 0, 2),
@@ -291,7 +262,6 @@ mod tests {
         );
         assert_eq!(volume6(&wider), plain);
         assert_eq!(volume(&wider), &plain / &Rational::from_int(6));
-        assert_eq!(parts_value(&wider), volume(&wider));
         let (u, v) = (sub(&wider[1], &wider[3]), sub(&wider[2], &wider[3]));
         assert_eq!(
             area2(&wider[3], &wider[1], &wider[2], 0, 1),
@@ -344,7 +314,6 @@ mod tests {
             );
             assert_eq!(volume6(tet), plain);
             assert_eq!(volume(tet), &plain / &Rational::from_int(6));
-            assert_eq!(parts_value(tet), volume(tet));
             for (i, j) in [(0, 1), (1, 2), (2, 0)] {
                 let (u, v) = (sub(&tet[1], &tet[3]), sub(&tet[2], &tet[3]));
                 assert_eq!(

@@ -11,7 +11,7 @@ use rayon::prelude::*;
 use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
-use super::geom::{aligned_axis, area2, fit, orientation, sub, volume, volume6, volume_parts, P3};
+use super::geom::{aligned_axis, area2, fit, orientation, sub, volume, volume6, P3};
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
@@ -485,8 +485,7 @@ impl TetMesh {
                     mine => {
                         let mut sum = Sum::default();
                         for &t in mine {
-                            let (num, odd, twos) = volume_parts(&self.params[t as usize]);
-                            sum.add_fraction(num, odd, twos);
+                            sum.add(&volume(&self.params[t as usize]));
                         }
                         !sum.equals(&input.cell_volume(CellId::new(o)))
                     }
@@ -640,15 +639,15 @@ impl CellMesh for TetMesh {
         i32::from(signs[c.index()])
     }
 
-    /// The sum of the tets' volumes, each left unreduced.
+    /// The sum of the tets' volumes, in parallel chunks. (Each volume is
+    /// reduced first: its denominator then shares more with the others'.)
     fn total_volume(&self) -> Cow<'_, Rational> {
         Cow::Borrowed(self.total_volume.get_or_init(|| {
             self.params
                 .par_iter()
                 .with_min_len(PAR_CHUNK)
                 .fold(Sum::default, |mut sum, p| {
-                    let (num, odd, twos) = volume_parts(p);
-                    sum.add_fraction(num, odd, twos);
+                    sum.add(&volume(p));
                     sum
                 })
                 .reduce(Sum::default, |mut a, b| {
