@@ -16,29 +16,13 @@ pub(super) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     if a > b {
         std::mem::swap(&mut a, &mut b);
     }
-    if let Ok(small) = u64::try_from(a) {
+    if a <= u128::from(u64::MAX) {
         // One remainder brings a wide operand down to a word (a 90-bit
         // numerator over a 45-bit odd denominator, as parameters often are).
-        return u128::from(gcd_u64(small, (b % a) as u64));
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
+        b %= a;
         if b == 0 {
-            return a << shift;
+            return a;
         }
-    }
-}
-
-/// `gcd(a, b)` of `u64` values, for `a > 0`.
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if b == 0 {
-        return a;
     }
     let shift = (a | b).trailing_zeros();
     a >>= a.trailing_zeros();
