@@ -63,7 +63,7 @@ fn facet_vertices(m: &TetMesh, f: usize) -> [u32; 3] {
 
 /// Every transition translates by integers.
 fn translations(built: &TetMesh) -> Result<(), IgmDefect> {
-    for (f, t) in built.transitions.from_first_sides().enumerate() {
+    for (f, t) in built.transitions.first_sides().enumerate() {
         if !t.shift.iter().all(Rational::is_integer) {
             return Err(IgmDefect::Translation {
                 facet: facet_vertices(built, f),

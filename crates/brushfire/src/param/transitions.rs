@@ -38,7 +38,7 @@ impl FacetTransitions {
     }
 
     /// Per facet in order, its transition from its first cell's chart.
-    pub(crate) fn from_first_sides(&self) -> impl Iterator<Item = &Transition> {
+    pub(crate) fn first_sides(&self) -> impl Iterator<Item = &Transition> {
         self.of.iter().map(|&i| &self.pairs[i as usize][0])
     }
 
@@ -76,7 +76,7 @@ mod tests {
             assert_eq!(stored.get(f, 1), &t.inverse());
         }
         assert!(stored.get(2, 1).is_identity());
-        let firsts: Vec<&Transition> = stored.from_first_sides().collect();
+        let firsts: Vec<&Transition> = stored.first_sides().collect();
         assert_eq!(firsts, [&identity[0], &t, &identity[0], &t]);
     }
 }
