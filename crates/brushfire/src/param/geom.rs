@@ -47,6 +47,13 @@ pub fn volume(p: &[P3; 4]) -> Rational {
 /// only the last products in big integers. `None` when a value is wide or
 /// a minor overflows.
 fn word_volume(p: &[P3; 4], sixth: bool) -> Option<Rational> {
+    let (det, den) = word_determinant(p)?;
+    Some(over_word_power(det, den, 3, sixth))
+}
+
+/// `(det, d)`: the tet's determinant over `d^3`, for a machine-word common
+/// denominator `d` (see [`word_volume`]).
+fn word_determinant(p: &[P3; 4]) -> Option<(BigInt, i64)> {
     let values: [&Rational; 12] = std::array::from_fn(|k| &p[k / 3][k % 3]);
     let (n, den) = over_word_denominator(values)?;
     let e: [[i128; 3]; 3] =
@@ -60,7 +67,7 @@ fn word_volume(p: &[P3; 4], sixth: bool) -> Option<Rational> {
     let det = (0..3)
         .map(|i| BigInt::from(e[0][i]) * BigInt::from(c[i]))
         .sum::<BigInt>();
-    Some(over_word_power(det, den, 3, sixth))
+    Some((det, den))
 }
 
 /// The determinant of a tet of wide parameters over one common denominator
@@ -157,9 +164,10 @@ pub fn vcross<T: Field>(a: &V3<T>, b: &V3<T>) -> V3<T> {
 }
 
 /// `a − b` in a field, computed from the exact values (so that equal
-/// coordinates give an exact zero even in the filter).
-pub fn difference<T: Field>(a: &P3, b: &P3) -> V3<T> {
-    std::array::from_fn(|i| T::difference(&a[i], &b[i]))
+/// coordinates give an exact zero even in the filter), given both points
+/// rounded to doubles (`ra`, `rb`), which a filter need not convert again.
+pub fn difference_rounded<T: Field>(a: &P3, b: &P3, ra: [f64; 3], rb: [f64; 3]) -> V3<T> {
+    std::array::from_fn(|i| T::difference_rounded(&a[i], &b[i], [ra[i], rb[i]]))
 }
 
 /// An exact point in a field.
