@@ -272,5 +272,8 @@ where
         })
         .collect();
     keyed.par_sort_unstable();
-    keyed.into_iter().map(|(_, i)| i).collect()
+    // Collected from a borrow, not in place: an in-place collect would keep
+    // the keys' allocation (five to nine times the ids') for as long as the
+    // order is cached.
+    keyed.par_iter().map(|&(_, i)| i).collect()
 }
