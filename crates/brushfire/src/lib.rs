@@ -54,6 +54,7 @@ pub mod render;
 mod search;
 mod seeded;
 mod shapes;
+mod sparse;
 pub mod stats;
 mod tmesh;
 mod topology;

@@ -5,6 +5,7 @@ use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::frame::{Axis, Transition};
 use crate::ids::{BlockId, CellId, EdgeId, WallId};
+use crate::sparse::{Bits, Sparse};
 use crate::walls::Walls;
 
 /// A block with non-trivial holonomy: a solid torus, to be cut.
@@ -118,10 +119,10 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         nodes: arc_parts.nodes,
         cell_block: charts.cell_block,
         cell_chart: charts.cell_chart,
-        facet_wall: parts.facet_wall,
-        facet_flip: parts.facet_flip,
-        edge_arc: arc_parts.edge_arc,
-        vertex_node: arc_parts.vertex_node,
+        facet_wall: Sparse::from_dense(&parts.facet_wall),
+        facet_flip: Bits::from_bools(&parts.facet_flip),
+        edge_arc: Sparse::from_dense(&arc_parts.edge_arc),
+        vertex_node: Sparse::from_dense(&arc_parts.vertex_node),
         torus_splits: 0,
         facet_cut: Vec::new(),
     })))

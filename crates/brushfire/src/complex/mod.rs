@@ -199,13 +199,13 @@ pub struct Complex {
     /// Per cell, the map from its chart to its block's chart.
     pub(crate) cell_chart: CellCharts,
     /// Per facet, its wall.
-    pub(crate) facet_wall: Vec<Option<WallId>>,
+    pub(crate) facet_wall: crate::sparse::Sparse<WallId>,
     /// Per facet, true when its first half-facet lies on side 1 of its wall.
-    pub(crate) facet_flip: Vec<bool>,
+    pub(crate) facet_flip: crate::sparse::Bits,
     /// Per edge, its arc.
-    pub(crate) edge_arc: Vec<Option<ArcId>>,
+    pub(crate) edge_arc: crate::sparse::Sparse<ArcId>,
     /// Per vertex, its node.
-    pub(crate) vertex_node: Vec<Option<NodeId>>,
+    pub(crate) vertex_node: crate::sparse::Sparse<NodeId>,
     /// How many toroidal blocks were cut on the way to this complex.
     pub(crate) torus_splits: usize,
     /// Per facet, true when a torus cut tagged it (empty when none did).

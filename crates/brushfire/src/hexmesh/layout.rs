@@ -275,7 +275,7 @@ fn patch<M: CellMesh>(
         HashMap::new();
     for &f in &wall.facets {
         let halves = mesh.facet_half_facets(f);
-        let first_on_side_1 = complex.facet_flip[f.index()];
+        let first_on_side_1 = complex.facet_flip.get(f.index());
         let h = if (side == 1) == first_on_side_1 {
             halves[0]
         } else {
@@ -308,7 +308,7 @@ fn patch<M: CellMesh>(
                     (a, b) == (x.0, y.0) || (a, b) == (y.0, x.0)
                 })
                 .ok_or_else(|| broken(format!("facet {f} has no edge between its corners")))?;
-            if complex.edge_arc[e.index()].is_some() {
+            if complex.edge_arc.get(e.index()).is_some() {
                 along.entry(e).or_default().push([x.clone(), y.clone()]);
             }
         }

@@ -150,7 +150,7 @@ impl Geometry {
                         reach,
                     });
                     for &e in mesh.facet_edges(f) {
-                        if let Some(a) = complex.edge_arc[e.index()] {
+                        if let Some(a) = complex.edge_arc.get(e.index()) {
                             let [p, q] = mesh.edge_vertices(e);
                             let arc = &complex.arcs[a.index()];
                             segments.push(Segment {

@@ -72,7 +72,7 @@ fn notices_a_chart_that_does_not_fit() {
 fn notices_an_edge_missing_from_its_arc() {
     let (mesh, mut c) = staircase();
     let e = c.arcs[0].edges[0];
-    c.edge_arc[e.index()] = None;
+    c.edge_arc.set(e.index(), None);
     let v = violations(&mesh, &c);
     assert!(
         v.iter().any(|x| matches!(
@@ -104,7 +104,7 @@ fn notices_a_wall_missing_from_a_block_face() {
 fn notices_a_misplaced_node() {
     let (mesh, mut c) = staircase();
     let n = &mut c.nodes[0];
-    c.vertex_node[n.vertex.index()] = None;
+    c.vertex_node.set(n.vertex.index(), None);
     n.vertex = VertexId(n.vertex.0 + 1);
     let v = violations(&mesh, &c);
     assert!(
@@ -124,7 +124,7 @@ fn notices_a_wall_facet_dropped() {
     let (mesh, mut c) = staircase();
     let w = c.walls.iter().position(|w| !w.is_boundary()).unwrap();
     let f = c.walls[w].facets.pop().unwrap();
-    c.facet_wall[f.index()] = None;
+    c.facet_wall.set(f.index(), None);
     let v = violations(&mesh, &c);
     assert!(
         v.iter()

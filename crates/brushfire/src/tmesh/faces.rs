@@ -80,8 +80,7 @@ impl Faces {
         let mut pieces: BTreeMap<(usize, usize, WallId), Piece> = BTreeMap::new();
         let mut lines: PerFace<[BTreeSet<Rational>; 3]> =
             vec![std::array::from_fn(|_| std::array::from_fn(|_| BTreeSet::new())); n];
-        for (fi, wall) in complex.facet_wall.iter().enumerate() {
-            let Some(wall) = *wall else { continue };
+        for (fi, wall) in complex.facet_wall.iter() {
             let f = FacetId::new(fi);
             let sides = seen(mesh, complex, f);
             for (k, s) in sides.iter().enumerate() {
@@ -115,7 +114,7 @@ impl Faces {
                 }
                 let normal = s.face.axis().index();
                 for &e in mesh.facet_edges(f) {
-                    if complex.edge_arc[e.index()].is_none() {
+                    if complex.edge_arc.get(e.index()).is_none() {
                         continue;
                     }
                     let ends = mesh.edge_vertices(e);

@@ -79,7 +79,7 @@ fn emanating<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<RingWall> {
         let arc = &c.arcs[a];
         let fan = mesh.edge_fan(arc.edges[0]);
         let tagged: Vec<usize> = (0..fan.facets.len())
-            .filter(|&i| c.facet_wall[fan.facets[i].index()].is_some())
+            .filter(|&i| c.facet_wall.get(fan.facets[i].index()).is_some())
             .collect();
         let n = fan.cells.len();
         let m = tagged.len();

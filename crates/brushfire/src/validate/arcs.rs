@@ -28,7 +28,7 @@ impl Around {
         walls.clear();
         sectors.clear();
         for (i, f) in fan.facets.iter().enumerate() {
-            if let Some(w) = c.facet_wall[f.index()] {
+            if let Some(w) = c.facet_wall.get(f.index()) {
                 tagged.push(i);
                 walls.push(w);
             }
@@ -81,7 +81,7 @@ fn check_edge<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId, around: &mut Around
     // Feature edges are arcs wherever walls meet them, as in discovery.
     let special = singular || mesh.is_feature_edge(e);
     let expected = !walls.is_empty() && (special || walls.len() >= 3 || bent);
-    let arc = c.edge_arc[e.index()];
+    let arc = c.edge_arc.get(e.index());
     if expected != arc.is_some() {
         r.fail(Violation::ArcMembership {
             edge: e,
@@ -119,11 +119,11 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         }
         let mut at = c.nodes[arc.nodes[0].index()].vertex;
         for (i, &e) in arc.edges.iter().enumerate() {
-            if c.edge_arc[e.index()] != Some(aid) {
+            if c.edge_arc.get(e.index()) != Some(aid) {
                 r.fail(Violation::EdgeMapping {
                     edge: e,
                     arc: aid,
-                    mapped: c.edge_arc[e.index()],
+                    mapped: c.edge_arc.get(e.index()),
                 });
             }
             let Some(next) = other_end(mesh.edge_vertices(e), at) else {
@@ -131,7 +131,7 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 break;
             };
             at = next;
-            if i + 1 < arc.edges.len() && c.vertex_node[at.index()].is_some() {
+            if i + 1 < arc.edges.len() && c.vertex_node.get(at.index()).is_some() {
                 r.fail(Violation::ArcThroughNode {
                     arc: aid,
                     vertex: at,
@@ -168,7 +168,7 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     }
     let mut arc_edges_at = vec![0usize; mesh.vertex_count()];
     for e in 0..mesh.edge_count() {
-        if c.edge_arc[e].is_some() {
+        if c.edge_arc.get(e).is_some() {
             for v in mesh.edge_vertices(EdgeId::new(e)) {
                 arc_edges_at[v.index()] += 1;
             }
@@ -176,7 +176,7 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     }
     for (n, node) in c.nodes.iter().enumerate() {
         let nid = NodeId::new(n);
-        if c.vertex_node[node.vertex.index()] != Some(nid) {
+        if c.vertex_node.get(node.vertex.index()) != Some(nid) {
             r.fail(Violation::NodeMapping {
                 node: nid,
                 vertex: node.vertex,
@@ -191,7 +191,7 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
         }
     }
     for (v, &count) in arc_edges_at.iter().enumerate() {
-        if count != 0 && count != 2 && c.vertex_node[v].is_none() {
+        if count != 0 && count != 2 && c.vertex_node.get(v).is_none() {
             r.fail(Violation::MissingNode {
                 vertex: VertexId::new(v),
                 arc_edges: count,

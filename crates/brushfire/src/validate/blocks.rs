@@ -92,12 +92,12 @@ fn check_cell<M: CellMesh>(mesh: &M, c: &Complex, id: CellId, r: &mut Report) {
 fn check_facet<M: CellMesh>(mesh: &M, c: &Complex, f: FacetId, r: &mut Report) {
     match mesh.facet_half_facets(f) {
         [Some(_), None] => {
-            if c.facet_wall[f.index()].is_none() {
+            if c.facet_wall.get(f.index()).is_none() {
                 r.fail(Violation::BoundaryFacetNotWall { facet: f });
             }
         }
         [Some(a), Some(b)] => {
-            if c.facet_wall[f.index()].is_some() {
+            if c.facet_wall.get(f.index()).is_some() {
                 return;
             }
             let (ca, cb) = (mesh.half_facet_cell(a), mesh.half_facet_cell(b));
@@ -188,14 +188,14 @@ fn check_wall<M: CellMesh>(mesh: &M, c: &Complex, wid: WallId, r: &mut Report) {
         r.fail(Violation::EmptyWall { wall: wid });
     }
     for &f in &wall.facets {
-        if c.facet_wall[f.index()] != Some(wid) {
+        if c.facet_wall.get(f.index()) != Some(wid) {
             r.fail(Violation::FacetMapping {
                 facet: f,
                 wall: wid,
-                mapped: c.facet_wall[f.index()],
+                mapped: c.facet_wall.get(f.index()),
             });
         }
-        let flip = c.facet_flip[f.index()];
+        let flip = c.facet_flip.get(f.index());
         for (k, h) in mesh.facet_half_facets(f).into_iter().enumerate() {
             let Some(h) = h else {
                 if wall.sides[1].is_some() {

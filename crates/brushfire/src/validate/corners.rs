@@ -114,7 +114,7 @@ pub(super) fn check_cell_on_box<M: CellMesh>(
     let block = c.cell_block[id.index()];
     let at_bound = |k: usize, i: usize| bounds[k][i] != Bound::Inside;
     for (k, &v) in mesh.cell_vertices(id).iter().enumerate() {
-        if (0..3).all(|i| at_bound(k, i)) && c.vertex_node[v.index()].is_none() {
+        if (0..3).all(|i| at_bound(k, i)) && c.vertex_node.get(v.index()).is_none() {
             r.fail(Violation::CornerNotNode { vertex: v, block });
         }
     }
@@ -124,7 +124,7 @@ pub(super) fn check_cell_on_box<M: CellMesh>(
         let fixed = (0..3)
             .filter(|&i| at_bound(a, i) && bounds[a][i] == bounds[b][i])
             .count();
-        if fixed >= 2 && c.edge_arc[e.index()].is_none() {
+        if fixed >= 2 && c.edge_arc.get(e.index()).is_none() {
             r.fail(Violation::BlockEdgeNotArc { edge: e, block });
         }
     }

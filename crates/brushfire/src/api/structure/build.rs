@@ -253,7 +253,7 @@ fn wall<M: CellMesh>(
         torus_cut: wall.facets.iter().any(|f| complex.is_cut_facet(*f)),
         facets: wall.facets.clone(),
         flipped: (wall.facets.iter().copied())
-            .filter(|f| complex.facet_flip[f.index()])
+            .filter(|f| complex.facet_flip.get(f.index()))
             .collect(),
     })
 }
@@ -274,7 +274,7 @@ fn wall_side<M: CellMesh>(
     // Arc edges on this side: (arc, ends in the block's chart).
     let mut runs: Vec<(ArcId, [[Rational; 3]; 2])> = Vec::new();
     for &f in &wall.facets {
-        let h = side_half(mesh, complex.facet_flip[f.index()], f, side)
+        let h = side_half(mesh, complex.facet_flip.get(f.index()), f, side)
             .ok_or_else(|| broken(format!("wall {w} has no side {side} at facet {f}")))?;
         let c = mesh.half_facet_cell(h);
         for &v in mesh.facet_vertices(f) {
@@ -293,7 +293,7 @@ fn wall_side<M: CellMesh>(
             }
         }
         for &e in mesh.facet_edges(f) {
-            if let Some(a) = complex.edge_arc[e.index()] {
+            if let Some(a) = complex.edge_arc.get(e.index()) {
                 let [x, y] = mesh.edge_vertices(e);
                 runs.push((
                     a,
@@ -381,7 +381,7 @@ fn block<M: CellMesh>(
     let mut corners: [Option<NodeId>; 8] = [None; 8];
     for &c in &cells {
         for (k, &v) in mesh.cell_vertices(c).iter().enumerate() {
-            let Some(node) = complex.vertex_node[v.index()] else {
+            let Some(node) = complex.vertex_node.get(v.index()) else {
                 continue;
             };
             let p = complex
@@ -462,9 +462,9 @@ fn across<M: CellMesh>(
     side: u8,
 ) -> std::result::Result<Map, InternalError> {
     let f = complex.walls[w.index()].facets[0];
-    let h = side_half(mesh, complex.facet_flip[f.index()], f, side)
+    let h = side_half(mesh, complex.facet_flip.get(f.index()), f, side)
         .ok_or_else(|| broken(format!("wall {w} has no side {side} at facet {f}")))?;
-    let o = side_half(mesh, complex.facet_flip[f.index()], f, 1 - side)
+    let o = side_half(mesh, complex.facet_flip.get(f.index()), f, 1 - side)
         .ok_or_else(|| broken(format!("wall {w} has no side {} at facet {f}", 1 - side)))?;
     let (c, d) = (mesh.half_facet_cell(h), mesh.half_facet_cell(o));
     Ok(complex

@@ -16,6 +16,7 @@ use crate::error::{InputError, InputErrorKind, Location, Result};
 use crate::frame::{Rotation, Transition as Map};
 use crate::ids::{ArcId, BlockId, CellId, EdgeId, NodeId, VertexId, WallId};
 use crate::pipeline::Options;
+use crate::sparse::{Bits, Sparse};
 
 /// What a complex's JSON file holds: one complex, or every complex of a run
 /// (`brushfire complex --all`).
@@ -649,10 +650,10 @@ fn build<M: CellMesh>(mesh: &M, path: &Path, s: &Structure) -> Result<Complex> {
         nodes,
         cell_block,
         cell_chart: crate::complex::CellCharts::Exact(cell_chart),
-        facet_wall,
-        facet_flip,
-        edge_arc,
-        vertex_node,
+        facet_wall: Sparse::from_dense(&facet_wall),
+        facet_flip: Bits::from_bools(&facet_flip),
+        edge_arc: Sparse::from_dense(&edge_arc),
+        vertex_node: Sparse::from_dense(&vertex_node),
         torus_splits: s.torus_splits,
         facet_cut,
     })

@@ -1,0 +1,160 @@
+//! Compact per-element maps over a mesh's large index ranges (every facet,
+//! edge or vertex) where few elements carry something: a bit per element,
+//! and values only where the bit is set. A complex's wall per facet, arc per
+//! edge and node per vertex are such maps; dense, they took 28 bytes per
+//! hex in each complex.
+
+use rayon::prelude::*;
+
+/// Per index below `len`, one bit.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Bits {
+    words: Vec<u64>,
+    len: usize,
+}
+
+impl Bits {
+    /// The bits of `flags`, in order.
+    pub fn from_bools(flags: &[bool]) -> Bits {
+        Bits {
+            words: (flags.par_chunks(64))
+                .map(|run| word_of(run.iter().copied()))
+                .collect(),
+            len: flags.len(),
+        }
+    }
+
+    /// The number of bits.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Bit `i`.
+    #[inline]
+    pub fn get(&self, i: usize) -> bool {
+        assert!(i < self.len, "bit {i} of {}", self.len);
+        self.words[i / 64] >> (i % 64) & 1 == 1
+    }
+}
+
+/// The bits of up to 64 flags, the first lowest.
+fn word_of(flags: impl Iterator<Item = bool>) -> u64 {
+    flags.enumerate().fold(0, |w, (k, f)| w | u64::from(f) << k)
+}
+
+/// Per index below `len`, an optional value, stored only where there is
+/// one: which indices have one (a bit each), the number of values before
+/// each run of 64 indices, and the values in index order. Reading one is a
+/// bit test and a population count.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Sparse<T> {
+    present: Bits,
+    before: Vec<u32>,
+    values: Vec<T>,
+}
+
+impl<T: Copy + Send + Sync> Sparse<T> {
+    /// The map of a dense one.
+    pub fn from_dense(dense: &[Option<T>]) -> Sparse<T> {
+        let words: Vec<u64> = dense
+            .par_chunks(64)
+            .map(|run| word_of(run.iter().map(Option::is_some)))
+            .collect();
+        let mut before = Vec::with_capacity(words.len());
+        let mut count = 0u32;
+        for w in &words {
+            before.push(count);
+            count += w.count_ones();
+        }
+        Sparse {
+            present: Bits {
+                words,
+                len: dense.len(),
+            },
+            before,
+            values: dense.iter().flatten().copied().collect(),
+        }
+    }
+
+    /// The number of indices (with a value or not).
+    pub fn len(&self) -> usize {
+        self.present.len
+    }
+
+    /// The value at index `i`, if any.
+    #[inline]
+    pub fn get(&self, i: usize) -> Option<T> {
+        if !self.present.get(i) {
+            return None;
+        }
+        let (w, b) = (i / 64, i % 64);
+        let below = self.present.words[w] & ((1u64 << b) - 1);
+        Some(self.values[self.before[w] as usize + below.count_ones() as usize])
+    }
+
+    /// The indices with a value, ascending, with their values.
+    pub fn iter(&self) -> impl Iterator<Item = (usize, T)> + '_ {
+        let words = self.present.words.iter().enumerate();
+        let indices = words.flat_map(|(w, &word)| {
+            (0..64)
+                .filter(move |b| word >> b & 1 == 1)
+                .map(move |b| 64 * w + b)
+        });
+        indices.zip(self.values.iter().copied())
+    }
+
+    /// Set the value at index `i` (by rebuilding the map: for tests that
+    /// break a complex on purpose).
+    #[cfg(test)]
+    pub fn set(&mut self, i: usize, value: Option<T>) {
+        let mut dense: Vec<Option<T>> = (0..self.len()).map(|j| self.get(j)).collect();
+        dense[i] = value;
+        *self = Sparse::from_dense(&dense);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Bits, Sparse};
+
+    /// Every index reads back what the dense map held, across word
+    /// boundaries and in a last, partial word.
+    #[test]
+    fn reads_back_the_dense_map() {
+        for len in [0, 1, 63, 64, 65, 200, 1000] {
+            let dense: Vec<Option<u32>> = (0..len)
+                .map(|i: u32| (i % 3 == 0 || i % 64 == 63).then_some(i * 7))
+                .collect();
+            let sparse = Sparse::from_dense(&dense);
+            assert_eq!(sparse.len(), dense.len());
+            for (i, &d) in dense.iter().enumerate() {
+                assert_eq!(sparse.get(i), d, "index {i} of {len}");
+            }
+            let listed: Vec<(usize, u32)> = sparse.iter().collect();
+            let expected: Vec<(usize, u32)> = (dense.iter().enumerate())
+                .filter_map(|(i, d)| d.map(|d| (i, d)))
+                .collect();
+            assert_eq!(listed, expected);
+            let flags: Vec<bool> = dense.iter().map(Option::is_some).collect();
+            let bits = Bits::from_bools(&flags);
+            assert!((0..len as usize).all(|i| bits.get(i) == flags[i]));
+        }
+    }
+
+    #[test]
+    fn set_changes_one_index() {
+        let mut sparse = Sparse::from_dense(&[Some(1u32), None, Some(3)]);
+        sparse.set(1, Some(2));
+        sparse.set(0, None);
+        assert_eq!(
+            (0..3).map(|i| sparse.get(i)).collect::<Vec<_>>(),
+            [None, Some(2), Some(3)]
+        );
+    }
+
+    #[test]
+    #[should_panic(expected = "bit 3 of 3")]
+    fn refuses_an_index_out_of_range() {
+        Sparse::from_dense(&[Some(1u32), None, None]).get(3);
+    }
+}
