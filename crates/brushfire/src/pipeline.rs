@@ -408,6 +408,8 @@ fn run_stages<'a, T: Terrain>(
         max_tets: options.max_tets,
     };
     let mut raws = Vec::with_capacity(ignitions.len());
+    let mut base_stages = Stages::default();
+    let mut base = None;
     if options.input_walls {
         raws.push(
             given_walls(terrain, &mut stages)?
@@ -422,7 +424,22 @@ fn run_stages<'a, T: Terrain>(
             raws.push(burnt?.ok_or_else(limit)?);
         }
         orders.fit(raws[0].complex.blocks.len());
-        for burnt in burn_all(terrain, &orders.ignitions[first..], options, &mut stages) {
+        let rest = &orders.ignitions[first..];
+        let later = if T::REFINES || rest.is_empty() {
+            burn_all(terrain, rest, options, &mut stages)
+        } else {
+            // The base complex burns the same mesh: it runs beside these
+            // fires (which leave a core free when there is one), so that it
+            // is done, and its fire and discovery freed, before the
+            // reductions start.
+            let (later, b) = rayon::join(
+                || burn_all(terrain, rest, options, &mut stages),
+                || base_complex(terrain, &orders.ties, options, &mut base_stages),
+            );
+            base = Some(b);
+            later
+        };
+        for burnt in later {
             raws.push(burnt?.ok_or_else(limit)?);
         }
     }
@@ -440,21 +457,26 @@ fn run_stages<'a, T: Terrain>(
             ""
         }
     );
-    let mut base_stages = Stages::default();
     let mesh: &T::Cells = &raws[0].mesh;
-    let (reduced, base) = if T::REFINES {
-        // One refined mesh at a time.
-        let reduced = reduce_both(mesh, &candidates, ties, options, &mut stages);
-        (
-            reduced,
-            base_complex(terrain, ties, options, &mut base_stages),
-        )
-    } else {
-        // The base complex burns the same mesh: it runs beside the reductions.
-        rayon::join(
+    let (reduced, base) = match base {
+        Some(base) => (
+            reduce_both(mesh, &candidates, ties, options, &mut stages),
+            base,
+        ),
+        None if T::REFINES => {
+            // One refined mesh at a time.
+            let reduced = reduce_both(mesh, &candidates, ties, options, &mut stages);
+            (
+                reduced,
+                base_complex(terrain, ties, options, &mut base_stages),
+            )
+        }
+        // No fire was left to run beside: the base complex runs beside the
+        // reductions.
+        None => rayon::join(
             || reduce_both(mesh, &candidates, ties, options, &mut stages),
             || base_complex(terrain, ties, options, &mut base_stages),
-        )
+        ),
     };
     let (mc_plus, mc) = reduced?;
     let base = base?;
