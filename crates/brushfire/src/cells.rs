@@ -36,6 +36,18 @@ impl EdgeFan<'_> {
     }
 }
 
+/// The four vertices or edges of a quadrilateral facet, made on the fly
+/// from its first cell rather than stored (a hex mesh's facets).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Quad<T>(pub [T; 4]);
+
+impl<T> std::ops::Deref for Quad<T> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        &self.0
+    }
+}
+
 /// A cell mesh with a parametrization, as seen by the mesh-independent stages.
 pub trait CellMesh: Sync {
     /// Facets per cell: 6 for hexahedra, 4 for tetrahedra.
@@ -44,6 +56,15 @@ pub trait CellMesh: Sync {
     const CORNERS_PER_CELL: usize;
     /// A short name of the cell kind ("hex", "tet").
     const KIND: &'static str;
+    /// A facet's vertices as [`CellMesh::facet_vertices`] gives them: stored
+    /// (a slice) or derived (a [`Quad`]).
+    type FacetVertices<'a>: std::ops::Deref<Target = [VertexId]>
+    where
+        Self: 'a;
+    /// A facet's edges as [`CellMesh::facet_edges`] gives them.
+    type FacetEdges<'a>: std::ops::Deref<Target = [EdgeId]>
+    where
+        Self: 'a;
 
     /// Number of cells.
     fn cell_count(&self) -> usize;
@@ -92,10 +113,10 @@ pub trait CellMesh: Sync {
             _ => panic!("cell {c} is not incident to facet {f}"),
         }
     }
-    /// The vertices of a facet.
-    fn facet_vertices(&self, f: FacetId) -> &[VertexId];
+    /// The vertices of a facet, in cyclic order as its first cell sees them.
+    fn facet_vertices(&self, f: FacetId) -> Self::FacetVertices<'_>;
     /// The edges of a facet.
-    fn facet_edges(&self, f: FacetId) -> &[EdgeId];
+    fn facet_edges(&self, f: FacetId) -> Self::FacetEdges<'_>;
     /// The two vertices of an edge, lower id first.
     fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2];
     /// The fan around an edge.
@@ -230,7 +251,7 @@ impl Canonical {
             fill_key(&vertex_rank, &mesh.edge_vertices(EdgeId::new(e)), key)
         });
         let facets = by_corners::<4, _>(mesh.facet_count(), |f, key| {
-            fill_key(&vertex_rank, mesh.facet_vertices(FacetId::new(f)), key)
+            fill_key(&vertex_rank, &mesh.facet_vertices(FacetId::new(f)), key)
         });
         let cells = by_corners::<8, _>(mesh.cell_count(), |c, key| {
             fill_key(&vertex_rank, mesh.cell_vertices(CellId::new(c)), key)

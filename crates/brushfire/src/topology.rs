@@ -76,9 +76,11 @@ pub(crate) struct Connectivity {
     /// Per facet its half-facets (`cell · facets per cell + local`); the second
     /// is [`NO_CELL`] on the boundary.
     pub facet_halves: Vec<[u32; 2]>,
-    /// Per facet (stride: corners per facet), its corners as seen from its first cell.
+    /// Per facet (stride: corners per facet), its corners as seen from its
+    /// first cell: made by [`Connectivity::build`] only (a hex mesh derives
+    /// them from the first half-facet instead, saving 16 bytes a facet).
     pub facet_vertices: Vec<VertexId>,
-    /// Per facet (same stride), its edges.
+    /// Per facet (same stride), its edges; made as `facet_vertices` are.
     pub facet_edges: Vec<EdgeId>,
     /// Per edge, its vertices, lower id first.
     pub edge_vertices: Vec<[VertexId; 2]>,
@@ -103,7 +105,9 @@ impl Connectivity {
     ) -> Result<Connectivity, InputError> {
         let at = cells_at_vertices(shape, cells, vertex_count);
         let across = pair_facets(shape, cells, &at, path, file_vertex)?;
-        Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)
+        let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
+        c.build_facet_lists(shape, cells);
+        Ok(c)
     }
 
     /// The rest of the connectivity once facets are paired: `across` holds per
@@ -111,6 +115,7 @@ impl Connectivity {
     /// cells as they are now) and `at` the cells at each vertex
     /// ([`cells_at_vertices`]). Each is dropped once used, to keep the peak
     /// low. A non-manifold edge is reported before a non-manifold vertex.
+    /// The facets' vertex and edge lists are left empty.
     pub(crate) fn from_pairs(
         shape: &Shape,
         cells: &[VertexId],
@@ -120,7 +125,7 @@ impl Connectivity {
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
         let mut c = Connectivity::default();
-        c.number_facets(shape, cells, &across);
+        c.number_facets(&across);
         drop(across);
         let bad_vertex = c.first_non_manifold_vertex(shape, cells, &at);
         let (by_vertex, order) = c.build_edges(shape, cells, &at);
@@ -138,7 +143,6 @@ impl Connectivity {
                 )
             })?;
         drop((by_vertex, order));
-        c.build_facet_edges(shape);
         if let Some(v) = bad_vertex {
             let fv = file_vertex(v);
             return Err(InputError::new(
@@ -154,8 +158,7 @@ impl Connectivity {
     }
 
     /// Facets in the order of their first half-facet, from the pairing.
-    fn number_facets(&mut self, shape: &Shape, cells: &[VertexId], across: &[u32]) {
-        let fpc = shape.facets.len();
+    fn number_facets(&mut self, across: &[u32]) {
         self.cell_facets = vec![FacetId(0); across.len()];
         for (s, &other) in across.iter().enumerate() {
             if other != NO_CELL && (other as usize) < s {
@@ -168,16 +171,6 @@ impl Connectivity {
             }
             self.facet_halves.push([s as u32, other]);
         }
-        self.facet_vertices = self
-            .facet_halves
-            .par_iter()
-            .with_min_len(1 << 12)
-            .flat_map_iter(|&[s, _]| {
-                let (c, f) = (s as usize / fpc, s as usize % fpc);
-                let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
-                shape.facets[f].iter().map(move |&i| corners[i])
-            })
-            .collect();
     }
 
     /// Edges in the order of their first slot (`cell · edges per cell +
@@ -251,10 +244,20 @@ impl Connectivity {
         (by_vertex, order)
     }
 
-    /// Each facet's edges, from its first cell's (after the fans, so that
-    /// they and the edge rows are not held at once).
-    fn build_facet_edges(&mut self, shape: &Shape) {
+    /// Each facet's vertices and edges, from its first cell's (after the
+    /// fans, so that they and the edge rows are not held at once).
+    fn build_facet_lists(&mut self, shape: &Shape, cells: &[VertexId]) {
         let (epc, fpc) = (shape.edges.len(), shape.facets.len());
+        self.facet_vertices = self
+            .facet_halves
+            .par_iter()
+            .with_min_len(1 << 12)
+            .flat_map_iter(|&[s, _]| {
+                let (c, f) = (s as usize / fpc, s as usize % fpc);
+                let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
+                shape.facets[f].iter().map(move |&i| corners[i])
+            })
+            .collect();
         self.facet_edges = self
             .facet_halves
             .par_iter()
@@ -618,5 +621,45 @@ mod tests {
         let one = build(1);
         assert_eq!(one, build(3));
         assert_eq!(one, build(8));
+    }
+
+    /// A hex mesh derives its facets' vertices and edges from their first
+    /// cell instead of storing them: the same lists the builder stores (for
+    /// tets), over the same connectivity, on one thread and on several.
+    #[test]
+    fn derived_facet_lists_are_the_stored_ones() {
+        use crate::cells::CellMesh;
+        use crate::ids::FacetId;
+        let mesh = bracket().hex_mesh(3).unwrap();
+        for threads in [1, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut stored = pool
+                .install(|| {
+                    super::Connectivity::build(
+                        &crate::shapes::hex::SHAPE,
+                        &mesh.hexes,
+                        mesh.vertex_count(),
+                        mesh.path(),
+                        &|v| v.index(),
+                    )
+                })
+                .unwrap();
+            assert_eq!(stored.facet_vertices.len(), 4 * mesh.facet_count());
+            assert_eq!(stored.facet_edges.len(), 4 * mesh.facet_count());
+            for f in 0..mesh.facet_count() {
+                let (lists, id) = (4 * f..4 * f + 4, FacetId::new(f));
+                assert_eq!(
+                    stored.facet_vertices[lists.clone()],
+                    *mesh.facet_vertices(id)
+                );
+                assert_eq!(stored.facet_edges[lists], *mesh.facet_edges(id));
+            }
+            stored.facet_vertices.clear();
+            stored.facet_edges.clear();
+            assert_eq!(format!("{stored:?}"), format!("{:?}", mesh.conn));
+        }
     }
 }

@@ -4,17 +4,19 @@
 use std::borrow::Cow;
 
 use super::mesh::{split_half, HexMesh};
-use crate::cells::{Canonical, CellMesh, EdgeFan};
+use crate::cells::{Canonical, CellMesh, EdgeFan, Quad};
 use crate::exact::Rational;
 use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
-use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, HEX_EDGES, HEX_FACES};
+use crate::shapes::hex::{CORNER_PARAMS, FACE_DIRS, FACE_EDGES, HEX_EDGES, HEX_FACES};
 use crate::topology::NO_CELL;
 
 impl CellMesh for HexMesh {
     const FACETS_PER_CELL: usize = 6;
     const CORNERS_PER_CELL: usize = 8;
     const KIND: &'static str = "hex";
+    type FacetVertices<'a> = Quad<VertexId>;
+    type FacetEdges<'a> = Quad<EdgeId>;
 
     fn cell_count(&self) -> usize {
         self.hex_count()
@@ -56,12 +58,16 @@ impl CellMesh for HexMesh {
         self.conn.facet_halves[f.index()].map(|s| (s != NO_CELL).then_some(HalfFacetId(s)))
     }
 
-    fn facet_vertices(&self, f: FacetId) -> &[VertexId] {
-        &self.conn.facet_vertices[4 * f.index()..4 * f.index() + 4]
+    fn facet_vertices(&self, f: FacetId) -> Quad<VertexId> {
+        let (h, local) = split_half(HalfFacetId(self.conn.facet_halves[f.index()][0]));
+        let hex = self.hex(h);
+        Quad(HEX_FACES[local].map(|i| hex[i]))
     }
 
-    fn facet_edges(&self, f: FacetId) -> &[EdgeId] {
-        &self.conn.facet_edges[4 * f.index()..4 * f.index() + 4]
+    fn facet_edges(&self, f: FacetId) -> Quad<EdgeId> {
+        let (h, local) = split_half(HalfFacetId(self.conn.facet_halves[f.index()][0]));
+        let edges = &self.conn.cell_edges[12 * h..12 * h + 12];
+        Quad(FACE_EDGES[local].map(|e| edges[e]))
     }
 
     fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2] {

@@ -83,10 +83,10 @@ impl HexMesh {
                 continue;
             }
             walls.burn(f, Rational::from_int(d as i64));
-            for &g in self.facet_edges(f) {
+            for &g in self.facet_edges(f).iter() {
                 tags_at_edge[g.index()] = tags_at_edge[g.index()].saturating_add(1);
             }
-            for &next in self.facet_edges(f) {
+            for &next in self.facet_edges(f).iter() {
                 if next == e || !self.is_regular_interior(next) {
                     continue;
                 }
@@ -122,7 +122,7 @@ impl HexMesh {
         let mut in_cut = std::collections::HashSet::from([seed]);
         while let Some(f) = queue.pop_front() {
             cut.push(f);
-            for &e in self.facet_edges(f) {
+            for &e in self.facet_edges(f).iter() {
                 if !self.is_regular_interior(e) {
                     continue;
                 }

@@ -148,12 +148,13 @@ impl HexMesh {
     fn build_transitions(&mut self) {
         let table = transition_table();
         let mut half = vec![(Rotation::IDENTITY, [0i8; 3]); self.conn.cell_facets.len()];
-        for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
+        for &[a, b] in &self.conn.facet_halves {
             if b == NO_CELL {
                 continue;
             }
             let (hb, fb) = (b as usize / 6, b as usize % 6);
-            let first_corner = self.conn.facet_vertices[4 * f];
+            let (ha, fa) = (a as usize / 6, a as usize % 6);
+            let first_corner = self.hex(ha)[HEX_FACES[fa][0]];
             let b_cycle = HEX_FACES[fb].map(|i| self.hex(hb)[i]);
             let j = b_cycle
                 .iter()

@@ -53,10 +53,10 @@ impl HexMesh {
                         continue;
                     }
                     walls.burn(g, Rational::from_int(i64::from(d)));
-                    for &x in self.facet_edges(g) {
+                    for &x in self.facet_edges(g).iter() {
                         tags_at_edge[x.index()] = tags_at_edge[x.index()].saturating_add(1);
                     }
-                    for &next in self.facet_edges(g) {
+                    for &next in self.facet_edges(g).iter() {
                         if next != at && self.is_regular_interior(next) {
                             let opp = self.opposite_facet(next, g);
                             if !walls.is_tagged(opp) {

@@ -131,10 +131,10 @@ pub fn euler_characteristics<M: CellMesh>(mesh: &M) -> EulerCharacteristics {
             continue;
         }
         facets += 1;
-        for v in mesh.facet_vertices(f) {
+        for v in mesh.facet_vertices(f).iter() {
             on_vertex[v.index()] = true;
         }
-        for e in mesh.facet_edges(f) {
+        for e in mesh.facet_edges(f).iter() {
             on_edge[e.index()] = true;
         }
     }

@@ -485,6 +485,9 @@ impl TetMesh {
 }
 
 impl CellMesh for TetMesh {
+    type FacetVertices<'a> = &'a [VertexId];
+    type FacetEdges<'a> = &'a [EdgeId];
+
     const FACETS_PER_CELL: usize = 4;
     const CORNERS_PER_CELL: usize = 4;
     const KIND: &'static str = "tet";

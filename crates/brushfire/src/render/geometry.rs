@@ -128,7 +128,7 @@ impl Geometry {
             for &f in &wall.facets {
                 let vs = mesh.facet_vertices(f);
                 let mut corners = [0; 4];
-                for (c, v) in corners.iter_mut().zip(vs) {
+                for (c, v) in corners.iter_mut().zip(vs.iter()) {
                     *c = v.0;
                 }
                 let halves = mesh.facet_half_facets(f);
@@ -149,7 +149,7 @@ impl Geometry {
                         boundary: wall.is_boundary(),
                         reach,
                     });
-                    for &e in mesh.facet_edges(f) {
+                    for &e in mesh.facet_edges(f).iter() {
                         if let Some(a) = complex.edge_arc.get(e.index()) {
                             let [p, q] = mesh.edge_vertices(e);
                             let arc = &complex.arcs[a.index()];

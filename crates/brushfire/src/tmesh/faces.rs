@@ -113,7 +113,7 @@ impl Faces {
                     }
                 }
                 let normal = s.face.axis().index();
-                for &e in mesh.facet_edges(f) {
+                for &e in mesh.facet_edges(f).iter() {
                     if complex.edge_arc.get(e.index()).is_none() {
                         continue;
                     }

@@ -277,7 +277,7 @@ fn wall_side<M: CellMesh>(
         let h = side_half(mesh, complex.facet_flip.get(f.index()), f, side)
             .ok_or_else(|| broken(format!("wall {w} has no side {side} at facet {f}")))?;
         let c = mesh.half_facet_cell(h);
-        for &v in mesh.facet_vertices(f) {
+        for &v in mesh.facet_vertices(f).iter() {
             let p = in_block(mesh, complex, c, v);
             let (l, u) = (
                 lo.get_or_insert_with(|| p.clone()),
@@ -292,7 +292,7 @@ fn wall_side<M: CellMesh>(
                 }
             }
         }
-        for &e in mesh.facet_edges(f) {
+        for &e in mesh.facet_edges(f).iter() {
             if let Some(a) = complex.edge_arc.get(e.index()) {
                 let [x, y] = mesh.edge_vertices(e);
                 runs.push((
