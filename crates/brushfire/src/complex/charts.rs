@@ -1,6 +1,6 @@
 //! Per cell, the map from its chart to its block's chart: exact transitions,
 //! or, on a mesh with integral charts (hex meshes), rotations with integer
-//! shifts at a fifth of the memory.
+//! shifts at a fifth of the memory (a tenth when every shift fits 16 bits).
 
 use std::borrow::Cow;
 
@@ -13,14 +13,49 @@ pub(crate) enum CellCharts {
     Exact(Vec<Transition>),
     /// Integer transitions (a hex mesh's unit cubes).
     Grid(Vec<GridTransition>),
+    /// Integer transitions whose shifts all fit 16 bits (8 bytes a cell).
+    Short(Vec<ShortTransition>),
+}
+
+/// A [`GridTransition`] with 16-bit shifts.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ShortTransition {
+    rotation: Rotation,
+    shift: [i16; 3],
+}
+
+impl ShortTransition {
+    #[inline]
+    fn widen(self) -> GridTransition {
+        GridTransition {
+            rotation: self.rotation,
+            shift: self.shift.map(i32::from),
+        }
+    }
 }
 
 impl CellCharts {
+    /// Integer charts, kept in 16 bits when every shift fits.
+    pub fn integral(charts: Vec<GridTransition>) -> CellCharts {
+        let short = |t: &GridTransition| {
+            let [x, y, z] = t.shift.map(i16::try_from);
+            Some(ShortTransition {
+                rotation: t.rotation,
+                shift: [x.ok()?, y.ok()?, z.ok()?],
+            })
+        };
+        match charts.iter().map(short).collect() {
+            Some(v) => CellCharts::Short(v),
+            None => CellCharts::Grid(charts),
+        }
+    }
+
     /// Number of cells.
     pub fn len(&self) -> usize {
         match self {
             CellCharts::Exact(v) => v.len(),
             CellCharts::Grid(v) => v.len(),
+            CellCharts::Short(v) => v.len(),
         }
     }
 
@@ -30,6 +65,7 @@ impl CellCharts {
         match self {
             CellCharts::Exact(v) => Cow::Borrowed(&v[c]),
             CellCharts::Grid(v) => Cow::Owned(v[c].to_exact()),
+            CellCharts::Short(v) => Cow::Owned(v[c].widen().to_exact()),
         }
     }
 
@@ -39,6 +75,7 @@ impl CellCharts {
         match self {
             CellCharts::Exact(_) => None,
             CellCharts::Grid(v) => Some(v[c]),
+            CellCharts::Short(v) => Some(v[c].widen()),
         }
     }
 
@@ -48,6 +85,7 @@ impl CellCharts {
         match self {
             CellCharts::Exact(v) => v[c].rotation,
             CellCharts::Grid(v) => v[c].rotation,
+            CellCharts::Short(v) => v[c].rotation,
         }
     }
 
@@ -61,12 +99,13 @@ impl CellCharts {
     /// (for tests that break a complex on purpose).
     #[cfg(test)]
     pub fn exact_mut(&mut self) -> &mut Vec<Transition> {
-        if let CellCharts::Grid(v) = self {
-            *self = CellCharts::Exact(v.iter().copied().map(GridTransition::to_exact).collect());
+        if !matches!(self, CellCharts::Exact(_)) {
+            let exact = (0..self.len()).map(|c| self.get(c).into_owned()).collect();
+            *self = CellCharts::Exact(exact);
         }
         match self {
             CellCharts::Exact(v) => v,
-            CellCharts::Grid(_) => unreachable!("made exact above"),
+            _ => unreachable!("made exact above"),
         }
     }
 }

@@ -116,7 +116,7 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
     }
     Ok(BlockCharts {
         cell_block,
-        cell_chart: super::CellCharts::Grid(chart),
+        cell_chart: super::CellCharts::integral(chart),
         shapes,
         tori,
     })
