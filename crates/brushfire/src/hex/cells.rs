@@ -91,7 +91,7 @@ impl CellMesh for HexMesh {
     }
 
     fn transition(&self, h: HalfFacetId) -> Cow<'_, Transition> {
-        let (rot, shift) = self.half_transition[h.index()];
+        let (rot, shift) = self.half_transition(h);
         Cow::Owned(Transition::from_int(rot, shift.map(i64::from)))
     }
 
@@ -99,7 +99,7 @@ impl CellMesh for HexMesh {
 
     #[inline]
     fn grid_transition(&self, h: HalfFacetId) -> Option<GridTransition> {
-        let (rotation, shift) = self.half_transition[h.index()];
+        let (rotation, shift) = self.half_transition(h);
         Some(GridTransition {
             rotation,
             shift: shift.map(i32::from),

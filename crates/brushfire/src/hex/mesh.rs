@@ -24,11 +24,14 @@ pub struct HexMesh {
     /// Corners, eight per hex.
     pub(crate) hexes: Vec<VertexId>,
     pub(crate) conn: Connectivity,
-    /// Per half-facet (six per hex, in the hex's face order): rotation and
-    /// integer shift from its hex's chart to the chart of the hex across
-    /// (identity on the boundary). Indexed by half-facet, so that a walk over
-    /// a hex's faces reads one run of memory.
-    pub(crate) half_transition: Vec<HexTransition>,
+    /// Per half-facet (six per hex, in the hex's face order): which of the
+    /// few transitions its local face can have ([`TransitionTable`]) leads
+    /// from its hex's chart to the chart of the hex across (the identity on
+    /// the boundary). A byte per half-facet, indexed by half-facet, so that
+    /// a walk over a hex's faces reads one run of memory.
+    pub(crate) half_transition: Vec<u8>,
+    /// The transitions the codes in `half_transition` stand for.
+    transitions: TransitionTable,
     pub(crate) edge_singular: Vec<bool>,
     /// The numbering-free order of the elements, computed when first asked for.
     pub(crate) canonical: std::sync::OnceLock<crate::cells::Canonical>,
@@ -100,6 +103,7 @@ impl HexMesh {
             hexes: corners,
             conn,
             half_transition: Vec::new(),
+            transitions: transition_codes(),
             edge_singular,
             canonical: std::sync::OnceLock::new(),
             notes,
@@ -145,9 +149,15 @@ impl HexMesh {
         &self.hexes[8 * h..8 * h + 8]
     }
 
+    /// The transition from half-facet `h`'s hex chart to the chart across.
+    #[inline]
+    pub(crate) fn half_transition(&self, h: HalfFacetId) -> HexTransition {
+        let code = self.half_transition[h.index()];
+        self.transitions[h.index() % 6][usize::from(code)]
+    }
+
     fn build_transitions(&mut self) {
-        let table = transition_table();
-        let mut half = vec![(Rotation::IDENTITY, [0i8; 3]); self.conn.cell_facets.len()];
+        let mut half = vec![BOUNDARY_CODE; self.conn.cell_facets.len()];
         for &[a, b] in &self.conn.facet_halves {
             if b == NO_CELL {
                 continue;
@@ -160,11 +170,8 @@ impl HexMesh {
                 .iter()
                 .position(|v| *v == first_corner)
                 .expect("shared corner");
-            let (rot, shift) = table[a as usize % 6][fb][j];
-            let inv = rot.inverse();
-            let back = inv.apply_int(shift.map(i64::from)).map(|x| -x as i8);
-            half[a as usize] = (rot, shift);
-            half[b as usize] = (inv, back);
+            half[a as usize] = (4 * fb + j) as u8;
+            half[b as usize] = (24 + 4 * fa + j) as u8;
         }
         self.half_transition = half;
     }
@@ -218,6 +225,36 @@ fn compact_vertices(
 
 /// A transition between hex charts: rotation and integer shift.
 type HexTransition = (Rotation, [i8; 3]);
+
+/// Per local face `fa` of a half-facet, the transitions it can have, by
+/// code: `4 fb + j` for a facet's first half-facet (the hex across meets it
+/// with local face `fb`, corner 0 of `fa`'s cycle being corner `j` of
+/// `fb`'s), `24 + 4 fb + j` for its second (the inverse of the first's),
+/// and [`BOUNDARY_CODE`] (the identity) on the boundary.
+type TransitionTable = [[HexTransition; 49]; 6];
+
+/// The code of a boundary half-facet's transition, the identity.
+const BOUNDARY_CODE: u8 = 48;
+
+/// The [`TransitionTable`].
+fn transition_codes() -> TransitionTable {
+    let table = transition_table();
+    let mut codes = [[(Rotation::IDENTITY, [0i8; 3]); 49]; 6];
+    for (fa, row) in codes.iter_mut().enumerate() {
+        for fb in 0..6 {
+            for j in 0..4 {
+                row[4 * fb + j] = table[fa][fb][j];
+                // The second half-facet, on face fa, of a facet whose first
+                // is on face fb of the hex across.
+                let (rot, shift) = table[fb][fa][j];
+                let inv = rot.inverse();
+                let back = inv.apply_int(shift.map(i64::from)).map(|x| -x as i8);
+                row[24 + 4 * fb + j] = (inv, back);
+            }
+        }
+    }
+    codes
+}
 
 /// Transition between the charts of two hexes sharing a face, for every pair
 /// of local faces `(fa, fb)` and offset `j` such that corner 0 of `fa`'s cycle
