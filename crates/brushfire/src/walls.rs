@@ -11,7 +11,8 @@ use crate::ids::FacetId;
 #[derive(Clone, Debug)]
 pub struct Walls {
     tagged: Vec<bool>,
-    /// Feature facets: walls before any fire, never removed.
+    /// Feature facets: walls before any fire, never removed (empty until
+    /// one is marked).
     feature: Vec<bool>,
     distance: Distances,
     /// Facets a torus cut tagged (empty until one does).
@@ -24,7 +25,7 @@ impl Walls {
     pub fn new(facets: usize) -> Walls {
         Walls {
             tagged: vec![false; facets],
-            feature: vec![false; facets],
+            feature: Vec::new(),
             distance: Distances::Whole(vec![0; facets]),
             cut: Vec::new(),
             burnt: 0,
@@ -43,6 +44,9 @@ impl Walls {
     /// Tag `f` as a feature facet (a wall at distance zero that stays).
     pub fn mark_feature(&mut self, f: FacetId) {
         self.tagged[f.index()] = true;
+        if self.feature.is_empty() {
+            self.feature = vec![false; self.tagged.len()];
+        }
         self.feature[f.index()] = true;
     }
 
@@ -62,7 +66,7 @@ impl Walls {
 
     /// True when `f` is a feature facet.
     pub fn is_feature(&self, f: FacetId) -> bool {
-        self.feature[f.index()]
+        self.feature.get(f.index()).copied().unwrap_or(false)
     }
 
     /// Tag every boundary facet of `mesh` as a wall (distance zero); these do
