@@ -42,14 +42,65 @@ fn word_of(flags: impl Iterator<Item = bool>) -> u64 {
     flags.enumerate().fold(0, |w, (k, f)| w | u64::from(f) << k)
 }
 
+/// [`Bits`] that also count the bits set before any index: the number set
+/// before each run of 64, and a population count within it.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub(crate) struct RankedBits {
+    bits: Bits,
+    before: Vec<u32>,
+}
+
+impl RankedBits {
+    /// The bits of `words` (64 a word, the first lowest), `len` of them.
+    fn of_words(words: Vec<u64>, len: usize) -> RankedBits {
+        let mut before = Vec::with_capacity(words.len());
+        let mut count = 0u32;
+        for w in &words {
+            before.push(count);
+            count += w.count_ones();
+        }
+        RankedBits {
+            bits: Bits { words, len },
+            before,
+        }
+    }
+
+    /// The bits of `flags`, in order.
+    pub fn from_bools(flags: &[bool]) -> RankedBits {
+        let bits = Bits::from_bools(flags);
+        RankedBits::of_words(bits.words, bits.len)
+    }
+
+    /// Bit `i`.
+    #[inline]
+    pub fn get(&self, i: usize) -> bool {
+        self.bits.get(i)
+    }
+
+    /// The number of bits set before index `i` (`i` up to the length).
+    #[inline]
+    pub fn rank(&self, i: usize) -> usize {
+        assert!(i <= self.bits.len, "rank {i} of {}", self.bits.len);
+        let (w, b) = (i / 64, i % 64);
+        match self.before.get(w) {
+            Some(&before) => {
+                let below = self.bits.words[w] & ((1u64 << b) - 1);
+                before as usize + below.count_ones() as usize
+            }
+            // `i` is the length, at a word boundary.
+            None => self.before.last().map_or(0, |&n| {
+                n as usize + self.bits.words[w - 1].count_ones() as usize
+            }),
+        }
+    }
+}
+
 /// Per index below `len`, an optional value, stored only where there is
-/// one: which indices have one (a bit each), the number of values before
-/// each run of 64 indices, and the values in index order. Reading one is a
-/// bit test and a population count.
+/// one: which indices have one ([`RankedBits`]) and the values in index
+/// order. Reading one is a bit test and a population count.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub(crate) struct Sparse<T> {
-    present: Bits,
-    before: Vec<u32>,
+    present: RankedBits,
     values: Vec<T>,
 }
 
@@ -60,41 +111,28 @@ impl<T: Copy + Send + Sync> Sparse<T> {
             .par_chunks(64)
             .map(|run| word_of(run.iter().map(Option::is_some)))
             .collect();
-        let mut before = Vec::with_capacity(words.len());
-        let mut count = 0u32;
-        for w in &words {
-            before.push(count);
-            count += w.count_ones();
-        }
         Sparse {
-            present: Bits {
-                words,
-                len: dense.len(),
-            },
-            before,
+            present: RankedBits::of_words(words, dense.len()),
             values: dense.iter().flatten().copied().collect(),
         }
     }
 
     /// The number of indices (with a value or not).
     pub fn len(&self) -> usize {
-        self.present.len
+        self.present.bits.len
     }
 
     /// The value at index `i`, if any.
     #[inline]
     pub fn get(&self, i: usize) -> Option<T> {
-        if !self.present.get(i) {
-            return None;
-        }
-        let (w, b) = (i / 64, i % 64);
-        let below = self.present.words[w] & ((1u64 << b) - 1);
-        Some(self.values[self.before[w] as usize + below.count_ones() as usize])
+        self.present
+            .get(i)
+            .then(|| self.values[self.present.rank(i)])
     }
 
     /// The indices with a value, ascending, with their values.
     pub fn iter(&self) -> impl Iterator<Item = (usize, T)> + '_ {
-        let words = self.present.words.iter().enumerate();
+        let words = self.present.bits.words.iter().enumerate();
         let indices = words.flat_map(|(w, &word)| {
             (0..64)
                 .filter(move |b| word >> b & 1 == 1)
@@ -115,7 +153,7 @@ impl<T: Copy + Send + Sync> Sparse<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::{Bits, Sparse};
+    use super::{Bits, RankedBits, Sparse};
 
     /// Every index reads back what the dense map held, across word
     /// boundaries and in a last, partial word.
@@ -138,6 +176,11 @@ mod tests {
             let flags: Vec<bool> = dense.iter().map(Option::is_some).collect();
             let bits = Bits::from_bools(&flags);
             assert!((0..len as usize).all(|i| bits.get(i) == flags[i]));
+            let ranked = RankedBits::from_bools(&flags);
+            for i in 0..=flags.len() {
+                let set = flags[..i].iter().filter(|&&f| f).count();
+                assert_eq!(ranked.rank(i), set, "rank {i} of {len}");
+            }
         }
     }
 

@@ -15,6 +15,7 @@ use crate::cells::EdgeFan;
 use crate::csr::Csr;
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::ids::{CellId, EdgeId, FacetId, VertexId};
+use crate::sparse::RankedBits;
 
 /// Marks a missing second cell of a boundary facet.
 pub(crate) const NO_CELL: u32 = u32::MAX;
@@ -85,7 +86,10 @@ pub(crate) struct Connectivity {
     /// Per edge, its vertices, lower id first.
     pub edge_vertices: Vec<[VertexId; 2]>,
     fan_offsets: Vec<u32>,
-    fan_facet_offsets: Vec<u32>,
+    /// Which edges are on the boundary, counted: a boundary edge has one
+    /// facet more than cells, so edge `e`'s facets start `rank(e)` after
+    /// its cells.
+    boundary_rank: RankedBits,
     fan_facets: Vec<FacetId>,
     fan_cells: Vec<CellId>,
     /// Per edge, true on the boundary.
@@ -283,9 +287,7 @@ impl Connectivity {
     ) -> Result<(), usize> {
         let (ne, epc, fpc) = (slots.rows(), shape.edges.len(), shape.facets.len());
         self.fan_offsets = Vec::with_capacity(ne + 1);
-        self.fan_facet_offsets = Vec::with_capacity(ne + 1);
         self.fan_offsets.push(0);
-        self.fan_facet_offsets.push(0);
         self.fan_cells = Vec::with_capacity(slots.values().len());
         // A boundary edge has one facet more than cells.
         self.fan_facets = Vec::with_capacity(slots.values().len() + ne);
@@ -333,20 +335,15 @@ impl Connectivity {
             for task in tasks {
                 let task = task?;
                 for (n, boundary) in task.sizes {
-                    let (cells_end, facets_end) = (
-                        self.fan_offsets[self.fan_offsets.len() - 1] + n,
-                        self.fan_facet_offsets[self.fan_facet_offsets.len() - 1]
-                            + n
-                            + u32::from(boundary),
-                    );
+                    let cells_end = self.fan_offsets[self.fan_offsets.len() - 1] + n;
                     self.fan_offsets.push(cells_end);
-                    self.fan_facet_offsets.push(facets_end);
                     self.edge_boundary.push(boundary);
                 }
                 self.fan_cells.extend(task.cells);
                 self.fan_facets.extend(task.facets);
             }
         }
+        self.boundary_rank = RankedBits::from_bools(&self.edge_boundary);
         Ok(())
     }
 
@@ -410,7 +407,8 @@ impl Connectivity {
     pub(crate) fn fan(&self, e: EdgeId) -> EdgeFan<'_> {
         let i = e.index();
         let cells = self.fan_offsets[i] as usize..self.fan_offsets[i + 1] as usize;
-        let facets = self.fan_facet_offsets[i] as usize..self.fan_facet_offsets[i + 1] as usize;
+        let facets =
+            cells.start + self.boundary_rank.rank(i)..cells.end + self.boundary_rank.rank(i + 1);
         EdgeFan {
             facets: &self.fan_facets[facets],
             cells: &self.fan_cells[cells],
