@@ -14,9 +14,11 @@
 //! (`VmHWM`), which is then the read phase's own: run one size per process.
 //!
 //! Files are made once in DIR (default: the system's temporary folder) and
-//! reused. Phases follow the library's progress lines (reading, fires,
-//! reducing and validating, the base complex); resident memory is sampled
-//! every 5 ms. Times are medians over the repeats.
+//! reused. Phases follow the library's progress lines (reading; the
+//! motorcycle fires; the base complex, which runs beside the last
+//! motorcycle fire; reducing and validating), each phase lasting until a
+//! later one begins; resident memory is sampled every 5 ms. Times are
+//! medians over the repeats.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -122,7 +124,7 @@ fn main() -> Result<(), brushfire::Error> {
         println!("|---|---|---|---|---|");
     } else {
         println!(
-        "| hexes | file MB | python split s | parse s | parse MB/s | read+build s | fire s | discovery s | reduce s | validate s | total s | µs/hex | peak MB: read, fires, reduce+validate, base |"
+        "| hexes | file MB | python split s | parse s | parse MB/s | read+build s | fire s | discovery s | reduce s | validate s | total s | µs/hex | peak MB: read, fires, base complex, reduce+validate |"
     );
         println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     }
@@ -186,16 +188,21 @@ fn main() -> Result<(), brushfire::Error> {
             sampler.join().unwrap();
             let s = &complexes.statistics().seconds;
             stages.push([s.trace, s.build, s.reduce, s.validate, s.total]);
-            // Attribute each sample to the phase whose line came last.
+            // Attribute each sample to the latest phase begun by then: the
+            // phases overlap (the base complex runs beside the last
+            // motorcycle fire), so a line of an earlier phase that comes
+            // after a later one's does not move the attribution back.
             let lines = phases.lines.lock().unwrap().clone();
             let phase_of = |at: Instant| {
-                let last = lines.iter().rev().find(|(t, _)| *t <= at);
-                match last.map(|(_, p)| p.as_str()) {
-                    None | Some("reading") => 0,
-                    Some(p) if p.starts_with("motorcycle") || p.starts_with("cutting") => 1,
-                    Some(p) if p.starts_with("reducing") => 2,
-                    Some(_) => 3,
-                }
+                (lines.iter().take_while(|(t, _)| *t <= at))
+                    .map(|(_, p)| match p.as_str() {
+                        p if p.starts_with("motorcycle") || p.starts_with("cutting") => 1,
+                        p if p.starts_with("base-complex") => 2,
+                        p if p.starts_with("reducing") => 3,
+                        _ => 0,
+                    })
+                    .max()
+                    .unwrap_or(0)
             };
             for &(at, bytes) in samples.lock().unwrap().iter() {
                 let p = phase_of(at);
