@@ -16,6 +16,7 @@ const LAYERS: &[&str] = &[
     "ids",
     "seeded",
     "csr",
+    "sparse",
     "error",
     "frame",
     "cells",
