@@ -301,16 +301,18 @@ fn discover_cutting<'a, T: Terrain>(
 }
 
 /// The motorcycle fire for each ignition order, as parallel tasks, then
-/// the discovery of each fire whose walls no earlier fire left (a fire
-/// that burns the same facets at the same distances as an earlier one
-/// gives the same complexes, and the earlier one wins every tie), also as
-/// parallel tasks; results in order, one per fire discovered. The stage
+/// the discovery of each fire whose walls neither an earlier fire of these
+/// nor one of `earlier` left (a fire that burns the same facets at the same
+/// distances as an earlier one gives the same complexes, and the earlier
+/// one wins every tie), also as parallel tasks; results in order, one per
+/// fire discovered. The stage
 /// times add up the tasks'. The terrain's shared caches must be filled
 /// before.
 #[allow(clippy::type_complexity)]
 fn burn_all<'a, T: Terrain>(
     terrain: &'a T,
     ignitions: &[Ignition],
+    earlier: &[&Walls],
     options: &Options,
     stages: &mut Stages,
 ) -> Vec<Result<Option<Burnt<T::Mesh<'a>>>, InternalError>> {
@@ -326,8 +328,10 @@ fn burn_all<'a, T: Terrain>(
     let mut distinct: Vec<Result<Option<Fire<'a, T>>, InternalError>> = Vec::new();
     for (fire, own) in fires {
         stages.add(own);
-        let seen =
-            |w: &Walls| (distinct.iter()).any(|d| matches!(d, Ok(Some((_, _, v))) if v == w));
+        let seen = |w: &Walls| {
+            earlier.contains(&w)
+                || (distinct.iter()).any(|d| matches!(d, Ok(Some((_, _, v))) if v == w))
+        };
         if !matches!(&fire, Ok(Some((_, _, w))) if seen(w)) {
             distinct.push(fire);
         }
@@ -473,33 +477,42 @@ fn run_stages<'a, T: Terrain>(
         );
     } else {
         // The fires do not refine the mesh, so they run side by side: all
-        // of them when `fit` keeps every order, else the first two (which
-        // `fit` never drops), then the rest.
+        // of them when `fit` keeps every order and no base complex is
+        // asked for, else the first two (which `fit` never drops), then the
+        // rest (beside the base complex).
         terrain.before_parallel_fires();
-        let first = if orders.fit_keeps_all() {
+        let first = if orders.fit_keeps_all() && !options.base_complex {
             orders.ignitions.len()
         } else {
             orders.ignitions.len().min(2)
         };
-        for burnt in burn_all(terrain, &orders.ignitions[..first], options, &mut stages) {
+        for burnt in burn_all(
+            terrain,
+            &orders.ignitions[..first],
+            &[],
+            options,
+            &mut stages,
+        ) {
             raws.push(burnt?.ok_or_else(limit)?);
         }
         orders.fit(raws[0].complex.blocks.len());
         let rest = &orders.ignitions[first..];
+        let earlier: Vec<&Walls> = raws.iter().map(|b| &b.walls).collect();
         let later = if T::REFINES || rest.is_empty() {
-            burn_all(terrain, rest, options, &mut stages)
+            burn_all(terrain, rest, &earlier, options, &mut stages)
         } else {
             // The base complex burns the same mesh: it runs beside these
             // fires (which leave a core free when there is one), so that it
             // is done, and its fire and discovery freed, before the
             // reductions start.
             let (later, b) = rayon::join(
-                || burn_all(terrain, rest, options, &mut stages),
+                || burn_all(terrain, rest, &earlier, options, &mut stages),
                 || base_complex(terrain, &orders.ties, options, &mut base_stages),
             );
             base = Some(b);
             later
         };
+        drop(earlier);
         for burnt in later {
             raws.push(burnt?.ok_or_else(limit)?);
         }
