@@ -305,9 +305,8 @@ fn discover_cutting<'a, T: Terrain>(
 /// nor one of `earlier` left (a fire that burns the same facets at the same
 /// distances as an earlier one gives the same complexes, and the earlier
 /// one wins every tie), also as parallel tasks; results in order, one per
-/// fire discovered. The stage
-/// times add up the tasks'. The terrain's shared caches must be filled
-/// before.
+/// fire discovered. The stage times add up the tasks'. The terrain's shared
+/// caches must be filled before.
 #[allow(clippy::type_complexity)]
 fn burn_all<'a, T: Terrain>(
     terrain: &'a T,
