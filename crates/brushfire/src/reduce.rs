@@ -581,15 +581,14 @@ impl<'a> Retraction<'a> {
 /// entry, the last write winning (older heap entries are skipped as stale),
 /// and the faces of a block are all offered again at its last place, so the
 /// earlier repeats change nothing.
+/// Sorting keeps this `O(k log k)` in the `k` blocks a removal touches
+/// (one wall with many arcs can touch many).
 fn last_occurrences(blocks: Vec<BlockId>) -> Vec<BlockId> {
-    let mut once: Vec<BlockId> = Vec::with_capacity(blocks.len());
-    for &b in blocks.iter().rev() {
-        if !once.contains(&b) {
-            once.push(b);
-        }
-    }
-    once.reverse();
-    once
+    let mut places: Vec<(BlockId, usize)> = blocks.into_iter().zip(0..).collect();
+    places.sort_unstable_by_key(|&(b, i)| (b, std::cmp::Reverse(i)));
+    places.dedup_by_key(|&mut (b, _)| b);
+    places.sort_unstable_by_key(|&(_, i)| i);
+    places.into_iter().map(|(b, _)| b).collect()
 }
 
 /// The walls that could be removed now under `rule` (empty for an
@@ -700,4 +699,22 @@ pub fn reduce_best<M: CellMesh>(
     }
     let (i, p) = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
     realize(mesh, candidates[i].0, candidates[i].1, &p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::last_occurrences;
+    use crate::ids::BlockId;
+
+    /// Each block stays once, at its last place, in the order of those places.
+    #[test]
+    fn blocks_stay_at_their_last_place() {
+        let ids = |v: &[usize]| v.iter().map(|&i| BlockId::new(i)).collect::<Vec<_>>();
+        assert_eq!(
+            last_occurrences(ids(&[3, 1, 3, 2, 1, 5, 3])),
+            ids(&[2, 1, 5, 3])
+        );
+        assert_eq!(last_occurrences(ids(&[])), ids(&[]));
+        assert_eq!(last_occurrences(ids(&[4, 4, 4])), ids(&[4]));
+    }
 }
