@@ -14,6 +14,7 @@ use std::cmp::Ordering;
 use std::fmt;
 use std::hash::{Hash, Hasher};
 use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::num::NonZeroI64;
 use std::sync::Arc;
 
 use num_bigint::BigInt;
@@ -24,23 +25,42 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 pub struct Rational(Repr);
 
 enum Repr {
-    /// `num / den` with `den > 0` and `gcd(num, den) == 1`.
-    Small { num: i64, den: i64 },
+    /// `num / den` with `den > 0` and `gcd(num, den) == 1`. The denominator
+    /// is a `NonZeroI64`, whose niche (zero) marks `Big`: a `Rational` takes
+    /// 16 bytes, not 24, and a point's parameters 48.
+    Small { num: i64, den: NonZeroI64 },
     /// Only for values that do not fit `Small`; immutable and shared.
     Big(Arc<BigRational>),
 }
 
 use super::gcd::{gcd, gcd_u128};
 
+const _: () = assert!(std::mem::size_of::<Rational>() == 16);
+
+/// The denominator of an integer.
+const ONE_DEN: NonZeroI64 = match NonZeroI64::new(1) {
+    Some(one) => one,
+    None => panic!("one is not zero"),
+};
+
+/// `Repr::Small { num, den }` for `den > 0`.
+#[inline]
+const fn small(num: i64, den: i64) -> Repr {
+    match NonZeroI64::new(den) {
+        Some(den) => Repr::Small { num, den },
+        None => panic!("a zero denominator"),
+    }
+}
+
 impl Rational {
     /// Zero.
-    pub const ZERO: Rational = Rational(Repr::Small { num: 0, den: 1 });
+    pub const ZERO: Rational = Rational(Repr::Small { num: 0, den: ONE_DEN });
     /// One.
-    pub const ONE: Rational = Rational(Repr::Small { num: 1, den: 1 });
+    pub const ONE: Rational = Rational(Repr::Small { num: 1, den: ONE_DEN });
 
     /// The integer `n`.
     pub const fn from_int(n: i64) -> Rational {
-        Rational(Repr::Small { num: n, den: 1 })
+        Rational(Repr::Small { num: n, den: ONE_DEN })
     }
 
     /// `num / den`, reduced. Returns `None` when `den` is zero.
@@ -58,7 +78,7 @@ impl Rational {
         if num == 0 {
             return Rational::ZERO;
         }
-        Rational(Repr::Small { num, den })
+        Rational(small(num, den))
     }
 
     /// `num / den` from arbitrary-precision parts. Returns `None` when `den` is zero.
@@ -95,7 +115,7 @@ impl Rational {
             }
         }
         match (i64::try_from(num), i64::try_from(den)) {
-            (Ok(num), Ok(den)) => Rational(Repr::Small { num, den }),
+            (Ok(num), Ok(den)) => Rational(small(num, den)),
             _ => Rational(Repr::Big(Arc::new(BigRational::new_raw(
                 BigInt::from(num),
                 BigInt::from(den),
@@ -145,7 +165,7 @@ impl Rational {
     /// Canonicalize a (reduced) big ratio: demote to inline when it fits.
     fn from_big_ratio(r: BigRational) -> Rational {
         if let (Some(num), Some(den)) = (r.numer().to_i64(), r.denom().to_i64()) {
-            return Rational(Repr::Small { num, den });
+            return Rational(small(num, den));
         }
         Rational(Repr::Big(Arc::new(r)))
     }
@@ -154,6 +174,7 @@ impl Rational {
     pub(super) fn odd_and_twos(&self) -> (BigInt, num_bigint::BigUint, u64) {
         match &self.0 {
             Repr::Small { num, den } => {
+                let den = den.get();
                 let k = den.trailing_zeros();
                 let odd = num_bigint::BigUint::from((den >> k) as u64);
                 (BigInt::from(*num), odd, u64::from(k))
@@ -171,6 +192,7 @@ impl Rational {
     pub(super) fn odd_dyadic_parts(&self) -> Option<(BigInt, u128, u64)> {
         match &self.0 {
             Repr::Small { num, den } => {
+                let den = den.get();
                 let k = den.trailing_zeros();
                 Some((BigInt::from(*num), (den >> k) as u128, u64::from(k)))
             }
@@ -222,7 +244,7 @@ impl Rational {
     /// Numerator and (positive) denominator as big integers.
     pub(super) fn big_parts(&self) -> (BigInt, BigInt) {
         match &self.0 {
-            Repr::Small { num, den } => (BigInt::from(*num), BigInt::from(*den)),
+            Repr::Small { num, den } => (BigInt::from(*num), BigInt::from(den.get())),
             Repr::Big(b) => (b.numer().clone(), b.denom().clone()),
         }
     }
@@ -230,7 +252,7 @@ impl Rational {
     fn to_big(&self) -> BigRational {
         match &self.0 {
             Repr::Small { num, den } => {
-                BigRational::new_raw(BigInt::from(*num), BigInt::from(*den))
+                BigRational::new_raw(BigInt::from(*num), BigInt::from(den.get()))
             }
             Repr::Big(b) => (**b).clone(),
         }
@@ -240,7 +262,7 @@ impl Rational {
     #[inline]
     pub(crate) fn inline_parts(&self) -> Option<(i64, i64)> {
         match self.0 {
-            Repr::Small { num, den } => Some((num, den)),
+            Repr::Small { num, den } => Some((num, den.get())),
             Repr::Big(_) => None,
         }
     }
@@ -259,7 +281,7 @@ impl Rational {
     /// True when the denominator is one.
     pub fn is_integer(&self) -> bool {
         match &self.0 {
-            Repr::Small { den, .. } => *den == 1,
+            Repr::Small { den, .. } => den.get() == 1,
             Repr::Big(b) => b.is_integer(),
         }
     }
@@ -267,7 +289,7 @@ impl Rational {
     /// The integer value, when the value is an integer that fits `i64`.
     pub fn to_i64(&self) -> Option<i64> {
         match &self.0 {
-            Repr::Small { num, den: 1 } => Some(*num),
+            Repr::Small { num, den } if den.get() == 1 => Some(*num),
             _ => None,
         }
     }
@@ -301,7 +323,7 @@ impl Rational {
     /// The nearest `f64` (for geometry output only; never for decisions).
     pub fn to_f64(&self) -> f64 {
         match &self.0 {
-            Repr::Small { num, den } => *num as f64 / *den as f64,
+            Repr::Small { num, den } => *num as f64 / den.get() as f64,
             Repr::Big(b) => big_to_f64(b),
         }
     }
@@ -310,8 +332,8 @@ impl Rational {
     /// numerator of at most 53 bits).
     pub fn exact_f64(&self) -> Option<f64> {
         match &self.0 {
-            Repr::Small { num, den } if num.unsigned_abs() <= 1 << 53 && den.count_ones() == 1 => {
-                Some(*num as f64 / *den as f64)
+            Repr::Small { num, den } if num.unsigned_abs() <= 1 << 53 && den.get().count_ones() == 1 => {
+                Some(*num as f64 / den.get() as f64)
             }
             Repr::Small { .. } => None,
             Repr::Big(b) => {
@@ -354,7 +376,7 @@ impl Rational {
             return None;
         }
         Some(match &self.0 {
-            Repr::Small { num, den } => Self::from_i128(*den as i128, *num as i128),
+            Repr::Small { num, den } => Self::from_i128(den.get() as i128, *num as i128),
             Repr::Big(b) => Self::from_big_parts(b.denom().clone(), b.numer().clone()),
         })
     }
@@ -486,7 +508,7 @@ impl Ord for Rational {
                 if b == d {
                     a.cmp(c)
                 } else {
-                    (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
+                    (*a as i128 * d.get() as i128).cmp(&(*c as i128 * b.get() as i128))
                 }
             }
             (Repr::Big(a), Repr::Big(b)) if Arc::ptr_eq(a, b) => Ordering::Equal,
@@ -513,7 +535,7 @@ impl PartialOrd for Rational {
 impl fmt::Display for Rational {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match &self.0 {
-            Repr::Small { num, den: 1 } => write!(f, "{num}"),
+            Repr::Small { num, den } if den.get() == 1 => write!(f, "{num}"),
             Repr::Small { num, den } => write!(f, "{num}/{den}"),
             Repr::Big(b) if b.is_integer() => write!(f, "{}", b.numer()),
             Repr::Big(b) => write!(f, "{}/{}", b.numer(), b.denom()),
@@ -739,12 +761,12 @@ impl Add for &Rational {
         }
         if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
         {
-            if *b == 1 && *d == 1 {
+            if b.get() == 1 && d.get() == 1 {
                 if let Some(s) = a.checked_add(*c) {
                     return Rational::from_int(s);
                 }
             }
-            let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+            let (a, b, c, d) = (*a as i128, b.get() as i128, *c as i128, d.get() as i128);
             return Rational::from_i128(a * d + c * b, b * d);
         }
         big_sum(self, rhs, false)
@@ -763,12 +785,12 @@ impl Sub for &Rational {
         }
         if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
         {
-            if *b == 1 && *d == 1 {
+            if b.get() == 1 && d.get() == 1 {
                 if let Some(s) = a.checked_sub(*c) {
                     return Rational::from_int(s);
                 }
             }
-            let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+            let (a, b, c, d) = (*a as i128, b.get() as i128, *c as i128, d.get() as i128);
             return Rational::from_i128(a * d - c * b, b * d);
         }
         big_sum(self, rhs, true)
@@ -784,12 +806,12 @@ impl Mul for &Rational {
         }
         if let (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) = (&self.0, &rhs.0)
         {
-            if *b == 1 && *d == 1 {
+            if b.get() == 1 && d.get() == 1 {
                 if let Some(p) = a.checked_mul(*c) {
                     return Rational::from_int(p);
                 }
             }
-            let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
+            let (a, b, c, d) = (*a as i128, b.get() as i128, *c as i128, d.get() as i128);
             return Rational::from_i128(a * c, b * d);
         }
         big_product(self, rhs)
