@@ -132,7 +132,7 @@ fn word(digits: impl Iterator<Item = u8>) -> i128 {
     digits.fold(0i128, |n, b| n * 10 + i128::from(b - b'0'))
 }
 
-/// `n / 10^k` (`n > 0`, `k ≤ 18`) in lowest terms: only twos and fives can
+/// `n / 10^k` (`n ≠ 0`, `k ≤ 18`) in lowest terms: only twos and fives can
 /// cancel, so no gcd is needed.
 fn over_power_of_ten(mut n: i64, k: u32) -> Rational {
     let twos = n.trailing_zeros().min(k);
@@ -146,11 +146,80 @@ fn over_power_of_ten(mut n: i64, k: u32) -> Rational {
     Rational::new_reduced(n, den)
 }
 
+/// The digits of `b` from `at` on, up to the first non-digit, as
+/// `(value, count, end)`; `None` past [`WORD_DIGITS`] digits.
+#[inline]
+fn digit_run(b: &[u8], at: usize) -> Option<(u128, usize, usize)> {
+    let mut i = at;
+    // The first 19 digits in a `u64`, any others in a `u128`.
+    let mut short = 0u64;
+    while i < b.len() && i - at < 19 && b[i].is_ascii_digit() {
+        short = short * 10 + u64::from(b[i] - b'0');
+        i += 1;
+    }
+    let mut value = u128::from(short);
+    while i < b.len() && b[i].is_ascii_digit() {
+        if i - at == WORD_DIGITS {
+            return None;
+        }
+        value = value * 10 + u128::from(b[i] - b'0');
+        i += 1;
+    }
+    Some((value, i - at, i))
+}
+
+/// The common tokens in one pass over their bytes, without allocating
+/// unless the value is wide: `[±]n`, `[±]n/d` and `[±]int.frac` with at most
+/// [`WORD_DIGITS`] digits in each of `n` and `d` and in `int frac` together.
+/// `None` for anything else (exponents, a signed denominator, longer parts,
+/// malformed tokens), which [`Rational::parse`] reads the general way; a
+/// token read here has the value the general way gives.
+fn parse_word(token: &str) -> Option<Rational> {
+    let b = token.as_bytes();
+    let (neg, at) = match b.first()? {
+        b'-' => (true, 1),
+        b'+' => (false, 1),
+        _ => (false, 0),
+    };
+    let (n, digits, i) = digit_run(b, at)?;
+    let signed = |x: u128| if neg { -(x as i128) } else { x as i128 };
+    if i == b.len() {
+        return (digits > 0).then(|| Rational::from_i128(signed(n), 1));
+    }
+    let (m, more, end) = digit_run(b, i + 1)?;
+    if end != b.len() {
+        return None;
+    }
+    match b[i] {
+        b'/' if digits > 0 && more > 0 && m != 0 => Some(Rational::from_i128(signed(n), m as i128)),
+        b'.' if digits + more > 0 && digits + more <= WORD_DIGITS => {
+            // `int frac / 10^more`, both below 10^38.
+            let scale = 10u128.pow(more as u32);
+            let num = n * scale + m;
+            Some(match i64::try_from(num) {
+                Ok(small) if more <= 18 && small > 0 => {
+                    over_power_of_ten(if neg { -small } else { small }, more as u32)
+                }
+                _ => Rational::from_i128(signed(num), scale as i128),
+            })
+        }
+        _ => None,
+    }
+}
+
 impl Rational {
     /// Parse an integer, a decimal (`-0.25`, `1.5e-3`, the exact expansion of
     /// a double) or a fraction (`n/d`, signed or not) to the exact value it
     /// denotes.
     pub fn parse(token: &str) -> Result<Rational, ParseError> {
+        match parse_word(token) {
+            Some(value) => Ok(value),
+            None => Rational::parse_general(token),
+        }
+    }
+
+    /// [`Rational::parse`] for every token shape and size.
+    fn parse_general(token: &str) -> Result<Rational, ParseError> {
         let (neg, body) = sign(token);
         let value = match body.split_once('/') {
             Some((n, d)) => {
@@ -310,6 +379,68 @@ mod tests {
             assert_eq!(p(&format!("-{token}")), -slow(n, d), "-{token}");
         }
         assert!(Rational::parse("5/000").is_err());
+    }
+
+    #[test]
+    fn one_pass_tokens_at_the_edges_of_the_word_path() {
+        let general = |t: &str| Rational::parse_general(t).unwrap();
+        let nines = "9".repeat(38);
+        for t in [
+            "0",
+            "-0",
+            "+7",
+            "-0.0",
+            "5.",
+            ".5",
+            "-.125",
+            "0.63112696020866321",
+            "-0.630470898782028670",
+            "1234567890123456789.5",
+            &nines,
+            &format!("-{nines}/{nines}"),
+            &format!("{}.{}", "9".repeat(20), "9".repeat(18)),
+            &format!("0.{}1", "0".repeat(36)),
+            "-235651921886624659801332395/8382690619301125219680256",
+            "17014118346046923173168730371588410572/2",
+        ] {
+            assert_eq!(parse_word(t), Some(general(t)), "{t}");
+        }
+        // Past 38 digits, or any other shape: the general path decides.
+        for t in [
+            &format!("1{nines}"),
+            "170141183460469231731687303715884105727/2",
+            &format!("{}.{}", "9".repeat(20), "9".repeat(19)),
+            "1e5",
+            "3/-6",
+            "5/+3",
+            "1/0",
+            "1/2/3",
+            "-",
+            ".",
+            "",
+            "+-1",
+            "1.2.3",
+        ] {
+            assert_eq!(parse_word(t), None, "{t}");
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(4000))]
+        /// Every token the one-pass reader takes has the general reader's value.
+        #[test]
+        fn one_pass_tokens_read_as_the_general_path_reads_them(
+            sign in "[-+]?",
+            int in "[0-9]{0,40}",
+            rest in "(/[0-9]{0,40}|\\.[0-9]{0,40})?",
+        ) {
+            let token = format!("{sign}{int}{rest}");
+            if let Some(value) = parse_word(&token) {
+                proptest::prop_assert_eq!(Rational::parse_general(&token), Ok(value), "{}", token);
+            } else {
+                proptest::prop_assert_eq!(Rational::parse(&token), Rational::parse_general(&token));
+            }
+        }
     }
 
     #[test]
