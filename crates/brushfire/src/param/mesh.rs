@@ -116,6 +116,10 @@ impl TetMesh {
                 InputErrorKind::Unsupported(format!("{nt} tets (too many)")),
             ));
         }
+        let input = match singularities {
+            Singularities::Compute => None,
+            Singularities::Given(_, input) => Some(input),
+        };
         for t in 0..nt {
             let c = &tets[4 * t..4 * t + 4];
             if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
@@ -125,7 +129,10 @@ impl TetMesh {
                     InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex")),
                 ));
             }
-            if orientation(&params[t]) <= 0 {
+            // A tet the refinement left as it was in the input keeps the
+            // orientation checked there.
+            let kept = input.is_some_and(|i| unchanged(i, t, c, &params[t]));
+            if !kept && orientation(&params[t]) <= 0 {
                 let volume = &volume6(&params[t]) / &Rational::from_int(6);
                 return Err(error(
                     path,
@@ -136,29 +143,15 @@ impl TetMesh {
         }
         let conn = Connectivity::build(&SHAPE, &tets, positions.len(), path, &|v| v.index())?;
         let mut mesh = TetMesh {
-            path: path.to_path_buf(),
             positions,
             tets,
             params,
             original,
             conn,
-            transitions: FacetTransitions::default(),
-            edge_singular: Vec::new(),
-            edge_feature: Vec::new(),
-            facet_feature: Vec::new(),
-            vertex_feature: Vec::new(),
-            canonical: std::sync::OnceLock::new(),
-            orientations: std::sync::OnceLock::new(),
-            total_volume: std::sync::OnceLock::new(),
-            areas: std::sync::OnceLock::new(),
-            boxes: std::sync::OnceLock::new(),
-            params_f64: std::sync::OnceLock::new(),
-            sector_turns: Default::default(),
+            ..TetMesh::empty(path.to_path_buf())
         };
-        let input = match singularities {
-            Singularities::Compute => None,
-            Singularities::Given(_, input) => Some(input),
-        };
+        // Every tet is positively oriented: the validator's sign check reads this.
+        let _ = mesh.orientations.set(vec![1; nt]);
         mesh.fit_transitions(input, locate)?;
         mesh.check_boundary_alignment(locate)?;
         mesh.edge_singular = match singularities {
@@ -171,6 +164,37 @@ impl TetMesh {
                 .collect(),
         };
         Ok(mesh)
+    }
+
+    /// A mesh of nothing, with its path.
+    fn empty(path: PathBuf) -> TetMesh {
+        TetMesh {
+            path,
+            positions: Vec::new(),
+            tets: Vec::new(),
+            params: Vec::new(),
+            original: Vec::new(),
+            conn: Connectivity::default(),
+            transitions: FacetTransitions::default(),
+            edge_singular: Vec::new(),
+            edge_feature: Vec::new(),
+            facet_feature: Vec::new(),
+            vertex_feature: Vec::new(),
+            canonical: std::sync::OnceLock::new(),
+            orientations: std::sync::OnceLock::new(),
+            total_volume: std::sync::OnceLock::new(),
+            areas: std::sync::OnceLock::new(),
+            boxes: std::sync::OnceLock::new(),
+            params_f64: std::sync::OnceLock::new(),
+            sector_turns: Default::default(),
+        }
+    }
+
+    /// Free this mesh's arrays and caches, keeping its path: a snapshot
+    /// about to be replaced by a new one releases its memory first, so that
+    /// the two are never held at once.
+    pub(crate) fn release(&mut self) {
+        *self = TetMesh::empty(std::mem::take(&mut self.path));
     }
 
     /// The corner of tet `t` holding vertex `v`.
@@ -354,6 +378,13 @@ impl TetMesh {
         Ok(out)
     }
 
+    /// Forget the corners' roundings to doubles (the check's sweeps made
+    /// them; later sweeps run on the refined snapshots, which round their
+    /// own): a checked input keeps nothing a later stage does not read.
+    pub(crate) fn forget_roundings(&mut self) {
+        self.params_f64 = std::sync::OnceLock::new();
+    }
+
     /// Number of tets.
     pub fn tet_count(&self) -> usize {
         self.params.len()
@@ -444,9 +475,7 @@ impl TetMesh {
 
     /// True when tet `t` is input tet `t` unchanged (same corners and parameters).
     fn unchanged_from(&self, input: &TetMesh, t: usize) -> bool {
-        t < input.tet_count()
-            && self.tets[4 * t..4 * t + 4] == input.tets[4 * t..4 * t + 4]
-            && self.params[t] == input.params[t]
+        unchanged(input, t, &self.tets[4 * t..4 * t + 4], &self.params[t])
     }
 
     /// Take the total volume of `input`, which this mesh refines (that the
@@ -492,6 +521,12 @@ impl TetMesh {
                 },
             )
     }
+}
+
+/// True when a tet `t` with these corners and parameters is `input`'s tet
+/// `t` as it was.
+fn unchanged(input: &TetMesh, t: usize, corners: &[VertexId], params: &[P3; 4]) -> bool {
+    t < input.tet_count() && corners == &input.tets[4 * t..4 * t + 4] && *params == input.params[t]
 }
 
 impl CellMesh for TetMesh {
