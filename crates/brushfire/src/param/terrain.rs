@@ -56,6 +56,9 @@ impl Terrain for ParamInput {
         tori: &[ToroidalBlock],
     ) -> Result<usize, InternalError> {
         let cut = cut_tori(fire, tori)?;
+        // The old snapshot is freed before the new one is built.
+        mesh.release();
+        *walls = Walls::new(0);
         let (m, w) = snapshot(&fire.arena, &self.mesh)?;
         (**mesh, *walls) = (m, w);
         Ok(cut)
