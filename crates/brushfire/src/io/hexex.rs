@@ -484,6 +484,43 @@ mod tests {
     }
 
     #[test]
+    fn names_the_line_of_each_bad_parameter_shape() {
+        // Broken tokens of the shapes the one-pass number reader takes, and
+        // beyond its 38 digits, in the only tet, or in the first or second
+        // of 3,000 (read in parallel chunks): the error names its line.
+        let (header, tet) = (
+            "4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3000\n",
+            "0 1 2 3 0 0 0 1/2 0 0 0 0.5 0 0 0 5e-1\n",
+        );
+        let long = format!("{}/0", "1".repeat(40));
+        let huge = "9".repeat(1501);
+        for (bad, too_large) in [
+            ("1/0", false),
+            ("-.", false),
+            ("1.2.3", false),
+            ("3/-x", false),
+            ("+-1", false),
+            (long.as_str(), false),
+            (huge.as_str(), true),
+        ] {
+            let broken = tet.replacen("1/2", bad, 1);
+            for (text, line) in [
+                (MINIMAL.replacen("1/2", bad, 1), 7),
+                (format!("{header}{broken}{}", tet.repeat(2999)), 7),
+                (format!("{header}{tet}{broken}{}", tet.repeat(2998)), 8),
+            ] {
+                let e = parse(&text, Path::new("m.hexex")).unwrap_err();
+                assert_eq!(e.location, Location::Line(line), "{bad}: {e}");
+                assert_eq!(
+                    matches!(e.kind, InputErrorKind::TooLarge { .. }),
+                    too_large,
+                    "{bad}: {e}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn names_the_line_of_bad_tokens() {
         let bad = MINIMAL.replace("1/2", "1/x");
         let e = parse(&bad, Path::new("m.hexex")).unwrap_err();
