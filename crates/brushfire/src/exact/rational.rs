@@ -13,8 +13,8 @@
 use std::cmp::Ordering;
 use std::fmt;
 use std::hash::{Hash, Hasher};
-use std::ops::{Add, Div, Mul, Neg, Sub};
 use std::num::NonZeroI64;
+use std::ops::{Add, Div, Mul, Neg, Sub};
 use std::sync::Arc;
 
 use num_bigint::BigInt;
@@ -54,13 +54,22 @@ const fn small(num: i64, den: i64) -> Repr {
 
 impl Rational {
     /// Zero.
-    pub const ZERO: Rational = Rational(Repr::Small { num: 0, den: ONE_DEN });
+    pub const ZERO: Rational = Rational(Repr::Small {
+        num: 0,
+        den: ONE_DEN,
+    });
     /// One.
-    pub const ONE: Rational = Rational(Repr::Small { num: 1, den: ONE_DEN });
+    pub const ONE: Rational = Rational(Repr::Small {
+        num: 1,
+        den: ONE_DEN,
+    });
 
     /// The integer `n`.
     pub const fn from_int(n: i64) -> Rational {
-        Rational(Repr::Small { num: n, den: ONE_DEN })
+        Rational(Repr::Small {
+            num: n,
+            den: ONE_DEN,
+        })
     }
 
     /// `num / den`, reduced. Returns `None` when `den` is zero.
@@ -332,7 +341,9 @@ impl Rational {
     /// numerator of at most 53 bits).
     pub fn exact_f64(&self) -> Option<f64> {
         match &self.0 {
-            Repr::Small { num, den } if num.unsigned_abs() <= 1 << 53 && den.get().count_ones() == 1 => {
+            Repr::Small { num, den }
+                if num.unsigned_abs() <= 1 << 53 && den.get().count_ones() == 1 =>
+            {
                 Some(*num as f64 / den.get() as f64)
             }
             Repr::Small { .. } => None,
