@@ -19,6 +19,19 @@ use crate::ids::{EdgeId, VertexId};
 use crate::shapes::tet::TET_FACETS;
 use crate::topology::NO_CELL;
 
+/// A coordinate known exactly at a split point: in the chart of input tet
+/// `chart`, coordinate `axis` is `value` (the iso-plane that crosses the
+/// split edge there).
+#[derive(Clone, Copy, Debug)]
+pub struct Level<'a> {
+    /// The input tet whose chart the coordinate is in.
+    pub chart: u32,
+    /// The coordinate's index.
+    pub axis: usize,
+    /// Its value.
+    pub value: &'a Rational,
+}
+
 /// A vertex pair, lower id first.
 pub type Edge = [u32; 2];
 /// A vertex triple, sorted.
@@ -382,12 +395,15 @@ impl Arena {
     }
 
     /// Split edge `(x, y)` at `x + λ (y − x)` (0 < λ < 1), splitting every tet
-    /// around it. Returns the new vertex.
+    /// around it. Returns the new vertex. `level`, when given, is a
+    /// coordinate of the new point known exactly (the iso-plane that
+    /// crosses the edge there), which is then not interpolated.
     pub fn split(
         &mut self,
         [x, y]: Edge,
         lambda: &Rational,
         hint: u32,
+        level: Option<Level<'_>>,
     ) -> Result<u32, InternalError> {
         let start = self
             .tet_with(&[x, y], hint)
@@ -412,11 +428,25 @@ impl Arena {
             .enumerate()
             .map(|(i, &t)| (t, first_new + i as u32))
             .collect();
+        // The new point's parameters, once per input tet's chart: the tets
+        // of the fan that lie in one input tet give its ends the same
+        // parameters, so they get the same point.
+        let mut made: Vec<(u32, P3)> = Vec::with_capacity(2);
         for &t in &fan.tets {
             let (ix, iy) = (self.corner_of(t, x)?, self.corner_of(t, y)?);
-            let px = self.params[t as usize][ix].clone();
-            let py = self.params[t as usize][iy].clone();
-            let pm: P3 = std::array::from_fn(|i| &px[i] + &(lambda * &(&py[i] - &px[i])));
+            let chart = self.original[t as usize];
+            let pm = match made.iter().find(|(c, _)| *c == chart) {
+                Some((_, pm)) => pm.clone(),
+                None => {
+                    let (px, py) = (&self.params[t as usize][ix], &self.params[t as usize][iy]);
+                    let pm: P3 = std::array::from_fn(|i| match level {
+                        Some(l) if l.chart == chart && l.axis == i => l.value.clone(),
+                        _ => &px[i] + &(lambda * &(&py[i] - &px[i])),
+                    });
+                    made.push((chart, pm.clone()));
+                    pm
+                }
+            };
             let mut tet2 = self.tets[t as usize];
             tet2[iy] = m;
             let mut par2 = self.params[t as usize].clone();

@@ -4,7 +4,7 @@
 
 use rustc_hash::FxHashMap;
 
-use super::arena::{broken, face, Arena, Face};
+use super::arena::{broken, face, Arena, Face, Level};
 use super::fire::{Fire, Plane};
 use crate::complex::ToroidalBlock;
 use crate::error::InternalError;
@@ -153,7 +153,15 @@ fn seed_with(
                 } else {
                     (&Rational::ONE - &lambda, [y, x])
                 };
-                corners.push(fire.arena.split(e, &lambda, u)?);
+                // The plane's value is the new point's coordinate when it
+                // was read in the chart the ends were.
+                let chart = fire.arena.original[t as usize];
+                let level = (fire.arena.original[u as usize] == chart).then_some(Level {
+                    chart,
+                    axis: k,
+                    value: &value,
+                });
+                corners.push(fire.arena.split(e, &lambda, u, level)?);
                 fire.splits += 1;
             }
             let f = face(corners[0], corners[1], corners[2]);

@@ -16,7 +16,7 @@ use std::collections::BinaryHeap;
 
 use rustc_hash::FxHashSet;
 
-use super::arena::{broken, edge, face, Arena, Edge, Face, Fan};
+use super::arena::{broken, edge, face, Arena, Edge, Face, Fan, Level};
 use super::input::ParamInput;
 use crate::error::InternalError;
 use crate::exact::Rational;
@@ -183,7 +183,8 @@ impl<'a> Fire<'a> {
             self.arena.param(t, x)?[k].clone(),
             self.arena.param(t, y)?[k].clone(),
         );
-        let (sx, sy) = ((&px - value).signum(), (&py - value).signum());
+        let sign = |p: &Rational| p.cmp(value) as i32;
+        let (sx, sy) = (sign(&px), sign(&py));
         Ok(match (sx, sy) {
             (0, 0) => None,
             (0, _) => Some((face(a, b, x), t)),
@@ -195,7 +196,12 @@ impl<'a> Fire<'a> {
                 } else {
                     (&Rational::ONE - &lambda, [y, x])
                 };
-                let m = self.arena.split(e, &lambda, t)?;
+                let level = Level {
+                    chart: self.arena.original[t as usize],
+                    axis: k,
+                    value,
+                };
+                let m = self.arena.split(e, &lambda, t, Some(level))?;
                 self.splits += 1;
                 Some((face(a, b, m), t))
             }

@@ -135,7 +135,7 @@ fn a_face_split_on_two_edges_resolves_to_its_live_pieces() {
         let named = face(a, b, c);
         let edges = [edge(a, b), edge(a, c)];
         for i in order {
-            arena.split(edges[i], &half, 0).expect("a split");
+            arena.split(edges[i], &half, 0, None).expect("a split");
         }
         let pieces = arena.pieces(named);
         assert_eq!(pieces.len(), 3, "{pieces:?}");
