@@ -478,9 +478,18 @@ impl Hash for Rational {
     }
 }
 
-impl Ord for Rational {
+impl Rational {
+    /// The order of `self` and `other` given their roundings `rx` and `ry`
+    /// ([`Rational::to_f64`], kept by the caller), which decide it when they
+    /// are far enough apart; exactly otherwise. The same order as `cmp`,
+    /// without converting wide values again (a queue compares each key many
+    /// times).
+    pub fn cmp_rounded(&self, other: &Rational, rx: f64, ry: f64) -> Ordering {
+        self.order_with(other, || (rx, ry))
+    }
+
     #[inline]
-    fn cmp(&self, other: &Self) -> Ordering {
+    fn order_with(&self, other: &Rational, roundings: impl FnOnce() -> (f64, f64)) -> Ordering {
         match (&self.0, &other.0) {
             (Repr::Small { num: a, den: b }, Repr::Small { num: c, den: d }) => {
                 if b == d {
@@ -492,7 +501,8 @@ impl Ord for Rational {
             (Repr::Big(a), Repr::Big(b)) if Arc::ptr_eq(a, b) => Ordering::Equal,
             _ => match self.signum().cmp(&other.signum()) {
                 Ordering::Equal => {
-                    if let Some(order) = approximate_order(self, other) {
+                    let (a, b) = roundings();
+                    if let Some(order) = approximate_order(a, b) {
                         return order;
                     }
                     let ((a, b), (c, d)) = (self.big_parts(), other.big_parts());
@@ -501,6 +511,13 @@ impl Ord for Rational {
                 unequal => unequal,
             },
         }
+    }
+}
+
+impl Ord for Rational {
+    #[inline]
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.order_with(other, || (self.to_f64(), other.to_f64()))
     }
 }
 
@@ -548,13 +565,12 @@ impl Neg for Rational {
     }
 }
 
-/// The order of `x` and `y` (of one sign) from their nearest doubles, when
-/// these decide it: each is within a few ulps of its value (relative error
-/// below 2⁻⁵⁰, see [`big_to_f64`]), so a relative gap above 2⁻³⁰ is the
-/// values' own. `None` (decide exactly) when they are that close, or
-/// outside the normal range of doubles.
-fn approximate_order(x: &Rational, y: &Rational) -> Option<Ordering> {
-    let (a, b) = (x.to_f64(), y.to_f64());
+/// The order of two values (of one sign) from their nearest doubles `a` and
+/// `b`, when these decide it: each is within a few ulps of its value
+/// (relative error below 2⁻⁵⁰, see [`big_to_f64`]), so a relative gap above
+/// 2⁻³⁰ is the values' own. `None` (decide exactly) when they are that
+/// close, or outside the normal range of doubles.
+fn approximate_order(a: f64, b: f64) -> Option<Ordering> {
     let normal = |v: f64| v.is_finite() && v.abs() >= 1e-290 && v.abs() <= 1e290;
     if !(normal(a) && normal(b)) {
         return None;
@@ -1114,6 +1130,13 @@ mod tests {
                 }
                 prop_assert_eq!((-&a).to_big(), -ba.clone());
                 prop_assert_eq!(a.cmp(&b), ba.cmp(&bb));
+                prop_assert_eq!(a.cmp_rounded(&b, a.to_f64(), b.to_f64()), ba.cmp(&bb));
+                // A neighbour too close for doubles: the exact fallback.
+                let tiny = Rational::from_big(BigInt::one(), BigInt::one() << 300u32).unwrap();
+                let c = &a + &tiny;
+                prop_assert_eq!(a.cmp_rounded(&c, a.to_f64(), c.to_f64()), Ordering::Less);
+                prop_assert_eq!(c.cmp_rounded(&a, c.to_f64(), a.to_f64()), Ordering::Greater);
+                prop_assert_eq!(a.cmp_rounded(&a.clone(), a.to_f64(), a.to_f64()), Ordering::Equal);
                 prop_assert_eq!(a == b, ba == bb);
                 prop_assert_eq!(a.signum(), if ba.is_zero() { 0 } else if ba.is_positive() { 1 } else { -1 });
                 // Canonical: a value that fits inline is inline.
