@@ -41,12 +41,47 @@ pub struct Plane {
     pub chart: u32,
 }
 
+/// A front's distance, exact, with its rounding kept: the queue compares
+/// each entry's many times, and a wide value's rounding is not free.
+#[derive(Clone, Debug)]
+struct Distance {
+    exact: Rational,
+    rounded: f64,
+}
+
+impl Distance {
+    fn new(exact: Rational) -> Distance {
+        let rounded = exact.to_f64();
+        Distance { exact, rounded }
+    }
+}
+
+impl PartialEq for Distance {
+    fn eq(&self, other: &Distance) -> bool {
+        self.exact == other.exact
+    }
+}
+
+impl Eq for Distance {}
+
+impl Ord for Distance {
+    fn cmp(&self, other: &Distance) -> std::cmp::Ordering {
+        (self.exact).cmp_rounded(&other.exact, self.rounded, other.rounded)
+    }
+}
+
+impl PartialOrd for Distance {
+    fn partial_cmp(&self, other: &Distance) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
 /// A front waiting in the queue.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub(super) struct Entry {
     /// 0 when the edge lies inside one input tet, else 1.
     rank: u8,
-    distance: Rational,
+    distance: Distance,
     /// The order of insertion.
     seq: u64,
     /// The positions of the face's corners and then the edge's, each sorted:
@@ -142,7 +177,7 @@ impl<'a> Fire<'a> {
         let rank = u8::from(!self.inside_one_tet(&fan));
         self.batch.push(Entry {
             rank,
-            distance,
+            distance: Distance::new(distance),
             seq: 0,
             place: self.place(&edge, &face),
             edge,
@@ -452,7 +487,7 @@ impl<'a> Fire<'a> {
                     continue;
                 }
             }
-            self.arena.tag(h, entry.distance.clone());
+            self.arena.tag(h, entry.distance.exact.clone());
             self.spread(&entry, t)?;
         }
         Ok(true)
@@ -506,7 +541,6 @@ impl<'a> Fire<'a> {
     /// From a burnt face, push the fronts across its other regular interior edges.
     fn spread(&mut self, from: &Entry, t: u32) -> Result<(), InternalError> {
         let f = from.face;
-        let edges = [edge(f[0], f[1]), edge(f[1], f[2]), edge(f[0], f[2])];
         // Parameters of the face's corners in the plane's chart (a tet of that
         // input tet has the face, since the face was found in it).
         let chart_tet = if self.arena.original[t as usize] == from.plane.chart {
@@ -521,13 +555,27 @@ impl<'a> Fire<'a> {
             o / 4
         };
         let n = from.dir;
-        let along = |arena: &Arena, v: u32| -> Result<Rational, InternalError> {
-            let p = &arena.param(chart_tet, v)?[n.axis().index()];
-            Ok(if n.is_positive() { p.clone() } else { -p })
+        // The corners' coordinates along the direction, read before a split
+        // across an edge can take a corner out of `chart_tet`.
+        let k = n.axis().index();
+        let mut along: [Rational; 3] = Default::default();
+        for (a, &v) in along.iter_mut().zip(&f) {
+            *a = self.arena.param(chart_tet, v)?[k].clone();
+        }
+        // An edge's rear end: its lower coordinate along the direction
+        // (the higher one when the direction is negative).
+        let rear = |(i, j): (usize, usize)| {
+            let (a, b) = (&along[i], &along[j]);
+            if (a <= b) == n.is_positive() {
+                a
+            } else {
+                b
+            }
         };
-        let rear = |arena: &Arena, e: Edge| -> Result<Rational, InternalError> {
-            Ok(along(arena, e[0])?.min(along(arena, e[1])?))
-        };
+        let sides = [(0, 1), (1, 2), (0, 2)];
+        let back = (sides.iter())
+            .find(|&&(i, j)| edge(f[i], f[j]) == from.edge)
+            .ok_or_else(|| broken(format!("edge {:?} is not on face {f:?}", from.edge)))?;
         // A step's extent is the travel along the direction counted either
         // way (MC3D counts it so too): a front that turns back towards its
         // source around an obstacle pays for the way back instead of running
@@ -535,16 +583,18 @@ impl<'a> Fire<'a> {
         // longer outruns the walls ahead of it. HAND: raw / MC⁺ / MC 112 /
         // 55 / 14 against 133 / 59 / 20 clamped and 134 / 59 / 19 signed
         // (MC3D: 111 / 55 / 14).
-        let start = rear(&self.arena, from.edge)?;
+        let start = rear(*back);
         let mut reach: Vec<(Edge, Rational)> = Vec::with_capacity(2);
-        for e in edges.into_iter().filter(|e| *e != from.edge) {
-            let extent = &rear(&self.arena, e)? - &start;
-            reach.push((e, &from.distance + &extent.abs()));
-        }
-        for (e, d) in reach {
+        for &(i, j) in sides.iter().filter(|&s| s != back) {
+            let e = edge(f[i], f[j]);
             if self.arena.is_special(&e) {
                 continue;
             }
+            let r = rear((i, j));
+            let extent = if r < start { start - r } else { r - start };
+            reach.push((e, &from.distance.exact + &extent));
+        }
+        for (e, d) in reach {
             for (g, holder, plane, rotation) in self.across(e, f, &from.plane, chart_tet)? {
                 let hg = self.half_of(holder, &g)?;
                 if !self.arena.tagged[hg as usize] {
