@@ -8,7 +8,7 @@ use crate::error::InputErrorKind;
 use crate::exact::Rational;
 use crate::generate::{self, tetrahedralize_mesh as tetrahedralize, Layout};
 use crate::io::hexex::RawParamMesh;
-use crate::param::arena::{edge, face, Arena};
+use crate::param::arena::{edge, face, Arena, Level};
 use crate::param::input::ParamInput;
 use crate::param::mesh::TetMesh;
 use crate::pipeline::{run, Options, Run};
@@ -147,6 +147,56 @@ fn a_face_split_on_two_edges_resolves_to_its_live_pieces() {
         }
         arena.check().expect("a consistent arena");
     }
+}
+
+#[test]
+fn a_split_point_is_the_interpolated_one_in_every_chart() {
+    // A split computes its point once per input tet's chart around the
+    // edge, and takes a coordinate it is given (the crossing plane's) as
+    // it is: the result must be the interpolation in every piece.
+    let input = ParamInput::build(param_of(&generate::cube(), 1)).expect("seamless");
+    let third = Rational::new(1, 3).expect("nonzero");
+    // One split first, so that some fans hold several pieces of one input tet.
+    let mut fresh = Arena::new(&input).expect("an arena");
+    let [a, b, _, _] = fresh.tets[0];
+    let half = Rational::new(1, 2).expect("nonzero");
+    fresh.split(edge(a, b), &half, 0, None).expect("a split");
+    let mut met = false;
+    for t in 0..fresh.tet_count() as u32 {
+        let corners = fresh.tets[t as usize];
+        for (i, j) in [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)] {
+            let e = edge(corners[i], corners[j]);
+            let (pa, pb) = (fresh.param(t, e[0]).unwrap(), fresh.param(t, e[1]).unwrap());
+            let Some(k) = (0..3).find(|&k| pa[k] != pb[k]) else {
+                continue;
+            };
+            let value = &pa[k] + &(&third * &(&pb[k] - &pa[k]));
+            let level = Level {
+                chart: fresh.original[t as usize],
+                axis: k,
+                value: &value,
+            };
+            let (mut given, mut plain) = (fresh.clone(), fresh.clone());
+            given.split(e, &third, t, Some(level)).expect("a split");
+            plain.split(e, &third, t, None).expect("a split");
+            given.check().expect("a consistent arena");
+            assert_eq!(given.tets, plain.tets);
+            assert_eq!(given.params, plain.params, "tet {t}, edge {e:?}");
+            let fan = fresh.fan(e, t).expect("a fan");
+            let charts: std::collections::BTreeSet<u32> = fan
+                .tets
+                .iter()
+                .map(|&u| fresh.original[u as usize])
+                .collect();
+            // Both kinds: pieces of one input tet sharing a point, and
+            // several charts.
+            met |= charts.len() > 1 && fan.tets.len() > charts.len();
+        }
+    }
+    assert!(
+        met,
+        "no fan with several pieces of one chart and several charts"
+    );
 }
 
 #[test]
