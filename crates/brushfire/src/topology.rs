@@ -164,8 +164,11 @@ impl Connectivity {
     /// Facets in the order of their first half-facet, from the pairing.
     fn number_facets(&mut self, across: &[u32]) {
         self.cell_facets = vec![FacetId(0); across.len()];
+        // Reserved exactly: grown by doubling, a third of it stayed unused.
+        let first = |(s, &other): (usize, &u32)| other == NO_CELL || other as usize > s;
+        self.facet_halves = Vec::with_capacity(across.iter().enumerate().filter(|&x| first(x)).count());
         for (s, &other) in across.iter().enumerate() {
-            if other != NO_CELL && (other as usize) < s {
+            if !first((s, &other)) {
                 continue;
             }
             let f = FacetId::new(self.facet_halves.len());
@@ -343,6 +346,8 @@ impl Connectivity {
                 self.fan_facets.extend(task.facets);
             }
         }
+        // Room was made for a boundary facet at every edge.
+        self.fan_facets.shrink_to_fit();
         self.boundary_rank = RankedBits::from_bools(&self.edge_boundary);
         Ok(())
     }
