@@ -2,6 +2,7 @@
 
 use crate::cells::CellMesh;
 use std::borrow::Cow;
+use std::sync::Arc;
 
 use crate::exact::Rational;
 use crate::ids::FacetId;
@@ -14,7 +15,9 @@ pub struct Walls {
     /// Feature facets: walls before any fire, never removed (empty until
     /// one is marked).
     feature: Vec<bool>,
-    distance: Distances,
+    /// Shared by the copies the reductions make (which only untag facets),
+    /// so that a copy costs a byte a facet, not five.
+    distance: Arc<Distances>,
     /// Facets a torus cut tagged (empty until one does).
     cut: Vec<bool>,
     burnt: usize,
@@ -26,7 +29,7 @@ impl Walls {
         Walls {
             tagged: vec![false; facets],
             feature: Vec::new(),
-            distance: Distances::Whole(vec![0; facets]),
+            distance: Arc::new(Distances::Whole(vec![0; facets])),
             cut: Vec::new(),
             burnt: 0,
         }
@@ -36,7 +39,7 @@ impl Walls {
     pub fn burn(&mut self, f: FacetId, distance: Rational) {
         if !self.tagged[f.index()] {
             self.tagged[f.index()] = true;
-            self.distance.set(f.index(), distance);
+            Arc::make_mut(&mut self.distance).set(f.index(), distance);
             self.burnt += 1;
         }
     }
