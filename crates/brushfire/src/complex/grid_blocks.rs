@@ -52,6 +52,14 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
             winding[root] = true;
         }
     }
+    // A set found winding may have been joined under another representative
+    // since: carry the mark to the one it has now.
+    for x in 0..nc {
+        if winding[x] {
+            let r = sets.find(x);
+            winding[r] = true;
+        }
+    }
     let canonical = mesh.canonical();
     let mut cell_block = vec![BlockId(u32::MAX); nc];
     // Per representative: its block.
