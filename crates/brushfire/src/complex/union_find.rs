@@ -41,11 +41,14 @@ impl Group for bool {
 }
 
 /// Sets of `0..n` with, per element, the label from it to its parent (to
-/// its representative once [`Labelled::find`] has passed it).
+/// its representative once [`Labelled::find`] has passed it). Sets are
+/// joined by rank (a byte per element: a rank is at most log2 n). Which
+/// element represents a set depends on the order of the joins, but the
+/// sets and the labels between two elements of one set do not.
 pub(super) struct Labelled<G> {
     parent: Vec<u32>,
     label: Vec<G>,
-    size: Vec<u32>,
+    rank: Vec<u8>,
 }
 
 impl<G: Group> Labelled<G> {
@@ -54,7 +57,7 @@ impl<G: Group> Labelled<G> {
         Labelled {
             parent: (0..n as u32).collect(),
             label: vec![G::IDENTITY; n],
-            size: vec![1; n],
+            rank: vec![0; n],
         }
     }
 
@@ -95,14 +98,15 @@ impl<G: Group> Labelled<G> {
         }
         // From ra to rb: back along a's label, then through the step.
         let link = self.label[a].inverse().then(via);
-        if self.size[ra] <= self.size[rb] {
+        if self.rank[ra] <= self.rank[rb] {
             self.parent[ra] = rb as u32;
             self.label[ra] = link;
-            self.size[rb] += self.size[ra];
+            if self.rank[ra] == self.rank[rb] {
+                self.rank[rb] += 1;
+            }
         } else {
             self.parent[rb] = ra as u32;
             self.label[rb] = link.inverse();
-            self.size[ra] += self.size[rb];
         }
         None
     }
@@ -113,5 +117,112 @@ impl<G: Group> Labelled<G> {
             self.find(x);
         }
         self.label
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Group, Labelled};
+    use crate::frame::{GridTransition, Rotation};
+    use crate::seeded::mix;
+
+    /// Elements with a chart each (`chart[x]`: from x's chart to a common
+    /// one), joined along pseudo-random pairs with the step between their
+    /// charts: the sets are the components of the pairs (checked against a
+    /// flood fill), the labels between two elements of a set are those of
+    /// their charts, whatever represents the set, and a step that
+    /// contradicts the charts is reported.
+    fn check<G: Group + Wrong + std::fmt::Debug>(chart: &[G], seed: u64) {
+        let n = chart.len();
+        let step = |a: usize, b: usize| chart[a].then(chart[b].inverse());
+        let pairs: Vec<(usize, usize)> = (0..n as u64)
+            .map(|k| {
+                let a = mix(seed, 2 * k) as usize % n;
+                (a, mix(seed, 2 * k + 1) as usize % n)
+            })
+            .collect();
+        let mut sets = Labelled::<G>::new(n);
+        for &(a, b) in &pairs {
+            assert_eq!(sets.join(a, b, step(a, b)), None);
+        }
+        let mut component = vec![usize::MAX; n];
+        for start in 0..n {
+            if component[start] != usize::MAX {
+                continue;
+            }
+            let mut stack = vec![start];
+            component[start] = start;
+            while let Some(x) = stack.pop() {
+                for &(a, b) in &pairs {
+                    for (p, q) in [(a, b), (b, a)] {
+                        if p == x && component[q] == usize::MAX {
+                            component[q] = start;
+                            stack.push(q);
+                        }
+                    }
+                }
+            }
+        }
+        for x in 0..n {
+            for y in 0..n {
+                let same = sets.find(x) == sets.find(y);
+                assert_eq!(same, component[x] == component[y], "{x} and {y}");
+                if same {
+                    let between = sets.label(x).then(sets.label(y).inverse());
+                    assert_eq!(between, step(x, y), "{x} to {y}");
+                }
+            }
+        }
+        if let Some(&(a, b)) = pairs.iter().find(|(a, b)| a != b) {
+            let wrong = step(a, b).then(G::wrong());
+            assert_eq!(sets.join(a, b, wrong), Some(sets.find(a)));
+        }
+        let labels = sets.into_labels();
+        for x in 0..n {
+            for y in (0..n).filter(|&y| component[y] == component[x]) {
+                assert_eq!(labels[x].then(labels[y].inverse()), step(x, y));
+            }
+        }
+    }
+
+    /// A label that is never the identity, to contradict a step.
+    trait Wrong {
+        fn wrong() -> Self;
+    }
+    impl Wrong for bool {
+        fn wrong() -> bool {
+            true
+        }
+    }
+    impl Wrong for GridTransition {
+        fn wrong() -> GridTransition {
+            GridTransition::IDENTITY.shifted([1, 0, 0])
+        }
+    }
+
+    #[test]
+    fn parities_follow_the_joins() {
+        for seed in 0..20 {
+            let chart: Vec<bool> = (0..60).map(|x| mix(seed, 1000 + x) & 1 == 1).collect();
+            check(&chart, seed);
+        }
+    }
+
+    #[test]
+    fn grid_charts_follow_the_joins() {
+        let rotations: Vec<Rotation> = Rotation::all().collect();
+        for seed in 0..20 {
+            let chart: Vec<GridTransition> = (0..60)
+                .map(|x| {
+                    let r = mix(seed, 1000 + x) as usize % rotations.len();
+                    let s = |k: u64| (mix(seed, 2000 + 3 * x + k) % 9) as i32 - 4;
+                    GridTransition {
+                        rotation: rotations[r],
+                        shift: [s(0), s(1), s(2)],
+                    }
+                })
+                .collect();
+            check(&chart, seed);
+        }
     }
 }
