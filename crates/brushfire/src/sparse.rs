@@ -14,6 +14,21 @@ pub(crate) struct Bits {
 }
 
 impl Bits {
+    /// `len` bits, none set.
+    pub fn zeros(len: usize) -> Bits {
+        Bits {
+            words: vec![0; len.div_ceil(64)],
+            len,
+        }
+    }
+
+    /// Set bit `i`.
+    #[inline]
+    pub fn set(&mut self, i: usize) {
+        assert!(i < self.len, "bit {i} of {}", self.len);
+        self.words[i / 64] |= 1 << (i % 64);
+    }
+
     /// The bits of `flags`, in order.
     pub fn from_bools(flags: &[bool]) -> Bits {
         Bits {
@@ -77,6 +92,11 @@ impl RankedBits {
         self.bits.get(i)
     }
 
+    /// The number of bits set.
+    pub fn count(&self) -> usize {
+        self.rank(self.bits.len)
+    }
+
     /// The number of bits set before index `i` (`i` up to the length).
     #[inline]
     pub fn rank(&self, i: usize) -> usize {
@@ -115,6 +135,13 @@ impl<T: Copy + Send + Sync> Sparse<T> {
             present: RankedBits::of_words(words, dense.len()),
             values: dense.iter().flatten().copied().collect(),
         }
+    }
+
+    /// The map with a value at each index `present` sets: `values`, in
+    /// index order.
+    pub fn from_parts(present: RankedBits, values: Vec<T>) -> Sparse<T> {
+        assert_eq!(present.count(), values.len(), "one value per index set");
+        Sparse { present, values }
     }
 
     /// The number of indices (with a value or not).
@@ -181,6 +208,12 @@ mod tests {
                 let set = flags[..i].iter().filter(|&&f| f).count();
                 assert_eq!(ranked.rank(i), set, "rank {i} of {len}");
             }
+            assert_eq!(ranked.count(), listed.len());
+            let mut set = Bits::zeros(flags.len());
+            (0..flags.len()).filter(|&i| flags[i]).for_each(|i| set.set(i));
+            assert_eq!(set, bits);
+            let values = expected.iter().map(|&(_, v)| v).collect();
+            assert_eq!(Sparse::from_parts(ranked, values), sparse);
         }
     }
 

@@ -94,9 +94,14 @@ impl Walls {
         self.tagged[f.index()]
     }
 
+    /// Per facet, true when it is a wall facet.
+    pub(crate) fn tagged_flags(&self) -> &[bool] {
+        &self.tagged
+    }
+
     /// The distance recorded for a wall facet.
     pub fn distance(&self, f: FacetId) -> Cow<'_, Rational> {
-        match &self.distance {
+        match &*self.distance {
             Distances::Whole(d) => Cow::Owned(Rational::from_int(i64::from(d[f.index()]))),
             Distances::Exact(d) => Cow::Borrowed(&d[f.index()]),
         }

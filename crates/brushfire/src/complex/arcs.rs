@@ -7,6 +7,7 @@ use crate::cells::CellMesh;
 use crate::csr::Csr;
 use crate::error::InternalError;
 use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
+use crate::sparse::Sparse;
 use crate::walls::Walls;
 
 /// Arcs and nodes with the per-element maps into them.
@@ -22,7 +23,7 @@ pub(super) fn chain<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
     is_arc: &[bool],
-    facet_wall: &[Option<WallId>],
+    facet_wall: &Sparse<WallId>,
     cell_block: &[BlockId],
     singular_vertex: &[bool],
 ) -> Result<ArcParts, InternalError> {
@@ -107,7 +108,7 @@ pub(super) fn chain<M: CellMesh>(
 struct Chains<'a, M> {
     mesh: &'a M,
     walls: &'a Walls,
-    facet_wall: &'a [Option<WallId>],
+    facet_wall: &'a Sparse<WallId>,
     cell_block: &'a [BlockId],
     singular_vertex: &'a [bool],
     incident: &'a Csr,
@@ -186,7 +187,7 @@ fn describe<M: CellMesh>(
     walls: &Walls,
     edges: Vec<EdgeId>,
     nodes: [NodeId; 2],
-    facet_wall: &[Option<WallId>],
+    facet_wall: &Sparse<WallId>,
     cell_block: &[BlockId],
 ) -> Arc {
     let e = edges[0];
@@ -194,7 +195,7 @@ fn describe<M: CellMesh>(
     let tagged = tagged_positions(&fan, walls);
     let walls_around = tagged
         .iter()
-        .map(|&p| facet_wall[fan.facets[p].index()].expect("tagged facets have walls"))
+        .map(|&p| (facet_wall.get(fan.facets[p].index())).expect("tagged facets have walls"))
         .collect();
     let sectors_around = sectors(&fan, &tagged)
         .map(|(first, count)| Sector {

@@ -5,7 +5,7 @@ use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::frame::{Axis, Transition};
 use crate::ids::{BlockId, CellId, EdgeId, WallId};
-use crate::sparse::{Bits, Sparse};
+use crate::sparse::Sparse;
 use crate::walls::Walls;
 
 /// A block with non-trivial holonomy: a solid torus, to be cut.
@@ -52,7 +52,7 @@ fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
             }
         }
     }
-    count.into_iter().map(|c| c != 0 && c != 2).collect()
+    count.iter().map(|&c| c != 0 && c != 2).collect()
 }
 
 /// Discover the complex that `walls` cut `mesh` into.
@@ -119,8 +119,8 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         nodes: arc_parts.nodes,
         cell_block: charts.cell_block,
         cell_chart: charts.cell_chart,
-        facet_wall: Sparse::from_dense(&parts.facet_wall),
-        facet_flip: Bits::from_bools(&parts.facet_flip),
+        facet_wall: parts.facet_wall,
+        facet_flip: parts.facet_flip,
         edge_arc: Sparse::from_dense(&arc_parts.edge_arc),
         vertex_node: Sparse::from_dense(&arc_parts.vertex_node),
         torus_splits: 0,

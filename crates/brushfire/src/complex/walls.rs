@@ -9,6 +9,7 @@ use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::Rotation;
 use crate::ids::{BlockId, EdgeId, FacetId, HalfFacetId, WallId};
+use crate::sparse::{Bits, RankedBits, Sparse};
 use crate::walls::Walls;
 
 /// The positions (indices into `fan.facets`) of the tagged facets around an edge.
@@ -117,8 +118,8 @@ fn side_of<M: CellMesh>(mesh: &M, h: HalfFacetId, flip: bool) -> u8 {
 /// Walls as components of tagged facets across non-arc edges, with a
 /// consistent side for every half-facet.
 pub(super) struct WallParts {
-    pub facet_wall: Vec<Option<WallId>>,
-    pub facet_flip: Vec<bool>,
+    pub facet_wall: Sparse<WallId>,
+    pub facet_flip: Bits,
     pub wall_facets: Vec<Vec<FacetId>>,
 }
 
@@ -163,9 +164,14 @@ pub(super) fn components<M: CellMesh>(
     is_arc: &[bool],
 ) -> Result<WallParts, InternalError> {
     let nf = mesh.facet_count();
-    let mut sides = Labelled::<bool>::new(nf);
+    // The union-find and the maps hold the tagged facets only, numbered in
+    // id order: a few in a hundred of all facets on a fine mesh.
+    let tagged = RankedBits::from_bools(walls.tagged_flags());
+    let nt = tagged.count();
+    let mut sides = Labelled::<bool>::new(nt);
     for (f, g, differ) in joins(mesh, walls, is_arc) {
-        if sides.join(f as usize, g as usize, differ).is_some() {
+        let (a, b) = (tagged.rank(f as usize), tagged.rank(g as usize));
+        if sides.join(a, b, differ).is_some() {
             return Err(InternalError::new(
                 "discovery",
                 format!("a wall is not two-sided at facet {}", FacetId(g)),
@@ -173,33 +179,34 @@ pub(super) fn components<M: CellMesh>(
         }
     }
     // Per representative: its wall.
-    let mut wall_of = vec![u32::MAX; nf];
+    let mut wall_of = vec![u32::MAX; nt];
     // Per wall: the parity of its first facet.
     let mut first_parity = Vec::new();
     for &start in &mesh.canonical().facets {
         if !walls.is_tagged(start) {
             continue;
         }
-        let r = sides.find(start.index());
+        let t = tagged.rank(start.index());
+        let r = sides.find(t);
         if wall_of[r] == u32::MAX {
             wall_of[r] = first_parity.len() as u32;
-            first_parity.push(sides.label(start.index()));
+            first_parity.push(sides.label(t));
         }
     }
-    let mut facet_wall = vec![None; nf];
-    let mut facet_flip = vec![false; nf];
+    let mut facet_wall = Vec::with_capacity(nt);
+    let mut facet_flip = Bits::zeros(nf);
     let mut wall_facets = vec![Vec::new(); first_parity.len()];
-    for f in 0..nf {
-        if !walls.is_tagged(FacetId::new(f)) {
-            continue;
+    for f in (0..nf).filter(|&f| walls.is_tagged(FacetId::new(f))) {
+        let t = facet_wall.len();
+        let w = wall_of[sides.find(t)] as usize;
+        facet_wall.push(WallId::new(w));
+        if sides.label(t) != first_parity[w] {
+            facet_flip.set(f);
         }
-        let w = wall_of[sides.find(f)] as usize;
-        facet_wall[f] = Some(WallId::new(w));
-        facet_flip[f] = sides.label(f) != first_parity[w];
         wall_facets[w].push(FacetId::new(f));
     }
     Ok(WallParts {
-        facet_wall,
+        facet_wall: Sparse::from_parts(tagged, facet_wall),
         facet_flip,
         wall_facets,
     })
@@ -224,7 +231,7 @@ pub(super) fn assemble<M: CellMesh>(
         let mut area = crate::exact::Sum::default();
         let (mut touches, mut on_arc) = (false, false);
         for (k, &f) in facets.iter().enumerate() {
-            let flip = parts.facet_flip[f.index()];
+            let flip = parts.facet_flip.get(f.index());
             let halves = mesh.facet_half_facets(f);
             for h in halves.into_iter().flatten() {
                 let c = mesh.half_facet_cell(h);
