@@ -50,6 +50,26 @@ impl Bits {
         assert!(i < self.len, "bit {i} of {}", self.len);
         self.words[i / 64] >> (i % 64) & 1 == 1
     }
+
+    /// Clear bit `i`.
+    #[inline]
+    pub fn clear(&mut self, i: usize) {
+        assert!(i < self.len, "bit {i} of {}", self.len);
+        self.words[i / 64] &= !(1 << (i % 64));
+    }
+
+    /// The indices of the bits set, ascending.
+    pub fn ones(&self) -> impl Iterator<Item = usize> + '_ {
+        let words = self.words.iter().enumerate();
+        words.flat_map(|(w, &word)| {
+            // The word, then the word without its lowest bit, while bits remain.
+            let rest = std::iter::successors((word != 0).then_some(word), |&x| {
+                let y = x & (x - 1);
+                (y != 0).then_some(y)
+            });
+            rest.map(move |x| 64 * w + x.trailing_zeros() as usize)
+        })
+    }
 }
 
 /// The bits of up to 64 flags, the first lowest.
@@ -84,6 +104,11 @@ impl RankedBits {
     pub fn from_bools(flags: &[bool]) -> RankedBits {
         let bits = Bits::from_bools(flags);
         RankedBits::of_words(bits.words, bits.len)
+    }
+
+    /// A copy of `bits`, counted.
+    pub fn from_bits(bits: &Bits) -> RankedBits {
+        RankedBits::of_words(bits.words.clone(), bits.len)
     }
 
     /// Bit `i`.
@@ -159,13 +184,7 @@ impl<T: Copy + Send + Sync> Sparse<T> {
 
     /// The indices with a value, ascending, with their values.
     pub fn iter(&self) -> impl Iterator<Item = (usize, T)> + '_ {
-        let words = self.present.bits.words.iter().enumerate();
-        let indices = words.flat_map(|(w, &word)| {
-            (0..64)
-                .filter(move |b| word >> b & 1 == 1)
-                .map(move |b| 64 * w + b)
-        });
-        indices.zip(self.values.iter().copied())
+        self.present.bits.ones().zip(self.values.iter().copied())
     }
 
     /// Set the value at index `i` (by rebuilding the map: for tests that
@@ -210,8 +229,12 @@ mod tests {
             }
             assert_eq!(ranked.count(), listed.len());
             let mut set = Bits::zeros(flags.len());
-            (0..flags.len()).filter(|&i| flags[i]).for_each(|i| set.set(i));
+            (0..flags.len()).for_each(|i| set.set(i));
+            (0..flags.len()).filter(|&i| !flags[i]).for_each(|i| set.clear(i));
             assert_eq!(set, bits);
+            assert_eq!(RankedBits::from_bits(&bits), ranked);
+            let ones: Vec<usize> = bits.ones().collect();
+            assert_eq!(ones, (0..flags.len()).filter(|&i| flags[i]).collect::<Vec<_>>());
             let values = expected.iter().map(|&(_, v)| v).collect();
             assert_eq!(Sparse::from_parts(ranked, values), sparse);
         }

@@ -6,12 +6,13 @@ use std::sync::Arc;
 
 use crate::exact::Rational;
 use crate::ids::FacetId;
+use crate::sparse::{Bits, RankedBits, Sparse};
 
 /// Which facets are walls, and for each wall facet its parametric distance
 /// from the fire's origin (used to order reduction, farthest first).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Walls {
-    tagged: Vec<bool>,
+    tagged: Bits,
     /// Feature facets: walls before any fire, never removed (empty until
     /// one is marked).
     feature: Vec<bool>,
@@ -27,7 +28,7 @@ impl Walls {
     /// No facet tagged, on a mesh with `facets` facets.
     pub fn new(facets: usize) -> Walls {
         Walls {
-            tagged: vec![false; facets],
+            tagged: Bits::zeros(facets),
             feature: Vec::new(),
             distance: Arc::new(Distances::Whole(vec![0; facets])),
             cut: Vec::new(),
@@ -37,8 +38,8 @@ impl Walls {
 
     /// Tag `f` as burnt by the fire at `distance`.
     pub fn burn(&mut self, f: FacetId, distance: Rational) {
-        if !self.tagged[f.index()] {
-            self.tagged[f.index()] = true;
+        if !self.tagged.get(f.index()) {
+            self.tagged.set(f.index());
             Arc::make_mut(&mut self.distance).set(f.index(), distance);
             self.burnt += 1;
         }
@@ -46,7 +47,7 @@ impl Walls {
 
     /// Tag `f` as a feature facet (a wall at distance zero that stays).
     pub fn mark_feature(&mut self, f: FacetId) {
-        self.tagged[f.index()] = true;
+        self.tagged.set(f.index());
         if self.feature.is_empty() {
             self.feature = vec![false; self.tagged.len()];
         }
@@ -78,31 +79,45 @@ impl Walls {
         for f in 0..mesh.facet_count() {
             let f = FacetId::new(f);
             if mesh.facet_half_facets(f)[1].is_none() {
-                self.tagged[f.index()] = true;
+                self.tagged.set(f.index());
             }
         }
     }
 
     /// Remove a facet from the walls (used when walls are retracted).
     pub fn untag(&mut self, f: FacetId) {
-        self.tagged[f.index()] = false;
+        self.tagged.clear(f.index());
     }
 
     /// True when `f` is a wall facet.
     #[inline]
     pub fn is_tagged(&self, f: FacetId) -> bool {
-        self.tagged[f.index()]
+        self.tagged.get(f.index())
     }
 
-    /// Per facet, true when it is a wall facet.
-    pub(crate) fn tagged_flags(&self) -> &[bool] {
+    /// Per facet, whether it is a wall facet.
+    pub(crate) fn tagged(&self) -> &Bits {
         &self.tagged
+    }
+
+    /// Keep whole distances only where a facet is tagged now (once the fire
+    /// and its torus cuts are done): a few bytes per wall facet instead of
+    /// four per facet. The distances read the same at every facet.
+    pub(crate) fn compact(&mut self) {
+        if let Distances::Whole(d) = &*self.distance {
+            let values = self.tagged.ones().map(|f| d[f]).collect();
+            let present = RankedBits::from_bits(&self.tagged);
+            self.distance = Arc::new(Distances::Sparse(Sparse::from_parts(present, values)));
+        }
     }
 
     /// The distance recorded for a wall facet.
     pub fn distance(&self, f: FacetId) -> Cow<'_, Rational> {
         match &*self.distance {
             Distances::Whole(d) => Cow::Owned(Rational::from_int(i64::from(d[f.index()]))),
+            Distances::Sparse(d) => {
+                Cow::Owned(Rational::from_int(i64::from(d.get(f.index()).unwrap_or(0))))
+            }
             Distances::Exact(d) => Cow::Borrowed(&d[f.index()]),
         }
     }
@@ -115,15 +130,41 @@ impl Walls {
 
 /// Per facet, the distance a fire reached it at: whole numbers in 4 bytes
 /// while every distance is one (a hex fire's), exact rationals from the
-/// first that is not.
-#[derive(Clone, Debug, PartialEq)]
+/// first that is not; whole numbers at some facets only, zero elsewhere,
+/// once [`Walls::compact`] has run.
+#[derive(Clone, Debug)]
 enum Distances {
     Whole(Vec<u32>),
     Exact(Vec<Rational>),
+    Sparse(Sparse<u32>),
 }
 
 impl Distances {
+    /// The whole distance at facet `f`, unless they are exact.
+    fn whole(&self, f: usize) -> Option<u32> {
+        match self {
+            Distances::Whole(d) => Some(d[f]),
+            Distances::Sparse(d) => Some(d.get(f).unwrap_or(0)),
+            Distances::Exact(_) => None,
+        }
+    }
+
+    fn len(&self) -> usize {
+        match self {
+            Distances::Whole(d) => d.len(),
+            Distances::Sparse(d) => d.len(),
+            Distances::Exact(d) => d.len(),
+        }
+    }
+
     fn set(&mut self, f: usize, x: Rational) {
+        if let Distances::Sparse(d) = self {
+            let mut whole = vec![0; d.len()];
+            for (i, w) in d.iter() {
+                whole[i] = w;
+            }
+            *self = Distances::Whole(whole);
+        }
         if let Distances::Whole(d) = self {
             if let Some(w) = x.to_i64().and_then(|w| u32::try_from(w).ok()) {
                 d[f] = w;
@@ -137,6 +178,19 @@ impl Distances {
         }
         if let Distances::Exact(d) = self {
             d[f] = x;
+        }
+    }
+}
+
+/// Equal when every facet's distance is: a compacted map equals the full one
+/// it was made from.
+impl PartialEq for Distances {
+    fn eq(&self, other: &Distances) -> bool {
+        match (self, other) {
+            (Distances::Exact(a), Distances::Exact(b)) => a == b,
+            (Distances::Exact(_), _) | (_, Distances::Exact(_)) => false,
+            (Distances::Whole(a), Distances::Whole(b)) => a == b,
+            _ => self.len() == other.len() && (0..self.len()).all(|f| self.whole(f) == other.whole(f)),
         }
     }
 }

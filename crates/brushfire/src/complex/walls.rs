@@ -166,7 +166,7 @@ pub(super) fn components<M: CellMesh>(
     let nf = mesh.facet_count();
     // The union-find and the maps hold the tagged facets only, numbered in
     // id order: a few in a hundred of all facets on a fine mesh.
-    let tagged = RankedBits::from_bools(walls.tagged_flags());
+    let tagged = RankedBits::from_bits(walls.tagged());
     let nt = tagged.count();
     let mut sides = Labelled::<bool>::new(nt);
     for (f, g, differ) in joins(mesh, walls, is_arc) {
