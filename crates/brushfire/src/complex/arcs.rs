@@ -7,14 +7,14 @@ use crate::cells::CellMesh;
 use crate::csr::Csr;
 use crate::error::InternalError;
 use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
-use crate::sparse::Sparse;
+use crate::sparse::{Bits, RankedBits, Sparse};
 use crate::walls::Walls;
 
 /// Arcs and nodes with the per-element maps into them.
 pub(super) struct ArcParts {
     pub arcs: Vec<Arc>,
     pub nodes: Vec<Node>,
-    pub edge_arc: Vec<Option<ArcId>>,
+    pub edge_arc: Sparse<ArcId>,
     pub vertex_node: Vec<Option<NodeId>>,
 }
 
@@ -71,20 +71,21 @@ pub(super) fn chain<M: CellMesh>(
         incident: &incident,
         nodes,
         vertex_node,
-        edge_arc: vec![None; mesh.edge_count()],
+        on_arc: Bits::zeros(mesh.edge_count()),
+        edge_arc: Vec::new(),
         arcs: Vec::new(),
     };
     for n in 0..chains.nodes.len() {
         let v = chains.nodes[n].vertex;
         for &e in incident.row(v.index()) {
             let e = EdgeId(e);
-            if chains.edge_arc[e.index()].is_none() {
+            if !chains.on_arc.get(e.index()) {
                 chains.walk(v, e);
             }
         }
     }
     for (e, &arc) in is_arc.iter().enumerate() {
-        if arc && chains.edge_arc[e].is_none() {
+        if arc && !chains.on_arc.get(e) {
             let e = EdgeId::new(e);
             chains.walk(mesh.edge_vertices(e)[0], e);
         }
@@ -92,14 +93,17 @@ pub(super) fn chain<M: CellMesh>(
     let Chains {
         arcs,
         nodes,
-        edge_arc,
+        on_arc,
+        mut edge_arc,
         vertex_node,
         ..
     } = chains;
+    edge_arc.sort_unstable_by_key(|&(e, _)| e);
+    let values = edge_arc.iter().map(|&(_, a)| a).collect();
     Ok(ArcParts {
         arcs,
         nodes,
-        edge_arc,
+        edge_arc: Sparse::from_parts(RankedBits::from_bits(&on_arc), values),
         vertex_node,
     })
 }
@@ -114,7 +118,10 @@ struct Chains<'a, M> {
     incident: &'a Csr,
     nodes: Vec<Node>,
     vertex_node: Vec<Option<NodeId>>,
-    edge_arc: Vec<Option<ArcId>>,
+    /// Per edge, whether an arc holds it yet.
+    on_arc: Bits,
+    /// The edges arcs hold, with their arcs, in the order they were chained.
+    edge_arc: Vec<(u32, ArcId)>,
     arcs: Vec<Arc>,
 }
 
@@ -142,15 +149,17 @@ impl<M: CellMesh> Chains<'_, M> {
     fn walk(&mut self, from: VertexId, first: EdgeId) {
         let id = ArcId::new(self.arcs.len());
         let mut edges = vec![first];
-        self.edge_arc[first.index()] = Some(id);
+        self.on_arc.set(first.index());
+        self.edge_arc.push((first.0, id));
         let mut at = other_end(self.mesh, first, from);
         while self.vertex_node[at.index()].is_none() {
             let last = *edges.last().expect("non-empty");
             let next = self.around(at).find(|&e| e != last).expect("two arc edges");
-            if self.edge_arc[next.index()].is_some() {
+            if self.on_arc.get(next.index()) {
                 break;
             }
-            self.edge_arc[next.index()] = Some(id);
+            self.on_arc.set(next.index());
+            self.edge_arc.push((next.0, id));
             edges.push(next);
             at = other_end(self.mesh, next, at);
         }

@@ -121,7 +121,7 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         cell_chart: charts.cell_chart,
         facet_wall: parts.facet_wall,
         facet_flip: parts.facet_flip,
-        edge_arc: Sparse::from_dense(&arc_parts.edge_arc),
+        edge_arc: arc_parts.edge_arc,
         vertex_node: Sparse::from_dense(&arc_parts.vertex_node),
         torus_splits: 0,
         facet_cut: Vec::new(),
