@@ -273,6 +273,9 @@ fn discover_cutting<'a, T: Terrain>(
                 if halve.is_empty() {
                     c.torus_splits = splits;
                     c.facet_cut = walls.cut_facets().to_vec();
+                    // The walls burn no more: their distances are kept
+                    // until the reductions, only where they are read.
+                    walls.compact();
                     stages.build += t.elapsed();
                     let splits = terrain.splits(&fire);
                     return Ok(Burnt {
