@@ -671,21 +671,27 @@ fn realize<M: CellMesh>(
     Ok(reduced)
 }
 
-/// Reduce each candidate (a complex with the fire that made it) under
-/// `rule` with every tie order in `ties`, and keep the result with the fewest
-/// blocks (the first such in candidate, then tie order). The tie orders of
-/// a candidate are played as parallel tasks; only the result kept is
-/// rediscovered.
-pub fn reduce_best<M: CellMesh>(
-    mesh: &M,
-    candidates: &[(&Complex, &Walls)],
+/// The plan a reduction keeps ([`plan_best`]): the candidate it reduces and
+/// the walls it keeps of it.
+pub struct Chosen {
+    /// The candidate's index.
+    pub candidate: usize,
+    plan: Plan,
+}
+
+/// Plan the reduction of each candidate complex under `rule` with every tie
+/// order in `ties`, and keep the plan with the fewest blocks (the first such
+/// in candidate, then tie order). The tie orders of a candidate are played
+/// as parallel tasks.
+pub fn plan_best(
+    candidates: &[&Complex],
     rule: ReductionRule,
     ties: &[TieBreak],
     keep_apart: bool,
-) -> Result<Complex, InternalError> {
+) -> Result<Chosen, InternalError> {
     use rayon::prelude::*;
     let mut best: Option<(usize, Plan)> = None;
-    for (i, (complex, _)) in candidates.iter().enumerate() {
+    for (i, complex) in candidates.iter().enumerate() {
         let board = Board::new(complex);
         let plans: Vec<Plan> = ties
             .par_iter()
@@ -697,8 +703,36 @@ pub fn reduce_best<M: CellMesh>(
             }
         }
     }
-    let (i, p) = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
-    realize(mesh, candidates[i].0, candidates[i].1, &p)
+    let (candidate, plan) =
+        best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
+    Ok(Chosen { candidate, plan })
+}
+
+/// Rediscover the complex `chosen` keeps of its candidate, `complex` with
+/// the fire that made it.
+pub fn realize_chosen<M: CellMesh>(
+    mesh: &M,
+    complex: &Complex,
+    fire: &Walls,
+    chosen: &Chosen,
+) -> Result<Complex, InternalError> {
+    realize(mesh, complex, fire, &chosen.plan)
+}
+
+/// Reduce each candidate (a complex with the fire that made it) under
+/// `rule` with every tie order in `ties`, and keep the result with the fewest
+/// blocks ([`plan_best`]); only the result kept is rediscovered.
+pub fn reduce_best<M: CellMesh>(
+    mesh: &M,
+    candidates: &[(&Complex, &Walls)],
+    rule: ReductionRule,
+    ties: &[TieBreak],
+    keep_apart: bool,
+) -> Result<Complex, InternalError> {
+    let complexes: Vec<&Complex> = candidates.iter().map(|&(c, _)| c).collect();
+    let chosen = plan_best(&complexes, rule, ties, keep_apart)?;
+    let (complex, fire) = candidates[chosen.candidate];
+    realize_chosen(mesh, complex, fire, &chosen)
 }
 
 #[cfg(test)]
