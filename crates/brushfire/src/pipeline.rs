@@ -14,7 +14,9 @@ use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
-use crate::reduce::{reduce_best, McPlusRule, ReductionRule, TieBreak};
+use crate::reduce::{
+    plan_best, realize_chosen, reduce_best, Chosen, McPlusRule, ReductionRule, TieBreak,
+};
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
 
@@ -450,8 +452,8 @@ fn run_stages<'a, T: Terrain>(
             if options.validate {
                 terrain.check_refinement(&mut raw.mesh)?;
             }
-            let candidates = [(&raw.complex, &raw.walls)];
-            let (plus, mc) = reduce_both(&*raw.mesh, &candidates, ties, options, &mut stages)?;
+            let reported = (&raw.complex, &raw.walls);
+            let (plus, mc) = reduce_both(&*raw.mesh, reported, &mut [None], ties, options, &mut stages)?;
             let size = |p: &Complex, m: &Complex| (p.blocks.len() + m.blocks.len(), p.blocks.len());
             if best
                 .as_ref()
@@ -520,10 +522,27 @@ fn run_stages<'a, T: Terrain>(
         }
     }
     let ties = &orders.ties[..];
-    if options.validate {
-        terrain.check_refinement(&mut raws[0].mesh)?;
+    // The raw complex reported: the first with the fewest blocks. The
+    // others are kept for the reductions only, each as long as one may
+    // reduce it.
+    let reported = (0..raws.len())
+        .min_by_key(|&i| raws[i].complex.blocks.len())
+        .unwrap_or(0);
+    let mut raw = None;
+    let mut others = Vec::with_capacity(raws.len());
+    for (i, burnt) in raws.into_iter().enumerate() {
+        if i == reported {
+            raw = Some(burnt);
+            others.push(None);
+        } else {
+            others.push(Some((burnt.complex, burnt.walls)));
+        }
     }
-    let candidates: Vec<(&Complex, &Walls)> = raws.iter().map(|b| (&b.complex, &b.walls)).collect();
+    let mut raw = raw.expect("at least one fire");
+    if options.validate {
+        terrain.check_refinement(&mut raw.mesh)?;
+    }
+    let candidate = (&raw.complex, &raw.walls);
     log::info!(
         "{}: reducing{}",
         terrain.path().display(),
@@ -533,15 +552,15 @@ fn run_stages<'a, T: Terrain>(
             ""
         }
     );
-    let mesh: &T::Cells = &raws[0].mesh;
+    let mesh: &T::Cells = &raw.mesh;
     let (reduced, base) = match base {
         Some(base) => (
-            reduce_both(mesh, &candidates, ties, options, &mut stages),
+            reduce_both(mesh, candidate, &mut others, ties, options, &mut stages),
             base,
         ),
         None if T::REFINES => {
             // One refined mesh at a time.
-            let reduced = reduce_both(mesh, &candidates, ties, options, &mut stages);
+            let reduced = reduce_both(mesh, candidate, &mut others, ties, options, &mut stages);
             (
                 reduced,
                 base_complex(terrain, ties, options, &mut base_stages),
@@ -550,18 +569,13 @@ fn run_stages<'a, T: Terrain>(
         // No fire was left to run beside: the base complex runs beside the
         // reductions.
         None => rayon::join(
-            || reduce_both(mesh, &candidates, ties, options, &mut stages),
+            || reduce_both(mesh, candidate, &mut others, ties, options, &mut stages),
             || base_complex(terrain, ties, options, &mut base_stages),
         ),
     };
     let (mc_plus, mc) = reduced?;
     let base = base?;
     stages.add(base_stages);
-    drop(candidates);
-    let smallest = (0..raws.len())
-        .min_by_key(|&i| raws[i].complex.blocks.len())
-        .unwrap_or(0);
-    let raw = raws.swap_remove(smallest);
     Ok(finish(raw, mc_plus, mc, base, stages))
 }
 
@@ -674,66 +688,88 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
     out
 }
 
-/// Validate the smallest of the candidates (raw complexes with their fires:
-/// the one reported) and compute their MC⁺ and MC, each the smallest over
-/// the candidates and tie orders, each validated.
-/// The three jobs (the raw complex's validation, the MC⁺, the MC) run as
-/// parallel tasks: they share nothing but read-only data (the mesh's caches
-/// are filled before), so the result is the same as one after the other.
+/// A raw complex with the fire that made it, as the reductions read it.
+type Candidate = (Complex, Walls);
+
+/// Candidate `i` of [`reduce_both`]'s: `others[i]`, or the reported one in
+/// its empty place.
+fn candidate<'a>(
+    others: &'a [Option<Candidate>],
+    reported: (&'a Complex, &'a Walls),
+    i: usize,
+) -> (&'a Complex, &'a Walls) {
+    match &others[i] {
+        Some((c, w)) => (c, w),
+        None => reported,
+    }
+}
+
+/// Validate the raw complex reported (`reported`) and compute the MC⁺ and
+/// MC of the candidates, each the smallest over the candidates and tie
+/// orders, each validated. The candidates are, in fire order, `others`,
+/// whose one empty place is the reported one's. Once both reductions are
+/// planned, the candidates neither keeps are dropped (before the complexes
+/// kept are rediscovered).
+/// The raw complex's validation and the two reductions run as parallel
+/// tasks: they share nothing but read-only data (the mesh's caches are
+/// filled before), so the result is the same as one after the other.
 /// Stage times add up the tasks.
 fn reduce_both<M: CellMesh + Sync>(
     mesh: &M,
-    candidates: &[(&Complex, &Walls)],
+    reported: (&Complex, &Walls),
+    others: &mut [Option<Candidate>],
     ties: &[TieBreak],
     options: &Options,
     stages: &mut Stages,
 ) -> Result<(Complex, Complex), InternalError> {
-    let one = |rule: ReductionRule, what: &str| {
-        let mut own = Stages::default();
-        let t = std::time::Instant::now();
-        let c = reduce_best(mesh, candidates, rule, ties, options.split_self_adjacent)?;
-        own.reduce += t.elapsed();
-        check(
-            mesh,
-            &c,
-            what,
-            rule != ReductionRule::Full && !options.serial && !options.input_walls,
-            options,
-            &mut own,
-        )?;
-        Ok::<_, InternalError>((c, own))
-    };
     if options.validate {
         mesh.fill_caches();
     }
     let plus_rule = ReductionRule::McPlus(options.mc_plus_rule);
-    // Only the raw complex reported (the first with the fewest blocks, as
-    // `run_stages` picks it) is validated: the other candidates are only
-    // reduced, and their reductions are validated like any other.
-    let reported = candidates.iter().min_by_key(|(c, _)| c.blocks.len());
+    // Sparse serial construction may leave a singular arc inside a face
+    // (sectors up to 180°).
+    let on_edges = !options.serial && !options.input_walls;
     let raw = || {
         let mut own = Stages::default();
-        reported
-            .into_iter()
-            .try_for_each(|(raw, _)| {
-                // Sparse serial construction may leave a singular arc
-                // inside a face (sectors up to 180°).
-                let on_edges = !options.serial && !options.input_walls;
-                check(
-                    mesh,
-                    raw,
-                    "raw motorcycle complex",
-                    on_edges,
-                    options,
-                    &mut own,
-                )
-            })
-            .map(|()| own)
+        let what = "raw motorcycle complex";
+        check(mesh, reported.0, what, on_edges, options, &mut own).map(|()| own)
     };
-    let ((raw, plus), full) = rayon::join(
-        || rayon::join(raw, || one(plus_rule, "MC+")),
-        || one(ReductionRule::Full, "MC"),
-    );
+    let reductions = || {
+        let planned = {
+            let complexes: Vec<&Complex> = (0..others.len())
+                .map(|i| candidate(others, reported, i).0)
+                .collect();
+            let plan = |rule: ReductionRule| {
+                let t = Instant::now();
+                let chosen = plan_best(&complexes, rule, ties, options.split_self_adjacent);
+                chosen.map(|c| (c, t.elapsed()))
+            };
+            rayon::join(|| plan(plus_rule), || plan(ReductionRule::Full))
+        };
+        if let (Ok((plus, _)), Ok((full, _))) = &planned {
+            for (i, slot) in others.iter_mut().enumerate() {
+                if i != plus.candidate && i != full.candidate {
+                    *slot = None;
+                }
+            }
+        }
+        let others = &*others;
+        // Realize and validate a planned reduction (`keeps_arcs`: its rule
+        // keeps the walls at singular arcs).
+        let one = |planned: Result<(Chosen, Duration), InternalError>, what, keeps_arcs| {
+            let (chosen, planning) = planned?;
+            let mut own = Stages::default();
+            let t = Instant::now();
+            let (complex, fire) = candidate(others, reported, chosen.candidate);
+            let c = realize_chosen(mesh, complex, fire, &chosen)?;
+            own.reduce += planning + t.elapsed();
+            check(mesh, &c, what, keeps_arcs && on_edges, options, &mut own)?;
+            Ok::<_, InternalError>((c, own))
+        };
+        let (plus, full) = planned;
+        rayon::join(|| one(plus, "MC+", true), || one(full, "MC", false))
+    };
+    let (raw, (plus, full)) = rayon::join(raw, reductions);
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
     for s in [raw, a, b] {
         stages.reduce += s.reduce;
