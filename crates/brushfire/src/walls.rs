@@ -30,7 +30,7 @@ impl Walls {
         Walls {
             tagged: Bits::zeros(facets),
             feature: Vec::new(),
-            distance: Arc::new(Distances::Whole(vec![0; facets])),
+            distance: Arc::new(Distances::Short(vec![0; facets])),
             cut: Vec::new(),
             burnt: 0,
         }
@@ -104,8 +104,11 @@ impl Walls {
     /// and its torus cuts are done): a few bytes per wall facet instead of
     /// four per facet. The distances read the same at every facet.
     pub(crate) fn compact(&mut self) {
-        if let Distances::Whole(d) = &*self.distance {
-            let values = self.tagged.ones().map(|f| d[f]).collect();
+        if matches!(*self.distance, Distances::Short(_) | Distances::Whole(_)) {
+            let d = &*self.distance;
+            let values = (self.tagged.ones())
+                .map(|f| d.whole(f).expect("whole distances"))
+                .collect();
             let present = RankedBits::from_bits(&self.tagged);
             self.distance = Arc::new(Distances::Sparse(Sparse::from_parts(present, values)));
         }
@@ -114,11 +117,10 @@ impl Walls {
     /// The distance recorded for a wall facet.
     pub fn distance(&self, f: FacetId) -> Cow<'_, Rational> {
         match &*self.distance {
-            Distances::Whole(d) => Cow::Owned(Rational::from_int(i64::from(d[f.index()]))),
-            Distances::Sparse(d) => {
-                Cow::Owned(Rational::from_int(i64::from(d.get(f.index()).unwrap_or(0))))
-            }
             Distances::Exact(d) => Cow::Borrowed(&d[f.index()]),
+            whole => Cow::Owned(Rational::from_int(i64::from(
+                whole.whole(f.index()).expect("whole distances"),
+            ))),
         }
     }
 
@@ -128,12 +130,13 @@ impl Walls {
     }
 }
 
-/// Per facet, the distance a fire reached it at: whole numbers in 4 bytes
-/// while every distance is one (a hex fire's), exact rationals from the
-/// first that is not; whole numbers at some facets only, zero elsewhere,
-/// once [`Walls::compact`] has run.
+/// Per facet, the distance a fire reached it at: whole numbers in 2 bytes,
+/// then 4, while every distance is one (a hex fire's), exact rationals from
+/// the first that is not; whole numbers at some facets only, zero
+/// elsewhere, once [`Walls::compact`] has run.
 #[derive(Clone, Debug)]
 enum Distances {
+    Short(Vec<u16>),
     Whole(Vec<u32>),
     Exact(Vec<Rational>),
     Sparse(Sparse<u32>),
@@ -143,6 +146,7 @@ impl Distances {
     /// The whole distance at facet `f`, unless they are exact.
     fn whole(&self, f: usize) -> Option<u32> {
         match self {
+            Distances::Short(d) => Some(u32::from(d[f])),
             Distances::Whole(d) => Some(d[f]),
             Distances::Sparse(d) => Some(d.get(f).unwrap_or(0)),
             Distances::Exact(_) => None,
@@ -151,6 +155,7 @@ impl Distances {
 
     fn len(&self) -> usize {
         match self {
+            Distances::Short(d) => d.len(),
             Distances::Whole(d) => d.len(),
             Distances::Sparse(d) => d.len(),
             Distances::Exact(d) => d.len(),
@@ -164,6 +169,13 @@ impl Distances {
                 whole[i] = w;
             }
             *self = Distances::Whole(whole);
+        }
+        if let Distances::Short(d) = self {
+            if let Some(w) = x.to_i64().and_then(|w| u16::try_from(w).ok()) {
+                d[f] = w;
+                return;
+            }
+            *self = Distances::Whole(d.iter().map(|&w| u32::from(w)).collect());
         }
         if let Distances::Whole(d) = self {
             if let Some(w) = x.to_i64().and_then(|w| u32::try_from(w).ok()) {
@@ -189,8 +201,55 @@ impl PartialEq for Distances {
         match (self, other) {
             (Distances::Exact(a), Distances::Exact(b)) => a == b,
             (Distances::Exact(_), _) | (_, Distances::Exact(_)) => false,
+            (Distances::Short(a), Distances::Short(b)) => a == b,
             (Distances::Whole(a), Distances::Whole(b)) => a == b,
-            _ => self.len() == other.len() && (0..self.len()).all(|f| self.whole(f) == other.whole(f)),
+            _ => {
+                self.len() == other.len()
+                    && (0..self.len()).all(|f| self.whole(f) == other.whole(f))
+            }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Walls;
+    use crate::exact::Rational;
+    use crate::ids::FacetId;
+
+    /// Distances read back the same through every representation: two
+    /// bytes, four (past 65535), exact (a fraction), and compacted; a
+    /// compacted copy equals the walls it was made from, and a later burn
+    /// still lands.
+    #[test]
+    fn distances_read_back_in_every_representation() {
+        let burnt = [(3, Rational::from_int(7)), (64, Rational::from_int(70_000))];
+        let mut walls = Walls::new(200);
+        for (f, d) in &burnt {
+            walls.burn(FacetId::new(*f), d.clone());
+        }
+        let reads = |w: &Walls| (0..200).map(|f| w.distance(FacetId::new(f)).into_owned());
+        let full: Vec<Rational> = reads(&walls).collect();
+        assert_eq!(full[3], Rational::from_int(7));
+        assert_eq!(full[64], Rational::from_int(70_000));
+        assert!(full
+            .iter()
+            .enumerate()
+            .all(|(f, d)| f == 3 || f == 64 || *d == Rational::ZERO));
+        let mut compact = walls.clone();
+        compact.compact();
+        assert_eq!(reads(&compact).collect::<Vec<_>>(), full);
+        assert!(compact == walls && walls == compact);
+        compact.burn(FacetId::new(100), Rational::from_int(5));
+        assert_eq!(*compact.distance(FacetId::new(100)), Rational::from_int(5));
+        assert_eq!(
+            *compact.distance(FacetId::new(64)),
+            Rational::from_int(70_000)
+        );
+        assert!(compact != walls);
+        let half = Rational::new(1, 2).expect("a fraction");
+        compact.burn(FacetId::new(101), half.clone());
+        assert_eq!(*compact.distance(FacetId::new(101)), half);
+        assert_eq!(*compact.distance(FacetId::new(3)), Rational::from_int(7));
     }
 }
