@@ -37,17 +37,24 @@ impl ShortTransition {
 impl CellCharts {
     /// Integer charts, kept in 16 bits when every shift fits.
     pub fn integral(charts: Vec<GridTransition>) -> CellCharts {
-        let short = |t: &GridTransition| {
+        let short = |t: GridTransition| {
             let [x, y, z] = t.shift.map(i16::try_from);
             Some(ShortTransition {
                 rotation: t.rotation,
                 shift: [x.ok()?, y.ok()?, z.ok()?],
             })
         };
-        match charts.iter().map(short).collect() {
-            Some(v) => CellCharts::Short(v),
-            None => CellCharts::Grid(charts),
+        if !charts.iter().all(|&t| short(t).is_some()) {
+            return CellCharts::Grid(charts);
         }
+        // Converted in the charts' own allocation (the standard library
+        // collects in place into a smaller element), then shrunk: the two
+        // are not held at once.
+        let mut v: Vec<ShortTransition> = (charts.into_iter())
+            .map(|t| short(t).expect("checked above"))
+            .collect();
+        v.shrink_to_fit();
+        CellCharts::Short(v)
     }
 
     /// Number of cells.

@@ -122,6 +122,7 @@ pub(super) fn develop<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<BlockChart
             members.len(),
         ));
     }
+    drop(block_cells);
     Ok(BlockCharts {
         cell_block,
         cell_chart: super::CellCharts::integral(chart),
