@@ -453,7 +453,14 @@ fn run_stages<'a, T: Terrain>(
                 terrain.check_refinement(&mut raw.mesh)?;
             }
             let reported = (&raw.complex, &raw.walls);
-            let (plus, mc) = reduce_both(&*raw.mesh, reported, &mut [None], ties, options, &mut stages)?;
+            let (plus, mc) = reduce_both(
+                &*raw.mesh,
+                reported,
+                &mut [None],
+                ties,
+                options,
+                &mut stages,
+            )?;
             let size = |p: &Complex, m: &Complex| (p.blocks.len() + m.blocks.len(), p.blocks.len());
             if best
                 .as_ref()

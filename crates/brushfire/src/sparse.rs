@@ -230,11 +230,16 @@ mod tests {
             assert_eq!(ranked.count(), listed.len());
             let mut set = Bits::zeros(flags.len());
             (0..flags.len()).for_each(|i| set.set(i));
-            (0..flags.len()).filter(|&i| !flags[i]).for_each(|i| set.clear(i));
+            (0..flags.len())
+                .filter(|&i| !flags[i])
+                .for_each(|i| set.clear(i));
             assert_eq!(set, bits);
             assert_eq!(RankedBits::from_bits(&bits), ranked);
             let ones: Vec<usize> = bits.ones().collect();
-            assert_eq!(ones, (0..flags.len()).filter(|&i| flags[i]).collect::<Vec<_>>());
+            assert_eq!(
+                ones,
+                (0..flags.len()).filter(|&i| flags[i]).collect::<Vec<_>>()
+            );
             let values = expected.iter().map(|&(_, v)| v).collect();
             assert_eq!(Sparse::from_parts(ranked, values), sparse);
         }

@@ -166,7 +166,8 @@ impl Connectivity {
         self.cell_facets = vec![FacetId(0); across.len()];
         // Reserved exactly: grown by doubling, a third of it stayed unused.
         let first = |(s, &other): (usize, &u32)| other == NO_CELL || other as usize > s;
-        self.facet_halves = Vec::with_capacity(across.iter().enumerate().filter(|&x| first(x)).count());
+        self.facet_halves =
+            Vec::with_capacity(across.iter().enumerate().filter(|&x| first(x)).count());
         for (s, &other) in across.iter().enumerate() {
             if !first((s, &other)) {
                 continue;
