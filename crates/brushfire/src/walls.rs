@@ -228,8 +228,12 @@ mod tests {
         for (f, d) in &burnt {
             walls.burn(FacetId::new(*f), d.clone());
         }
-        let reads = |w: &Walls| (0..200).map(|f| w.distance(FacetId::new(f)).into_owned());
-        let full: Vec<Rational> = reads(&walls).collect();
+        let reads = |w: &Walls| -> Vec<Rational> {
+            (0..200)
+                .map(|f| w.distance(FacetId::new(f)).into_owned())
+                .collect()
+        };
+        let full = reads(&walls);
         assert_eq!(full[3], Rational::from_int(7));
         assert_eq!(full[64], Rational::from_int(70_000));
         assert!(full
@@ -238,7 +242,7 @@ mod tests {
             .all(|(f, d)| f == 3 || f == 64 || *d == Rational::ZERO));
         let mut compact = walls.clone();
         compact.compact();
-        assert_eq!(reads(&compact).collect::<Vec<_>>(), full);
+        assert_eq!(reads(&compact), full);
         assert!(compact == walls && walls == compact);
         compact.burn(FacetId::new(100), Rational::from_int(5));
         assert_eq!(*compact.distance(FacetId::new(100)), Rational::from_int(5));
