@@ -243,7 +243,8 @@ mod tests {
         let mut compact = walls.clone();
         compact.compact();
         assert_eq!(reads(&compact), full);
-        assert!(compact == walls && walls == compact);
+        assert_eq!(compact, walls);
+        assert_eq!(walls, compact);
         compact.burn(FacetId::new(100), Rational::from_int(5));
         assert_eq!(*compact.distance(FacetId::new(100)), Rational::from_int(5));
         assert_eq!(
