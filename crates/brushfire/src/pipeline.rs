@@ -14,7 +14,7 @@ use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
-use crate::reduce::{reduce_best, McPlusRule, ReductionRule, TieBreak};
+use crate::reduce::{reduce_best, Candidates, McPlusRule, ReductionRule, TieBreak};
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
 
@@ -673,11 +673,13 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
 
 /// Validate the smallest of the candidates (raw complexes with their fires:
 /// the one reported) and compute their MC⁺ and MC, each the smallest over
-/// the candidates and tie orders, each validated.
-/// The three jobs (the raw complex's validation, the MC⁺, the MC) run as
-/// parallel tasks: they share nothing but read-only data (the mesh's caches
-/// are filled before), so the result is the same as one after the other.
-/// Stage times add up the tasks.
+/// the candidates and tie orders, each validated (a reduction that is the
+/// reported raw complex unchanged was validated as that: the MC⁺'s checks
+/// are the raw complex's, the MC's a part of them).
+/// The jobs (the raw complex's validation; the boards of the candidates,
+/// then the MC⁺ and the MC) run as parallel tasks: they share nothing but
+/// read-only data (the mesh's caches are filled before), so the result is
+/// the same as one after the other. Stage times add up the tasks.
 fn reduce_both<M: CellMesh + Sync>(
     mesh: &M,
     candidates: &[(&Complex, &Walls)],
@@ -685,40 +687,42 @@ fn reduce_both<M: CellMesh + Sync>(
     options: &Options,
     stages: &mut Stages,
 ) -> Result<(Complex, Complex), InternalError> {
-    let one = |rule: ReductionRule, what: &str| {
+    // Only the raw complex reported (the first with the fewest blocks, as
+    // `run_stages` picks it) is validated: the other candidates are only
+    // reduced, and their reductions are validated like any other.
+    let reported = (0..candidates.len()).min_by_key(|&i| candidates[i].0.blocks.len());
+    let one = |boards: &Candidates, rule: ReductionRule, what: &str| {
         let mut own = Stages::default();
         let t = std::time::Instant::now();
-        let c = reduce_best(mesh, candidates, rule, ties, options.split_self_adjacent)?;
+        let r = reduce_best(mesh, boards, rule, ties, options.split_self_adjacent)?;
         own.reduce += t.elapsed();
-        check(
-            mesh,
-            &c,
-            what,
-            rule != ReductionRule::Full && !options.serial && !options.input_walls,
-            options,
-            &mut own,
-        )?;
-        Ok::<_, InternalError>((c, own))
+        if r.unchanged.is_none() || r.unchanged != reported {
+            check(
+                mesh,
+                &r.complex,
+                what,
+                rule != ReductionRule::Full && !options.serial && !options.input_walls,
+                options,
+                &mut own,
+            )?;
+        }
+        Ok::<_, InternalError>((r.complex, own))
     };
     if options.validate {
         mesh.fill_caches();
     }
     let plus_rule = ReductionRule::McPlus(options.mc_plus_rule);
-    // Only the raw complex reported (the first with the fewest blocks, as
-    // `run_stages` picks it) is validated: the other candidates are only
-    // reduced, and their reductions are validated like any other.
-    let reported = candidates.iter().min_by_key(|(c, _)| c.blocks.len());
     let raw = || {
         let mut own = Stages::default();
         reported
             .into_iter()
-            .try_for_each(|(raw, _)| {
+            .try_for_each(|i| {
                 // Sparse serial construction may leave a singular arc
                 // inside a face (sectors up to 180°).
                 let on_edges = !options.serial && !options.input_walls;
                 check(
                     mesh,
-                    raw,
+                    candidates[i].0,
                     "raw motorcycle complex",
                     on_edges,
                     options,
@@ -727,11 +731,19 @@ fn reduce_both<M: CellMesh + Sync>(
             })
             .map(|()| own)
     };
-    let ((raw, plus), full) = rayon::join(
-        || rayon::join(raw, || one(plus_rule, "MC+")),
-        || one(ReductionRule::Full, "MC"),
-    );
+    let reduce = || {
+        let t = std::time::Instant::now();
+        let boards = Candidates::new(candidates, ties);
+        let made = t.elapsed();
+        let (plus, full) = rayon::join(
+            || one(&boards, plus_rule, "MC+"),
+            || one(&boards, ReductionRule::Full, "MC"),
+        );
+        (made, plus, full)
+    };
+    let (raw, (made, plus, full)) = rayon::join(raw, reduce);
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
+    stages.reduce += made;
     for s in [raw, a, b] {
         stages.reduce += s.reduce;
         stages.validate += s.validate;
@@ -740,7 +752,8 @@ fn reduce_both<M: CellMesh + Sync>(
 }
 
 /// Validate a base complex (burnt into `walls`), reduce it fully (the
-/// smallest over the tie orders) and validate the result: its BC⁻.
+/// smallest over the tie orders) and validate the result, unless it is the
+/// base complex unchanged: its BC⁻.
 fn reduce_base<M: CellMesh>(
     mesh: &M,
     bc: &Complex,
@@ -751,24 +764,27 @@ fn reduce_base<M: CellMesh>(
 ) -> Result<Complex, InternalError> {
     check(mesh, bc, "base complex", true, options, stages)?;
     let t = std::time::Instant::now();
+    let list = [(bc, walls)];
     let reduced = reduce_best(
         mesh,
-        &[(bc, walls)],
+        &Candidates::new(&list, ties),
         ReductionRule::Full,
         ties,
         options.split_self_adjacent,
     );
     stages.reduce += t.elapsed();
     let reduced = reduced?;
-    check(
-        mesh,
-        &reduced,
-        "reduced base complex",
-        false,
-        options,
-        stages,
-    )?;
-    Ok(reduced)
+    if reduced.unchanged.is_none() {
+        check(
+            mesh,
+            &reduced.complex,
+            "reduced base complex",
+            false,
+            options,
+            stages,
+        )?;
+    }
+    Ok(reduced.complex)
 }
 
 /// Validate `complex` when `options` ask for it (with `singular_on_edges`,

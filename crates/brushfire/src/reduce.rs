@@ -12,8 +12,10 @@
 
 use std::collections::BinaryHeap;
 
+use rayon::prelude::*;
+
 use crate::cells::CellMesh;
-use crate::complex::{discover, BlockFace, Complex, Discovered, WallSide};
+use crate::complex::{discover, BlockFace, Complex, Discovered, Wall, WallSide};
 use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::{Dir, Rotation};
@@ -149,7 +151,9 @@ struct Board {
     distance: Vec<u32>,
     /// Per wall: the rank of its reach.
     reach: Vec<u32>,
-    area: Vec<Rational>,
+    /// Per wall: its area, negated (a smaller wall's key is larger), when
+    /// a game orders ties by area.
+    area: Areas,
     /// The arc of each wall-arc entry.
     arc_of: Vec<ArcId>,
     /// Per wall: its arcs.
@@ -163,6 +167,29 @@ struct Board {
     /// Per arc: true when it never becomes trivial (singular or feature).
     arc_kept: Vec<bool>,
     blocks: usize,
+}
+
+/// The walls' negated areas a board keeps for [`TieBreak::SmallArea`].
+enum Areas {
+    /// No game orders ties by area.
+    Unused,
+    /// Whole numbers whose absolute values add up to an `i64` (every hex
+    /// mesh's: a facet is a unit square), so every merged wall's fits too.
+    Whole(Vec<i64>),
+    /// Exact values.
+    Exact(Vec<Rational>),
+}
+
+impl Areas {
+    fn of(walls: &[Wall]) -> Areas {
+        let whole: Option<Vec<i64>> = walls.iter().map(|w| w.area.to_i64()).collect();
+        let fits =
+            |v: &[i64]| (v.iter()).try_fold(0i64, |sum, a| sum.checked_add(a.checked_abs()?));
+        match whole {
+            Some(v) if fits(&v).is_some() => Areas::Whole(v.into_iter().map(|a| -a).collect()),
+            _ => Areas::Exact(walls.iter().map(|w| -&w.area).collect()),
+        }
+    }
 }
 
 /// Offsets of consecutive runs of the given lengths (one more than runs).
@@ -187,7 +214,8 @@ fn ranks<'a>(values: impl Iterator<Item = &'a Rational> + Clone) -> Vec<u32> {
 }
 
 impl Board {
-    fn new(complex: &Complex) -> Board {
+    /// The board of `complex`; with `small_area`, the walls' areas too.
+    fn new(complex: &Complex, small_area: bool) -> Board {
         let face_lists = complex.blocks.iter().flat_map(|b| b.faces.iter());
         let walls = &complex.walls;
         let arcs = &complex.arcs;
@@ -201,7 +229,11 @@ impl Board {
             feature: walls.iter().map(|w| w.feature).collect(),
             distance: ranks(walls.iter().map(|w| &w.distance)),
             reach: ranks(walls.iter().map(|w| &w.reach)),
-            area: walls.iter().map(|w| w.area.clone()).collect(),
+            area: if small_area {
+                Areas::of(walls)
+            } else {
+                Areas::Unused
+            },
             arc_of: walls.iter().flat_map(|w| w.arcs.iter().copied()).collect(),
             wall_arcs: Lists::from_ranges(&starts(walls.iter().map(|w| w.arcs.len()))),
             arc_walls: (arcs.iter())
@@ -227,11 +259,55 @@ fn slot(b: BlockId, d: Dir) -> usize {
     6 * b.index() + d.index()
 }
 
+/// A heap key's tie criterion ([`Key::second`]): a rank, or a wall's
+/// negated area. A game plays in `i64` unless it orders by areas that are
+/// not whole numbers.
+trait Criterion: Ord + Clone {
+    /// The criterion of a rank.
+    fn rank(r: u32) -> Self;
+    /// The negated area of two walls merged.
+    fn plus(&self, other: &Self) -> Self;
+    /// The board's negated areas in this type (empty when it keeps them in
+    /// the other).
+    fn areas(areas: &Areas) -> &[Self];
+}
+
+impl Criterion for i64 {
+    fn rank(r: u32) -> i64 {
+        i64::from(r)
+    }
+    fn plus(&self, other: &i64) -> i64 {
+        self + other
+    }
+    fn areas(areas: &Areas) -> &[i64] {
+        match areas {
+            Areas::Whole(v) => v,
+            _ => &[],
+        }
+    }
+}
+
+impl Criterion for Rational {
+    fn rank(r: u32) -> Rational {
+        Rational::from_int(i64::from(r))
+    }
+    fn plus(&self, other: &Rational) -> Rational {
+        self + other
+    }
+    fn areas(areas: &Areas) -> &[Rational] {
+        match areas {
+            Areas::Exact(v) => v,
+            _ => &[],
+        }
+    }
+}
+
 /// One play of the retraction game on block faces, walls and arcs.
 ///
 /// Walls are pieces that merge (union-find) when the arc between them
 /// becomes trivial: two walls left, flat on both sides, not singular.
-struct Retraction<'a> {
+/// A game keeps its memory when it restarts on another board.
+struct Retraction<'a, S: Criterion> {
     board: &'a Board,
     faces: Lists,
     sides: Vec<[Option<BlockFace>; 2]>,
@@ -248,10 +324,13 @@ struct Retraction<'a> {
     distance: Vec<u32>,
     /// Per wall root: the rank of its reach.
     reach: Vec<u32>,
-    /// Per wall root: its area (kept only for [`TieBreak::SmallArea`]).
-    area: Vec<Rational>,
-    /// Per block face: the key of the entry waiting in the heap for it.
-    pending: Vec<Option<Key>>,
+    /// Per wall root: its negated area (kept only for [`TieBreak::SmallArea`]).
+    area: Vec<S>,
+    /// Per block face: the key of the entry waiting in the heap for it
+    /// ([`Key::none`] when there is none).
+    pending: Vec<Key<S>>,
+    /// The removable walls waiting, each with its block face's slot.
+    heap: BinaryHeap<(Key<S>, u32)>,
     tie: TieBreak,
     /// Per wall root: its arcs (entries of `board.arc_of`).
     wall_arcs: Lists,
@@ -273,50 +352,81 @@ struct Group {
 
 /// Heap order: distance rank, then the tie order's criterion, then wall id.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
-struct Key {
+struct Key<S> {
     distance: u32,
-    second: Second,
+    second: S,
     id: i64,
 }
 
-/// The tie order's criterion.
-#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Second {
-    Rank(i64),
-    Area(Rational),
+impl<S: Criterion> Key<S> {
+    /// No key: what a block face with no entry waiting holds (no wall's
+    /// distance rank is `u32::MAX`).
+    fn none() -> Key<S> {
+        Key {
+            distance: u32::MAX,
+            second: S::rank(0),
+            id: 0,
+        }
+    }
 }
 
-impl<'a> Retraction<'a> {
-    fn new(board: &'a Board, rule: ReductionRule, tie: TieBreak) -> Retraction<'a> {
-        let walls = board.sides.len();
-        Retraction {
+impl<'a, S: Criterion> Retraction<'a, S> {
+    fn new(board: &'a Board, rule: ReductionRule, tie: TieBreak) -> Retraction<'a, S> {
+        let mut game = Retraction {
             board,
-            faces: board.faces.clone(),
-            sides: board.sides.clone(),
-            rotation: board.rotation.clone(),
-            alive: vec![true; walls],
-            parent: (0..walls as u32).collect(),
-            protected: match rule {
-                ReductionRule::McPlus(McPlusRule::ArcOrNode) => board.at_singularity.clone(),
-                _ => board.at_singular_arc.clone(),
-            },
-            fixed: board.feature.clone(),
+            faces: Lists::default(),
+            sides: Vec::new(),
+            rotation: Vec::new(),
+            alive: Vec::new(),
+            parent: Vec::new(),
+            protected: Vec::new(),
+            fixed: Vec::new(),
             keep_apart: false,
-            distance: board.distance.clone(),
-            reach: board.reach.clone(),
-            area: if tie == TieBreak::SmallArea {
-                board.area.clone()
-            } else {
-                Vec::new()
-            },
-            pending: vec![None; 6 * board.blocks()],
+            distance: Vec::new(),
+            reach: Vec::new(),
+            area: Vec::new(),
+            pending: Vec::new(),
+            heap: BinaryHeap::new(),
             tie,
-            wall_arcs: board.wall_arcs.clone(),
-            arc_walls: board.arc_walls.clone(),
-            arc_len: board.arc_len.clone(),
-            blocks: board.blocks(),
+            wall_arcs: Lists::default(),
+            arc_walls: Vec::new(),
+            arc_len: Vec::new(),
+            blocks: 0,
             rule,
+        };
+        game.restart(board);
+        game
+    }
+
+    /// Set the game up at the start of `board`, reusing its memory.
+    fn restart(&mut self, board: &'a Board) {
+        let walls = board.sides.len();
+        self.board = board;
+        self.faces.clone_from(&board.faces);
+        self.sides.clone_from(&board.sides);
+        self.rotation.clone_from(&board.rotation);
+        self.alive.clear();
+        self.alive.resize(walls, true);
+        self.parent.clear();
+        self.parent.extend(0..walls as u32);
+        self.protected.clone_from(match self.rule {
+            ReductionRule::McPlus(McPlusRule::ArcOrNode) => &board.at_singularity,
+            _ => &board.at_singular_arc,
+        });
+        self.fixed.clone_from(&board.feature);
+        self.distance.clone_from(&board.distance);
+        self.reach.clone_from(&board.reach);
+        self.area.clear();
+        if self.tie == TieBreak::SmallArea {
+            self.area.extend_from_slice(S::areas(&board.area));
         }
+        self.pending.clear();
+        self.pending.resize(6 * board.blocks(), Key::none());
+        self.heap.clear();
+        self.wall_arcs.clone_from(&board.wall_arcs);
+        self.arc_walls.clone_from(&board.arc_walls);
+        self.arc_len.clone_from(&board.arc_len);
+        self.blocks = board.blocks();
     }
 
     fn root(&mut self, w: WallId) -> WallId {
@@ -399,19 +509,19 @@ impl<'a> Retraction<'a> {
             })
     }
 
-    fn key(&self, g: &Group) -> Key {
+    fn key(&self, g: &Group) -> Key<S> {
         let r = self.find(g.first).index();
         let id = g.low.index() as i64;
-        let (reach, low) = (self.reach[r] as i64, -id);
+        let (reach, low) = (S::rank(self.reach[r]), -id);
         let (second, id) = match self.tie {
-            TieBreak::ReachLowId => (Second::Rank(reach), low),
-            TieBreak::ReachHighId => (Second::Rank(reach), id),
-            TieBreak::LowId => (Second::Rank(0), low),
-            TieBreak::SmallArea => (Second::Area(-&self.area[r]), low),
+            TieBreak::ReachLowId => (reach, low),
+            TieBreak::ReachHighId => (reach, id),
+            TieBreak::LowId => (S::rank(0), low),
+            TieBreak::SmallArea => (self.area[r].clone(), low),
             TieBreak::Random(seed) => {
-                let first = if seed % 2 == 0 { reach } else { 0 };
+                let first = if seed % 2 == 0 { reach } else { S::rank(0) };
                 let shuffled = (crate::seeded::mix(seed, id as u64) >> 1) as i64;
-                (Second::Rank(first), shuffled)
+                (first, shuffled)
             }
         };
         Key {
@@ -424,9 +534,9 @@ impl<'a> Retraction<'a> {
     /// Queue the removable wall on face `d` of `b`, if any, unless the same
     /// entry is already waiting. A wall is queued under the lower of its two
     /// block faces.
-    fn offer(&mut self, heap: &mut BinaryHeap<(Key, BlockId, Dir)>, b: BlockId, d: Dir) {
+    fn offer(&mut self, b: BlockId, d: Dir) {
         let Some(g) = self.group(b, d) else {
-            self.pending[slot(b, d)] = None;
+            self.pending[slot(b, d)] = Key::none();
             return;
         };
         let (b, d) = if (g.far.block, g.far.face) < (b, d) {
@@ -435,10 +545,10 @@ impl<'a> Retraction<'a> {
             (b, d)
         };
         let key = self.key(&g);
-        let pending = &mut self.pending[slot(b, d)];
-        if pending.as_ref() != Some(&key) {
-            *pending = Some(key.clone());
-            heap.push((key, b, d));
+        let at = slot(b, d);
+        if self.pending[at] != key {
+            self.pending[at] = key.clone();
+            self.heap.push((key, at as u32));
         }
     }
 
@@ -536,7 +646,7 @@ impl<'a> Retraction<'a> {
                 self.distance[x] = self.distance[x].min(self.distance[y]);
                 self.reach[x] = self.reach[x].max(self.reach[y]);
                 if !self.area.is_empty() {
-                    self.area[x] = &self.area[x] + &self.area[y];
+                    self.area[x] = self.area[x].plus(&self.area[y]);
                 }
                 self.wall_arcs.append(x, y);
             }
@@ -551,24 +661,25 @@ impl<'a> Retraction<'a> {
 
     /// Play the game to the end; return how many blocks are left.
     fn run(&mut self) -> usize {
-        let mut heap: BinaryHeap<(Key, BlockId, Dir)> = BinaryHeap::new();
         for b in 0..self.board.blocks() {
             for d in Dir::ALL {
-                self.offer(&mut heap, BlockId::new(b), d);
+                self.offer(BlockId::new(b), d);
             }
         }
-        while let Some((key, b, d)) = heap.pop() {
-            if self.pending[slot(b, d)].as_ref() != Some(&key) {
+        while let Some((key, at)) = self.heap.pop() {
+            let at = at as usize;
+            if self.pending[at] != key {
                 continue;
             }
-            self.pending[slot(b, d)] = None;
+            self.pending[at] = Key::none();
+            let (b, d) = (BlockId::new(at / 6), Dir::ALL[at % 6]);
             let Some(g) = self.group(b, d) else { continue };
             if self.key(&g) != key {
                 continue;
             }
             for changed in last_occurrences(self.remove(&g)) {
                 for d in Dir::ALL {
-                    self.offer(&mut heap, changed, d);
+                    self.offer(changed, d);
                 }
             }
         }
@@ -595,8 +706,8 @@ fn last_occurrences(blocks: Vec<BlockId>) -> Vec<BlockId> {
 /// irreducible complex); with `keep_apart`, not those whose removal would
 /// make a block meet itself.
 pub fn removable_walls(complex: &Complex, rule: ReductionRule, keep_apart: bool) -> Vec<WallId> {
-    let board = Board::new(complex);
-    let mut r = Retraction::new(&board, rule, TieBreak::ReachLowId);
+    let board = Board::new(complex, false);
+    let mut r = Retraction::<i64>::new(&board, rule, TieBreak::ReachLowId);
     r.keep_apart = keep_apart;
     let mut out = Vec::new();
     for b in 0..complex.blocks.len() {
@@ -611,20 +722,83 @@ pub fn removable_walls(complex: &Complex, rule: ReductionRule, keep_apart: bool)
     out
 }
 
-/// The outcome of playing the retraction game once.
+/// Complexes to reduce, each with the fire that made it, and the boards
+/// their games start from (made once, for every rule).
+pub struct Candidates<'a> {
+    list: &'a [(&'a Complex, &'a Walls)],
+    boards: Vec<Board>,
+}
+
+impl<'a> Candidates<'a> {
+    /// The boards of `list`, made in parallel, for games in the tie orders
+    /// `ties`.
+    pub fn new(list: &'a [(&'a Complex, &'a Walls)], ties: &[TieBreak]) -> Candidates<'a> {
+        let small_area = ties.contains(&TieBreak::SmallArea);
+        Candidates {
+            list,
+            boards: list
+                .par_iter()
+                .map(|(c, _)| Board::new(c, small_area))
+                .collect(),
+        }
+    }
+}
+
+/// The outcome of the best game: how many blocks it left, on which
+/// candidate, and which walls it kept.
 struct Plan {
     blocks: usize,
+    candidate: usize,
     alive: Vec<bool>,
 }
 
-fn plan(board: &Board, rule: ReductionRule, tie: TieBreak, keep_apart: bool) -> Plan {
-    let mut game = Retraction::new(board, rule, tie);
+/// Play `game` (made on first use, else restarted) on `board`; return the
+/// blocks left and the walls kept.
+fn play<'a, 'g, S: Criterion>(
+    game: &'g mut Option<Retraction<'a, S>>,
+    board: &'a Board,
+    rule: ReductionRule,
+    tie: TieBreak,
+    keep_apart: bool,
+) -> (usize, &'g [bool]) {
+    let game = match game {
+        Some(g) => {
+            g.restart(board);
+            g
+        }
+        None => game.insert(Retraction::new(board, rule, tie)),
+    };
     game.keep_apart = keep_apart;
-    let blocks = game.run();
-    Plan {
-        blocks,
-        alive: game.alive,
+    (game.run(), &game.alive)
+}
+
+/// The best game in tie order `tie` over all boards: the fewest blocks,
+/// the first such. One game's memory serves every board.
+fn best_game(
+    boards: &[Board],
+    rule: ReductionRule,
+    tie: TieBreak,
+    keep_apart: bool,
+) -> Option<Plan> {
+    let mut whole: Option<Retraction<i64>> = None;
+    let mut exact: Option<Retraction<Rational>> = None;
+    let mut best: Option<Plan> = None;
+    for (candidate, board) in boards.iter().enumerate() {
+        let (blocks, alive) = match (tie, &board.area) {
+            (TieBreak::SmallArea, Areas::Exact(_)) => {
+                play(&mut exact, board, rule, tie, keep_apart)
+            }
+            _ => play(&mut whole, board, rule, tie, keep_apart),
+        };
+        if best.as_ref().is_none_or(|b| blocks < b.blocks) {
+            best = Some(Plan {
+                blocks,
+                candidate,
+                alive: alive.to_vec(),
+            });
+        }
     }
+    best
 }
 
 /// Rediscover the complex of the walls a plan keeps.
@@ -634,11 +808,6 @@ fn realize<M: CellMesh>(
     fire: &Walls,
     plan: &Plan,
 ) -> Result<Complex, InternalError> {
-    if plan.alive.iter().all(|&a| a) {
-        // Nothing retracted: discovery of the same walls gives the complex
-        // back.
-        return Ok(complex.clone());
-    }
     let mut walls = fire.clone();
     for (w, wall) in complex.walls.iter().enumerate() {
         if !plan.alive[w] {
@@ -671,34 +840,44 @@ fn realize<M: CellMesh>(
     Ok(reduced)
 }
 
-/// Reduce each candidate (a complex with the fire that made it) under
-/// `rule` with every tie order in `ties`, and keep the result with the fewest
-/// blocks (the first such in candidate, then tie order). The tie orders of
-/// a candidate are played as parallel tasks; only the result kept is
-/// rediscovered.
+/// A reduction's result.
+pub struct Reduced {
+    /// The reduced complex.
+    pub complex: Complex,
+    /// The candidate it is, unchanged, when the best game retracted nothing.
+    pub unchanged: Option<usize>,
+}
+
+/// Reduce each candidate under `rule` with every tie order in `ties`, and
+/// keep the result with the fewest blocks (the first such in candidate,
+/// then tie order). The tie orders are played as parallel tasks, each over
+/// every candidate in turn; only the result kept is rediscovered (a plan
+/// that retracts nothing gives its candidate back).
 pub fn reduce_best<M: CellMesh>(
     mesh: &M,
-    candidates: &[(&Complex, &Walls)],
+    candidates: &Candidates,
     rule: ReductionRule,
     ties: &[TieBreak],
     keep_apart: bool,
-) -> Result<Complex, InternalError> {
-    use rayon::prelude::*;
-    let mut best: Option<(usize, Plan)> = None;
-    for (i, (complex, _)) in candidates.iter().enumerate() {
-        let board = Board::new(complex);
-        let plans: Vec<Plan> = ties
-            .par_iter()
-            .map(|&tie| plan(&board, rule, tie, keep_apart))
-            .collect();
-        for p in plans {
-            if best.as_ref().is_none_or(|(_, b)| p.blocks < b.blocks) {
-                best = Some((i, p));
-            }
-        }
+) -> Result<Reduced, InternalError> {
+    let per_tie: Vec<Option<Plan>> = ties
+        .par_iter()
+        .map(|&tie| best_game(&candidates.boards, rule, tie, keep_apart))
+        .collect();
+    // The first of the fewest blocks in candidate order, then tie order.
+    let best = (per_tie.into_iter().flatten()).min_by_key(|p| (p.blocks, p.candidate));
+    let p = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
+    let (complex, fire) = candidates.list[p.candidate];
+    if p.alive.iter().all(|&a| a) {
+        return Ok(Reduced {
+            complex: complex.clone(),
+            unchanged: Some(p.candidate),
+        });
     }
-    let (i, p) = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
-    realize(mesh, candidates[i].0, candidates[i].1, &p)
+    Ok(Reduced {
+        complex: realize(mesh, complex, fire, &p)?,
+        unchanged: None,
+    })
 }
 
 #[cfg(test)]

@@ -7,12 +7,31 @@
 const END: u32 = u32::MAX;
 
 /// Lists of entries `0..n`, each entry in at most one list.
-#[derive(Clone, Debug)]
+#[derive(Debug, Default)]
 pub(super) struct Lists {
     next: Vec<u32>,
     head: Vec<u32>,
     tail: Vec<u32>,
     len: Vec<u32>,
+}
+
+impl Clone for Lists {
+    fn clone(&self) -> Lists {
+        Lists {
+            next: self.next.clone(),
+            head: self.head.clone(),
+            tail: self.tail.clone(),
+            len: self.len.clone(),
+        }
+    }
+
+    /// A copy of `source` in this one's memory (a game restarting).
+    fn clone_from(&mut self, source: &Lists) {
+        self.next.clone_from(&source.next);
+        self.head.clone_from(&source.head);
+        self.tail.clone_from(&source.tail);
+        self.len.clone_from(&source.len);
+    }
 }
 
 impl Lists {
