@@ -65,8 +65,9 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
     if !charts.tori.is_empty() {
         return Ok(Discovered::Tori(charts.tori));
     }
-    let is_arc = walls::classify_edges(mesh, walls)?;
-    let parts = walls::components(mesh, walls, &is_arc)?;
+    let edges = walls::classify_edges(mesh, walls)?;
+    let parts = walls::components(mesh, walls, &edges)?;
+    let is_arc = edges.is_arc;
     let singular_vertex = singular_vertices(mesh);
     let mut wall_list = walls::assemble(
         mesh,

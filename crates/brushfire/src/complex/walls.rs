@@ -50,48 +50,96 @@ pub(super) fn sectors<'a>(
 /// Edges per parallel task in the passes over all edges.
 const EDGE_CHUNK: usize = 1 << 14;
 
+/// Per edge: true when a wall facet has it. Only such edges can be arc
+/// edges or join two wall facets, so only their fans are looked at.
+fn wall_edges<M: CellMesh>(mesh: &M, walls: &Walls) -> Vec<bool> {
+    let mut out = vec![false; mesh.edge_count()];
+    for f in 0..mesh.facet_count() {
+        let f = FacetId::new(f);
+        if walls.is_tagged(f) {
+            for e in mesh.facet_edges(f).iter() {
+                out[e.index()] = true;
+            }
+        }
+    }
+    out
+}
+
+/// Two wall facets across a non-arc edge, and whether their flip bits
+/// differ ([`components`]).
+type Join = (u32, u32, bool);
+
+/// The edges, classified: per edge whether it is an arc edge, and the
+/// joins across the others.
+pub(super) struct Edges {
+    pub is_arc: Vec<bool>,
+    joins: Vec<Join>,
+}
+
 /// Classify every edge: an arc edge is singular or a feature edge, or has three or more wall
 /// facets, or has two that meet at an angle. An edge with a single wall facet
-/// would be an open wall end, which no fire leaves. Runs in parallel chunks
-/// of edges; the error reported is the one at the lowest edge.
-pub(super) fn classify_edges<M: CellMesh>(
-    mesh: &M,
-    walls: &Walls,
-) -> Result<Vec<bool>, InternalError> {
+/// would be an open wall end, which no fire leaves. Across a non-arc edge
+/// with two wall facets, the two facets lie in one wall, and their flip bits
+/// differ exactly when the sector between them leaves one through its first
+/// half-facet and enters the other through its first (or neither): each
+/// such edge gives a join of the two facets with that parity. Runs in
+/// parallel chunks of edges; the error reported is the one at the lowest
+/// edge, and the joins are in edge order.
+pub(super) fn classify_edges<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Edges, InternalError> {
+    let near_wall = wall_edges(mesh, walls);
     let mut is_arc = vec![false; mesh.edge_count()];
-    let outcomes: Vec<Result<(), InternalError>> = is_arc
+    let outcomes: Vec<Result<Vec<Join>, InternalError>> = is_arc
         .par_chunks_mut(EDGE_CHUNK)
         .enumerate()
         .map(|(k, chunk)| {
             let mut tagged = Vec::new();
+            let mut joins = Vec::new();
             for (i, arc) in chunk.iter_mut().enumerate() {
-                *arc = is_arc_edge(mesh, walls, EdgeId::new(k * EDGE_CHUNK + i), &mut tagged)?;
+                let e = EdgeId::new(k * EDGE_CHUNK + i);
+                if !near_wall[e.index()] {
+                    inside_block(mesh, e)?;
+                    continue;
+                }
+                let (is, join) = classify_edge(mesh, walls, e, &mut tagged)?;
+                *arc = is;
+                joins.extend(join);
             }
-            Ok(())
+            Ok(joins)
         })
         .collect();
-    outcomes.into_iter().collect::<Result<(), _>>()?;
-    Ok(is_arc)
+    let joins = outcomes.into_iter().collect::<Result<Vec<_>, _>>()?;
+    Ok(Edges {
+        is_arc,
+        joins: joins.concat(),
+    })
 }
 
-/// Whether `e` is an arc edge ([`classify_edges`]), `tagged` a scratch buffer.
-fn is_arc_edge<M: CellMesh>(
-    mesh: &M,
-    walls: &Walls,
-    e: EdgeId,
-    tagged: &mut Vec<usize>,
-) -> Result<bool, InternalError> {
-    let fan = mesh.edge_fan(e);
-    tagged_into(&fan, walls, tagged);
-    match tagged.len() {
-        0 if mesh.is_singular(e) || mesh.is_feature_edge(e) => Err(InternalError::new(
+/// Refuse a singular or feature edge `e` with no wall facet around it.
+fn inside_block<M: CellMesh>(mesh: &M, e: EdgeId) -> Result<(), InternalError> {
+    if mesh.is_singular(e) || mesh.is_feature_edge(e) {
+        return Err(InternalError::new(
             "discovery",
             format!(
                 "singular or feature edge {} lies inside a block",
                 super::edge_name(mesh, e)
             ),
-        )),
-        0 => Ok(false),
+        ));
+    }
+    Ok(())
+}
+
+/// Whether `e` is an arc edge ([`classify_edges`]), and its join when it is
+/// not one and has wall facets; `tagged` a scratch buffer.
+fn classify_edge<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    e: EdgeId,
+    tagged: &mut Vec<usize>,
+) -> Result<(bool, Option<Join>), InternalError> {
+    let fan = mesh.edge_fan(e);
+    tagged_into(&fan, walls, tagged);
+    match tagged.len() {
+        0 => inside_block(mesh, e).map(|()| (false, None)),
         1 => Err(InternalError::new(
             "discovery",
             format!("edge {} is an open wall end", super::edge_name(mesh, e)),
@@ -99,7 +147,16 @@ fn is_arc_edge<M: CellMesh>(
         t => {
             let bent = sectors(&fan, tagged)
                 .any(|(first, count)| mesh.sector_quarter_turns(e, first, count) != 2);
-            Ok(mesh.is_singular(e) || mesh.is_feature_edge(e) || t >= 3 || bent)
+            if mesh.is_singular(e) || mesh.is_feature_edge(e) || t >= 3 || bent {
+                return Ok((true, None));
+            }
+            // Two wall facets: the sector that runs from facet p to facet q.
+            let (p, q) = (tagged[0], tagged[1]);
+            let n = fan.cells.len();
+            let h_p = mesh.half_facet_of(fan.facets[p], fan.cells[p]);
+            let h_q = mesh.half_facet_of(fan.facets[q], fan.cells[(q + n - 1) % n]);
+            let differ = is_first(mesh, h_p) != is_first(mesh, h_q);
+            Ok((false, Some((fan.facets[p].0, fan.facets[q].0, differ))))
         }
     }
 }
@@ -122,49 +179,19 @@ pub(super) struct WallParts {
     pub wall_facets: Vec<Vec<FacetId>>,
 }
 
-/// Across a non-arc edge with two wall facets, the two facets lie in one
-/// wall, and their flip bits differ exactly when the sector between them
-/// leaves one through its first half-facet and enters the other through
-/// its first (or neither): each edge gives the two facets and that parity.
-fn joins<M: CellMesh>(mesh: &M, walls: &Walls, is_arc: &[bool]) -> Vec<(u32, u32, bool)> {
-    let ne = mesh.edge_count();
-    let chunks: Vec<Vec<(u32, u32, bool)>> = (0..ne.div_ceil(EDGE_CHUNK))
-        .into_par_iter()
-        .map(|k| {
-            let mut tagged = Vec::new();
-            let mut out = Vec::new();
-            let first = k * EDGE_CHUNK;
-            let chunk = &is_arc[first..(first + EDGE_CHUNK).min(ne)];
-            for (i, _) in chunk.iter().enumerate().filter(|(_, &arc)| !arc) {
-                let fan = mesh.edge_fan(EdgeId::new(first + i));
-                tagged_into(&fan, walls, &mut tagged);
-                let &[p, q] = &tagged[..] else { continue };
-                // The sector that runs from facet p to facet q.
-                let n = fan.cells.len();
-                let h_p = mesh.half_facet_of(fan.facets[p], fan.cells[p]);
-                let h_q = mesh.half_facet_of(fan.facets[q], fan.cells[(q + n - 1) % n]);
-                let differ = is_first(mesh, h_p) != is_first(mesh, h_q);
-                out.push((fan.facets[p].0, fan.facets[q].0, differ));
-            }
-            out
-        })
-        .collect();
-    chunks.concat()
-}
-
 /// Walls as the components of tagged facets joined across non-arc edges
-/// ([`joins`]), in a parity union-find. Walls are numbered in the canonical
+/// ([`classify_edges`]), in a parity union-find. Walls are numbered in the canonical
 /// order of their first facets, so that ties broken by wall id do not
 /// depend on the mesh's numbering; a wall's first facet has flip bit
 /// `false`, and its facets are listed in increasing id order.
 pub(super) fn components<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
-    is_arc: &[bool],
+    edges: &Edges,
 ) -> Result<WallParts, InternalError> {
     let nf = mesh.facet_count();
     let mut sides = Labelled::<bool>::new(nf);
-    for (f, g, differ) in joins(mesh, walls, is_arc) {
+    for &(f, g, differ) in &edges.joins {
         if sides.join(f as usize, g as usize, differ).is_some() {
             return Err(InternalError::new(
                 "discovery",
