@@ -559,6 +559,13 @@ fn run_stages<'a, T: Terrain>(
         .min_by_key(|&i| raws[i].complex.blocks.len())
         .unwrap_or(0);
     let raw = raws.swap_remove(smallest);
+    // The other fires' complexes are freed on another thread: thousands of
+    // small lists take a while to free (TOY1_INPUT: 30 ms), and nothing
+    // waits for them.
+    let rest: Vec<(Complex, Walls)> = raws.into_iter().map(|b| (b.complex, b.walls)).collect();
+    if !rest.is_empty() {
+        rayon::spawn(move || drop(rest));
+    }
     Ok(finish(raw, mc_plus, mc, base, stages))
 }
 
