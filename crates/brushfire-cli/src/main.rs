@@ -318,15 +318,18 @@ fn init_logging(cli: &Cli) {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     init_logging(&cli);
+    // The global pool is built once, here, before any work, and the
+    // command runs on one of its threads: every parallel step inside then
+    // starts from a worker, instead of the main thread handing each one
+    // over and waiting for it. Workers get a main thread's stack.
+    let mut pool = rayon::ThreadPoolBuilder::new().stack_size(8 << 20);
     if let Some(n) = cli.threads {
-        // The global pool is built once, here, before any work.
-        let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(usize::from(n))
-            .build_global();
+        pool = pool.num_threads(usize::from(n));
     }
+    let _ = pool.build_global();
     crash::install_hook();
     let inputs = cli.command.inputs();
-    let result = crash::guarded(&inputs, || cli.command.run())
+    let result = crash::guarded(&inputs, || rayon::scope(|_| cli.command.run()))
         .unwrap_or_else(|crash| Err(exit::Failure::Crash(crash)));
     progress::end_stage();
     match result {
