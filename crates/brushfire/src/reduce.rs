@@ -331,6 +331,8 @@ struct Retraction<'a, S: Criterion> {
     pending: Vec<Key<S>>,
     /// The removable walls waiting, each with its block face's slot.
     heap: BinaryHeap<(Key<S>, u32)>,
+    /// The blocks a removal touched, with their places (scratch).
+    touched: Vec<(BlockId, u32)>,
     tie: TieBreak,
     /// Per wall root: its arcs (entries of `board.arc_of`).
     wall_arcs: Lists,
@@ -387,6 +389,7 @@ impl<'a, S: Criterion> Retraction<'a, S> {
             area: Vec::new(),
             pending: Vec::new(),
             heap: BinaryHeap::new(),
+            touched: Vec::new(),
             tie,
             wall_arcs: Lists::default(),
             arc_walls: Vec::new(),
@@ -553,8 +556,9 @@ impl<'a, S: Criterion> Retraction<'a, S> {
     }
 
     /// Remove a wall, merging the higher-numbered block into the lower.
-    /// Returns the blocks whose faces changed.
-    fn remove(&mut self, g: &Group) -> Vec<BlockId> {
+    /// Lists the blocks whose faces changed in `touched` (cleared first),
+    /// each with its place in the list.
+    fn remove(&mut self, g: &Group, touched: &mut Vec<(BlockId, u32)>) {
         let (keep, gone) = if g.near.block < g.far.block {
             (g.near, g.far)
         } else {
@@ -593,18 +597,18 @@ impl<'a, S: Criterion> Retraction<'a, S> {
             self.faces.append(slot(keep.block, d_keep), from);
         }
         self.blocks -= 1;
-        let mut touched = vec![keep.block];
+        touched.clear();
+        touched.push((keep.block, 0));
         let root = self.root(w);
         let mut entry = self.wall_arcs.take(root.index());
         while let Some(e) = entry {
             entry = self.wall_arcs.next(e);
             if let Some(merged) = self.retract_from_arc(self.board.arc_of[e], root) {
                 for side in self.sides[merged.index()].into_iter().flatten() {
-                    touched.push(side.block);
+                    touched.push((side.block, touched.len() as u32));
                 }
             }
         }
-        touched
     }
 
     /// Take wall `root` out of arc `a`, joining the sectors on both sides of
@@ -677,29 +681,32 @@ impl<'a, S: Criterion> Retraction<'a, S> {
             if self.key(&g) != key {
                 continue;
             }
-            for changed in last_occurrences(self.remove(&g)) {
+            let mut touched = std::mem::take(&mut self.touched);
+            self.remove(&g, &mut touched);
+            last_occurrences(&mut touched);
+            for &(changed, _) in &touched {
                 for d in Dir::ALL {
                     self.offer(changed, d);
                 }
             }
+            self.touched = touched;
         }
         self.blocks
     }
 }
 
-/// `blocks` with each block kept only at its last place. Offering a
+/// Keep each of `blocks` (each with its place) only at its last place, in
+/// the order of those places. Offering a
 /// block's faces between two removals only rewrites each face's waiting
 /// entry, the last write winning (older heap entries are skipped as stale),
 /// and the faces of a block are all offered again at its last place, so the
 /// earlier repeats change nothing.
 /// Sorting keeps this `O(k log k)` in the `k` blocks a removal touches
 /// (one wall with many arcs can touch many).
-fn last_occurrences(blocks: Vec<BlockId>) -> Vec<BlockId> {
-    let mut places: Vec<(BlockId, usize)> = blocks.into_iter().zip(0..).collect();
+fn last_occurrences(places: &mut Vec<(BlockId, u32)>) {
     places.sort_unstable_by_key(|&(b, i)| (b, std::cmp::Reverse(i)));
     places.dedup_by_key(|&mut (b, _)| b);
     places.sort_unstable_by_key(|&(_, i)| i);
-    places.into_iter().map(|(b, _)| b).collect()
 }
 
 /// The walls that could be removed now under `rule` (empty for an
@@ -889,11 +896,13 @@ mod tests {
     #[test]
     fn blocks_stay_at_their_last_place() {
         let ids = |v: &[usize]| v.iter().map(|&i| BlockId::new(i)).collect::<Vec<_>>();
-        assert_eq!(
-            last_occurrences(ids(&[3, 1, 3, 2, 1, 5, 3])),
-            ids(&[2, 1, 5, 3])
-        );
-        assert_eq!(last_occurrences(ids(&[])), ids(&[]));
-        assert_eq!(last_occurrences(ids(&[4, 4, 4])), ids(&[4]));
+        let kept = |v: &[usize]| {
+            let mut places = ids(v).into_iter().zip(0..).collect();
+            last_occurrences(&mut places);
+            places.into_iter().map(|(b, _)| b).collect::<Vec<_>>()
+        };
+        assert_eq!(kept(&[3, 1, 3, 2, 1, 5, 3]), ids(&[2, 1, 5, 3]));
+        assert_eq!(kept(&[]), ids(&[]));
+        assert_eq!(kept(&[4, 4, 4]), ids(&[4]));
     }
 }
