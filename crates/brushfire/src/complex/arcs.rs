@@ -1,7 +1,7 @@
 //! Arcs as chains of arc edges between nodes, and nodes as the vertices where
 //! other than two arc edges meet.
 
-use super::walls::{sectors, tagged_positions};
+use super::walls::{sectors, tagged_into};
 use super::{Arc, Node, Sector};
 use crate::cells::CellMesh;
 use crate::csr::Csr;
@@ -54,7 +54,8 @@ pub(super) fn chain<M: CellMesh>(
                 vertex_node[v] = Some(NodeId::new(nodes.len()));
                 nodes.push(Node {
                     vertex: vid,
-                    arcs: Vec::new(),
+                    // An arc ends at the node per arc edge there.
+                    arcs: Vec::with_capacity(incident.row(v).len()),
                     singular: singular_vertex[v],
                 });
             }
@@ -72,6 +73,8 @@ pub(super) fn chain<M: CellMesh>(
         vertex_node,
         edge_arc: vec![None; mesh.edge_count()],
         arcs: Vec::new(),
+        edges: Vec::new(),
+        tagged: Vec::new(),
     };
     for n in 0..chains.nodes.len() {
         let v = chains.nodes[n].vertex;
@@ -115,6 +118,10 @@ struct Chains<'a, M> {
     vertex_node: Vec<Option<NodeId>>,
     edge_arc: Vec<Option<ArcId>>,
     arcs: Vec<Arc>,
+    /// The edges of the arc being walked (scratch).
+    edges: Vec<EdgeId>,
+    /// The tagged facets around an edge (scratch).
+    tagged: Vec<usize>,
 }
 
 impl<M: CellMesh> Chains<'_, M> {
@@ -129,7 +136,7 @@ impl<M: CellMesh> Chains<'_, M> {
         let n = NodeId::new(self.nodes.len());
         self.nodes.push(Node {
             vertex: v,
-            arcs: Vec::new(),
+            arcs: Vec::with_capacity(2),
             singular: self.singular_vertex[v.index()],
         });
         self.vertex_node[v.index()] = Some(n);
@@ -140,7 +147,9 @@ impl<M: CellMesh> Chains<'_, M> {
     /// A closed chain without a node gets one at `from`.
     fn walk(&mut self, from: VertexId, first: EdgeId) {
         let id = ArcId::new(self.arcs.len());
-        let mut edges = vec![first];
+        let mut edges = std::mem::take(&mut self.edges);
+        edges.clear();
+        edges.push(first);
         self.edge_arc[first.index()] = Some(id);
         let mut at = other_end(self.mesh, first, from);
         while self.vertex_node[at.index()].is_none() {
@@ -162,11 +171,13 @@ impl<M: CellMesh> Chains<'_, M> {
         let arc = describe(
             self.mesh,
             self.walls,
-            edges,
+            edges.to_vec(),
             [begin, end],
             self.facet_wall,
             self.cell_block,
+            &mut self.tagged,
         );
+        self.edges = edges;
         self.arcs.push(arc);
     }
 }
@@ -180,7 +191,8 @@ fn other_end<M: CellMesh>(mesh: &M, e: EdgeId, v: VertexId) -> VertexId {
     }
 }
 
-/// An arc's walls and sectors, read off its first edge's fan.
+/// An arc's walls and sectors, read off its first edge's fan (`tagged` a
+/// scratch buffer).
 fn describe<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
@@ -188,15 +200,17 @@ fn describe<M: CellMesh>(
     nodes: [NodeId; 2],
     facet_wall: &[Option<WallId>],
     cell_block: &[BlockId],
+    tagged: &mut Vec<usize>,
 ) -> Arc {
     let e = edges[0];
     let fan = mesh.edge_fan(e);
-    let tagged = tagged_positions(&fan, walls);
+    tagged_into(&fan, walls, tagged);
+    let tagged = &tagged[..];
     let walls_around = tagged
         .iter()
         .map(|&p| facet_wall[fan.facets[p].index()].expect("tagged facets have walls"))
         .collect();
-    let sectors_around = sectors(&fan, &tagged)
+    let sectors_around = sectors(&fan, tagged)
         .map(|(first, count)| Sector {
             block: cell_block[fan.cells[first].index()],
             quarter_turns: mesh.sector_quarter_turns(e, first, count),

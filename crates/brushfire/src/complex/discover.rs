@@ -85,6 +85,16 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         &charts.cell_block,
         &singular_vertex,
     )?;
+    // Lists made at their sizes (at most, for a wall's arcs), then filled.
+    let mut arc_count = vec![0usize; wall_list.len()];
+    for arc in &arc_parts.arcs {
+        for &w in &arc.walls {
+            arc_count[w.index()] += 1;
+        }
+    }
+    for (wall, &n) in wall_list.iter_mut().zip(&arc_count) {
+        wall.arcs.reserve_exact(n);
+    }
     for (a, arc) in arc_parts.arcs.iter().enumerate() {
         for &w in &arc.walls {
             let list = &mut wall_list[w.index()].arcs;
@@ -94,13 +104,15 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
             }
         }
     }
-    let mut block_list: Vec<Block> = charts
-        .shapes
-        .into_iter()
-        .map(|(dims, cell_count)| Block {
+    let mut face_sizes = vec![[0usize; 6]; charts.shapes.len()];
+    for side in wall_list.iter().flat_map(|w| w.sides.iter().flatten()) {
+        face_sizes[side.block.index()][side.face.index()] += 1;
+    }
+    let mut block_list: Vec<Block> = (charts.shapes.into_iter().zip(&face_sizes))
+        .map(|((dims, cell_count), sizes)| Block {
             dims,
             cell_count,
-            faces: Default::default(),
+            faces: sizes.map(Vec::with_capacity),
         })
         .collect();
     for (w, wall) in wall_list.iter().enumerate() {

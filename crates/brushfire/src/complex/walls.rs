@@ -11,15 +11,9 @@ use crate::frame::Rotation;
 use crate::ids::{BlockId, EdgeId, FacetId, HalfFacetId, WallId};
 use crate::walls::Walls;
 
-/// The positions (indices into `fan.facets`) of the tagged facets around an edge.
-pub(super) fn tagged_positions(fan: &EdgeFan, walls: &Walls) -> Vec<usize> {
-    let mut out = Vec::new();
-    tagged_into(fan, walls, &mut out);
-    out
-}
-
-/// [`tagged_positions`] into `out` (cleared first), reusing its memory.
-fn tagged_into(fan: &EdgeFan, walls: &Walls, out: &mut Vec<usize>) {
+/// The positions (indices into `fan.facets`) of the tagged facets around an
+/// edge, into `out` (cleared first), reusing its memory.
+pub(super) fn tagged_into(fan: &EdgeFan, walls: &Walls, out: &mut Vec<usize>) {
     out.clear();
     out.extend((0..fan.facets.len()).filter(|&i| walls.is_tagged(fan.facets[i])));
 }
@@ -215,7 +209,7 @@ pub(super) fn components<M: CellMesh>(
     }
     let mut facet_wall = vec![None; nf];
     let mut facet_flip = vec![false; nf];
-    let mut wall_facets = vec![Vec::new(); first_parity.len()];
+    let mut sizes = vec![0usize; first_parity.len()];
     for f in 0..nf {
         if !walls.is_tagged(FacetId::new(f)) {
             continue;
@@ -223,7 +217,14 @@ pub(super) fn components<M: CellMesh>(
         let w = wall_of[sides.find(f)] as usize;
         facet_wall[f] = Some(WallId::new(w));
         facet_flip[f] = sides.label(f) != first_parity[w];
-        wall_facets[w].push(FacetId::new(f));
+        sizes[w] += 1;
+    }
+    // Each wall's list made at its size, then filled.
+    let mut wall_facets: Vec<Vec<FacetId>> = sizes.into_iter().map(Vec::with_capacity).collect();
+    for (f, w) in facet_wall.iter().enumerate() {
+        if let Some(w) = w {
+            wall_facets[w.index()].push(FacetId::new(f));
+        }
     }
     Ok(WallParts {
         facet_wall,
