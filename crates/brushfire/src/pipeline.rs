@@ -14,7 +14,9 @@ use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
 use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
-use crate::reduce::{reduce_best, Candidates, McPlusRule, ReductionRule, TieBreak};
+use crate::reduce::{
+    best_plan, realize_plan, reduce_best, Candidates, McPlusRule, Plan, ReductionRule, TieBreak,
+};
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
 
@@ -684,7 +686,8 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
 /// reported raw complex unchanged was validated as that: the MC⁺'s checks
 /// are the raw complex's, the MC's a part of them).
 /// The jobs (the raw complex's validation; the boards of the candidates,
-/// then the MC⁺ and the MC) run as parallel tasks: they share nothing but
+/// the games of both rules, then the MC⁺'s and the MC's rediscovery and
+/// validation) run as parallel tasks: they share nothing but
 /// read-only data (the mesh's caches are filled before), so the result is
 /// the same as one after the other. Stage times add up the tasks.
 fn reduce_both<M: CellMesh + Sync>(
@@ -698,10 +701,10 @@ fn reduce_both<M: CellMesh + Sync>(
     // `run_stages` picks it) is validated: the other candidates are only
     // reduced, and their reductions are validated like any other.
     let reported = (0..candidates.len()).min_by_key(|&i| candidates[i].0.blocks.len());
-    let one = |boards: &Candidates, rule: ReductionRule, what: &str| {
+    let one = |plan: Result<Plan, InternalError>, rule: ReductionRule, what: &str| {
         let mut own = Stages::default();
         let t = std::time::Instant::now();
-        let r = reduce_best(mesh, boards, rule, ties, options.split_self_adjacent)?;
+        let r = realize_plan(mesh, candidates, plan?)?;
         own.reduce += t.elapsed();
         if r.unchanged.is_none() || r.unchanged != reported {
             check(
@@ -738,19 +741,27 @@ fn reduce_both<M: CellMesh + Sync>(
             })
             .map(|()| own)
     };
+    // The games of both rules, then (their boards freed) the rediscovery
+    // and validation of each rule's best.
     let reduce = || {
         let t = std::time::Instant::now();
         let boards = Candidates::new(candidates, ties);
-        let made = t.elapsed();
+        let keep_apart = options.split_self_adjacent;
         let (plus, full) = rayon::join(
-            || one(&boards, plus_rule, "MC+"),
-            || one(&boards, ReductionRule::Full, "MC"),
+            || best_plan(&boards, plus_rule, ties, keep_apart),
+            || best_plan(&boards, ReductionRule::Full, ties, keep_apart),
         );
-        (made, plus, full)
+        drop(boards);
+        let played = t.elapsed();
+        let (plus, full) = rayon::join(
+            || one(plus, plus_rule, "MC+"),
+            || one(full, ReductionRule::Full, "MC"),
+        );
+        (played, plus, full)
     };
-    let (raw, (made, plus, full)) = rayon::join(raw, reduce);
+    let (raw, (played, plus, full)) = rayon::join(raw, reduce);
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
-    stages.reduce += made;
+    stages.reduce += played;
     for s in [raw, a, b] {
         stages.reduce += s.reduce;
         stages.validate += s.validate;

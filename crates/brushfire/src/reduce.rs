@@ -753,7 +753,7 @@ impl<'a> Candidates<'a> {
 
 /// The outcome of the best game: how many blocks it left, on which
 /// candidate, and which walls it kept.
-struct Plan {
+pub struct Plan {
     blocks: usize,
     candidate: usize,
     alive: Vec<bool>,
@@ -855,11 +855,48 @@ pub struct Reduced {
     pub unchanged: Option<usize>,
 }
 
+/// The best game under `rule` over the candidates and every tie order in
+/// `ties`: the fewest blocks, the first such in candidate, then tie order.
+/// The tie orders are played as parallel tasks, each over every candidate
+/// in turn.
+pub fn best_plan(
+    candidates: &Candidates,
+    rule: ReductionRule,
+    ties: &[TieBreak],
+    keep_apart: bool,
+) -> Result<Plan, InternalError> {
+    let per_tie: Vec<Option<Plan>> = ties
+        .par_iter()
+        .map(|&tie| best_game(&candidates.boards, rule, tie, keep_apart))
+        .collect();
+    (per_tie.into_iter().flatten())
+        .min_by_key(|p| (p.blocks, p.candidate))
+        .ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))
+}
+
+/// The complex of `plan`, played on `candidates` (complexes with the fires
+/// that made them): rediscovered from the walls it keeps, or its candidate
+/// given back when it retracts nothing.
+pub fn realize_plan<M: CellMesh>(
+    mesh: &M,
+    candidates: &[(&Complex, &Walls)],
+    plan: Plan,
+) -> Result<Reduced, InternalError> {
+    let (complex, fire) = candidates[plan.candidate];
+    if plan.alive.iter().all(|&a| a) {
+        return Ok(Reduced {
+            complex: complex.clone(),
+            unchanged: Some(plan.candidate),
+        });
+    }
+    Ok(Reduced {
+        complex: realize(mesh, complex, fire, &plan)?,
+        unchanged: None,
+    })
+}
+
 /// Reduce each candidate under `rule` with every tie order in `ties`, and
-/// keep the result with the fewest blocks (the first such in candidate,
-/// then tie order). The tie orders are played as parallel tasks, each over
-/// every candidate in turn; only the result kept is rediscovered (a plan
-/// that retracts nothing gives its candidate back).
+/// keep the result with the fewest blocks ([`best_plan`], [`realize_plan`]).
 pub fn reduce_best<M: CellMesh>(
     mesh: &M,
     candidates: &Candidates,
@@ -867,24 +904,8 @@ pub fn reduce_best<M: CellMesh>(
     ties: &[TieBreak],
     keep_apart: bool,
 ) -> Result<Reduced, InternalError> {
-    let per_tie: Vec<Option<Plan>> = ties
-        .par_iter()
-        .map(|&tie| best_game(&candidates.boards, rule, tie, keep_apart))
-        .collect();
-    // The first of the fewest blocks in candidate order, then tie order.
-    let best = (per_tie.into_iter().flatten()).min_by_key(|p| (p.blocks, p.candidate));
-    let p = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
-    let (complex, fire) = candidates.list[p.candidate];
-    if p.alive.iter().all(|&a| a) {
-        return Ok(Reduced {
-            complex: complex.clone(),
-            unchanged: Some(p.candidate),
-        });
-    }
-    Ok(Reduced {
-        complex: realize(mesh, complex, fire, &p)?,
-        unchanged: None,
-    })
+    let plan = best_plan(candidates, rule, ties, keep_apart)?;
+    realize_plan(mesh, candidates.list, plan)
 }
 
 #[cfg(test)]
