@@ -6,6 +6,7 @@
 //! [`Terrain`]; [`run`] is the same for both.
 
 use std::path::Path;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::cells::CellMesh;
@@ -15,7 +16,7 @@ use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
 use crate::reduce::{
-    best_plan, realize_plan, reduce_best, Candidates, McPlusRule, Plan, ReductionRule, TieBreak,
+    best_plan, realize_plan, reduce_best, Candidates, McPlusRule, ReductionRule, TieBreak,
 };
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
@@ -686,8 +687,8 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
 /// reported raw complex unchanged was validated as that: the MC⁺'s checks
 /// are the raw complex's, the MC's a part of them).
 /// The jobs (the raw complex's validation; the boards of the candidates,
-/// the games of both rules, then the MC⁺'s and the MC's rediscovery and
-/// validation) run as parallel tasks: they share nothing but
+/// then the MC⁺ and the MC, each played, rediscovered and validated) run as
+/// parallel tasks: they share nothing but
 /// read-only data (the mesh's caches are filled before), so the result is
 /// the same as one after the other. Stage times add up the tasks.
 fn reduce_both<M: CellMesh + Sync>(
@@ -701,9 +702,13 @@ fn reduce_both<M: CellMesh + Sync>(
     // `run_stages` picks it) is validated: the other candidates are only
     // reduced, and their reductions are validated like any other.
     let reported = (0..candidates.len()).min_by_key(|&i| candidates[i].0.blocks.len());
-    let one = |plan: Result<Plan, InternalError>, rule: ReductionRule, what: &str| {
+    // Each rule plays its games on the shared boards and lets go of them
+    // (the last one frees them) before it rediscovers and validates its best.
+    let one = |boards: Arc<Candidates>, rule: ReductionRule, what: &str| {
         let mut own = Stages::default();
         let t = std::time::Instant::now();
+        let plan = best_plan(&boards, rule, ties, options.split_self_adjacent);
+        drop(boards);
         let r = realize_plan(mesh, candidates, plan?)?;
         own.reduce += t.elapsed();
         if r.unchanged.is_none() || r.unchanged != reported {
@@ -745,23 +750,18 @@ fn reduce_both<M: CellMesh + Sync>(
     // and validation of each rule's best.
     let reduce = || {
         let t = std::time::Instant::now();
-        let boards = Candidates::new(candidates, ties);
-        let keep_apart = options.split_self_adjacent;
+        let boards = Arc::new(Candidates::new(candidates, ties));
+        let made = t.elapsed();
+        let for_plus = Arc::clone(&boards);
         let (plus, full) = rayon::join(
-            || best_plan(&boards, plus_rule, ties, keep_apart),
-            || best_plan(&boards, ReductionRule::Full, ties, keep_apart),
+            move || one(for_plus, plus_rule, "MC+"),
+            move || one(boards, ReductionRule::Full, "MC"),
         );
-        drop(boards);
-        let played = t.elapsed();
-        let (plus, full) = rayon::join(
-            || one(plus, plus_rule, "MC+"),
-            || one(full, ReductionRule::Full, "MC"),
-        );
-        (played, plus, full)
+        (made, plus, full)
     };
-    let (raw, (played, plus, full)) = rayon::join(raw, reduce);
+    let (raw, (made, plus, full)) = rayon::join(raw, reduce);
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
-    stages.reduce += played;
+    stages.reduce += made;
     for s in [raw, a, b] {
         stages.reduce += s.reduce;
         stages.validate += s.validate;

@@ -65,9 +65,8 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
     if !charts.tori.is_empty() {
         return Ok(Discovered::Tori(charts.tori));
     }
-    let edges = walls::classify_edges(mesh, walls)?;
-    let parts = walls::components(mesh, walls, &edges)?;
-    let is_arc = edges.is_arc;
+    let (is_arc, joins) = walls::classify_edges(mesh, walls)?;
+    let parts = walls::components(mesh, walls, joins)?;
     let singular_vertex = singular_vertices(mesh);
     let mut wall_list = walls::assemble(
         mesh,

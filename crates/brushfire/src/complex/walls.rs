@@ -63,13 +63,6 @@ fn wall_edges<M: CellMesh>(mesh: &M, walls: &Walls) -> Vec<bool> {
 /// differ ([`components`]).
 type Join = (u32, u32, bool);
 
-/// The edges, classified: per edge whether it is an arc edge, and the
-/// joins across the others.
-pub(super) struct Edges {
-    pub is_arc: Vec<bool>,
-    joins: Vec<Join>,
-}
-
 /// Classify every edge: an arc edge is singular or a feature edge, or has three or more wall
 /// facets, or has two that meet at an angle. An edge with a single wall facet
 /// would be an open wall end, which no fire leaves. Across a non-arc edge
@@ -79,7 +72,10 @@ pub(super) struct Edges {
 /// such edge gives a join of the two facets with that parity. Runs in
 /// parallel chunks of edges; the error reported is the one at the lowest
 /// edge, and the joins are in edge order.
-pub(super) fn classify_edges<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Edges, InternalError> {
+pub(super) fn classify_edges<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+) -> Result<(Vec<bool>, Vec<Join>), InternalError> {
     let near_wall = wall_edges(mesh, walls);
     let mut is_arc = vec![false; mesh.edge_count()];
     let outcomes: Vec<Result<Vec<Join>, InternalError>> = is_arc
@@ -102,10 +98,7 @@ pub(super) fn classify_edges<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Edg
         })
         .collect();
     let joins = outcomes.into_iter().collect::<Result<Vec<_>, _>>()?;
-    Ok(Edges {
-        is_arc,
-        joins: joins.concat(),
-    })
+    Ok((is_arc, joins.concat()))
 }
 
 /// Refuse a singular or feature edge `e` with no wall facet around it.
@@ -174,18 +167,18 @@ pub(super) struct WallParts {
 }
 
 /// Walls as the components of tagged facets joined across non-arc edges
-/// ([`classify_edges`]), in a parity union-find. Walls are numbered in the canonical
+/// ([`classify_edges`], consumed), in a parity union-find. Walls are numbered in the canonical
 /// order of their first facets, so that ties broken by wall id do not
 /// depend on the mesh's numbering; a wall's first facet has flip bit
 /// `false`, and its facets are listed in increasing id order.
 pub(super) fn components<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
-    edges: &Edges,
+    joins: Vec<Join>,
 ) -> Result<WallParts, InternalError> {
     let nf = mesh.facet_count();
     let mut sides = Labelled::<bool>::new(nf);
-    for &(f, g, differ) in &edges.joins {
+    for (f, g, differ) in joins {
         if sides.join(f as usize, g as usize, differ).is_some() {
             return Err(InternalError::new(
                 "discovery",
