@@ -6,6 +6,7 @@
 //! [`Terrain`]; [`run`] is the same for both.
 
 use std::path::Path;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::cells::CellMesh;
@@ -15,7 +16,7 @@ use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
 use crate::reduce::{
-    plan_best, realize_chosen, reduce_best, Chosen, McPlusRule, ReductionRule, TieBreak,
+    best_plan, realize_plan, reduce_best, Candidates, McPlusRule, ReductionRule, TieBreak,
 };
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
@@ -452,15 +453,8 @@ fn run_stages<'a, T: Terrain>(
             if options.validate {
                 terrain.check_refinement(&mut raw.mesh)?;
             }
-            let reported = (&raw.complex, &raw.walls);
-            let (plus, mc) = reduce_both(
-                &*raw.mesh,
-                reported,
-                &mut [None],
-                ties,
-                options,
-                &mut stages,
-            )?;
+            let candidates = [(&raw.complex, &raw.walls)];
+            let (plus, mc) = reduce_both(&*raw.mesh, &candidates, ties, options, &mut stages)?;
             let size = |p: &Complex, m: &Complex| (p.blocks.len() + m.blocks.len(), p.blocks.len());
             if best
                 .as_ref()
@@ -529,27 +523,10 @@ fn run_stages<'a, T: Terrain>(
         }
     }
     let ties = &orders.ties[..];
-    // The raw complex reported: the first with the fewest blocks. The
-    // others are kept for the reductions only, each as long as one may
-    // reduce it.
-    let reported = (0..raws.len())
-        .min_by_key(|&i| raws[i].complex.blocks.len())
-        .unwrap_or(0);
-    let mut raw = None;
-    let mut others = Vec::with_capacity(raws.len());
-    for (i, burnt) in raws.into_iter().enumerate() {
-        if i == reported {
-            raw = Some(burnt);
-            others.push(None);
-        } else {
-            others.push(Some((burnt.complex, burnt.walls)));
-        }
-    }
-    let mut raw = raw.expect("at least one fire");
     if options.validate {
-        terrain.check_refinement(&mut raw.mesh)?;
+        terrain.check_refinement(&mut raws[0].mesh)?;
     }
-    let candidate = (&raw.complex, &raw.walls);
+    let candidates: Vec<(&Complex, &Walls)> = raws.iter().map(|b| (&b.complex, &b.walls)).collect();
     log::info!(
         "{}: reducing{}",
         terrain.path().display(),
@@ -559,15 +536,15 @@ fn run_stages<'a, T: Terrain>(
             ""
         }
     );
-    let mesh: &T::Cells = &raw.mesh;
+    let mesh: &T::Cells = &raws[0].mesh;
     let (reduced, base) = match base {
         Some(base) => (
-            reduce_both(mesh, candidate, &mut others, ties, options, &mut stages),
+            reduce_both(mesh, &candidates, ties, options, &mut stages),
             base,
         ),
         None if T::REFINES => {
             // One refined mesh at a time.
-            let reduced = reduce_both(mesh, candidate, &mut others, ties, options, &mut stages);
+            let reduced = reduce_both(mesh, &candidates, ties, options, &mut stages);
             (
                 reduced,
                 base_complex(terrain, ties, options, &mut base_stages),
@@ -576,13 +553,25 @@ fn run_stages<'a, T: Terrain>(
         // No fire was left to run beside: the base complex runs beside the
         // reductions.
         None => rayon::join(
-            || reduce_both(mesh, candidate, &mut others, ties, options, &mut stages),
+            || reduce_both(mesh, &candidates, ties, options, &mut stages),
             || base_complex(terrain, ties, options, &mut base_stages),
         ),
     };
     let (mc_plus, mc) = reduced?;
     let base = base?;
     stages.add(base_stages);
+    drop(candidates);
+    let smallest = (0..raws.len())
+        .min_by_key(|&i| raws[i].complex.blocks.len())
+        .unwrap_or(0);
+    let raw = raws.swap_remove(smallest);
+    // The other fires' complexes are freed on another thread: thousands of
+    // small lists take a while to free (TOY1_INPUT: 30 ms), and nothing
+    // waits for them.
+    let rest: Vec<(Complex, Walls)> = raws.into_iter().map(|b| (b.complex, b.walls)).collect();
+    if !rest.is_empty() {
+        rayon::spawn(move || drop(rest));
+    }
     Ok(finish(raw, mc_plus, mc, base, stages))
 }
 
@@ -695,89 +684,87 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
     out
 }
 
-/// A raw complex with the fire that made it, as the reductions read it.
-type Candidate = (Complex, Walls);
-
-/// Candidate `i` of [`reduce_both`]'s: `others[i]`, or the reported one in
-/// its empty place.
-fn candidate<'a>(
-    others: &'a [Option<Candidate>],
-    reported: (&'a Complex, &'a Walls),
-    i: usize,
-) -> (&'a Complex, &'a Walls) {
-    match &others[i] {
-        Some((c, w)) => (c, w),
-        None => reported,
-    }
-}
-
-/// Validate the raw complex reported (`reported`) and compute the MC⁺ and
-/// MC of the candidates, each the smallest over the candidates and tie
-/// orders, each validated. The candidates are, in fire order, `others`,
-/// whose one empty place is the reported one's. Once both reductions are
-/// planned, the candidates neither keeps are dropped (before the complexes
-/// kept are rediscovered).
-/// The raw complex's validation and the two reductions run as parallel
-/// tasks: they share nothing but read-only data (the mesh's caches are
-/// filled before), so the result is the same as one after the other.
-/// Stage times add up the tasks.
+/// Validate the smallest of the candidates (raw complexes with their fires:
+/// the one reported) and compute their MC⁺ and MC, each the smallest over
+/// the candidates and tie orders, each validated (a reduction that is the
+/// reported raw complex unchanged was validated as that: the MC⁺'s checks
+/// are the raw complex's, the MC's a part of them).
+/// The jobs (the raw complex's validation; the boards of the candidates,
+/// then the MC⁺ and the MC, each played, rediscovered and validated) run as
+/// parallel tasks: they share nothing but
+/// read-only data (the mesh's caches are filled before), so the result is
+/// the same as one after the other. Stage times add up the tasks.
 fn reduce_both<M: CellMesh + Sync>(
     mesh: &M,
-    reported: (&Complex, &Walls),
-    others: &mut [Option<Candidate>],
+    candidates: &[(&Complex, &Walls)],
     ties: &[TieBreak],
     options: &Options,
     stages: &mut Stages,
 ) -> Result<(Complex, Complex), InternalError> {
+    // Only the raw complex reported (the first with the fewest blocks, as
+    // `run_stages` picks it) is validated: the other candidates are only
+    // reduced, and their reductions are validated like any other.
+    let reported = (0..candidates.len()).min_by_key(|&i| candidates[i].0.blocks.len());
+    // Each rule plays its games on the shared boards and lets go of them
+    // (the last one frees them) before it rediscovers and validates its best.
+    let one = |boards: Arc<Candidates>, rule: ReductionRule, what: &str| {
+        let mut own = Stages::default();
+        let t = std::time::Instant::now();
+        let plan = best_plan(&boards, rule, ties, options.split_self_adjacent);
+        drop(boards);
+        let r = realize_plan(mesh, candidates, plan?)?;
+        own.reduce += t.elapsed();
+        if r.unchanged.is_none() || r.unchanged != reported {
+            check(
+                mesh,
+                &r.complex,
+                what,
+                rule != ReductionRule::Full && !options.serial && !options.input_walls,
+                options,
+                &mut own,
+            )?;
+        }
+        Ok::<_, InternalError>((r.complex, own))
+    };
     if options.validate {
         mesh.fill_caches();
     }
     let plus_rule = ReductionRule::McPlus(options.mc_plus_rule);
-    // Sparse serial construction may leave a singular arc inside a face
-    // (sectors up to 180°).
-    let on_edges = !options.serial && !options.input_walls;
     let raw = || {
         let mut own = Stages::default();
-        let what = "raw motorcycle complex";
-        check(mesh, reported.0, what, on_edges, options, &mut own).map(|()| own)
+        reported
+            .into_iter()
+            .try_for_each(|i| {
+                // Sparse serial construction may leave a singular arc
+                // inside a face (sectors up to 180°).
+                let on_edges = !options.serial && !options.input_walls;
+                check(
+                    mesh,
+                    candidates[i].0,
+                    "raw motorcycle complex",
+                    on_edges,
+                    options,
+                    &mut own,
+                )
+            })
+            .map(|()| own)
     };
-    let reductions = || {
-        let planned = {
-            let complexes: Vec<&Complex> = (0..others.len())
-                .map(|i| candidate(others, reported, i).0)
-                .collect();
-            let plan = |rule: ReductionRule| {
-                let t = Instant::now();
-                let chosen = plan_best(&complexes, rule, ties, options.split_self_adjacent);
-                chosen.map(|c| (c, t.elapsed()))
-            };
-            rayon::join(|| plan(plus_rule), || plan(ReductionRule::Full))
-        };
-        if let (Ok((plus, _)), Ok((full, _))) = &planned {
-            for (i, slot) in others.iter_mut().enumerate() {
-                if i != plus.candidate && i != full.candidate {
-                    *slot = None;
-                }
-            }
-        }
-        let others = &*others;
-        // Realize and validate a planned reduction (`keeps_arcs`: its rule
-        // keeps the walls at singular arcs).
-        let one = |planned: Result<(Chosen, Duration), InternalError>, what, keeps_arcs| {
-            let (chosen, planning) = planned?;
-            let mut own = Stages::default();
-            let t = Instant::now();
-            let (complex, fire) = candidate(others, reported, chosen.candidate);
-            let c = realize_chosen(mesh, complex, fire, &chosen)?;
-            own.reduce += planning + t.elapsed();
-            check(mesh, &c, what, keeps_arcs && on_edges, options, &mut own)?;
-            Ok::<_, InternalError>((c, own))
-        };
-        let (plus, full) = planned;
-        rayon::join(|| one(plus, "MC+", true), || one(full, "MC", false))
+    // The games of both rules, then (their boards freed) the rediscovery
+    // and validation of each rule's best.
+    let reduce = || {
+        let t = std::time::Instant::now();
+        let boards = Arc::new(Candidates::new(candidates, ties));
+        let made = t.elapsed();
+        let for_plus = Arc::clone(&boards);
+        let (plus, full) = rayon::join(
+            move || one(for_plus, plus_rule, "MC+"),
+            move || one(boards, ReductionRule::Full, "MC"),
+        );
+        (made, plus, full)
     };
-    let (raw, (plus, full)) = rayon::join(raw, reductions);
+    let (raw, (made, plus, full)) = rayon::join(raw, reduce);
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);
+    stages.reduce += made;
     for s in [raw, a, b] {
         stages.reduce += s.reduce;
         stages.validate += s.validate;
@@ -786,7 +773,8 @@ fn reduce_both<M: CellMesh + Sync>(
 }
 
 /// Validate a base complex (burnt into `walls`), reduce it fully (the
-/// smallest over the tie orders) and validate the result: its BC⁻.
+/// smallest over the tie orders) and validate the result, unless it is the
+/// base complex unchanged: its BC⁻.
 fn reduce_base<M: CellMesh>(
     mesh: &M,
     bc: &Complex,
@@ -797,24 +785,27 @@ fn reduce_base<M: CellMesh>(
 ) -> Result<Complex, InternalError> {
     check(mesh, bc, "base complex", true, options, stages)?;
     let t = std::time::Instant::now();
+    let list = [(bc, walls)];
     let reduced = reduce_best(
         mesh,
-        &[(bc, walls)],
+        &Candidates::new(&list, ties),
         ReductionRule::Full,
         ties,
         options.split_self_adjacent,
     );
     stages.reduce += t.elapsed();
     let reduced = reduced?;
-    check(
-        mesh,
-        &reduced,
-        "reduced base complex",
-        false,
-        options,
-        stages,
-    )?;
-    Ok(reduced)
+    if reduced.unchanged.is_none() {
+        check(
+            mesh,
+            &reduced.complex,
+            "reduced base complex",
+            false,
+            options,
+            stages,
+        )?;
+    }
+    Ok(reduced.complex)
 }
 
 /// Validate `complex` when `options` ask for it (with `singular_on_edges`,
