@@ -86,6 +86,16 @@ fn python_split(path: &Path) -> Option<f64> {
     out.status.success().then(|| t.elapsed().as_secs_f64())
 }
 
+/// The options, as `--help` prints them.
+const USAGE: &str = "usage: large [--sizes 100000,1000000] [--model bracket] [--format mesh|vtk] \
+[--dir DIR] [--repeat R] [--parse-only true] [--read-only true]";
+
+/// Say what is wrong with the command line, and exit with the usage code.
+fn usage_error(message: &str) -> ! {
+    eprintln!("large: {message}\n{USAGE}");
+    std::process::exit(2)
+}
+
 fn main() -> Result<(), brushfire::Error> {
     let mut sizes = vec![100_000u64, 1_000_000];
     let mut model = "bracket".to_string();
@@ -96,7 +106,13 @@ fn main() -> Result<(), brushfire::Error> {
     let mut read_only = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        let value = args.next().expect("every option takes a value");
+        if a == "--help" || a == "-h" {
+            println!("{USAGE}");
+            return Ok(());
+        }
+        let Some(value) = args.next() else {
+            usage_error(&format!("{a} takes a value"));
+        };
         match a.as_str() {
             "--sizes" => {
                 sizes = value
@@ -110,7 +126,7 @@ fn main() -> Result<(), brushfire::Error> {
             "--repeat" => repeat = value.parse().expect("a count"),
             "--parse-only" => parse_only = value == "true",
             "--read-only" => read_only = value == "true",
-            other => panic!("unknown option {other}"),
+            other => usage_error(&format!("unknown option {other}")),
         }
     }
     let phases: &'static Phases = Box::leak(Box::new(Phases {
