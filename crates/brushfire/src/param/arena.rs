@@ -12,6 +12,7 @@ use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::geom::P3;
 use super::input::ParamInput;
+use super::mesh::TetMesh;
 use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::exact::Rational;
@@ -561,6 +562,32 @@ impl Arena {
             t = self.split_from[t as usize];
         }
         t
+    }
+
+    /// Give back the room the fire's growth left unused in the per-tet and
+    /// per-half-face arrays (up to half of each): the arena is kept, idle,
+    /// through discovery, and a torus cut grows it again if it splits.
+    pub fn shrink_to_fit(&mut self) {
+        self.positions.shrink_to_fit();
+        self.tets.shrink_to_fit();
+        self.params.shrink_to_fit();
+        self.original.shrink_to_fit();
+        self.split_from.shrink_to_fit();
+        self.opposite.shrink_to_fit();
+        self.vertex_tet.shrink_to_fit();
+        self.tagged.shrink_to_fit();
+        self.distance.shrink_to_fit();
+        self.feature.shrink_to_fit();
+        self.cut.shrink_to_fit();
+    }
+
+    /// Take back the parameters a snapshot of this arena took (see
+    /// [`super::terrain::snapshot`]); a snapshot of an arena that split
+    /// nothing copied the input's, and this arena kept its own.
+    pub fn reclaim_params(&mut self, snapshot: &mut TetMesh) {
+        if self.params.is_empty() {
+            self.params = std::mem::take(&mut snapshot.params);
+        }
     }
 
     /// The vertex ids as typed ids (for building meshes).

@@ -44,7 +44,7 @@ impl Terrain for ParamInput {
         if !finished {
             return Ok(None);
         }
-        let (mesh, walls) = snapshot(&fire.arena, &self.mesh)?;
+        let (mesh, walls) = snapshot(&mut fire.arena, &self.mesh)?;
         Ok(Some((fire, Box::new(mesh), walls)))
     }
 
@@ -55,11 +55,13 @@ impl Terrain for ParamInput {
         walls: &mut Walls,
         tori: &[ToroidalBlock],
     ) -> Result<usize, InternalError> {
+        // The arena takes back the parameters it lent the snapshot.
+        fire.arena.reclaim_params(mesh);
         let cut = cut_tori(fire, tori)?;
         // The old snapshot is freed before the new one is built.
         mesh.release();
         *walls = Walls::new(0);
-        let (m, w) = snapshot(&fire.arena, &self.mesh)?;
+        let (m, w) = snapshot(&mut fire.arena, &self.mesh)?;
         (**mesh, *walls) = (m, w);
         Ok(cut)
     }
@@ -85,7 +87,7 @@ impl Terrain for ParamInput {
             arena.tag(h, d.clone());
         }
         arena.tag_boundary();
-        let (mesh, walls) = snapshot(&arena, &self.mesh)?;
+        let (mesh, walls) = snapshot(&mut arena, &self.mesh)?;
         let index: FxHashMap<[u32; 3], usize> = given
             .iter()
             .enumerate()
@@ -116,8 +118,16 @@ impl Terrain for ParamInput {
     }
 }
 
-/// The static mesh and walls of an arena's current state (which refines `input`).
-pub(crate) fn snapshot(arena: &Arena, input: &TetMesh) -> Result<(TetMesh, Walls), InternalError> {
+/// The static mesh and walls of an arena's current state (which refines
+/// `input`). A refined mesh takes the arena's parameters instead of a copy
+/// (the two would be held at once through discovery, the largest arrays of
+/// both): a torus cut gives them back with [`Arena::reclaim_params`] before
+/// it splits again.
+pub(crate) fn snapshot(
+    arena: &mut Arena,
+    input: &TetMesh,
+) -> Result<(TetMesh, Walls), InternalError> {
+    arena.shrink_to_fit();
     let mesh = if arena.tet_count() == input.tet_count() {
         // Nothing was split: the input mesh as it is.
         input.duplicate()
@@ -141,12 +151,12 @@ pub(crate) fn snapshot(arena: &Arena, input: &TetMesh) -> Result<(TetMesh, Walls
 
 /// The checked tet mesh of an arena that split some tets of `input`, with
 /// the features carried over and the volumes of unchanged tets inherited.
-fn refined_mesh(arena: &Arena, input: &TetMesh) -> Result<TetMesh, InternalError> {
+fn refined_mesh(arena: &mut Arena, input: &TetMesh) -> Result<TetMesh, InternalError> {
     let mesh = TetMesh::build(
         &input.path,
         arena.positions.clone(),
         arena.flat_tets(),
-        arena.params.clone(),
+        std::mem::take(&mut arena.params),
         arena.original.clone(),
         Singularities::Given(&arena.singular, input),
         &|t| Location::Element {
