@@ -1,6 +1,8 @@
 //! Arcs as chains of arc edges between nodes, and nodes as the vertices where
 //! other than two arc edges meet.
 
+use rayon::prelude::*;
+
 use super::walls::{sectors, tagged_into};
 use super::{Arc, Node, Sector};
 use crate::cells::CellMesh;
@@ -18,7 +20,11 @@ pub(super) struct ArcParts {
     pub vertex_node: Vec<Option<NodeId>>,
 }
 
-/// Chain the arc edges into arcs.
+/// Arcs per parallel task of describing them.
+const ARC_CHUNK: usize = 256;
+
+/// Chain the arc edges into arcs (one after another), then describe each
+/// arc (in parallel).
 pub(super) fn chain<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
@@ -65,18 +71,14 @@ pub(super) fn chain<M: CellMesh>(
 
     let mut chains = Chains {
         mesh,
-        walls,
-        facet_wall,
-        cell_block,
         singular_vertex,
         incident: &incident,
         nodes,
         vertex_node,
         on_arc: Bits::zeros(mesh.edge_count()),
-        edge_arc: Vec::new(),
-        arcs: Vec::new(),
-        edges: Vec::new(),
-        tagged: Vec::new(),
+        arc_edges: Vec::new(),
+        arc_starts: vec![0],
+        arc_nodes: Vec::new(),
     };
     for n in 0..chains.nodes.len() {
         let v = chains.nodes[n].vertex;
@@ -94,19 +96,42 @@ pub(super) fn chain<M: CellMesh>(
         }
     }
     let Chains {
-        arcs,
         nodes,
         on_arc,
-        mut edge_arc,
         vertex_node,
+        arc_edges,
+        arc_starts,
+        arc_nodes,
         ..
     } = chains;
-    edge_arc.sort_unstable_by_key(|&(e, _)| e);
-    let values = edge_arc.iter().map(|&(_, a)| a).collect();
+    let arcs = (0..arc_nodes.len())
+        .into_par_iter()
+        .with_min_len(ARC_CHUNK)
+        .map_init(Vec::new, |tagged, a| {
+            let edges = &arc_edges[arc_starts[a] as usize..arc_starts[a + 1] as usize];
+            describe(
+                mesh,
+                walls,
+                edges.to_vec(),
+                arc_nodes[a],
+                facet_wall,
+                cell_block,
+                tagged,
+            )
+        })
+        .collect();
+    // Per arc edge, in edge order: its arc.
+    let on_arc = RankedBits::from_bits(&on_arc);
+    let mut values = vec![ArcId::new(0); on_arc.count()];
+    for (a, run) in arc_starts.windows(2).enumerate() {
+        for e in &arc_edges[run[0] as usize..run[1] as usize] {
+            values[on_arc.rank(e.index())] = ArcId::new(a);
+        }
+    }
     Ok(ArcParts {
         arcs,
         nodes,
-        edge_arc: Sparse::from_parts(RankedBits::from_bits(&on_arc), values),
+        edge_arc: Sparse::from_parts(on_arc, values),
         vertex_node,
     })
 }
@@ -114,22 +139,18 @@ pub(super) fn chain<M: CellMesh>(
 /// The state of chaining arc edges into arcs.
 struct Chains<'a, M> {
     mesh: &'a M,
-    walls: &'a Walls,
-    facet_wall: &'a Sparse<WallId>,
-    cell_block: &'a [BlockId],
     singular_vertex: &'a [bool],
     incident: &'a Csr,
     nodes: Vec<Node>,
     vertex_node: Vec<Option<NodeId>>,
     /// Per edge, whether an arc holds it yet.
     on_arc: Bits,
-    /// The edges arcs hold, with their arcs, in the order they were chained.
-    edge_arc: Vec<(u32, ArcId)>,
-    arcs: Vec<Arc>,
-    /// The edges of the arc being walked (scratch).
-    edges: Vec<EdgeId>,
-    /// The tagged facets around an edge (scratch).
-    tagged: Vec<usize>,
+    /// The edges of all arcs, arc after arc, in chain order: arc `a` holds
+    /// `arc_edges[arc_starts[a]..arc_starts[a + 1]]`.
+    arc_edges: Vec<EdgeId>,
+    arc_starts: Vec<u32>,
+    /// Per arc: its end nodes.
+    arc_nodes: Vec<[NodeId; 2]>,
 }
 
 impl<M: CellMesh> Chains<'_, M> {
@@ -154,41 +175,30 @@ impl<M: CellMesh> Chains<'_, M> {
     /// Follow arc edges from vertex `from` along `first` to the next node.
     /// A closed chain without a node gets one at `from`.
     fn walk(&mut self, from: VertexId, first: EdgeId) {
-        let id = ArcId::new(self.arcs.len());
-        let mut edges = std::mem::take(&mut self.edges);
-        edges.clear();
-        edges.push(first);
+        let id = ArcId::new(self.arc_nodes.len());
+        let start = self.arc_edges.len();
+        self.arc_edges.push(first);
         self.on_arc.set(first.index());
-        self.edge_arc.push((first.0, id));
+        let mut last = first;
         let mut at = other_end(self.mesh, first, from);
         while self.vertex_node[at.index()].is_none() {
-            let last = *edges.last().expect("non-empty");
             let next = self.around(at).find(|&e| e != last).expect("two arc edges");
             if self.on_arc.get(next.index()) {
                 break;
             }
             self.on_arc.set(next.index());
-            self.edge_arc.push((next.0, id));
-            edges.push(next);
+            self.arc_edges.push(next);
+            last = next;
             at = other_end(self.mesh, next, at);
         }
         let begin = self.node_at(from);
         let end = self.vertex_node[at.index()].unwrap_or(begin);
         self.nodes[begin.index()].arcs.push(id);
-        if end != begin || edges.len() > 1 {
+        if end != begin || self.arc_edges.len() - start > 1 {
             self.nodes[end.index()].arcs.push(id);
         }
-        let arc = describe(
-            self.mesh,
-            self.walls,
-            edges.to_vec(),
-            [begin, end],
-            self.facet_wall,
-            self.cell_block,
-            &mut self.tagged,
-        );
-        self.edges = edges;
-        self.arcs.push(arc);
+        self.arc_starts.push(self.arc_edges.len() as u32);
+        self.arc_nodes.push([begin, end]);
     }
 }
 

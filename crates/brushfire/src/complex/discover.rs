@@ -66,12 +66,14 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         return Ok(Discovered::Tori(charts.tori));
     }
     let (is_arc, joins) = walls::classify_edges(mesh, walls)?;
-    let parts = walls::components(mesh, walls, joins)?;
+    let mut parts = walls::components(mesh, walls, joins)?;
+    let wall_facets = std::mem::take(&mut parts.wall_facets);
     let singular_vertex = singular_vertices(mesh);
     let mut wall_list = walls::assemble(
         mesh,
         walls,
         &parts,
+        wall_facets,
         &charts.cell_block,
         &charts.cell_chart,
         &singular_vertex,

@@ -231,105 +231,206 @@ pub(super) fn components<M: CellMesh>(
     })
 }
 
-/// Build each wall: its block faces, the rotation between the charts of its
-/// two sides, its distance and whether it touches a singularity.
+/// Walls per parallel task of [`assemble`].
+const WALL_CHUNK: usize = 256;
+
+/// Build each wall from its facets (`wall_facets`, taken from
+/// [`WallParts`]): its block faces, the rotation between the charts of its
+/// two sides, its distance and whether it touches a singularity. Walls are
+/// built in parallel; the error reported is the one at the lowest wall.
 pub(super) fn assemble<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
     parts: &WallParts,
+    wall_facets: Vec<Vec<FacetId>>,
     cell_block: &[BlockId],
     cell_chart: &super::CellCharts,
     singular_vertex: &[bool],
 ) -> Result<Vec<Wall>, InternalError> {
-    let mut out = Vec::with_capacity(parts.wall_facets.len());
-    for (w, facets) in parts.wall_facets.iter().enumerate() {
-        let mut sides: [Option<BlockFace>; 2] = [None, None];
-        let mut side_rotation = Rotation::IDENTITY;
-        let mut distance: Option<Rational> = None;
-        let mut reach = Rational::ZERO;
-        let mut area = crate::exact::Sum::default();
-        let (mut touches, mut on_arc) = (false, false);
-        for (k, &f) in facets.iter().enumerate() {
-            let flip = parts.facet_flip.get(f.index());
-            let halves = mesh.facet_half_facets(f);
-            for h in halves.into_iter().flatten() {
-                let c = mesh.half_facet_cell(h);
-                let normal = mesh.half_facet_normal(h).ok_or_else(|| {
-                    InternalError::new("discovery", format!("wall facet {f} is not aligned"))
-                })?;
-                let here = BlockFace {
-                    block: cell_block[c.index()],
-                    face: cell_chart.apply_dir(c.index(), normal),
-                };
-                let s = side_of(mesh, h, flip) as usize;
-                match sides[s] {
-                    None => sides[s] = Some(here),
-                    Some(there) if there != here => {
-                        return Err(InternalError::new(
-                            "discovery",
-                            format!("wall {w} side {s} spans block faces {there:?} and {here:?}"),
-                        ))
-                    }
-                    Some(_) => {}
+    let built: Vec<Result<Wall, InternalError>> = wall_facets
+        .into_par_iter()
+        .with_min_len(WALL_CHUNK)
+        .enumerate()
+        .map(|(w, facets)| {
+            assemble_wall(
+                mesh,
+                walls,
+                parts,
+                w,
+                facets,
+                cell_block,
+                cell_chart,
+                singular_vertex,
+            )
+        })
+        .collect();
+    built.into_iter().collect()
+}
+
+/// The exact sum of a wall's facet areas: whole numbers (every hex mesh's)
+/// add up in an `i64` while they fit, the rest in an exact [`Sum`].
+///
+/// [`Sum`]: crate::exact::Sum
+#[derive(Default)]
+struct Area {
+    /// The sum of the terms, while it is [`Area::exact`]'s only part.
+    whole: i64,
+    /// Every term, once one was not a whole number or the sum overflowed.
+    exact: Option<crate::exact::Sum>,
+}
+
+impl Area {
+    fn add(&mut self, x: &Rational) {
+        let exact = match &mut self.exact {
+            Some(exact) => exact,
+            None => {
+                if let Some(sum) = x.to_i64().and_then(|n| self.whole.checked_add(n)) {
+                    self.whole = sum;
+                    return;
                 }
+                let mut exact = crate::exact::Sum::default();
+                exact.add(&Rational::from_int(self.whole));
+                self.exact.insert(exact)
             }
-            if k == 0 {
-                if let [Some(a), Some(b)] = halves {
-                    // Order the halves as side 0, side 1.
-                    let (s0, s1) = if side_of(mesh, a, flip) == 0 {
-                        (a, b)
-                    } else {
-                        (b, a)
-                    };
-                    let (c0, c1) = (mesh.half_facet_cell(s0), mesh.half_facet_cell(s1));
-                    side_rotation = cell_chart
-                        .rotation(c1.index())
-                        .inverse()
-                        .then(mesh.transition(s1).rotation)
-                        .then(cell_chart.rotation(c0.index()));
-                }
-            }
-            let d = walls.distance(f);
-            if distance.as_ref().is_none_or(|x| *d < *x) {
-                distance = Some(d.clone().into_owned());
-            }
-            if *d > reach {
-                reach = d.into_owned();
-            }
-            area.add(&mesh.facet_area(halves[0].expect("a facet has a first half")));
-            on_arc = on_arc || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e));
-            touches = on_arc
-                || touches
-                || mesh
-                    .facet_vertices(f)
-                    .iter()
-                    .any(|v| singular_vertex[v.index()]);
-        }
-        if sides[0].is_none() {
-            return Err(InternalError::new(
-                "discovery",
-                format!("wall {w} has no side 0"),
-            ));
-        }
-        out.push(Wall {
-            facets: facets.clone(),
-            sides,
-            side_rotation,
-            distance: distance.unwrap_or_default(),
-            reach,
-            area: area.value(),
-            touches_singularity: touches,
-            touches_singular_arc: on_arc,
-            feature: facets.iter().any(|&f| {
-                walls.is_feature(f)
-                    || mesh.facet_edges(f).iter().any(|&e| mesh.is_feature_edge(e))
-                    || mesh
-                        .facet_vertices(f)
-                        .iter()
-                        .any(|&v| mesh.is_feature_vertex(v))
-            }),
-            arcs: Vec::new(),
-        });
+        };
+        exact.add(x);
     }
-    Ok(out)
+
+    fn value(&self) -> Rational {
+        self.exact
+            .as_ref()
+            .map_or(Rational::from_int(self.whole), crate::exact::Sum::value)
+    }
+}
+
+/// Build wall `w` of `facets` ([`assemble`]).
+#[allow(clippy::too_many_arguments)]
+fn assemble_wall<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    parts: &WallParts,
+    w: usize,
+    facets: Vec<FacetId>,
+    cell_block: &[BlockId],
+    cell_chart: &super::CellCharts,
+    singular_vertex: &[bool],
+) -> Result<Wall, InternalError> {
+    let mut sides: [Option<BlockFace>; 2] = [None, None];
+    let mut side_rotation = Rotation::IDENTITY;
+    let mut distance: Option<Rational> = None;
+    let mut reach = Rational::ZERO;
+    let mut area = Area::default();
+    let (mut touches, mut on_arc) = (false, false);
+    for (k, &f) in facets.iter().enumerate() {
+        let flip = parts.facet_flip.get(f.index());
+        let halves = mesh.facet_half_facets(f);
+        for h in halves.into_iter().flatten() {
+            let c = mesh.half_facet_cell(h);
+            let normal = mesh.half_facet_normal(h).ok_or_else(|| {
+                InternalError::new("discovery", format!("wall facet {f} is not aligned"))
+            })?;
+            let here = BlockFace {
+                block: cell_block[c.index()],
+                face: cell_chart.apply_dir(c.index(), normal),
+            };
+            let s = side_of(mesh, h, flip) as usize;
+            match sides[s] {
+                None => sides[s] = Some(here),
+                Some(there) if there != here => {
+                    return Err(InternalError::new(
+                        "discovery",
+                        format!("wall {w} side {s} spans block faces {there:?} and {here:?}"),
+                    ))
+                }
+                Some(_) => {}
+            }
+        }
+        if k == 0 {
+            if let [Some(a), Some(b)] = halves {
+                // Order the halves as side 0, side 1.
+                let (s0, s1) = if side_of(mesh, a, flip) == 0 {
+                    (a, b)
+                } else {
+                    (b, a)
+                };
+                let (c0, c1) = (mesh.half_facet_cell(s0), mesh.half_facet_cell(s1));
+                side_rotation = cell_chart
+                    .rotation(c1.index())
+                    .inverse()
+                    .then(mesh.transition(s1).rotation)
+                    .then(cell_chart.rotation(c0.index()));
+            }
+        }
+        let d = walls.distance(f);
+        if distance.as_ref().is_none_or(|x| *d < *x) {
+            distance = Some(d.clone().into_owned());
+        }
+        if *d > reach {
+            reach = d.into_owned();
+        }
+        area.add(&mesh.facet_area(halves[0].expect("a facet has a first half")));
+        on_arc = on_arc || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e));
+        touches = on_arc
+            || touches
+            || mesh
+                .facet_vertices(f)
+                .iter()
+                .any(|v| singular_vertex[v.index()]);
+    }
+    if sides[0].is_none() {
+        return Err(InternalError::new(
+            "discovery",
+            format!("wall {w} has no side 0"),
+        ));
+    }
+    let feature = facets.iter().any(|&f| {
+        walls.is_feature(f)
+            || mesh.facet_edges(f).iter().any(|&e| mesh.is_feature_edge(e))
+            || mesh
+                .facet_vertices(f)
+                .iter()
+                .any(|&v| mesh.is_feature_vertex(v))
+    });
+    Ok(Wall {
+        facets,
+        sides,
+        side_rotation,
+        distance: distance.unwrap_or_default(),
+        reach,
+        area: area.value(),
+        touches_singularity: touches,
+        touches_singular_arc: on_arc,
+        feature,
+        arcs: Vec::new(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Area;
+    use crate::exact::Rational;
+
+    fn sum(terms: &[Rational]) -> Rational {
+        let mut area = Area::default();
+        for t in terms {
+            area.add(t);
+        }
+        area.value()
+    }
+
+    /// Whole terms add in an `i64`; a fraction or an overflow moves the sum
+    /// so far, and every later term, to the exact sum, with the same value.
+    #[test]
+    fn area_sums_exactly_whole_or_not() {
+        let int = Rational::from_int;
+        let half = Rational::new(1, 2).unwrap();
+        assert_eq!(sum(&[]), Rational::ZERO);
+        assert_eq!(sum(&[int(1), int(1), int(3)]), int(5));
+        assert_eq!(sum(&[int(2), half.clone(), int(3), half.clone()]), int(6));
+        assert_eq!(sum(&[half.clone(), int(1)]), Rational::new(3, 2).unwrap());
+        let big = int(i64::MAX);
+        let twice = &big + &big;
+        assert_eq!(sum(&[big.clone(), big.clone()]), twice);
+        assert_eq!(sum(&[big.clone(), big, int(-1)]), &twice - &int(1));
+    }
 }
