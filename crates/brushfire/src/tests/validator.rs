@@ -196,3 +196,31 @@ fn notices_a_singular_node_inside_a_block_face() {
         "no node of the bracket's MC lies inside a face"
     );
 }
+
+/// Each arc is checked against its own walls, whatever arc was checked
+/// before it (the scratch lists are reused), and the report names the arcs
+/// in order.
+#[test]
+fn notices_arcs_with_each_others_walls() {
+    let (mesh, mut c) = staircase();
+    let sorted = |w: &[crate::ids::WallId]| {
+        let mut w = w.to_vec();
+        w.sort_unstable();
+        w
+    };
+    let last = c.arcs.len() - 1;
+    let other = (1..=last)
+        .rev()
+        .find(|&b| sorted(&c.arcs[b].walls) != sorted(&c.arcs[0].walls))
+        .expect("arcs between different walls");
+    let walls = std::mem::take(&mut c.arcs[0].walls);
+    c.arcs[0].walls = std::mem::replace(&mut c.arcs[other].walls, walls);
+    let changed: Vec<usize> = violations(&mesh, &c)
+        .iter()
+        .filter_map(|x| match x {
+            Violation::ArcChanges { arc, .. } => Some(arc.index()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(changed, [0, other]);
+}

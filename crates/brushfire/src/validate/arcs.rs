@@ -108,64 +108,28 @@ fn other_end(ends: [VertexId; 2], v: VertexId) -> Option<VertexId> {
     }
 }
 
+/// Arcs per parallel task of [`check_arcs`].
+const ARC_CHUNK: usize = 1 << 10;
+
+/// An arc's walls and sectors, sorted, and what is around one of its edges:
+/// [`check_arc`]'s scratch, kept between arcs to reuse its memory.
+#[derive(Default)]
+struct ArcScratch {
+    walls: Vec<WallId>,
+    sectors: Vec<(BlockId, u32)>,
+    around: Around,
+}
+
 /// Arcs are chains between nodes with constant surroundings; nodes are
 /// where other than two arc edges meet.
 pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
-    for (a, arc) in c.arcs.iter().enumerate() {
-        let aid = ArcId::new(a);
-        if arc.edges.is_empty() {
-            r.fail(Violation::EmptyArc { arc: aid });
-            continue;
-        }
-        let mut at = c.nodes[arc.nodes[0].index()].vertex;
-        for (i, &e) in arc.edges.iter().enumerate() {
-            if c.edge_arc.get(e.index()) != Some(aid) {
-                r.fail(Violation::EdgeMapping {
-                    edge: e,
-                    arc: aid,
-                    mapped: c.edge_arc.get(e.index()),
-                });
-            }
-            let Some(next) = other_end(mesh.edge_vertices(e), at) else {
-                r.fail(Violation::BrokenChain { arc: aid, edge: e });
-                break;
-            };
-            at = next;
-            if i + 1 < arc.edges.len() && c.vertex_node.get(at.index()).is_some() {
-                r.fail(Violation::ArcThroughNode {
-                    arc: aid,
-                    vertex: at,
-                });
-            }
-        }
-        if at != c.nodes[arc.nodes[1].index()].vertex {
-            r.fail(Violation::ArcEnd {
-                arc: aid,
-                node: arc.nodes[1],
-            });
-        }
-        let mut walls = arc.walls.clone();
-        let mut sectors: Vec<(BlockId, u32)> = arc
-            .sectors
-            .iter()
-            .map(|s| (s.block, s.quarter_turns))
-            .collect();
-        walls.sort_unstable();
-        sectors.sort_unstable();
-        let mut around = Around::default();
-        for &e in &arc.edges {
-            around.read(mesh, c, e);
-            around.walls.sort_unstable();
-            around.sectors.sort_unstable();
-            if around.walls != walls || around.sectors != sectors {
-                r.fail(Violation::ArcChanges { arc: aid, edge: e });
-                break;
-            }
-        }
-        if arc.singular != arc.edges.iter().any(|&e| mesh.is_singular(e)) {
-            r.fail(Violation::SingularFlag { arc: aid });
-        }
-    }
+    super::in_chunks(
+        r,
+        c.arcs.len(),
+        ARC_CHUNK,
+        ArcScratch::default,
+        |scratch, a, r| check_arc(mesh, c, ArcId::new(a), scratch, r),
+    );
     let mut arc_edges_at = vec![0usize; mesh.vertex_count()];
     for e in 0..mesh.edge_count() {
         if c.edge_arc.get(e).is_some() {
@@ -197,5 +161,72 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
                 arc_edges: count,
             });
         }
+    }
+}
+
+/// Arc `aid`: a chain of its edges from its first node to its second,
+/// through no other node, each edge mapped to it and with the arc's walls
+/// and sectors around it.
+fn check_arc<M: CellMesh>(
+    mesh: &M,
+    c: &Complex,
+    aid: ArcId,
+    scratch: &mut ArcScratch,
+    r: &mut Report,
+) {
+    let arc = &c.arcs[aid.index()];
+    if arc.edges.is_empty() {
+        r.fail(Violation::EmptyArc { arc: aid });
+        return;
+    }
+    let mut at = c.nodes[arc.nodes[0].index()].vertex;
+    for (i, &e) in arc.edges.iter().enumerate() {
+        if c.edge_arc.get(e.index()) != Some(aid) {
+            r.fail(Violation::EdgeMapping {
+                edge: e,
+                arc: aid,
+                mapped: c.edge_arc.get(e.index()),
+            });
+        }
+        let Some(next) = other_end(mesh.edge_vertices(e), at) else {
+            r.fail(Violation::BrokenChain { arc: aid, edge: e });
+            break;
+        };
+        at = next;
+        if i + 1 < arc.edges.len() && c.vertex_node.get(at.index()).is_some() {
+            r.fail(Violation::ArcThroughNode {
+                arc: aid,
+                vertex: at,
+            });
+        }
+    }
+    if at != c.nodes[arc.nodes[1].index()].vertex {
+        r.fail(Violation::ArcEnd {
+            arc: aid,
+            node: arc.nodes[1],
+        });
+    }
+    let ArcScratch {
+        walls,
+        sectors,
+        around,
+    } = scratch;
+    walls.clear();
+    walls.extend_from_slice(&arc.walls);
+    sectors.clear();
+    sectors.extend(arc.sectors.iter().map(|s| (s.block, s.quarter_turns)));
+    walls.sort_unstable();
+    sectors.sort_unstable();
+    for &e in &arc.edges {
+        around.read(mesh, c, e);
+        around.walls.sort_unstable();
+        around.sectors.sort_unstable();
+        if around.walls != *walls || around.sectors != *sectors {
+            r.fail(Violation::ArcChanges { arc: aid, edge: e });
+            break;
+        }
+    }
+    if arc.singular != arc.edges.iter().any(|&e| mesh.is_singular(e)) {
+        r.fail(Violation::SingularFlag { arc: aid });
     }
 }
