@@ -413,8 +413,11 @@ impl Connectivity {
     pub(crate) fn fan(&self, e: EdgeId) -> EdgeFan<'_> {
         let i = e.index();
         let cells = self.fan_offsets[i] as usize..self.fan_offsets[i + 1] as usize;
-        let facets =
-            cells.start + self.boundary_rank.rank(i)..cells.end + self.boundary_rank.rank(i + 1);
+        // The boundary edges before `e + 1` are those before `e`, and `e`
+        // itself when it is one.
+        let before = self.boundary_rank.rank(i);
+        let through = before + usize::from(self.boundary_rank.get(i));
+        let facets = cells.start + before..cells.end + through;
         EdgeFan {
             facets: &self.fan_facets[facets],
             cells: &self.fan_cells[cells],
