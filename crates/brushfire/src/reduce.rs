@@ -204,7 +204,21 @@ fn starts(lengths: impl Iterator<Item = usize>) -> Vec<u32> {
 }
 
 /// Ranks of `values`: equal values get equal ranks, larger values larger ones.
+/// Whole numbers that fit an `i64` (a hex mesh's fire distances) are ranked
+/// as such, without comparing rationals.
 fn ranks<'a>(values: impl Iterator<Item = &'a Rational> + Clone) -> Vec<u32> {
+    if let Some(whole) = values
+        .clone()
+        .map(Rational::to_i64)
+        .collect::<Option<Vec<i64>>>()
+    {
+        let mut sorted = whole.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        return (whole.iter())
+            .map(|v| sorted.binary_search(v).expect("present") as u32)
+            .collect();
+    }
     let mut sorted: Vec<&Rational> = values.clone().collect();
     sorted.sort_unstable();
     sorted.dedup();
@@ -910,8 +924,21 @@ pub fn reduce_best<M: CellMesh>(
 
 #[cfg(test)]
 mod tests {
-    use super::last_occurrences;
+    use super::{last_occurrences, ranks};
+    use crate::exact::Rational;
     use crate::ids::BlockId;
+
+    /// Whole numbers and fractions rank alike: equal values equal ranks,
+    /// larger values larger ones, the ranks dense from zero.
+    #[test]
+    fn ranks_order_whole_numbers_and_fractions() {
+        let int = Rational::from_int;
+        let whole = [int(7), int(-2), int(7), int(0), int(i64::MAX)];
+        assert_eq!(ranks(whole.iter()), [2, 0, 2, 1, 3]);
+        let mixed = [int(1), Rational::new(1, 2).unwrap(), int(0), int(1)];
+        assert_eq!(ranks(mixed.iter()), [2, 1, 0, 2]);
+        assert!(ranks([].iter()).is_empty());
+    }
 
     /// Each block stays once, at its last place, in the order of those places.
     #[test]
