@@ -166,7 +166,7 @@ impl Rational {
     }
 
     /// `num / den`, already reduced, with `den > 0`.
-    fn from_reduced_parts(num: BigInt, den: BigInt) -> Rational {
+    pub(super) fn from_reduced_parts(num: BigInt, den: BigInt) -> Rational {
         debug_assert!(den.is_positive());
         Self::from_big_ratio(BigRational::new_raw(num, den))
     }
@@ -248,6 +248,14 @@ impl Rational {
         }
         den *= word;
         Self::from_reduced_parts(num, den << (twos - shift))
+    }
+
+    /// Numerator and (positive) denominator as `i128`, when both fit.
+    pub(super) fn i128_parts(&self) -> Option<(i128, i128)> {
+        match &self.0 {
+            Repr::Small { num, den } => Some((i128::from(*num), i128::from(den.get()))),
+            Repr::Big(b) => Some((b.numer().to_i128()?, b.denom().to_i128()?)),
+        }
     }
 
     /// Numerator and (positive) denominator as big integers.
@@ -418,7 +426,7 @@ impl Rational {
 
 /// `x mod f` for `f > 0`: digit by digit in `u128` when `f` fits a word
 /// (no big division, no allocation), else by big division.
-fn remainder(x: &num_bigint::BigUint, f: u128) -> u128 {
+pub(super) fn remainder(x: &num_bigint::BigUint, f: u128) -> u128 {
     if let Ok(small) = u64::try_from(f) {
         let small = u128::from(small);
         return x
