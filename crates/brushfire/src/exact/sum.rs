@@ -58,14 +58,6 @@ impl Sum {
         *sum += num << (*exponent - k);
     }
 
-    /// Add everything `other` has gathered.
-    pub fn merge(&mut self, other: Sum) {
-        self.add(&other.inline);
-        for (odd, (num, k)) in other.groups {
-            self.add_fraction(num, odd, k);
-        }
-    }
-
     /// The sum so far as an unreduced fraction `(numerator, denominator > 0)`.
     fn fraction(&self) -> (BigInt, BigInt) {
         // Any order of the groups gives the same exact value.
@@ -135,16 +127,14 @@ mod tests {
             assert!(total.equals(&expected));
             assert!(!total.equals(&(&expected + &r(1, 1 << 60))));
         }
-        // Unreduced fractions, and two sums merged, give the same value.
-        let mut halves = [Sum::default(), Sum::default()];
-        for (i, t) in terms.iter().chain([&big]).enumerate() {
+        // Unreduced fractions give the same value.
+        let mut unreduced = Sum::default();
+        for t in terms.iter().chain([&big]) {
             let (num, odd, k) = t.odd_and_twos();
-            halves[i % 2].add_fraction(num * 15, odd * 5u32, k + 1);
-            halves[i % 2].add_fraction(BigInt::zero(), BigUint::from(1u8), 0);
+            unreduced.add_fraction(num * 15, odd * 5u32, k + 1);
+            unreduced.add_fraction(BigInt::zero(), BigUint::from(1u8), 0);
         }
-        let [mut first, second] = halves;
-        first.merge(second);
-        assert_eq!(first.value(), &expected * &Rational::new(3, 2).unwrap());
+        assert_eq!(unreduced.value(), &expected * &Rational::new(3, 2).unwrap());
         let collected: Rational = terms.iter().sum();
         assert_eq!(collected, terms.iter().fold(Rational::ZERO, |a, t| &a + t));
     }

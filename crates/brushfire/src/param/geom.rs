@@ -1,11 +1,11 @@
 //! Exact vector arithmetic on parameters, chart fitting, and the parametric
 //! angle around an edge counted in quarter turns.
 
-use num_bigint::BigInt;
+use num_bigint::{BigInt, BigUint};
 
 use crate::exact::{
-    decide, over_common_denominator, over_dyadic_denominator, over_word_denominator,
-    over_word_power, Approx, Field, Rational,
+    decide, homogeneous, homogeneous_words, over_word_denominator, over_word_power, Approx,
+    Denominator, Field, Fixed, Fraction, Rational,
 };
 use crate::frame::{Rotation, Transition};
 
@@ -31,15 +31,25 @@ pub fn cross(a: &P3, b: &P3) -> P3 {
     ]
 }
 
-/// Six times the signed volume of the tet `p`. Parameters are brought to
-/// one denominator and the determinant taken in integers.
+/// Six times the signed volume of the tet `p`.
 pub fn volume6(p: &[P3; 4]) -> Rational {
-    word_volume(p, false).unwrap_or_else(|| scaled_volume(p, false))
+    word_volume(p, false).unwrap_or_else(|| volume6_fraction(p).to_rational())
 }
 
 /// The signed volume of the tet `p`.
 pub fn volume(p: &[P3; 4]) -> Rational {
-    word_volume(p, true).unwrap_or_else(|| scaled_volume(p, true))
+    word_volume(p, true).unwrap_or_else(|| volume6_fraction(p).sixth().to_rational())
+}
+
+/// Six times the signed volume of the tet `p`, unreduced, over its corners'
+/// denominators: for sums and comparisons, which need no reduction.
+pub fn volume6_fraction(p: &[P3; 4]) -> Fraction {
+    if let Some((det, den)) = word_determinant(p) {
+        let twos = den.trailing_zeros();
+        let odd = BigUint::from((den >> twos) as u64);
+        return Fraction::new(det, Denominator::power(u64::from(3 * twos), odd, 3));
+    }
+    homogeneous_volume6(p)
 }
 
 /// The determinant of a tet whose parameters share a machine-word
@@ -70,30 +80,52 @@ fn word_determinant(p: &[P3; 4]) -> Option<(BigInt, i64)> {
     Some((det, den))
 }
 
-/// The determinant of a tet of wide parameters over one common denominator
-/// (`/ 6` when `sixth`): factored when the denominators' odd parts allow,
-/// so that reducing it takes no gcd of big numbers.
-fn scaled_volume(p: &[P3; 4], sixth: bool) -> Rational {
-    let values: Vec<&Rational> = p.iter().flatten().collect();
-    if let Some((n, twos, odd)) = over_dyadic_denominator(&values) {
-        let mut factors: Vec<u128> = odd.iter().flat_map(|&o| [o; 3]).collect();
-        if sixth {
-            factors.push(3);
-        }
-        return Rational::from_factored(determinant(&n), 3 * twos + u64::from(sixth), &factors);
+/// Six times the volume of a tet of wide parameters, from its corners'
+/// homogeneous coordinates: `det [p1 − p0, p2 − p0, p3 − p0]` is
+/// `−det [X_k Y_k Z_k W_k] / Π W_k`, whose entries are as wide as one
+/// corner's, not as the common denominator of all twelve values.
+fn homogeneous_volume6(p: &[P3; 4]) -> Fraction {
+    let words: Option<Vec<_>> = p
+        .iter()
+        .map(|q| homogeneous_words([&q[0], &q[1], &q[2]]))
+        .collect();
+    if let Some(rows) = words {
+        // Entries below 2^126: minors fit 256 bits, the determinant 512.
+        let r = |k: usize, i: usize| {
+            Fixed::<2>::from_i128(if i < 3 { rows[k].0[i] } else { rows[k].1 })
+        };
+        let m = |a: usize, b: usize, i: usize, j: usize| -> Fixed<4> {
+            r(a, i).mul(r(b, j)).sub(r(a, j).mul(r(b, i)))
+        };
+        let t = |(a, b): (usize, usize), (i, j): (usize, usize)| -> Fixed<8> {
+            m(0, 1, a, b).mul(m(2, 3, i, j))
+        };
+        let det = t((0, 1), (2, 3))
+            .sub(t((0, 2), (1, 3)))
+            .add(t((0, 3), (1, 2)))
+            .add(t((1, 2), (0, 3)))
+            .sub(t((1, 3), (0, 2)))
+            .add(t((2, 3), (0, 1)));
+        let den = rows[0]
+            .2
+            .times(&rows[1].2)
+            .times(&rows[2].2.times(&rows[3].2));
+        return Fraction::new(det.neg().to_bigint(), den);
     }
-    let (n, den) = over_common_denominator(&values);
-    let den = if sixth { den.pow(3) * 6 } else { den.pow(3) };
-    Rational::from_big(determinant(&n), den).expect("nonzero denominator")
-}
-
-/// `det [p1 − p0, p2 − p0, p3 − p0]` of four integer points given flat.
-fn determinant(n: &[BigInt]) -> BigInt {
-    let at = |k: usize, i: usize| &n[3 * k + i];
-    let e: [[BigInt; 3]; 3] =
-        std::array::from_fn(|k| std::array::from_fn(|i| at(k + 1, i) - at(0, i)));
-    let c = |i: usize, j: usize| &e[1][i] * &e[2][j] - &e[1][j] * &e[2][i];
-    &e[0][0] * c(1, 2) + &e[0][1] * c(2, 0) + &e[0][2] * c(0, 1)
+    let rows = p.each_ref().map(|q| homogeneous([&q[0], &q[1], &q[2]]));
+    let r = |k: usize, i: usize| if i < 3 { &rows[k].0[i] } else { &rows[k].1 };
+    // Laplace's expansion by the 2×2 minors of rows 0, 1 and of rows 2, 3.
+    let m = |a: usize, b: usize, i: usize, j: usize| r(a, i) * r(b, j) - r(a, j) * r(b, i);
+    let det = m(0, 1, 0, 1) * m(2, 3, 2, 3) - m(0, 1, 0, 2) * m(2, 3, 1, 3)
+        + m(0, 1, 0, 3) * m(2, 3, 1, 2)
+        + m(0, 1, 1, 2) * m(2, 3, 0, 3)
+        - m(0, 1, 1, 3) * m(2, 3, 0, 2)
+        + m(0, 1, 2, 3) * m(2, 3, 0, 1);
+    let den = rows[0]
+        .2
+        .times(&rows[1].2)
+        .times(&rows[2].2.times(&rows[3].2));
+    Fraction::new(-det, den)
 }
 
 /// Twice the signed area of the triangle `[a, b, c]` projected on the plane
@@ -110,16 +142,29 @@ pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
             return over_word_power(BigInt::from(cross), den, 2, false);
         }
     }
-    let cross = |n: &[BigInt]| {
-        let (ui, uj, vi, vj) = (&n[2] - &n[0], &n[3] - &n[1], &n[4] - &n[0], &n[5] - &n[1]);
-        ui * vj - uj * vi
-    };
-    if let Some((n, twos, odd)) = over_dyadic_denominator(&values) {
-        let factors: Vec<u128> = odd.iter().flat_map(|&o| [o; 2]).collect();
-        return Rational::from_factored(cross(&n), 2 * twos, &factors);
+    // `(b − a) × (c − a)` is `det [X_k Y_k W_k] / Π W_k` over the corners'
+    // homogeneous coordinates in the plane.
+    let words: Option<Vec<_>> = [a, b, c]
+        .iter()
+        .map(|q| homogeneous_words([&q[i], &q[j]]))
+        .collect();
+    if let Some(rows) = words {
+        // Entries below 2^126: minors fit 256 bits, the determinant 384.
+        let r = |k: usize, i: usize| {
+            Fixed::<2>::from_i128(if i < 2 { rows[k].0[i] } else { rows[k].1 })
+        };
+        let m = |i: usize, j: usize| -> Fixed<4> { r(1, i).mul(r(2, j)).sub(r(1, j).mul(r(2, i))) };
+        let t = |i: usize, j: usize, k: usize| -> Fixed<6> { r(0, i).mul(m(j, k)) };
+        let det = t(0, 1, 2).sub(t(1, 0, 2)).add(t(2, 0, 1));
+        let den = rows[0].2.times(&rows[1].2).times(&rows[2].2);
+        return Fraction::new(det.to_bigint(), den).to_rational();
     }
-    let (n, den) = over_common_denominator(&values);
-    Rational::from_big(cross(&n), den.pow(2)).expect("nonzero denominator")
+    let rows = [a, b, c].map(|q| homogeneous([&q[i], &q[j]]));
+    let r = |k: usize, i: usize| if i < 2 { &rows[k].0[i] } else { &rows[k].1 };
+    let m = |i: usize, j: usize| r(1, i) * r(2, j) - r(1, j) * r(2, i);
+    let det = r(0, 0) * m(1, 2) - r(0, 1) * m(0, 2) + r(0, 2) * m(0, 1);
+    let den = rows[0].2.times(&rows[1].2).times(&rows[2].2);
+    Fraction::new(det, den).to_rational()
 }
 
 /// The transition that maps the triangle `a` onto the triangle `b` corner by
@@ -320,6 +365,70 @@ mod tests {
                     area2(&tet[3], &tet[1], &tet[2], i, j),
                     &(&u[i] * &v[j]) - &(&u[j] * &v[i])
                 );
+            }
+        }
+    }
+
+    mod random {
+        use super::*;
+        use num_rational::BigRational;
+        use proptest::prelude::*;
+
+        /// A parameter: dyadic (as written from doubles), over one of a few
+        /// shared 45-bit odd parts (split points), or over an odd part beyond
+        /// `u128`, with numerators from a few bits up to past `i128`.
+        fn value() -> impl Strategy<Value = Rational> {
+            let odd = [
+                BigInt::from(1),
+                BigInt::from(24661261360943u64),
+                BigInt::from(96054563405097u64),
+                BigInt::from(3).pow(90) * 7,
+            ];
+            (any::<i64>(), 0u32..90, 0..odd.len(), 0u32..50).prop_map(move |(n, scale, o, twos)| {
+                let num = BigInt::from(n) << scale;
+                let den = (&odd[o] << twos) * BigInt::from(1 + u64::from(scale % 3));
+                Rational::from_big(num, den).expect("nonzero")
+            })
+        }
+
+        fn point() -> impl Strategy<Value = P3> {
+            [value(), value(), value()]
+        }
+
+        fn exact(x: &Rational) -> BigRational {
+            x.to_string().parse().expect("a fraction")
+        }
+
+        fn plain_volume6(t: &[P3; 4]) -> BigRational {
+            let q: Vec<Vec<BigRational>> =
+                t.iter().map(|p| p.iter().map(exact).collect()).collect();
+            let e: Vec<Vec<BigRational>> = (1..4)
+                .map(|k| (0..3).map(|i| &q[k][i] - &q[0][i]).collect())
+                .collect();
+            let minor = |i: usize, j: usize| &e[1][i] * &e[2][j] - &e[1][j] * &e[2][i];
+            &e[0][0] * minor(1, 2) + &e[0][1] * minor(2, 0) + &e[0][2] * minor(0, 1)
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(400))]
+
+            #[test]
+            fn volumes_and_areas_match_big_rationals(
+                a in point(), b in point(), c in point(), d in point(), mix in 0u8..16
+            ) {
+                // Corners that share a point's values, as pieces of a tet do.
+                let b = if mix & 1 == 1 { a.clone() } else { b };
+                let c = if mix & 2 == 2 { [c[0].clone(), a[1].clone(), c[2].clone()] } else { c };
+                let tet = [a, b, c, d];
+                let v6 = plain_volume6(&tet);
+                prop_assert_eq!(exact(&volume6(&tet)), v6.clone());
+                prop_assert_eq!(exact(&volume(&tet)), &v6 / BigRational::from_integer(6.into()));
+                prop_assert_eq!(exact(&volume6_fraction(&tet).to_rational()), v6);
+                for (i, j) in [(0, 1), (1, 2), (2, 0)] {
+                    let (u, v) = (sub(&tet[1], &tet[0]), sub(&tet[2], &tet[0]));
+                    let cross = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
+                    prop_assert_eq!(area2(&tet[0], &tet[1], &tet[2], i, j), cross);
+                }
             }
         }
     }

@@ -11,12 +11,14 @@ use rayon::prelude::*;
 use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
-use super::geom::{aligned_axis, area2, fit, orientation, sub, volume, volume6, P3};
+use super::geom::{
+    aligned_axis, area2, fit, orientation, sub, volume, volume6, volume6_fraction, P3,
+};
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
-use crate::exact::{Rational, Sum};
+use crate::exact::{Fraction, FractionSum, Rational};
 use crate::frame::{Axis, Dir, Rotation, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 use crate::shapes::tet::{SHAPE, TET_EDGES, TET_FACETS};
@@ -511,12 +513,13 @@ impl TetMesh {
                     [] => true,
                     // Only the input tets that were split (or changed) need a sum.
                     &[t] if t as usize == o && self.unchanged_from(input, o) => false,
+                    // Six times the volumes, unreduced: only compared.
                     mine => {
-                        let mut sum = Sum::default();
+                        let mut sum = FractionSum::default();
                         for &t in mine {
-                            sum.add(&volume(&self.params[t as usize]));
+                            sum.add(volume6_fraction(&self.params[t as usize]));
                         }
-                        !sum.equals(&input.cell_volume(CellId::new(o)))
+                        !sum.total().equals(&volume6_fraction(&input.params[o]))
                     }
                 },
             )
@@ -677,22 +680,27 @@ impl CellMesh for TetMesh {
         i32::from(signs[c.index()])
     }
 
-    /// The sum of the tets' volumes, in parallel chunks. (Each volume is
-    /// reduced first: its denominator then shares more with the others'.)
+    /// The sum of the tets' volumes, in parallel chunks: unreduced, over
+    /// the product of the mesh's distinct odd parts of denominators, and
+    /// reduced once.
     fn total_volume(&self) -> Cow<'_, Rational> {
         Cow::Borrowed(self.total_volume.get_or_init(|| {
-            self.params
-                .par_iter()
-                .with_min_len(PAR_CHUNK)
-                .fold(Sum::default, |mut sum, p| {
-                    sum.add(&volume(p));
-                    sum
+            let chunks: Vec<Fraction> = self
+                .params
+                .par_chunks(PAR_CHUNK)
+                .map(|chunk| {
+                    let mut sum = FractionSum::default();
+                    for p in chunk {
+                        sum.add(volume6_fraction(p));
+                    }
+                    sum.total()
                 })
-                .reduce(Sum::default, |mut a, b| {
-                    a.merge(b);
-                    a
-                })
-                .value()
+                .collect();
+            let mut sum = FractionSum::default();
+            for c in chunks {
+                sum.add(c);
+            }
+            sum.total().sixth().to_rational()
         }))
     }
 
