@@ -196,23 +196,6 @@ impl Rational {
         }
     }
 
-    /// `(n, odd, k)` with `self == n / (odd · 2^k)` and `odd` odd, when the
-    /// odd part of the denominator fits `u128`.
-    pub(super) fn odd_dyadic_parts(&self) -> Option<(BigInt, u128, u64)> {
-        match &self.0 {
-            Repr::Small { num, den } => {
-                let den = den.get();
-                let k = den.trailing_zeros();
-                Some((BigInt::from(*num), (den >> k) as u128, u64::from(k)))
-            }
-            Repr::Big(b) => {
-                let d = b.denom();
-                let k = d.trailing_zeros().unwrap_or(0);
-                Some((b.numer().clone(), (d >> k).to_u128()?, k))
-            }
-        }
-    }
-
     /// `num / (2^twos · Π odd_factors)`, reduced, for odd nonzero factors.
     /// No gcd of big numbers is taken: twos are shifted out, and each
     /// factor meets the numerator through a remainder in `u128`. (A prime
@@ -694,47 +677,6 @@ pub fn over_common_denominator(values: &[&Rational]) -> (Vec<BigInt>, BigInt) {
     (nums, den)
 }
 
-/// `values` as integers over one common denominator `2^twos · Π odd`, the
-/// product of the distinct odd parts of their denominators (each fitting
-/// `u128`): `(numerators, twos, odd)`. No gcd of big numbers is taken, and
-/// the denominator stays factored for [`Rational::from_factored`].
-/// Parameters written from doubles, and points split from them, have such
-/// denominators; `None` when an odd part does not fit.
-pub fn over_dyadic_denominator(values: &[&Rational]) -> Option<(Vec<BigInt>, u64, Vec<u128>)> {
-    let mut parts = Vec::with_capacity(values.len());
-    let mut odd: Vec<u128> = Vec::new();
-    let mut twos = 0u64;
-    for v in values {
-        let (n, o, k) = v.odd_dyadic_parts()?;
-        if o != 1 && !odd.contains(&o) {
-            odd.push(o);
-        }
-        twos = twos.max(k);
-        parts.push((n, o, k));
-    }
-    // The factor each value's numerator is scaled by: the other odd parts.
-    let others: Vec<BigInt> = (0..odd.len())
-        .map(|i| {
-            odd.iter()
-                .enumerate()
-                .filter(|&(j, _)| j != i)
-                .fold(BigInt::one(), |p, (_, &o)| p * o)
-        })
-        .collect();
-    let all = odd.iter().fold(BigInt::one(), |p, &o| p * o);
-    let nums = parts
-        .into_iter()
-        .map(|(n, o, k)| {
-            let n = match odd.iter().position(|&x| x == o) {
-                Some(i) => n * &others[i],
-                None => n * &all,
-            };
-            n << (twos - k)
-        })
-        .collect();
-    Some((nums, twos, odd))
-}
-
 /// `x + y` (or `x - y`) through big integers by Knuth's method: with
 /// `g = gcd(b, d)` only the small `g` can share factors with the sum's
 /// numerator, so no gcd of the large numerator is taken.
@@ -972,28 +914,6 @@ mod tests {
                 assert_eq!(got.big_parts(), expected.big_parts());
             }
         }
-    }
-
-    #[test]
-    fn dyadic_common_denominators_scale_every_value() {
-        let w = |s: &str| Rational::parse(s).unwrap();
-        let values = [
-            w("3/8"),
-            w("-5/12"),
-            w("123456789012345678901234567/1099511627776"),
-            w("7"),
-            w("1/340282366920938463463374607431768211455"),
-        ];
-        let refs: Vec<&Rational> = values.iter().collect();
-        let (nums, twos, odd) = over_dyadic_denominator(&refs).unwrap();
-        assert_eq!(odd, [3, u128::MAX]);
-        let den = odd.iter().fold(BigInt::one(), |d, &o| d * o) << twos;
-        for (n, v) in nums.iter().zip(&values) {
-            assert_eq!(&Rational::from_big(n.clone(), den.clone()).unwrap(), v);
-        }
-        // An odd part beyond u128 is refused (the caller falls back).
-        let wide = Rational::from_big(BigInt::one(), BigInt::from(3).pow(90)).unwrap();
-        assert!(over_dyadic_denominator(&[&wide]).is_none());
     }
 
     #[test]
