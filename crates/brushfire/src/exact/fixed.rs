@@ -25,6 +25,24 @@ impl<const L: usize> Fixed<L> {
         self.0[L - 1] >> 63 == 1
     }
 
+    /// `x`, when its magnitude is below `2^(64L − 2)` (so that the
+    /// determinants of such entries fit their result limbs).
+    pub fn from_bigint(x: &BigInt) -> Option<Self> {
+        if x.bits() > 64 * L as u64 - 2 {
+            return None;
+        }
+        let mut limbs = [0u64; L];
+        for (limb, d) in limbs.iter_mut().zip(x.magnitude().iter_u64_digits()) {
+            *limb = d;
+        }
+        let value = Fixed(limbs);
+        Some(if x.sign() == Sign::Minus {
+            value.neg()
+        } else {
+            value
+        })
+    }
+
     /// `self + other`, wrapping.
     pub fn add(self, other: Self) -> Self {
         let mut carry = false;
@@ -135,6 +153,21 @@ mod tests {
             let s: Fixed<8> = x.mul::<4, 8>(q).add(Fixed::from_i128(a)).neg();
             prop_assert_eq!(s.to_bigint(), -(big(a) * big(c) * big(d) + big(a)));
         }
+    }
+
+    #[test]
+    fn big_integers_round_trip_within_the_bound() {
+        let three = BigInt::from(3).pow(118); // 188 bits
+        for x in [
+            three.clone(),
+            -three.clone(),
+            BigInt::from(0),
+            BigInt::from(-5),
+        ] {
+            assert_eq!(Fixed::<3>::from_bigint(&x).unwrap().to_bigint(), x);
+        }
+        assert!(Fixed::<3>::from_bigint(&(BigInt::from(1) << 190u32)).is_none());
+        assert!(Fixed::<3>::from_bigint(&((BigInt::from(1) << 190u32) - 1)).is_some());
     }
 
     #[test]

@@ -90,42 +90,67 @@ fn homogeneous_volume6(p: &[P3; 4]) -> Fraction {
         .map(|q| homogeneous_words([&q[0], &q[1], &q[2]]))
         .collect();
     if let Some(rows) = words {
-        // Entries below 2^126: minors fit 256 bits, the determinant 512.
-        let r = |k: usize, i: usize| {
-            Fixed::<2>::from_i128(if i < 3 { rows[k].0[i] } else { rows[k].1 })
-        };
-        let m = |a: usize, b: usize, i: usize, j: usize| -> Fixed<4> {
-            r(a, i).mul(r(b, j)).sub(r(a, j).mul(r(b, i)))
-        };
-        let t = |(a, b): (usize, usize), (i, j): (usize, usize)| -> Fixed<8> {
-            m(0, 1, a, b).mul(m(2, 3, i, j))
-        };
-        let det = t((0, 1), (2, 3))
-            .sub(t((0, 2), (1, 3)))
-            .add(t((0, 3), (1, 2)))
-            .add(t((1, 2), (0, 3)))
-            .sub(t((1, 3), (0, 2)))
-            .add(t((2, 3), (0, 1)));
+        let entries = [0, 1, 2, 3].map(|k| {
+            let (n, w, _) = &rows[k];
+            [n[0], n[1], n[2], *w].map(Fixed::<2>::from_i128)
+        });
         let den = rows[0]
             .2
             .times(&rows[1].2)
             .times(&rows[2].2.times(&rows[3].2));
-        return Fraction::new(det.neg().to_bigint(), den);
+        return Fraction::new(-det4::<2, 4, 8>(&entries), den);
     }
     let rows = p.each_ref().map(|q| homogeneous([&q[0], &q[1], &q[2]]));
-    let r = |k: usize, i: usize| if i < 3 { &rows[k].0[i] } else { &rows[k].1 };
+    let den = rows[0]
+        .2
+        .times(&rows[1].2)
+        .times(&rows[2].2.times(&rows[3].2));
+    let entry = |k: usize, i: usize| if i < 3 { &rows[k].0[i] } else { &rows[k].1 };
+    let wide: Option<Vec<Fixed<3>>> = (0..16)
+        .map(|x| Fixed::from_bigint(entry(x / 4, x % 4)))
+        .collect();
+    if let Some(e) = wide {
+        let entries = [0, 1, 2, 3].map(|k| [e[4 * k], e[4 * k + 1], e[4 * k + 2], e[4 * k + 3]]);
+        return Fraction::new(-det4::<3, 6, 12>(&entries), den);
+    }
     // Laplace's expansion by the 2×2 minors of rows 0, 1 and of rows 2, 3.
-    let m = |a: usize, b: usize, i: usize, j: usize| r(a, i) * r(b, j) - r(a, j) * r(b, i);
+    let m = |a: usize, b: usize, i: usize, j: usize| {
+        entry(a, i) * entry(b, j) - entry(a, j) * entry(b, i)
+    };
     let det = m(0, 1, 0, 1) * m(2, 3, 2, 3) - m(0, 1, 0, 2) * m(2, 3, 1, 3)
         + m(0, 1, 0, 3) * m(2, 3, 1, 2)
         + m(0, 1, 1, 2) * m(2, 3, 0, 3)
         - m(0, 1, 1, 3) * m(2, 3, 0, 2)
         + m(0, 1, 2, 3) * m(2, 3, 0, 1);
-    let den = rows[0]
-        .2
-        .times(&rows[1].2)
-        .times(&rows[2].2.times(&rows[3].2));
     Fraction::new(-det, den)
+}
+
+/// The determinant of a 4×4 matrix of `L`-limb entries below `2^(64L − 2)`
+/// in magnitude, by Laplace's expansion along the 2×2 minors of rows 0, 1
+/// and of rows 2, 3 (`M = 2L` limbs hold a minor, `D = 4L` the result).
+fn det4<const L: usize, const M: usize, const D: usize>(r: &[[Fixed<L>; 4]; 4]) -> BigInt {
+    let m = |a: usize, b: usize, i: usize, j: usize| -> Fixed<M> {
+        r[a][i].mul(r[b][j]).sub(r[a][j].mul(r[b][i]))
+    };
+    let t = |(a, b): (usize, usize), (i, j): (usize, usize)| -> Fixed<D> {
+        m(0, 1, a, b).mul(m(2, 3, i, j))
+    };
+    t((0, 1), (2, 3))
+        .sub(t((0, 2), (1, 3)))
+        .add(t((0, 3), (1, 2)))
+        .add(t((1, 2), (0, 3)))
+        .sub(t((1, 3), (0, 2)))
+        .add(t((2, 3), (0, 1)))
+        .to_bigint()
+}
+
+/// The determinant of a 3×3 matrix of `L`-limb entries below `2^(64L − 2)`
+/// in magnitude, along its first row (`M = 2L` limbs hold a minor, `D = 3L`
+/// the result).
+fn det3<const L: usize, const M: usize, const D: usize>(r: &[[Fixed<L>; 3]; 3]) -> BigInt {
+    let m = |i: usize, j: usize| -> Fixed<M> { r[1][i].mul(r[2][j]).sub(r[1][j].mul(r[2][i])) };
+    let t = |i: usize, j: usize, k: usize| -> Fixed<D> { r[0][i].mul(m(j, k)) };
+    t(0, 1, 2).sub(t(1, 0, 2)).add(t(2, 0, 1)).to_bigint()
 }
 
 /// Twice the signed area of the triangle `[a, b, c]` projected on the plane
@@ -149,21 +174,25 @@ pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
         .map(|q| homogeneous_words([&q[i], &q[j]]))
         .collect();
     if let Some(rows) = words {
-        // Entries below 2^126: minors fit 256 bits, the determinant 384.
-        let r = |k: usize, i: usize| {
-            Fixed::<2>::from_i128(if i < 2 { rows[k].0[i] } else { rows[k].1 })
-        };
-        let m = |i: usize, j: usize| -> Fixed<4> { r(1, i).mul(r(2, j)).sub(r(1, j).mul(r(2, i))) };
-        let t = |i: usize, j: usize, k: usize| -> Fixed<6> { r(0, i).mul(m(j, k)) };
-        let det = t(0, 1, 2).sub(t(1, 0, 2)).add(t(2, 0, 1));
+        let entries = [0, 1, 2].map(|k| {
+            let (n, w, _) = &rows[k];
+            [n[0], n[1], *w].map(Fixed::<2>::from_i128)
+        });
         let den = rows[0].2.times(&rows[1].2).times(&rows[2].2);
-        return Fraction::new(det.to_bigint(), den).to_rational();
+        return Fraction::new(det3::<2, 4, 6>(&entries), den).to_rational();
     }
     let rows = [a, b, c].map(|q| homogeneous([&q[i], &q[j]]));
-    let r = |k: usize, i: usize| if i < 2 { &rows[k].0[i] } else { &rows[k].1 };
-    let m = |i: usize, j: usize| r(1, i) * r(2, j) - r(1, j) * r(2, i);
-    let det = r(0, 0) * m(1, 2) - r(0, 1) * m(0, 2) + r(0, 2) * m(0, 1);
     let den = rows[0].2.times(&rows[1].2).times(&rows[2].2);
+    let entry = |k: usize, i: usize| if i < 2 { &rows[k].0[i] } else { &rows[k].1 };
+    let wide: Option<Vec<Fixed<3>>> = (0..9)
+        .map(|x| Fixed::from_bigint(entry(x / 3, x % 3)))
+        .collect();
+    if let Some(e) = wide {
+        let entries = [0, 1, 2].map(|k| [e[3 * k], e[3 * k + 1], e[3 * k + 2]]);
+        return Fraction::new(det3::<3, 6, 9>(&entries), den).to_rational();
+    }
+    let m = |i: usize, j: usize| entry(1, i) * entry(2, j) - entry(1, j) * entry(2, i);
+    let det = entry(0, 0) * m(1, 2) - entry(0, 1) * m(0, 2) + entry(0, 2) * m(0, 1);
     Fraction::new(det, den).to_rational()
 }
 
