@@ -138,4 +138,43 @@ mod tests {
         let collected: Rational = terms.iter().sum();
         assert_eq!(collected, terms.iter().fold(Rational::ZERO, |a, t| &a + t));
     }
+
+    mod random {
+        use super::*;
+        use num_rational::BigRational;
+        use proptest::prelude::*;
+
+        /// Inline terms and wide ones over shared and distinct odd parts,
+        /// some beyond `u128`.
+        fn term() -> impl Strategy<Value = Rational> {
+            let odd = [
+                BigInt::from(1),
+                BigInt::from(3),
+                BigInt::from(24661261360943u64),
+                BigInt::from(24661261360943u64) * 96054563405097u64,
+                BigInt::from(3).pow(90) * 11,
+            ];
+            (any::<i64>(), 0u32..100, 0..odd.len(), 0u32..80).prop_map(move |(n, s, o, k)| {
+                Rational::from_big(BigInt::from(n) << s, &odd[o] << k).expect("nonzero")
+            })
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(500))]
+
+            #[test]
+            fn sums_match_big_rationals(terms in proptest::collection::vec(term(), 0..20)) {
+                let mut sum = Sum::default();
+                let mut expected = BigRational::from_integer(0.into());
+                for t in &terms {
+                    sum.add(t);
+                    expected += t.to_string().parse::<BigRational>().expect("a fraction");
+                }
+                let value = sum.value();
+                prop_assert_eq!(value.to_string().parse::<BigRational>().unwrap(), expected);
+                prop_assert!(sum.equals(&value));
+                prop_assert!(!sum.equals(&(&value + &Rational::new(1, 3).unwrap())));
+            }
+        }
+    }
 }
