@@ -58,14 +58,6 @@ impl Sum {
         *sum += num << (*exponent - k);
     }
 
-    /// Add everything `other` has gathered.
-    pub fn merge(&mut self, other: Sum) {
-        self.add(&other.inline);
-        for (odd, (num, k)) in other.groups {
-            self.add_fraction(num, odd, k);
-        }
-    }
-
     /// The sum so far as an unreduced fraction `(numerator, denominator > 0)`.
     fn fraction(&self) -> (BigInt, BigInt) {
         // Any order of the groups gives the same exact value.
@@ -135,17 +127,54 @@ mod tests {
             assert!(total.equals(&expected));
             assert!(!total.equals(&(&expected + &r(1, 1 << 60))));
         }
-        // Unreduced fractions, and two sums merged, give the same value.
-        let mut halves = [Sum::default(), Sum::default()];
-        for (i, t) in terms.iter().chain([&big]).enumerate() {
+        // Unreduced fractions give the same value.
+        let mut unreduced = Sum::default();
+        for t in terms.iter().chain([&big]) {
             let (num, odd, k) = t.odd_and_twos();
-            halves[i % 2].add_fraction(num * 15, odd * 5u32, k + 1);
-            halves[i % 2].add_fraction(BigInt::zero(), BigUint::from(1u8), 0);
+            unreduced.add_fraction(num * 15, odd * 5u32, k + 1);
+            unreduced.add_fraction(BigInt::zero(), BigUint::from(1u8), 0);
         }
-        let [mut first, second] = halves;
-        first.merge(second);
-        assert_eq!(first.value(), &expected * &Rational::new(3, 2).unwrap());
+        assert_eq!(unreduced.value(), &expected * &Rational::new(3, 2).unwrap());
         let collected: Rational = terms.iter().sum();
         assert_eq!(collected, terms.iter().fold(Rational::ZERO, |a, t| &a + t));
+    }
+
+    mod random {
+        use super::*;
+        use num_rational::BigRational;
+        use proptest::prelude::*;
+
+        /// Inline terms and wide ones over shared and distinct odd parts,
+        /// some beyond `u128`.
+        fn term() -> impl Strategy<Value = Rational> {
+            let odd = [
+                BigInt::from(1),
+                BigInt::from(3),
+                BigInt::from(24661261360943u64),
+                BigInt::from(24661261360943u64) * 96054563405097u64,
+                BigInt::from(3).pow(90) * 11,
+            ];
+            (any::<i64>(), 0u32..100, 0..odd.len(), 0u32..80).prop_map(move |(n, s, o, k)| {
+                Rational::from_big(BigInt::from(n) << s, &odd[o] << k).expect("nonzero")
+            })
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(500))]
+
+            #[test]
+            fn sums_match_big_rationals(terms in proptest::collection::vec(term(), 0..20)) {
+                let mut sum = Sum::default();
+                let mut expected = BigRational::from_integer(0.into());
+                for t in &terms {
+                    sum.add(t);
+                    expected += t.to_string().parse::<BigRational>().expect("a fraction");
+                }
+                let value = sum.value();
+                prop_assert_eq!(value.to_string().parse::<BigRational>().unwrap(), expected);
+                prop_assert!(sum.equals(&value));
+                prop_assert!(!sum.equals(&(&value + &Rational::new(1, 3).unwrap())));
+            }
+        }
     }
 }
