@@ -602,3 +602,53 @@ pub(crate) fn lexicographic(p: &[f64; 3], q: &[f64; 3]) -> std::cmp::Ordering {
         .then(p[1].total_cmp(&q[1]))
         .then(p[2].total_cmp(&q[2]))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::{self, tetrahedralize_mesh};
+    use crate::param::terrain::snapshot;
+
+    fn cube() -> ParamInput {
+        let hexes = generate::cube().hex_mesh(1).expect("a valid model");
+        ParamInput::build(tetrahedralize_mesh(&hexes, "cube.hexex".into())).expect("seamless")
+    }
+
+    #[test]
+    fn a_split_arena_takes_back_the_parameters_its_snapshot_took() {
+        let input = cube();
+        let mut arena = Arena::new(&input).expect("an arena");
+        let half = Rational::new(1, 2).expect("nonzero");
+        let [a, b, c, _] = arena.tets[0];
+        arena.split(edge(a, b), &half, 0, None).expect("a split");
+        let params = arena.params.clone();
+        let (mut mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        assert!(
+            arena.params.is_empty(),
+            "the snapshot took them, not a copy"
+        );
+        assert_eq!(mesh.params, params);
+        arena.reclaim_params(&mut mesh);
+        assert_eq!(arena.params, params);
+        assert!(mesh.params.is_empty(), "given back, not copied");
+        // The arena splits on (as a torus cut does) and snapshots again.
+        arena.split(edge(a, c), &half, 0, None).expect("a split");
+        arena.check().expect("a consistent arena");
+        let (again, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        assert_eq!(again.tet_count(), arena.tet_count());
+        assert!(again.tet_count() > params.len());
+    }
+
+    #[test]
+    fn an_arena_that_split_nothing_keeps_its_parameters() {
+        let input = cube();
+        let mut arena = Arena::new(&input).expect("an arena");
+        let params = arena.params.clone();
+        let (mut mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        // The snapshot is the input as it is, with its own copy.
+        assert_eq!(arena.params, params);
+        arena.reclaim_params(&mut mesh);
+        assert_eq!(arena.params, params);
+        assert_eq!(mesh.params, params);
+    }
+}

@@ -132,7 +132,6 @@ impl ParamInput {
         mesh.mark_feature_faces(&feature_faces);
         mesh.mark_feature_vertices(&feature_vertices);
         check_feature_alignment(&mesh, &raw.path)?;
-        mesh.forget_roundings();
         Ok(ParamInput {
             mesh,
             feature_edges,

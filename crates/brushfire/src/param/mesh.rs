@@ -74,11 +74,9 @@ pub struct TetMesh {
     /// Per facet, its parametric area, computed when first asked for (only
     /// wall facets are).
     areas: std::sync::OnceLock<Vec<std::sync::OnceLock<Rational>>>,
-    /// Per tet, the box of its corners in its chart, computed when first asked for.
-    boxes: std::sync::OnceLock<Vec<[P3; 2]>>,
-    /// Per tet, its corners' parameters rounded to doubles, computed when
-    /// first asked for (the validator's filters ask for every corner).
-    params_f64: std::sync::OnceLock<Vec<[[f64; 3]; 4]>>,
+    /// Per tet, which corners bound the box of its corners in its chart,
+    /// computed when first asked for (see [`box_corners`]).
+    box_corners: std::sync::OnceLock<Vec<u16>>,
     /// Quarter turns of sectors around edges, as asked for.
     sector_turns: std::sync::Mutex<FxHashMap<(u32, u32, u32), u32>>,
 }
@@ -184,8 +182,7 @@ impl TetMesh {
             orientations: std::sync::OnceLock::new(),
             total_volume: std::sync::OnceLock::new(),
             areas: std::sync::OnceLock::new(),
-            boxes: std::sync::OnceLock::new(),
-            params_f64: std::sync::OnceLock::new(),
+            box_corners: std::sync::OnceLock::new(),
             sector_turns: Default::default(),
         }
     }
@@ -378,13 +375,6 @@ impl TetMesh {
         Ok(out)
     }
 
-    /// Forget the corners' roundings to doubles (the check's sweeps made
-    /// them; later sweeps run on the refined snapshots, which round their
-    /// own): a checked input keeps nothing a later stage does not read.
-    pub(crate) fn forget_roundings(&mut self) {
-        self.params_f64 = std::sync::OnceLock::new();
-    }
-
     /// Number of tets.
     pub fn tet_count(&self) -> usize {
         self.params.len()
@@ -467,8 +457,7 @@ impl TetMesh {
             orientations: self.orientations.clone(),
             total_volume: self.total_volume.clone(),
             areas: self.areas.clone(),
-            boxes: self.boxes.clone(),
-            params_f64: self.params_f64.clone(),
+            box_corners: self.box_corners.clone(),
             sector_turns: std::sync::Mutex::new(memo),
         }
     }
@@ -521,6 +510,26 @@ impl TetMesh {
                 },
             )
     }
+}
+
+/// Which corners of a tet hold the low and the high end of its box on each
+/// axis: two bits per end, the low end of axis `i` at bit `4 i`, the high
+/// end at bit `4 i + 2`.
+fn box_corners(p: &[P3; 4]) -> u16 {
+    let mut bits = 0;
+    for i in 0..3 {
+        let (mut low, mut high) = (0, 0);
+        for k in 1..4 {
+            if p[k][i] < p[low][i] {
+                low = k;
+            }
+            if p[k][i] > p[high][i] {
+                high = k;
+            }
+        }
+        bits |= ((low | high << 2) as u16) << (4 * i);
+    }
+    bits
 }
 
 /// True when a tet `t` with these corners and parameters is `input`'s tet
@@ -623,33 +632,14 @@ impl CellMesh for TetMesh {
         Cow::Borrowed(&self.params[c.index()][local_corner])
     }
 
-    fn corner_param_f64(&self, c: CellId, local_corner: usize) -> [f64; 3] {
-        let rounded = self.params_f64.get_or_init(|| {
-            self.params
-                .par_iter()
-                .with_min_len(PAR_CHUNK)
-                .map(|p| p.each_ref().map(|x| x.each_ref().map(Rational::to_f64)))
-                .collect()
-        });
-        rounded[c.index()][local_corner]
-    }
-
     fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
-        let boxes = self.boxes.get_or_init(|| {
-            self.params
-                .iter()
-                .map(|p| {
-                    let low = std::array::from_fn(|i| {
-                        p.iter().map(|q| &q[i]).min().expect("4 corners").clone()
-                    });
-                    let high = std::array::from_fn(|i| {
-                        p.iter().map(|q| &q[i]).max().expect("4 corners").clone()
-                    });
-                    [low, high]
-                })
-                .collect()
-        });
-        Cow::Borrowed(&boxes[c.index()])
+        // Two bytes per tet instead of a copy of the box's six rationals.
+        let corners = self
+            .box_corners
+            .get_or_init(|| self.params.iter().map(box_corners).collect());
+        let (p, bits) = (&self.params[c.index()], corners[c.index()]);
+        let end = |i: usize, high: usize| p[usize::from(bits >> (4 * i + 2 * high) & 3)][i].clone();
+        Cow::Owned([0, 1].map(|high| std::array::from_fn(|i| end(i, high))))
     }
 
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {
@@ -718,9 +708,31 @@ impl CellMesh for TetMesh {
     }
 
     fn fill_caches(&self) {
-        if self.tet_count() > 0 {
-            self.corner_param_f64(CellId::new(0), 0);
-        }
         self.total_volume();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::{self, tetrahedralize_mesh};
+    use crate::param::input::ParamInput;
+
+    #[test]
+    fn a_cell_box_bounds_its_corners_and_touches_them_on_every_side() {
+        let hexes = generate::l_shape().hex_mesh(2).expect("a valid model");
+        let input =
+            ParamInput::build(tetrahedralize_mesh(&hexes, "l.hexex".into())).expect("seamless");
+        let mesh = &input.mesh;
+        for c in (0..mesh.tet_count()).map(CellId::new) {
+            let [low, high] = mesh.cell_box(c).into_owned();
+            let corners = &mesh.params[c.index()];
+            for i in 0..3 {
+                let values: Vec<&Rational> = corners.iter().map(|p| &p[i]).collect();
+                assert_eq!(&low[i], *values.iter().min().unwrap(), "tet {c:?}");
+                assert_eq!(&high[i], *values.iter().max().unwrap(), "tet {c:?}");
+                assert!(low[i] < high[i], "a positive tet spans every axis");
+            }
+        }
     }
 }
