@@ -330,6 +330,7 @@ impl Rational {
     }
 
     /// The nearest `f64` (for geometry output only; never for decisions).
+    #[inline]
     pub fn to_f64(&self) -> f64 {
         match &self.0 {
             Repr::Small { num, den } => *num as f64 / den.get() as f64,
