@@ -76,20 +76,25 @@ pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sw
     };
     let mut to_first = Rotation::IDENTITY;
     let mut turns = 0;
+    // The quadrant of the previous cell's exit spoke, which is this cell's
+    // entry spoke: the transition across their facet maps the one onto the
+    // other exactly, so both are the same vector in the first cell's chart.
+    let mut carried = None;
     for i in 0..count {
         let j = (first + i) % n;
         let c = fan.cells[j];
         let (entry, exit) = (fan.facets[j], fan.facets[(j + 1) % nf]);
-        let (q_in, q_out) = (
-            quadrant_of(c, entry, to_first),
-            quadrant_of(c, exit, to_first),
-        );
+        let q_in = carried
+            .take()
+            .unwrap_or_else(|| quadrant_of(c, entry, to_first));
+        let q_out = quadrant_of(c, exit, to_first);
         turns += (q_out + 4 - q_in) % 4;
         let wraps = !fan.is_boundary() && i + 1 == n;
         if i + 1 < count || wraps {
             let next = fan.cells[(j + 1) % n];
             let h = mesh.half_facet_of(exit, next);
             to_first = mesh.transition(h).rotation.then(to_first);
+            carried = Some(q_out);
         }
     }
     Sweep {
@@ -183,5 +188,34 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_sector_sweeps_as_many_turns_as_its_cells_one_by_one() {
+        // A sweep carries each exit spoke's quadrant into the next cell
+        // through the transition; sweeping each cell on its own, in its own
+        // chart, must count the same turns.
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+        let text = std::fs::read_to_string(path).unwrap();
+        let raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
+        let input = crate::param::input::ParamInput::build(raw).unwrap();
+        let mesh = &input.mesh;
+        let mut turning = 0;
+        for e in (0..mesh.edge_count()).map(EdgeId::new) {
+            let fan = mesh.edge_fan(e);
+            let n = fan.cells.len();
+            let one: Vec<u32> = (0..n).map(|j| sweep(mesh, e, j, 1).turns).collect();
+            // A boundary fan's sectors start at its first cell.
+            let sectors = if fan.is_boundary() { 1 } else { n };
+            for first in 0..sectors {
+                for count in 1..=n {
+                    let s = sweep(mesh, e, first, count);
+                    let expected: u32 = (0..count).map(|i| one[(first + i) % n]).sum();
+                    assert_eq!(s.turns, expected, "edge {e}, cells {first}+{count}");
+                    turning += usize::from(s.rotation != Rotation::IDENTITY);
+                }
+            }
+        }
+        assert!(turning > 0, "no sweep crossed a transition that turns");
     }
 }
