@@ -80,7 +80,8 @@ pub struct Stages {
     pub build: Duration,
     /// Reduction, including rediscovery.
     pub reduce: Duration,
-    /// Validation.
+    /// Validation, including the check that a refinement keeps the
+    /// input's volume.
     pub validate: Duration,
 }
 
@@ -451,7 +452,7 @@ fn run_stages<'a, T: Terrain>(
                 });
             };
             if options.validate {
-                terrain.check_refinement(&mut raw.mesh)?;
+                check_refinement(terrain, &mut raw.mesh, &mut stages)?;
             }
             let candidates = [(&raw.complex, &raw.walls)];
             let (plus, mc) = reduce_both(&*raw.mesh, &candidates, ties, options, &mut stages)?;
@@ -524,7 +525,7 @@ fn run_stages<'a, T: Terrain>(
     }
     let ties = &orders.ties[..];
     if options.validate {
-        terrain.check_refinement(&mut raws[0].mesh)?;
+        check_refinement(terrain, &mut raws[0].mesh, &mut stages)?;
     }
     let candidates: Vec<(&Complex, &Walls)> = raws.iter().map(|b| (&b.complex, &b.walls)).collect();
     log::info!(
@@ -575,6 +576,18 @@ fn run_stages<'a, T: Terrain>(
     Ok(finish(raw, mc_plus, mc, base, stages))
 }
 
+/// [`Terrain::check_refinement`], timed as validation.
+fn check_refinement<'a, T: Terrain>(
+    terrain: &'a T,
+    mesh: &mut T::Mesh<'a>,
+    stages: &mut Stages,
+) -> Result<(), InternalError> {
+    let t = Instant::now();
+    terrain.check_refinement(mesh)?;
+    stages.validate += t.elapsed();
+    Ok(())
+}
+
 /// The base complex and its reduction on their mesh, when asked for and
 /// computed, with the warnings of a base complex that could not be.
 type Base<M> = (Option<(M, Complex, Complex)>, Vec<String>);
@@ -599,7 +612,7 @@ fn base_complex<'a, T: Terrain>(
     )? {
         Some(mut bc) => {
             if options.validate {
-                terrain.check_refinement(&mut bc.mesh)?;
+                check_refinement(terrain, &mut bc.mesh, stages)?;
             }
             let reduced = reduce_base(&*bc.mesh, &bc.complex, &bc.walls, ties, options, stages)?;
             Ok((Some((bc.mesh, bc.complex, reduced)), warnings))

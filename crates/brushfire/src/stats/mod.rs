@@ -55,7 +55,8 @@ pub struct Seconds {
     pub build: f64,
     /// Reduction.
     pub reduce: f64,
-    /// Validation (stages on two threads add up).
+    /// Validation, including the check that a refined parametrization
+    /// keeps the input's exact volume (stages on two threads add up).
     pub validate: f64,
     /// Everything, validation included.
     pub total: f64,
