@@ -109,6 +109,33 @@ impl Connectivity {
     ) -> Result<Connectivity, InputError> {
         let at = cells_at_vertices(shape, cells, vertex_count);
         let across = pair_facets(shape, cells, &at, path, file_vertex)?;
+        Connectivity::with_facets(shape, cells, at, across, path, file_vertex)
+    }
+
+    /// [`Connectivity::build`] for cells whose facets are already paired:
+    /// `across` as [`pair_facets`] would make it (a refinement that kept its
+    /// cells' adjacency), for the same numbering without the pairing.
+    pub(crate) fn build_paired(
+        shape: &Shape,
+        cells: &[VertexId],
+        vertex_count: usize,
+        across: Vec<u32>,
+        path: &Path,
+        file_vertex: &dyn Fn(VertexId) -> usize,
+    ) -> Result<Connectivity, InputError> {
+        let at = cells_at_vertices(shape, cells, vertex_count);
+        Connectivity::with_facets(shape, cells, at, across, path, file_vertex)
+    }
+
+    /// [`Connectivity::from_pairs`] with the facets' vertex and edge lists.
+    fn with_facets(
+        shape: &Shape,
+        cells: &[VertexId],
+        at: Csr,
+        across: Vec<u32>,
+        path: &Path,
+        file_vertex: &dyn Fn(VertexId) -> usize,
+    ) -> Result<Connectivity, InputError> {
         let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
         c.build_facet_lists(shape, cells);
         Ok(c)
