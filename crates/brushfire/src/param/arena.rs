@@ -640,6 +640,38 @@ mod tests {
     }
 
     #[test]
+    fn a_snapshot_numbers_facets_and_edges_as_pairing_them_afresh_would() {
+        // A snapshot takes the arena's pairing of half-faces instead of
+        // pairing them again: the connectivity must be the same, ids and all.
+        let hexes = generate::l_shape().hex_mesh(2).expect("a valid model");
+        let input =
+            ParamInput::build(tetrahedralize_mesh(&hexes, "l.hexex".into())).expect("seamless");
+        let mut arena = Arena::new(&input).expect("an arena");
+        let third = Rational::new(1, 3).expect("nonzero");
+        for t in [0, 7, 7, 30] {
+            let [a, b, c, _] = arena.tets[t];
+            arena
+                .split(edge(a, b), &third, t as u32, None)
+                .expect("a split");
+            arena
+                .split(edge(b, c), &third, t as u32, None)
+                .expect("a split");
+        }
+        arena.check().expect("a consistent arena");
+        let (mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        let fresh = crate::topology::Connectivity::build(
+            &crate::shapes::tet::SHAPE,
+            &arena.flat_tets(),
+            arena.positions.len(),
+            "l.hexex".as_ref(),
+            &|v| v.index(),
+        )
+        .expect("a manifold mesh");
+        assert!(mesh.tet_count() > input.mesh.tet_count() + 8);
+        assert_eq!(format!("{:?}", mesh.conn), format!("{fresh:?}"));
+    }
+
+    #[test]
     fn an_arena_that_split_nothing_keeps_its_parameters() {
         let input = cube();
         let mut arena = Arena::new(&input).expect("an arena");

@@ -30,7 +30,13 @@ pub enum Singularities<'a> {
     /// A refinement of `input`: these vertex pairs (lower id first) are
     /// singular, and the transition across a facet between pieces of two
     /// input tets is the input's between them (checked on the facet).
-    Given(&'a FxHashSet<[u32; 2]>, &'a TetMesh),
+    /// `across` pairs the half-facets (`4 · tet + local`) as the refinement
+    /// kept them, each with the one on the other side or [`NO_CELL`].
+    Given {
+        singular: &'a FxHashSet<[u32; 2]>,
+        input: &'a TetMesh,
+        across: &'a [u32],
+    },
 }
 
 /// A facet's transitions as first fitted, before they are stored compactly.
@@ -116,7 +122,7 @@ impl TetMesh {
         }
         let input = match singularities {
             Singularities::Compute => None,
-            Singularities::Given(_, input) => Some(input),
+            Singularities::Given { input, .. } => Some(input),
         };
         for t in 0..nt {
             let c = &tets[4 * t..4 * t + 4];
@@ -139,7 +145,13 @@ impl TetMesh {
                 ));
             }
         }
-        let conn = Connectivity::build(&SHAPE, &tets, positions.len(), path, &|v| v.index())?;
+        let (nv, file_vertex) = (positions.len(), &|v: VertexId| v.index());
+        let conn = match singularities {
+            Singularities::Compute => Connectivity::build(&SHAPE, &tets, nv, path, file_vertex)?,
+            Singularities::Given { across, .. } => {
+                Connectivity::build_paired(&SHAPE, &tets, nv, across.to_vec(), path, file_vertex)?
+            }
+        };
         let mut mesh = TetMesh {
             positions,
             tets,
@@ -154,7 +166,7 @@ impl TetMesh {
         mesh.check_boundary_alignment(locate)?;
         mesh.edge_singular = match singularities {
             Singularities::Compute => mesh.find_singular_edges(locate)?,
-            Singularities::Given(set, _) => mesh
+            Singularities::Given { singular: set, .. } => mesh
                 .conn
                 .edge_vertices
                 .iter()

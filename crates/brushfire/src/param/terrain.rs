@@ -158,7 +158,11 @@ fn refined_mesh(arena: &mut Arena, input: &TetMesh) -> Result<TetMesh, InternalE
         arena.flat_tets(),
         std::mem::take(&mut arena.params),
         arena.original.clone(),
-        Singularities::Given(&arena.singular, input),
+        Singularities::Given {
+            singular: &arena.singular,
+            input,
+            across: &arena.opposite,
+        },
         &|t| Location::Element {
             kind: "tet",
             index: t,
