@@ -119,12 +119,40 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
 /// Parameter tokens per tet.
 const TET_PARAMETERS: usize = 12;
 
-/// [`parse`] for a well-formed file: the structure in order, the start of
+/// Tet lines per parallel chunk: each holds twelve exact numbers.
+const TET_LINES_PER_CHUNK: usize = 256;
+
+/// A vertex line's coordinates, as [`coordinate`] reads them; `None` for
+/// anything it would refuse.
+fn vertex_line(t: &[&str]) -> Option<[f64; 3]> {
+    let mut p = [0.0; 3];
+    for (x, t) in p.iter_mut().zip(t) {
+        *x = super::lexer::float(t)
+            .or_else(|| Some(Rational::parse(t).ok()?.to_f64()).filter(|x| x.is_finite()))?;
+    }
+    Some(p)
+}
+
+/// A tet line's vertex indices (below `nv`) and parameters; `None` for
+/// anything [`parse_in_order`] would refuse.
+fn tet_line(t: &[&str], nv: usize) -> Option<([u32; 4], [[Rational; 3]; 4])> {
+    let mut tet = [0u32; 4];
+    for (v, t) in tet.iter_mut().zip(t) {
+        *v = super::lexer::index(t, 0, nv)?;
+    }
+    let mut p: [[Rational; 3]; 4] = Default::default();
+    for (x, t) in p.iter_mut().flatten().zip(&t[4..]) {
+        *x = Rational::parse(t).ok()?;
+    }
+    Some((tet, p))
+}
+
+/// [`parse`] for a well-formed file: with a vertex or a tet per line, the
+/// lines in parallel chunks; otherwise the structure in order, the start of
 /// each tet's parameters kept as a byte offset, then the parameters in
 /// parallel. `None` at anything unexpected (an error, a comment among the
 /// parameters, a file too large for `u32` offsets).
 fn parse_parallel(text: &str, path: &Path) -> Option<RawParamMesh> {
-    use rayon::prelude::*;
     u32::try_from(text.len()).ok()?;
     let mut lx = Lexer::new(text, path, Some(b'#'));
     let mut m = RawParamMesh {
@@ -132,15 +160,46 @@ fn parse_parallel(text: &str, path: &Path) -> Option<RawParamMesh> {
         ..RawParamMesh::default()
     };
     let nv = lx.expect_count("").ok()?;
+    if let Some(positions) = lx.parallel_lines(nv, 3, vertex_line) {
+        m.positions = positions;
+    } else {
+        read_positions(&mut lx, nv, &mut m)?;
+    }
+    let nt = lx.expect_count("").ok()?;
+    let first = lx.line() + 1;
+    let per_line = 4 + TET_PARAMETERS;
+    if let Some(rows) = lx.parallel_lines_in(nt, per_line, TET_LINES_PER_CHUNK, |t| tet_line(t, nv))
+    {
+        (m.tets, m.params) = rows.into_iter().unzip();
+        m.tet_lines = (first..first + nt).collect();
+    } else {
+        read_tets(text, &mut lx, nv, nt, &mut m)?;
+    }
+    let mut rest: Vec<(&str, usize)> = Vec::new();
+    while let Some(t) = lx.next_token() {
+        rest.push((t, lx.line()));
+    }
+    read_tail(&rest, nv, &mut m, &lx).ok()?;
+    Some(m)
+}
+
+/// The vertex positions token by token, for [`parse_parallel`].
+fn read_positions(lx: &mut Lexer, nv: usize, m: &mut RawParamMesh) -> Option<()> {
     m.positions.reserve(lx.capacity(nv, 6));
     for _ in 0..nv {
         let mut p = [0.0; 3];
         for x in &mut p {
-            *x = coordinate(&mut lx).ok()?;
+            *x = coordinate(lx).ok()?;
         }
         m.positions.push(p);
     }
-    let nt = lx.expect_count("").ok()?;
+    Some(())
+}
+
+/// The tets token by token with their parameters in parallel, for
+/// [`parse_parallel`].
+fn read_tets(text: &str, lx: &mut Lexer, nv: usize, nt: usize, m: &mut RawParamMesh) -> Option<()> {
+    use rayon::prelude::*;
     let room = lx.capacity(nt, 32);
     m.tets.reserve(room);
     m.tet_lines.reserve(room);
@@ -174,12 +233,7 @@ fn parse_parallel(text: &str, path: &Path) -> Option<RawParamMesh> {
             Some(p)
         })
         .collect::<Option<Vec<_>>>()?;
-    let mut rest: Vec<(&str, usize)> = Vec::new();
-    while let Some(t) = lx.next_token() {
-        rest.push((t, lx.line()));
-    }
-    read_tail(&rest, nv, &mut m, &lx).ok()?;
-    Some(m)
+    Some(())
 }
 
 /// [`parse`] token by token in file order, stopping at the first error.
@@ -455,6 +509,43 @@ mod tests {
         assert_eq!(m.params[0][3][2], Rational::new(1, 2).unwrap());
         assert!(m.walls.is_none() && m.features.is_none());
         assert_eq!(m.tet_lines, vec![7]);
+    }
+
+    #[test]
+    fn every_reading_path_reads_the_same_mesh() {
+        // One element per line reads in parallel lines; an element split
+        // over lines, or a comment among them, falls back to the token
+        // paths, which must read the same values (each tet's line is the
+        // line of its last vertex index).
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+        let text = std::fs::read_to_string(path).unwrap();
+        let lines = parse_parallel(&text, path.as_ref()).expect("well-formed");
+        let in_order = parse_in_order(&text, path.as_ref()).unwrap();
+        let mut split: Vec<String> = text.lines().map(str::to_string).collect();
+        let first_tet = 2 + lines.positions.len();
+        split[first_tet] = split[first_tet].replacen(' ', "\n", 1);
+        split[1] = split[1].replacen(' ', "\n", 2);
+        split.insert(1, "# a comment".into());
+        let tokens = parse_parallel(&split.join("\n"), path.as_ref()).expect("well-formed");
+        let fractions = text.replacen("\n0.0 ", "\n0/3 ", 1);
+        assert_ne!(fractions, text);
+        let coordinates = parse_parallel(&fractions, path.as_ref()).expect("well-formed");
+        for m in [&in_order, &tokens, &coordinates] {
+            assert_eq!(m.positions, lines.positions);
+            assert_eq!(m.tets, lines.tets);
+            assert_eq!(m.params, lines.params);
+            assert_eq!(m.walls, lines.walls);
+            assert_eq!(m.features, lines.features);
+        }
+        assert_eq!(in_order.tet_lines, lines.tet_lines);
+        assert_eq!(lines.tet_lines.len(), lines.tets.len());
+        assert!(lines.tets.len() > 1);
+        let count_line = 2 + lines.positions.len();
+        assert_eq!(lines.tet_lines[0], count_line + 1);
+        assert_eq!(
+            *lines.tet_lines.last().unwrap(),
+            count_line + lines.tets.len()
+        );
     }
 
     #[test]

@@ -10,7 +10,7 @@ use crate::error::{InputError, InputErrorKind, Location};
 const LINES_PER_CHUNK: usize = 1 << 15;
 
 /// The most tokens a line of [`Lexer::parallel_lines`] may hold.
-pub const MAX_LINE_TOKENS: usize = 9;
+pub const MAX_LINE_TOKENS: usize = 16;
 
 /// Splits a text into whitespace-separated tokens, tracking the line of each.
 /// `\r` counts as whitespace, so CRLF files read like LF files.
@@ -101,6 +101,18 @@ impl<'a> Lexer<'a> {
         tokens: usize,
         parse: impl Fn(&[&str]) -> Option<T> + Sync,
     ) -> Option<Vec<T>> {
+        self.parallel_lines_in(n, tokens, LINES_PER_CHUNK, parse)
+    }
+
+    /// [`Lexer::parallel_lines`] in chunks of `lines_per_chunk` lines (for
+    /// lines that take long to parse).
+    pub fn parallel_lines_in<T: Send>(
+        &mut self,
+        n: usize,
+        tokens: usize,
+        lines_per_chunk: usize,
+        parse: impl Fn(&[&str]) -> Option<T> + Sync,
+    ) -> Option<Vec<T>> {
         if n == 0 || tokens == 0 || tokens > MAX_LINE_TOKENS {
             return None;
         }
@@ -119,7 +131,7 @@ impl<'a> Lexer<'a> {
             if line_end >= bytes.len() {
                 return None;
             }
-            if i % LINES_PER_CHUNK == 0 {
+            if i % lines_per_chunk.max(1) == 0 {
                 starts.push(line_end + 1);
             }
             line_end += 1;
