@@ -644,6 +644,14 @@ impl CellMesh for TetMesh {
         Cow::Borrowed(&self.params[c.index()][local_corner])
     }
 
+    #[inline]
+    fn corner_param_f64(&self, c: CellId, local_corner: usize) -> [f64; 3] {
+        // Rounded when asked: a cache would take 96 bytes a tet.
+        self.params[c.index()][local_corner]
+            .each_ref()
+            .map(Rational::to_f64)
+    }
+
     fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
         // Two bytes per tet instead of a copy of the box's six rationals.
         let corners = self
