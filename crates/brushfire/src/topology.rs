@@ -109,7 +109,9 @@ impl Connectivity {
     ) -> Result<Connectivity, InputError> {
         let at = cells_at_vertices(shape, cells, vertex_count);
         let across = pair_facets(shape, cells, &at, path, file_vertex)?;
-        Connectivity::with_facets(shape, cells, at, across, path, file_vertex)
+        let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
+        c.build_facet_lists(shape, cells);
+        Ok(c)
     }
 
     /// [`Connectivity::build`] for cells whose facets are already paired:
@@ -124,18 +126,6 @@ impl Connectivity {
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
         let at = cells_at_vertices(shape, cells, vertex_count);
-        Connectivity::with_facets(shape, cells, at, across, path, file_vertex)
-    }
-
-    /// [`Connectivity::from_pairs`] with the facets' vertex and edge lists.
-    fn with_facets(
-        shape: &Shape,
-        cells: &[VertexId],
-        at: Csr,
-        across: Vec<u32>,
-        path: &Path,
-        file_vertex: &dyn Fn(VertexId) -> usize,
-    ) -> Result<Connectivity, InputError> {
         let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
         c.build_facet_lists(shape, cells);
         Ok(c)
