@@ -528,20 +528,18 @@ impl TetMesh {
 /// axis: two bits per end, the low end of axis `i` at bit `4 i`, the high
 /// end at bit `4 i + 2`.
 fn box_corners(p: &[P3; 4]) -> u16 {
-    let mut bits = 0;
-    for i in 0..3 {
+    (0..3).fold(0, |bits, i| {
         let (mut low, mut high) = (0, 0);
-        for k in 1..4 {
-            if p[k][i] < p[low][i] {
+        for (k, q) in p.iter().enumerate().skip(1) {
+            if q[i] < p[low][i] {
                 low = k;
             }
-            if p[k][i] > p[high][i] {
+            if q[i] > p[high][i] {
                 high = k;
             }
         }
-        bits |= ((low | high << 2) as u16) << (4 * i);
-    }
-    bits
+        bits | ((low | high << 2) as u16) << (4 * i)
+    })
 }
 
 /// True when a tet `t` with these corners and parameters is `input`'s tet
