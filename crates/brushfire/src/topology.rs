@@ -114,6 +114,23 @@ impl Connectivity {
         Ok(c)
     }
 
+    /// [`Connectivity::build`] for cells whose facets are already paired:
+    /// `across` as [`pair_facets`] would make it (a refinement that kept its
+    /// cells' adjacency), for the same numbering without the pairing.
+    pub(crate) fn build_paired(
+        shape: &Shape,
+        cells: &[VertexId],
+        vertex_count: usize,
+        across: Vec<u32>,
+        path: &Path,
+        file_vertex: &dyn Fn(VertexId) -> usize,
+    ) -> Result<Connectivity, InputError> {
+        let at = cells_at_vertices(shape, cells, vertex_count);
+        let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
+        c.build_facet_lists(shape, cells);
+        Ok(c)
+    }
+
     /// The rest of the connectivity once facets are paired: `across` holds per
     /// half-facet the half-facet on the other side ([`pair_facets`], for the
     /// cells as they are now) and `at` the cells at each vertex

@@ -602,3 +602,85 @@ pub(crate) fn lexicographic(p: &[f64; 3], q: &[f64; 3]) -> std::cmp::Ordering {
         .then(p[1].total_cmp(&q[1]))
         .then(p[2].total_cmp(&q[2]))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::{self, tetrahedralize_mesh};
+    use crate::param::terrain::snapshot;
+
+    fn cube() -> ParamInput {
+        let hexes = generate::cube().hex_mesh(1).expect("a valid model");
+        ParamInput::build(tetrahedralize_mesh(&hexes, "cube.hexex".into())).expect("seamless")
+    }
+
+    #[test]
+    fn a_split_arena_takes_back_the_parameters_its_snapshot_took() {
+        let input = cube();
+        let mut arena = Arena::new(&input).expect("an arena");
+        let half = Rational::new(1, 2).expect("nonzero");
+        let [a, b, c, _] = arena.tets[0];
+        arena.split(edge(a, b), &half, 0, None).expect("a split");
+        let params = arena.params.clone();
+        let (mut mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        assert!(
+            arena.params.is_empty(),
+            "the snapshot took them, not a copy"
+        );
+        assert_eq!(mesh.params, params);
+        arena.reclaim_params(&mut mesh);
+        assert_eq!(arena.params, params);
+        assert!(mesh.params.is_empty(), "given back, not copied");
+        // The arena splits on (as a torus cut does) and snapshots again.
+        arena.split(edge(a, c), &half, 0, None).expect("a split");
+        arena.check().expect("a consistent arena");
+        let (again, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        assert_eq!(again.tet_count(), arena.tet_count());
+        assert!(again.tet_count() > params.len());
+    }
+
+    #[test]
+    fn a_snapshot_numbers_facets_and_edges_as_pairing_them_afresh_would() {
+        // A snapshot takes the arena's pairing of half-faces instead of
+        // pairing them again: the connectivity must be the same, ids and all.
+        let hexes = generate::l_shape().hex_mesh(2).expect("a valid model");
+        let input =
+            ParamInput::build(tetrahedralize_mesh(&hexes, "l.hexex".into())).expect("seamless");
+        let mut arena = Arena::new(&input).expect("an arena");
+        let third = Rational::new(1, 3).expect("nonzero");
+        for t in [0, 7, 7, 30] {
+            let [a, b, c, _] = arena.tets[t];
+            arena
+                .split(edge(a, b), &third, t as u32, None)
+                .expect("a split");
+            arena
+                .split(edge(b, c), &third, t as u32, None)
+                .expect("a split");
+        }
+        arena.check().expect("a consistent arena");
+        let (mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        let fresh = crate::topology::Connectivity::build(
+            &crate::shapes::tet::SHAPE,
+            &arena.flat_tets(),
+            arena.positions.len(),
+            "l.hexex".as_ref(),
+            &|v| v.index(),
+        )
+        .expect("a manifold mesh");
+        assert!(mesh.tet_count() > input.mesh.tet_count() + 8);
+        assert_eq!(format!("{:?}", mesh.conn), format!("{fresh:?}"));
+    }
+
+    #[test]
+    fn an_arena_that_split_nothing_keeps_its_parameters() {
+        let input = cube();
+        let mut arena = Arena::new(&input).expect("an arena");
+        let params = arena.params.clone();
+        let (mut mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+        // The snapshot is the input as it is, with its own copy.
+        assert_eq!(arena.params, params);
+        arena.reclaim_params(&mut mesh);
+        assert_eq!(arena.params, params);
+        assert_eq!(mesh.params, params);
+    }
+}
