@@ -225,6 +225,11 @@ pub struct Canonical {
     pub cells: Vec<CellId>,
 }
 
+/// Below this many keys a sort runs on the calling thread: splitting it
+/// into parallel jobs costs more than it saves. Every key is distinct, so
+/// both sorts give the same order.
+const SEQUENTIAL_SORT: usize = 1 << 16;
+
 impl Canonical {
     /// The canonical order of `mesh`. The sorts run in parallel on keys
     /// stored beside the ids; every key is distinct (ties go by id), so
@@ -234,12 +239,17 @@ impl Canonical {
             .into_par_iter()
             .map(|v| (mesh.position(VertexId(v)), v))
             .collect();
-        vertices.par_sort_unstable_by(|(p, a), (q, b)| {
+        let by_position = |(p, a): &([f64; 3], u32), (q, b): &([f64; 3], u32)| {
             (p[0].total_cmp(&q[0]))
                 .then(p[1].total_cmp(&q[1]))
                 .then(p[2].total_cmp(&q[2]))
                 .then(a.cmp(b))
-        });
+        };
+        if vertices.len() < SEQUENTIAL_SORT {
+            vertices.sort_unstable_by(by_position);
+        } else {
+            vertices.par_sort_unstable_by(by_position);
+        }
         let mut vertex_rank = vec![0u32; vertices.len()];
         for (r, &(_, v)) in vertices.iter().enumerate() {
             vertex_rank[v as usize] = r as u32;
@@ -297,7 +307,11 @@ where
             (k, i as u32)
         })
         .collect();
-    keyed.par_sort_unstable();
+    if keyed.len() < SEQUENTIAL_SORT {
+        keyed.sort_unstable();
+    } else {
+        keyed.par_sort_unstable();
+    }
     // Collected from a borrow, not in place: an in-place collect would keep
     // the keys' allocation (five to nine times the ids') for as long as the
     // order is cached.
