@@ -91,10 +91,8 @@ fn number(file: &Path, line: usize, t: &str, what: &str) -> Result<Rational, Inp
 fn coordinate(lx: &mut Lexer) -> Result<f64, InputError> {
     let what = "a vertex coordinate";
     let t = lx.expect_token(what)?;
-    if let Ok(x) = t.parse::<f64>() {
-        if x.is_finite() {
-            return Ok(x);
-        }
+    if let Some(x) = super::lexer::float(t) {
+        return Ok(x);
     }
     let x = number(lx.file(), lx.line(), t, what)?.to_f64();
     if !x.is_finite() {
