@@ -12,6 +12,41 @@ use crate::frame::{Rotation, Transition};
 /// A point or vector in a chart.
 pub type P3 = [Rational; 3];
 
+/// The binary digits after the point a parameter of the integer fast paths
+/// may have: it is counted in units of `2^-SMALL_TWOS`.
+pub const SMALL_TWOS: u32 = 8;
+
+/// Parameters of the integer fast paths are below `2^SMALL_BITS` units in
+/// magnitude. Differences are then below `2^16` units, their 2×2 minors
+/// below `2^33` and 3×3 determinants (or a dot product with a cross
+/// product) below `2^51`: no `i64` overflows.
+pub const SMALL_BITS: u32 = 15;
+
+/// `r` in units of `2^-SMALL_TWOS`, when it is a whole number of them below
+/// `2^SMALL_BITS` in magnitude (as the parameters of files quantized to
+/// integers and halves all are).
+#[inline]
+pub fn small_units(r: &Rational) -> Option<i64> {
+    let (num, den) = r.inline_parts()?;
+    let twos = den.trailing_zeros();
+    if den != 1 << twos || twos > SMALL_TWOS || num.unsigned_abs() >= 1 << SMALL_BITS {
+        return None;
+    }
+    let units = num << (SMALL_TWOS - twos);
+    (units.unsigned_abs() < 1 << SMALL_BITS).then_some(units)
+}
+
+/// `a − b` in units of `2^-SMALL_TWOS`, when every coordinate of both is
+/// [`small_units`].
+#[inline]
+pub fn small_difference(a: &P3, b: &P3) -> Option<[i64; 3]> {
+    let mut out = [0; 3];
+    for i in 0..3 {
+        out[i] = small_units(&a[i])? - small_units(&b[i])?;
+    }
+    Some(out)
+}
+
 /// `a − b`.
 pub fn sub(a: &P3, b: &P3) -> P3 {
     std::array::from_fn(|i| &a[i] - &b[i])
@@ -202,11 +237,26 @@ pub fn fit(a: [&P3; 3], b: [&P3; 3]) -> Option<Transition> {
     if a == b {
         return Some(Transition::identity());
     }
-    let (a1, a2) = (sub(a[1], a[0]), sub(a[2], a[0]));
-    let (b1, b2) = (sub(b[1], b[0]), sub(b[2], b[0]));
-    let r = Rotation::all().find(|r| r.apply(&a1) == b1 && r.apply(&a2) == b2)?;
+    let r = match small_fit_rotation(a, b) {
+        Some(found) => found?,
+        None => {
+            let (a1, a2) = (sub(a[1], a[0]), sub(a[2], a[0]));
+            let (b1, b2) = (sub(b[1], b[0]), sub(b[2], b[0]));
+            Rotation::all().find(|r| r.apply(&a1) == b1 && r.apply(&a2) == b2)?
+        }
+    };
     let moved = r.apply(a[0]);
     Some(Transition::new(r, sub(b[0], &moved)))
+}
+
+/// The rotation [`fit`] looks for (the first that maps the edges of `a` from
+/// its first corner onto those of `b`, or `None` when none does), found in
+/// integers when all parameters of both triangles are [`small_units`];
+/// `None` (not looked for) otherwise.
+fn small_fit_rotation(a: [&P3; 3], b: [&P3; 3]) -> Option<Option<Rotation>> {
+    let (a1, a2) = (small_difference(a[1], a[0])?, small_difference(a[2], a[0])?);
+    let (b1, b2) = (small_difference(b[1], b[0])?, small_difference(b[2], b[0])?);
+    Some(Rotation::all().find(|r| r.apply_int(a1) == b1 && r.apply_int(a2) == b2))
 }
 
 /// The axis along which all `points` share a coordinate, if any (the first
@@ -269,17 +319,28 @@ pub fn frame<T: Field>(t: &V3<T>, least: usize) -> (V3<T>, V3<T>) {
 /// [0°, 90°), 1 for [90°, 180°), and so on; `None` when the field cannot
 /// tell a sign.
 pub fn quadrant<T: Field>(d: &V3<T>, (x, y): &(V3<T>, V3<T>)) -> Option<u32> {
-    let (a, b) = (vdot(d, x).sign_of()?, vdot(d, y).sign_of()?);
-    Some(match (a, b) {
+    Some(quadrant_of_signs(
+        vdot(d, x).sign_of()?,
+        vdot(d, y).sign_of()?,
+    ))
+}
+
+/// The quadrant of a direction whose coordinates in a frame have the signs
+/// `a` and `b` (see [`quadrant`]).
+pub fn quadrant_of_signs(a: i32, b: i32) -> u32 {
+    match (a, b) {
         (1, 0 | 1) => 0,
         (0 | -1, 1) => 1,
         (-1, 0 | -1) => 2,
         _ => 3,
-    })
+    }
 }
 
 /// The sign of the tet `p`'s volume, through the filter.
 pub fn orientation(p: &[P3; 4]) -> i32 {
+    if let Some(sign) = small_orientation(p) {
+        return sign;
+    }
     decide(|exact| {
         if exact {
             Some(volume6(p).signum())
@@ -294,12 +355,45 @@ pub fn orientation(p: &[P3; 4]) -> i32 {
     })
 }
 
+/// The sign of the tet `p`'s volume in integers, when all its parameters are
+/// [`small_units`] (exact: the determinant stays below `2^51`).
+fn small_orientation(p: &[P3; 4]) -> Option<i32> {
+    let e = [
+        small_difference(&p[1], &p[0])?,
+        small_difference(&p[2], &p[0])?,
+        small_difference(&p[3], &p[0])?,
+    ];
+    let minor = |i: usize, j: usize| e[1][i] * e[2][j] - e[1][j] * e[2][i];
+    let det = e[0][0] * minor(1, 2) + e[0][1] * minor(2, 0) + e[0][2] * minor(0, 1);
+    Some(det.signum() as i32)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn p(x: i64, y: i64, z: i64) -> P3 {
         [x, y, z].map(Rational::from_int)
+    }
+
+    #[test]
+    fn small_units_take_whole_units_below_the_bound_only() {
+        let r = |n: i64, d: i64| Rational::new(n, d).unwrap();
+        let top = (1 << SMALL_BITS) - 1;
+        assert_eq!(small_units(&Rational::ZERO), Some(0));
+        assert_eq!(small_units(&r(-1, 2)), Some(-128));
+        assert_eq!(small_units(&r(1, 256)), Some(1));
+        assert_eq!(small_units(&r(1, 512)), None, "below the unit");
+        assert_eq!(small_units(&r(1, 3)), None, "not dyadic");
+        assert_eq!(small_units(&r(1, 384)), None, "not dyadic");
+        assert_eq!(small_units(&r(top, 256)), Some(top));
+        assert_eq!(small_units(&r(-top, 256)), Some(-top));
+        assert_eq!(small_units(&r(top + 1, 256)), None, "at the bound");
+        assert_eq!(small_units(&r(127, 1)), Some(127 << 8));
+        assert_eq!(small_units(&r(128, 1)), None, "at the bound");
+        assert_eq!(small_units(&Rational::from_int(i64::MIN)), None);
+        let wide = Rational::from_big(1.into(), num_bigint::BigInt::from(2).pow(80)).unwrap();
+        assert_eq!(small_units(&wide), None, "not inline");
     }
 
     #[test]
@@ -457,6 +551,76 @@ mod tests {
                     let (u, v) = (sub(&tet[1], &tet[0]), sub(&tet[2], &tet[0]));
                     let cross = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
                     prop_assert_eq!(area2(&tet[0], &tet[1], &tet[2], i, j), cross);
+                }
+            }
+        }
+    }
+
+    mod small {
+        use super::*;
+        use proptest::prelude::*;
+
+        /// A coordinate in units of the integer paths: often zero, small,
+        /// or at the bound on either side.
+        fn units() -> impl Strategy<Value = i64> {
+            let top = (1i64 << SMALL_BITS) - 1;
+            prop_oneof![Just(0), Just(top), Just(-top), -300i64..=300, -top..=top]
+        }
+
+        fn point() -> impl Strategy<Value = P3> {
+            [units(), units(), units()]
+                .prop_map(|p| p.map(|x| Rational::new(x, 1 << SMALL_TWOS).unwrap()))
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(2000))]
+
+            #[test]
+            fn integer_orientations_match_exact_volumes(
+                a in point(), b in point(), c in point(), d in point(), flat in 0u8..4
+            ) {
+                // Flat tets (a repeated corner, a shared plane) have sign zero.
+                let d = match flat {
+                    0 => a.clone(),
+                    1 => [d[0].clone(), d[1].clone(), a[2].clone()],
+                    _ => d,
+                };
+                let c = if flat == 1 { [c[0].clone(), c[1].clone(), a[2].clone()] } else { c };
+                let b = if flat == 1 { [b[0].clone(), b[1].clone(), a[2].clone()] } else { b };
+                let tet = [a, b, c, d];
+                prop_assert_eq!(small_orientation(&tet), Some(volume6(&tet).signum()));
+            }
+
+            #[test]
+            fn integer_fits_find_the_exact_rotation(
+                a in [point(), point(), point()],
+                other in [point(), point(), point()],
+                turn in 0u8..24,
+                shift in point(),
+                moved in any::<bool>(),
+            ) {
+                // A rotated and shifted copy (whose corners may leave the
+                // integer range), or unrelated corners.
+                let r = Rotation::from_index(turn).unwrap();
+                let b: [P3; 3] = if moved {
+                    std::array::from_fn(|k| {
+                        let p = r.apply(&a[k]);
+                        std::array::from_fn(|i| &p[i] + &shift[i])
+                    })
+                } else {
+                    other
+                };
+                let (a, b) = ([&a[0], &a[1], &a[2]], [&b[0], &b[1], &b[2]]);
+                let (a1, a2) = (sub(a[1], a[0]), sub(a[2], a[0]));
+                let (b1, b2) = (sub(b[1], b[0]), sub(b[2], b[0]));
+                let want = Rotation::all().find(|r| r.apply(&a1) == b1 && r.apply(&a2) == b2);
+                if let Some(found) = small_fit_rotation(a, b) {
+                    prop_assert_eq!(found, want);
+                } else {
+                    prop_assert!(b.iter().flat_map(|p| p.iter()).any(|x| small_units(x).is_none()));
+                }
+                if moved {
+                    prop_assert!(want.is_some());
                 }
             }
         }

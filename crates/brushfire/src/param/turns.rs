@@ -1,7 +1,7 @@
 //! The parametric angle swept around an edge, counted exactly in quarter
 //! turns, and the rotation accumulated on the way.
 
-use super::geom::{difference_rounded, frame, quadrant, V3};
+use super::geom::{difference_rounded, frame, quadrant, quadrant_of_signs, small_difference, V3};
 use crate::cells::CellMesh;
 use crate::exact::{Approx, Field, Rational};
 use crate::frame::{Axis, Dir, Rotation};
@@ -25,20 +25,63 @@ fn corner_of<M: CellMesh>(mesh: &M, c: CellId, v: VertexId) -> usize {
         .expect("vertex of cell")
 }
 
-/// The direction from `v0` to the third corner of facet `f` (which contains
-/// the edge `v0 v1`), in the chart of cell `c`.
-fn spoke<M: CellMesh, T: Field>(mesh: &M, c: CellId, f: FacetId, [v0, v1]: [VertexId; 2]) -> V3<T> {
+/// The corners of cell `c` at the third corner of facet `f` (which contains
+/// the edge `v0 v1`) and at `v0`: the spoke of `f` runs from the second to
+/// the first.
+fn spoke_corners<M: CellMesh>(
+    mesh: &M,
+    c: CellId,
+    f: FacetId,
+    [v0, v1]: [VertexId; 2],
+) -> (usize, usize) {
     let w = *mesh
         .facet_vertices(f)
         .iter()
         .find(|&&x| x != v0 && x != v1)
         .expect("a facet has a third corner");
-    let (kw, k0) = (corner_of(mesh, c, w), corner_of(mesh, c, v0));
+    (corner_of(mesh, c, w), corner_of(mesh, c, v0))
+}
+
+/// The spoke from corner `k0` to corner `kw` of cell `c`, in its chart.
+fn spoke<M: CellMesh, T: Field>(mesh: &M, c: CellId, (kw, k0): (usize, usize)) -> V3<T> {
     difference_rounded(
         &mesh.corner_param(c, kw),
         &mesh.corner_param(c, k0),
         mesh.corner_param_f64(c, kw),
         mesh.corner_param_f64(c, k0),
+    )
+}
+
+/// `a × b` in integers.
+fn int_cross(a: [i64; 3], b: [i64; 3]) -> [i64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// `a · b` in integers.
+fn int_dot(a: [i64; 3], b: [i64; 3]) -> i64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// [`frame`] of a direction `t` given in integers (below `2^16` in
+/// magnitude): the same vectors, exactly, scaled by positive factors.
+fn int_frame(t: [i64; 3], least: usize) -> ([i64; 3], [i64; 3]) {
+    let mut e = [0; 3];
+    e[least] = 1;
+    let x = int_cross(t, e);
+    let y = int_cross(t, x);
+    (x, y)
+}
+
+/// [`quadrant`] of an integer direction (below `2^16` in magnitude) in an
+/// [`int_frame`], exactly.
+fn int_quadrant(d: [i64; 3], (x, y): &([i64; 3], [i64; 3])) -> u32 {
+    quadrant_of_signs(
+        int_dot(d, *x).signum() as i32,
+        int_dot(d, *y).signum() as i32,
     )
 }
 
@@ -48,8 +91,10 @@ fn spoke<M: CellMesh, T: Field>(mesh: &M, c: CellId, f: FacetId, [v0, v1]: [Vert
 /// angle is below a half turn, so the quadrant of its exit spoke, minus that
 /// of its entry spoke, counts the quarter-turn boundaries it crosses; since
 /// the sweep starts and ends on facets related by a cube rotation, those
-/// counts add up to the swept angle exactly. Each spoke's quadrant goes
-/// through the floating-point filter first, and is computed exactly (in an
+/// counts add up to the swept angle exactly. Each spoke's quadrant is found
+/// exactly in integers when the edge and the spoke have small dyadic
+/// parameters ([`small_units`]: files quantized to integers and halves);
+/// otherwise through the floating-point filter first, and exactly (in an
 /// exact frame, made once) only where the filter cannot tell.
 pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sweep {
     let fan = mesh.edge_fan(e);
@@ -60,17 +105,28 @@ pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sw
     let (p0, p1) = (mesh.corner_param(c0, k0), mesh.corner_param(c0, k1));
     let (r0, r1) = (mesh.corner_param_f64(c0, k0), mesh.corner_param_f64(c0, k1));
     let least = least_aligned_axis(&p0, &p1, r0, r1);
-    let filtered = frame(&difference_rounded::<Approx>(&p1, &p0, r1, r0), least);
+    let small = small_difference(&p1, &p0).map(|t| int_frame(t, least));
+    let filtered = std::cell::OnceCell::new();
     let exact = std::cell::OnceCell::new();
     let quadrant_of = |c: CellId, f: FacetId, to_first: Rotation| {
+        let corners = spoke_corners(mesh, c, f, ends);
+        if let Some(axes) = &small {
+            let (kw, k0) = corners;
+            let d = small_difference(&mesh.corner_param(c, kw), &mesh.corner_param(c, k0));
+            if let Some(d) = d {
+                return int_quadrant(to_first.apply_int(d), axes);
+            }
+        }
+        let filtered =
+            filtered.get_or_init(|| frame(&difference_rounded::<Approx>(&p1, &p0, r1, r0), least));
         quadrant(
-            &to_first.apply_to(&spoke::<M, Approx>(mesh, c, f, ends)),
-            &filtered,
+            &to_first.apply_to(&spoke::<M, Approx>(mesh, c, corners)),
+            filtered,
         )
         .unwrap_or_else(|| {
             let axes = exact
                 .get_or_init(|| frame(&difference_rounded::<Rational>(&p1, &p0, r1, r0), least));
-            let d = to_first.apply_to(&spoke::<M, Rational>(mesh, c, f, ends));
+            let d = to_first.apply_to(&spoke::<M, Rational>(mesh, c, corners));
             quadrant(&d, axes).expect("exact signs are always known")
         })
     };
@@ -142,6 +198,47 @@ mod tests {
     use super::*;
     use crate::generate;
     use crate::param::geom::sub;
+
+    mod random {
+        use super::*;
+        use crate::param::geom::{SMALL_BITS, SMALL_TWOS};
+        use proptest::prelude::*;
+
+        /// A coordinate in units, often zero, equal to another or at the
+        /// bound, as quantized files have them.
+        fn units() -> impl Strategy<Value = i64> {
+            let top = (1i64 << SMALL_BITS) - 1;
+            prop_oneof![Just(0), Just(top), Just(-top), -4i64..=4, -top..=top,]
+        }
+
+        fn point() -> impl Strategy<Value = [i64; 3]> {
+            [units(), units(), units()]
+        }
+
+        fn exact(p: [i64; 3]) -> [Rational; 3] {
+            p.map(|x| Rational::new(x, 1 << SMALL_TWOS).unwrap())
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(2000))]
+
+            #[test]
+            fn integer_quadrants_match_exact_ones(
+                // The integer frame is the exact one scaled: they agree for
+                // any direction, degenerate ones included.
+                a in point(), b in point(), v in point(), w in point(), least in 0usize..3
+            ) {
+                let t: [i64; 3] = std::array::from_fn(|i| b[i] - a[i]);
+                let (pa, pb, pv, pw) = (exact(a), exact(b), exact(v), exact(w));
+                let small_t = small_difference(&pb, &pa).expect("small units");
+                prop_assert_eq!(small_t, t);
+                let d = small_difference(&pw, &pv).expect("small units");
+                let axes = frame::<Rational>(&crate::param::geom::sub(&pb, &pa), least);
+                let want = quadrant(&crate::param::geom::sub(&pw, &pv), &axes).unwrap();
+                prop_assert_eq!(int_quadrant(d, &int_frame(t, least)), want);
+            }
+        }
+    }
 
     #[test]
     fn a_frame_axis_is_found_for_edges_too_short_for_doubles() {
