@@ -211,7 +211,9 @@ impl Connectivity {
         let found: Vec<Found> = vertex_tasks(at.rows())
             .map(|range| {
                 let (mut keys, mut counts, mut slots) = (Vec::new(), Vec::new(), Vec::new());
-                let mut near: Vec<(u32, u32)> = Vec::new();
+                // The other vertex and the slot, packed high and low: sorted
+                // as the pairs are, as one number.
+                let mut near: Vec<u64> = Vec::new();
                 for v in range {
                     near.clear();
                     for_corners_at(at, cells, shape.corners, v, |c, k| {
@@ -220,15 +222,15 @@ impl Connectivity {
                             let w = cells[c * shape.corners + a + b - k].0;
                             // An edge of a cell that repeats `v` is found once.
                             if w as usize > v || (w as usize == v && k == a) {
-                                near.push((w, (c * epc + e) as u32));
+                                near.push(u64::from(w) << 32 | (c * epc + e) as u64);
                             }
                         }
                     });
                     near.sort_unstable();
-                    for run in near.chunk_by(|x, y| x.0 == y.0) {
-                        keys.push([VertexId::new(v), VertexId(run[0].0)]);
+                    for run in near.chunk_by(|x, y| x >> 32 == y >> 32) {
+                        keys.push([VertexId::new(v), VertexId((run[0] >> 32) as u32)]);
                         counts.push(run.len() as u32);
-                        slots.extend(run.iter().map(|x| x.1));
+                        slots.extend(run.iter().map(|&x| x as u32));
                     }
                 }
                 (keys, counts, slots)

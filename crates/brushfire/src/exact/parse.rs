@@ -176,6 +176,12 @@ fn digit_run(b: &[u8], at: usize) -> Option<(u128, usize, usize)> {
 /// token read here has the value the general way gives.
 fn parse_word(token: &str) -> Option<Rational> {
     let b = token.as_bytes();
+    // One digit: the commonest token of files quantized to integers.
+    if let &[d] = b {
+        return d
+            .is_ascii_digit()
+            .then(|| Rational::from_int(i64::from(d - b'0')));
+    }
     let (neg, at) = match b.first()? {
         b'-' => (true, 1),
         b'+' => (false, 1),
@@ -184,7 +190,11 @@ fn parse_word(token: &str) -> Option<Rational> {
     let (n, digits, i) = digit_run(b, at)?;
     let signed = |x: u128| if neg { -(x as i128) } else { x as i128 };
     if i == b.len() {
-        return (digits > 0).then(|| Rational::from_i128(signed(n), 1));
+        return (digits > 0).then(|| match i64::try_from(n) {
+            // An integer needs no reduction.
+            Ok(small) => Rational::from_int(if neg { -small } else { small }),
+            Err(_) => Rational::from_i128(signed(n), 1),
+        });
     }
     let (m, more, end) = digit_run(b, i + 1)?;
     if end != b.len() {
@@ -387,8 +397,13 @@ mod tests {
         let nines = "9".repeat(38);
         for t in [
             "0",
+            "9",
             "-0",
             "+7",
+            "-9223372036854775807",
+            "9223372036854775807",
+            "-9223372036854775808",
+            "9223372036854775808",
             "-0.0",
             "5.",
             ".5",

@@ -12,10 +12,10 @@ use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
 use super::geom::{
-    aligned_axis, area2, fit, orientation, sub, volume, volume6, volume6_fraction, P3,
+    aligned_axis, area2, fit, orientation, small_units, sub, volume, volume6, volume6_fraction, P3,
 };
 use super::transitions::FacetTransitions;
-use super::turns::{quarter_turns_about, sweep};
+use super::turns::{quarter_turns_about, sweep, sweep_with};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Fraction, FractionSum, Rational};
@@ -334,14 +334,36 @@ impl TetMesh {
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<Vec<bool>, InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
+        // Each tet's corners in small units, converted once rather than at
+        // every spoke: kept only while sweeping, and only when every tet has
+        // them (files quantized to integers and halves).
+        let units: Option<Vec<[[i16; 3]; 4]>> = self
+            .params
+            .par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|p| {
+                let mut out = [[0i16; 3]; 4];
+                for (q, x) in out.iter_mut().flatten().zip(p.iter().flatten()) {
+                    *q = i16::try_from(small_units(x)?).ok()?;
+                }
+                Some(out)
+            })
+            .collect();
         let sweeps: Vec<_> = (0..out.len())
             .into_par_iter()
             .with_min_len(PAR_CHUNK)
             .map(|e| {
                 let id = EdgeId::new(e);
-                sweep(self, id, 0, self.conn.fan(id).cells.len())
+                let n = self.conn.fan(id).cells.len();
+                match &units {
+                    Some(u) => sweep_with(self, id, 0, n, &|c: CellId, k: usize| {
+                        Some(u[c.index()][k].map(i64::from))
+                    }),
+                    None => sweep(self, id, 0, n),
+                }
             })
             .collect();
+        drop(units);
         for ((e, flag), s) in out.iter_mut().enumerate().zip(sweeps) {
             let id = EdgeId::new(e);
             let fan = self.conn.fan(id);

@@ -1,7 +1,9 @@
 //! The parametric angle swept around an edge, counted exactly in quarter
 //! turns, and the rotation accumulated on the way.
 
-use super::geom::{difference_rounded, frame, quadrant, quadrant_of_signs, small_difference, V3};
+use super::geom::{
+    difference_rounded, frame, quadrant, quadrant_of_signs, small_difference, small_units, V3,
+};
 use crate::cells::CellMesh;
 use crate::exact::{Approx, Field, Rational};
 use crate::frame::{Axis, Dir, Rotation};
@@ -97,6 +99,26 @@ fn int_quadrant(d: [i64; 3], (x, y): &([i64; 3], [i64; 3])) -> u32 {
 /// otherwise through the floating-point filter first, and exactly (in an
 /// exact frame, made once) only where the filter cannot tell.
 pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sweep {
+    sweep_with(mesh, e, first, count, &|c, k| {
+        let p = mesh.corner_param(c, k);
+        Some([
+            small_units(&p[0])?,
+            small_units(&p[1])?,
+            small_units(&p[2])?,
+        ])
+    })
+}
+
+/// [`sweep`], given `small(c, k)`: the parameters of corner `k` of cell `c`
+/// in [`small_units`], when all three are (`None` otherwise), which the
+/// caller may have at hand.
+pub fn sweep_with<M: CellMesh>(
+    mesh: &M,
+    e: EdgeId,
+    first: usize,
+    count: usize,
+    small: &dyn Fn(CellId, usize) -> Option<[i64; 3]>,
+) -> Sweep {
     let fan = mesh.edge_fan(e);
     let (n, nf) = (fan.cells.len(), fan.facets.len());
     let ends = mesh.edge_vertices(e);
@@ -105,15 +127,15 @@ pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sw
     let (p0, p1) = (mesh.corner_param(c0, k0), mesh.corner_param(c0, k1));
     let (r0, r1) = (mesh.corner_param_f64(c0, k0), mesh.corner_param_f64(c0, k1));
     let least = least_aligned_axis(&p0, &p1, r0, r1);
-    let small = small_difference(&p1, &p0).map(|t| int_frame(t, least));
+    let small_frame = small_difference(&p1, &p0).map(|t| int_frame(t, least));
     let filtered = std::cell::OnceCell::new();
     let exact = std::cell::OnceCell::new();
     let quadrant_of = |c: CellId, f: FacetId, to_first: Rotation| {
         let corners = spoke_corners(mesh, c, f, ends);
-        if let Some(axes) = &small {
+        if let Some(axes) = &small_frame {
             let (kw, k0) = corners;
-            let d = small_difference(&mesh.corner_param(c, kw), &mesh.corner_param(c, k0));
-            if let Some(d) = d {
+            if let (Some(w), Some(v)) = (small(c, kw), small(c, k0)) {
+                let d = [w[0] - v[0], w[1] - v[1], w[2] - v[2]];
                 return int_quadrant(to_first.apply_int(d), axes);
             }
         }
@@ -314,5 +336,34 @@ mod tests {
             }
         }
         assert!(turning > 0, "no sweep crossed a transition that turns");
+    }
+
+    #[test]
+    fn integer_sweeps_agree_with_filtered_ones() {
+        // Without small units for any corner, every spoke takes the filter
+        // (and the exact fallback); on a file quantized to integers and
+        // halves the integer path must sweep the same turns and rotations.
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+        let text = std::fs::read_to_string(path).unwrap();
+        let raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
+        let input = crate::param::input::ParamInput::build(raw).unwrap();
+        let mesh = &input.mesh;
+        let mut small = 0;
+        for e in (0..mesh.edge_count()).map(EdgeId::new) {
+            let n = mesh.edge_fan(e).cells.len();
+            for count in 1..=n {
+                let filtered = sweep_with(mesh, e, 0, count, &|_, _| None);
+                assert_eq!(
+                    sweep(mesh, e, 0, count),
+                    filtered,
+                    "edge {e}, {count} cells"
+                );
+            }
+            let [v0, v1] = mesh.edge_vertices(e);
+            let c = mesh.edge_fan(e).cells[0];
+            let p = |v| mesh.corner_param(c, corner_of(mesh, c, v)).into_owned();
+            small += usize::from(small_difference(&p(v1), &p(v0)).is_some());
+        }
+        assert!(small > 0, "no edge took the integer path");
     }
 }
