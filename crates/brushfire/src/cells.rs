@@ -10,7 +10,7 @@ use std::borrow::Cow;
 
 use rayon::prelude::*;
 
-use crate::exact::Rational;
+use crate::exact::{Fraction, Rational};
 use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 
@@ -34,6 +34,17 @@ impl EdgeFan<'_> {
     pub fn is_boundary(&self) -> bool {
         self.facets.len() > self.cells.len()
     }
+}
+
+/// A facet's parametric area as a mesh gives it: a whole number (a hex
+/// mesh's unit squares), or an unreduced fraction over its corners'
+/// denominators (a tet mesh's), so that a wall's sum reduces once.
+#[derive(Clone, Debug)]
+pub enum FacetArea {
+    /// A whole number.
+    Whole(i64),
+    /// An exact value, not reduced.
+    Fraction(Fraction),
 }
 
 /// The four vertices or edges of a quadrilateral facet, made on the fly
@@ -191,7 +202,7 @@ pub trait CellMesh: Sync {
     /// The parametric volume of the whole mesh.
     fn total_volume(&self) -> Cow<'_, Rational>;
     /// The parametric area of an aligned facet.
-    fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational>;
+    fn facet_area(&self, h: HalfFacetId) -> FacetArea;
     /// The parametric angle, in quarter turns, spanned by `count` consecutive
     /// cells of `e`'s fan starting at `cells[first]`.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;

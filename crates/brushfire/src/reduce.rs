@@ -15,7 +15,7 @@ use std::collections::BinaryHeap;
 use rayon::prelude::*;
 
 use crate::cells::CellMesh;
-use crate::complex::{discover, BlockFace, Complex, Discovered, Wall, WallSide};
+use crate::complex::{rediscover, BlockFace, Complex, Discovered, Wall, WallSide};
 use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::{Dir, Rotation};
@@ -837,7 +837,7 @@ fn realize<M: CellMesh>(
             }
         }
     }
-    let mut reduced = match discover(mesh, &walls)? {
+    let mut reduced = match rediscover(mesh, &walls, complex)? {
         Discovered::Complex(c) => *c,
         Discovered::Tori(t) => {
             return Err(InternalError::new(

@@ -57,6 +57,26 @@ fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
 
 /// Discover the complex that `walls` cut `mesh` into.
 pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, InternalError> {
+    discover_over(mesh, walls, None)
+}
+
+/// [`discover`] for walls that are some of `earlier`'s (a reduction's
+/// survivors): a wall made of whole walls of `earlier` takes the sum of
+/// their areas instead of adding up its facets' again.
+pub fn rediscover<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    earlier: &Complex,
+) -> Result<Discovered, InternalError> {
+    discover_over(mesh, walls, Some(earlier))
+}
+
+/// [`discover`], with the walls of `earlier` to take areas from.
+fn discover_over<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    earlier: Option<&Complex>,
+) -> Result<Discovered, InternalError> {
     let charts = if M::GRID_CHARTS {
         grid_blocks::develop(mesh, walls)?
     } else {
@@ -77,6 +97,7 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
         &charts.cell_block,
         &charts.cell_chart,
         &singular_vertex,
+        earlier,
     )?;
     let arc_parts = arcs::chain(
         mesh,

@@ -13,7 +13,7 @@ mod union_find;
 mod walls;
 
 pub(crate) use charts::CellCharts;
-pub use discover::{discover, Discovered, ToroidalBlock};
+pub use discover::{discover, rediscover, Discovered, ToroidalBlock};
 
 use crate::cells::CellMesh;
 use crate::exact::Rational;

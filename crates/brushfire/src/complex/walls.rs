@@ -3,10 +3,10 @@
 use rayon::prelude::*;
 
 use super::union_find::Labelled;
-use super::{BlockFace, Wall};
-use crate::cells::{CellMesh, EdgeFan};
+use super::{BlockFace, Complex, Wall};
+use crate::cells::{CellMesh, EdgeFan, FacetArea};
 use crate::error::InternalError;
-use crate::exact::Rational;
+use crate::exact::{Fraction, FractionSum, Rational};
 use crate::frame::Rotation;
 use crate::ids::{BlockId, EdgeId, FacetId, HalfFacetId, WallId};
 use crate::sparse::{Bits, RankedBits, Sparse};
@@ -246,12 +246,17 @@ pub(super) fn assemble<M: CellMesh>(
     cell_block: &[BlockId],
     cell_chart: &super::CellCharts,
     singular_vertex: &[bool],
+    earlier: Option<&Complex>,
 ) -> Result<Vec<Wall>, InternalError> {
     let built: Vec<Result<Wall, InternalError>> = wall_facets
         .into_par_iter()
         .with_min_len(WALL_CHUNK)
         .enumerate()
         .map(|(w, facets)| {
+            // Integral charts have whole areas, cheaper to add up again.
+            let whole = earlier
+                .filter(|_| !M::GRID_CHARTS)
+                .and_then(|c| area_of_whole_walls(c, &facets));
             assemble_wall(
                 mesh,
                 walls,
@@ -261,6 +266,7 @@ pub(super) fn assemble<M: CellMesh>(
                 cell_block,
                 cell_chart,
                 singular_vertex,
+                whole,
             )
         })
         .collect();
@@ -268,42 +274,71 @@ pub(super) fn assemble<M: CellMesh>(
 }
 
 /// The exact sum of a wall's facet areas: whole numbers (every hex mesh's)
-/// add up in an `i64` while they fit, the rest in an exact [`Sum`].
-///
-/// [`Sum`]: crate::exact::Sum
+/// add up in an `i64` while they fit, the rest as unreduced fractions over
+/// the union of their denominators' factors ([`FractionSum`]), reduced once.
 #[derive(Default)]
 struct Area {
     /// The sum of the terms, while it is [`Area::exact`]'s only part.
     whole: i64,
     /// Every term, once one was not a whole number or the sum overflowed.
-    exact: Option<crate::exact::Sum>,
+    exact: Option<FractionSum>,
 }
 
 impl Area {
-    fn add(&mut self, x: &Rational) {
+    fn add(&mut self, x: FacetArea) {
         let exact = match &mut self.exact {
             Some(exact) => exact,
             None => {
-                if let Some(sum) = x.to_i64().and_then(|n| self.whole.checked_add(n)) {
-                    self.whole = sum;
-                    return;
+                if let FacetArea::Whole(n) = x {
+                    if let Some(sum) = self.whole.checked_add(n) {
+                        self.whole = sum;
+                        return;
+                    }
                 }
-                let mut exact = crate::exact::Sum::default();
-                exact.add(&Rational::from_int(self.whole));
+                let mut exact = FractionSum::default();
+                exact.add(Fraction::from_int(self.whole));
                 self.exact.insert(exact)
             }
         };
-        exact.add(x);
+        exact.add(match x {
+            FacetArea::Whole(n) => Fraction::from_int(n),
+            FacetArea::Fraction(x) => x,
+        });
     }
 
-    fn value(&self) -> Rational {
+    fn value(self) -> Rational {
         self.exact
-            .as_ref()
-            .map_or(Rational::from_int(self.whole), crate::exact::Sum::value)
+            .map_or(Rational::from_int(self.whole), |sum| sum.total().to_rational())
     }
 }
 
-/// Build wall `w` of `facets` ([`assemble`]).
+/// The area of the wall of `facets` when they are exactly the facets of
+/// some whole walls of `earlier`: the sum of those walls' areas. `None` when
+/// a facet is on none of `earlier`'s walls, or some wall of `earlier` has
+/// facets elsewhere (the walls of `earlier` are disjoint, so the facets
+/// found on them add up to the wall's count only when each is whole).
+fn area_of_whole_walls(earlier: &Complex, facets: &[FacetId]) -> Option<Rational> {
+    let mut found: Vec<WallId> = Vec::new();
+    for f in facets {
+        found.push(earlier.facet_wall.get(f.index())?);
+    }
+    found.sort_unstable();
+    found.dedup();
+    let sizes: usize = (found.iter())
+        .map(|w| earlier.walls.get(w.index()).map_or(0, |w| w.facets.len()))
+        .sum();
+    if sizes != facets.len() {
+        return None;
+    }
+    let mut area = crate::exact::Sum::default();
+    for w in &found {
+        area.add(&earlier.walls[w.index()].area);
+    }
+    Some(area.value())
+}
+
+/// Build wall `w` of `facets` ([`assemble`]); its area is `whole` when
+/// known, its facets' sum otherwise.
 #[allow(clippy::too_many_arguments)]
 fn assemble_wall<M: CellMesh>(
     mesh: &M,
@@ -314,6 +349,7 @@ fn assemble_wall<M: CellMesh>(
     cell_block: &[BlockId],
     cell_chart: &super::CellCharts,
     singular_vertex: &[bool],
+    whole: Option<Rational>,
 ) -> Result<Wall, InternalError> {
     let mut sides: [Option<BlockFace>; 2] = [None, None];
     let mut side_rotation = Rotation::IDENTITY;
@@ -368,7 +404,9 @@ fn assemble_wall<M: CellMesh>(
         if *d > reach {
             reach = d.into_owned();
         }
-        area.add(&mesh.facet_area(halves[0].expect("a facet has a first half")));
+        if whole.is_none() {
+            area.add(mesh.facet_area(halves[0].expect("a facet has a first half")));
+        }
         on_arc = on_arc || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e));
         touches = on_arc
             || touches
@@ -397,7 +435,7 @@ fn assemble_wall<M: CellMesh>(
         side_rotation,
         distance: distance.unwrap_or_default(),
         reach,
-        area: area.value(),
+        area: whole.unwrap_or_else(|| area.value()),
         touches_singularity: touches,
         touches_singular_arc: on_arc,
         feature,
@@ -408,29 +446,70 @@ fn assemble_wall<M: CellMesh>(
 #[cfg(test)]
 mod tests {
     use super::Area;
-    use crate::exact::Rational;
+    use crate::cells::FacetArea;
+    use crate::exact::{Denominator, Fraction, Rational};
+    use num_bigint::{BigInt, BigUint};
 
-    fn sum(terms: &[Rational]) -> Rational {
+    /// A term: a whole number, or `n / (2^twos · odd)` unreduced, as
+    /// `(3 n) / (2^twos · 3 odd)` (a factor shared by both parts).
+    enum Term {
+        Whole(i64),
+        Over(i64, u64, u64),
+    }
+
+    impl Term {
+        fn area(&self) -> FacetArea {
+            match *self {
+                Term::Whole(n) => FacetArea::Whole(n),
+                Term::Over(n, twos, odd) => FacetArea::Fraction(Fraction::new(
+                    BigInt::from(n) * 3,
+                    Denominator::power(twos, BigUint::from(odd) * 3u8, 1),
+                )),
+            }
+        }
+
+        fn value(&self) -> Rational {
+            match *self {
+                Term::Whole(n) => Rational::from_int(n),
+                Term::Over(n, twos, odd) => {
+                    Rational::from_big(BigInt::from(n), BigInt::from(odd) << twos).unwrap()
+                }
+            }
+        }
+    }
+
+    /// The sum through [`Area`], checked against adding the values one by one.
+    fn sum(terms: &[Term]) -> Rational {
         let mut area = Area::default();
         for t in terms {
-            area.add(t);
+            area.add(t.area());
         }
-        area.value()
+        let expected = terms.iter().fold(Rational::ZERO, |s, t| &s + &t.value());
+        let value = area.value();
+        assert_eq!(value, expected);
+        value
     }
 
     /// Whole terms add in an `i64`; a fraction or an overflow moves the sum
     /// so far, and every later term, to the exact sum, with the same value.
     #[test]
     fn area_sums_exactly_whole_or_not() {
+        use Term::{Over, Whole};
         let int = Rational::from_int;
-        let half = Rational::new(1, 2).unwrap();
+        let half = || Over(1, 1, 1);
         assert_eq!(sum(&[]), Rational::ZERO);
-        assert_eq!(sum(&[int(1), int(1), int(3)]), int(5));
-        assert_eq!(sum(&[int(2), half.clone(), int(3), half.clone()]), int(6));
-        assert_eq!(sum(&[half.clone(), int(1)]), Rational::new(3, 2).unwrap());
-        let big = int(i64::MAX);
-        let twice = &big + &big;
-        assert_eq!(sum(&[big.clone(), big.clone()]), twice);
-        assert_eq!(sum(&[big.clone(), big, int(-1)]), &twice - &int(1));
+        assert_eq!(sum(&[Whole(1), Whole(1), Whole(3)]), int(5));
+        assert_eq!(sum(&[Whole(2), half(), Whole(3), half()]), int(6));
+        assert_eq!(sum(&[half(), Whole(1)]), Rational::new(3, 2).unwrap());
+        assert_eq!(sum(&[Over(1, 0, 3), Over(2, 0, 3)]), int(1));
+        assert_eq!(sum(&[Over(-5, 3, 7), Over(5, 3, 7)]), int(0));
+        let max = Whole(i64::MAX);
+        let twice = &int(i64::MAX) + &int(i64::MAX);
+        assert_eq!(sum(&[Whole(i64::MAX), Whole(i64::MAX)]), twice);
+        assert_eq!(sum(&[max, Whole(i64::MAX), Whole(-1)]), &twice - &int(1));
+        assert_eq!(
+            sum(&[Whole(i64::MIN), Whole(-1), Over(i64::MAX, 62, 5)]),
+            &(&int(i64::MIN) - &int(1)) + &Rational::from_big(BigInt::from(i64::MAX), BigInt::from(5) << 62).unwrap()
+        );
     }
 }

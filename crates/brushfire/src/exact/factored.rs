@@ -93,6 +93,23 @@ impl Fraction {
         Fraction::new(BigInt::zero(), Denominator::default())
     }
 
+    /// The integer `n`.
+    pub fn from_int(n: i64) -> Fraction {
+        Fraction::new(BigInt::from(n), Denominator::default())
+    }
+
+    /// `|self| / 2`.
+    pub fn half_magnitude(self) -> Fraction {
+        let mut den = self.den;
+        den.twos += 1;
+        let num = if self.num.sign() == num_bigint::Sign::Minus {
+            -self.num
+        } else {
+            self.num
+        };
+        Fraction::new(num, den)
+    }
+
     /// `self / 6`.
     pub fn sixth(&self) -> Fraction {
         let three = Denominator::power(1, BigUint::from(3u8), 1);

@@ -4,7 +4,7 @@
 use std::borrow::Cow;
 
 use super::mesh::{split_half, HexMesh};
-use crate::cells::{Canonical, CellMesh, EdgeFan, Quad};
+use crate::cells::{Canonical, CellMesh, EdgeFan, FacetArea, Quad};
 use crate::exact::Rational;
 use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
@@ -133,8 +133,8 @@ impl CellMesh for HexMesh {
         Cow::Owned(Rational::from_int(self.cell_count() as i64))
     }
 
-    fn facet_area(&self, _h: HalfFacetId) -> Cow<'_, Rational> {
-        Cow::Owned(Rational::ONE)
+    fn facet_area(&self, _h: HalfFacetId) -> FacetArea {
+        FacetArea::Whole(1)
     }
 
     fn sector_quarter_turns(&self, _e: EdgeId, _first: usize, count: usize) -> u32 {

@@ -156,19 +156,45 @@ fn det3<const L: usize, const M: usize, const D: usize>(r: &[[Fixed<L>; 3]; 3]) 
 /// Twice the signed area of the triangle `[a, b, c]` projected on the plane
 /// of axes `i` and `j`.
 pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
-    let values = [&a[i], &a[j], &b[i], &b[j], &c[i], &c[j]];
-    if let Some((n, den)) = over_word_denominator(values) {
-        let d = |k: usize| n[k] as i128 - n[k % 2] as i128;
-        let cross = d(2)
-            .checked_mul(d(5))
-            .zip(d(3).checked_mul(d(4)))
-            .and_then(|(x, y)| x.checked_sub(y));
-        if let Some(cross) = cross {
-            return over_word_power(BigInt::from(cross), den, 2, false);
-        }
+    match word_area2(a, b, c, i, j) {
+        Some((cross, den)) => over_word_power(BigInt::from(cross), den, 2, false),
+        None => wide_area2(a, b, c, i, j).to_rational(),
     }
-    // `(b − a) × (c − a)` is `det [X_k Y_k W_k] / Π W_k` over the corners'
-    // homogeneous coordinates in the plane.
+}
+
+/// [`area2`] unreduced, over its corners' denominators: for exact sums of
+/// many areas, which reduce once.
+pub fn area2_fraction(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Fraction {
+    match word_area2(a, b, c, i, j) {
+        Some((cross, den)) => {
+            let twos = den.trailing_zeros();
+            let odd = BigUint::from((den >> twos) as u64);
+            Fraction::new(
+                BigInt::from(cross),
+                Denominator::power(u64::from(2 * twos), odd, 2),
+            )
+        }
+        None => wide_area2(a, b, c, i, j),
+    }
+}
+
+/// [`area2`] as `cross / den^2` when the six values share a machine-word
+/// denominator `den` and the cross product fits `i128`.
+fn word_area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Option<(i128, i64)> {
+    let values = [&a[i], &a[j], &b[i], &b[j], &c[i], &c[j]];
+    let (n, den) = over_word_denominator(values)?;
+    let d = |k: usize| n[k] as i128 - n[k % 2] as i128;
+    let cross = d(2)
+        .checked_mul(d(5))
+        .zip(d(3).checked_mul(d(4)))
+        .and_then(|(x, y)| x.checked_sub(y))?;
+    Some((cross, den))
+}
+
+/// [`area2`] of wide values, unreduced: `(b − a) × (c − a)` is
+/// `det [X_k Y_k W_k] / Π W_k` over the corners' homogeneous coordinates in
+/// the plane.
+fn wide_area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Fraction {
     let words: Option<Vec<_>> = [a, b, c]
         .iter()
         .map(|q| homogeneous_words([&q[i], &q[j]]))
@@ -179,7 +205,7 @@ pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
             [n[0], n[1], *w].map(Fixed::<2>::from_i128)
         });
         let den = rows[0].2.times(&rows[1].2).times(&rows[2].2);
-        return Fraction::new(det3::<2, 4, 6>(&entries), den).to_rational();
+        return Fraction::new(det3::<2, 4, 6>(&entries), den);
     }
     let rows = [a, b, c].map(|q| homogeneous([&q[i], &q[j]]));
     let den = rows[0].2.times(&rows[1].2).times(&rows[2].2);
@@ -189,11 +215,11 @@ pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
         .collect();
     if let Some(e) = wide {
         let entries = [0, 1, 2].map(|k| [e[3 * k], e[3 * k + 1], e[3 * k + 2]]);
-        return Fraction::new(det3::<3, 6, 9>(&entries), den).to_rational();
+        return Fraction::new(det3::<3, 6, 9>(&entries), den);
     }
     let m = |i: usize, j: usize| entry(1, i) * entry(2, j) - entry(1, j) * entry(2, i);
     let det = entry(0, 0) * m(1, 2) - entry(0, 1) * m(0, 2) + entry(0, 2) * m(0, 1);
-    Fraction::new(det, den).to_rational()
+    Fraction::new(det, den)
 }
 
 /// The transition that maps the triangle `a` onto the triangle `b` corner by
@@ -390,10 +416,10 @@ mod tests {
             assert_eq!(volume(tet), &plain / &Rational::from_int(6));
             for (i, j) in [(0, 1), (1, 2), (2, 0)] {
                 let (u, v) = (sub(&tet[1], &tet[3]), sub(&tet[2], &tet[3]));
-                assert_eq!(
-                    area2(&tet[3], &tet[1], &tet[2], i, j),
-                    &(&u[i] * &v[j]) - &(&u[j] * &v[i])
-                );
+                let cross = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
+                assert_eq!(area2(&tet[3], &tet[1], &tet[2], i, j), cross);
+                let unreduced = area2_fraction(&tet[3], &tet[1], &tet[2], i, j);
+                assert_eq!(unreduced.to_rational(), cross);
             }
         }
     }
@@ -456,7 +482,9 @@ mod tests {
                 for (i, j) in [(0, 1), (1, 2), (2, 0)] {
                     let (u, v) = (sub(&tet[1], &tet[0]), sub(&tet[2], &tet[0]));
                     let cross = &(&u[i] * &v[j]) - &(&u[j] * &v[i]);
-                    prop_assert_eq!(area2(&tet[0], &tet[1], &tet[2], i, j), cross);
+                    prop_assert_eq!(area2(&tet[0], &tet[1], &tet[2], i, j), cross.clone());
+                    let unreduced = area2_fraction(&tet[0], &tet[1], &tet[2], i, j);
+                    prop_assert_eq!(unreduced.to_rational(), cross);
                 }
             }
         }

@@ -12,11 +12,11 @@ use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
 use super::geom::{
-    aligned_axis, area2, fit, orientation, sub, volume, volume6, volume6_fraction, P3,
+    aligned_axis, area2_fraction, fit, orientation, sub, volume, volume6, volume6_fraction, P3,
 };
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep};
-use crate::cells::{Canonical, CellMesh, EdgeFan};
+use crate::cells::{Canonical, CellMesh, EdgeFan, FacetArea};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Fraction, FractionSum, Rational};
 use crate::frame::{Axis, Dir, Rotation, Transition};
@@ -79,9 +79,6 @@ pub struct TetMesh {
     /// The parametric volume of the whole mesh (a refined mesh's is its
     /// input's: [`TetMesh::volume_mismatch`] checks that its pieces add up).
     total_volume: std::sync::OnceLock<Rational>,
-    /// Per facet, its parametric area, computed when first asked for (only
-    /// wall facets are).
-    areas: std::sync::OnceLock<Vec<std::sync::OnceLock<Rational>>>,
     /// Per tet, which corners bound the box of its corners in its chart,
     /// computed when first asked for (see [`box_corners`]).
     box_corners: std::sync::OnceLock<Vec<u16>>,
@@ -195,7 +192,6 @@ impl TetMesh {
             canonical: std::sync::OnceLock::new(),
             orientations: std::sync::OnceLock::new(),
             total_volume: std::sync::OnceLock::new(),
-            areas: std::sync::OnceLock::new(),
             box_corners: std::sync::OnceLock::new(),
             sector_turns: Default::default(),
         }
@@ -437,17 +433,6 @@ impl TetMesh {
         self.facet_feature.get(f.index()).copied().unwrap_or(false)
     }
 
-    /// The parametric area of half-facet `h`'s facet, in its cell's chart
-    /// (the same in either chart: transitions are rigid).
-    fn half_facet_area(&self, h: HalfFacetId) -> Rational {
-        let (t, local) = (h.index() / 4, h.index() % 4);
-        let p = &self.params[t];
-        let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
-        let k = aligned_axis(&[a, b, c]).unwrap_or(0);
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        &area2(a, b, c, i, j).abs() / &Rational::from_int(2)
-    }
-
     /// A copy, caches included (for a refinement that split nothing).
     pub fn duplicate(&self) -> TetMesh {
         let memo = self
@@ -470,7 +455,6 @@ impl TetMesh {
             canonical: self.canonical.clone(),
             orientations: self.orientations.clone(),
             total_volume: self.total_volume.clone(),
-            areas: self.areas.clone(),
             box_corners: self.box_corners.clone(),
             sector_turns: std::sync::Mutex::new(memo),
         }
@@ -712,16 +696,16 @@ impl CellMesh for TetMesh {
         }))
     }
 
-    fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational> {
-        let f = self.conn.cell_facets[h.index()].index();
-        let areas = self.areas.get_or_init(|| {
-            (0..self.facet_count())
-                .map(|_| std::sync::OnceLock::new())
-                .collect()
-        });
-        Cow::Borrowed(areas[f].get_or_init(|| {
-            self.half_facet_area(HalfFacetId::new(self.conn.facet_halves[f][0] as usize))
-        }))
+    /// In `h`'s cell's chart (the same in either chart: transitions are
+    /// rigid), unreduced; computed when asked, not kept (it costs less than
+    /// a reduced value would, and a cache would take bytes per facet).
+    fn facet_area(&self, h: HalfFacetId) -> FacetArea {
+        let (t, local) = (h.index() / 4, h.index() % 4);
+        let p = &self.params[t];
+        let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
+        let k = aligned_axis(&[a, b, c]).unwrap_or(0);
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        FacetArea::Fraction(area2_fraction(a, b, c, i, j).half_magnitude())
     }
 
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {
