@@ -206,6 +206,13 @@ pub trait CellMesh: Sync {
     /// The parametric angle, in quarter turns, spanned by `count` consecutive
     /// cells of `e`'s fan starting at `cells[first]`.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;
+    /// True when the sector of [`CellMesh::sector_quarter_turns`] spans a
+    /// half turn, for an edge that is not singular (whose fan spans four
+    /// quarter turns inside the mesh, two on its boundary). A mesh may know
+    /// this without counting the turns.
+    fn regular_sector_is_flat(&self, e: EdgeId, first: usize, count: usize) -> bool {
+        self.sector_quarter_turns(e, first, count) == 2
+    }
     /// Fill the caches the validator reads that are computed in parallel,
     /// before jobs on several threads share the mesh (a job must never wait
     /// on a cache whose filling runs on the same thread pool).

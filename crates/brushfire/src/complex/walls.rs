@@ -133,9 +133,16 @@ fn classify_edge<M: CellMesh>(
             format!("edge {} is an open wall end", super::edge_name(mesh, e)),
         )),
         t => {
+            if mesh.is_singular(e) || mesh.is_feature_edge(e) || t >= 3 {
+                return Ok((true, None));
+            }
+            // The edge's fan spans four quarter turns inside the mesh (two
+            // on its boundary, with one sector): when the first sector
+            // spans two, so does the other.
             let bent = sectors(&fan, tagged)
-                .any(|(first, count)| mesh.sector_quarter_turns(e, first, count) != 2);
-            if mesh.is_singular(e) || mesh.is_feature_edge(e) || t >= 3 || bent {
+                .next()
+                .is_some_and(|(first, count)| !mesh.regular_sector_is_flat(e, first, count));
+            if bent {
                 return Ok((true, None));
             }
             // Two wall facets: the sector that runs from facet p to facet q.
@@ -307,8 +314,9 @@ impl Area {
     }
 
     fn value(self) -> Rational {
-        self.exact
-            .map_or(Rational::from_int(self.whole), |sum| sum.total().to_rational())
+        self.exact.map_or(Rational::from_int(self.whole), |sum| {
+            sum.total().to_rational()
+        })
     }
 }
 
@@ -509,7 +517,8 @@ mod tests {
         assert_eq!(sum(&[max, Whole(i64::MAX), Whole(-1)]), &twice - &int(1));
         assert_eq!(
             sum(&[Whole(i64::MIN), Whole(-1), Over(i64::MAX, 62, 5)]),
-            &(&int(i64::MIN) - &int(1)) + &Rational::from_big(BigInt::from(i64::MAX), BigInt::from(5) << 62).unwrap()
+            &(&int(i64::MIN) - &int(1))
+                + &Rational::from_big(BigInt::from(i64::MAX), BigInt::from(5) << 62).unwrap()
         );
     }
 }

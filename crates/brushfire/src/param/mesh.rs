@@ -717,6 +717,33 @@ impl CellMesh for TetMesh {
             .or_insert_with(|| sweep(self, e, first, count).turns)
     }
 
+    /// From the facets that bound the sector, when both are aligned: the
+    /// outward normals of its first cell through the first facet and of its
+    /// last cell through the last (brought into the first cell's chart by
+    /// the rotations of the transitions between) are equal exactly when the
+    /// sector spans `2 mod 4` quarter turns; at an edge that is not
+    /// singular, a sector spans four or fewer (four only as a whole
+    /// interior fan), so that is exactly a half turn. Otherwise the turns
+    /// are counted.
+    fn regular_sector_is_flat(&self, e: EdgeId, first: usize, count: usize) -> bool {
+        let fan = self.conn.fan(e);
+        let (n, nf) = (fan.cells.len(), fan.facets.len());
+        let [c_in, c_out] = [first, first + count - 1].map(|i| fan.cells[i % n]);
+        let [f_in, f_out] = [first, first + count].map(|i| fan.facets[i % nf]);
+        let normals = [(f_in, c_in), (f_out, c_out)]
+            .map(|(f, c)| self.half_facet_normal(self.half_facet_of(f, c)));
+        let [Some(start), Some(end)] = normals else {
+            return self.sector_quarter_turns(e, first, count) == 2;
+        };
+        let mut to_first = Rotation::IDENTITY;
+        for i in 1..count {
+            let j = (first + i) % n;
+            let h = self.half_facet_of(fan.facets[j], fan.cells[j]);
+            to_first = self.transition(h).rotation.then(to_first);
+        }
+        to_first.apply_dir(end) == start
+    }
+
     fn fill_caches(&self) {
         self.total_volume();
     }
@@ -727,6 +754,45 @@ mod tests {
     use super::*;
     use crate::generate::{self, tetrahedralize_mesh};
     use crate::param::input::ParamInput;
+
+    /// The flat-sector test from the facets' normals agrees with counting
+    /// the quarter turns, on every sector of every edge that is not
+    /// singular (whose bounding facets are aligned or not).
+    #[test]
+    fn regular_sectors_are_flat_exactly_when_they_span_two_quarter_turns() {
+        for layout in [
+            generate::l_shape(),
+            generate::wedges(5, 1),
+            generate::staircase(),
+        ] {
+            let hexes = layout.hex_mesh(2).expect("a valid model");
+            let input =
+                ParamInput::build(tetrahedralize_mesh(&hexes, "m.hexex".into())).expect("seamless");
+            let mesh = &input.mesh;
+            let (mut flat, mut bent) = (0, 0);
+            for e in (0..mesh.edge_count()).map(EdgeId::new) {
+                if mesh.is_singular(e) {
+                    continue;
+                }
+                let fan = mesh.edge_fan(e);
+                let n = fan.cells.len();
+                for first in 0..n {
+                    let most = if fan.is_boundary() { n - first } else { n };
+                    for count in 1..=most {
+                        let turns = sweep(mesh, e, first, count).turns;
+                        let is_flat = mesh.regular_sector_is_flat(e, first, count);
+                        assert_eq!(is_flat, turns == 2, "{}: edge {e}", layout.name);
+                        if is_flat {
+                            flat += 1
+                        } else {
+                            bent += 1
+                        }
+                    }
+                }
+            }
+            assert!(flat > 0 && bent > 0, "{}", layout.name);
+        }
+    }
 
     #[test]
     fn a_cell_box_bounds_its_corners_and_touches_them_on_every_side() {

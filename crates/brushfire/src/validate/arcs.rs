@@ -18,6 +18,24 @@ struct Around {
 impl Around {
     /// Read what is around `e`.
     fn read<M: CellMesh>(&mut self, mesh: &M, c: &Complex, e: EdgeId) {
+        self.read_walls(mesh, c, e);
+        self.read_sectors(mesh, c, e);
+    }
+
+    /// Read the sectors around `e`, after [`Around::read_walls`].
+    fn read_sectors<M: CellMesh>(&mut self, mesh: &M, c: &Complex, e: EdgeId) {
+        let fan = mesh.edge_fan(e);
+        let Around {
+            tagged, sectors, ..
+        } = self;
+        sectors.extend(spans(&fan, tagged).map(|(a, cells)| {
+            let block = c.cell_block[fan.cells[a].index()];
+            (block, mesh.sector_quarter_turns(e, a, cells))
+        }));
+    }
+
+    /// Read the walls around `e`, and no sectors.
+    fn read_walls<M: CellMesh>(&mut self, mesh: &M, c: &Complex, e: EdgeId) {
         let fan = mesh.edge_fan(e);
         let Around {
             tagged,
@@ -33,24 +51,32 @@ impl Around {
                 walls.push(w);
             }
         }
-        let n = fan.cells.len();
-        let count = if fan.is_boundary() {
-            tagged.len().saturating_sub(1)
-        } else {
-            tagged.len()
-        };
-        for i in 0..count {
-            let a = tagged[i];
-            let b = tagged[(i + 1) % tagged.len()];
-            let cells = if fan.is_boundary() {
-                b - a
-            } else {
-                (b + n - a - 1) % n + 1
-            };
-            let block = c.cell_block[fan.cells[a].index()];
-            sectors.push((block, mesh.sector_quarter_turns(e, a, cells)));
-        }
     }
+}
+
+/// The sectors between the wall facets at positions `tagged` of `fan`:
+/// (first cell, cell count) each. For a boundary fan, the gap outside the
+/// mesh is no sector.
+fn spans<'a>(
+    fan: &crate::cells::EdgeFan,
+    tagged: &'a [usize],
+) -> impl Iterator<Item = (usize, usize)> + 'a {
+    let (n, boundary) = (fan.cells.len(), fan.is_boundary());
+    let count = if boundary {
+        tagged.len().saturating_sub(1)
+    } else {
+        tagged.len()
+    };
+    (0..count).map(move |i| {
+        let a = tagged[i];
+        let b = tagged[(i + 1) % tagged.len()];
+        let cells = if boundary {
+            b - a
+        } else {
+            (b + n - a - 1) % n + 1
+        };
+        (a, cells)
+    })
 }
 
 /// Arc edges are exactly the singular, feature, branching and bent ones; block
@@ -68,18 +94,29 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
 /// Edge `e`: an arc edge exactly when singular, a feature, branching or
 /// bent; never an open wall end nor a singular edge inside a block.
 fn check_edge<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId, around: &mut Around, r: &mut Report) {
-    around.read(mesh, c, e);
-    let (walls, sectors) = (&around.walls, &around.sectors);
     let singular = mesh.is_singular(e);
+    // Feature edges are arcs wherever walls meet them, as in discovery.
+    let special = singular || mesh.is_feature_edge(e);
+    // Between two walls at an edge that is not special, only whether the
+    // sectors are half turns matters (the mesh may know without counting),
+    // and the first tells: the fan spans four quarter turns inside the mesh
+    // (two, in one sector, on its boundary).
+    around.read_walls(mesh, c, e);
+    let bent = if !special && around.walls.len() == 2 {
+        let fan = mesh.edge_fan(e);
+        (spans(&fan, &around.tagged).next())
+            .is_some_and(|(a, cells)| !mesh.regular_sector_is_flat(e, a, cells))
+    } else {
+        around.read_sectors(mesh, c, e);
+        around.sectors.iter().any(|s| s.1 != 2)
+    };
+    let walls = &around.walls;
     if walls.len() == 1 {
         r.fail(Violation::OpenWallEnd { edge: e });
     }
     if walls.is_empty() && singular {
         r.fail(Violation::SingularEdgeInsideBlock { edge: e });
     }
-    let bent = sectors.iter().any(|s| s.1 != 2);
-    // Feature edges are arcs wherever walls meet them, as in discovery.
-    let special = singular || mesh.is_feature_edge(e);
     let expected = !walls.is_empty() && (special || walls.len() >= 3 || bent);
     let arc = c.edge_arc.get(e.index());
     if expected != arc.is_some() {
