@@ -245,6 +245,7 @@ const WALL_CHUNK: usize = 256;
 /// [`WallParts`]): its block faces, the rotation between the charts of its
 /// two sides, its distance and whether it touches a singularity. Walls are
 /// built in parallel; the error reported is the one at the lowest wall.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn assemble<M: CellMesh>(
     mesh: &M,
     walls: &Walls,

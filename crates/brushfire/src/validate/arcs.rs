@@ -1,7 +1,7 @@
 //! Validation of arc edges, block edges and corners, arcs and nodes.
 
 use super::{Report, Violation};
-use crate::cells::CellMesh;
+use crate::cells::{CellMesh, EdgeFan};
 use crate::complex::Complex;
 use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
 
@@ -18,25 +18,25 @@ struct Around {
 impl Around {
     /// Read what is around `e`.
     fn read<M: CellMesh>(&mut self, mesh: &M, c: &Complex, e: EdgeId) {
-        self.read_walls(mesh, c, e);
-        self.read_sectors(mesh, c, e);
+        let fan = mesh.edge_fan(e);
+        self.read_walls(&fan, c);
+        self.read_sectors(mesh, &fan, c, e);
     }
 
-    /// Read the sectors around `e`, after [`Around::read_walls`].
-    fn read_sectors<M: CellMesh>(&mut self, mesh: &M, c: &Complex, e: EdgeId) {
-        let fan = mesh.edge_fan(e);
+    /// Read the sectors around `e` (whose fan is `fan`), after
+    /// [`Around::read_walls`].
+    fn read_sectors<M: CellMesh>(&mut self, mesh: &M, fan: &EdgeFan, c: &Complex, e: EdgeId) {
         let Around {
             tagged, sectors, ..
         } = self;
-        sectors.extend(spans(&fan, tagged).map(|(a, cells)| {
+        sectors.extend(spans(fan, tagged).map(|(a, cells)| {
             let block = c.cell_block[fan.cells[a].index()];
             (block, mesh.sector_quarter_turns(e, a, cells))
         }));
     }
 
-    /// Read the walls around `e`, and no sectors.
-    fn read_walls<M: CellMesh>(&mut self, mesh: &M, c: &Complex, e: EdgeId) {
-        let fan = mesh.edge_fan(e);
+    /// Read the walls around an edge whose fan is `fan`, and no sectors.
+    fn read_walls(&mut self, fan: &EdgeFan, c: &Complex) {
         let Around {
             tagged,
             walls,
@@ -57,10 +57,7 @@ impl Around {
 /// The sectors between the wall facets at positions `tagged` of `fan`:
 /// (first cell, cell count) each. For a boundary fan, the gap outside the
 /// mesh is no sector.
-fn spans<'a>(
-    fan: &crate::cells::EdgeFan,
-    tagged: &'a [usize],
-) -> impl Iterator<Item = (usize, usize)> + 'a {
+fn spans<'a>(fan: &EdgeFan, tagged: &'a [usize]) -> impl Iterator<Item = (usize, usize)> + 'a {
     let (n, boundary) = (fan.cells.len(), fan.is_boundary());
     let count = if boundary {
         tagged.len().saturating_sub(1)
@@ -101,13 +98,13 @@ fn check_edge<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId, around: &mut Around
     // sectors are half turns matters (the mesh may know without counting),
     // and the first tells: the fan spans four quarter turns inside the mesh
     // (two, in one sector, on its boundary).
-    around.read_walls(mesh, c, e);
+    let fan = mesh.edge_fan(e);
+    around.read_walls(&fan, c);
     let bent = if !special && around.walls.len() == 2 {
-        let fan = mesh.edge_fan(e);
         (spans(&fan, &around.tagged).next())
             .is_some_and(|(a, cells)| !mesh.regular_sector_is_flat(e, a, cells))
     } else {
-        around.read_sectors(mesh, c, e);
+        around.read_sectors(mesh, &fan, c, e);
         around.sectors.iter().any(|s| s.1 != 2)
     };
     let walls = &around.walls;
