@@ -12,11 +12,12 @@ use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
 use super::geom::{
-    aligned_axis, area2, fit, orientation, small_units, sub, volume, volume6, volume6_fraction, P3,
+    aligned_axis, area2_fraction, fit, orientation, small_units, sub, volume, volume6,
+    volume6_fraction, P3,
 };
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep, sweep_with};
-use crate::cells::{Canonical, CellMesh, EdgeFan};
+use crate::cells::{Canonical, CellMesh, EdgeFan, FacetArea};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Fraction, FractionSum, Rational};
 use crate::frame::{Axis, Dir, Rotation, Transition};
@@ -79,9 +80,6 @@ pub struct TetMesh {
     /// The parametric volume of the whole mesh (a refined mesh's is its
     /// input's: [`TetMesh::volume_mismatch`] checks that its pieces add up).
     total_volume: std::sync::OnceLock<Rational>,
-    /// Per facet, its parametric area, computed when first asked for (only
-    /// wall facets are).
-    areas: std::sync::OnceLock<Vec<std::sync::OnceLock<Rational>>>,
     /// Per tet, which corners bound the box of its corners in its chart,
     /// computed when first asked for (see [`box_corners`]).
     box_corners: std::sync::OnceLock<Vec<u16>>,
@@ -195,7 +193,6 @@ impl TetMesh {
             canonical: std::sync::OnceLock::new(),
             orientations: std::sync::OnceLock::new(),
             total_volume: std::sync::OnceLock::new(),
-            areas: std::sync::OnceLock::new(),
             box_corners: std::sync::OnceLock::new(),
             sector_turns: Default::default(),
         }
@@ -459,17 +456,6 @@ impl TetMesh {
         self.facet_feature.get(f.index()).copied().unwrap_or(false)
     }
 
-    /// The parametric area of half-facet `h`'s facet, in its cell's chart
-    /// (the same in either chart: transitions are rigid).
-    fn half_facet_area(&self, h: HalfFacetId) -> Rational {
-        let (t, local) = (h.index() / 4, h.index() % 4);
-        let p = &self.params[t];
-        let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
-        let k = aligned_axis(&[a, b, c]).unwrap_or(0);
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        &area2(a, b, c, i, j).abs() / &Rational::from_int(2)
-    }
-
     /// A copy, caches included (for a refinement that split nothing).
     pub fn duplicate(&self) -> TetMesh {
         let memo = self
@@ -492,7 +478,6 @@ impl TetMesh {
             canonical: self.canonical.clone(),
             orientations: self.orientations.clone(),
             total_volume: self.total_volume.clone(),
-            areas: self.areas.clone(),
             box_corners: self.box_corners.clone(),
             sector_turns: std::sync::Mutex::new(memo),
         }
@@ -734,16 +719,16 @@ impl CellMesh for TetMesh {
         }))
     }
 
-    fn facet_area(&self, h: HalfFacetId) -> Cow<'_, Rational> {
-        let f = self.conn.cell_facets[h.index()].index();
-        let areas = self.areas.get_or_init(|| {
-            (0..self.facet_count())
-                .map(|_| std::sync::OnceLock::new())
-                .collect()
-        });
-        Cow::Borrowed(areas[f].get_or_init(|| {
-            self.half_facet_area(HalfFacetId::new(self.conn.facet_halves[f][0] as usize))
-        }))
+    /// In `h`'s cell's chart (the same in either chart: transitions are
+    /// rigid), unreduced; computed when asked, not kept (it costs less than
+    /// a reduced value would, and a cache would take bytes per facet).
+    fn facet_area(&self, h: HalfFacetId) -> FacetArea {
+        let (t, local) = (h.index() / 4, h.index() % 4);
+        let p = &self.params[t];
+        let [a, b, c] = TET_FACETS[local].map(|k| &p[k]);
+        let k = aligned_axis(&[a, b, c]).unwrap_or(0);
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        FacetArea::Fraction(area2_fraction(a, b, c, i, j).half_magnitude())
     }
 
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {
@@ -753,6 +738,33 @@ impl CellMesh for TetMesh {
         *memo
             .entry(key)
             .or_insert_with(|| sweep(self, e, first, count).turns)
+    }
+
+    /// From the facets that bound the sector, when both are aligned: the
+    /// outward normals of its first cell through the first facet and of its
+    /// last cell through the last (brought into the first cell's chart by
+    /// the rotations of the transitions between) are equal exactly when the
+    /// sector spans `2 mod 4` quarter turns; at an edge that is not
+    /// singular, a sector spans four or fewer (four only as a whole
+    /// interior fan), so that is exactly a half turn. Otherwise the turns
+    /// are counted.
+    fn regular_sector_is_flat(&self, e: EdgeId, first: usize, count: usize) -> bool {
+        let fan = self.conn.fan(e);
+        let (n, nf) = (fan.cells.len(), fan.facets.len());
+        let [c_in, c_out] = [first, first + count - 1].map(|i| fan.cells[i % n]);
+        let [f_in, f_out] = [first, first + count].map(|i| fan.facets[i % nf]);
+        let normals = [(f_in, c_in), (f_out, c_out)]
+            .map(|(f, c)| self.half_facet_normal(self.half_facet_of(f, c)));
+        let [Some(start), Some(end)] = normals else {
+            return self.sector_quarter_turns(e, first, count) == 2;
+        };
+        let mut to_first = Rotation::IDENTITY;
+        for i in 1..count {
+            let j = (first + i) % n;
+            let h = self.half_facet_of(fan.facets[j], fan.cells[j]);
+            to_first = self.transition(h).rotation.then(to_first);
+        }
+        to_first.apply_dir(end) == start
     }
 
     fn fill_caches(&self) {
@@ -765,6 +777,45 @@ mod tests {
     use super::*;
     use crate::generate::{self, tetrahedralize_mesh};
     use crate::param::input::ParamInput;
+
+    /// The flat-sector test from the facets' normals agrees with counting
+    /// the quarter turns, on every sector of every edge that is not
+    /// singular (whose bounding facets are aligned or not).
+    #[test]
+    fn regular_sectors_are_flat_exactly_when_they_span_two_quarter_turns() {
+        for layout in [
+            generate::l_shape(),
+            generate::wedges(5, 1),
+            generate::staircase(),
+        ] {
+            let hexes = layout.hex_mesh(2).expect("a valid model");
+            let input =
+                ParamInput::build(tetrahedralize_mesh(&hexes, "m.hexex".into())).expect("seamless");
+            let mesh = &input.mesh;
+            let (mut flat, mut bent) = (0, 0);
+            for e in (0..mesh.edge_count()).map(EdgeId::new) {
+                if mesh.is_singular(e) {
+                    continue;
+                }
+                let fan = mesh.edge_fan(e);
+                let n = fan.cells.len();
+                for first in 0..n {
+                    let most = if fan.is_boundary() { n - first } else { n };
+                    for count in 1..=most {
+                        let turns = sweep(mesh, e, first, count).turns;
+                        let is_flat = mesh.regular_sector_is_flat(e, first, count);
+                        assert_eq!(is_flat, turns == 2, "{}: edge {e}", layout.name);
+                        if is_flat {
+                            flat += 1
+                        } else {
+                            bent += 1
+                        }
+                    }
+                }
+            }
+            assert!(flat > 0 && bent > 0, "{}", layout.name);
+        }
+    }
 
     #[test]
     fn a_cell_box_bounds_its_corners_and_touches_them_on_every_side() {
