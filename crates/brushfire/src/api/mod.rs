@@ -47,7 +47,9 @@ impl Geometry {
 /// singular arc and singular node lies on block edges, never inside a
 /// block's face (the MC and the BC⁻ may put them there). On a
 /// parametrization's refined mesh it also checks that the pieces of every
-/// input tet add up to its exact parametric volume.
+/// input tet tile it exactly (they are the leaves of its recorded splits,
+/// each at a point inside its edge), so they add up to its exact parametric
+/// volume.
 pub fn validate(complex: &MeshComplex<'_>) -> Validation {
     let mut report = run::with_mesh!(complex.mesh(), m => if complex.singular_on_edges() {
         crate::validate::validate_singular_on_edges(m, complex.complex())
@@ -57,7 +59,7 @@ pub fn validate(complex: &MeshComplex<'_>) -> Validation {
     if let (run::MeshRef::Tet(refined), Source::Param(input)) =
         (complex.mesh(), complex.input().source())
     {
-        if let Some(tet) = refined.volume_mismatch(&input.mesh) {
+        if let Some(tet) = refined.refinement_mismatch(&input.mesh) {
             report.fail(crate::validate::Violation::RefinementVolume { tet });
         }
     }

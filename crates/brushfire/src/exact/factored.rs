@@ -151,7 +151,9 @@ impl Fraction {
         Fraction::new(x + y, Denominator { twos, odd })
     }
 
-    /// True when `self` and `other` are the same number.
+    /// True when `self` and `other` are the same number (for tests: the
+    /// refinement check no longer sums volumes).
+    #[cfg(test)]
     pub fn equals(&self, other: &Fraction) -> bool {
         if self.den == other.den {
             return self.num == other.num;

@@ -6,12 +6,14 @@
 //! slot ever dies. Every tet keeps its input tet's chart (its corners'
 //! parameters are in that chart) and remembers that input tet. Splits are
 //! recorded per edge, so that anything that named a split edge or face can
-//! be resolved to its live pieces later.
+//! be resolved to its live pieces later, and per tet (the tet it was split
+//! off from): the [`Lineage`] a refined mesh's check replays.
 
 use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::geom::P3;
 use super::input::ParamInput;
+use super::lineage::Lineage;
 use super::mesh::TetMesh;
 use crate::cells::CellMesh;
 use crate::error::InternalError;
@@ -74,9 +76,6 @@ pub struct Arena {
     pub params: Vec<[P3; 4]>,
     /// Per tet, its input tet.
     pub original: Vec<u32>,
-    /// Per tet, the tet it was split off from (itself for the input's tets
-    /// and for first children, which keep their slot).
-    pub split_from: Vec<u32>,
     /// Per half-face (`4 · tet + local`), the opposite half-face or `NO_CELL`.
     pub opposite: Vec<u32>,
     /// Per vertex, some tet that has it.
@@ -93,8 +92,9 @@ pub struct Arena {
     pub singular: FxHashSet<Edge>,
     /// Feature edges.
     pub feature_edges: FxHashSet<Edge>,
-    /// Per split edge, the vertex it was split at.
-    pub split_at: FxHashMap<Edge, u32>,
+    /// The splits made: per tet the tet it was split off from, per split
+    /// edge its new vertex. A snapshot borrows it (see [`Arena::reclaim`]).
+    pub lineage: Lineage,
 }
 
 impl Arena {
@@ -130,7 +130,6 @@ impl Arena {
             positions: m.positions.clone(),
             params: m.params.clone(),
             original: (0..nt as u32).collect(),
-            split_from: (0..nt as u32).collect(),
             tagged: vec![false; 4 * nt],
             distance: vec![Rational::ZERO; 4 * nt],
             feature: vec![false; 4 * nt],
@@ -140,7 +139,10 @@ impl Arena {
             tets,
             singular,
             feature_edges: input.feature_edges.clone(),
-            split_at: FxHashMap::default(),
+            lineage: Lineage {
+                split_from: (0..nt as u32).collect(),
+                split_at: FxHashMap::default(),
+            },
         };
         for f in &input.feature_faces {
             let h = arena
@@ -290,7 +292,7 @@ impl Arena {
         let [a, b, c] = f;
         let first = [(a, b, c), (b, c, a), (a, c, b)]
             .into_iter()
-            .filter_map(|(p, q, r)| Some((*self.split_at.get(&edge(p, q))?, p, q, r)))
+            .filter_map(|(p, q, r)| Some((self.split_point(&edge(p, q))?, p, q, r)))
             .min();
         match first {
             Some((m, p, q, r)) => {
@@ -300,6 +302,11 @@ impl Arena {
             }
             None => vec![f],
         }
+    }
+
+    /// The vertex edge `e` was split at, if it was.
+    pub fn split_point(&self, e: &Edge) -> Option<u32> {
+        self.lineage.split_at.get(e).copied()
     }
 
     /// True when edge `e` is singular or a feature edge: fire starts there
@@ -455,7 +462,7 @@ impl Arena {
             self.tets.push(tet2);
             self.params.push(par2);
             self.original.push(self.original[t as usize]);
-            self.split_from.push(t);
+            self.lineage.split_from.push(t);
             self.tets[t as usize][ix] = m;
             self.params[t as usize][ix] = pm;
             // Half-faces of the second child, filled below.
@@ -518,7 +525,7 @@ impl Arena {
                 set.insert(edge(m, y));
             }
         }
-        self.split_at.insert([x, y], m);
+        self.lineage.split_at.insert([x, y], m);
         Ok(m)
     }
 
@@ -559,7 +566,7 @@ impl Arena {
     /// The tet among the first `count` that `t` was split off from.
     pub fn ancestor(&self, mut t: u32, count: usize) -> u32 {
         while t as usize >= count {
-            t = self.split_from[t as usize];
+            t = self.lineage.split_from[t as usize];
         }
         t
     }
@@ -572,7 +579,7 @@ impl Arena {
         self.tets.shrink_to_fit();
         self.params.shrink_to_fit();
         self.original.shrink_to_fit();
-        self.split_from.shrink_to_fit();
+        self.lineage.split_from.shrink_to_fit();
         self.opposite.shrink_to_fit();
         self.vertex_tet.shrink_to_fit();
         self.tagged.shrink_to_fit();
@@ -581,13 +588,21 @@ impl Arena {
         self.cut.shrink_to_fit();
     }
 
-    /// Take back the parameters a snapshot of this arena took (see
-    /// [`super::terrain::snapshot`]); a snapshot of an arena that split
-    /// nothing copied the input's, and this arena kept its own.
-    pub fn reclaim_params(&mut self, snapshot: &mut TetMesh) {
+    /// Take back the parameters and the lineage a snapshot of this arena
+    /// took (see [`super::terrain::snapshot`]); a snapshot of an arena that
+    /// split nothing copied the input's parameters, and this arena kept its
+    /// own.
+    pub fn reclaim(&mut self, snapshot: &mut TetMesh) {
         if self.params.is_empty() {
             self.params = std::mem::take(&mut snapshot.params);
+            self.lineage = std::mem::take(&mut snapshot.lineage);
         }
+    }
+
+    /// Lend this arena's lineage to its snapshot `mesh` (which holds the
+    /// arena's parameters too, until [`Arena::reclaim`]).
+    pub fn lend_lineage(&mut self, mesh: &mut TetMesh) {
+        mesh.lineage = std::mem::take(&mut self.lineage);
     }
 
     /// The vertex ids as typed ids (for building meshes).
@@ -628,7 +643,7 @@ mod tests {
             "the snapshot took them, not a copy"
         );
         assert_eq!(mesh.params, params);
-        arena.reclaim_params(&mut mesh);
+        arena.reclaim(&mut mesh);
         assert_eq!(arena.params, params);
         assert!(mesh.params.is_empty(), "given back, not copied");
         // The arena splits on (as a torus cut does) and snapshots again.
@@ -679,7 +694,7 @@ mod tests {
         let (mut mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
         // The snapshot is the input as it is, with its own copy.
         assert_eq!(arena.params, params);
-        arena.reclaim_params(&mut mesh);
+        arena.reclaim(&mut mesh);
         assert_eq!(arena.params, params);
         assert_eq!(mesh.params, params);
     }

@@ -400,7 +400,7 @@ impl<'a> Fire<'a> {
     /// holds the edge. Returns true when the entry is live as it is.
     fn resolve(&mut self, e: &Entry) -> bool {
         let [u, v] = e.edge;
-        if let Some(&m) = self.arena.split_at.get(&e.edge) {
+        if let Some(m) = self.arena.split_point(&e.edge) {
             for piece in [edge(u, m), edge(m, v)] {
                 let mut child = e.clone();
                 child.edge = piece;

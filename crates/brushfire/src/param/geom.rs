@@ -3,6 +3,8 @@
 
 use num_bigint::{BigInt, BigUint};
 
+use num_traits::Zero;
+
 use crate::exact::{
     decide, homogeneous, homogeneous_words, over_word_denominator, over_word_power, Approx,
     Denominator, Field, Fixed, Fraction, Rational,
@@ -194,6 +196,63 @@ pub fn area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Rational {
     let m = |i: usize, j: usize| entry(1, i) * entry(2, j) - entry(1, j) * entry(2, i);
     let det = entry(0, 0) * m(1, 2) - entry(0, 1) * m(0, 2) + entry(0, 2) * m(0, 1);
     Fraction::new(det, den).to_rational()
+}
+
+/// True when `m` lies on the open segment from `p` to `q` (strictly between
+/// them; false when `p = q`), decided exactly.
+///
+/// In homogeneous coordinates (`x̂ = (x · w, w)` with integers, `w > 0`),
+/// `m` is such a point exactly when `m̂ = a p̂ + b q̂` with `a, b > 0`: `a`
+/// and `b` are solved (times a nonzero 2×2 minor of `p̂`, `q̂`) from one
+/// coordinate and the weight, and the other two coordinates checked. Only
+/// products of integers, no gcd.
+pub fn on_open_segment(p: &P3, q: &P3, m: &P3) -> bool {
+    let values: [&Rational; 9] = std::array::from_fn(|k| [p, q, m][k / 3].each_ref()[k % 3]);
+    if let Some((n, _)) = over_word_denominator(values) {
+        if let Some(inside) = word_on_open_segment(&n) {
+            return inside;
+        }
+    }
+    let [hp, hq, hm] = [p, q, m].map(|x| homogeneous([&x[0], &x[1], &x[2]]));
+    let (wp, wq, wm) = (&hp.1, &hq.1, &hm.1);
+    // A coordinate along which p and q differ: the minor of that coordinate
+    // and the weight is nonzero.
+    let Some((i, det)) = (0..3)
+        .map(|i| (i, &hp.0[i] * wq - wp * &hq.0[i]))
+        .find(|(_, det)| !det.is_zero())
+    else {
+        return false;
+    };
+    let a = &hm.0[i] * wq - wm * &hq.0[i];
+    let b = wm * &hp.0[i] - wp * &hm.0[i];
+    let positive = det.sign();
+    a.sign() == positive
+        && b.sign() == positive
+        && (0..3)
+            .filter(|&k| k != i)
+            .all(|k| &hm.0[k] * &det == &a * &hp.0[k] + &b * &hq.0[k])
+}
+
+/// [`on_open_segment`] for three points over one word denominator, given as
+/// their numerators (`p`, then `q`, then `m`): `None` when a product
+/// overflows.
+fn word_on_open_segment(n: &[i64; 9]) -> Option<bool> {
+    let d = |k: usize| i128::from(n[3 + k]) - i128::from(n[k]);
+    let e = |k: usize| i128::from(n[6 + k]) - i128::from(n[k]);
+    let Some(i) = (0..3).find(|&i| d(i) != 0) else {
+        return Some(false);
+    };
+    // m − p = λ (q − p) with 0 < λ < 1.
+    let (di, ei) = (d(i), e(i));
+    if ei.signum() != di.signum() || ei.abs() >= di.abs() {
+        return Some(false);
+    }
+    for k in (0..3).filter(|&k| k != i) {
+        if e(k).checked_mul(di)? != ei.checked_mul(d(k))? {
+            return Some(false);
+        }
+    }
+    Some(true)
 }
 
 /// The transition that maps the triangle `a` onto the triangle `b` corner by
@@ -438,8 +497,75 @@ mod tests {
             &e[0][0] * minor(1, 2) + &e[0][1] * minor(2, 0) + &e[0][2] * minor(0, 1)
         }
 
+        /// A parameter for segment tests, of family 0: wide (see [`value`]),
+        /// 1: a small dyadic, 2: an integer up to the edge of `i64` (whose
+        /// differences overflow the word path's products), 3: any of these.
+        fn segment_value(family: usize) -> BoxedStrategy<Rational> {
+            let small =
+                (-64i64..64, 0u32..4).prop_map(|(n, k)| Rational::new(n, 1 << k).expect("nonzero"));
+            let int = any::<i64>().prop_map(Rational::from_int);
+            match family {
+                0 => value().boxed(),
+                1 => small.boxed(),
+                2 => int.boxed(),
+                _ => prop_oneof![value(), small, int].boxed(),
+            }
+        }
+
+        /// Two points of one family, and a value of it.
+        fn segment_ends() -> impl Strategy<Value = (P3, P3, Rational)> {
+            (0usize..4).prop_flat_map(|f| {
+                let point = || [segment_value(f), segment_value(f), segment_value(f)];
+                (point(), point(), segment_value(f))
+            })
+        }
+
+        /// True when `m = p + λ (q − p)` for some `0 < λ < 1`, term by term.
+        fn plain_on_open_segment(p: &P3, q: &P3, m: &P3) -> bool {
+            let [p, q, m] = [p, q, m].map(|x| x.each_ref().map(exact));
+            let Some(i) = (0..3).find(|&i| p[i] != q[i]) else {
+                return false;
+            };
+            let lambda = (&m[i] - &p[i]) / (&q[i] - &p[i]);
+            let zero = BigRational::from_integer(0.into());
+            let one = BigRational::from_integer(1.into());
+            lambda > zero
+                && lambda < one
+                && (0..3).all(|k| m[k] == &p[k] + &lambda * (&q[k] - &p[k]))
+        }
+
         proptest! {
             #![proptest_config(ProptestConfig::with_cases(400))]
+
+            #[test]
+            fn points_on_open_segments_match_big_rationals(
+                (p, q, nudge) in segment_ends(),
+                num in -3i64..12,
+                den in 1i64..10,
+                moved in 0usize..5,
+                same in 0u8..4,
+            ) {
+                // Ends that share coordinates, as an edge in an iso-plane does.
+                let q = match same {
+                    0 => [p[0].clone(), q[1].clone(), q[2].clone()],
+                    1 => p.clone(),
+                    _ => q,
+                };
+                // λ from below 0 to beyond 1, and the point moved off the
+                // line along one axis (or not, for moved ≥ 3).
+                let lambda = Rational::new(num, den).expect("nonzero");
+                let mut m: P3 = std::array::from_fn(|k| &p[k] + &(&lambda * &(&q[k] - &p[k])));
+                if moved < 3 {
+                    m[moved] = &m[moved] + &nudge;
+                }
+                let expected = plain_on_open_segment(&p, &q, &m);
+                prop_assert_eq!(on_open_segment(&p, &q, &m), expected);
+                prop_assert_eq!(on_open_segment(&q, &p, &m), expected);
+                if moved >= 3 && p != q {
+                    let inside = lambda > Rational::ZERO && lambda < Rational::ONE;
+                    prop_assert_eq!(expected, inside);
+                }
+            }
 
             #[test]
             fn volumes_and_areas_match_big_rationals(

@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 use super::geom::{
     aligned_axis, area2, fit, orientation, sub, volume, volume6, volume6_fraction, P3,
 };
+use super::lineage::{first_untiled, Lineage, Tets};
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep};
 use crate::cells::{Canonical, CellMesh, EdgeFan};
@@ -77,7 +78,8 @@ pub struct TetMesh {
     /// asked for.
     orientations: std::sync::OnceLock<Vec<i8>>,
     /// The parametric volume of the whole mesh (a refined mesh's is its
-    /// input's: [`TetMesh::volume_mismatch`] checks that its pieces add up).
+    /// input's: [`TetMesh::refinement_mismatch`] checks that its pieces tile
+    /// their input tets).
     total_volume: std::sync::OnceLock<Rational>,
     /// Per facet, its parametric area, computed when first asked for (only
     /// wall facets are).
@@ -87,6 +89,8 @@ pub struct TetMesh {
     box_corners: std::sync::OnceLock<Vec<u16>>,
     /// Quarter turns of sectors around edges, as asked for.
     sector_turns: std::sync::Mutex<FxHashMap<(u32, u32, u32), u32>>,
+    /// The splits that made this mesh from its input (none for the input).
+    pub(crate) lineage: Lineage,
 }
 
 /// The fewest items a parallel task takes: smaller inputs stay on one thread.
@@ -198,6 +202,7 @@ impl TetMesh {
             areas: std::sync::OnceLock::new(),
             box_corners: std::sync::OnceLock::new(),
             sector_turns: Default::default(),
+            lineage: Lineage::default(),
         }
     }
 
@@ -473,57 +478,37 @@ impl TetMesh {
             areas: self.areas.clone(),
             box_corners: self.box_corners.clone(),
             sector_turns: std::sync::Mutex::new(memo),
+            lineage: self.lineage.clone(),
         }
     }
 
-    /// True when tet `t` is input tet `t` unchanged (same corners and parameters).
-    fn unchanged_from(&self, input: &TetMesh, t: usize) -> bool {
-        unchanged(input, t, &self.tets[4 * t..4 * t + 4], &self.params[t])
-    }
-
     /// Take the total volume of `input`, which this mesh refines (that the
-    /// refinement keeps it is what [`TetMesh::volume_mismatch`] checks).
+    /// refinement keeps it, its pieces tiling their input tets, is what
+    /// [`TetMesh::refinement_mismatch`] checks).
     pub fn inherit_total_volume(&mut self, input: &TetMesh) {
         let _ = self.total_volume.set(input.total_volume().into_owned());
     }
 
-    /// The first input tet whose pieces here do not add up exactly to
-    /// its parametric volume in `input` (which this mesh refines). An input
-    /// tet kept whole, with the same parameters, keeps its volume.
-    pub fn volume_mismatch(&self, input: &TetMesh) -> Option<usize> {
-        // The pieces of each input tet, grouped by a counting sort.
-        let n = input.tet_count();
-        let mut start = vec![0u32; n + 1];
-        for &o in &self.original {
-            start[o as usize + 1] += 1;
+    /// The first input tet whose pieces here are not exactly the leaves of
+    /// its split tree in this mesh's lineage (see [`super::lineage`]): its
+    /// pieces then need not tile it, nor add up to its parametric volume in
+    /// `input` (which this mesh refines). An input tet kept whole, with the
+    /// same corners and parameters, is its own only piece.
+    pub fn refinement_mismatch(&self, input: &TetMesh) -> Option<usize> {
+        first_untiled(
+            self.as_tets(),
+            &self.original,
+            input.as_tets(),
+            &self.lineage,
+        )
+    }
+
+    /// The corners and parameters, as the refinement check reads them.
+    fn as_tets(&self) -> Tets<'_> {
+        Tets {
+            corners: &self.tets,
+            params: &self.params,
         }
-        for o in 0..n {
-            start[o + 1] += start[o];
-        }
-        let mut next = start.clone();
-        let mut pieces = vec![0u32; self.tet_count()];
-        for (t, &o) in self.original.iter().enumerate() {
-            pieces[next[o as usize] as usize] = t as u32;
-            next[o as usize] += 1;
-        }
-        (0..n)
-            .into_par_iter()
-            .with_min_len(PAR_CHUNK)
-            .find_first(
-                |&o| match &pieces[start[o] as usize..start[o + 1] as usize] {
-                    [] => true,
-                    // Only the input tets that were split (or changed) need a sum.
-                    &[t] if t as usize == o && self.unchanged_from(input, o) => false,
-                    // Six times the volumes, unreduced: only compared.
-                    mine => {
-                        let mut sum = FractionSum::default();
-                        for &t in mine {
-                            sum.add(volume6_fraction(&self.params[t as usize]));
-                        }
-                        !sum.total().equals(&volume6_fraction(&input.params[o]))
-                    }
-                },
-            )
     }
 }
 

@@ -7,6 +7,7 @@ mod cut;
 pub mod fire;
 pub mod geom;
 pub mod input;
+mod lineage;
 pub mod mesh;
 pub mod output;
 pub mod sanitize;

@@ -81,7 +81,7 @@ impl Fire<'_> {
 
     /// True when `e` has been split: its pieces, by place, are then taken next.
     fn split_before(&self, e: Edge, todo: &mut Vec<Edge>) -> bool {
-        let Some(&m) = self.arena.split_at.get(&e) else {
+        let Some(m) = self.arena.split_point(&e) else {
             return false;
         };
         let mut pieces = [edge(e[0], m), edge(m, e[1])];

@@ -56,7 +56,7 @@ impl Terrain for ParamInput {
         tori: &[ToroidalBlock],
     ) -> Result<usize, InternalError> {
         // The arena takes back the parameters it lent the snapshot.
-        fire.arena.reclaim_params(mesh);
+        fire.arena.reclaim(mesh);
         let cut = cut_tori(fire, tori)?;
         // The old snapshot is freed before the new one is built.
         mesh.release();
@@ -114,15 +114,15 @@ impl Terrain for ParamInput {
     }
 
     fn check_refinement(&self, mesh: &mut Box<TetMesh>) -> Result<(), InternalError> {
-        check_volume(&self.mesh, mesh)
+        check_tiling(&self.mesh, mesh)
     }
 }
 
 /// The static mesh and walls of an arena's current state (which refines
 /// `input`). A refined mesh takes the arena's parameters instead of a copy
 /// (the two would be held at once through discovery, the largest arrays of
-/// both): a torus cut gives them back with [`Arena::reclaim_params`] before
-/// it splits again.
+/// both), and its lineage: a torus cut gives them back with
+/// [`Arena::reclaim`] before it splits again.
 pub(crate) fn snapshot(
     arena: &mut Arena,
     input: &TetMesh,
@@ -173,17 +173,20 @@ fn refined_mesh(arena: &mut Arena, input: &TetMesh) -> Result<TetMesh, InternalE
     mesh.mark_feature_edges(&arena.feature_edges);
     mesh.mark_feature_faces(&arena.feature_faces());
     mesh.inherit_feature_vertices(input);
+    arena.lend_lineage(&mut mesh);
     Ok(mesh)
 }
 
-/// The exact volume must survive refinement: the pieces of every split
-/// tet add up to it, so the refined mesh's total is the input's.
-fn check_volume(input: &TetMesh, refined: &mut TetMesh) -> Result<(), InternalError> {
+/// The refinement must tile the input: the pieces of every split tet are
+/// the leaves of its recorded splits, each at a point inside its edge (see
+/// [`super::lineage`]), so they add up to its exact volume, and the refined
+/// mesh's total is the input's.
+fn check_tiling(input: &TetMesh, refined: &mut TetMesh) -> Result<(), InternalError> {
     refined.inherit_total_volume(input);
-    if let Some(t) = refined.volume_mismatch(input) {
+    if let Some(t) = refined.refinement_mismatch(input) {
         return Err(InternalError::new(
             "refinement",
-            format!("the pieces of input tet {t} do not add up to its parametric volume"),
+            format!("the pieces of input tet {t} are not the leaves of its recorded splits"),
         ));
     }
     Ok(())

@@ -107,7 +107,7 @@ fn an_iso_plane_through_tets_splits_them_exactly() {
     assert!(split.edge_splits > 0, "the plane must split edges");
     assert!(split.mesh.tet_count() > input.mesh.tet_count());
     assert_eq!(
-        split.mesh.volume_mismatch(&input.mesh),
+        split.mesh.refinement_mismatch(&input.mesh),
         None,
         "exact volume kept"
     );
