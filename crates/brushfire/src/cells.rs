@@ -34,6 +34,26 @@ impl EdgeFan<'_> {
     pub fn is_boundary(&self) -> bool {
         self.facets.len() > self.cells.len()
     }
+
+    /// The sectors between the facets at consecutive positions `tagged`
+    /// (increasing) of this fan: (first cell, cell count) each. For a
+    /// boundary fan, the gap outside the mesh is no sector.
+    pub fn sectors<'t>(&self, tagged: &'t [usize]) -> impl Iterator<Item = (usize, usize)> + 't {
+        let (n, boundary) = (self.cells.len(), self.is_boundary());
+        let count = if boundary {
+            tagged.len().saturating_sub(1)
+        } else {
+            tagged.len()
+        };
+        (0..count).map(move |i| {
+            let (a, b) = (tagged[i], tagged[(i + 1) % tagged.len()]);
+            if boundary {
+                (a, b - a)
+            } else {
+                (a, (b + n - a - 1) % n + 1)
+            }
+        })
+    }
 }
 
 /// A facet's parametric area as a mesh gives it: a whole number (a hex

@@ -3,7 +3,7 @@
 
 use rayon::prelude::*;
 
-use super::walls::{sectors, tagged_into};
+use super::walls::tagged_into;
 use super::{Arc, Node, Sector};
 use crate::cells::CellMesh;
 use crate::csr::Csr;
@@ -230,7 +230,8 @@ fn describe<M: CellMesh>(
         .iter()
         .map(|&p| (facet_wall.get(fan.facets[p].index())).expect("tagged facets have walls"))
         .collect();
-    let sectors_around = sectors(&fan, tagged)
+    let sectors_around = fan
+        .sectors(tagged)
         .map(|(first, count)| Sector {
             block: cell_block[fan.cells[first].index()],
             quarter_turns: mesh.sector_quarter_turns(e, first, count),

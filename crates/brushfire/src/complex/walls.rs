@@ -19,29 +19,6 @@ pub(super) fn tagged_into(fan: &EdgeFan, walls: &Walls, out: &mut Vec<usize>) {
     out.extend((0..fan.facets.len()).filter(|&i| walls.is_tagged(fan.facets[i])));
 }
 
-/// The sectors between consecutive tagged facets: (first cell index, cell
-/// count) each. For a boundary fan, the gap outside the mesh is no sector.
-pub(super) fn sectors<'a>(
-    fan: &EdgeFan,
-    tagged: &'a [usize],
-) -> impl Iterator<Item = (usize, usize)> + 'a {
-    let n = fan.cells.len();
-    let count = if fan.is_boundary() {
-        tagged.len().saturating_sub(1)
-    } else {
-        tagged.len()
-    };
-    let boundary = fan.is_boundary();
-    (0..count).map(move |i| {
-        let (a, b) = (tagged[i], tagged[(i + 1) % tagged.len()]);
-        if boundary {
-            (a, b - a)
-        } else {
-            (a, (b + n - a - 1) % n + 1)
-        }
-    })
-}
-
 /// Edges per parallel task in the passes over all edges.
 const EDGE_CHUNK: usize = 1 << 14;
 
@@ -139,7 +116,8 @@ fn classify_edge<M: CellMesh>(
             // The edge's fan spans four quarter turns inside the mesh (two
             // on its boundary, with one sector): when the first sector
             // spans two, so does the other.
-            let bent = sectors(&fan, tagged)
+            let bent = fan
+                .sectors(tagged)
                 .next()
                 .is_some_and(|(first, count)| !mesh.regular_sector_is_flat(e, first, count));
             if bent {

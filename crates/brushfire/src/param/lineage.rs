@@ -164,10 +164,8 @@ fn merge<'a>(
 ) -> Option<Node<'a>> {
     // Two corners differ: where the first child has the new vertex m (in
     // place of x) and where the second has it (in place of y).
-    let differ: Vec<usize> = (0..4)
-        .filter(|&k| first.corners[k] != second.corners[k])
-        .collect();
-    let &[a, b] = differ.as_slice() else {
+    let mut differ = (0..4).filter(|&k| first.corners[k] != second.corners[k]);
+    let (Some(a), Some(b), None) = (differ.next(), differ.next(), differ.next()) else {
         return None;
     };
     let (ix, iy) = [(a, b), (b, a)].into_iter().find(|&(ix, iy)| {

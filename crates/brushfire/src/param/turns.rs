@@ -309,15 +309,21 @@ mod tests {
         }
     }
 
+    /// The checked parametrization of the crate's `data/wedges-5.hexex`
+    /// (quantized: its parameters are small units).
+    fn wedges_5() -> crate::param::input::ParamInput {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+        let text = std::fs::read_to_string(path).unwrap();
+        let raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
+        crate::param::input::ParamInput::build(raw).unwrap()
+    }
+
     #[test]
     fn a_sector_sweeps_as_many_turns_as_its_cells_one_by_one() {
         // A sweep carries each exit spoke's quadrant into the next cell
         // through the transition; sweeping each cell on its own, in its own
         // chart, must count the same turns.
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
-        let text = std::fs::read_to_string(path).unwrap();
-        let raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
-        let input = crate::param::input::ParamInput::build(raw).unwrap();
+        let input = wedges_5();
         let mesh = &input.mesh;
         let mut turning = 0;
         for e in (0..mesh.edge_count()).map(EdgeId::new) {
@@ -343,10 +349,7 @@ mod tests {
         // Without small units for any corner, every spoke takes the filter
         // (and the exact fallback); on a file quantized to integers and
         // halves the integer path must sweep the same turns and rotations.
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
-        let text = std::fs::read_to_string(path).unwrap();
-        let raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
-        let input = crate::param::input::ParamInput::build(raw).unwrap();
+        let input = wedges_5();
         let mesh = &input.mesh;
         let mut small = 0;
         for e in (0..mesh.edge_count()).map(EdgeId::new) {

@@ -29,7 +29,7 @@ impl Around {
         let Around {
             tagged, sectors, ..
         } = self;
-        sectors.extend(spans(fan, tagged).map(|(a, cells)| {
+        sectors.extend(fan.sectors(tagged).map(|(a, cells)| {
             let block = c.cell_block[fan.cells[a].index()];
             (block, mesh.sector_quarter_turns(e, a, cells))
         }));
@@ -52,28 +52,6 @@ impl Around {
             }
         }
     }
-}
-
-/// The sectors between the wall facets at positions `tagged` of `fan`:
-/// (first cell, cell count) each. For a boundary fan, the gap outside the
-/// mesh is no sector.
-fn spans<'a>(fan: &EdgeFan, tagged: &'a [usize]) -> impl Iterator<Item = (usize, usize)> + 'a {
-    let (n, boundary) = (fan.cells.len(), fan.is_boundary());
-    let count = if boundary {
-        tagged.len().saturating_sub(1)
-    } else {
-        tagged.len()
-    };
-    (0..count).map(move |i| {
-        let a = tagged[i];
-        let b = tagged[(i + 1) % tagged.len()];
-        let cells = if boundary {
-            b - a
-        } else {
-            (b + n - a - 1) % n + 1
-        };
-        (a, cells)
-    })
 }
 
 /// Arc edges are exactly the singular, feature, branching and bent ones; block
@@ -101,7 +79,8 @@ fn check_edge<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId, around: &mut Around
     let fan = mesh.edge_fan(e);
     around.read_walls(&fan, c);
     let bent = if !special && around.walls.len() == 2 {
-        (spans(&fan, &around.tagged).next())
+        fan.sectors(&around.tagged)
+            .next()
             .is_some_and(|(a, cells)| !mesh.regular_sector_is_flat(e, a, cells))
     } else {
         around.read_sectors(mesh, &fan, c, e);
