@@ -11,6 +11,7 @@
 //! smaller of theirs.
 
 use std::collections::BinaryHeap;
+use std::sync::OnceLock;
 
 use rayon::prelude::*;
 
@@ -321,7 +322,7 @@ impl Criterion for Rational {
 /// Walls are pieces that merge (union-find) when the arc between them
 /// becomes trivial: two walls left, flat on both sides, not singular.
 /// A game keeps its memory when it restarts on another board.
-struct Retraction<'a, S: Criterion> {
+struct Retraction<'a, S: Criterion, E: Entry<S>> {
     board: &'a Board,
     faces: Lists,
     sides: Vec<[Option<BlockFace>; 2]>,
@@ -340,11 +341,16 @@ struct Retraction<'a, S: Criterion> {
     reach: Vec<u32>,
     /// Per wall root: its negated area (kept only for [`TieBreak::SmallArea`]).
     area: Vec<S>,
-    /// Per block face: the key of the entry waiting in the heap for it
-    /// ([`Key::none`] when there is none).
-    pending: Vec<Key<S>>,
-    /// The removable walls waiting, each with its block face's slot.
-    heap: BinaryHeap<(Key<S>, u32)>,
+    /// Per block face: the entry waiting for it ([`Entry::none`] when there
+    /// is none).
+    pending: Vec<E>,
+    /// The removable walls waiting from the opening, sorted (the next one
+    /// last).
+    opened: Vec<E>,
+    /// The removable walls queued since.
+    heap: BinaryHeap<E>,
+    /// The criterion's type, which the entries hold.
+    criterion: std::marker::PhantomData<S>,
     /// The blocks a removal touched, with their places (scratch).
     touched: Vec<(BlockId, u32)>,
     tie: TieBreak,
@@ -359,6 +365,7 @@ struct Retraction<'a, S: Criterion> {
 
 /// A removable wall: its first and lowest pieces on the near block face,
 /// and its two block faces.
+#[derive(Clone, Copy)]
 struct Group {
     first: WallId,
     low: WallId,
@@ -386,8 +393,60 @@ impl<S: Criterion> Key<S> {
     }
 }
 
-impl<'a, S: Criterion> Retraction<'a, S> {
-    fn new(board: &'a Board, rule: ReductionRule, tie: TieBreak) -> Retraction<'a, S> {
+/// A waiting wall as a game compares it: its [`Key`] and its block face's
+/// slot, in the order of the key, then the slot.
+trait Entry<S>: Ord + Clone {
+    /// The entry of `key` at slot `at` in a game of tie order `tie`.
+    fn of(key: Key<S>, at: u32, tie: TieBreak) -> Self;
+    /// No entry: what a block face with none waiting holds (equal to no
+    /// entry made by [`Entry::of`]).
+    fn none() -> Self;
+    /// The slot.
+    fn at(&self) -> u32;
+}
+
+impl<S: Criterion> Entry<S> for (Key<S>, u32) {
+    fn of(key: Key<S>, at: u32, _: TieBreak) -> Self {
+        (key, at)
+    }
+    fn none() -> Self {
+        (Key::none(), 0)
+    }
+    fn at(&self) -> u32 {
+        self.1
+    }
+}
+
+/// An entry of a game that orders ties by reach ranks and wall ids
+/// ([`TieBreak::ReachLowId`], [`TieBreak::ReachHighId`],
+/// [`TieBreak::LowId`]) in one `u128`: distance rank, reach rank (or 0),
+/// the wall id mapped to a `u32` in the order the tie wants, then the slot,
+/// 32 bits each, so that one integer comparison orders entries as the
+/// fields in turn would.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct Packed(u128);
+
+impl Entry<i64> for Packed {
+    fn of(key: Key<i64>, at: u32, tie: TieBreak) -> Packed {
+        let second = u32::try_from(key.second).expect("a rank");
+        let id = match tie {
+            TieBreak::ReachHighId => u32::try_from(key.id),
+            _ => u32::try_from(-key.id).map(|low| u32::MAX - low),
+        };
+        let id = id.expect("a wall id");
+        let fields = [key.distance, second, id, at];
+        Packed(fields.iter().fold(0, |p, &f| p << 32 | u128::from(f)))
+    }
+    fn none() -> Packed {
+        Packed(u128::MAX)
+    }
+    fn at(&self) -> u32 {
+        self.0 as u32
+    }
+}
+
+impl<'a, S: Criterion, E: Entry<S>> Retraction<'a, S, E> {
+    fn new(board: &'a Board, rule: ReductionRule, tie: TieBreak) -> Retraction<'a, S, E> {
         let mut game = Retraction {
             board,
             faces: Lists::default(),
@@ -402,7 +461,9 @@ impl<'a, S: Criterion> Retraction<'a, S> {
             reach: Vec::new(),
             area: Vec::new(),
             pending: Vec::new(),
+            opened: Vec::new(),
             heap: BinaryHeap::new(),
+            criterion: std::marker::PhantomData,
             touched: Vec::new(),
             tie,
             wall_arcs: Lists::default(),
@@ -411,14 +472,16 @@ impl<'a, S: Criterion> Retraction<'a, S> {
             blocks: 0,
             rule,
         };
-        game.restart(board);
+        game.restart(board, tie);
         game
     }
 
-    /// Set the game up at the start of `board`, reusing its memory.
-    fn restart(&mut self, board: &'a Board) {
+    /// Set the game up at the start of `board` in tie order `tie`, reusing
+    /// its memory.
+    fn restart(&mut self, board: &'a Board, tie: TieBreak) {
         let walls = board.sides.len();
         self.board = board;
+        self.tie = tie;
         self.faces.clone_from(&board.faces);
         self.sides.clone_from(&board.sides);
         self.rotation.clone_from(&board.rotation);
@@ -438,7 +501,8 @@ impl<'a, S: Criterion> Retraction<'a, S> {
             self.area.extend_from_slice(S::areas(&board.area));
         }
         self.pending.clear();
-        self.pending.resize(6 * board.blocks(), Key::none());
+        self.pending.resize(6 * board.blocks(), E::none());
+        self.opened.clear();
         self.heap.clear();
         self.wall_arcs.clone_from(&board.wall_arcs);
         self.arc_walls.clone_from(&board.arc_walls);
@@ -552,21 +616,32 @@ impl<'a, S: Criterion> Retraction<'a, S> {
     /// entry is already waiting. A wall is queued under the lower of its two
     /// block faces.
     fn offer(&mut self, b: BlockId, d: Dir) {
-        let Some(g) = self.group(b, d) else {
-            self.pending[slot(b, d)] = Key::none();
-            return;
+        let g = self.group(b, d);
+        if let Some(entry) = self.queued(b, d, g) {
+            self.heap.push(entry);
+        }
+    }
+
+    /// [`Retraction::offer`] with the removable wall on face `d` of `b`
+    /// already found (`None`: there is none): the heap entry to push, if
+    /// any, its block face's waiting entry already set to it.
+    fn queued(&mut self, b: BlockId, d: Dir, g: Option<Group>) -> Option<E> {
+        let Some(g) = g else {
+            self.pending[slot(b, d)] = E::none();
+            return None;
         };
         let (b, d) = if (g.far.block, g.far.face) < (b, d) {
             (g.far.block, g.far.face)
         } else {
             (b, d)
         };
-        let key = self.key(&g);
         let at = slot(b, d);
-        if self.pending[at] != key {
-            self.pending[at] = key.clone();
-            self.heap.push((key, at as u32));
+        let entry = E::of(self.key(&g), at as u32, self.tie);
+        if self.pending[at] == entry {
+            return None;
         }
+        self.pending[at] = entry.clone();
+        Some(entry)
     }
 
     /// Remove a wall, merging the higher-numbered block into the lower.
@@ -677,22 +752,46 @@ impl<'a, S: Criterion> Retraction<'a, S> {
         merged
     }
 
-    /// Play the game to the end; return how many blocks are left.
-    fn run(&mut self) -> usize {
-        for b in 0..self.board.blocks() {
-            for d in Dir::ALL {
-                self.offer(BlockId::new(b), d);
-            }
+    /// The removable wall on each block face at the start (per slot), the
+    /// same for every tie order: what [`Retraction::run`] opens with.
+    fn opening(&self) -> Vec<Option<Group>> {
+        (0..6 * self.board.blocks())
+            .map(|at| self.group(BlockId::new(at / 6), Dir::ALL[at % 6]))
+            .collect()
+    }
+
+    /// The greatest entry waiting, taken off its list.
+    fn next_entry(&mut self) -> Option<E> {
+        match (self.opened.last(), self.heap.peek()) {
+            (Some(a), Some(b)) if a < b => self.heap.pop(),
+            (Some(_), _) => self.opened.pop(),
+            (None, _) => self.heap.pop(),
         }
-        while let Some((key, at)) = self.heap.pop() {
-            let at = at as usize;
-            if self.pending[at] != key {
+    }
+
+    /// Play the game to the end from `opening` (this board's and rule's,
+    /// [`Retraction::opening`]); return how many blocks are left.
+    fn run(&mut self, opening: &[Option<Group>]) -> usize {
+        // Every face offered in order, as after a removal, but the entries
+        // sorted at once rather than pushed one by one: the greatest entry
+        // of the two lists comes next, as it would from one heap (equal
+        // entries are equal values).
+        let mut opened = std::mem::take(&mut self.opened);
+        opened.clear();
+        for (at, &g) in opening.iter().enumerate() {
+            opened.extend(self.queued(BlockId::new(at / 6), Dir::ALL[at % 6], g));
+        }
+        opened.sort_unstable();
+        self.opened = opened;
+        while let Some(entry) = self.next_entry() {
+            let at = entry.at() as usize;
+            if self.pending[at] != entry {
                 continue;
             }
-            self.pending[at] = Key::none();
+            self.pending[at] = E::none();
             let (b, d) = (BlockId::new(at / 6), Dir::ALL[at % 6]);
             let Some(g) = self.group(b, d) else { continue };
-            if self.key(&g) != key {
+            if E::of(self.key(&g), at as u32, self.tie) != entry {
                 continue;
             }
             let mut touched = std::mem::take(&mut self.touched);
@@ -728,7 +827,7 @@ fn last_occurrences(places: &mut Vec<(BlockId, u32)>) {
 /// make a block meet itself.
 pub fn removable_walls(complex: &Complex, rule: ReductionRule, keep_apart: bool) -> Vec<WallId> {
     let board = Board::new(complex, false);
-    let mut r = Retraction::<i64>::new(&board, rule, TieBreak::ReachLowId);
+    let mut r = Retraction::<i64, Packed>::new(&board, rule, TieBreak::ReachLowId);
     r.keep_apart = keep_apart;
     let mut out = Vec::new();
     for b in 0..complex.blocks.len() {
@@ -773,53 +872,62 @@ pub struct Plan {
     alive: Vec<bool>,
 }
 
-/// Play `game` (made on first use, else restarted) on `board`; return the
-/// blocks left and the walls kept.
-fn play<'a, 'g, S: Criterion>(
-    game: &'g mut Option<Retraction<'a, S>>,
+/// Play `game` (made on first use, else restarted) on `board` in tie
+/// order `tie`; return the blocks left and the walls kept. The game opens
+/// with `opening`, found by the first game on the board under this rule.
+fn play<'a, 'g, S: Criterion, E: Entry<S>>(
+    game: &'g mut Option<Retraction<'a, S, E>>,
     board: &'a Board,
+    opening: &OnceLock<Vec<Option<Group>>>,
     rule: ReductionRule,
     tie: TieBreak,
     keep_apart: bool,
 ) -> (usize, &'g [bool]) {
     let game = match game {
         Some(g) => {
-            g.restart(board);
+            g.restart(board, tie);
             g
         }
         None => game.insert(Retraction::new(board, rule, tie)),
     };
     game.keep_apart = keep_apart;
-    (game.run(), &game.alive)
+    // The opening is found without parallel work, so a game waiting for
+    // another to find it cannot be waiting for itself.
+    let opening = opening.get_or_init(|| game.opening());
+    (game.run(opening), &game.alive)
 }
 
-/// The best game in tie order `tie` over all boards: the fewest blocks,
-/// the first such. One game's memory serves every board.
-fn best_game(
-    boards: &[Board],
-    rule: ReductionRule,
-    tie: TieBreak,
-    keep_apart: bool,
-) -> Option<Plan> {
-    let mut whole: Option<Retraction<i64>> = None;
-    let mut exact: Option<Retraction<Rational>> = None;
-    let mut best: Option<Plan> = None;
-    for (candidate, board) in boards.iter().enumerate() {
+/// A task's games' memory, one per kind of criterion, reused from game to
+/// game.
+#[derive(Default)]
+struct Players<'a> {
+    ranked: Option<Retraction<'a, i64, Packed>>,
+    whole: Option<Retraction<'a, i64, (Key<i64>, u32)>>,
+    exact: Option<Retraction<'a, Rational, (Key<Rational>, u32)>>,
+}
+
+impl<'a> Players<'a> {
+    /// Play tie order `tie` on `board` (see [`play`]): the blocks left and
+    /// the walls kept.
+    fn play(
+        &mut self,
+        board: &'a Board,
+        opening: &OnceLock<Vec<Option<Group>>>,
+        rule: ReductionRule,
+        tie: TieBreak,
+        keep_apart: bool,
+    ) -> (usize, Vec<bool>) {
         let (blocks, alive) = match (tie, &board.area) {
             (TieBreak::SmallArea, Areas::Exact(_)) => {
-                play(&mut exact, board, rule, tie, keep_apart)
+                play(&mut self.exact, board, opening, rule, tie, keep_apart)
             }
-            _ => play(&mut whole, board, rule, tie, keep_apart),
+            (TieBreak::SmallArea | TieBreak::Random(_), _) => {
+                play(&mut self.whole, board, opening, rule, tie, keep_apart)
+            }
+            _ => play(&mut self.ranked, board, opening, rule, tie, keep_apart),
         };
-        if best.as_ref().is_none_or(|b| blocks < b.blocks) {
-            best = Some(Plan {
-                blocks,
-                candidate,
-                alive: alive.to_vec(),
-            });
-        }
+        (blocks, alive.to_vec())
     }
-    best
 }
 
 /// Rediscover the complex of the walls a plan keeps.
@@ -871,21 +979,38 @@ pub struct Reduced {
 
 /// The best game under `rule` over the candidates and every tie order in
 /// `ties`: the fewest blocks, the first such in candidate, then tie order.
-/// The tie orders are played as parallel tasks, each over every candidate
-/// in turn.
+/// Each game (a tie order on a candidate) is a parallel task; the games on
+/// one candidate share its opening (the removable walls at the start, the
+/// same for every tie order).
 pub fn best_plan(
     candidates: &Candidates,
     rule: ReductionRule,
     ties: &[TieBreak],
     keep_apart: bool,
 ) -> Result<Plan, InternalError> {
-    let per_tie: Vec<Option<Plan>> = ties
-        .par_iter()
-        .map(|&tie| best_game(&candidates.boards, rule, tie, keep_apart))
+    let boards = &candidates.boards;
+    let openings: Vec<OnceLock<Vec<Option<Group>>>> =
+        boards.iter().map(|_| OnceLock::new()).collect();
+    let games: Vec<(usize, usize)> = (0..boards.len())
+        .flat_map(|candidate| (0..ties.len()).map(move |t| (candidate, t)))
         .collect();
-    (per_tie.into_iter().flatten())
-        .min_by_key(|p| (p.blocks, p.candidate))
-        .ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))
+    let played: Vec<(usize, Vec<bool>)> = games
+        .par_iter()
+        .map_init(Players::default, |players, &(candidate, t)| {
+            let opening = &openings[candidate];
+            players.play(&boards[candidate], opening, rule, ties[t], keep_apart)
+        })
+        .collect();
+    // Games run candidate by candidate, tie order by tie order: the first
+    // with the fewest blocks is the first in candidate, then in tie order.
+    let best = (0..played.len()).min_by_key(|&g| played[g].0);
+    let best = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
+    let (blocks, alive) = played.into_iter().nth(best).expect("a game");
+    Ok(Plan {
+        blocks,
+        candidate: games[best].0,
+        alive,
+    })
 }
 
 /// The complex of `plan`, played on `candidates` (complexes with the fires
@@ -924,9 +1049,70 @@ pub fn reduce_best<M: CellMesh>(
 
 #[cfg(test)]
 mod tests {
-    use super::{last_occurrences, ranks};
+    use super::{
+        last_occurrences, play, ranks, Board, Entry, Key, McPlusRule, Packed, ReductionRule,
+        Retraction, TieBreak,
+    };
+    use crate::complex::{discover, Discovered};
     use crate::exact::Rational;
+    use crate::fire::{FireRule, Ignition};
     use crate::ids::BlockId;
+    use proptest::prelude::*;
+    use std::sync::OnceLock;
+
+    /// The key a game of tie order `tie` gives a wall (as `Retraction::key`
+    /// does): reach rank or 0, then the lowest piece's id, negated unless
+    /// higher ids go first.
+    fn key(tie: TieBreak, distance: u32, reach: u32, low: u32) -> Key<i64> {
+        let (second, id) = match tie {
+            TieBreak::ReachLowId => (i64::from(reach), -i64::from(low)),
+            TieBreak::ReachHighId => (i64::from(reach), i64::from(low)),
+            _ => (0, -i64::from(low)),
+        };
+        Key {
+            distance,
+            second,
+            id,
+        }
+    }
+
+    /// Fields at the ends of their ranges, and random ones.
+    fn field() -> impl Strategy<Value = u32> {
+        prop_oneof![
+            Just(0),
+            Just(1),
+            Just(u32::MAX - 1),
+            Just(u32::MAX),
+            any::<u32>()
+        ]
+    }
+
+    proptest! {
+        /// Packed entries order, and are equal, as the key and slot pairs
+        /// they pack, in every tie order they serve; none is equal to no
+        /// entry of a real wall (whose distance rank is below `u32::MAX`).
+        #[test]
+        fn packed_entries_order_as_keys(
+            a in (0..u32::MAX, field(), 0..u32::MAX, field()),
+            b in (0..u32::MAX, field(), 0..u32::MAX, field()),
+            same_distance in any::<bool>(),
+            tie in prop_oneof![
+                Just(TieBreak::ReachLowId),
+                Just(TieBreak::ReachHighId),
+                Just(TieBreak::LowId),
+            ],
+        ) {
+            let b = (if same_distance { a.0 } else { b.0 }, b.1, b.2, b.3);
+            let entry = |(d, r, low, at): (u32, u32, u32, u32)| {
+                let wide = (key(tie, d, r, low), at);
+                (Packed::of(wide.0.clone(), at, tie), wide)
+            };
+            let ((pa, wa), (pb, wb)) = (entry(a), entry(b));
+            prop_assert_eq!(pa.cmp(&pb), wa.cmp(&wb));
+            prop_assert_eq!(pa.at(), a.3);
+            prop_assert!(pa != Packed::none());
+        }
+    }
 
     /// Whole numbers and fractions rank alike: equal values equal ranks,
     /// larger values larger ones, the ranks dense from zero.
@@ -938,6 +1124,36 @@ mod tests {
         let mixed = [int(1), Rational::new(1, 2).unwrap(), int(0), int(1)];
         assert_eq!(ranks(mixed.iter()), [2, 1, 0, 2]);
         assert!(ranks([].iter()).is_empty());
+    }
+
+    /// Games with packed entries play as games with key and slot pairs: the
+    /// same walls kept, on the raw complexes of the built-in models, under
+    /// both rules and in every tie order that packs.
+    #[test]
+    fn packed_games_play_as_wide_ones() {
+        let mut reduced = 0;
+        for name in crate::generate::MODELS {
+            let mesh = crate::generate::model(name).unwrap().hex_mesh(2).unwrap();
+            let walls = mesh.burn(FireRule::Motorcycle, Ignition::Forward);
+            let Discovered::Complex(complex) = discover(&mesh, &walls).unwrap() else {
+                continue;
+            };
+            let board = Board::new(&complex, false);
+            for rule in [ReductionRule::Full, ReductionRule::McPlus(McPlusRule::Arc)] {
+                let opening = OnceLock::new();
+                for tie in [TieBreak::ReachLowId, TieBreak::ReachHighId, TieBreak::LowId] {
+                    let mut packed: Option<Retraction<i64, Packed>> = None;
+                    let mut wide: Option<Retraction<i64, (Key<i64>, u32)>> = None;
+                    let (blocks, alive) = play(&mut packed, &board, &opening, rule, tie, false);
+                    let (blocks, alive) = (blocks, alive.to_vec());
+                    let (wide_blocks, wide_alive) =
+                        play(&mut wide, &board, &opening, rule, tie, false);
+                    assert_eq!((blocks, &alive[..]), (wide_blocks, wide_alive), "{name}");
+                    reduced += usize::from(blocks < complex.blocks.len());
+                }
+            }
+        }
+        assert!(reduced > 0, "some game removes walls");
     }
 
     /// Each block stays once, at its last place, in the order of those places.
