@@ -182,6 +182,18 @@ enum Areas {
 }
 
 impl Areas {
+    /// True when the areas are whole and add up to at most `u32::MAX` in
+    /// absolute value, so that every merged wall's fits a [`Packed`] entry.
+    fn fit_u32(&self) -> bool {
+        match self {
+            Areas::Whole(v) => {
+                let total: u64 = v.iter().map(|a| a.unsigned_abs()).sum();
+                total <= u64::from(u32::MAX)
+            }
+            _ => false,
+        }
+    }
+
     fn of(walls: &[Wall]) -> Areas {
         let whole: Option<Vec<i64>> = walls.iter().map(|w| w.area.to_i64()).collect();
         let fits =
@@ -273,6 +285,10 @@ impl Board {
 fn slot(b: BlockId, d: Dir) -> usize {
     6 * b.index() + d.index()
 }
+
+/// The removable walls at the start of a game, each with its block face's
+/// slot, in slot order ([`Retraction::opening`]).
+type Opening = Vec<(u32, Group)>;
 
 /// A heap key's tie criterion ([`Key::second`]): a rank, or a wall's
 /// negated area. A game plays in `i64` unless it orders by areas that are
@@ -417,18 +433,23 @@ impl<S: Criterion> Entry<S> for (Key<S>, u32) {
     }
 }
 
-/// An entry of a game that orders ties by reach ranks and wall ids
-/// ([`TieBreak::ReachLowId`], [`TieBreak::ReachHighId`],
-/// [`TieBreak::LowId`]) in one `u128`: distance rank, reach rank (or 0),
-/// the wall id mapped to a `u32` in the order the tie wants, then the slot,
-/// 32 bits each, so that one integer comparison orders entries as the
+/// An entry of a game that orders ties by reach ranks, wall ids or areas
+/// that fit ([`TieBreak::ReachLowId`], [`TieBreak::ReachHighId`],
+/// [`TieBreak::LowId`], [`TieBreak::SmallArea`] when [`Areas::fit_u32`])
+/// in one `u128`: distance rank, reach rank (or 0, or the negated area),
+/// the wall id, each mapped to a `u32` in the order the tie wants, then the
+/// slot, 32 bits each, so that one integer comparison orders entries as the
 /// fields in turn would.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 struct Packed(u128);
 
 impl Entry<i64> for Packed {
     fn of(key: Key<i64>, at: u32, tie: TieBreak) -> Packed {
-        let second = u32::try_from(key.second).expect("a rank");
+        let second = match tie {
+            TieBreak::SmallArea => u32::try_from(-key.second).map(|area| u32::MAX - area),
+            _ => u32::try_from(key.second),
+        };
+        let second = second.expect("a rank or an area that fits");
         let id = match tie {
             TieBreak::ReachHighId => u32::try_from(key.id),
             _ => u32::try_from(-key.id).map(|low| u32::MAX - low),
@@ -752,11 +773,14 @@ impl<'a, S: Criterion, E: Entry<S>> Retraction<'a, S, E> {
         merged
     }
 
-    /// The removable wall on each block face at the start (per slot), the
-    /// same for every tie order: what [`Retraction::run`] opens with.
-    fn opening(&self) -> Vec<Option<Group>> {
+    /// The removable walls on the block faces at the start, the same for
+    /// every tie order: what [`Retraction::run`] opens with.
+    fn opening(&self) -> Opening {
         (0..6 * self.board.blocks())
-            .map(|at| self.group(BlockId::new(at / 6), Dir::ALL[at % 6]))
+            .filter_map(|at| {
+                let g = self.group(BlockId::new(at / 6), Dir::ALL[at % 6])?;
+                Some((at as u32, g))
+            })
             .collect()
     }
 
@@ -771,15 +795,19 @@ impl<'a, S: Criterion, E: Entry<S>> Retraction<'a, S, E> {
 
     /// Play the game to the end from `opening` (this board's and rule's,
     /// [`Retraction::opening`]); return how many blocks are left.
-    fn run(&mut self, opening: &[Option<Group>]) -> usize {
+    fn run(&mut self, opening: &[(u32, Group)]) -> usize {
         // Every face offered in order, as after a removal, but the entries
         // sorted at once rather than pushed one by one: the greatest entry
         // of the two lists comes next, as it would from one heap (equal
-        // entries are equal values).
+        // entries are equal values). A face without a removable wall is
+        // skipped: nothing is waiting for it yet (an entry goes to the lower
+        // of its wall's two faces, so offering a face writes to no later
+        // one).
         let mut opened = std::mem::take(&mut self.opened);
         opened.clear();
-        for (at, &g) in opening.iter().enumerate() {
-            opened.extend(self.queued(BlockId::new(at / 6), Dir::ALL[at % 6], g));
+        for &(at, g) in opening {
+            let at = at as usize;
+            opened.extend(self.queued(BlockId::new(at / 6), Dir::ALL[at % 6], Some(g)));
         }
         opened.sort_unstable();
         self.opened = opened;
@@ -878,7 +906,7 @@ pub struct Plan {
 fn play<'a, 'g, S: Criterion, E: Entry<S>>(
     game: &'g mut Option<Retraction<'a, S, E>>,
     board: &'a Board,
-    opening: &OnceLock<Vec<Option<Group>>>,
+    opening: &OnceLock<Opening>,
     rule: ReductionRule,
     tie: TieBreak,
     keep_apart: bool,
@@ -912,7 +940,7 @@ impl<'a> Players<'a> {
     fn play(
         &mut self,
         board: &'a Board,
-        opening: &OnceLock<Vec<Option<Group>>>,
+        opening: &OnceLock<Opening>,
         rule: ReductionRule,
         tie: TieBreak,
         keep_apart: bool,
@@ -921,7 +949,10 @@ impl<'a> Players<'a> {
             (TieBreak::SmallArea, Areas::Exact(_)) => {
                 play(&mut self.exact, board, opening, rule, tie, keep_apart)
             }
-            (TieBreak::SmallArea | TieBreak::Random(_), _) => {
+            (TieBreak::SmallArea, a) if !a.fit_u32() => {
+                play(&mut self.whole, board, opening, rule, tie, keep_apart)
+            }
+            (TieBreak::Random(_), _) => {
                 play(&mut self.whole, board, opening, rule, tie, keep_apart)
             }
             _ => play(&mut self.ranked, board, opening, rule, tie, keep_apart),
@@ -989,8 +1020,7 @@ pub fn best_plan(
     keep_apart: bool,
 ) -> Result<Plan, InternalError> {
     let boards = &candidates.boards;
-    let openings: Vec<OnceLock<Vec<Option<Group>>>> =
-        boards.iter().map(|_| OnceLock::new()).collect();
+    let openings: Vec<OnceLock<Opening>> = boards.iter().map(|_| OnceLock::new()).collect();
     let games: Vec<(usize, usize)> = (0..boards.len())
         .flat_map(|candidate| (0..ties.len()).map(move |t| (candidate, t)))
         .collect();
@@ -1050,7 +1080,7 @@ pub fn reduce_best<M: CellMesh>(
 #[cfg(test)]
 mod tests {
     use super::{
-        last_occurrences, play, ranks, Board, Entry, Key, McPlusRule, Packed, ReductionRule,
+        last_occurrences, play, ranks, Areas, Board, Entry, Key, McPlusRule, Packed, ReductionRule,
         Retraction, TieBreak,
     };
     use crate::complex::{discover, Discovered};
@@ -1061,12 +1091,14 @@ mod tests {
     use std::sync::OnceLock;
 
     /// The key a game of tie order `tie` gives a wall (as `Retraction::key`
-    /// does): reach rank or 0, then the lowest piece's id, negated unless
-    /// higher ids go first.
+    /// does): reach rank, negated area or 0, then the lowest piece's id,
+    /// negated unless higher ids go first.
     fn key(tie: TieBreak, distance: u32, reach: u32, low: u32) -> Key<i64> {
         let (second, id) = match tie {
             TieBreak::ReachLowId => (i64::from(reach), -i64::from(low)),
             TieBreak::ReachHighId => (i64::from(reach), i64::from(low)),
+            // `reach` stands for the wall's area here.
+            TieBreak::SmallArea => (-i64::from(reach), -i64::from(low)),
             _ => (0, -i64::from(low)),
         };
         Key {
@@ -1100,6 +1132,7 @@ mod tests {
                 Just(TieBreak::ReachLowId),
                 Just(TieBreak::ReachHighId),
                 Just(TieBreak::LowId),
+                Just(TieBreak::SmallArea),
             ],
         ) {
             let b = (if same_distance { a.0 } else { b.0 }, b.1, b.2, b.3);
@@ -1138,10 +1171,16 @@ mod tests {
             let Discovered::Complex(complex) = discover(&mesh, &walls).unwrap() else {
                 continue;
             };
-            let board = Board::new(&complex, false);
+            let board = Board::new(&complex, true);
+            assert!(board.area.fit_u32());
             for rule in [ReductionRule::Full, ReductionRule::McPlus(McPlusRule::Arc)] {
                 let opening = OnceLock::new();
-                for tie in [TieBreak::ReachLowId, TieBreak::ReachHighId, TieBreak::LowId] {
+                for tie in [
+                    TieBreak::ReachLowId,
+                    TieBreak::ReachHighId,
+                    TieBreak::LowId,
+                    TieBreak::SmallArea,
+                ] {
                     let mut packed: Option<Retraction<i64, Packed>> = None;
                     let mut wide: Option<Retraction<i64, (Key<i64>, u32)>> = None;
                     let (blocks, alive) = play(&mut packed, &board, &opening, rule, tie, false);
@@ -1154,6 +1193,18 @@ mod tests {
             }
         }
         assert!(reduced > 0, "some game removes walls");
+    }
+
+    /// Areas pack while their absolute values add up to at most `u32::MAX`.
+    #[test]
+    fn areas_fit_up_to_u32_max_in_all() {
+        let max = i64::from(u32::MAX);
+        assert!(Areas::Whole(vec![]).fit_u32());
+        assert!(Areas::Whole(vec![-max]).fit_u32());
+        assert!(Areas::Whole(vec![-(max - 1), -1]).fit_u32());
+        assert!(!Areas::Whole(vec![-max, -1]).fit_u32());
+        assert!(!Areas::Exact(vec![Rational::new(-1, 2).unwrap()]).fit_u32());
+        assert!(!Areas::Unused.fit_u32());
     }
 
     /// Each block stays once, at its last place, in the order of those places.
