@@ -6,7 +6,6 @@
 //! [`Terrain`]; [`run`] is the same for both.
 
 use std::path::Path;
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::cells::CellMesh;
@@ -16,7 +15,7 @@ use crate::exact::Rational;
 use crate::fire::{FireRule, Ignition, SerialCount};
 use crate::ids::CellId;
 use crate::reduce::{
-    best_plan, realize_plan, reduce_best, Candidates, McPlusRule, ReductionRule, TieBreak,
+    best_plans, realize_plan, reduce_best, Candidates, McPlusRule, Plan, ReductionRule, TieBreak,
 };
 use crate::search::{orders, Effort};
 use crate::walls::Walls;
@@ -703,8 +702,8 @@ pub(crate) fn self_adjacent_blocks<M: CellMesh>(mesh: &M, c: &Complex) -> Vec<To
 /// reported raw complex unchanged was validated as that: the MC⁺'s checks
 /// are the raw complex's, the MC's a part of them).
 /// The jobs (the raw complex's validation; the boards of the candidates,
-/// then the MC⁺ and the MC, each played, rediscovered and validated) run as
-/// parallel tasks: they share nothing but
+/// then the games of both rules, then the MC⁺ and the MC, each rediscovered
+/// and validated) run as parallel tasks: they share nothing but
 /// read-only data (the mesh's caches are filled before), so the result is
 /// the same as one after the other. Stage times add up the tasks.
 fn reduce_both<M: CellMesh + Sync>(
@@ -718,13 +717,10 @@ fn reduce_both<M: CellMesh + Sync>(
     // `run_stages` picks it) is validated: the other candidates are only
     // reduced, and their reductions are validated like any other.
     let reported = (0..candidates.len()).min_by_key(|&i| candidates[i].0.blocks.len());
-    // Each rule plays its games on the shared boards and lets go of them
-    // (the last one frees them) before it rediscovers and validates its best.
-    let one = |boards: Arc<Candidates>, rule: ReductionRule, what: &str| {
+    // Each rule rediscovers and validates its best plan.
+    let one = |plan: Result<Plan, InternalError>, rule: ReductionRule, what: &str| {
         let mut own = Stages::default();
         let t = std::time::Instant::now();
-        let plan = best_plan(&boards, rule, ties, options.split_self_adjacent);
-        drop(boards);
         let r = realize_plan(mesh, candidates, plan?)?;
         own.reduce += t.elapsed();
         if r.unchanged.is_none() || r.unchanged != reported {
@@ -762,18 +758,22 @@ fn reduce_both<M: CellMesh + Sync>(
             })
             .map(|()| own)
     };
-    // The games of both rules, then (their boards freed) the rediscovery
-    // and validation of each rule's best.
+    // The games of both rules as one set of tasks, then (their boards
+    // freed) the rediscovery and validation of each rule's best side by
+    // side, so that neither is left alone at the end.
     let reduce = || {
         let t = std::time::Instant::now();
-        let boards = Arc::new(Candidates::new(candidates, ties));
+        let boards = Candidates::new(candidates, ties);
         let made = t.elapsed();
-        let for_plus = Arc::clone(&boards);
+        let rules = [plus_rule, ReductionRule::Full];
+        let (plans, played) = best_plans(&boards, &rules, ties, options.split_self_adjacent);
+        drop(boards);
+        let [plus, full] = <[_; 2]>::try_from(plans).ok().expect("a plan per rule");
         let (plus, full) = rayon::join(
-            move || one(for_plus, plus_rule, "MC+"),
-            move || one(boards, ReductionRule::Full, "MC"),
+            move || one(plus, plus_rule, "MC+"),
+            move || one(full, ReductionRule::Full, "MC"),
         );
-        (made, plus, full)
+        (made + played, plus, full)
     };
     let (raw, (made, plus, full)) = rayon::join(raw, reduce);
     let (raw, (mc_plus, a), (mc, b)) = (raw?, plus?, full?);

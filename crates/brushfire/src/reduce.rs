@@ -1009,38 +1009,66 @@ pub struct Reduced {
 }
 
 /// The best game under `rule` over the candidates and every tie order in
-/// `ties`: the fewest blocks, the first such in candidate, then tie order.
-/// Each game (a tie order on a candidate) is a parallel task; the games on
-/// one candidate share its opening (the removable walls at the start, the
-/// same for every tie order).
+/// `ties`: the fewest blocks, the first such in candidate, then tie order
+/// ([`best_plans`] for one rule).
 pub fn best_plan(
     candidates: &Candidates,
     rule: ReductionRule,
     ties: &[TieBreak],
     keep_apart: bool,
 ) -> Result<Plan, InternalError> {
+    let (mut plans, _) = best_plans(candidates, &[rule], ties, keep_apart);
+    plans.pop().expect("a plan per rule")
+}
+
+/// The best game under each of `rules` over the candidates and every tie
+/// order in `ties` (per rule: the fewest blocks, the first such in
+/// candidate, then tie order), and the games' time added up. Each game (a
+/// rule and a tie order on a candidate) is a parallel task, so that the
+/// games of all rules share the threads evenly; the games of one rule on
+/// one candidate share their opening (the removable walls at the start,
+/// the same for every tie order).
+pub fn best_plans(
+    candidates: &Candidates,
+    rules: &[ReductionRule],
+    ties: &[TieBreak],
+    keep_apart: bool,
+) -> (Vec<Result<Plan, InternalError>>, std::time::Duration) {
     let boards = &candidates.boards;
-    let openings: Vec<OnceLock<Opening>> = boards.iter().map(|_| OnceLock::new()).collect();
-    let games: Vec<(usize, usize)> = (0..boards.len())
-        .flat_map(|candidate| (0..ties.len()).map(move |t| (candidate, t)))
+    let openings: Vec<OnceLock<Opening>> = (0..rules.len() * boards.len())
+        .map(|_| OnceLock::new())
         .collect();
-    let played: Vec<(usize, Vec<bool>)> = games
+    // Rule by rule, candidate by candidate, tie order by tie order.
+    let games: Vec<(usize, usize, usize)> = (0..rules.len())
+        .flat_map(|r| (0..boards.len()).map(move |c| (r, c)))
+        .flat_map(|(r, c)| (0..ties.len()).map(move |t| (r, c, t)))
+        .collect();
+    let played: Vec<(usize, Vec<bool>, std::time::Duration)> = games
         .par_iter()
-        .map_init(Players::default, |players, &(candidate, t)| {
-            let opening = &openings[candidate];
-            players.play(&boards[candidate], opening, rule, ties[t], keep_apart)
+        .map_init(Players::default, |players, &(r, c, t)| {
+            let start = std::time::Instant::now();
+            let opening = &openings[r * boards.len() + c];
+            let (blocks, alive) = players.play(&boards[c], opening, rules[r], ties[t], keep_apart);
+            (blocks, alive, start.elapsed())
         })
         .collect();
-    // Games run candidate by candidate, tie order by tie order: the first
-    // with the fewest blocks is the first in candidate, then in tie order.
-    let best = (0..played.len()).min_by_key(|&g| played[g].0);
-    let best = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
-    let (blocks, alive) = played.into_iter().nth(best).expect("a game");
-    Ok(Plan {
-        blocks,
-        candidate: games[best].0,
-        alive,
-    })
+    let time = played.iter().map(|p| p.2).sum();
+    let mut played = played.into_iter().map(Some).collect::<Vec<_>>();
+    let plans = (0..rules.len())
+        .map(|r| {
+            // The first game of the rule with the fewest blocks.
+            let of_rule = (0..games.len()).filter(|&g| games[g].0 == r);
+            let best = of_rule.min_by_key(|&g| played[g].as_ref().map(|p| p.0));
+            let best = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
+            let (blocks, alive, _) = played[best].take().expect("played once");
+            Ok(Plan {
+                blocks,
+                candidate: games[best].1,
+                alive,
+            })
+        })
+        .collect();
+    (plans, time)
 }
 
 /// The complex of `plan`, played on `candidates` (complexes with the fires
