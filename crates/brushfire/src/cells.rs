@@ -331,27 +331,94 @@ fn fill_key(vertex_rank: &[u32], corners: &[VertexId], key: &mut [u32]) {
 /// (written by `corners` into a key of `K` slots, the rest `u32::MAX`)
 /// sorted, compared lexicographically (then by id, for elements with the
 /// same corners, which a conforming mesh does not have). Padding every key
-/// with `u32::MAX` makes the order that of the corner ranks alone.
+/// with `u32::MAX` makes the order that of the corner ranks alone. Below
+/// [`SEQUENTIAL_SORT`] keys by [`radix_order`] (a few passes over the keys
+/// instead of `log n` comparisons of whole keys each), above by a parallel
+/// comparison sort: the same order.
 fn by_corners<const K: usize, F>(count: usize, corners: F) -> Vec<u32>
 where
     F: Fn(usize, &mut [u32; K]) + Sync,
 {
+    let key = |i: usize| {
+        let mut k = [u32::MAX; K];
+        corners(i, &mut k);
+        k.sort_unstable();
+        k
+    };
+    if count < SEQUENTIAL_SORT {
+        let keys: Vec<[u32; K]> = (0..count).into_par_iter().map(key).collect();
+        return radix_order(&keys);
+    }
     let mut keyed: Vec<([u32; K], u32)> = (0..count)
         .into_par_iter()
-        .map(|i| {
-            let mut k = [u32::MAX; K];
-            corners(i, &mut k);
-            k.sort_unstable();
-            (k, i as u32)
-        })
+        .map(|i| (key(i), i as u32))
         .collect();
-    if keyed.len() < SEQUENTIAL_SORT {
-        keyed.sort_unstable();
-    } else {
-        keyed.par_sort_unstable();
-    }
+    keyed.par_sort_unstable();
     // Collected from a borrow, not in place: an in-place collect would keep
     // the keys' allocation (five to nine times the ids') for as long as the
     // order is cached.
     keyed.par_iter().map(|&(_, i)| i).collect()
+}
+
+/// The indices of `keys` in the lexicographic order of the keys, equal keys
+/// by index: a least-significant-digit radix sort, one stable counting pass
+/// per byte from the last slot's lowest byte to the first slot's highest,
+/// skipping a byte that every key shares (the high bytes of small ranks,
+/// padding slots).
+fn radix_order<const K: usize>(keys: &[[u32; K]]) -> Vec<u32> {
+    let n = keys.len();
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    let mut next = vec![0u32; n];
+    for slot in (0..K).rev() {
+        for shift in [0, 8, 16, 24] {
+            let digit = |k: &[u32; K]| usize::from((k[slot] >> shift) as u8);
+            let mut start = [0usize; 256];
+            for k in keys {
+                start[digit(k)] += 1;
+            }
+            if start.contains(&n) {
+                continue;
+            }
+            let mut sum = 0;
+            for s in &mut start {
+                (*s, sum) = (sum, sum + *s);
+            }
+            for &i in &order {
+                let d = digit(&keys[i as usize]);
+                next[start[d]] = i;
+                start[d] += 1;
+            }
+            std::mem::swap(&mut order, &mut next);
+        }
+    }
+    order
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The radix order is the comparison sort's of (key, index): keys
+        /// with equal slots, padding, small and large ranks.
+        #[test]
+        fn radix_order_is_the_lexicographic_order(
+            keys in proptest::collection::vec(
+                proptest::array::uniform4(prop_oneof![
+                    0u32..4,
+                    0u32..70_000,
+                    Just(u32::MAX),
+                    any::<u32>(),
+                ]),
+                0..300,
+            )
+        ) {
+            let mut keyed: Vec<([u32; 4], u32)> =
+                keys.iter().enumerate().map(|(i, &k)| (k, i as u32)).collect();
+            keyed.sort_unstable();
+            let expected: Vec<u32> = keyed.iter().map(|&(_, i)| i).collect();
+            prop_assert_eq!(radix_order(&keys), expected);
+        }
+    }
 }

@@ -194,6 +194,12 @@ pub(crate) trait Terrain: Sync {
     /// run as parallel tasks: a task must never wait on a cache whose
     /// filling runs on the same thread pool.
     fn before_parallel_fires(&self) {}
+    /// What validation will read of the input that no fire or discovery
+    /// reads (a parametrization's exact total volume), computed beside the
+    /// first fires on a core they leave free. Nothing the fires or
+    /// discovery run may wait on what this fills, or a thread filling it
+    /// could take such a task while it waits for its own parts.
+    fn before_validation(&self) {}
     /// Check that a refined mesh keeps the input's exact volume (before its
     /// complexes are validated).
     fn check_refinement(&self, _mesh: &mut Self::Mesh<'_>) -> Result<(), InternalError> {
@@ -492,13 +498,23 @@ fn run_stages<'a, T: Terrain>(
         } else {
             orders.ignitions.len().min(2)
         };
-        for burnt in burn_all(
-            terrain,
-            &orders.ignitions[..first],
-            &[],
-            options,
-            &mut stages,
-        ) {
+        let (burnt, ()) = rayon::join(
+            || {
+                burn_all(
+                    terrain,
+                    &orders.ignitions[..first],
+                    &[],
+                    options,
+                    &mut stages,
+                )
+            },
+            || {
+                if options.validate {
+                    terrain.before_validation();
+                }
+            },
+        );
+        for burnt in burnt {
             raws.push(burnt?.ok_or_else(limit)?);
         }
         orders.fit(raws[0].complex.blocks.len());

@@ -77,18 +77,38 @@ fn discover_over<M: CellMesh>(
     walls: &Walls,
     earlier: Option<&Complex>,
 ) -> Result<Discovered, InternalError> {
-    let charts = if M::GRID_CHARTS {
-        grid_blocks::develop(mesh, walls)?
+    let develop = || {
+        if M::GRID_CHARTS {
+            grid_blocks::develop(mesh, walls)
+        } else {
+            blocks::develop(mesh, walls)
+        }
+    };
+    let edges_and_walls = || -> Result<_, InternalError> {
+        let (is_arc, joins) = walls::classify_edges(mesh, walls)?;
+        let parts = walls::components(mesh, walls, joins)?;
+        Ok((is_arc, parts, singular_vertices(mesh)))
+    };
+    // The blocks (a walk on one thread) and the arc edges and wall
+    // components (parallel chunks) read only the mesh and the walls: with a
+    // thread to spare they run side by side (the second is wasted on a
+    // round that finds tori). The canonical order both read is filled
+    // first: neither may wait on a cache the other's thread is filling.
+    let (charts, edges) = if rayon::current_num_threads() > 1 {
+        mesh.canonical();
+        let (charts, edges) = rayon::join(develop, edges_and_walls);
+        (charts?, Some(edges))
     } else {
-        blocks::develop(mesh, walls)?
+        (develop()?, None)
     };
     if !charts.tori.is_empty() {
         return Ok(Discovered::Tori(charts.tori));
     }
-    let (is_arc, joins) = walls::classify_edges(mesh, walls)?;
-    let mut parts = walls::components(mesh, walls, joins)?;
+    let (is_arc, mut parts, singular_vertex) = match edges {
+        Some(edges) => edges?,
+        None => edges_and_walls()?,
+    };
     let wall_facets = std::mem::take(&mut parts.wall_facets);
-    let singular_vertex = singular_vertices(mesh);
     let mut wall_list = walls::assemble(
         mesh,
         walls,

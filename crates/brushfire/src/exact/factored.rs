@@ -110,61 +110,81 @@ impl Fraction {
         Fraction::new(num, den)
     }
 
+    /// `-self`.
+    pub fn negated(self) -> Fraction {
+        Fraction::new(-self.num, self.den)
+    }
+
+    /// `self · x`, unreduced: `x`'s denominator joins the factors.
+    pub fn times(self, x: &Rational) -> Fraction {
+        let (n, odd, twos) = x.odd_and_twos();
+        let den = self.den.times(&Denominator::power(twos, odd, 1));
+        Fraction::new(self.num * n, den)
+    }
+
     /// `self / 6`.
     pub fn sixth(&self) -> Fraction {
         let three = Denominator::power(1, BigUint::from(3u8), 1);
         Fraction::new(self.num.clone(), self.den.times(&three))
     }
 
-    /// `self + other`, over the union of their denominators' factors.
-    pub fn add(&self, other: &Fraction) -> Fraction {
+    /// `self + other`, over the union of their denominators' factors. The
+    /// operands are taken, so that a numerator the sum does not scale or
+    /// shift is not copied, and equal factor lists (always, in a dyadic
+    /// sum) are not merged.
+    pub fn add(self, other: Fraction) -> Fraction {
         if other.num.is_zero() {
-            return self.clone();
+            return self;
         }
         if self.num.is_zero() {
-            return other.clone();
+            return other;
         }
         // What each side's numerator is scaled by: the other's factors it
         // lacks (or has to a lower power).
         let (mut for_self, mut for_other) = (Scale::default(), Scale::default());
-        let mut odd = Vec::with_capacity(self.den.odd.len().max(other.den.odd.len()));
-        let (mut a, mut b) = (
-            self.den.odd.iter().peekable(),
-            other.den.odd.iter().peekable(),
-        );
-        loop {
-            match (a.peek(), b.peek()) {
-                (Some(x), Some(y)) if x.0 == y.0 => {
-                    let (f, ea, eb) = (&x.0, x.1, y.1);
-                    if ea < eb {
-                        for_self.by(f, eb - ea);
-                    } else if eb < ea {
-                        for_other.by(f, ea - eb);
+        let odd = if self.den.odd == other.den.odd {
+            self.den.odd
+        } else {
+            let mut odd = Vec::with_capacity(self.den.odd.len().max(other.den.odd.len()));
+            let (mut a, mut b) = (
+                self.den.odd.iter().peekable(),
+                other.den.odd.iter().peekable(),
+            );
+            loop {
+                match (a.peek(), b.peek()) {
+                    (Some(x), Some(y)) if x.0 == y.0 => {
+                        let (f, ea, eb) = (&x.0, x.1, y.1);
+                        if ea < eb {
+                            for_self.by(f, eb - ea);
+                        } else if eb < ea {
+                            for_other.by(f, ea - eb);
+                        }
+                        odd.push((f.clone(), ea.max(eb)));
+                        a.next();
+                        b.next();
                     }
-                    odd.push((f.clone(), ea.max(eb)));
-                    a.next();
-                    b.next();
+                    (Some(x), Some(y)) if x.0 < y.0 => {
+                        for_other.by(&x.0, x.1);
+                        odd.push(a.next().cloned().expect("peeked"));
+                    }
+                    (Some(_), Some(_)) | (None, Some(_)) => {
+                        let y = b.next().expect("peeked");
+                        for_self.by(&y.0, y.1);
+                        odd.push(y.clone());
+                    }
+                    (Some(_), None) => {
+                        let x = a.next().expect("peeked");
+                        for_other.by(&x.0, x.1);
+                        odd.push(x.clone());
+                    }
+                    (None, None) => break,
                 }
-                (Some(x), Some(y)) if x.0 < y.0 => {
-                    for_other.by(&x.0, x.1);
-                    odd.push(a.next().cloned().expect("peeked"));
-                }
-                (Some(_), Some(_)) | (None, Some(_)) => {
-                    let y = b.next().expect("peeked");
-                    for_self.by(&y.0, y.1);
-                    odd.push(y.clone());
-                }
-                (Some(_), None) => {
-                    let x = a.next().expect("peeked");
-                    for_other.by(&x.0, x.1);
-                    odd.push(x.clone());
-                }
-                (None, None) => break,
             }
-        }
+            odd
+        };
         let twos = self.den.twos.max(other.den.twos);
-        let x = for_self.apply(&self.num) << (twos - self.den.twos);
-        let y = for_other.apply(&other.num) << (twos - other.den.twos);
+        let x = shifted(for_self.apply(self.num), twos - self.den.twos);
+        let y = shifted(for_other.apply(other.num), twos - other.den.twos);
         Fraction::new(x + y, Denominator { twos, odd })
     }
 
@@ -241,12 +261,24 @@ impl Scale {
         }
     }
 
-    fn apply(&self, x: &BigInt) -> BigInt {
-        let mut y = x * BigInt::from(self.word.max(1));
+    fn apply(&self, x: BigInt) -> BigInt {
+        let mut y = x;
+        if self.word > 1 {
+            y *= BigInt::from(self.word);
+        }
         if let Some(b) = &self.big {
             y *= BigInt::from(b.clone());
         }
         y
+    }
+}
+
+/// `x · 2^k`, without touching `x` when `k` is zero.
+fn shifted(x: BigInt, k: u64) -> BigInt {
+    if k == 0 {
+        x
+    } else {
+        x << k
     }
 }
 
@@ -267,7 +299,7 @@ impl FractionSum {
                 break;
             }
             let (level, below) = self.stack.pop().expect("a last one");
-            top = (level + 1, below.add(&top.1));
+            top = (level + 1, below.add(top.1));
         }
         self.stack.push(top);
     }
@@ -278,7 +310,7 @@ impl FractionSum {
             .into_iter()
             .rev()
             .map(|(_, x)| x)
-            .reduce(|a, b| b.add(&a))
+            .reduce(|a, b| b.add(a))
             .unwrap_or_else(Fraction::zero)
     }
 }
@@ -381,20 +413,33 @@ mod tests {
         // 1/(4·3·5) + 1/(2·5^2) = 1/60 + 1/50 = 11/300.
         let a = of(1, 2, &[(3, 1), (5, 1)]);
         let b = of(1, 1, &[(5, 2)]);
-        let s = a.add(&b);
+        let s = a.add(b);
         assert_eq!(s.den.value(), BigInt::from(300));
         assert_eq!(s.to_rational(), Rational::new(11, 300).unwrap());
         // Cancellation down to an integer: 7/15 + 8/15 = 1.
-        let one = of(7, 0, &[(15, 1)]).add(&of(8, 0, &[(15, 1)]));
+        let one = of(7, 0, &[(15, 1)]).add(of(8, 0, &[(15, 1)]));
         assert_eq!(one.to_rational(), Rational::ONE);
         assert!(one.equals(&of(3, 0, &[(3, 1)])));
         assert!(!one.equals(&of(4, 0, &[(3, 1)])));
         // Factors sharing primes (15 and 5): the sum need not be over the
         // least common multiple, and still reduces.
-        let x = of(2, 0, &[(15, 2)]).add(&of(-2, 0, &[(5, 3)]));
+        let x = of(2, 0, &[(15, 2)]).add(of(-2, 0, &[(5, 3)]));
         assert_eq!(
             x.to_rational(),
             &Rational::new(2, 225).unwrap() - &Rational::new(2, 125).unwrap()
+        );
+        // Dyadic terms (no odd factors): 3/32 + 1/4 = 11/32, and a term
+        // over the same factors, unscaled: 1/(4·3) + 1/(8·3) = 1/8.
+        let dyadic = of(3, 5, &[]).add(of(1, 2, &[]));
+        assert_eq!(dyadic.to_rational(), Rational::new(11, 32).unwrap());
+        let same = of(1, 2, &[(3, 1)]).add(of(1, 3, &[(3, 1)]));
+        assert_eq!(same.to_rational(), Rational::new(1, 8).unwrap());
+        // 3/4 · 5/(2·3) = 5/8, and its negation.
+        let product = of(3, 2, &[]).times(&Rational::new(5, 6).unwrap());
+        assert_eq!(product.clone().to_rational(), Rational::new(5, 8).unwrap());
+        assert_eq!(
+            product.negated().to_rational(),
+            Rational::new(-5, 8).unwrap()
         );
         assert_eq!(
             of(5, 1, &[]).sixth().to_rational(),
@@ -469,9 +514,9 @@ mod tests {
             let exact = Rational::from_big(expected.numer().clone(), expected.denom().clone()).unwrap();
             prop_assert_eq!(total.to_rational(), exact.clone());
             let [first, second] = halves;
-            let merged = first.total().add(&second.total());
+            let merged = first.total().add(second.total());
             prop_assert!(merged.equals(&total));
-            prop_assert!(!merged.equals(&total.add(&of(1, 80, &[]))));
+            prop_assert!(!merged.equals(&total.clone().add(of(1, 80, &[]))));
             prop_assert_eq!(big_of(&total.sixth()), expected / BigRational::from_integer(6.into()));
         }
 

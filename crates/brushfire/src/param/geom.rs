@@ -78,6 +78,23 @@ pub fn volume(p: &[P3; 4]) -> Rational {
     word_volume(p, true).unwrap_or_else(|| volume6_fraction(p).sixth().to_rational())
 }
 
+/// `det [a b c]`, six times the signed volume of the tet `0 a b c` (the cone
+/// over a facet from its chart's origin), unreduced. On an iso-plane
+/// `x_m = h` it is `h` times the facet's signed doubled area in the other
+/// two coordinates (`(b − a) × (c − a)` has only an `m` component), a
+/// degree lower than a determinant.
+pub fn cone6_fraction(a: &P3, b: &P3, c: &P3) -> Fraction {
+    match aligned_axis(&[a, b, c]) {
+        Some(m) => area2_fraction(a, b, c, (m + 1) % 3, (m + 2) % 3).times(&a[m]),
+        None => volume6_fraction(&[
+            [Rational::ZERO, Rational::ZERO, Rational::ZERO],
+            a.clone(),
+            b.clone(),
+            c.clone(),
+        ]),
+    }
+}
+
 /// Six times the signed volume of the tet `p`, unreduced, over its corners'
 /// denominators: for sums and comparisons, which need no reduction.
 pub fn volume6_fraction(p: &[P3; 4]) -> Fraction {

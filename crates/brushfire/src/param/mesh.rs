@@ -12,8 +12,8 @@ use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
 use super::geom::{
-    aligned_axis, area2_fraction, fit, orientation, small_units, sub, volume, volume6,
-    volume6_fraction, P3,
+    aligned_axis, area2_fraction, cone6_fraction, fit, orientation, small_units, sub, volume,
+    volume6, P3,
 };
 use super::lineage::{first_untiled, Lineage, Tets};
 use super::transitions::FacetTransitions;
@@ -523,13 +523,17 @@ impl TetMesh {
 /// axis: two bits per end, the low end of axis `i` at bit `4 i`, the high
 /// end at bit `4 i + 2`.
 fn box_corners(p: &[P3; 4]) -> u16 {
+    // Each value rounded once, not once per comparison: a wide value's
+    // rounding decides its comparisons unless they are close
+    // (`Rational::cmp_rounded`).
+    let r: [[f64; 3]; 4] = p.each_ref().map(|q| q.each_ref().map(Rational::to_f64));
     (0..3).fold(0, |bits, i| {
         let (mut low, mut high) = (0, 0);
         for (k, q) in p.iter().enumerate().skip(1) {
-            if q[i] < p[low][i] {
+            if q[i].cmp_rounded(&p[low][i], r[k][i], r[low][i]).is_lt() {
                 low = k;
             }
-            if q[i] > p[high][i] {
+            if q[i].cmp_rounded(&p[high][i], r[k][i], r[high][i]).is_gt() {
                 high = k;
             }
         }
@@ -680,18 +684,45 @@ impl CellMesh for TetMesh {
         i32::from(signs[c.index()])
     }
 
-    /// The sum of the tets' volumes, in parallel chunks: unreduced, over
-    /// the product of the mesh's distinct odd parts of denominators, and
-    /// reduced once.
+    /// The sum of the tets' volumes, without a volume per tet. Six times a
+    /// tet's volume is the sum over its faces, oriented outwards, of `det
+    /// [a b c]` (the cone over the face from its chart's origin):
+    /// `det [p1 − p0, p2 − p0, p3 − p0] = Σ_k (−1)^k det [the corners but
+    /// p_k, in order]`. Across a facet whose transition is the identity the
+    /// two tets' cones cancel (the same corners, oriented both ways), so
+    /// only boundary facets and cut facets (each side in its own tet's
+    /// chart) are summed; on a boundary facet, on an iso-plane, a cone is a
+    /// coordinate times an area in the plane ([`cone6_fraction`]). In
+    /// parallel chunks of facets: unreduced, over the product of the
+    /// mesh's distinct odd parts of denominators, and reduced once.
     fn total_volume(&self) -> Cow<'_, Rational> {
         Cow::Borrowed(self.total_volume.get_or_init(|| {
+            let cone = |h: u32| {
+                let (t, local) = (h as usize / 4, h as usize % 4);
+                let p = &self.params[t];
+                let [a, b, c] = [0, 1, 2].map(|k| &p[k + usize::from(k >= local)]);
+                let cone = cone6_fraction(a, b, c);
+                if local % 2 == 1 {
+                    cone.negated()
+                } else {
+                    cone
+                }
+            };
             let chunks: Vec<Fraction> = self
-                .params
+                .conn
+                .facet_halves
                 .par_chunks(PAR_CHUNK)
-                .map(|chunk| {
+                .enumerate()
+                .map(|(chunk, halves)| {
                     let mut sum = FractionSum::default();
-                    for p in chunk {
-                        sum.add(volume6_fraction(p));
+                    for (i, &[h0, h1]) in halves.iter().enumerate() {
+                        let f = chunk * PAR_CHUNK + i;
+                        let open = h0 == NO_CELL || h1 == NO_CELL;
+                        if open || !self.transitions.get(f, 0).is_identity() {
+                            for h in [h0, h1].into_iter().filter(|&h| h != NO_CELL) {
+                                sum.add(cone(h));
+                            }
+                        }
                     }
                     sum.total()
                 })
@@ -762,6 +793,51 @@ mod tests {
     use super::*;
     use crate::generate::{self, tetrahedralize_mesh};
     use crate::param::input::ParamInput;
+
+    /// The total volume from boundary and cut facets equals the sum of the
+    /// tets' volumes: on models with a chart per hex (every facet between
+    /// hexes cut, with rotations on the wedges), as given and moved by one
+    /// affine map to wide, non-dyadic parameters (scaled by 2/3, shifted by
+    /// multiples of 3⁻⁴⁵ and 2⁻⁷⁰).
+    #[test]
+    fn total_volume_from_facets_is_the_sum_of_the_tets_volumes() {
+        let third = |k: u32| {
+            Rational::from_big(
+                num_bigint::BigInt::from(1),
+                num_bigint::BigInt::from(3).pow(k),
+            )
+            .expect("nonzero")
+        };
+        let scale = Rational::new(2, 3).expect("nonzero");
+        let shift = [
+            third(45),
+            -&third(45),
+            &third(2) + &Rational::from_big(1.into(), num_bigint::BigInt::from(2).pow(70)).unwrap(),
+        ];
+        for layout in [
+            generate::l_shape(),
+            generate::wedges(5, 1),
+            generate::staircase(),
+        ] {
+            let hexes = layout.hex_mesh(2).expect("a valid model");
+            let plain = tetrahedralize_mesh(&hexes, "m.hexex".into());
+            let mut moved = plain.clone();
+            for corner in moved.params.iter_mut().flatten() {
+                for (x, s) in corner.iter_mut().zip(&shift) {
+                    *x = &(&*x * &scale) + s;
+                }
+            }
+            for raw in [plain, moved] {
+                let mesh = ParamInput::build(raw).expect("seamless").mesh;
+                let by_tets = mesh
+                    .params
+                    .iter()
+                    .fold(Rational::ZERO, |sum, p| &sum + &volume(p));
+                assert_eq!(*mesh.total_volume(), by_tets, "{}", layout.name);
+                assert!(by_tets.signum() > 0);
+            }
+        }
+    }
 
     /// The flat-sector test from the facets' normals agrees with counting
     /// the quarter turns, on every sector of every edge that is not

@@ -113,6 +113,12 @@ impl Terrain for ParamInput {
         Ok(Some((Box::new(mesh), walls)))
     }
 
+    /// The input's total volume, which the refinement inherits: neither
+    /// the fire nor discovery reads it.
+    fn before_validation(&self) {
+        self.mesh.total_volume();
+    }
+
     fn check_refinement(&self, mesh: &mut Box<TetMesh>) -> Result<(), InternalError> {
         check_tiling(&self.mesh, mesh)
     }
