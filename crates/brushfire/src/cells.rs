@@ -367,17 +367,26 @@ where
 /// padding slots).
 fn radix_order<const K: usize>(keys: &[[u32; K]]) -> Vec<u32> {
     let n = keys.len();
+    // Per slot, the bits that differ between keys: a byte without any is
+    // shared by every key.
+    let (mut any, mut all) = ([0u32; K], [u32::MAX; K]);
+    for k in keys {
+        for s in 0..K {
+            any[s] |= k[s];
+            all[s] &= k[s];
+        }
+    }
     let mut order: Vec<u32> = (0..n as u32).collect();
     let mut next = vec![0u32; n];
     for slot in (0..K).rev() {
         for shift in [0, 8, 16, 24] {
+            if (any[slot] ^ all[slot]) >> shift & 0xff == 0 {
+                continue;
+            }
             let digit = |k: &[u32; K]| usize::from((k[slot] >> shift) as u8);
             let mut start = [0usize; 256];
             for k in keys {
                 start[digit(k)] += 1;
-            }
-            if start.contains(&n) {
-                continue;
             }
             let mut sum = 0;
             for s in &mut start {

@@ -5,6 +5,7 @@
 //! is valid and exactly seamless) and every refinement the fire makes.
 
 use std::borrow::Cow;
+use std::sync::atomic::{AtomicU8, Ordering::Relaxed};
 
 use rayon::prelude::*;
 
@@ -85,6 +86,10 @@ pub struct TetMesh {
     /// Per tet, which corners bound the box of its corners in its chart,
     /// computed when first asked for (see [`box_corners`]).
     box_corners: std::sync::OnceLock<Vec<u16>>,
+    /// Per half-facet, its outward normal as it is first asked for (see
+    /// [`FacetNormals`]): discovery and validation ask about the same
+    /// half-facets again and again.
+    facet_normals: FacetNormals,
     /// Quarter turns of sectors around edges, as asked for.
     sector_turns: std::sync::Mutex<FxHashMap<(u32, u32, u32), u32>>,
     /// The splits that made this mesh from its input (none for the input).
@@ -198,6 +203,7 @@ impl TetMesh {
             orientations: std::sync::OnceLock::new(),
             total_volume: std::sync::OnceLock::new(),
             box_corners: std::sync::OnceLock::new(),
+            facet_normals: FacetNormals::default(),
             sector_turns: Default::default(),
             lineage: Lineage::default(),
         }
@@ -484,9 +490,23 @@ impl TetMesh {
             orientations: self.orientations.clone(),
             total_volume: self.total_volume.clone(),
             box_corners: self.box_corners.clone(),
+            facet_normals: self.facet_normals.clone(),
             sector_turns: std::sync::Mutex::new(memo),
             lineage: self.lineage.clone(),
         }
+    }
+
+    /// The outward normal of half-facet `h` in its tet's chart, when the
+    /// facet lies on an iso-plane (see [`CellMesh::half_facet_normal`],
+    /// which keeps it).
+    fn facet_normal(&self, h: HalfFacetId) -> Option<Dir> {
+        let (t, local) = (h.index() / 4, h.index() % 4);
+        let p = &self.params[t];
+        let corners = TET_FACETS[local].map(|k| &p[k]);
+        let k = aligned_axis(&corners)?;
+        // Facet `local` lies opposite corner `local`: the outward normal points away from it.
+        let inside_above = p[local][k] > corners[0][k];
+        Some(Dir::new(Axis::from_index(k), !inside_above))
     }
 
     /// Take the total volume of `input`, which this mesh refines (that the
@@ -516,6 +536,51 @@ impl TetMesh {
             corners: &self.tets,
             params: &self.params,
         }
+    }
+}
+
+/// Per half-facet, a byte: its outward normal's [`Dir`] index, [`FacetNormals::NONE`]
+/// for a facet on no iso-plane, or [`FacetNormals::UNKNOWN`] until first
+/// asked for. The array is made (unknown) on first use; a byte is written
+/// by whichever thread first computes it, with the one value any thread
+/// would (relaxed atomics: no order with other memory is needed).
+#[derive(Debug, Default)]
+struct FacetNormals(std::sync::OnceLock<Vec<AtomicU8>>);
+
+impl FacetNormals {
+    const UNKNOWN: u8 = u8::MAX;
+    const NONE: u8 = 6;
+
+    /// The normal of half-facet `h` of `count` half-facets, from `compute`
+    /// the first time.
+    fn get(&self, h: usize, count: usize, compute: impl FnOnce() -> Option<Dir>) -> Option<Dir> {
+        let bytes = self
+            .0
+            .get_or_init(|| (0..count).map(|_| AtomicU8::new(Self::UNKNOWN)).collect());
+        match bytes[h].load(Relaxed) {
+            Self::UNKNOWN => {
+                let normal = compute();
+                bytes[h].store(normal.map_or(Self::NONE, |d| d.index() as u8), Relaxed);
+                normal
+            }
+            Self::NONE => None,
+            d => Some(Dir::from_index(usize::from(d))),
+        }
+    }
+}
+
+impl Clone for FacetNormals {
+    fn clone(&self) -> FacetNormals {
+        let copy = std::sync::OnceLock::new();
+        if let Some(bytes) = self.0.get() {
+            let _ = copy.set(
+                bytes
+                    .iter()
+                    .map(|b| AtomicU8::new(b.load(Relaxed)))
+                    .collect(),
+            );
+        }
+        FacetNormals(copy)
     }
 }
 
@@ -660,15 +725,10 @@ impl CellMesh for TetMesh {
     }
 
     fn half_facet_normal(&self, h: HalfFacetId) -> Option<Dir> {
-        let (t, local) = (h.index() / 4, h.index() % 4);
-        let p = &self.params[t];
-        let corners = TET_FACETS[local].map(|k| &p[k]);
-        let k = aligned_axis(&corners)?;
-        // Facet `local` lies opposite corner `local`: the outward normal points away from it.
-        let inside_above = p[local][k] > corners[0][k];
-        Some(Dir::new(Axis::from_index(k), !inside_above))
+        let count = 4 * self.params.len();
+        self.facet_normals
+            .get(h.index(), count, || self.facet_normal(h))
     }
-
     fn cell_volume(&self, c: CellId) -> Cow<'_, Rational> {
         Cow::Owned(volume(&self.params[c.index()]))
     }
