@@ -178,10 +178,11 @@ fn normalize<M: CellMesh>(
 ) -> Result<[Rational; 3], InternalError> {
     let mut lo: Option<[Rational; 3]> = None;
     let mut hi: Option<[Rational; 3]> = None;
-    for &c in members {
-        let chart = &cell_chart[c.index()];
-        // The image of an axis-aligned box is the box of its two corners' images.
-        let cell = mesh.cell_box(c);
+    // The image of an axis-aligned box is the box of its two corners'
+    // images. Cells that follow one another with the same chart (most of
+    // a block's, in the order they were reached) are boxed together in
+    // their own frame first, so that a run of them costs two images.
+    let mut add_image = |chart: &Transition, cell: &[[Rational; 3]; 2]| {
         let [a, b] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
         let (l, h) = (
             lo.get_or_insert_with(|| a.clone()),
@@ -197,6 +198,33 @@ fn normalize<M: CellMesh>(
                 }
             }
         }
+    };
+    let charts: &[Transition] = cell_chart;
+    let mut run: Option<(&Transition, [[Rational; 3]; 2])> = None;
+    for &c in members {
+        let chart = &charts[c.index()];
+        let cell = mesh.cell_box(c);
+        match &mut run {
+            Some((same, [l, h])) if *same == chart => {
+                for i in 0..3 {
+                    if cell[0][i] < l[i] {
+                        l[i] = cell[0][i].clone();
+                    }
+                    if cell[1][i] > h[i] {
+                        h[i] = cell[1][i].clone();
+                    }
+                }
+            }
+            _ => {
+                if let Some((chart, boxed)) = run.take() {
+                    add_image(chart, &boxed);
+                }
+                run = Some((chart, cell.into_owned()));
+            }
+        }
+    }
+    if let Some((chart, boxed)) = run {
+        add_image(chart, &boxed);
     }
     let (lo, hi) = (lo.expect("non-empty block"), hi.expect("non-empty block"));
     for &c in members {
