@@ -29,27 +29,39 @@ pub(crate) fn check_shared_facets(
     facets_per_cell: usize,
     path: &Path,
 ) -> Result<(), InputError> {
-    for (c, halves) in across.chunks(facets_per_cell).enumerate() {
-        let mut others: Vec<u32> = halves
-            .iter()
-            .filter(|&&h| h != NO_CELL)
-            .map(|&h| h / facets_per_cell as u32)
-            .collect();
-        others.sort_unstable();
-        if let Some(w) = others.windows(2).find(|w| w[0] == w[1]) {
-            let other = w[0] as usize;
-            return Err(InputError::new(
-                path,
-                Location::Element {
-                    kind: "cell",
-                    index: c.max(other),
-                },
-                InputErrorKind::SharedFacets(c.min(other)),
-            ));
-        }
+    // The first cell (in order, whatever the thread count) with a neighbour
+    // twice, and that neighbour.
+    let shared = across
+        .par_chunks(facets_per_cell)
+        .with_min_len(1 << 12)
+        .enumerate()
+        .find_map_first(|(c, halves)| {
+            let mut others = [NO_CELL; MAX_FACETS_PER_CELL];
+            let mut n = 0;
+            for &h in halves.iter().filter(|&&h| h != NO_CELL) {
+                others[n] = h / facets_per_cell as u32;
+                n += 1;
+            }
+            let others = &mut others[..n];
+            others.sort_unstable();
+            let w = others.windows(2).find(|w| w[0] == w[1])?;
+            Some((c, w[0] as usize))
+        });
+    if let Some((c, other)) = shared {
+        return Err(InputError::new(
+            path,
+            Location::Element {
+                kind: "cell",
+                index: c.max(other),
+            },
+            InputErrorKind::SharedFacets(c.min(other)),
+        ));
     }
     Ok(())
 }
+
+/// The most facets a cell shape has (a hex's six).
+const MAX_FACETS_PER_CELL: usize = 6;
 
 /// The local topology of one cell shape.
 pub(crate) struct Shape {
@@ -145,10 +157,10 @@ impl Connectivity {
         path: &Path,
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
+        let bad_vertex = first_non_manifold_vertex(shape, cells, &at, &across);
         let mut c = Connectivity::default();
         c.number_facets(&across);
         drop(across);
-        let bad_vertex = c.first_non_manifold_vertex(shape, cells, &at);
         let (by_vertex, order) = c.build_edges(shape, cells, &at);
         drop(at);
         c.build_fans(shape, cells, &by_vertex, &order)
@@ -319,18 +331,19 @@ impl Connectivity {
         let edge_vertices = &self.edge_vertices;
         // One fan per edge, in parallel tasks; tasks are appended in order, a
         // few at a time, so that only those few are held twice.
-        let batch = EDGES_PER_TASK * 4 * rayon::current_num_threads().max(1);
+        let per_task = items_per_task(ne, EDGES_PER_TASK);
+        let batch = per_task * 4 * rayon::current_num_threads().max(1);
         for first in (0..ne).step_by(batch) {
             let last = (first + batch).min(ne);
             let tasks: Vec<Result<Fans, usize>> = (first..last)
-                .step_by(EDGES_PER_TASK)
+                .step_by(per_task)
                 .collect::<Vec<_>>()
                 .into_par_iter()
                 .map(|from| {
                     let mut out = Fans::default();
                     let mut items: Vec<(FacetId, CellId, FacetId)> = Vec::new();
                     let mut order: Vec<usize> = Vec::new();
-                    for e in from..(from + EDGES_PER_TASK).min(last) {
+                    for e in from..(from + per_task).min(last) {
                         let lo = edge_vertices[e][0];
                         items.clear();
                         for &s in slots.row(row[e] as usize) {
@@ -372,62 +385,6 @@ impl Connectivity {
         Ok(())
     }
 
-    /// The cell across local facet `f` of cell `c`.
-    pub(crate) fn neighbour(&self, fpc: usize, c: usize, f: usize) -> Option<usize> {
-        let [a, b] = self.facet_halves[self.cell_facets[c * fpc + f].index()];
-        let me = (c * fpc + f) as u32;
-        let other = if a == me { b } else { a };
-        (other != NO_CELL).then_some(other as usize / fpc)
-    }
-
-    /// The first vertex whose cells are not connected through facets at the
-    /// vertex (every vertex's must be).
-    fn first_non_manifold_vertex(
-        &self,
-        shape: &Shape,
-        cells: &[VertexId],
-        at: &Csr,
-    ) -> Option<VertexId> {
-        let fpc = shape.facets.len();
-        let corner_facets = corner_items(shape.corners, shape.facets.iter().copied());
-        let connected = |v: usize, reached: &mut Vec<bool>, stack: &mut Vec<usize>| {
-            let around = at.row(v);
-            let Some(&first) = around.first() else {
-                return true;
-            };
-            reached.clear();
-            reached.resize(around.len(), false);
-            reached[0] = true;
-            let mut count = 1;
-            stack.push(first as usize);
-            while let Some(c) = stack.pop() {
-                let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
-                for k in (0..shape.corners).filter(|&k| corners[k].index() == v) {
-                    for &f in &corner_facets[k] {
-                        let Some(g) = self.neighbour(fpc, c, f) else {
-                            continue;
-                        };
-                        if let Ok(i) = around.binary_search(&(g as u32)) {
-                            if !reached[i] {
-                                reached[i] = true;
-                                count += 1;
-                                stack.push(g);
-                            }
-                        }
-                    }
-                }
-            }
-            count == around.len()
-        };
-        let bad = vertex_tasks(at.rows())
-            .filter_map(|mut range| {
-                let (mut reached, mut stack) = (Vec::new(), Vec::new());
-                range.find(|&v| !connected(v, &mut reached, &mut stack))
-            })
-            .min();
-        bad.map(VertexId::new)
-    }
-
     /// The fan around edge `e`.
     pub(crate) fn fan(&self, e: EdgeId) -> EdgeFan<'_> {
         let i = e.index();
@@ -444,11 +401,77 @@ impl Connectivity {
     }
 }
 
-/// Vertices per parallel task of the passes around vertices.
+/// The first vertex whose cells are not connected through facets at the
+/// vertex (every vertex's must be); `across` pairs the half-facets, as
+/// [`pair_facets`] makes it.
+fn first_non_manifold_vertex(
+    shape: &Shape,
+    cells: &[VertexId],
+    at: &Csr,
+    across: &[u32],
+) -> Option<VertexId> {
+    let fpc = shape.facets.len();
+    let corner_facets = corner_items(shape.corners, shape.facets.iter().copied());
+    let connected = |v: usize, reached: &mut Vec<bool>, stack: &mut Vec<usize>| {
+        let around = at.row(v);
+        let Some(&first) = around.first() else {
+            return true;
+        };
+        reached.clear();
+        reached.resize(around.len(), false);
+        reached[0] = true;
+        let mut count = 1;
+        stack.push(first as usize);
+        while let Some(c) = stack.pop() {
+            let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
+            for k in (0..shape.corners).filter(|&k| corners[k].index() == v) {
+                for &f in &corner_facets[k] {
+                    let other = across[c * fpc + f];
+                    if other == NO_CELL {
+                        continue;
+                    }
+                    let g = other as usize / fpc;
+                    if let Ok(i) = around.binary_search(&(g as u32)) {
+                        if !reached[i] {
+                            reached[i] = true;
+                            count += 1;
+                            stack.push(g);
+                        }
+                    }
+                }
+            }
+        }
+        count == around.len()
+    };
+    let bad = vertex_tasks(at.rows())
+        .filter_map(|mut range| {
+            let (mut reached, mut stack) = (Vec::new(), Vec::new());
+            range.find(|&v| !connected(v, &mut reached, &mut stack))
+        })
+        .min();
+    bad.map(VertexId::new)
+}
+
+/// The most vertices a parallel task of the passes around vertices takes.
 const VERTICES_PER_TASK: usize = 1 << 13;
 
-/// Edges per parallel task of the fan pass.
+/// The most edges a parallel task of the fan pass takes.
 const EDGES_PER_TASK: usize = 1 << 14;
+
+/// The fewest items a parallel task takes, so that a task's setup stays
+/// small beside its work.
+const MIN_ITEMS_PER_TASK: usize = 256;
+
+/// Items per task when `n` items are split into parallel tasks of at most
+/// `most`: about [`TASKS`] tasks on a small mesh, so that its passes use
+/// every core too. A function of `n` alone; the results do not depend on it
+/// anyway, since tasks are combined in order.
+fn items_per_task(n: usize, most: usize) -> usize {
+    n.div_ceil(TASKS).clamp(MIN_ITEMS_PER_TASK, most)
+}
+
+/// How many tasks a small mesh's passes are split into.
+const TASKS: usize = 32;
 
 /// The fans of a run of edges: per edge its cell count and whether it is on
 /// the boundary, and the facets and cells of all, edge after edge.
@@ -488,9 +511,10 @@ fn fan_order(items: &[(FacetId, CellId, FacetId)], order: &mut Vec<usize>) -> Op
 
 /// Ranges of vertices `0..n`, one per parallel task, in order.
 fn vertex_tasks(n: usize) -> impl IndexedParallelIterator<Item = std::ops::Range<usize>> {
-    (0..n.div_ceil(VERTICES_PER_TASK))
+    let size = items_per_task(n, VERTICES_PER_TASK);
+    (0..n.div_ceil(size))
         .into_par_iter()
-        .map(move |t| t * VERTICES_PER_TASK..((t + 1) * VERTICES_PER_TASK).min(n))
+        .map(move |t| t * size..((t + 1) * size).min(n))
 }
 
 /// Per local corner, the local items (facets or edges, by their corners)
@@ -558,7 +582,10 @@ pub(crate) fn pair_facets(
         .map(|range| {
             let mut pairs = Vec::new();
             let mut crowded: Option<Crowded> = None;
-            let mut near: Vec<([u32; 4], u32)> = Vec::new();
+            // A facet at `v` as one number: its corners after `v` (its
+            // lowest, so the first of the sorted corners), high to low, then
+            // the half-facet; sorted as the (corners, half-facet) pairs are.
+            let mut near: Vec<u128> = Vec::new();
             for v in range {
                 near.clear();
                 for_corners_at(at, cells, shape.corners, v, |c, k| {
@@ -576,17 +603,21 @@ pub(crate) fn pair_facets(
                             *x = corners[i].0;
                         }
                         key.sort_unstable();
-                        near.push((key, (c * fpc + f) as u32));
+                        let packed = key[1..].iter().fold(0u128, |p, &x| p << 32 | u128::from(x));
+                        near.push(packed << 32 | (c * fpc + f) as u128);
                     }
                 });
                 near.sort_unstable();
-                for run in near.chunk_by(|x, y| x.0 == y.0) {
-                    match *run {
-                        [(_, a)] => pairs.push([a, NO_CELL]),
-                        [(_, a), (_, b)] => pairs.push([a, b]),
-                        _ => {
-                            if crowded.is_none_or(|(s, _, _)| run[0].1 < s) {
-                                crowded = Some((run[0].1, run.len(), run[0].0));
+                for run in near.chunk_by(|x, y| x >> 32 == y >> 32) {
+                    let half = |i: usize| run[i] as u32;
+                    match run.len() {
+                        1 => pairs.push([half(0), NO_CELL]),
+                        2 => pairs.push([half(0), half(1)]),
+                        n => {
+                            if crowded.is_none_or(|(s, _, _)| half(0) < s) {
+                                let corner = |i: u32| (run[0] >> (32 * i)) as u32;
+                                let key = [v as u32, corner(3), corner(2), corner(1)];
+                                crowded = Some((half(0), n, key));
                             }
                         }
                     }

@@ -28,12 +28,30 @@ pub(super) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     a >>= a.trailing_zeros();
     loop {
         b >>= b.trailing_zeros();
+        if (a | b) <= u128::from(u64::MAX) {
+            // Both fit a word: the rest in `u64`, at half the cost a step.
+            return u128::from(odd_gcd_u64(a as u64, b as u64)) << shift;
+        }
         if a > b {
             std::mem::swap(&mut a, &mut b);
         }
         b -= a;
         if b == 0 {
             return a << shift;
+        }
+    }
+}
+
+/// `gcd(a, b)` of odd `a` and non-zero `b`, by the binary algorithm.
+pub(super) fn odd_gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a;
         }
     }
 }
@@ -164,6 +182,25 @@ mod tests {
         for (a, b) in cases {
             assert_eq!(gcd_u128(a, b), a.gcd(&b), "gcd({a}, {b})");
             assert_eq!(gcd_u128(b, a), a.gcd(&b));
+        }
+    }
+
+    proptest::proptest! {
+        /// Wide steps, then word steps once both values fit `u64`: the
+        /// library's gcd, on values of any width with common factors of any
+        /// width (below, at and above the word boundary).
+        #[test]
+        fn word_gcd_matches_the_library_gcd_at_any_width(
+            a: u128,
+            b: u128,
+            common: u64,
+            narrow in 0u32..128,
+        ) {
+            let (x, y) = (a >> narrow, b >> (127 - narrow));
+            let (p, q) = ((a >> 66) * u128::from(common), (b >> 64) * u128::from(common >> 2));
+            for (x, y) in [(a, b), (x, y), (p, q), (p, (a >> 66) * u128::from(common >> 2))] {
+                proptest::prop_assert_eq!(gcd_u128(x, y), x.gcd(&y), "gcd({}, {})", x, y);
+            }
         }
     }
 }

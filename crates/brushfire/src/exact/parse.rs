@@ -3,6 +3,7 @@
 
 use num_bigint::BigInt;
 
+use super::gcd::odd_gcd_u64;
 use super::Rational;
 
 /// The most decimal digits the numerator or the denominator of a number
@@ -146,6 +147,25 @@ fn over_power_of_ten(mut n: i64, k: u32) -> Rational {
     Rational::new_reduced(n, den)
 }
 
+/// `±n / d` (`d ≠ 0`, both below `2^63`) in lowest terms, reduced in `u64`:
+/// common twos shifted out, then a gcd of odd parts unless the denominator
+/// is a power of two (the dyadic parameters solvers write).
+fn word_fraction(neg: bool, n: u64, d: u64) -> Rational {
+    if n == 0 {
+        return Rational::ZERO;
+    }
+    let twos = n.trailing_zeros().min(d.trailing_zeros());
+    let (mut n, mut d) = (n >> twos, d >> twos);
+    let odd = d >> d.trailing_zeros();
+    if odd > 1 {
+        let g = odd_gcd_u64(odd, n >> n.trailing_zeros());
+        n /= g;
+        d /= g;
+    }
+    // Below `2^63`, so the casts are exact.
+    Rational::new_reduced(if neg { -(n as i64) } else { n as i64 }, d as i64)
+}
+
 /// The digits of `b` from `at` on, up to the first non-digit, as
 /// `(value, count, end)`; `None` past [`WORD_DIGITS`] digits.
 #[inline]
@@ -201,7 +221,10 @@ fn parse_word(token: &str) -> Option<Rational> {
         return None;
     }
     match b[i] {
-        b'/' if digits > 0 && more > 0 && m != 0 => Some(Rational::from_i128(signed(n), m as i128)),
+        b'/' if digits > 0 && more > 0 && m != 0 => Some(match (i64::try_from(n), i64::try_from(m)) {
+            (Ok(n), Ok(m)) => word_fraction(neg, n as u64, m as u64),
+            _ => Rational::from_i128(signed(n), m as i128),
+        }),
         b'.' if digits + more > 0 && digits + more <= WORD_DIGITS => {
             // `int frac / 10^more`, both below 10^38.
             let scale = 10u128.pow(more as u32);
@@ -416,6 +439,14 @@ mod tests {
             &format!("{}.{}", "9".repeat(20), "9".repeat(18)),
             &format!("0.{}1", "0".repeat(36)),
             "-235651921886624659801332395/8382690619301125219680256",
+            "9223372036854775807/9223372036854775806",
+            "-9223372036854775807/4611686018427387904",
+            "9223372036854775808/2",
+            "-12/9223372036854775808",
+            "-253126854445421/17592186044416",
+            "0/17592186044416",
+            "6/9",
+            "-35/1000",
             "17014118346046923173168730371588410572/2",
         ] {
             assert_eq!(parse_word(t), Some(general(t)), "{t}");

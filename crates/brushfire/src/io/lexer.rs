@@ -6,8 +6,15 @@ use rayon::prelude::*;
 
 use crate::error::{InputError, InputErrorKind, Location};
 
-/// Lines per parallel chunk of [`Lexer::parallel_lines`].
+/// The most lines a parallel chunk of [`Lexer::parallel_lines`] takes.
 const LINES_PER_CHUNK: usize = 1 << 15;
+
+/// The fewest lines a parallel chunk of [`Lexer::parallel_lines`] takes.
+const MIN_LINES_PER_CHUNK: usize = 512;
+
+/// How many chunks a short section is split into, so that it is read on
+/// every core too.
+const CHUNKS: usize = 32;
 
 /// The most tokens a line of [`Lexer::parallel_lines`] may hold.
 pub const MAX_LINE_TOKENS: usize = 16;
@@ -101,7 +108,10 @@ impl<'a> Lexer<'a> {
         tokens: usize,
         parse: impl Fn(&[&str]) -> Option<T> + Sync,
     ) -> Option<Vec<T>> {
-        self.parallel_lines_in(n, tokens, LINES_PER_CHUNK, parse)
+        let lines_per_chunk = n
+            .div_ceil(CHUNKS)
+            .clamp(MIN_LINES_PER_CHUNK, LINES_PER_CHUNK);
+        self.parallel_lines_in(n, tokens, lines_per_chunk, parse)
     }
 
     /// [`Lexer::parallel_lines`] in chunks of `lines_per_chunk` lines (for
@@ -134,10 +144,11 @@ impl<'a> Lexer<'a> {
             if i % lines_per_chunk.max(1) == 0 {
                 starts.push(line_end + 1);
             }
-            line_end += 1;
-            while line_end < bytes.len() && bytes[line_end] != b'\n' {
-                line_end += 1;
-            }
+            // `line_end` is at a line break (or the end): a char boundary.
+            line_end = match self.text[line_end + 1..].find('\n') {
+                Some(k) => line_end + 1 + k,
+                None => bytes.len(),
+            };
         }
         starts.push(line_end + 1);
         let text = self.text;
@@ -145,23 +156,20 @@ impl<'a> Lexer<'a> {
             .par_windows(2)
             .map(|w| {
                 let chunk = &text[w[0]..(w[1] - 1).min(text.len())];
-                let mut out = Vec::new();
+                // Every chunk but the last has exactly this many lines.
+                let mut out = Vec::with_capacity(lines_per_chunk.min(n));
                 let mut fields = [""; MAX_LINE_TOKENS];
-                for line in chunk.split('\n') {
-                    let mut count = 0;
-                    for t in line.split_ascii_whitespace() {
-                        if count == tokens {
-                            return None;
-                        }
-                        fields[count] = t;
-                        count += 1;
-                    }
-                    if count != tokens {
+                let mut at = 0;
+                loop {
+                    if !line_fields(chunk, &mut at, &mut fields[..tokens]) {
                         return None;
                     }
                     out.push(parse(&fields[..tokens])?);
+                    if at == chunk.len() {
+                        return Some(out);
+                    }
+                    at += 1;
                 }
-                Some(out)
             })
             .collect();
         let chunks = chunks?;
@@ -295,6 +303,35 @@ impl<'a> Lexer<'a> {
     }
 }
 
+/// Split the line of `text` from byte `at` into `fields`: true when it holds
+/// exactly `fields.len()` tokens (split at ASCII whitespace, as
+/// `split_ascii_whitespace` splits). `at` is left at the line's end (its
+/// line break, or the end of `text`) when it does.
+fn line_fields<'a>(text: &'a str, at: &mut usize, fields: &mut [&'a str]) -> bool {
+    let bytes = text.as_bytes();
+    let mut i = *at;
+    let mut count = 0;
+    loop {
+        while i < bytes.len() && bytes[i] != b'\n' && bytes[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        if i == bytes.len() || bytes[i] == b'\n' {
+            *at = i;
+            return count == fields.len();
+        }
+        let start = i;
+        while i < bytes.len() && !bytes[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        if count == fields.len() {
+            return false;
+        }
+        // Both ends are at ASCII bytes or the end: char boundaries.
+        fields[count] = &text[start..i];
+        count += 1;
+    }
+}
+
 /// A token as a finite floating-point number, as [`Lexer::expect_float`]
 /// accepts it.
 pub fn float(token: &str) -> Option<f64> {
@@ -348,6 +385,30 @@ mod tests {
             let before = (lx.pos, lx.line());
             assert_eq!(lx.parallel_lines(n, 2, pair), None, "{bad:?}");
             assert_eq!((lx.pos, lx.line()), before, "{bad:?}");
+        }
+    }
+
+    proptest::proptest! {
+        /// A line's fields are what `split_ascii_whitespace` gives, on any
+        /// mix of whitespace (line breaks, `\r`, form feeds), multi-byte
+        /// characters and field counts.
+        #[test]
+        fn line_fields_split_as_split_ascii_whitespace(
+            text in "[ \t\r\x0Cab1\u{e9}\u{a0}\n]{0,40}",
+            n in 0usize..5,
+        ) {
+            let mut start = 0;
+            for line in text.split('\n') {
+                let expected: Vec<&str> = line.split_ascii_whitespace().collect();
+                let (mut fields, mut at) = (vec![""; n], start);
+                let ok = line_fields(&text, &mut at, &mut fields);
+                proptest::prop_assert_eq!(ok, expected.len() == n, "{:?}", line);
+                if ok {
+                    proptest::prop_assert_eq!(&fields, &expected);
+                    proptest::prop_assert_eq!(at, start + line.len());
+                }
+                start += line.len() + 1;
+            }
         }
     }
 

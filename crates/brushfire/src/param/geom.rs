@@ -319,10 +319,21 @@ fn word_on_open_segment(n: &[i64; 9]) -> Option<bool> {
 /// The transition that maps the triangle `a` onto the triangle `b` corner by
 /// corner, if there is one (a cube rotation and a translation).
 pub fn fit(a: [&P3; 3], b: [&P3; 3]) -> Option<Transition> {
+    fit_with(a, b, || small_fit_rotation(a, b))
+}
+
+/// [`fit`], given `small`: the rotation found in integers (`Some`, as
+/// [`small_rotation`] finds it) or `None` (not looked for), asked only when
+/// the triangles differ. The same transition either way.
+pub fn fit_with(
+    a: [&P3; 3],
+    b: [&P3; 3],
+    small: impl FnOnce() -> Option<Option<Rotation>>,
+) -> Option<Transition> {
     if a == b {
         return Some(Transition::identity());
     }
-    let r = match small_fit_rotation(a, b) {
+    let r = match small() {
         Some(found) => found?,
         None => {
             let (a1, a2) = (sub(a[1], a[0]), sub(a[2], a[0]));
@@ -341,7 +352,19 @@ pub fn fit(a: [&P3; 3], b: [&P3; 3]) -> Option<Transition> {
 fn small_fit_rotation(a: [&P3; 3], b: [&P3; 3]) -> Option<Option<Rotation>> {
     let (a1, a2) = (small_difference(a[1], a[0])?, small_difference(a[2], a[0])?);
     let (b1, b2) = (small_difference(b[1], b[0])?, small_difference(b[2], b[0])?);
-    Some(Rotation::all().find(|r| r.apply_int(a1) == b1 && r.apply_int(a2) == b2))
+    Some(first_rotation([a1, a2], [b1, b2]))
+}
+
+/// The rotation [`fit`] looks for, from the triangles' corners in
+/// [`small_units`].
+pub fn small_rotation(a: [[i64; 3]; 3], b: [[i64; 3]; 3]) -> Option<Rotation> {
+    let edge = |p: &[[i64; 3]; 3], k: usize| std::array::from_fn(|i| p[k][i] - p[0][i]);
+    first_rotation([edge(&a, 1), edge(&a, 2)], [edge(&b, 1), edge(&b, 2)])
+}
+
+/// The first rotation that maps the edges `a` onto the edges `b`.
+fn first_rotation(a: [[i64; 3]; 2], b: [[i64; 3]; 2]) -> Option<Rotation> {
+    Rotation::all().find(|r| r.apply_int(a[0]) == b[0] && r.apply_int(a[1]) == b[1])
 }
 
 /// The axis along which all `points` share a coordinate, if any (the first

@@ -12,8 +12,8 @@ use rustc_hash::{FxHashMap, FxHashSet};
 use std::path::{Path, PathBuf};
 
 use super::geom::{
-    aligned_axis, area2_fraction, fit, orientation, small_units, sub, volume, volume6,
-    volume6_fraction, P3,
+    aligned_axis, area2_fraction, fit, fit_with, orientation, small_rotation, small_units, sub,
+    volume, volume6, volume6_fraction, P3,
 };
 use super::lineage::{first_untiled, Lineage, Tets};
 use super::transitions::FacetTransitions;
@@ -41,6 +41,18 @@ pub enum Singularities<'a> {
         input: &'a TetMesh,
         across: &'a [u32],
     },
+}
+
+/// Whether every tet's corners are in [`small_units`] (files quantized to
+/// integers and halves), decided once for an input mesh rather than at
+/// every facet and spoke.
+enum Units {
+    /// Not decided (a refinement, which fits few facets): each fit looks.
+    Undecided,
+    /// Some tet's corners are not.
+    Not,
+    /// Every tet's corners, in small units.
+    All(Vec<[[i16; 3]; 4]>),
 }
 
 /// A facet's transitions as first fitted, before they are stored compactly.
@@ -128,26 +140,29 @@ impl TetMesh {
             Singularities::Compute => None,
             Singularities::Given { input, .. } => Some(input),
         };
-        for t in 0..nt {
-            let c = &tets[4 * t..4 * t + 4];
-            if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
-                return Err(error(
-                    path,
-                    locate(t),
-                    InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex")),
-                ));
-            }
-            // A tet the refinement left as it was in the input keeps the
-            // orientation checked there.
-            let kept = input.is_some_and(|i| unchanged(i, t, c, &params[t]));
-            if !kept && orientation(&params[t]) <= 0 {
+        // The first tet (in order, on any thread count) that repeats a
+        // vertex (`true`) or is not positively oriented in its chart.
+        let bad = (0..nt)
+            .into_par_iter()
+            .with_min_len(PAR_CHUNK)
+            .find_map_first(|t| {
+                let c = &tets[4 * t..4 * t + 4];
+                if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
+                    return Some((t, true));
+                }
+                // A tet the refinement left as it was in the input keeps the
+                // orientation checked there.
+                let kept = input.is_some_and(|i| unchanged(i, t, c, &params[t]));
+                (!kept && orientation(&params[t]) <= 0).then_some((t, false))
+            });
+        if let Some((t, repeats)) = bad {
+            let kind = if repeats {
+                InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex"))
+            } else {
                 let volume = &volume6(&params[t]) / &Rational::from_int(6);
-                return Err(error(
-                    path,
-                    locate(t),
-                    InputErrorKind::InvertedChart { tet: t, volume },
-                ));
-            }
+                InputErrorKind::InvertedChart { tet: t, volume }
+            };
+            return Err(error(path, locate(t), kind));
         }
         let (nv, file_vertex) = (positions.len(), &|v: VertexId| v.index());
         let conn = match singularities {
@@ -166,10 +181,14 @@ impl TetMesh {
         };
         // Every tet is positively oriented: the validator's sign check reads this.
         let _ = mesh.orientations.set(vec![1; nt]);
-        mesh.fit_transitions(input, locate)?;
+        let units = match singularities {
+            Singularities::Compute => mesh.small_units(),
+            Singularities::Given { .. } => Units::Undecided,
+        };
+        mesh.fit_transitions(input, &units, locate)?;
         mesh.check_boundary_alignment(locate)?;
         mesh.edge_singular = match singularities {
-            Singularities::Compute => mesh.find_singular_edges(locate)?,
+            Singularities::Compute => mesh.find_singular_edges(&units, locate)?,
             Singularities::Given { singular: set, .. } => mesh
                 .conn
                 .edge_vertices
@@ -220,8 +239,30 @@ impl TetMesh {
 
     /// The parameters of facet `f`'s corners in the chart of tet `t`.
     fn facet_params(&self, f: usize, t: usize) -> [&P3; 3] {
+        self.facet_corners(f, t).map(|k| &self.params[t][k])
+    }
+
+    /// The corners of tet `t` at facet `f`'s corners.
+    fn facet_corners(&self, f: usize, t: usize) -> [usize; 3] {
         let vs = &self.conn.facet_vertices[3 * f..3 * f + 3];
-        std::array::from_fn(|k| &self.params[t][self.corner(t, vs[k])])
+        std::array::from_fn(|k| self.corner(t, vs[k]))
+    }
+
+    /// Every tet's corners in [`small_units`], when every tet has them.
+    fn small_units(&self) -> Units {
+        let units: Option<Vec<[[i16; 3]; 4]>> = self
+            .params
+            .par_iter()
+            .with_min_len(PAR_CHUNK)
+            .map(|p| {
+                let mut out = [[0i16; 3]; 4];
+                for (q, x) in out.iter_mut().flatten().zip(p.iter().flatten()) {
+                    *q = i16::try_from(small_units(x)?).ok()?;
+                }
+                Some(out)
+            })
+            .collect();
+        units.map_or(Units::Not, Units::All)
     }
 
     /// The vertices of facet `f`.
@@ -246,6 +287,7 @@ impl TetMesh {
     fn fit_transitions(
         &mut self,
         input: Option<&TetMesh>,
+        units: &Units,
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<(), InputError> {
         let this = &*self;
@@ -253,7 +295,7 @@ impl TetMesh {
         let fitted: Vec<Fitted> = (0..self.conn.facet_halves.len())
             .into_par_iter()
             .with_min_len(PAR_CHUNK)
-            .map(|f| match this.facet_transition(f, input) {
+            .map(|f| match this.facet_transition(f, input, units) {
                 None => Fitted::NotSeamless,
                 Some(t) if t.is_identity() => Fitted::Identity,
                 Some(t) => {
@@ -286,7 +328,12 @@ impl TetMesh {
     /// second's (identity on the boundary and between pieces of one input
     /// tet; the input's, checked, for a refinement), or `None` when no cube
     /// rotation and translation fits.
-    fn facet_transition(&self, f: usize, input: Option<&TetMesh>) -> Option<Transition> {
+    fn facet_transition(
+        &self,
+        f: usize,
+        input: Option<&TetMesh>,
+        units: &Units,
+    ) -> Option<Transition> {
         let [a, b] = self.conn.facet_halves[f];
         if b == NO_CELL {
             return Some(Transition::identity());
@@ -302,70 +349,75 @@ impl TetMesh {
         if let Some(t) = input.and_then(|i| i.input_transition(oa, ob)) {
             return Some(t.clone());
         }
-        fit(self.facet_params(f, ta), self.facet_params(f, tb))
+        let (ka, kb) = (self.facet_corners(f, ta), self.facet_corners(f, tb));
+        let (pa, pb) = (
+            ka.map(|k| &self.params[ta][k]),
+            kb.map(|k| &self.params[tb][k]),
+        );
+        match units {
+            Units::Undecided => fit(pa, pb),
+            Units::Not => fit_with(pa, pb, || None),
+            Units::All(u) => fit_with(pa, pb, || {
+                let corners = |t: usize, k: [usize; 3]| k.map(|k| u[t][k].map(i64::from));
+                Some(small_rotation(corners(ta, ka), corners(tb, kb)))
+            }),
+        }
     }
 
     fn check_boundary_alignment(
         &self,
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<(), InputError> {
-        for (f, &[a, b]) in self.conn.facet_halves.iter().enumerate() {
-            if b != NO_CELL {
-                continue;
-            }
-            let t = a as usize / 4;
-            if aligned_axis(&self.facet_params(f, t)).is_none() {
-                return Err(error(
-                    &self.path,
-                    locate(t),
-                    InputErrorKind::BoundaryNotAligned {
-                        face: self.facet_ids(f),
-                        tet: t,
-                        spread: None,
-                    },
-                ));
-            }
-        }
-        Ok(())
+        // The first boundary facet (in order, on any thread count) that is
+        // not aligned.
+        let bad = self
+            .conn
+            .facet_halves
+            .par_iter()
+            .enumerate()
+            .with_min_len(PAR_CHUNK)
+            .find_map_first(|(f, &[a, b])| {
+                let t = a as usize / 4;
+                (b == NO_CELL && aligned_axis(&self.facet_params(f, t)).is_none()).then_some(f)
+            });
+        let Some(f) = bad else {
+            return Ok(());
+        };
+        let t = self.conn.facet_halves[f][0] as usize / 4;
+        Err(error(
+            &self.path,
+            locate(t),
+            InputErrorKind::BoundaryNotAligned {
+                face: self.facet_ids(f),
+                tet: t,
+                spread: None,
+            },
+        ))
     }
 
     /// Singular edges: those around which the parametric angle is not a full
     /// (interior) or half (boundary) turn, or the charts do not come back.
     fn find_singular_edges(
         &self,
+        units: &Units,
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<Vec<bool>, InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
-        // Each tet's corners in small units, converted once rather than at
-        // every spoke: kept only while sweeping, and only when every tet has
-        // them (files quantized to integers and halves).
-        let units: Option<Vec<[[i16; 3]; 4]>> = self
-            .params
-            .par_iter()
-            .with_min_len(PAR_CHUNK)
-            .map(|p| {
-                let mut out = [[0i16; 3]; 4];
-                for (q, x) in out.iter_mut().flatten().zip(p.iter().flatten()) {
-                    *q = i16::try_from(small_units(x)?).ok()?;
-                }
-                Some(out)
-            })
-            .collect();
         let sweeps: Vec<_> = (0..out.len())
             .into_par_iter()
             .with_min_len(PAR_CHUNK)
             .map(|e| {
                 let id = EdgeId::new(e);
                 let n = self.conn.fan(id).cells.len();
-                match &units {
-                    Some(u) => sweep_with(self, id, 0, n, &|c: CellId, k: usize| {
+                match units {
+                    Units::All(u) => sweep_with(self, id, 0, n, &|c: CellId, k: usize| {
                         Some(u[c.index()][k].map(i64::from))
                     }),
-                    None => sweep(self, id, 0, n),
+                    Units::Not => sweep_with(self, id, 0, n, &|_, _| None),
+                    Units::Undecided => sweep(self, id, 0, n),
                 }
             })
             .collect();
-        drop(units);
         for ((e, flag), s) in out.iter_mut().enumerate().zip(sweeps) {
             let id = EdgeId::new(e);
             let fan = self.conn.fan(id);
