@@ -221,10 +221,12 @@ fn parse_word(token: &str) -> Option<Rational> {
         return None;
     }
     match b[i] {
-        b'/' if digits > 0 && more > 0 && m != 0 => Some(match (i64::try_from(n), i64::try_from(m)) {
-            (Ok(n), Ok(m)) => word_fraction(neg, n as u64, m as u64),
-            _ => Rational::from_i128(signed(n), m as i128),
-        }),
+        b'/' if digits > 0 && more > 0 && m != 0 => {
+            Some(match (i64::try_from(n), i64::try_from(m)) {
+                (Ok(n), Ok(m)) => word_fraction(neg, n as u64, m as u64),
+                _ => Rational::from_i128(signed(n), m as i128),
+            })
+        }
         b'.' if digits + more > 0 && digits + more <= WORD_DIGITS => {
             // `int frac / 10^more`, both below 10^38.
             let scale = 10u128.pow(more as u32);

@@ -131,16 +131,38 @@ fn vertex_line(t: &[&str]) -> Option<[f64; 3]> {
     Some(p)
 }
 
+/// The numbers a chunk of tet lines has read, by their tokens: a solver
+/// writes a vertex's parameters again in every tet that shares its chart,
+/// and a wide one takes a big-integer reduction to read (a clone of it
+/// shares its digits).
+type Seen<'a> = rustc_hash::FxHashMap<&'a str, Rational>;
+
+/// The shortest token [`tet_line`] looks up in [`Seen`] (shorter ones read
+/// faster than they hash).
+const SEEN_MIN_LEN: usize = 12;
+
 /// A tet line's vertex indices (below `nv`) and parameters; `None` for
 /// anything [`parse_in_order`] would refuse.
-fn tet_line(t: &[&str], nv: usize) -> Option<([u32; 4], [[Rational; 3]; 4])> {
+fn tet_line<'a>(
+    seen: &mut Seen<'a>,
+    t: &[&'a str],
+    nv: usize,
+) -> Option<([u32; 4], [[Rational; 3]; 4])> {
     let mut tet = [0u32; 4];
     for (v, t) in tet.iter_mut().zip(t) {
         *v = super::lexer::index(t, 0, nv)?;
     }
     let mut p: [[Rational; 3]; 4] = Default::default();
-    for (x, t) in p.iter_mut().flatten().zip(&t[4..]) {
-        *x = Rational::parse(t).ok()?;
+    for (x, &t) in p.iter_mut().flatten().zip(&t[4..]) {
+        *x = if t.len() < SEEN_MIN_LEN {
+            Rational::parse(t).ok()?
+        } else if let Some(value) = seen.get(t) {
+            value.clone()
+        } else {
+            let value = Rational::parse(t).ok()?;
+            seen.insert(t, value.clone());
+            value
+        };
     }
     Some((tet, p))
 }
@@ -166,8 +188,9 @@ fn parse_parallel(text: &str, path: &Path) -> Option<RawParamMesh> {
     let nt = lx.expect_count("").ok()?;
     let first = lx.line() + 1;
     let per_line = 4 + TET_PARAMETERS;
-    if let Some(rows) = lx.parallel_lines_in(nt, per_line, TET_LINES_PER_CHUNK, |t| tet_line(t, nv))
-    {
+    if let Some(rows) = lx.parallel_lines_in(nt, per_line, TET_LINES_PER_CHUNK, |seen, t| {
+        tet_line(seen, t, nv)
+    }) {
         (m.tets, m.params) = rows.into_iter().unzip();
         m.tet_lines = (first..first + nt).collect();
     } else {
@@ -544,6 +567,37 @@ mod tests {
             *lines.tet_lines.last().unwrap(),
             count_line + lines.tets.len()
         );
+    }
+
+    #[test]
+    fn numbers_read_again_from_their_tokens_are_the_numbers_read() {
+        // Tokens of 12 characters or more recur across tets and chunks (a
+        // chunk keeps those it has read): word-sized, dyadic, wider than a
+        // word and wider than 38 digits, next to short ones.
+        let tokens = [
+            "253126854445421/17592186044416",
+            "-1553006127033310078870790765/336570578622952412045901824",
+            &format!("{}/3", "7".repeat(45)),
+            "0.40781000000000001",
+            "-12345678901",
+            "1/2",
+            "0",
+        ];
+        let mut text = String::from("4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n700\n");
+        for t in 0..700 {
+            text.push_str("0 1 2 3");
+            for k in 0..12 {
+                text.push(' ');
+                text.push_str(tokens[(t * 5 + k * 3) % tokens.len()]);
+            }
+            text.push('\n');
+        }
+        let path = Path::new("seen.hexex");
+        let lines = parse_parallel(&text, path).expect("well-formed");
+        let in_order = parse_in_order(&text, path).unwrap();
+        assert_eq!(lines.params, in_order.params);
+        assert_eq!(lines.params[0][0][0], Rational::parse(tokens[0]).unwrap());
+        assert!(!lines.params[0][1][0].is_inline());
     }
 
     #[test]

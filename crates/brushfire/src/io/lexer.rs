@@ -111,17 +111,18 @@ impl<'a> Lexer<'a> {
         let lines_per_chunk = n
             .div_ceil(CHUNKS)
             .clamp(MIN_LINES_PER_CHUNK, LINES_PER_CHUNK);
-        self.parallel_lines_in(n, tokens, lines_per_chunk, parse)
+        self.parallel_lines_in(n, tokens, lines_per_chunk, |_: &mut (), t| parse(t))
     }
 
     /// [`Lexer::parallel_lines`] in chunks of `lines_per_chunk` lines (for
-    /// lines that take long to parse).
-    pub fn parallel_lines_in<T: Send>(
+    /// lines that take long to parse), `parse` given a state of its own per
+    /// chunk (made by `S::default`, for what lines of one chunk share).
+    pub fn parallel_lines_in<S: Default, T: Send>(
         &mut self,
         n: usize,
         tokens: usize,
         lines_per_chunk: usize,
-        parse: impl Fn(&[&str]) -> Option<T> + Sync,
+        parse: impl Fn(&mut S, &[&'a str]) -> Option<T> + Sync,
     ) -> Option<Vec<T>> {
         if n == 0 || tokens == 0 || tokens > MAX_LINE_TOKENS {
             return None;
@@ -159,12 +160,13 @@ impl<'a> Lexer<'a> {
                 // Every chunk but the last has exactly this many lines.
                 let mut out = Vec::with_capacity(lines_per_chunk.min(n));
                 let mut fields = [""; MAX_LINE_TOKENS];
+                let mut state = S::default();
                 let mut at = 0;
                 loop {
                     if !line_fields(chunk, &mut at, &mut fields[..tokens]) {
                         return None;
                     }
-                    out.push(parse(&fields[..tokens])?);
+                    out.push(parse(&mut state, &fields[..tokens])?);
                     if at == chunk.len() {
                         return Some(out);
                     }
