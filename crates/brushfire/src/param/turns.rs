@@ -1,9 +1,7 @@
 //! The parametric angle swept around an edge, counted exactly in quarter
 //! turns, and the rotation accumulated on the way.
 
-use super::geom::{
-    difference_rounded, frame, quadrant, quadrant_of_signs, small_difference, small_units, V3,
-};
+use super::geom::{difference_rounded, frame, quadrant, quadrant_of_signs, small_units, V3};
 use crate::cells::CellMesh;
 use crate::exact::{Approx, Field, Rational};
 use crate::frame::{Axis, Dir, Rotation};
@@ -127,7 +125,12 @@ pub fn sweep_with<M: CellMesh>(
     let (p0, p1) = (mesh.corner_param(c0, k0), mesh.corner_param(c0, k1));
     let (r0, r1) = (mesh.corner_param_f64(c0, k0), mesh.corner_param_f64(c0, k1));
     let least = least_aligned_axis(&p0, &p1, r0, r1);
-    let small_frame = small_difference(&p1, &p0).map(|t| int_frame(t, least));
+    // The edge in small units, from the corners `small` gives (what
+    // `small_difference` would find, without converting them again).
+    let small_frame = match (small(c0, k0), small(c0, k1)) {
+        (Some(a), Some(b)) => Some(int_frame(std::array::from_fn(|i| b[i] - a[i]), least)),
+        _ => None,
+    };
     let filtered = std::cell::OnceCell::new();
     let exact = std::cell::OnceCell::new();
     let quadrant_of = |c: CellId, f: FacetId, to_first: Rotation| {
@@ -219,7 +222,7 @@ pub fn quarter_turns_about(d: Dir, turns: u32) -> Rotation {
 mod tests {
     use super::*;
     use crate::generate;
-    use crate::param::geom::sub;
+    use crate::param::geom::{small_difference, sub};
 
     mod random {
         use super::*;
