@@ -782,9 +782,8 @@ fn reduce_both<M: CellMesh + Sync>(
         let boards = Candidates::new(candidates, ties);
         let made = t.elapsed();
         let rules = [plus_rule, ReductionRule::Full];
-        let (plans, played) = best_plans(&boards, &rules, ties, options.split_self_adjacent);
+        let ([plus, full], played) = best_plans(&boards, rules, ties, options.split_self_adjacent);
         drop(boards);
-        let [plus, full] = <[_; 2]>::try_from(plans).ok().expect("a plan per rule");
         let (plus, full) = rayon::join(
             move || one(plus, plus_rule, "MC+"),
             move || one(full, ReductionRule::Full, "MC"),

@@ -1017,8 +1017,8 @@ pub fn best_plan(
     ties: &[TieBreak],
     keep_apart: bool,
 ) -> Result<Plan, InternalError> {
-    let (mut plans, _) = best_plans(candidates, &[rule], ties, keep_apart);
-    plans.pop().expect("a plan per rule")
+    let ([plan], _) = best_plans(candidates, [rule], ties, keep_apart);
+    plan
 }
 
 /// The best game under each of `rules` over the candidates and every tie
@@ -1028,12 +1028,12 @@ pub fn best_plan(
 /// games of all rules share the threads evenly; the games of one rule on
 /// one candidate share their opening (the removable walls at the start,
 /// the same for every tie order).
-pub fn best_plans(
+pub fn best_plans<const N: usize>(
     candidates: &Candidates,
-    rules: &[ReductionRule],
+    rules: [ReductionRule; N],
     ties: &[TieBreak],
     keep_apart: bool,
-) -> (Vec<Result<Plan, InternalError>>, std::time::Duration) {
+) -> ([Result<Plan, InternalError>; N], std::time::Duration) {
     let boards = &candidates.boards;
     let openings: Vec<OnceLock<Opening>> = (0..rules.len() * boards.len())
         .map(|_| OnceLock::new())
@@ -1054,20 +1054,18 @@ pub fn best_plans(
         .collect();
     let time = played.iter().map(|p| p.2).sum();
     let mut played = played.into_iter().map(Some).collect::<Vec<_>>();
-    let plans = (0..rules.len())
-        .map(|r| {
-            // The first game of the rule with the fewest blocks.
-            let of_rule = (0..games.len()).filter(|&g| games[g].0 == r);
-            let best = of_rule.min_by_key(|&g| played[g].as_ref().map(|p| p.0));
-            let best = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
-            let (blocks, alive, _) = played[best].take().expect("played once");
-            Ok(Plan {
-                blocks,
-                candidate: games[best].1,
-                alive,
-            })
+    let plans = std::array::from_fn(|r| {
+        // The first game of the rule with the fewest blocks.
+        let of_rule = (0..games.len()).filter(|&g| games[g].0 == r);
+        let best = of_rule.min_by_key(|&g| played[g].as_ref().map(|p| p.0));
+        let best = best.ok_or_else(|| InternalError::new("reduction", "nothing to reduce"))?;
+        let (blocks, alive, _) = played[best].take().expect("played once");
+        Ok(Plan {
+            blocks,
+            candidate: games[best].1,
+            alive,
         })
-        .collect();
+    });
     (plans, time)
 }
 
