@@ -223,6 +223,12 @@ pub trait CellMesh: Sync {
     fn total_volume(&self) -> Cow<'_, Rational>;
     /// The parametric area of an aligned facet.
     fn facet_area(&self, h: HalfFacetId) -> FacetArea;
+    /// The exact parametric area of a wall of aligned `facets`, when the
+    /// mesh has a cheaper way to it than the sum of [`CellMesh::facet_area`]
+    /// (`None`: add those up).
+    fn wall_area(&self, _facets: &[FacetId]) -> Option<Rational> {
+        None
+    }
     /// The parametric angle, in quarter turns, spanned by `count` consecutive
     /// cells of `e`'s fan starting at `cells[first]`.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;

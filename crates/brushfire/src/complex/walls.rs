@@ -240,9 +240,10 @@ pub(super) fn assemble<M: CellMesh>(
         .enumerate()
         .map(|(w, facets)| {
             // Integral charts have whole areas, cheaper to add up again.
-            let whole = earlier
+            let known = earlier
                 .filter(|_| !M::GRID_CHARTS)
-                .and_then(|c| area_of_whole_walls(c, &facets));
+                .and_then(|c| area_of_whole_walls(c, &facets))
+                .or_else(|| mesh.wall_area(&facets));
             assemble_wall(
                 mesh,
                 walls,
@@ -252,7 +253,7 @@ pub(super) fn assemble<M: CellMesh>(
                 cell_block,
                 cell_chart,
                 singular_vertex,
-                whole,
+                known,
             )
         })
         .collect();
@@ -324,8 +325,9 @@ fn area_of_whole_walls(earlier: &Complex, facets: &[FacetId]) -> Option<Rational
     Some(area.value())
 }
 
-/// Build wall `w` of `facets` ([`assemble`]); its area is `whole` when
-/// known, its facets' sum otherwise.
+/// Build wall `w` of `facets` ([`assemble`]); its area is `known` when
+/// known (an earlier complex's walls', or the mesh's [`CellMesh::wall_area`]),
+/// its facets' sum otherwise.
 #[allow(clippy::too_many_arguments)]
 fn assemble_wall<M: CellMesh>(
     mesh: &M,
@@ -336,7 +338,7 @@ fn assemble_wall<M: CellMesh>(
     cell_block: &[BlockId],
     cell_chart: &super::CellCharts,
     singular_vertex: &[bool],
-    whole: Option<Rational>,
+    known: Option<Rational>,
 ) -> Result<Wall, InternalError> {
     let mut sides: [Option<BlockFace>; 2] = [None, None];
     let mut side_rotation = Rotation::IDENTITY;
@@ -391,7 +393,7 @@ fn assemble_wall<M: CellMesh>(
         if *d > reach {
             reach = d.into_owned();
         }
-        if whole.is_none() {
+        if known.is_none() {
             area.add(mesh.facet_area(halves[0].expect("a facet has a first half")));
         }
         on_arc = on_arc || mesh.facet_edges(f).iter().any(|&e| mesh.is_singular(e));
@@ -422,7 +424,7 @@ fn assemble_wall<M: CellMesh>(
         side_rotation,
         distance: distance.unwrap_or_default(),
         reach,
-        area: whole.unwrap_or_else(|| area.value()),
+        area: known.unwrap_or_else(|| area.value()),
         touches_singularity: touches,
         touches_singular_arc: on_arc,
         feature,

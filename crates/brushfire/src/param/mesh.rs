@@ -19,6 +19,7 @@ use super::geom::{
 use super::lineage::{first_untiled, Lineage, Tets};
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep, sweep_with};
+use super::wall_area::{wall_area, HalfFacet};
 use crate::cells::{Canonical, CellMesh, EdgeFan, FacetArea};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Fraction, FractionSum, Rational};
@@ -857,6 +858,21 @@ impl CellMesh for TetMesh {
         let k = aligned_axis(&[a, b, c]).unwrap_or(0);
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
         FacetArea::Fraction(area2_fraction(a, b, c, i, j).half_magnitude())
+    }
+
+    fn wall_area(&self, facets: &[FacetId]) -> Option<Rational> {
+        let mut halves = Vec::with_capacity(facets.len());
+        for &f in facets {
+            let h = self.facet_half_facets(f)[0]?;
+            let t = h.index() / 4;
+            halves.push(HalfFacet {
+                vertices: &self.tets[4 * t..4 * t + 4],
+                params: &self.params[t],
+                local: h.index() % 4,
+                outward: self.half_facet_normal(h)?,
+            });
+        }
+        Some(wall_area(&halves))
     }
 
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {

@@ -15,3 +15,4 @@ mod serial;
 mod terrain;
 mod transitions;
 pub mod turns;
+mod wall_area;
