@@ -428,3 +428,67 @@ fn walls_touching_a_bend_of_concave_edges_at_a_convex_one_go_in_the_mc_plus() {
     let bend = out.raw.nodes.iter().find(|n| at(n.vertex));
     assert!(!bend.expect("a node at the bend").singular);
 }
+
+/// Every wall's area as the sum of its facets' areas, one by one.
+fn facet_sum(mesh: &TetMesh, facets: &[crate::ids::FacetId]) -> Rational {
+    use crate::cells::{CellMesh, FacetArea};
+    let mut sum = Rational::ZERO;
+    for &f in facets {
+        let h = mesh.facet_half_facets(f)[0].expect("a facet has a first half");
+        sum = &sum
+            + &match mesh.facet_area(h) {
+                FacetArea::Whole(n) => Rational::from_int(n),
+                FacetArea::Fraction(x) => x.to_rational(),
+            };
+    }
+    sum
+}
+
+/// The walls' areas of all five complexes against [`facet_sum`]: the
+/// boundary sum (`TetMesh::wall_area`) must give the same exact value.
+fn assert_wall_areas(out: &ParamRun, what: &str) {
+    use crate::cells::CellMesh;
+    let (base_mesh, bc, bcr) = out.base.as_ref().expect("base complex");
+    let complexes = [
+        (&out.mesh, &out.raw),
+        (&out.mesh, &out.mc_plus),
+        (&out.mesh, &out.mc),
+        (base_mesh, bc),
+        (base_mesh, bcr),
+    ];
+    for (mesh, complex) in complexes {
+        for (w, wall) in complex.walls.iter().enumerate() {
+            let sum = facet_sum(mesh, &wall.facets);
+            assert!(sum > Rational::ZERO, "{what}: wall {w}");
+            assert_eq!(mesh.wall_area(&wall.facets), Some(sum.clone()), "{what}: wall {w}");
+            assert_eq!(wall.area, sum, "{what}: wall {w}");
+        }
+    }
+}
+
+#[test]
+fn wall_areas_from_their_boundaries_are_their_facets_sums() {
+    // Split points with wide denominators: the L-shape's face centre moved
+    // off the plane x = 1 by a fraction over a denominator near 2^62.
+    let mut bent = param_of(&generate::l_shape(), 1);
+    global_chart(&mut bent, &|p| {
+        (p == [1.0, 0.5, 0.5]).then(|| {
+            let x = Rational::new(6_000_000_000_000_000_001, 4_999_999_999_999_999_989);
+            let y = Rational::new(1_000_000_000_000_000_003, 2_000_000_000_000_000_001);
+            let (x, y) = (x.expect("nonzero"), y.expect("nonzero"));
+            [x, y.clone(), y]
+        })
+    });
+    let (input, split) = run_param(bent);
+    assert!(split.mesh.tet_count() > input.mesh.tet_count());
+    assert_wall_areas(&split, "bent L-shape");
+    // Charts that change inside a wall, by a rotation: twisted tori, cut.
+    for twist in 0..4 {
+        let (_, out) = run_param(param_of(&generate::torus(8, twist), 1));
+        assert_wall_areas(&out, &format!("torus, twist {twist}"));
+    }
+    for (layout, n) in [(generate::bracket(), 1), (generate::staircase(), 2)] {
+        let (_, out) = run_param(param_of(&layout, n));
+        assert_wall_areas(&out, &layout.name);
+    }
+}
