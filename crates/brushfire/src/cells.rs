@@ -243,6 +243,10 @@ pub trait CellMesh: Sync {
     /// before jobs on several threads share the mesh (a job must never wait
     /// on a cache whose filling runs on the same thread pool).
     fn fill_caches(&self) {}
+    /// Fill the cache [`CellMesh::cell_box`] reads, in parallel, before
+    /// discovery's tasks share the mesh (the blocks' walk would fill it on
+    /// one thread).
+    fn fill_cell_boxes(&self) {}
     /// The mesh's elements in an order its numbering does not change (see
     /// [`Canonical`]), computed when first asked for.
     fn canonical(&self) -> &Canonical;

@@ -558,16 +558,10 @@ fn run_stages<'a, T: Terrain>(
             reduce_both(mesh, &candidates, ties, options, &mut stages),
             base,
         ),
-        None if T::REFINES => {
-            // One refined mesh at a time.
-            let reduced = reduce_both(mesh, &candidates, ties, options, &mut stages);
-            (
-                reduced,
-                base_complex(terrain, ties, options, &mut base_stages),
-            )
-        }
         // No fire was left to run beside: the base complex runs beside the
-        // reductions.
+        // reductions (a refined mesh's base-complex fire, one thread for
+        // most of its time, beside the motorcycle complex's reductions and
+        // validation, which are done long before that fire is).
         None => rayon::join(
             || reduce_both(mesh, &candidates, ties, options, &mut stages),
             || base_complex(terrain, ties, options, &mut base_stages),

@@ -92,10 +92,12 @@ fn discover_over<M: CellMesh>(
     // The blocks (a walk on one thread) and the arc edges and wall
     // components (parallel chunks) read only the mesh and the walls: with a
     // thread to spare they run side by side (the second is wasted on a
-    // round that finds tori). The canonical order both read is filled
-    // first: neither may wait on a cache the other's thread is filling.
+    // round that finds tori). The canonical order both read, and the cell
+    // boxes the walk reads, are filled first: neither may wait on a cache
+    // the other's thread is filling.
     let (charts, edges) = if rayon::current_num_threads() > 1 {
         mesh.canonical();
+        mesh.fill_cell_boxes();
         let (charts, edges) = rayon::join(develop, edges_and_walls);
         (charts?, Some(edges))
     } else {

@@ -562,6 +562,17 @@ impl TetMesh {
         Some(Dir::new(Axis::from_index(k), !inside_above))
     }
 
+    /// Per tet, the corners that bound its box ([`box_corners`]), found in
+    /// parallel when first asked for.
+    fn cell_box_corners(&self) -> &[u16] {
+        self.box_corners.get_or_init(|| {
+            (self.params.par_iter())
+                .with_min_len(PAR_CHUNK)
+                .map(box_corners)
+                .collect()
+        })
+    }
+
     /// Take the total volume of `input`, which this mesh refines (that the
     /// refinement keeps it, its pieces tiling their input tets, is what
     /// [`TetMesh::refinement_mismatch`] checks).
@@ -769,9 +780,7 @@ impl CellMesh for TetMesh {
 
     fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
         // Two bytes per tet instead of a copy of the box's six rationals.
-        let corners = self
-            .box_corners
-            .get_or_init(|| self.params.iter().map(box_corners).collect());
+        let corners = self.cell_box_corners();
         let (p, bits) = (&self.params[c.index()], corners[c.index()]);
         let end = |i: usize, high: usize| p[usize::from(bits >> (4 * i + 2 * high) & 3)][i].clone();
         Cow::Owned([0, 1].map(|high| std::array::from_fn(|i| end(i, high))))
@@ -913,6 +922,10 @@ impl CellMesh for TetMesh {
 
     fn fill_caches(&self) {
         self.total_volume();
+    }
+
+    fn fill_cell_boxes(&self) {
+        self.cell_box_corners();
     }
 }
 

@@ -460,7 +460,11 @@ fn assert_wall_areas(out: &ParamRun, what: &str) {
         for (w, wall) in complex.walls.iter().enumerate() {
             let sum = facet_sum(mesh, &wall.facets);
             assert!(sum > Rational::ZERO, "{what}: wall {w}");
-            assert_eq!(mesh.wall_area(&wall.facets), Some(sum.clone()), "{what}: wall {w}");
+            assert_eq!(
+                mesh.wall_area(&wall.facets),
+                Some(sum.clone()),
+                "{what}: wall {w}"
+            );
             assert_eq!(wall.area, sum, "{what}: wall {w}");
         }
     }
