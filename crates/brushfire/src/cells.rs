@@ -223,6 +223,12 @@ pub trait CellMesh: Sync {
     fn total_volume(&self) -> Cow<'_, Rational>;
     /// The parametric area of an aligned facet.
     fn facet_area(&self, h: HalfFacetId) -> FacetArea;
+    /// The exact parametric area of a wall of aligned `facets`, when the
+    /// mesh has a cheaper way to it than the sum of [`CellMesh::facet_area`]
+    /// (`None`: add those up).
+    fn wall_area(&self, _facets: &[FacetId]) -> Option<Rational> {
+        None
+    }
     /// The parametric angle, in quarter turns, spanned by `count` consecutive
     /// cells of `e`'s fan starting at `cells[first]`.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32;
@@ -237,6 +243,10 @@ pub trait CellMesh: Sync {
     /// before jobs on several threads share the mesh (a job must never wait
     /// on a cache whose filling runs on the same thread pool).
     fn fill_caches(&self) {}
+    /// Fill the cache [`CellMesh::cell_box`] reads, in parallel, before
+    /// discovery's tasks share the mesh (the blocks' walk would fill it on
+    /// one thread).
+    fn fill_cell_boxes(&self) {}
     /// The mesh's elements in an order its numbering does not change (see
     /// [`Canonical`]), computed when first asked for.
     fn canonical(&self) -> &Canonical;

@@ -19,6 +19,7 @@ use super::geom::{
 use super::lineage::{first_untiled, Lineage, Tets};
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep, sweep_with};
+use super::wall_area::{wall_area, HalfFacet};
 use crate::cells::{Canonical, CellMesh, EdgeFan, FacetArea};
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::{Fraction, FractionSum, Rational};
@@ -561,6 +562,17 @@ impl TetMesh {
         Some(Dir::new(Axis::from_index(k), !inside_above))
     }
 
+    /// Per tet, the corners that bound its box ([`box_corners`]), found in
+    /// parallel when first asked for.
+    fn cell_box_corners(&self) -> &[u16] {
+        self.box_corners.get_or_init(|| {
+            (self.params.par_iter())
+                .with_min_len(PAR_CHUNK)
+                .map(box_corners)
+                .collect()
+        })
+    }
+
     /// Take the total volume of `input`, which this mesh refines (that the
     /// refinement keeps it, its pieces tiling their input tets, is what
     /// [`TetMesh::refinement_mismatch`] checks).
@@ -768,9 +780,7 @@ impl CellMesh for TetMesh {
 
     fn cell_box(&self, c: CellId) -> Cow<'_, [[Rational; 3]; 2]> {
         // Two bytes per tet instead of a copy of the box's six rationals.
-        let corners = self
-            .box_corners
-            .get_or_init(|| self.params.iter().map(box_corners).collect());
+        let corners = self.cell_box_corners();
         let (p, bits) = (&self.params[c.index()], corners[c.index()]);
         let end = |i: usize, high: usize| p[usize::from(bits >> (4 * i + 2 * high) & 3)][i].clone();
         Cow::Owned([0, 1].map(|high| std::array::from_fn(|i| end(i, high))))
@@ -859,6 +869,21 @@ impl CellMesh for TetMesh {
         FacetArea::Fraction(area2_fraction(a, b, c, i, j).half_magnitude())
     }
 
+    fn wall_area(&self, facets: &[FacetId]) -> Option<Rational> {
+        let mut halves = Vec::with_capacity(facets.len());
+        for &f in facets {
+            let h = self.facet_half_facets(f)[0]?;
+            let t = h.index() / 4;
+            halves.push(HalfFacet {
+                vertices: &self.tets[4 * t..4 * t + 4],
+                params: &self.params[t],
+                local: h.index() % 4,
+                outward: self.half_facet_normal(h)?,
+            });
+        }
+        Some(wall_area(&halves))
+    }
+
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {
         // Discovery and validation ask about the same sectors again and again.
         let key = (e.0, first as u32, count as u32);
@@ -897,6 +922,10 @@ impl CellMesh for TetMesh {
 
     fn fill_caches(&self) {
         self.total_volume();
+    }
+
+    fn fill_cell_boxes(&self) {
+        self.cell_box_corners();
     }
 }
 
