@@ -221,6 +221,13 @@ impl Rotation {
         std::array::from_fn(|i| self.apply_shifted_coordinate(x, shift, i))
     }
 
+    /// Where coordinate `i` of an image comes from: coordinate `j` of the
+    /// point, with `true` when it is taken as it is, `false` when negated.
+    pub fn source(self, i: usize) -> (usize, bool) {
+        let m = TABLE[self.0 as usize];
+        (m.perm[i] as usize, m.sign[i] > 0)
+    }
+
     /// Coordinate `i` of `self.apply(x) + shift`.
     pub fn apply_shifted_coordinate(
         self,
