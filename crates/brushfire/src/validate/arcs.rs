@@ -60,7 +60,7 @@ pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     super::in_chunks(
         r,
         mesh.edge_count(),
-        super::CHUNK,
+        super::chunk(mesh.edge_count()),
         Around::default,
         |around, e, r| check_edge(mesh, c, EdgeId::new(e), around, r),
     );

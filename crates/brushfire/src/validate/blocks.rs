@@ -13,7 +13,7 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     super::in_chunks(
         r,
         mesh.cell_count(),
-        super::CHUNK,
+        super::chunk(mesh.cell_count()),
         || (),
         |_, cell, r| check_cell(mesh, c, CellId::new(cell), r),
     );
@@ -54,7 +54,7 @@ pub(super) fn check_cells<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     super::in_chunks(
         r,
         mesh.facet_count(),
-        super::CHUNK,
+        super::chunk(mesh.facet_count()),
         || (),
         |_, f, r| check_facet(mesh, c, FacetId::new(f), r),
     );

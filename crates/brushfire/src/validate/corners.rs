@@ -84,7 +84,11 @@ struct Faces {
 
 impl Faces {
     fn new(kept: bool, s: &Rational, d: &Rational) -> Faces {
-        let (low, high) = if kept { (-s, d - s) } else { (s.clone(), s - d) };
+        let (low, high) = if kept {
+            (-s, d - s)
+        } else {
+            (s.clone(), s - d)
+        };
         Faces {
             kept,
             low,

@@ -121,9 +121,23 @@ impl std::fmt::Display for Validation {
     }
 }
 
-/// Elements per parallel task in the validator's passes over cells, facets
-/// and edges.
+/// The most elements per parallel task in the validator's passes over
+/// cells, facets and edges.
 const CHUNK: usize = 1 << 14;
+
+/// About how many tasks a pass over fewer than `32 · CHUNK` elements is
+/// cut into, so that a small mesh's passes use every core too.
+const SMALL_TASKS: usize = 32;
+
+/// The fewest elements per task of a pass cut into [`SMALL_TASKS`].
+const MIN_CHUNK: usize = 256;
+
+/// Elements per parallel task in a pass over `n` cells, facets or edges:
+/// [`CHUNK`], or fewer on a small mesh (at least [`MIN_CHUNK`]). The
+/// reports are merged in order, so the tasks' sizes do not change them.
+fn chunk(n: usize) -> usize {
+    n.div_ceil(SMALL_TASKS).clamp(MIN_CHUNK, CHUNK)
+}
 
 /// Run `check` on every element of `0..n` in parallel chunks of `chunk`,
 /// each with a scratch state from `scratch` and a report of its own, and

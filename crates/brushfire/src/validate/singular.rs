@@ -37,7 +37,7 @@ pub(super) fn check_on_block_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut R
     super::in_chunks(
         r,
         mesh.cell_count(),
-        super::CHUNK,
+        super::chunk(mesh.cell_count()),
         || (),
         |_, cell, r| {
             let id = CellId::new(cell);
