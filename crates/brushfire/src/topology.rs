@@ -577,6 +577,7 @@ pub(crate) fn pair_facets(
 ) -> Result<Vec<u32>, InputError> {
     let fpc = shape.facets.len();
     let corner_facets = corner_items(shape.corners, shape.facets.iter().copied());
+    let tets = std::ptr::eq(shape, &crate::shapes::tet::SHAPE);
     type Crowded = (u32, usize, [u32; 4]);
     let tasks: Vec<(Vec<[u32; 2]>, Option<Crowded>)> = vertex_tasks(at.rows())
         .map(|range| {
@@ -588,25 +589,32 @@ pub(crate) fn pair_facets(
             let mut near: Vec<u128> = Vec::new();
             for v in range {
                 near.clear();
-                for_corners_at(at, cells, shape.corners, v, |c, k| {
+                for &c in at.row(v) {
+                    let c = c as usize;
                     let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
-                    for &f in &corner_facets[k] {
-                        let local = shape.facets[f];
-                        // Once per facet: at its lowest vertex, first corner there.
-                        if local.iter().any(|&i| corners[i].index() < v)
-                            || local.iter().find(|&&i| corners[i].index() == v) != Some(&k)
-                        {
-                            continue;
-                        }
-                        let mut key = [u32::MAX; 4];
-                        for (x, &i) in key.iter_mut().zip(local) {
-                            *x = corners[i].0;
-                        }
-                        key.sort_unstable();
-                        let packed = key[1..].iter().fold(0u128, |p, &x| p << 32 | u128::from(x));
-                        near.push(packed << 32 | (c * fpc + f) as u128);
+                    if tets && tet_facets_at(corners, c, v as u32, &mut near) {
+                        continue;
                     }
-                });
+                    for k in (0..shape.corners).filter(|&k| corners[k].index() == v) {
+                        for &f in &corner_facets[k] {
+                            let local = shape.facets[f];
+                            // Once per facet: at its lowest vertex, first corner there.
+                            if local.iter().any(|&i| corners[i].index() < v)
+                                || local.iter().find(|&&i| corners[i].index() == v) != Some(&k)
+                            {
+                                continue;
+                            }
+                            let mut key = [u32::MAX; 4];
+                            for (x, &i) in key.iter_mut().zip(local) {
+                                *x = corners[i].0;
+                            }
+                            key.sort_unstable();
+                            let packed =
+                                key[1..].iter().fold(0u128, |p, &x| p << 32 | u128::from(x));
+                            near.push(packed << 32 | (c * fpc + f) as u128);
+                        }
+                    }
+                }
                 near.sort_unstable();
                 for run in near.chunk_by(|x, y| x >> 32 == y >> 32) {
                     let half = |i: usize| run[i] as u32;
@@ -656,6 +664,38 @@ pub(crate) fn pair_facets(
     Ok(across)
 }
 
+/// [`pair_facets`]'s keys for the facets of tet `c` (facet `i` opposite
+/// corner `i`) whose lowest vertex is `v`, one of its corners, pushed onto
+/// `near` as the general path makes them: a facet's two other corners, low
+/// then high, then `u32::MAX` for the missing fourth, then the half-facet.
+/// Returns false, pushing nothing, for a tet that repeats a vertex, which
+/// the general path takes.
+fn tet_facets_at(corners: &[VertexId], c: usize, v: u32, near: &mut Vec<u128>) -> bool {
+    let q = [corners[0].0, corners[1].0, corners[2].0, corners[3].0];
+    if q[0] == q[1] || q[0] == q[2] || q[0] == q[3] || q[1] == q[2] || q[1] == q[3] || q[2] == q[3]
+    {
+        return false;
+    }
+    let mut push = |f: usize| {
+        // The corners other than `f` and `v`.
+        let mut others = (0..4).filter(|&i| i != f && q[i] != v).map(|i| q[i]);
+        let (a, b) = (others.next().unwrap_or(0), others.next().unwrap_or(0));
+        let (lo, hi) = (a.min(b), a.max(b));
+        let key = u128::from(lo) << 64 | u128::from(hi) << 32 | u128::from(u32::MAX);
+        near.push(key << 32 | (4 * c + f) as u128);
+    };
+    // The facets whose lowest vertex is `v` hold `v` and lack every corner
+    // below it: all three (those not opposite `v`) when no corner is below,
+    // the one opposite the only lower corner, none when two are below.
+    let mut below = (0..4).filter(|&i| q[i] < v);
+    match (below.next(), below.next()) {
+        (None, _) => (0..4).filter(|&f| q[f] != v).for_each(&mut push),
+        (Some(j), None) => push(j),
+        _ => {}
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use crate::generate::bracket;
@@ -678,6 +718,57 @@ mod tests {
         let one = build(1);
         assert_eq!(one, build(3));
         assert_eq!(one, build(8));
+    }
+
+    /// The tets' own facet keys pair facets as the general path does (a
+    /// shape with the tet's tables at another address takes it): on a
+    /// tetrahedralized mesh, renumbered at random so that a tet's lowest
+    /// corner is at any position, with a tet that repeats a vertex (the
+    /// general path's) and with three tets on one facet (the same error).
+    #[test]
+    fn tets_pair_facets_as_the_general_path_does() {
+        use crate::ids::VertexId;
+        use crate::shapes::tet::SHAPE;
+        use std::path::Path;
+        let general = super::Shape { ..SHAPE };
+        let mesh = bracket().hex_mesh(2).unwrap();
+        let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());
+        let nv = raw.positions.len();
+        // A fixed shuffle of the vertex ids.
+        let mut ids: Vec<u32> = (0..nv as u32).collect();
+        let mut x = 0x9e37_79b9_u64;
+        for i in (1..nv).rev() {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            ids.swap(i, (x % (i as u64 + 1)) as usize);
+        }
+        let cells: Vec<VertexId> = raw
+            .tets
+            .iter()
+            .flatten()
+            .map(|&v| VertexId(ids[v as usize]))
+            .collect();
+        let pair = |shape: &super::Shape, cells: &[VertexId]| {
+            let at = super::cells_at_vertices(shape, cells, nv);
+            super::pair_facets(shape, cells, &at, Path::new("t"), &|v| v.index())
+                .map_err(|e| e.to_string())
+        };
+        let paired = pair(&SHAPE, &cells);
+        assert!(paired.is_ok());
+        assert_eq!(paired, pair(&general, &cells));
+        let mut repeating = cells.clone();
+        repeating[1] = repeating[0];
+        assert_eq!(pair(&SHAPE, &repeating), pair(&general, &repeating));
+        let mut crowded = cells.clone();
+        let first: Vec<VertexId> = cells[..4].to_vec();
+        let apexes = (0..nv as u32).map(VertexId).filter(|v| !first.contains(v));
+        for apex in apexes.take(2) {
+            crowded.extend([first[1], first[2], first[3], apex]);
+        }
+        let crowded_error = pair(&SHAPE, &crowded);
+        assert!(crowded_error.is_err());
+        assert_eq!(crowded_error, pair(&general, &crowded));
     }
 
     /// A hex mesh derives its facets' vertices and edges from their first

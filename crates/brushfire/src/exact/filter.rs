@@ -42,8 +42,9 @@ impl Approx {
         }
     }
 
-    /// `value`, the rounding of some rational, with a bound covering it.
-    fn rounding(value: f64) -> Approx {
+    /// `value`, the [`Rational::to_f64`] of some rational that is not a
+    /// double, with the bound [`Approx::of`] gives it.
+    pub fn rounding(value: f64) -> Approx {
         if !value.is_finite() {
             return Approx {
                 value: 0.0,

@@ -17,6 +17,7 @@ use super::geom::{
     small_units, sub, volume, volume6, P3,
 };
 use super::lineage::{first_untiled, Lineage, Tets};
+use super::rounded::RoundedCorners;
 use super::transitions::FacetTransitions;
 use super::turns::{quarter_turns_about, sweep, sweep_with};
 use crate::cells::{Canonical, CellMesh, EdgeFan, FacetArea};
@@ -409,6 +410,9 @@ impl TetMesh {
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<Vec<bool>, InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
+        // Wide or fractional parameters meet the filter: round each corner
+        // once rather than in every sweep around its tet's edges.
+        let rounded = matches!(units, Units::Not).then(|| RoundedCorners::of(&self.params));
         let sweeps: Vec<_> = (0..out.len())
             .into_par_iter()
             .with_min_len(PAR_CHUNK)
@@ -416,10 +420,15 @@ impl TetMesh {
                 let id = EdgeId::new(e);
                 let n = self.conn.fan(id).cells.len();
                 match units {
-                    Units::All(u) => sweep_with(self, id, 0, n, &|c: CellId, k: usize| {
-                        Some(u[c.index()][k].map(i64::from))
-                    }),
-                    Units::Not => sweep_with(self, id, 0, n, &|_, _| None),
+                    Units::All(u) => sweep_with(
+                        self,
+                        id,
+                        0,
+                        n,
+                        &|c: CellId, k: usize| Some(u[c.index()][k].map(i64::from)),
+                        None,
+                    ),
+                    Units::Not => sweep_with(self, id, 0, n, &|_, _| None, rounded.as_ref()),
                     Units::Undecided => sweep(self, id, 0, n),
                 }
             })

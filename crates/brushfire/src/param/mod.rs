@@ -10,6 +10,7 @@ pub mod input;
 mod lineage;
 pub mod mesh;
 pub mod output;
+mod rounded;
 pub mod sanitize;
 mod serial;
 mod terrain;

@@ -2,6 +2,7 @@
 //! turns, and the rotation accumulated on the way.
 
 use super::geom::{difference_rounded, frame, quadrant, quadrant_of_signs, small_units, V3};
+use super::rounded::RoundedCorners;
 use crate::cells::CellMesh;
 use crate::exact::{Approx, Field, Rational};
 use crate::frame::{Axis, Dir, Rotation};
@@ -97,25 +98,34 @@ fn int_quadrant(d: [i64; 3], (x, y): &([i64; 3], [i64; 3])) -> u32 {
 /// otherwise through the floating-point filter first, and exactly (in an
 /// exact frame, made once) only where the filter cannot tell.
 pub fn sweep<M: CellMesh>(mesh: &M, e: EdgeId, first: usize, count: usize) -> Sweep {
-    sweep_with(mesh, e, first, count, &|c, k| {
-        let p = mesh.corner_param(c, k);
-        Some([
-            small_units(&p[0])?,
-            small_units(&p[1])?,
-            small_units(&p[2])?,
-        ])
-    })
+    sweep_with(
+        mesh,
+        e,
+        first,
+        count,
+        &|c, k| {
+            let p = mesh.corner_param(c, k);
+            Some([
+                small_units(&p[0])?,
+                small_units(&p[1])?,
+                small_units(&p[2])?,
+            ])
+        },
+        None,
+    )
 }
 
-/// [`sweep`], given `small(c, k)`: the parameters of corner `k` of cell `c`
-/// in [`small_units`], when all three are (`None` otherwise), which the
-/// caller may have at hand.
+/// [`sweep`], given what the caller may have at hand: `small(c, k)`, the
+/// parameters of corner `k` of cell `c` in [`small_units`] when all three
+/// are (`None` otherwise), and the cells' corners rounded for the filter
+/// (`rounded`, by cell index), which then replace the mesh's roundings.
 pub fn sweep_with<M: CellMesh>(
     mesh: &M,
     e: EdgeId,
     first: usize,
     count: usize,
     small: &dyn Fn(CellId, usize) -> Option<[i64; 3]>,
+    rounded: Option<&RoundedCorners>,
 ) -> Sweep {
     let fan = mesh.edge_fan(e);
     let (n, nf) = (fan.cells.len(), fan.facets.len());
@@ -123,7 +133,11 @@ pub fn sweep_with<M: CellMesh>(
     let c0 = fan.cells[first % n];
     let (k0, k1) = (corner_of(mesh, c0, ends[0]), corner_of(mesh, c0, ends[1]));
     let (p0, p1) = (mesh.corner_param(c0, k0), mesh.corner_param(c0, k1));
-    let (r0, r1) = (mesh.corner_param_f64(c0, k0), mesh.corner_param_f64(c0, k1));
+    let round = |c: CellId, k: usize| match rounded {
+        Some(r) => r.corner(c.index(), k),
+        None => mesh.corner_param_f64(c, k),
+    };
+    let (r0, r1) = (round(c0, k0), round(c0, k1));
     let least = least_aligned_axis(&p0, &p1, r0, r1);
     // The edge in small units, from the corners `small` gives (what
     // `small_difference` would find, without converting them again).
@@ -142,13 +156,22 @@ pub fn sweep_with<M: CellMesh>(
                 return int_quadrant(to_first.apply_int(d), axes);
             }
         }
-        let filtered =
-            filtered.get_or_init(|| frame(&difference_rounded::<Approx>(&p1, &p0, r1, r0), least));
-        quadrant(
-            &to_first.apply_to(&spoke::<M, Approx>(mesh, c, corners)),
-            filtered,
-        )
-        .unwrap_or_else(|| {
+        let filtered = filtered.get_or_init(|| {
+            let t = match rounded {
+                Some(r) => r.difference(c0.index(), (k1, &p1), (k0, &p0)),
+                None => difference_rounded::<Approx>(&p1, &p0, r1, r0),
+            };
+            frame(&t, least)
+        });
+        let d = match rounded {
+            Some(r) => {
+                let (kw, k0) = corners;
+                let (pw, p0) = (mesh.corner_param(c, kw), mesh.corner_param(c, k0));
+                r.difference(c.index(), (kw, &pw), (k0, &p0))
+            }
+            None => spoke::<M, Approx>(mesh, c, corners),
+        };
+        quadrant(&to_first.apply_to(&d), filtered).unwrap_or_else(|| {
             let axes = exact
                 .get_or_init(|| frame(&difference_rounded::<Rational>(&p1, &p0, r1, r0), least));
             let d = to_first.apply_to(&spoke::<M, Rational>(mesh, c, corners));
@@ -348,6 +371,38 @@ mod tests {
     }
 
     #[test]
+    fn sweeps_on_kept_roundings_agree_with_the_mesh_roundings() {
+        // Wide, non-dyadic parameters, which take the filter: `wedges-5`
+        // scaled by 7/3 and moved by 3^-50 in every chart (still seamless,
+        // with the same singularities).
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
+        let scale = Rational::new(7, 3).unwrap();
+        let three = num_bigint::BigInt::from(3);
+        let offset = Rational::from_big(1.into(), three.pow(50)).unwrap();
+        for x in raw.params.iter_mut().flatten().flatten() {
+            *x = &(&*x * &scale) + &offset;
+        }
+        let input = crate::param::input::ParamInput::build(raw).unwrap();
+        assert_eq!(
+            input.singular_edge_count(),
+            wedges_5().singular_edge_count()
+        );
+        let mesh = &input.mesh;
+        let rounded = RoundedCorners::of(&mesh.params);
+        for e in (0..mesh.edge_count()).map(EdgeId::new) {
+            for count in 1..=mesh.edge_fan(e).cells.len() {
+                assert_eq!(
+                    sweep_with(mesh, e, 0, count, &|_, _| None, Some(&rounded)),
+                    sweep_with(mesh, e, 0, count, &|_, _| None, None),
+                    "edge {e}, {count} cells"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn integer_sweeps_agree_with_filtered_ones() {
         // Without small units for any corner, every spoke takes the filter
         // (and the exact fallback); on a file quantized to integers and
@@ -358,7 +413,7 @@ mod tests {
         for e in (0..mesh.edge_count()).map(EdgeId::new) {
             let n = mesh.edge_fan(e).cells.len();
             for count in 1..=n {
-                let filtered = sweep_with(mesh, e, 0, count, &|_, _| None);
+                let filtered = sweep_with(mesh, e, 0, count, &|_, _| None, None);
                 assert_eq!(
                     sweep(mesh, e, 0, count),
                     filtered,
