@@ -279,13 +279,13 @@ fn check(
     raw: RawParamMesh,
     when: Sanitize,
 ) -> Result<(ParamInput, Option<SanitizeReport>), InputError> {
-    let exact = match when {
-        Sanitize::Always => None,
+    let (exact, raw) = match when {
+        Sanitize::Always => (None, raw),
         Sanitize::Never => return Ok((ParamInput::build(raw)?, None)),
-        Sanitize::Auto => match ParamInput::check(&raw) {
+        Sanitize::Auto => match ParamInput::check(raw) {
             Ok(input) => return Ok((input, None)),
-            Err(e) if e.kind.is_sanitizable() => Some(e),
-            Err(e) => return Err(e),
+            Err((e, raw)) if e.kind.is_sanitizable() => (Some(e), *raw),
+            Err((e, _)) => return Err(e),
         },
     };
     log::info!("{}: sanitizing", raw.path.display());
@@ -294,7 +294,7 @@ fn check(
         Some(first) => first.not_sanitized(e.kind),
         None => e,
     })?;
-    let mut input = ParamInput::check(&sanitized).map_err(InputError::after_sanitizing)?;
+    let mut input = ParamInput::build(sanitized).map_err(InputError::after_sanitizing)?;
     input.notes.push(format!(
         "sanitized in {:.3} s: parameters moved by at most {:.3e}; {} cut sheets, {} boundary sheets, {} core constraints",
         report.seconds, report.max_change, report.cut_sheets, report.align_sheets, report.core_rank

@@ -39,26 +39,66 @@ fn sorted3(f: [u32; 3]) -> [u32; 3] {
 impl ParamInput {
     /// Check a parametrization as read.
     pub fn build(raw: RawParamMesh) -> Result<ParamInput, InputError> {
-        ParamInput::check(&raw)
+        ParamInput::check(raw).map_err(|(e, _)| e)
     }
 
-    /// Check a parametrization as read, leaving it to the caller (who may
-    /// sanitize it when the check fails).
-    pub fn check(raw: &RawParamMesh) -> Result<ParamInput, InputError> {
-        let locate = |t: usize| raw.tet_location(t);
+    /// Check a parametrization as read, handing it back with the error
+    /// when the check fails (the caller may sanitize it): its parameters
+    /// move into the mesh, and back, without a copy.
+    pub fn check(mut raw: RawParamMesh) -> Result<ParamInput, (InputError, Box<RawParamMesh>)> {
+        let params = std::mem::take(&mut raw.params);
         let tets: Vec<VertexId> = raw.tets.iter().flatten().map(|&v| VertexId(v)).collect();
         let original: Vec<u32> = (0..raw.tets.len() as u32).collect();
-        let mesh = TetMesh::build(
+        let built = TetMesh::build_or_return(
             &raw.path,
             raw.positions.clone(),
             tets,
-            raw.params.clone(),
+            params,
             original,
             Singularities::Compute,
-            &locate,
-        )?;
+            &|t: usize| raw.tet_location(t),
+        );
+        let mut mesh = match built {
+            Ok(mesh) => mesh,
+            Err(rejected) => {
+                let (e, params) = *rejected;
+                raw.params = params;
+                return Err((e, Box::new(raw)));
+            }
+        };
+        match Listed::check(&mut mesh, &raw) {
+            Ok(listed) => Ok(ParamInput {
+                mesh,
+                feature_edges: listed.feature_edges,
+                feature_faces: listed.feature_faces,
+                feature_vertices: listed.feature_vertices,
+                features: raw.features,
+                walls: listed.walls,
+                notes: listed.notes,
+            }),
+            Err(e) => {
+                raw.params = std::mem::take(&mut mesh.params);
+                Err((e, Box::new(raw)))
+            }
+        }
+    }
+}
+
+/// What a parametrization's file lists beside its mesh, checked against the
+/// mesh: features (marked on the mesh), walls, and notes for the user.
+struct Listed {
+    feature_edges: HashSet<[u32; 2]>,
+    feature_faces: HashSet<[u32; 3]>,
+    feature_vertices: HashSet<u32>,
+    walls: Option<Vec<([u32; 3], Rational)>>,
+    notes: Vec<String>,
+}
+
+impl Listed {
+    /// Check what `raw` lists against `mesh`, marking its features there.
+    fn check(mesh: &mut TetMesh, raw: &RawParamMesh) -> Result<Listed, InputError> {
         let mut notes = Vec::new();
-        let unused = mesh.vertex_count() - used_vertices(&mesh);
+        let unused = mesh.vertex_count() - used_vertices(mesh);
         if unused > 0 {
             notes.push(format!("{unused} vertices are in no tet"));
         }
@@ -127,22 +167,21 @@ impl ParamInput {
             }
             None => None,
         };
-        let mut mesh = mesh;
         mesh.mark_feature_edges(&feature_edges);
         mesh.mark_feature_faces(&feature_faces);
         mesh.mark_feature_vertices(&feature_vertices);
-        check_feature_alignment(&mesh, &raw.path)?;
-        Ok(ParamInput {
-            mesh,
+        check_feature_alignment(mesh, &raw.path)?;
+        Ok(Listed {
             feature_edges,
             feature_faces,
             feature_vertices,
-            features: raw.features.clone(),
             walls,
             notes,
         })
     }
+}
 
+impl ParamInput {
     /// The number of feature faces, edges and vertices given.
     pub fn feature_count(&self) -> usize {
         self.feature_faces.len() + self.feature_edges.len() + self.feature_vertices.len()
@@ -216,4 +255,26 @@ fn not_in_mesh(path: &Path, what: String) -> InputError {
             found: what,
         },
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::{perturbed, tetrahedralize_mesh, wedges};
+
+    /// A check that fails hands the parametrization back as it was given
+    /// (sanitizing starts from it), and one that passes keeps every
+    /// parameter in the mesh.
+    #[test]
+    fn a_failed_check_hands_the_parameters_back() {
+        let hexes = wedges(5, 1).hex_mesh(1).unwrap();
+        let raw = tetrahedralize_mesh(&hexes, "w.hexex".into());
+        let input = ParamInput::check(raw.clone()).expect("seamless");
+        assert_eq!(input.mesh.params, raw.params);
+        let noisy = perturbed(&raw, 1e-3, 7);
+        let (error, back) = ParamInput::check(noisy.clone()).expect_err("not seamless");
+        assert!(error.kind.is_sanitizable(), "{error}");
+        assert_eq!(back.params, noisy.params);
+        assert_eq!(back.tets, noisy.tets);
+    }
 }

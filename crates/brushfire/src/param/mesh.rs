@@ -65,6 +65,9 @@ enum Fitted {
     NotSeamless,
 }
 
+/// A mesh whose check failed: the error and the parameters handed back.
+pub type Rejected = Box<(InputError, Vec<[P3; 4]>)>;
+
 /// A tet mesh with per-tet charts and exact transitions across its facets.
 #[derive(Debug)]
 pub struct TetMesh {
@@ -130,17 +133,41 @@ impl TetMesh {
         singularities: Singularities,
         locate: &dyn Fn(usize) -> Location,
     ) -> Result<TetMesh, InputError> {
+        TetMesh::build_or_return(
+            path,
+            positions,
+            tets,
+            params,
+            original,
+            singularities,
+            locate,
+        )
+        .map_err(|rejected| rejected.0)
+    }
+
+    /// [`TetMesh::build`], handing the parameters back with the error when
+    /// a check fails (boxed, as errors are rare): a caller that sanitizes
+    /// them then needs no copy.
+    pub fn build_or_return(
+        path: &Path,
+        positions: Vec<[f64; 3]>,
+        tets: Vec<VertexId>,
+        params: Vec<[P3; 4]>,
+        original: Vec<u32>,
+        singularities: Singularities,
+        locate: &dyn Fn(usize) -> Location,
+    ) -> Result<TetMesh, Rejected> {
         let nt = params.len();
         if nt == 0 {
-            return Err(error(path, Location::File, InputErrorKind::Empty));
+            return Err(Box::new((
+                error(path, Location::File, InputErrorKind::Empty),
+                params,
+            )));
         }
         // Half-facets (4 per tet) are numbered in 32 bits.
         if nt > (u32::MAX / 4) as usize || positions.len() > u32::MAX as usize {
-            return Err(error(
-                path,
-                Location::File,
-                InputErrorKind::Unsupported(format!("{nt} tets (too many)")),
-            ));
+            let kind = InputErrorKind::Unsupported(format!("{nt} tets (too many)"));
+            return Err(Box::new((error(path, Location::File, kind), params)));
         }
         let input = match singularities {
             Singularities::Compute => None,
@@ -168,14 +195,18 @@ impl TetMesh {
                 let volume = &volume6(&params[t]) / &Rational::from_int(6);
                 InputErrorKind::InvertedChart { tet: t, volume }
             };
-            return Err(error(path, locate(t), kind));
+            return Err(Box::new((error(path, locate(t), kind), params)));
         }
         let (nv, file_vertex) = (positions.len(), &|v: VertexId| v.index());
         let conn = match singularities {
-            Singularities::Compute => Connectivity::build(&SHAPE, &tets, nv, path, file_vertex)?,
+            Singularities::Compute => Connectivity::build(&SHAPE, &tets, nv, path, file_vertex),
             Singularities::Given { across, .. } => {
-                Connectivity::build_paired(&SHAPE, &tets, nv, across.to_vec(), path, file_vertex)?
+                Connectivity::build_paired(&SHAPE, &tets, nv, across.to_vec(), path, file_vertex)
             }
+        };
+        let conn = match conn {
+            Ok(conn) => conn,
+            Err(e) => return Err(Box::new((e, params))),
         };
         let mut mesh = TetMesh {
             positions,
@@ -187,22 +218,37 @@ impl TetMesh {
         };
         // Every tet is positively oriented: the validator's sign check reads this.
         let _ = mesh.orientations.set(vec![1; nt]);
+        match mesh.check_charts(&singularities, input, locate) {
+            Ok(()) => Ok(mesh),
+            Err(e) => Err(Box::new((e, std::mem::take(&mut mesh.params)))),
+        }
+    }
+
+    /// The checks of a built mesh's charts: a transition fitted across
+    /// every facet, the boundary aligned, the singular edges found and
+    /// checked (or taken as given, for a refinement of `input`).
+    fn check_charts(
+        &mut self,
+        singularities: &Singularities,
+        input: Option<&TetMesh>,
+        locate: &dyn Fn(usize) -> Location,
+    ) -> Result<(), InputError> {
         let units = match singularities {
-            Singularities::Compute => mesh.small_units(),
+            Singularities::Compute => self.small_units(),
             Singularities::Given { .. } => Units::Undecided,
         };
-        mesh.fit_transitions(input, &units, locate)?;
-        mesh.check_boundary_alignment(locate)?;
-        mesh.edge_singular = match singularities {
-            Singularities::Compute => mesh.find_singular_edges(&units, locate)?,
-            Singularities::Given { singular: set, .. } => mesh
+        self.fit_transitions(input, &units, locate)?;
+        self.check_boundary_alignment(locate)?;
+        self.edge_singular = match singularities {
+            Singularities::Compute => self.find_singular_edges(&units, locate)?,
+            Singularities::Given { singular: set, .. } => self
                 .conn
                 .edge_vertices
                 .iter()
                 .map(|[a, b]| set.contains(&[a.0, b.0]))
                 .collect(),
         };
-        Ok(mesh)
+        Ok(())
     }
 
     /// A mesh of nothing, with its path.
