@@ -77,6 +77,9 @@ pub(crate) struct Shape {
     /// positively oriented cell: the local facets `[entry, exit]` met turning
     /// counter-clockwise about that direction.
     pub edge_facets: &'static [[usize; 2]],
+    /// True for tets, whose facet `i` lacks corner `i`: [`pair_facets`]
+    /// then reads a facet's key off how many corners lie below a vertex.
+    pub facet_opposite_corner: bool,
 }
 
 /// The connectivity arrays.
@@ -577,7 +580,7 @@ pub(crate) fn pair_facets(
 ) -> Result<Vec<u32>, InputError> {
     let fpc = shape.facets.len();
     let corner_facets = corner_items(shape.corners, shape.facets.iter().copied());
-    let tets = std::ptr::eq(shape, &crate::shapes::tet::SHAPE);
+    let tets = shape.facet_opposite_corner;
     type Crowded = (u32, usize, [u32; 4]);
     let tasks: Vec<(Vec<[u32; 2]>, Option<Crowded>)> = vertex_tasks(at.rows())
         .map(|range| {
@@ -720,8 +723,8 @@ mod tests {
         assert_eq!(one, build(8));
     }
 
-    /// The tets' own facet keys pair facets as the general path does (a
-    /// shape with the tet's tables at another address takes it): on a
+    /// The tets' own facet keys pair facets as the general path does (the
+    /// tet's tables without `facet_opposite_corner` take it): on a
     /// tetrahedralized mesh, renumbered at random so that a tet's lowest
     /// corner is at any position, with a tet that repeats a vertex (the
     /// general path's) and with three tets on one facet (the same error).
@@ -730,7 +733,10 @@ mod tests {
         use crate::ids::VertexId;
         use crate::shapes::tet::SHAPE;
         use std::path::Path;
-        let general = super::Shape { ..SHAPE };
+        let general = super::Shape {
+            facet_opposite_corner: false,
+            ..SHAPE
+        };
         let mesh = bracket().hex_mesh(2).unwrap();
         let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());
         let nv = raw.positions.len();

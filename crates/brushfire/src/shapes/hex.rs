@@ -140,6 +140,7 @@ pub(crate) static SHAPE: Shape = Shape {
         &FACE_EDGES[5],
     ],
     edge_facets: &EDGE_FACES,
+    facet_opposite_corner: false,
 };
 
 #[cfg(test)]

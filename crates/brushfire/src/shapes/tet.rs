@@ -103,6 +103,7 @@ pub(crate) static SHAPE: Shape = Shape {
         &TET_FACET_EDGES[3],
     ],
     edge_facets: &TET_EDGE_FACETS,
+    facet_opposite_corner: true,
 };
 
 #[cfg(test)]
