@@ -240,7 +240,7 @@ fn normalize<M: CellMesh>(
 
 /// Check that each boundary facet of cell `c` (developed by `chart`) lies on
 /// the face of the box `[lo, hi]` its outward normal points to.
-fn check_boundary_facets<M: CellMesh>(
+pub(super) fn check_boundary_facets<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
     c: CellId,

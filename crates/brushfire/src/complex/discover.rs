@@ -1,6 +1,6 @@
 //! Discovery: from burnt facets to a complex.
 
-use super::{arcs, blocks, grid_blocks, walls, Block, Complex};
+use super::{arcs, blocks, grid_blocks, merge, walls, Block, Complex};
 use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::frame::{Axis, Transition};
@@ -61,7 +61,8 @@ pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, Inte
 }
 
 /// [`discover`] for walls that are some of `earlier`'s (a reduction's
-/// survivors): a wall made of whole walls of `earlier` takes the sum of
+/// survivors): the blocks are merged from `earlier`'s where the merge can
+/// tell, and a wall made of whole walls of `earlier` takes the sum of
 /// their areas instead of adding up its facets' again.
 pub fn rediscover<M: CellMesh>(
     mesh: &M,
@@ -77,9 +78,13 @@ fn discover_over<M: CellMesh>(
     walls: &Walls,
     earlier: Option<&Complex>,
 ) -> Result<Discovered, InternalError> {
+    // A reduction's blocks are unions of the earlier complex's: merged
+    // from those when the merge can tell, walked cell by cell otherwise.
     let develop = || {
         if M::GRID_CHARTS {
             grid_blocks::develop(mesh, walls)
+        } else if let Some(charts) = earlier.and_then(|e| merge::merge(mesh, walls, e)) {
+            Ok(charts)
         } else {
             blocks::develop(mesh, walls)
         }

@@ -9,6 +9,7 @@ mod blocks;
 mod charts;
 mod discover;
 mod grid_blocks;
+mod merge;
 mod union_find;
 mod walls;
 
