@@ -160,7 +160,11 @@ impl Connectivity {
         path: &Path,
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
-        let bad_vertex = first_non_manifold_vertex(shape, cells, &at, &across);
+        let bad_vertex = shape
+            .facet_opposite_corner
+            .then(|| first_non_manifold_tet_vertex(cells, &across, at.rows()))
+            .flatten()
+            .unwrap_or_else(|| first_non_manifold_vertex(shape, cells, &at, &across));
         let mut c = Connectivity::default();
         c.number_facets(&across);
         drop(across);
@@ -290,26 +294,30 @@ impl Connectivity {
     /// fans, so that they and the edge rows are not held at once).
     fn build_facet_lists(&mut self, shape: &Shape, cells: &[VertexId]) {
         let (epc, fpc) = (shape.edges.len(), shape.facets.len());
-        self.facet_vertices = self
-            .facet_halves
-            .par_iter()
+        // Every facet of a shape has as many corners (and edges).
+        let n = shape.facets[0].len();
+        debug_assert!(shape.facets.iter().all(|f| f.len() == n));
+        let mut vertices = vec![VertexId(0); self.facet_halves.len() * n];
+        let mut edges = vec![EdgeId(0); vertices.len()];
+        let cell_edges = &self.cell_edges;
+        vertices
+            .par_chunks_mut(n)
+            .zip(edges.par_chunks_mut(n))
+            .zip(&self.facet_halves)
             .with_min_len(1 << 12)
-            .flat_map_iter(|&[s, _]| {
+            .for_each(|((vs, es), &[s, _])| {
                 let (c, f) = (s as usize / fpc, s as usize % fpc);
                 let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
-                shape.facets[f].iter().map(move |&i| corners[i])
-            })
-            .collect();
-        self.facet_edges = self
-            .facet_halves
-            .par_iter()
-            .with_min_len(1 << 12)
-            .flat_map_iter(|&[s, _]| {
-                let (c, f) = (s as usize / fpc, s as usize % fpc);
-                let edges = &self.cell_edges[c * epc..(c + 1) * epc];
-                shape.facet_edges[f].iter().map(move |&le| edges[le])
-            })
-            .collect();
+                for (v, &i) in vs.iter_mut().zip(shape.facets[f]) {
+                    *v = corners[i];
+                }
+                let own = &cell_edges[c * epc..(c + 1) * epc];
+                for (e, &le) in es.iter_mut().zip(shape.facet_edges[f]) {
+                    *e = own[le];
+                }
+            });
+        self.facet_vertices = vertices;
+        self.facet_edges = edges;
     }
 
     /// Order the facets and cells around every edge, counter-clockwise about
@@ -453,6 +461,64 @@ fn first_non_manifold_vertex(
         })
         .min();
     bad.map(VertexId::new)
+}
+
+/// [`first_non_manifold_vertex`] for tets, in one pass over the facet
+/// pairs instead of a search around every vertex: each tet's corners
+/// (`4 · tet + k`) are joined, in a union-find, to the corners at the same
+/// vertices of the tet across each of its facets; a vertex's tets are
+/// connected through facets at it exactly when all its corners end in one
+/// set. `None` when a tet repeats a vertex (the general path takes those).
+fn first_non_manifold_tet_vertex(
+    cells: &[VertexId],
+    across: &[u32],
+    vertex_count: usize,
+) -> Option<Option<VertexId>> {
+    let repeats = |q: &[VertexId]| (0..4).any(|i| (i + 1..4).any(|j| q[i] == q[j]));
+    if cells.chunks_exact(4).any(repeats) {
+        return None;
+    }
+    let mut parent: Vec<u32> = (0..cells.len() as u32).collect();
+    for (s, &other) in across.iter().enumerate() {
+        if other == NO_CELL || (other as usize) < s {
+            continue;
+        }
+        let (c, f) = (s / 4, s % 4);
+        let g = &cells[4 * (other as usize / 4)..][..4];
+        for k in (0..4).filter(|&k| k != f) {
+            // The corner of the other tet at the same vertex (a paired facet
+            // has the same corners).
+            if let Some(j) = g.iter().position(|&w| w == cells[4 * c + k]) {
+                let a = union_find_root(&mut parent, (4 * c + k) as u32);
+                let b = union_find_root(&mut parent, (other & !3) + j as u32);
+                parent[a.max(b) as usize] = a.min(b);
+            }
+        }
+    }
+    // Per vertex, the set of the first corner met at it.
+    let mut first = vec![u32::MAX; vertex_count];
+    let mut bad: Option<usize> = None;
+    for (s, v) in cells.iter().enumerate() {
+        let root = union_find_root(&mut parent, s as u32);
+        let seen = &mut first[v.index()];
+        if *seen == u32::MAX {
+            *seen = root;
+        } else if *seen != root {
+            bad = Some(bad.map_or(v.index(), |b| b.min(v.index())));
+        }
+    }
+    Some(bad.map(VertexId::new))
+}
+
+/// The root of `x`'s set in the union-find `parent` (a root is its own
+/// parent), halving the path on the way.
+fn union_find_root(parent: &mut [u32], mut x: u32) -> u32 {
+    while parent[x as usize] != x {
+        let up = parent[parent[x as usize] as usize];
+        parent[x as usize] = up;
+        x = up;
+    }
+    x
 }
 
 /// The most vertices a parallel task of the passes around vertices takes.
@@ -775,6 +841,65 @@ mod tests {
         let crowded_error = pair(&SHAPE, &crowded);
         assert!(crowded_error.is_err());
         assert_eq!(crowded_error, pair(&general, &crowded));
+    }
+
+    /// The tets' union-find finds the non-manifold vertex the general search
+    /// around each vertex finds (the tet's tables without
+    /// `facet_opposite_corner` take it): on a tetrahedralized mesh joined to
+    /// a renumbered copy of itself at one vertex or two (lowest, highest,
+    /// in between; two far apart or along an edge, a non-manifold edge
+    /// instead), and with a tet that repeats a vertex.
+    #[test]
+    fn tets_find_non_manifold_vertices_as_the_general_path_does() {
+        use crate::ids::VertexId;
+        use crate::shapes::tet::SHAPE;
+        use std::path::Path;
+        let general = super::Shape {
+            facet_opposite_corner: false,
+            ..SHAPE
+        };
+        let mesh = bracket().hex_mesh(2).unwrap();
+        let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());
+        let nv = raw.positions.len() as u32;
+        let cells: Vec<VertexId> = raw.tets.iter().flatten().map(|&v| VertexId(v)).collect();
+        let build = |shape: &super::Shape, cells: &[VertexId]| {
+            let n = 1 + cells.iter().map(|v| v.index()).max().unwrap();
+            super::Connectivity::build(shape, cells, n, Path::new("t"), &|v| v.index())
+                .map(|c| format!("{c:?}"))
+                .map_err(|e| e.to_string())
+        };
+        assert!(build(&SHAPE, &cells).is_ok());
+        assert_eq!(build(&SHAPE, &cells), build(&general, &cells));
+        // The copy's vertices run backwards from `2 nv`, but for those
+        // shared with the original.
+        let joined = |shared: &[u32]| {
+            let mut all = cells.clone();
+            all.extend(cells.iter().map(|&v| match shared.contains(&v.0) {
+                true => v,
+                false => VertexId(2 * nv - 1 - v.0),
+            }));
+            all
+        };
+        let far = *raw.tets.last().unwrap();
+        let edge = raw.tets[0];
+        let mut vertex_errors = 0;
+        for shared in [
+            vec![0],
+            vec![nv - 1],
+            vec![nv / 2],
+            vec![raw.tets[0][0], far[3]],
+            vec![edge[0], edge[1]],
+        ] {
+            let cells = joined(&shared);
+            let error = build(&SHAPE, &cells);
+            assert!(error.is_err(), "{shared:?}");
+            vertex_errors += usize::from(error.as_ref().unwrap_err().contains("vertex"));
+            assert_eq!(error, build(&general, &cells), "{shared:?}");
+        }
+        assert_eq!(vertex_errors, 4);
+        let mut repeating = joined(&[nv / 2]);
+        repeating[1] = repeating[0];
+        assert_eq!(build(&SHAPE, &repeating), build(&general, &repeating));
     }
 
     /// A hex mesh derives its facets' vertices and edges from their first
