@@ -102,7 +102,7 @@ impl<'a> Lexer<'a> {
     /// line. The result is what token-by-token reading gives, and the lexer
     /// ends where it would (after the last entry's last token). Allocation
     /// grows with the lines actually there, whatever `n` says.
-    pub fn parallel_lines<T: Send>(
+    pub fn parallel_lines<T: Send + Default>(
         &mut self,
         n: usize,
         tokens: usize,
@@ -117,7 +117,7 @@ impl<'a> Lexer<'a> {
     /// [`Lexer::parallel_lines`] in chunks of `lines_per_chunk` lines (for
     /// lines that take long to parse), `parse` given a state of its own per
     /// chunk (made by `S::default`, for what lines of one chunk share).
-    pub fn parallel_lines_in<S: Default, T: Send>(
+    pub fn parallel_lines_in<S: Default, T: Send + Default>(
         &mut self,
         n: usize,
         tokens: usize,
@@ -153,31 +153,32 @@ impl<'a> Lexer<'a> {
         }
         starts.push(line_end + 1);
         let text = self.text;
-        let chunks: Option<Vec<Vec<T>>> = starts
-            .par_windows(2)
-            .map(|w| {
+        // Every chunk but the last has exactly `lines_per_chunk` lines: each
+        // fills its own part of the result, in place.
+        let mut all: Vec<T> = Vec::with_capacity(n);
+        all.resize_with(n, T::default);
+        let read = all
+            .par_chunks_mut(lines_per_chunk.max(1))
+            .zip(starts.par_windows(2))
+            .all(|(out, w)| {
                 let chunk = &text[w[0]..(w[1] - 1).min(text.len())];
-                // Every chunk but the last has exactly this many lines.
-                let mut out = Vec::with_capacity(lines_per_chunk.min(n));
                 let mut fields = [""; MAX_LINE_TOKENS];
                 let mut state = S::default();
                 let mut at = 0;
-                loop {
+                for slot in out {
                     if !line_fields(chunk, &mut at, &mut fields[..tokens]) {
-                        return None;
+                        return false;
                     }
-                    out.push(parse(&mut state, &fields[..tokens])?);
-                    if at == chunk.len() {
-                        return Some(out);
+                    match parse(&mut state, &fields[..tokens]) {
+                        Some(value) => *slot = value,
+                        None => return false,
                     }
                     at += 1;
                 }
-            })
-            .collect();
-        let chunks = chunks?;
-        let mut all = Vec::with_capacity(n);
-        for chunk in chunks {
-            all.extend(chunk);
+                true
+            });
+        if !read {
+            return None;
         }
         // After the last token of the last line, as token-by-token reading.
         let mut end = line_end;
@@ -322,15 +323,29 @@ fn line_fields<'a>(text: &'a str, at: &mut usize, fields: &mut [&'a str]) -> boo
             return count == fields.len();
         }
         let start = i;
-        while i < bytes.len() && !bytes[i].is_ascii_whitespace() {
-            i += 1;
-        }
+        i = token_end(bytes, i);
         if count == fields.len() {
             return false;
         }
         // Both ends are at ASCII bytes or the end: char boundaries.
         fields[count] = &text[start..i];
         count += 1;
+    }
+}
+
+/// The end of the token starting at `bytes[i]`: the first ASCII whitespace
+/// byte after it, or the end. Bytes above a space are never whitespace, so
+/// only the others are told apart.
+#[inline]
+fn token_end(bytes: &[u8], mut i: usize) -> usize {
+    loop {
+        while i < bytes.len() && bytes[i] > b' ' {
+            i += 1;
+        }
+        if i == bytes.len() || bytes[i].is_ascii_whitespace() {
+            return i;
+        }
+        i += 1;
     }
 }
 
@@ -343,7 +358,14 @@ pub fn float(token: &str) -> Option<f64> {
 /// A token as a 0-based index into `count` elements, written `base`-based,
 /// as [`Lexer::expect_index`] accepts it.
 pub fn index(token: &str, base: i64, count: usize) -> Option<u32> {
-    let zero_based = token.parse::<i64>().ok()?.checked_sub(base)?;
+    let b = token.as_bytes();
+    // Up to 18 digits (no sign) read as `i64` does, without its checks.
+    let value = if !b.is_empty() && b.len() <= 18 && b.iter().all(u8::is_ascii_digit) {
+        b.iter().fold(0i64, |n, &d| n * 10 + i64::from(d - b'0'))
+    } else {
+        token.parse::<i64>().ok()?
+    };
+    let zero_based = value.checked_sub(base)?;
     (zero_based >= 0 && (zero_based as u64) < count as u64).then_some(zero_based as u32)
 }
 
