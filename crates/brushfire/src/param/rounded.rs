@@ -62,8 +62,8 @@ impl RoundedCorners {
 
 /// `a − b` in the filter from each value's rounding and whether it is
 /// exact. Equal values have equal roundings and flags: two exact ones
-/// subtract to an exact zero, and only two inexact ones need their exact
-/// values compared.
+/// subtract to an exact zero, and only two inexact ones with the same
+/// rounding need their exact values compared.
 fn kept_difference(
     (va, ea, a): (f64, bool, &Rational),
     (vb, eb, b): (f64, bool, &Rational),
@@ -75,7 +75,7 @@ fn kept_difference(
             Approx::rounding(v)
         }
     };
-    if !ea && !eb && a == b {
+    if !ea && !eb && va == vb && a == b {
         return Approx::ZERO;
     }
     approx(va, ea) - approx(vb, eb)

@@ -86,6 +86,15 @@ fn int_quadrant(d: [i64; 3], (x, y): &([i64; 3], [i64; 3])) -> u32 {
     )
 }
 
+/// [`quadrant`] in the filter, each sign by [`Approx::dot_sign`]; `None`
+/// when a sign is unknown.
+fn filtered_quadrant(d: &V3<Approx>, (x, y): &(V3<Approx>, V3<Approx>)) -> Option<u32> {
+    Some(quadrant_of_signs(
+        Approx::dot_sign(d, x)?,
+        Approx::dot_sign(d, y)?,
+    ))
+}
+
 /// Sweep `count` consecutive cells of `e`'s fan from `cells[first]`,
 /// counter-clockwise. A full turn around an interior edge (`count` = all its
 /// cells) also crosses the last facet back into the first cell. Each cell's
@@ -171,7 +180,7 @@ pub fn sweep_with<M: CellMesh>(
             }
             None => spoke::<M, Approx>(mesh, c, corners),
         };
-        quadrant(&to_first.apply_to(&d), filtered).unwrap_or_else(|| {
+        filtered_quadrant(&to_first.apply_to(&d), filtered).unwrap_or_else(|| {
             let axes = exact
                 .get_or_init(|| frame(&difference_rounded::<Rational>(&p1, &p0, r1, r0), least));
             let d = to_first.apply_to(&spoke::<M, Rational>(mesh, c, corners));
