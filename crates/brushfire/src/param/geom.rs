@@ -442,7 +442,9 @@ pub fn frame<T: Field>(t: &V3<T>, least: usize) -> (V3<T>, V3<T>) {
 
 /// The quadrant of a direction in the frame `(x, y)`: 0 for angles in
 /// [0°, 90°), 1 for [90°, 180°), and so on; `None` when the field cannot
-/// tell a sign.
+/// tell a sign. The reference the sweeps' own quadrant tests (filtered,
+/// in `i64`, in big integers) are tested against.
+#[cfg(test)]
 pub fn quadrant<T: Field>(d: &V3<T>, (x, y): &(V3<T>, V3<T>)) -> Option<u32> {
     Some(quadrant_of_signs(
         vdot(d, x).sign_of()?,
@@ -451,7 +453,7 @@ pub fn quadrant<T: Field>(d: &V3<T>, (x, y): &(V3<T>, V3<T>)) -> Option<u32> {
 }
 
 /// The quadrant of a direction whose coordinates in a frame have the signs
-/// `a` and `b` (see [`quadrant`]).
+/// `a` and `b` (see `quadrant`).
 pub fn quadrant_of_signs(a: i32, b: i32) -> u32 {
     match (a, b) {
         (1, 0 | 1) => 0,

@@ -1,12 +1,13 @@
 //! The parametric angle swept around an edge, counted exactly in quarter
 //! turns, and the rotation accumulated on the way.
 
-use super::geom::{difference_rounded, frame, quadrant, quadrant_of_signs, small_units, V3};
+use super::geom::{difference_rounded, frame, quadrant_of_signs, small_units, V3};
 use super::rounded::RoundedCorners;
 use crate::cells::CellMesh;
-use crate::exact::{Approx, Field, Rational};
+use crate::exact::{over_common_denominator, Approx, Field, Rational};
 use crate::frame::{Axis, Dir, Rotation};
 use crate::ids::{CellId, EdgeId, FacetId, VertexId};
+use num_bigint::{BigInt, Sign};
 
 /// What a sweep around an edge found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,7 +78,7 @@ fn int_frame(t: [i64; 3], least: usize) -> ([i64; 3], [i64; 3]) {
     (x, y)
 }
 
-/// [`quadrant`] of an integer direction (below `2^16` in magnitude) in an
+/// `geom::quadrant` of an integer direction (below `2^16` in magnitude) in an
 /// [`int_frame`], exactly.
 fn int_quadrant(d: [i64; 3], (x, y): &([i64; 3], [i64; 3])) -> u32 {
     quadrant_of_signs(
@@ -86,7 +87,47 @@ fn int_quadrant(d: [i64; 3], (x, y): &([i64; 3], [i64; 3])) -> u32 {
     )
 }
 
-/// [`quadrant`] in the filter, each sign by [`Approx::dot_sign`]; `None`
+/// `a − b` times a positive integer, in integers: both points over their
+/// common denominator, whose numerators are then subtracted. Scaling a
+/// direction by a positive factor keeps every sign `geom::quadrant` reads, so
+/// the exact fallback needs no reduced rational at each operation.
+fn scaled_difference(a: &[Rational; 3], b: &[Rational; 3]) -> [BigInt; 3] {
+    let (n, _) = over_common_denominator(&[&a[0], &a[1], &a[2], &b[0], &b[1], &b[2]]);
+    std::array::from_fn(|i| &n[i] - &n[i + 3])
+}
+
+/// `a × b` in big integers.
+fn big_cross(a: &[BigInt; 3], b: &[BigInt; 3]) -> [BigInt; 3] {
+    [
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+/// The sign of `a · b` in big integers.
+fn big_dot_sign(a: &[BigInt; 3], b: &[BigInt; 3]) -> i32 {
+    match (&a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]).sign() {
+        Sign::Minus => -1,
+        Sign::NoSign => 0,
+        Sign::Plus => 1,
+    }
+}
+
+/// [`frame`] of an edge direction `t` in big integers: the same vectors.
+fn big_frame(t: &[BigInt; 3], least: usize) -> ([BigInt; 3], [BigInt; 3]) {
+    let e: [BigInt; 3] = std::array::from_fn(|i| BigInt::from(u8::from(i == least)));
+    let x = big_cross(t, &e);
+    let y = big_cross(t, &x);
+    (x, y)
+}
+
+/// `geom::quadrant` of a direction in a [`big_frame`], exactly.
+fn big_quadrant(d: &[BigInt; 3], (x, y): &([BigInt; 3], [BigInt; 3])) -> u32 {
+    quadrant_of_signs(big_dot_sign(d, x), big_dot_sign(d, y))
+}
+
+/// `geom::quadrant` in the filter, each sign by [`Approx::dot_sign`]; `None`
 /// when a sign is unknown.
 fn filtered_quadrant(d: &V3<Approx>, (x, y): &(V3<Approx>, V3<Approx>)) -> Option<u32> {
     Some(quadrant_of_signs(
@@ -181,10 +222,10 @@ pub fn sweep_with<M: CellMesh>(
             None => spoke::<M, Approx>(mesh, c, corners),
         };
         filtered_quadrant(&to_first.apply_to(&d), filtered).unwrap_or_else(|| {
-            let axes = exact
-                .get_or_init(|| frame(&difference_rounded::<Rational>(&p1, &p0, r1, r0), least));
-            let d = to_first.apply_to(&spoke::<M, Rational>(mesh, c, corners));
-            quadrant(&d, axes).expect("exact signs are always known")
+            let axes = exact.get_or_init(|| big_frame(&scaled_difference(&p1, &p0), least));
+            let (kw, k0) = corners;
+            let d = scaled_difference(&mesh.corner_param(c, kw), &mesh.corner_param(c, k0));
+            big_quadrant(&to_first.apply_to(&d), axes)
         })
     };
     let mut to_first = Rotation::IDENTITY;
@@ -254,7 +295,7 @@ pub fn quarter_turns_about(d: Dir, turns: u32) -> Rotation {
 mod tests {
     use super::*;
     use crate::generate;
-    use crate::param::geom::{small_difference, sub};
+    use crate::param::geom::{quadrant, small_difference, sub};
 
     mod random {
         use super::*;
@@ -293,6 +334,49 @@ mod tests {
                 let axes = frame::<Rational>(&crate::param::geom::sub(&pb, &pa), least);
                 let want = quadrant(&crate::param::geom::sub(&pw, &pv), &axes).unwrap();
                 prop_assert_eq!(int_quadrant(d, &int_frame(t, least)), want);
+            }
+        }
+    }
+
+    mod wide {
+        use super::*;
+        use proptest::prelude::*;
+
+        /// Coordinates as wide parametrizations have them: zeros, small
+        /// dyadics, thirds and ~90-bit non-dyadic values, often equal.
+        fn coordinate() -> impl Strategy<Value = Rational> {
+            let wide = |n: i64, twos: u32| {
+                let den = num_bigint::BigInt::from(3u8).pow(20) << twos;
+                Rational::from_big(num_bigint::BigInt::from(n) * (1i64 << 40) + 1, den).unwrap()
+            };
+            prop_oneof![
+                Just(Rational::ZERO),
+                Just(Rational::ONE),
+                (-8i64..8).prop_map(|n| Rational::new(n, 4).unwrap()),
+                (-64i64..64).prop_map(|n| Rational::new(n, 3).unwrap()),
+                (-1000i64..1000, 20u32..60).prop_map(move |(n, t)| wide(n, t)),
+            ]
+        }
+
+        fn point() -> impl Strategy<Value = [Rational; 3]> {
+            [coordinate(), coordinate(), coordinate()]
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(2000))]
+
+            /// The fallback's integer frame and quadrant are the exact
+            /// rational ones scaled by positive factors: the same quadrant,
+            /// for degenerate directions too (equal points, spokes along
+            /// the frame's axes).
+            #[test]
+            fn big_integer_quadrants_match_rational_ones(
+                a in point(), b in point(), v in point(), w in point(), least in 0usize..3,
+            ) {
+                let axes = frame::<Rational>(&crate::param::geom::sub(&b, &a), least);
+                let want = quadrant(&crate::param::geom::sub(&w, &v), &axes).unwrap();
+                let big = big_frame(&scaled_difference(&b, &a), least);
+                prop_assert_eq!(big_quadrant(&scaled_difference(&w, &v), &big), want);
             }
         }
     }
