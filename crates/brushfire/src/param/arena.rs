@@ -239,14 +239,21 @@ impl Arena {
 
     /// The other two corners of tet `t`, which has edge `e`.
     pub fn others(&self, t: u32, e: Edge) -> Result<[u32; 2], InternalError> {
-        let others: Vec<u32> = self.tets[t as usize]
-            .iter()
-            .copied()
-            .filter(|x| !e.contains(x))
-            .collect();
-        match others[..] {
-            [x, y] => Ok([x, y]),
-            _ => Err(broken(format!("tet {t} does not have edge {e:?}"))),
+        let (mut others, mut count) = ([0; 2], 0);
+        for &x in &self.tets[t as usize] {
+            if !e.contains(&x) {
+                if count == 2 {
+                    count = 3;
+                    break;
+                }
+                others[count] = x;
+                count += 1;
+            }
+        }
+        if count == 2 {
+            Ok(others)
+        } else {
+            Err(broken(format!("tet {t} does not have edge {e:?}")))
         }
     }
 

@@ -100,9 +100,12 @@ fn seed_with(
         for v in tet {
             let value = fire.arena.param(t, v)?[k].clone();
             let others: Vec<u32> = tet.iter().copied().filter(|&x| x != v).collect();
+            // The side of the plane each other corner is on, by comparison
+            // (a filter on doubles, exact when close), not the sign of a
+            // difference, which reduces a wide value.
             let mut signs = Vec::with_capacity(3);
             for &x in &others {
-                signs.push((&fire.arena.param(t, x)?[k] - &value).signum());
+                signs.push(fire.arena.param(t, x)?[k].cmp(&value) as i32);
             }
             let in_plane = signs.iter().filter(|&&s| s == 0).count() == 2;
             let crosses = signs.contains(&1) && signs.contains(&-1);
