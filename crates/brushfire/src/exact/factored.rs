@@ -16,6 +16,7 @@
 use num_bigint::{BigInt, BigUint};
 use num_traits::{One, ToPrimitive, Zero};
 
+use super::fixed::Fixed;
 use super::gcd::{gcd, gcd_u128};
 use super::rational::remainder;
 use super::Rational;
@@ -390,6 +391,128 @@ pub fn homogeneous_words<const N: usize>(
     Some((nums, w, den))
 }
 
+/// [`homogeneous`] of a point in `L`-limb stack integers (the same
+/// coordinates and weight, `[n_0, n_1, n_2, w]`), with no allocation: for
+/// a split point, whose coordinates share one odd denominator part (or
+/// have none, on an iso-plane), `w` is their least common denominator.
+/// `None` when a value's parts need more than `L` limbs or an entry is not
+/// below `2^(64L − 2)` in magnitude.
+pub fn homogeneous_fixed<const L: usize>(x: [&Rational; 3]) -> Option<[Fixed<L>; 4]> {
+    let mut parts = [(false, [0u64; L], [0u64; L], 0u32); 3];
+    let mut odd = [[0u64; L]; 3];
+    let (mut count, mut twos) = (0, 0);
+    for (part, v) in parts.iter_mut().zip(x) {
+        let (negative, num, den) = v.limbs::<L>()?;
+        let k = limbs::trailing_zeros(&den);
+        let o = limbs::shr(&den, k);
+        if !limbs::is_one(&o) && !odd[..count].contains(&o) {
+            odd[count] = o;
+            count += 1;
+        }
+        twos = twos.max(k);
+        *part = (negative, num, o, k);
+    }
+    let odd = &odd[..count];
+    let mut w = [0u64; L];
+    w[0] = 1;
+    for f in odd {
+        w = limbs::mul(&w, f)?;
+    }
+    let mut out = [Fixed::from_magnitude(false, limbs::shl(&w, twos)?)?; 4];
+    for (o, (negative, num, own, k)) in out.iter_mut().zip(&parts) {
+        let mut n = limbs::shl(num, twos - k)?;
+        for f in odd.iter().filter(|&f| f != own) {
+            n = limbs::mul(&n, f)?;
+        }
+        *o = Fixed::from_magnitude(*negative, n)?;
+    }
+    Some(out)
+}
+
+/// Unsigned integers as `L` little-endian 64-bit limbs.
+mod limbs {
+    /// The number of trailing zero bits of a nonzero `x`.
+    pub fn trailing_zeros<const L: usize>(x: &[u64; L]) -> u32 {
+        let mut count = 0;
+        for &w in x {
+            if w != 0 {
+                return count + w.trailing_zeros();
+            }
+            count += 64;
+        }
+        count
+    }
+
+    /// True when `x` is 1.
+    pub fn is_one<const L: usize>(x: &[u64; L]) -> bool {
+        x[0] == 1 && x[1..].iter().all(|&w| w == 0)
+    }
+
+    /// `x >> k`, for `k < 64 L`.
+    pub fn shr<const L: usize>(x: &[u64; L], k: u32) -> [u64; L] {
+        let (words, bits) = ((k / 64) as usize, k % 64);
+        let mut out = [0u64; L];
+        for i in 0..L - words {
+            let low = x[i + words] >> bits;
+            let high = match x.get(i + words + 1) {
+                Some(&h) if bits > 0 => h << (64 - bits),
+                _ => 0,
+            };
+            out[i] = low | high;
+        }
+        out
+    }
+
+    /// `x << k`, when it fits `L` limbs.
+    pub fn shl<const L: usize>(x: &[u64; L], k: u32) -> Option<[u64; L]> {
+        let (words, bits) = ((k / 64) as usize, k % 64);
+        let used = x
+            .iter()
+            .rposition(|&w| w != 0)
+            .map_or(0, |top| 64 * top as u32 + 64 - x[top].leading_zeros());
+        if used + k > 64 * L as u32 {
+            return if used == 0 { Some([0; L]) } else { None };
+        }
+        let mut out = [0u64; L];
+        for i in (words..L).rev() {
+            let low = x[i - words] << bits;
+            let carry = match i.checked_sub(words + 1) {
+                Some(j) if bits > 0 => x[j] >> (64 - bits),
+                _ => 0,
+            };
+            out[i] = low | carry;
+        }
+        Some(out)
+    }
+
+    /// `x · y`, when it fits `L` limbs.
+    pub fn mul<const L: usize>(x: &[u64; L], y: &[u64; L]) -> Option<[u64; L]> {
+        let mut out = [0u64; L];
+        for (i, &a) in x.iter().enumerate() {
+            if a == 0 {
+                continue;
+            }
+            let mut carry = 0u128;
+            for (j, &b) in y.iter().enumerate() {
+                let t = u128::from(a) * u128::from(b) + carry;
+                if i + j >= L {
+                    if t != 0 {
+                        return None;
+                    }
+                    continue;
+                }
+                let t = t + u128::from(out[i + j]);
+                out[i + j] = t as u64;
+                carry = t >> 64;
+            }
+            if carry != 0 {
+                return None;
+            }
+        }
+        Some(out)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -538,6 +661,61 @@ mod tests {
                         || p.iter().any(|v| v.i128_parts().is_none())
                 ),
             }
+        }
+
+        #[test]
+        fn stack_homogeneous_coordinates_agree_with_big_ones(
+            x in fraction(), y in fraction(), z in fraction(), shared in 0u8..4
+        ) {
+            // Coordinates over one denominator but for powers of two, as a
+            // split point's are, or over any.
+            let x = x.to_rational();
+            let over_x = |f: &Fraction, twos: usize| {
+                let (_, d) = x.big_parts();
+                Rational::from_big(f.num.clone(), d << twos).expect("nonzero")
+            };
+            let (y, z) = match shared {
+                0 => (over_x(&y, 3), over_x(&z, 0)),
+                1 => (over_x(&y, 0), Rational::new(5, 64).expect("nonzero")),
+                _ => (y.to_rational(), z.to_rational()),
+            };
+            let (n, w, _) = homogeneous([&x, &y, &z]);
+            let fits = |v: &BigInt| v.bits() <= 254;
+            let parts_fit = [&x, &y, &z].iter().all(|v| {
+                let (a, b) = v.big_parts();
+                a.bits() <= 256 && b.bits() <= 256
+            });
+            match homogeneous_fixed::<4>([&x, &y, &z]) {
+                Some(h) => {
+                    prop_assert_eq!(h.map(Fixed::to_bigint), [n[0].clone(), n[1].clone(), n[2].clone(), w]);
+                }
+                None => prop_assert!(!parts_fit || !fits(&w) || !n.iter().all(fits)),
+            }
+        }
+
+        #[test]
+        fn limb_arithmetic_matches_big_integers(
+            a in any::<[u64; 3]>(), b in any::<[u64; 3]>(), k in 0u32..192, top in 0u8..3
+        ) {
+            let big = |x: &[u64; 3]| x.iter().rev().fold(BigUint::zero(), |s, &d| (s << 64) + d);
+            let mut a = a;
+            // Short values too, so that products and shifts fit.
+            for w in a.iter_mut().skip(usize::from(top) + 1) {
+                *w = 0;
+            }
+            let mut b = b;
+            b[2] = 0;
+            let limit = BigUint::one() << 192;
+            let (x, y) = (big(&a), big(&b));
+            prop_assert_eq!(limbs::shl(&a, k).map(|r| big(&r)),
+                Some(&x << k).filter(|r| *r < limit));
+            prop_assert_eq!(big(&limbs::shr(&a, k)), &x >> k);
+            prop_assert_eq!(limbs::mul(&a, &b).map(|r| big(&r)),
+                Some(&x * &y).filter(|r| *r < limit));
+            if !x.is_zero() {
+                prop_assert_eq!(u64::from(limbs::trailing_zeros(&a)), x.trailing_zeros().unwrap());
+            }
+            prop_assert_eq!(limbs::is_one(&a), x.is_one());
         }
 
         #[test]

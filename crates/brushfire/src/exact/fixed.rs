@@ -25,6 +25,15 @@ impl<const L: usize> Fixed<L> {
         self.0[L - 1] >> 63 == 1
     }
 
+    /// The sign: −1, 0 or 1.
+    pub fn signum(&self) -> i32 {
+        if self.is_negative() {
+            -1
+        } else {
+            i32::from(self.0.iter().any(|&w| w != 0))
+        }
+    }
+
     /// `x`, when its magnitude is below `2^(64L − 2)` (so that the
     /// determinants of such entries fit their result limbs).
     pub fn from_bigint(x: &BigInt) -> Option<Self> {
@@ -41,6 +50,16 @@ impl<const L: usize> Fixed<L> {
         } else {
             value
         })
+    }
+
+    /// `±magnitude` (negative when `negative`), when the magnitude is below
+    /// `2^(64L − 2)`, as [`Fixed::from_bigint`] bounds it.
+    pub fn from_magnitude(negative: bool, magnitude: [u64; L]) -> Option<Self> {
+        if magnitude[L - 1] >> 62 != 0 {
+            return None;
+        }
+        let value = Fixed(magnitude);
+        Some(if negative { value.neg() } else { value })
     }
 
     /// `self + other`, wrapping.
@@ -148,6 +167,7 @@ mod tests {
                 .mul::<2, 4>(Fixed::<2>::from_i128(sb))
                 .sub(Fixed::<2>::from_i128(sc).mul(Fixed::<2>::from_i128(sd)));
             prop_assert_eq!(m.to_bigint(), big(sa) * big(sb) - big(sc) * big(sd));
+            prop_assert_eq!(p.signum(), (big(a) * big(b)).cmp(&big(0)) as i32);
             let r: Fixed<8> = p.mul(q);
             prop_assert_eq!(r.to_bigint(), big(a) * big(b) * big(c) * big(d));
             let s: Fixed<8> = x.mul::<4, 8>(q).add(Fixed::from_i128(a)).neg();

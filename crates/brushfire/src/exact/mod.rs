@@ -9,7 +9,9 @@ mod rational;
 mod sum;
 mod word;
 
-pub use factored::{homogeneous, homogeneous_words, Denominator, Fraction, FractionSum};
+pub use factored::{
+    homogeneous, homogeneous_fixed, homogeneous_words, Denominator, Fraction, FractionSum,
+};
 pub use filter::{decide, Approx, Field};
 pub use fixed::Fixed;
 pub use parse::{ParseError, MAX_DIGITS};

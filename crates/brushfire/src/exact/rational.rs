@@ -179,6 +179,38 @@ impl Rational {
         Rational(Repr::Big(Arc::new(r)))
     }
 
+    /// The numerator's sign (true when negative) and the magnitudes of the
+    /// numerator and the denominator as `L` little-endian 64-bit limbs,
+    /// read in place; `None` when either needs more limbs.
+    pub(super) fn limbs<const L: usize>(&self) -> Option<(bool, [u64; L], [u64; L])> {
+        let (mut num, mut den) = ([0u64; L], [0u64; L]);
+        match &self.0 {
+            Repr::Small { num: n, den: d } => {
+                if L == 0 {
+                    return None;
+                }
+                num[0] = n.unsigned_abs();
+                den[0] = d.get() as u64;
+                Some((*n < 0, num, den))
+            }
+            Repr::Big(b) => {
+                let fill = |out: &mut [u64; L], x: &num_bigint::BigUint| {
+                    let digits = x.iter_u64_digits();
+                    if digits.len() > L {
+                        return false;
+                    }
+                    for (o, d) in out.iter_mut().zip(digits) {
+                        *o = d;
+                    }
+                    true
+                };
+                let ok =
+                    fill(&mut num, b.numer().magnitude()) && fill(&mut den, b.denom().magnitude());
+                ok.then_some((b.numer().is_negative(), num, den))
+            }
+        }
+    }
+
     /// `(n, odd, k)` with `self == n / (odd · 2^k)` and `odd` odd.
     pub(super) fn odd_and_twos(&self) -> (BigInt, num_bigint::BigUint, u64) {
         match &self.0 {

@@ -6,8 +6,8 @@ use num_bigint::{BigInt, BigUint};
 use num_traits::Zero;
 
 use crate::exact::{
-    decide, homogeneous, homogeneous_words, over_word_denominator, over_word_power, Approx,
-    Denominator, Field, Fixed, Fraction, Rational,
+    decide, homogeneous, homogeneous_fixed, homogeneous_words, over_word_denominator,
+    over_word_power, Approx, Denominator, Field, Fixed, Fraction, Rational,
 };
 use crate::frame::{Rotation, Transition};
 
@@ -283,7 +283,10 @@ fn wide_area2(a: &P3, b: &P3, c: &P3, i: usize, j: usize) -> Fraction {
 /// `m` is such a point exactly when `m̂ = a p̂ + b q̂` with `a, b > 0`: `a`
 /// and `b` are solved (times a nonzero 2×2 minor of `p̂`, `q̂`) from one
 /// coordinate and the weight, and the other two coordinates checked. Only
-/// products of integers, no gcd.
+/// products of integers, no gcd: in machine words when the three points
+/// share a word denominator, else in stack integers of four or eight limbs
+/// when the homogeneous coordinates fit them (see [`homogeneous_fixed`]),
+/// else in big integers.
 pub fn on_open_segment(p: &P3, q: &P3, m: &P3) -> bool {
     let values: [&Rational; 9] = std::array::from_fn(|k| [p, q, m][k / 3].each_ref()[k % 3]);
     if let Some((n, _)) = over_word_denominator(values) {
@@ -291,24 +294,68 @@ pub fn on_open_segment(p: &P3, q: &P3, m: &P3) -> bool {
             return inside;
         }
     }
-    let [hp, hq, hm] = [p, q, m].map(|x| homogeneous([&x[0], &x[1], &x[2]]));
-    let (wp, wq, wm) = (&hp.1, &hq.1, &hm.1);
+    let stack = [p, q, m].map(|x| homogeneous_fixed::<4>([&x[0], &x[1], &x[2]]));
+    if let [Some(hp), Some(hq), Some(hm)] = stack {
+        return fixed_on_open_segment::<4, 8, 12>(&[hp, hq, hm]);
+    }
+    let stack = [p, q, m].map(|x| homogeneous_fixed::<8>([&x[0], &x[1], &x[2]]));
+    if let [Some(hp), Some(hq), Some(hm)] = stack {
+        return fixed_on_open_segment::<8, 16, 24>(&[hp, hq, hm]);
+    }
+    let rows = [p, q, m].map(|x| {
+        let ([a, b, c], w, _) = homogeneous([&x[0], &x[1], &x[2]]);
+        [a, b, c, w]
+    });
+    big_on_open_segment(&rows)
+}
+
+/// [`on_open_segment`] of homogeneous points `p̂, q̂, m̂` (rows: three
+/// coordinates times the weight, then the weight), in big integers.
+fn big_on_open_segment([hp, hq, hm]: &[[BigInt; 4]; 3]) -> bool {
+    let (wp, wq, wm) = (&hp[3], &hq[3], &hm[3]);
     // A coordinate along which p and q differ: the minor of that coordinate
     // and the weight is nonzero.
     let Some((i, det)) = (0..3)
-        .map(|i| (i, &hp.0[i] * wq - wp * &hq.0[i]))
+        .map(|i| (i, &hp[i] * wq - wp * &hq[i]))
         .find(|(_, det)| !det.is_zero())
     else {
         return false;
     };
-    let a = &hm.0[i] * wq - wm * &hq.0[i];
-    let b = wm * &hp.0[i] - wp * &hm.0[i];
+    let a = &hm[i] * wq - wm * &hq[i];
+    let b = wm * &hp[i] - wp * &hm[i];
     let positive = det.sign();
     a.sign() == positive
         && b.sign() == positive
         && (0..3)
             .filter(|&k| k != i)
-            .all(|k| &hm.0[k] * &det == &a * &hp.0[k] + &b * &hq.0[k])
+            .all(|k| &hm[k] * &det == &a * &hp[k] + &b * &hq[k])
+}
+
+/// [`big_on_open_segment`] in `L`-limb stack integers, for entries below
+/// `2^(64L − 2)` in magnitude: the minors (`M = 2L` limbs) are below
+/// `2^(128L − 3)`, and the last products and their sums (`D = 3L` limbs)
+/// below `2^(192L − 4)`, so nothing wraps.
+fn fixed_on_open_segment<const L: usize, const M: usize, const D: usize>(
+    [hp, hq, hm]: &[[Fixed<L>; 4]; 3],
+) -> bool {
+    let (wp, wq, wm) = (hp[3], hq[3], hm[3]);
+    let minor = |x: Fixed<L>, y: Fixed<L>, z: Fixed<L>, u: Fixed<L>| -> Fixed<M> {
+        x.mul::<L, M>(y).sub(z.mul::<L, M>(u))
+    };
+    let Some((i, det)) = (0..3)
+        .map(|i| (i, minor(hp[i], wq, wp, hq[i])))
+        .find(|(_, det)| det.signum() != 0)
+    else {
+        return false;
+    };
+    let a = minor(hm[i], wq, wm, hq[i]);
+    let b = minor(wm, hp[i], wp, hm[i]);
+    let positive = det.signum();
+    a.signum() == positive
+        && b.signum() == positive
+        && (0..3)
+            .filter(|&k| k != i)
+            .all(|k| hm[k].mul::<M, D>(det) == a.mul::<L, D>(hp[k]).add(b.mul::<L, D>(hq[k])))
 }
 
 /// [`on_open_segment`] for three points over one word denominator, given as
@@ -747,6 +794,121 @@ mod tests {
                     prop_assert_eq!(unreduced.to_rational(), cross);
                 }
             }
+        }
+    }
+
+    /// Points at the ends of a segment, beyond them, inside and off its
+    /// line, with coordinates wide enough for each of the stack paths and
+    /// the big one (a split point's: a wide shared odd part, and a dyadic
+    /// level coordinate).
+    #[test]
+    fn segment_ends_and_lines_at_every_width() {
+        let three = BigInt::from(3);
+        for bits in [40u32, 100, 160, 300] {
+            let odd: BigInt = num_traits::Pow::pow(&three, bits * 100 / 158) + 2; // about `bits` bits, odd
+            let over = |n: i64, twos: u32| {
+                Rational::from_big(
+                    BigInt::from(n) * (odd.clone() - BigInt::from(7)),
+                    odd.clone() << twos,
+                )
+                .unwrap()
+            };
+            let p: P3 = [over(3, 5), over(-7, 2), Rational::new(5, 8).unwrap()];
+            let q: P3 = [over(11, 1), over(2, 6), Rational::new(-3, 4).unwrap()];
+            let at =
+                |l: Rational| -> P3 { std::array::from_fn(|k| &p[k] + &(&l * &(&q[k] - &p[k]))) };
+            let r = |n: i64, d: i64| Rational::new(n, d).unwrap();
+            assert!(on_open_segment(&p, &q, &at(r(1, 3))), "{bits} bits");
+            assert!(on_open_segment(&q, &p, &at(r(1, 3))), "{bits} bits");
+            for outside in [r(0, 1), r(1, 1), r(4, 3), r(-1, 5)] {
+                assert!(
+                    !on_open_segment(&p, &q, &at(outside.clone())),
+                    "{bits} bits, {outside}"
+                );
+            }
+            let mut off = at(r(1, 2));
+            off[2] = &off[2] + &over(1, 9);
+            assert!(!on_open_segment(&p, &q, &off), "{bits} bits, off the line");
+            assert!(!on_open_segment(&p, &p, &p), "{bits} bits, p = q");
+            // Collinear ends that differ in one coordinate only.
+            let mut flat = p.clone();
+            flat[0] = q[0].clone();
+            let mid: P3 = std::array::from_fn(|k| &(&p[k] + &flat[k]) * &r(1, 2));
+            assert!(
+                on_open_segment(&p, &flat, &mid),
+                "{bits} bits, one coordinate"
+            );
+        }
+    }
+
+    /// Homogeneous rows in `L`-limb stack integers, when every entry is below
+    /// `2^(64L − 2)` in magnitude.
+    fn fixed_rows<const L: usize>(rows: &[[BigInt; 4]; 3]) -> Option<[[Fixed<L>; 4]; 3]> {
+        let mut out = [[Fixed::from_i128(0); 4]; 3];
+        for (o, r) in out.iter_mut().flatten().zip(rows.iter().flatten()) {
+            *o = Fixed::from_bigint(r)?;
+        }
+        Some(out)
+    }
+
+    /// Homogeneous rows `p̂`, `q̂` and `m̂ = α p̂ + β q̂` (or a nudged copy)
+    /// with entries of up to `bits` bits.
+    fn rows_strategy(bits: u32) -> impl proptest::strategy::Strategy<Value = [[BigInt; 4]; 3]> {
+        use proptest::prelude::*;
+        let entry = move || {
+            (any::<[u64; 4]>(), any::<bool>()).prop_map(move |(w, negative)| {
+                let x = w.iter().fold(BigInt::from(0), |x, &d| (x << 64) + d) >> (256 - bits);
+                if negative {
+                    -x
+                } else {
+                    x
+                }
+            })
+        };
+        let row = move || [entry(), entry(), entry(), entry()];
+        (row(), row(), -2i64..4, -2i64..4, 0usize..5, 0u8..4).prop_map(
+            |(mut p, mut q, alpha, beta, nudged, same)| {
+                for w in [&mut p[3], &mut q[3]] {
+                    *w = num_traits::Signed::abs(&*w) + 1;
+                }
+                // A shared coordinate (and weight), or the same point.
+                if same == 0 {
+                    q[0] = p[0].clone();
+                    q[3] = p[3].clone();
+                } else if same == 1 {
+                    q = p.clone();
+                }
+                let mut m: [BigInt; 4] = std::array::from_fn(|k| &p[k] * alpha + &q[k] * beta);
+                if nudged < 4 {
+                    m[nudged] += 1;
+                }
+                [p, q, m]
+            },
+        )
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(1000))]
+
+        #[test]
+        fn stack_segment_checks_match_big_integers(
+            narrow in rows_strategy(121), wide in rows_strategy(185), widest in rows_strategy(248)
+        ) {
+            let expected = big_on_open_segment(&narrow);
+            let h = fixed_rows::<2>(&narrow).expect("entries below 2^126");
+            proptest::prop_assert_eq!(fixed_on_open_segment::<2, 4, 6>(&h), expected);
+            let h = fixed_rows::<3>(&narrow).expect("entries below 2^190");
+            proptest::prop_assert_eq!(fixed_on_open_segment::<3, 6, 9>(&h), expected);
+            let expected = big_on_open_segment(&wide);
+            let h = fixed_rows::<3>(&wide).expect("entries below 2^190");
+            proptest::prop_assert_eq!(fixed_on_open_segment::<3, 6, 9>(&h), expected);
+            let h = fixed_rows::<4>(&wide).expect("entries below 2^254");
+            proptest::prop_assert_eq!(fixed_on_open_segment::<4, 8, 12>(&h), expected);
+            let expected = big_on_open_segment(&widest);
+            let h = fixed_rows::<4>(&widest).expect("entries below 2^254");
+            proptest::prop_assert_eq!(fixed_on_open_segment::<4, 8, 12>(&h), expected);
+            let h = fixed_rows::<8>(&widest).expect("entries below 2^510");
+            proptest::prop_assert_eq!(fixed_on_open_segment::<8, 16, 24>(&h), expected);
         }
     }
 
