@@ -76,14 +76,23 @@ impl PartialOrd for Distance {
     }
 }
 
-/// A front waiting in the queue.
+/// A queued entry's place in the queue's order (its rank, then distance,
+/// then the order of insertion), and its slot in [`Fire::waiting`]: the
+/// heap moves these few bytes, not the entries.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct Key {
+    rank: u8,
+    distance: Distance,
+    seq: u64,
+    slot: u32,
+}
+
+/// A front waiting in the queue.
+#[derive(Clone, Debug)]
 pub(super) struct Entry {
     /// 0 when the edge lies inside one input tet, else 1.
     rank: u8,
     distance: Distance,
-    /// The order of insertion.
-    seq: u64,
     /// The positions of the face's corners and then the edge's, each sorted:
     /// entries made together are inserted in this order, which renumbering
     /// the input does not change.
@@ -103,7 +112,11 @@ pub struct Fire<'a> {
     pub arena: Arena,
     input: &'a ParamInput,
     rule: FireRule,
-    queue: BinaryHeap<Reverse<Entry>>,
+    queue: BinaryHeap<Reverse<Key>>,
+    /// The queued entries, by slot (a slot is free again once its entry is
+    /// taken).
+    waiting: Vec<Option<Entry>>,
+    free: Vec<u32>,
     /// Entries made since the last [`Fire::flush`], not yet numbered.
     pub(super) batch: Vec<Entry>,
     seq: u64,
@@ -121,6 +134,8 @@ impl<'a> Fire<'a> {
             input,
             rule,
             queue: BinaryHeap::new(),
+            waiting: Vec::new(),
+            free: Vec::new(),
             batch: Vec::new(),
             seq: 0,
             splits: 0,
@@ -178,7 +193,6 @@ impl<'a> Fire<'a> {
         self.batch.push(Entry {
             rank,
             distance: Distance::new(distance),
-            seq: 0,
             place: self.place(&edge, &face),
             edge,
             face,
@@ -194,11 +208,35 @@ impl<'a> Fire<'a> {
     fn flush(&mut self) {
         let mut batch = std::mem::take(&mut self.batch);
         batch.sort_by_key(|e| e.place);
-        for mut e in batch {
+        for e in batch {
             self.seq += 1;
-            e.seq = self.seq;
-            self.queue.push(Reverse(e));
+            let slot = match self.free.pop() {
+                Some(slot) => slot,
+                None => {
+                    self.waiting.push(None);
+                    (self.waiting.len() - 1) as u32
+                }
+            };
+            self.queue.push(Reverse(Key {
+                rank: e.rank,
+                distance: e.distance.clone(),
+                seq: self.seq,
+                slot,
+            }));
+            self.waiting[slot as usize] = Some(e);
         }
+    }
+
+    /// The next entry in the queue's order, taken out of it.
+    fn pop(&mut self) -> Result<Option<Entry>, InternalError> {
+        let Some(Reverse(key)) = self.queue.pop() else {
+            return Ok(None);
+        };
+        self.free.push(key.slot);
+        let entry = self.waiting[key.slot as usize].take();
+        entry
+            .map(Some)
+            .ok_or_else(|| broken(format!("the queue's slot {} is empty", key.slot)))
     }
 
     /// In tet `t`, the face on edge `(a, b)` that lies in the plane
@@ -465,7 +503,7 @@ impl<'a> Fire<'a> {
     pub(super) fn burn_queue(&mut self, max_tets: usize) -> Result<bool, InternalError> {
         loop {
             self.flush();
-            let Some(Reverse(entry)) = self.queue.pop() else {
+            let Some(entry) = self.pop()? else {
                 break;
             };
             if self.arena.tet_count() > max_tets {
