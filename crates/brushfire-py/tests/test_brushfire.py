@@ -372,7 +372,8 @@ def test_an_interrupt_lands_after_the_stage():
 
     old = signal.signal(signal.SIGALRM, interrupt)
     try:
-        signal.setitimer(signal.ITIMER_REAL, 0.01)
+        # The two calls take 10-20 ms: the alarm comes early in them.
+        signal.setitimer(signal.ITIMER_REAL, 0.001)
         with pytest.raises(KeyboardInterrupt):
             brushfire.hexmesh(brushfire.demo_model("bracket"), coarsest=True)
     finally:
