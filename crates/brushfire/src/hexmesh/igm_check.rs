@@ -14,7 +14,7 @@ use crate::error::Location;
 use crate::exact::{Rational, Sum};
 use crate::ids::{EdgeId, FacetId, HalfFacetId, VertexId};
 use crate::param::geom::volume6;
-use crate::param::mesh::{Singularities, TetMesh};
+use crate::param::mesh::{Singularities, TetMesh, TetMeshParts};
 use crate::topology::NO_CELL;
 
 /// Check a materialized ψ over the refinement of `mesh`.
@@ -35,18 +35,18 @@ pub(crate) fn verify(igm: &Igm, mesh: &TetMesh) -> Result<(), IgmDefect> {
             volume,
         });
     }
-    let built = TetMesh::build(
-        &mesh.path,
-        igm.positions.clone(),
-        igm.tets.iter().flatten().map(|&v| VertexId(v)).collect(),
-        igm.params.clone(),
-        (0..igm.tets.len() as u32).collect(),
-        Singularities::Compute,
-        &|t| Location::Element {
+    let built = TetMesh::build(TetMeshParts {
+        path: &mesh.path,
+        positions: igm.positions.clone(),
+        tets: igm.tets.iter().flatten().map(|&v| VertexId(v)).collect(),
+        params: igm.params.clone(),
+        original: (0..igm.tets.len() as u32).collect(),
+        singularities: Singularities::Compute,
+        locate: &|t| Location::Element {
             kind: "refined tet",
             index: t,
         },
-    )
+    })
     .map_err(|e| match e.location {
         Location::File => IgmDefect::NotSeamless(e.kind.to_string()),
         at => IgmDefect::NotSeamless(format!("{at}: {}", e.kind)),

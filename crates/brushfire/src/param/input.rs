@@ -4,7 +4,7 @@
 use rustc_hash::FxHashSet as HashSet;
 use std::path::Path;
 
-use super::mesh::{Singularities, TetMesh};
+use super::mesh::{Singularities, TetMesh, TetMeshParts};
 use crate::cells::CellMesh;
 use crate::error::{InputError, InputErrorKind, Location};
 use crate::exact::Rational;
@@ -49,15 +49,15 @@ impl ParamInput {
         let params = std::mem::take(&mut raw.params);
         let tets: Vec<VertexId> = raw.tets.iter().flatten().map(|&v| VertexId(v)).collect();
         let original: Vec<u32> = (0..raw.tets.len() as u32).collect();
-        let built = TetMesh::build_or_return(
-            &raw.path,
-            raw.positions.clone(),
+        let built = TetMesh::build_or_return(TetMeshParts {
+            path: &raw.path,
+            positions: raw.positions.clone(),
             tets,
             params,
             original,
-            Singularities::Compute,
-            &|t: usize| raw.tet_location(t),
-        );
+            singularities: Singularities::Compute,
+            locate: &|t: usize| raw.tet_location(t),
+        });
         let mut mesh = match built {
             Ok(mesh) => mesh,
             Err(rejected) => {

@@ -66,6 +66,24 @@ enum Fitted {
     NotSeamless,
 }
 
+/// What [`TetMesh::build`] makes a mesh of.
+pub struct TetMeshParts<'a> {
+    /// The file (for messages).
+    pub path: &'a Path,
+    /// Vertex positions.
+    pub positions: Vec<[f64; 3]>,
+    /// Corners, four per tet.
+    pub tets: Vec<VertexId>,
+    /// Per tet, its corners' parameters.
+    pub params: Vec<[P3; 4]>,
+    /// Per tet, the input tet it lies in (its own index for an input).
+    pub original: Vec<u32>,
+    /// Where the singular edges and transitions come from.
+    pub singularities: Singularities<'a>,
+    /// Names a tet for messages.
+    pub locate: &'a dyn Fn(usize) -> Location,
+}
+
 /// A mesh whose check failed: the error and the parameters handed back.
 pub type Rejected = Box<(InputError, Vec<[P3; 4]>)>;
 
@@ -124,17 +142,16 @@ impl TetMesh {
     /// Build a tet mesh and check its parametrization: every tet positively
     /// oriented, a cube-rotation transition fitting exactly across every
     /// interior facet, every boundary facet aligned, and (when computed)
-    /// every singular edge aligned. `locate` names a tet for messages.
-    pub fn build(
-        path: &Path,
-        positions: Vec<[f64; 3]>,
-        tets: Vec<VertexId>,
-        params: Vec<[P3; 4]>,
-        original: Vec<u32>,
-        singularities: Singularities,
-        locate: &dyn Fn(usize) -> Location,
-    ) -> Result<TetMesh, InputError> {
-        TetMesh::build_or_return(
+    /// every singular edge aligned.
+    pub fn build(parts: TetMeshParts) -> Result<TetMesh, InputError> {
+        TetMesh::build_or_return(parts).map_err(|rejected| rejected.0)
+    }
+
+    /// [`TetMesh::build`], handing the parameters back with the error when
+    /// a check fails (boxed, as errors are rare): a caller that sanitizes
+    /// them then needs no copy.
+    pub fn build_or_return(parts: TetMeshParts) -> Result<TetMesh, Rejected> {
+        let TetMeshParts {
             path,
             positions,
             tets,
@@ -142,22 +159,7 @@ impl TetMesh {
             original,
             singularities,
             locate,
-        )
-        .map_err(|rejected| rejected.0)
-    }
-
-    /// [`TetMesh::build`], handing the parameters back with the error when
-    /// a check fails (boxed, as errors are rare): a caller that sanitizes
-    /// them then needs no copy.
-    pub fn build_or_return(
-        path: &Path,
-        positions: Vec<[f64; 3]>,
-        tets: Vec<VertexId>,
-        params: Vec<[P3; 4]>,
-        original: Vec<u32>,
-        singularities: Singularities,
-        locate: &dyn Fn(usize) -> Location,
-    ) -> Result<TetMesh, Rejected> {
+        } = parts;
         let nt = params.len();
         if nt == 0 {
             return Err(Box::new((

@@ -10,7 +10,7 @@ use super::arena::Arena;
 use super::cut::cut_tori;
 use super::fire::Fire;
 use super::input::ParamInput;
-use super::mesh::{Singularities, TetMesh};
+use super::mesh::{Singularities, TetMesh, TetMeshParts};
 use crate::cells::CellMesh;
 use crate::complex::ToroidalBlock;
 use crate::error::{Error, InputError, InputErrorKind, InternalError, Location};
@@ -158,22 +158,22 @@ pub(crate) fn snapshot(
 /// The checked tet mesh of an arena that split some tets of `input`, with
 /// the features carried over and the volumes of unchanged tets inherited.
 fn refined_mesh(arena: &mut Arena, input: &TetMesh) -> Result<TetMesh, InternalError> {
-    let mesh = TetMesh::build(
-        &input.path,
-        arena.positions.clone(),
-        arena.flat_tets(),
-        std::mem::take(&mut arena.params),
-        arena.original.clone(),
-        Singularities::Given {
+    let mesh = TetMesh::build(TetMeshParts {
+        path: &input.path,
+        positions: arena.positions.clone(),
+        tets: arena.flat_tets(),
+        params: std::mem::take(&mut arena.params),
+        original: arena.original.clone(),
+        singularities: Singularities::Given {
             singular: &arena.singular,
             input,
             across: &arena.opposite,
         },
-        &|t| Location::Element {
+        locate: &|t| Location::Element {
             kind: "tet",
             index: t,
         },
-    )
+    })
     .map_err(|e| InternalError::new("refinement", format!("the refined mesh is invalid: {e}")))?;
     let mut mesh = mesh;
     mesh.mark_feature_edges(&arena.feature_edges);
