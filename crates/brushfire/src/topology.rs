@@ -618,17 +618,34 @@ fn for_corners_at(
 /// ascending, each once.
 pub(crate) fn cells_at_vertices(shape: &Shape, cells: &[VertexId], vertex_count: usize) -> Csr {
     let n = shape.corners;
-    Csr::build(
-        vertex_count,
-        cells
-            .chunks_exact(n)
-            .enumerate()
-            .flat_map(move |(c, corners)| {
-                (0..n)
-                    .filter(move |&k| !corners[..k].contains(&corners[k]))
-                    .map(move |k| (corners[k].index(), c as u32))
-            }),
-    )
+    // Written out rather than through `Csr::build`'s iterator, whose
+    // inlining the compiler chooses differently from build to build: each
+    // vertex a cell repeats counts once, at its first corner.
+    let mut start = vec![0u32; vertex_count + 1];
+    for corners in cells.chunks_exact(n) {
+        for v in firsts(corners) {
+            start[v + 1] += 1;
+        }
+    }
+    for v in 0..vertex_count {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start[..vertex_count].to_vec();
+    let mut values = vec![0u32; start[vertex_count] as usize];
+    for (c, corners) in cells.chunks_exact(n).enumerate() {
+        for v in firsts(corners) {
+            values[fill[v] as usize] = c as u32;
+            fill[v] += 1;
+        }
+    }
+    Csr::from_parts(start, values)
+}
+
+/// The vertices of a cell's corners, each once (at its first corner).
+fn firsts(corners: &[VertexId]) -> impl Iterator<Item = usize> + '_ {
+    (0..corners.len())
+        .filter(move |&k| !corners[..k].contains(&corners[k]))
+        .map(move |k| corners[k].index())
 }
 
 /// Pair the facets of `cells`: per half-facet (`cell · facets per cell +
@@ -787,6 +804,24 @@ mod tests {
         let one = build(1);
         assert_eq!(one, build(3));
         assert_eq!(one, build(8));
+    }
+
+    /// The cells at each vertex, in cell order, each cell once even where
+    /// it repeats the vertex, as grouping every (vertex, cell) pair gives;
+    /// a vertex in no cell has an empty row.
+    #[test]
+    fn cells_at_vertices_lists_each_cell_once_in_order() {
+        use crate::ids::VertexId;
+        use crate::shapes::tet::SHAPE;
+        let cells: Vec<VertexId> = [[0, 1, 2, 3], [3, 1, 4, 0], [4, 4, 1, 5], [5, 1, 5, 5]]
+            .into_iter()
+            .flatten()
+            .map(VertexId)
+            .collect();
+        let at = super::cells_at_vertices(&SHAPE, &cells, 7);
+        let rows: Vec<&[u32]> = (0..at.rows()).map(|v| at.row(v)).collect();
+        let expected: [&[u32]; 7] = [&[0, 1], &[0, 1, 2, 3], &[0], &[0, 1], &[1, 2], &[2, 3], &[]];
+        assert_eq!(rows, expected);
     }
 
     /// The tets' own facet keys pair facets as the general path does (the
