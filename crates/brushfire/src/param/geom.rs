@@ -473,16 +473,16 @@ pub fn lift<T: Field>(p: &P3) -> V3<T> {
 
 /// A frame of the plane orthogonal to `t`: two vectors `x`, `y` with
 /// `x × y` pointing along `t` (not normalized; only signs are used).
-/// `least` is the coordinate axis least aligned with `t`.
+/// `least` is the coordinate axis least aligned with `t`. The first vector,
+/// `t × e` for the unit vector `e` along `least`, is `t`'s coordinates
+/// moved and negated, with no products (in the filter: no bounds added).
 pub fn frame<T: Field>(t: &V3<T>, least: usize) -> (V3<T>, V3<T>) {
-    let e: V3<T> = std::array::from_fn(|i| {
-        T::of(if i == least {
-            &Rational::ONE
-        } else {
-            &Rational::ZERO
-        })
-    });
-    let x = vcross(t, &e);
+    let zero = || T::of(&Rational::ZERO);
+    let x = match least {
+        0 => [zero(), t[2].clone(), -t[1].clone()],
+        1 => [-t[2].clone(), zero(), t[0].clone()],
+        _ => [t[1].clone(), -t[0].clone(), zero()],
+    };
     let y = vcross(t, &x);
     (x, y)
 }
@@ -998,6 +998,19 @@ mod tests {
             [&sheared[0], &sheared[1], &sheared[2]]
         )
         .is_none());
+    }
+
+    /// The frame's first vector, made without products, is `t × e` for the
+    /// unit vector along `least`, and its second `t` times the first.
+    #[test]
+    fn a_frames_first_vector_is_the_cross_product_with_its_axis() {
+        let t = p(2, -3, 5);
+        for least in 0..3 {
+            let e = std::array::from_fn(|i| Rational::from_int(i64::from(i == least)));
+            let (x, y) = frame::<Rational>(&t, least);
+            assert_eq!(x, cross(&t, &e));
+            assert_eq!(y, cross(&t, &x));
+        }
     }
 
     #[test]

@@ -208,17 +208,13 @@ pub fn sweep_with<M: CellMesh>(
         }
         let filtered = filtered.get_or_init(|| {
             let t = match rounded {
-                Some(r) => r.difference(c0.index(), (k1, &p1), (k0, &p0)),
+                Some(r) => r.difference(c0.index(), k1, k0),
                 None => difference_rounded::<Approx>(&p1, &p0, r1, r0),
             };
             frame(&t, least)
         });
         let d = match rounded {
-            Some(r) => {
-                let (kw, k0) = corners;
-                let (pw, p0) = (mesh.corner_param(c, kw), mesh.corner_param(c, k0));
-                r.difference(c.index(), (kw, &pw), (k0, &p0))
-            }
+            Some(r) => r.difference(c.index(), corners.0, corners.1),
             None => spoke::<M, Approx>(mesh, c, corners),
         };
         filtered_quadrant(&to_first.apply_to(&d), filtered).unwrap_or_else(|| {
