@@ -145,11 +145,7 @@ impl<'a> Lexer<'a> {
             if i % lines_per_chunk.max(1) == 0 {
                 starts.push(line_end + 1);
             }
-            // `line_end` is at a line break (or the end): a char boundary.
-            line_end = match self.text[line_end + 1..].find('\n') {
-                Some(k) => line_end + 1 + k,
-                None => bytes.len(),
-            };
+            line_end = line_break(bytes, line_end + 1);
         }
         starts.push(line_end + 1);
         let text = self.text;
@@ -333,14 +329,66 @@ fn line_fields<'a>(text: &'a str, at: &mut usize, fields: &mut [&'a str]) -> boo
     }
 }
 
+/// Eight bytes as one little-endian word, when there are eight from `i`.
+#[inline]
+fn word_at(bytes: &[u8], i: usize) -> Option<u64> {
+    let chunk = bytes.get(i..i + 8)?;
+    Some(u64::from_le_bytes(chunk.try_into().expect("eight bytes")))
+}
+
+/// The high bit of each byte of a word.
+const HIGH_BITS: u64 = 0x8080_8080_8080_8080;
+
+/// The high bit of the first byte of `w` (in memory order) below `below`
+/// (at most 128), and possibly of later ones; zero when no byte is. A byte
+/// below `below` borrows in the subtraction and is below 128, so its high
+/// bit is set in both factors; an earlier byte, at least `below`, does not
+/// borrow, and its high bit in the difference is set only when it is at
+/// least `below + 128`, whose own high bit `!w` clears.
+#[inline]
+fn first_byte_below(w: u64, below: u8) -> u64 {
+    w.wrapping_sub(u64::from(below) * 0x0101_0101_0101_0101) & !w & HIGH_BITS
+}
+
+/// The first line break at or after `bytes[i]`, or the end: eight bytes at
+/// a time (a line break is the zero byte of `w ^ 0x0a0a…`).
+fn line_break(bytes: &[u8], mut i: usize) -> usize {
+    while let Some(w) = word_at(bytes, i) {
+        let hit = first_byte_below(w ^ 0x0a0a_0a0a_0a0a_0a0a, 1);
+        if hit != 0 {
+            return i + (hit.trailing_zeros() / 8) as usize;
+        }
+        i += 8;
+    }
+    bytes[i.min(bytes.len())..]
+        .iter()
+        .position(|&b| b == b'\n')
+        .map_or(bytes.len(), |k| i + k)
+}
+
 /// The end of the token starting at `bytes[i]`: the first ASCII whitespace
 /// byte after it, or the end. Bytes above a space are never whitespace, so
-/// only the others are told apart.
+/// only the others are told apart. A token's first eight bytes are read one
+/// by one (most tokens are short), the rest eight at a time.
 #[inline]
 fn token_end(bytes: &[u8], mut i: usize) -> usize {
     loop {
-        while i < bytes.len() && bytes[i] > b' ' {
+        let short = (i + 8).min(bytes.len());
+        while i < short && bytes[i] > b' ' {
             i += 1;
+        }
+        if i == short {
+            while let Some(w) = word_at(bytes, i) {
+                let hit = first_byte_below(w, b' ' + 1);
+                if hit != 0 {
+                    i += (hit.trailing_zeros() / 8) as usize;
+                    break;
+                }
+                i += 8;
+            }
+            while i < bytes.len() && bytes[i] > b' ' {
+                i += 1;
+            }
         }
         if i == bytes.len() || bytes[i].is_ascii_whitespace() {
             return i;
@@ -413,6 +461,27 @@ mod tests {
     }
 
     proptest::proptest! {
+        /// The word-at-a-time scans find what byte-by-byte ones find, from
+        /// every position: a line break, and a token's end (control bytes
+        /// that are not whitespace, and bytes above 127, inside tokens).
+        #[test]
+        fn word_scans_find_what_byte_scans_find(
+            text in "[ \t\r\x0C\x01\x1Fab1~\u{7f}\u{e9}\u{a0}\n]{0,80}",
+        ) {
+            let b = text.as_bytes();
+            for i in 0..=b.len() {
+                let expected = b[i..].iter().position(|&x| x == b'\n').map_or(b.len(), |k| i + k);
+                proptest::prop_assert_eq!(line_break(b, i), expected);
+                let expected = b[i..]
+                    .iter()
+                    .position(u8::is_ascii_whitespace)
+                    .map_or(b.len(), |k| i + k);
+                if i < b.len() && !b[i].is_ascii_whitespace() {
+                    proptest::prop_assert_eq!(token_end(b, i), expected);
+                }
+            }
+        }
+
         /// A line's fields are what `split_ascii_whitespace` gives, on any
         /// mix of whitespace (line breaks, `\r`, form feeds), multi-byte
         /// characters and field counts.

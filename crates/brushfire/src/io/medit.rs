@@ -129,6 +129,16 @@ pub fn parse(text: &str, path: &Path) -> Result<RawHexMesh, InputError> {
 fn skip_section(lx: &mut Lexer, keyword: &str, nv: usize) -> Result<(), InputError> {
     if let Some(&(_, k)) = SKIPPED_ELEMENTS.iter().find(|(name, _)| *name == keyword) {
         let n = lx.expect_count("the number of elements")?;
+        let element = |t: &[&str]| {
+            t[k].parse::<i64>().ok()?;
+            t[..k]
+                .iter()
+                .all(|t| index(t, 1, nv).is_some())
+                .then_some(())
+        };
+        if lx.parallel_lines(n, k + 1, element).is_some() {
+            return Ok(());
+        }
         for _ in 0..n {
             for _ in 0..k {
                 lx.expect_index("a vertex index", 1, nv)?;
@@ -185,6 +195,29 @@ mod tests {
             InputErrorKind::IndexOutOfRange { index: 9, count: 8 }
         );
         assert_eq!(e.location, Location::Line(18));
+    }
+
+    /// A skipped section's elements read alike a line each (the parallel
+    /// path) or spread over lines (token by token), and a bad index in one
+    /// is refused at its line.
+    #[test]
+    fn skipped_sections_are_checked_either_way() {
+        let spread = CUBE.replace("1 2 3 4 0\nHex", "1 2\n3 4 0\nHex");
+        let m = parse(&spread, Path::new("spread.mesh")).unwrap();
+        assert_eq!(m.hexes, vec![[0, 1, 2, 3, 4, 5, 6, 7]]);
+        let two = CUBE.replace(
+            "Quadrilaterals 1\n1 2 3 4 0",
+            "Triangles\n2\n1 2 3 0\n4 5 6 0",
+        );
+        assert_eq!(parse(&two, Path::new("two.mesh")).unwrap().hexes.len(), 1);
+        for (bad, line, index) in [
+            (two.replace("4 5 6 0", "4 5 9 0"), 17, 9),
+            (two.replace("1 2 3 0", "1 0 3 0"), 16, 0),
+        ] {
+            let e = parse(&bad, Path::new("bad.mesh")).unwrap_err();
+            assert_eq!(e.kind, InputErrorKind::IndexOutOfRange { index, count: 8 });
+            assert_eq!(e.location, Location::Line(line));
+        }
     }
 
     #[test]
