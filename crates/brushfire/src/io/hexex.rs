@@ -117,8 +117,18 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
 /// Parameter tokens per tet.
 const TET_PARAMETERS: usize = 12;
 
-/// Tet lines per parallel chunk: each holds twelve exact numbers.
-const TET_LINES_PER_CHUNK: usize = 256;
+/// The fewest tet lines a parallel chunk takes: each holds twelve exact
+/// numbers.
+const MIN_TET_LINES_PER_CHUNK: usize = 256;
+
+/// Tet lines per parallel chunk for `nt` tets: two chunks a thread (at
+/// least [`MIN_TET_LINES_PER_CHUNK`] lines), since each chunk reads a wide
+/// token it has not seen again ([`Seen`]), and the fewer the chunks, the
+/// fewer times. Only the work depends on the thread count, not the values.
+fn tet_lines_per_chunk(nt: usize) -> usize {
+    nt.div_ceil(2 * rayon::current_num_threads())
+        .max(MIN_TET_LINES_PER_CHUNK)
+}
 
 /// A vertex line's coordinates, as [`coordinate`] reads them; `None` for
 /// anything it would refuse.
@@ -188,7 +198,7 @@ fn parse_parallel(text: &str, path: &Path) -> Option<RawParamMesh> {
     let nt = lx.expect_count("").ok()?;
     let first = lx.line() + 1;
     let per_line = 4 + TET_PARAMETERS;
-    if let Some(rows) = lx.parallel_lines_in(nt, per_line, TET_LINES_PER_CHUNK, |seen, t| {
+    if let Some(rows) = lx.parallel_lines_in(nt, per_line, tet_lines_per_chunk(nt), |seen, t| {
         tet_line(seen, t, nv)
     }) {
         (m.tets, m.params) = rows.into_iter().unzip();
@@ -596,6 +606,19 @@ mod tests {
         let lines = parse_parallel(&text, path).expect("well-formed");
         let in_order = parse_in_order(&text, path).unwrap();
         assert_eq!(lines.params, in_order.params);
+        // Chunks of other sizes (by the thread count) read the same.
+        for threads in [1, 2, 5] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let chunks = pool.install(|| tet_lines_per_chunk(700));
+            assert_eq!(chunks, if threads == 1 { 350 } else { 256 });
+            let read = pool
+                .install(|| parse_parallel(&text, path))
+                .expect("well-formed");
+            assert_eq!(read.params, in_order.params);
+        }
         assert_eq!(lines.params[0][0][0], Rational::parse(tokens[0]).unwrap());
         assert!(!lines.params[0][1][0].is_inline());
     }
