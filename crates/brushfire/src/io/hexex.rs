@@ -164,7 +164,10 @@ fn tet_line<'a>(
     }
     let mut p: [[Rational; 3]; 4] = Default::default();
     for (x, &t) in p.iter_mut().flatten().zip(&t[4..]) {
-        *x = if t.len() < SEEN_MIN_LEN {
+        *x = if let &[d @ b'0'..=b'9'] = t.as_bytes() {
+            // One digit, the commonest token of files quantized to integers.
+            Rational::from_int(i64::from(d - b'0'))
+        } else if t.len() < SEEN_MIN_LEN {
             Rational::parse(t).ok()?
         } else if let Some(value) = seen.get(t) {
             value.clone()
