@@ -174,7 +174,7 @@ pub fn sweep_with<M: CellMesh>(
     e: EdgeId,
     first: usize,
     count: usize,
-    small: &dyn Fn(CellId, usize) -> Option<[i64; 3]>,
+    small: &impl Fn(CellId, usize) -> Option<[i64; 3]>,
     rounded: Option<&RoundedCorners>,
 ) -> Sweep {
     let fan = mesh.edge_fan(e);
