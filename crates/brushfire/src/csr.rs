@@ -10,7 +10,8 @@ pub(crate) struct Csr {
 impl Csr {
     /// Group `(key, value)` pairs with keys below `keys`. The iterator is
     /// walked twice: once to count, once to fill. Kept out of line: inlined
-    /// into `topology::cells_at_vertices` it ran 1.8 times the instructions.
+    /// into a caller (once `topology::cells_at_vertices`) it ran 1.8 times
+    /// the instructions.
     #[inline(never)]
     pub(crate) fn build(keys: usize, pairs: impl Iterator<Item = (usize, u32)> + Clone) -> Csr {
         let mut start = vec![0u32; keys + 1];
