@@ -313,6 +313,29 @@ mod tests {
     }
 
     #[test]
+    fn a_split_beyond_its_edge_is_caught_though_the_snapshot_orients_no_piece() {
+        // The snapshot does not orient a refinement's tets (their orientation
+        // is implied by what this check verifies): a split at λ outside
+        // (0, 1) inverts a child, and the snapshot builds, but the check
+        // refuses the input tet it was made in.
+        let input = input();
+        for lambda in [Rational::new(4, 3).unwrap(), Rational::new(-1, 2).unwrap()] {
+            let mut arena = Arena::new(&input).expect("an arena");
+            let [a, b, ..] = arena.tets[5];
+            let m = arena.split(edge(a, b), &lambda, 5, None).expect("a split");
+            assert!(arena.check().is_err(), "λ = {lambda}: a child is inverted");
+            let (mesh, _) = snapshot(&mut arena, &input.mesh).expect("a snapshot");
+            // The first input tet around the split edge.
+            let first = holding(&mesh, m)
+                .iter()
+                .map(|&(t, _)| mesh.original[t] as usize)
+                .min();
+            assert!(first.is_some());
+            assert_eq!(mesh.refinement_mismatch(&input.mesh), first, "λ = {lambda}");
+        }
+    }
+
+    #[test]
     fn an_altered_child_or_record_is_caught() {
         let input = input();
         let (mesh, made) = refined(&input);

@@ -38,7 +38,9 @@ pub enum Singularities<'a> {
     /// singular, and the transition across a facet between pieces of two
     /// input tets is the input's between them (checked on the facet).
     /// `across` pairs the half-facets (`4 · tet + local`) as the refinement
-    /// kept them, each with the one on the other side or [`NO_CELL`].
+    /// kept them, each with the one on the other side or [`NO_CELL`]. Its
+    /// tets' orientations are implied, not checked (see
+    /// [`TetMesh::build_or_return`]).
     Given {
         singular: &'a FxHashSet<[u32; 2]>,
         input: &'a TetMesh,
@@ -176,6 +178,20 @@ impl TetMesh {
         };
         // The first tet (in order, on any thread count) that repeats a
         // vertex (`true`) or is not positively oriented in its chart.
+        //
+        // A refinement's tets (`Singularities::Given`) are not oriented
+        // again: each is an input tet (positive, checked when the input was
+        // built) or a child of a split, which is its parent with one end `x`
+        // of an edge `(x, y)` replaced by `m = x + λ (y − x)`, `0 < λ < 1`
+        // (the first child; the second replaces `y`). The orientation is a
+        // determinant, linear in each corner, and zero with two equal
+        // corners, so the children's are `(1 − λ)` and `λ` times the
+        // parent's: positive, by induction from the input tet. The
+        // refinement check (`param::lineage`, run whenever the pipeline
+        // validates) verifies exactly these premises: children are their
+        // parent with one end replaced, `m` on the open segment in the
+        // parent's chart, the root the input tet.
+        let refined = input.is_some();
         let bad = (0..nt)
             .into_par_iter()
             .with_min_len(PAR_CHUNK)
@@ -184,10 +200,7 @@ impl TetMesh {
                 if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
                     return Some((t, true));
                 }
-                // A tet the refinement left as it was in the input keeps the
-                // orientation checked there.
-                let kept = input.is_some_and(|i| unchanged(i, t, c, &params[t]));
-                (!kept && orientation(&params[t]) <= 0).then_some((t, false))
+                (!refined && orientation(&params[t]) <= 0).then_some((t, false))
             });
         if let Some((t, repeats)) = bad {
             let kind = if repeats {
@@ -723,12 +736,6 @@ fn box_corners(p: &[P3; 4]) -> u16 {
         }
         bits | ((low | high << 2) as u16) << (4 * i)
     })
-}
-
-/// True when a tet `t` with these corners and parameters is `input`'s tet
-/// `t` as it was.
-fn unchanged(input: &TetMesh, t: usize, corners: &[VertexId], params: &[P3; 4]) -> bool {
-    t < input.tet_count() && corners == &input.tets[4 * t..4 * t + 4] && *params == input.params[t]
 }
 
 impl CellMesh for TetMesh {
