@@ -290,6 +290,31 @@ impl Arena {
         })
     }
 
+    /// True when every tet around edge `e` (from `start`, which has it)
+    /// comes from one input tet: [`Arena::fan`]'s walk, stopped at the
+    /// first tet from another, with no list made.
+    pub fn fan_in_one_input_tet(&self, e: Edge, start: u32) -> Result<bool, InternalError> {
+        let others = self.others(start, e)?;
+        let o = self.original[start as usize];
+        for lacking in others {
+            let (mut t, mut lacking, mut steps) = (start, lacking, 0usize);
+            while let Some((n, next)) = self.step(t, e, lacking)? {
+                if n == start {
+                    return Ok(true);
+                }
+                if self.original[n as usize] != o {
+                    return Ok(false);
+                }
+                steps += 1;
+                if steps > self.tets.len() {
+                    return Err(broken(format!("the fan of edge {e:?} does not close")));
+                }
+                (t, lacking) = (n, next);
+            }
+        }
+        Ok(true)
+    }
+
     /// The live faces a face named before some splits has become.
     ///
     /// When several of its edges were split, the first split (the one with
@@ -435,14 +460,14 @@ impl Arena {
         };
         self.positions
             .push(std::array::from_fn(|i| pa[i] + l * (pb[i] - pa[i])));
-        // Second children, appended in fan order.
+        // Second children, appended in fan order: the `i`th tet of the fan's
+        // is `first_new + i` (a fan is a few tets: found by a linear search).
         let first_new = self.tets.len() as u32;
-        let second: FxHashMap<u32, u32> = fan
-            .tets
-            .iter()
-            .enumerate()
-            .map(|(i, &t)| (t, first_new + i as u32))
-            .collect();
+        let second = |t: u32| {
+            (fan.tets.iter())
+                .position(|&u| u == t)
+                .map(|i| first_new + i as u32)
+        };
         // The new point's parameters, once per input tet's chart: the tets
         // of the fan that lie in one input tet give its ends the same
         // parameters, so they get the same point.
@@ -479,8 +504,8 @@ impl Arena {
             self.feature.extend([false; 4]);
             self.cut.extend([false; 4]);
         }
-        for &t in &fan.tets {
-            let t2 = second[&t];
+        for (i, &t) in fan.tets.iter().enumerate() {
+            let t2 = first_new + i as u32;
             let (ix, iy) = (self.corner_of(t, m)?, self.corner_of(t2, m)?);
             // The first child is t with x → m (local ix), the second t with y → m (local iy).
             let (h1, h2) = (|k: usize| Arena::half(t, k), |k: usize| Arena::half(t2, k));
@@ -511,7 +536,7 @@ impl Arena {
                 self.opposite[h2(k) as usize] = if o == NO_CELL {
                     NO_CELL
                 } else {
-                    let n2 = *second.get(&(o / 4)).ok_or_else(|| {
+                    let n2 = second(o / 4).ok_or_else(|| {
                         broken(format!(
                             "a face on the split edge {:?} leaves its fan",
                             [x, y]
@@ -523,7 +548,7 @@ impl Arena {
         }
         // Every vertex keeps a tet that has it.
         let any = fan.tets[0];
-        self.vertex_tet[x as usize] = second[&any];
+        self.vertex_tet[x as usize] = first_new;
         self.vertex_tet[y as usize] = any;
         self.vertex_tet.push(any);
         for set in [&mut self.singular, &mut self.feature_edges] {

@@ -171,14 +171,6 @@ impl<'a> Fire<'a> {
             .ok_or_else(|| broken(format!("tet {t} does not have the face {f:?}")))
     }
 
-    /// True when all tets around the edge come from one input tet.
-    fn inside_one_tet(&self, fan: &Fan) -> bool {
-        let o = self.arena.original[fan.tets[0] as usize];
-        fan.tets
-            .iter()
-            .all(|&t| self.arena.original[t as usize] == o)
-    }
-
     fn push(
         &mut self,
         edge: Edge,
@@ -188,8 +180,8 @@ impl<'a> Fire<'a> {
         plane: Plane,
         hint: u32,
     ) -> Result<(), InternalError> {
-        let fan = self.arena.fan(edge, self.tet_with(&edge, hint)?)?;
-        let rank = u8::from(!self.inside_one_tet(&fan));
+        let start = self.tet_with(&edge, hint)?;
+        let rank = u8::from(!self.arena.fan_in_one_input_tet(edge, start)?);
         self.batch.push(Entry {
             rank,
             distance: Distance::new(distance),
@@ -622,21 +614,27 @@ impl<'a> Fire<'a> {
         // 55 / 14 against 133 / 59 / 20 clamped and 134 / 59 / 19 signed
         // (MC3D: 111 / 55 / 14).
         let start = rear(*back);
-        let mut reach: Vec<(Edge, Rational)> = Vec::with_capacity(2);
+        let mut reach: Vec<(Edge, &Rational)> = Vec::with_capacity(2);
         for &(i, j) in sides.iter().filter(|&s| s != back) {
             let e = edge(f[i], f[j]);
-            if self.arena.is_special(&e) {
-                continue;
+            if !self.arena.is_special(&e) {
+                reach.push((e, rear((i, j))));
             }
-            let r = rear((i, j));
-            let extent = if r < start { start - r } else { r - start };
-            reach.push((e, &from.distance.exact + &extent));
         }
-        for (e, d) in reach {
+        for (e, r) in reach {
+            // The distance beyond the edge, made when a front is pushed
+            // across it (wide sums, often for nothing: the faces beyond are
+            // burnt already where fronts meet).
+            let mut beyond: Option<Rational> = None;
             for (g, holder, plane, rotation) in self.across(e, f, &from.plane, chart_tet)? {
                 let hg = self.half_of(holder, &g)?;
                 if !self.arena.tagged[hg as usize] {
-                    self.push(e, g, d.clone(), rotation.apply_dir(n), plane, holder)?;
+                    let d = beyond.get_or_insert_with(|| {
+                        let extent = if r < start { start - r } else { r - start };
+                        &from.distance.exact + &extent
+                    });
+                    let d = d.clone();
+                    self.push(e, g, d, rotation.apply_dir(n), plane, holder)?;
                 }
             }
         }
