@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 
 use super::walls::tagged_into;
-use super::{Arc, Node, Sector};
+use super::{Arc, Complex, Node, Sector};
 use crate::cells::CellMesh;
 use crate::csr::Csr;
 use crate::error::InternalError;
@@ -23,28 +23,70 @@ pub(super) struct ArcParts {
 /// Arcs per parallel task of describing them.
 const ARC_CHUNK: usize = 256;
 
-/// Chain the arc edges into arcs (one after another), then describe each
-/// arc (in parallel).
+/// What a rediscovery reads an unchanged arc's description from: the
+/// earlier complex, the edges whose fans' tagging changed, and the new
+/// wall of each earlier wall and the new block of each earlier block.
+pub(super) struct Reuse<'a> {
+    pub earlier: &'a Complex,
+    pub touched: &'a Bits,
+    pub new_wall: &'a [Option<WallId>],
+    pub new_block: Vec<BlockId>,
+}
+
+impl Reuse<'_> {
+    /// The arc of `edges` between `nodes` as the earlier complex describes
+    /// it, its walls and blocks renamed, when the earlier complex has an
+    /// arc of the same edges in the same order and the first edge's fan,
+    /// which [`describe`] reads, has the same tagged facets.
+    fn arc(&self, edges: &[EdgeId], nodes: [NodeId; 2]) -> Option<Arc> {
+        let e = *edges.first()?;
+        if self.touched.get(e.index()) {
+            return None;
+        }
+        let old = &self.earlier.arcs[self.earlier.edge_arc.get(e.index())?.index()];
+        if old.edges != edges {
+            return None;
+        }
+        let walls = (old.walls.iter())
+            .map(|w| self.new_wall[w.index()])
+            .collect::<Option<_>>()?;
+        let sectors = (old.sectors.iter())
+            .map(|s| Sector {
+                block: self.new_block[s.block.index()],
+                quarter_turns: s.quarter_turns,
+            })
+            .collect();
+        Some(Arc {
+            edges: edges.to_vec(),
+            nodes,
+            walls,
+            sectors,
+            singular: old.singular,
+            feature: old.feature,
+            boundary: old.boundary,
+        })
+    }
+}
+
+/// Chain the arc edges (`edge_list`, ascending) into arcs (one after
+/// another), then describe each arc (in parallel), reading an unchanged
+/// arc's description from `reuse` when given.
 pub(super) fn chain<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
-    is_arc: &[bool],
+    edge_list: &[u32],
     facet_wall: &Sparse<WallId>,
     cell_block: &[BlockId],
     singular_vertex: &[bool],
+    reuse: Option<&Reuse>,
 ) -> Result<ArcParts, InternalError> {
     let nv = mesh.vertex_count();
-    let arc_edges = || {
-        is_arc
+    let ends = || {
+        edge_list
             .iter()
-            .enumerate()
-            .filter(|(_, &a)| a)
-            .flat_map(|(e, _)| {
-                mesh.edge_vertices(EdgeId::new(e))
-                    .map(|v| (v.index(), e as u32))
-            })
+            .flat_map(|&e| mesh.edge_vertices(EdgeId(e)).map(|v| (v.index(), e)))
     };
-    let incident = Csr::build(nv, arc_edges());
+    let incident = Csr::build(nv, ends());
     let mut vertex_node = vec![None; nv];
     let mut nodes = Vec::new();
     for v in 0..nv {
@@ -89,9 +131,9 @@ pub(super) fn chain<M: CellMesh>(
             }
         }
     }
-    for (e, &arc) in is_arc.iter().enumerate() {
-        if arc && !chains.on_arc.get(e) {
-            let e = EdgeId::new(e);
+    for &e in edge_list {
+        let e = EdgeId(e);
+        if !chains.on_arc.get(e.index()) {
             chains.walk(mesh.edge_vertices(e)[0], e);
         }
     }
@@ -109,6 +151,9 @@ pub(super) fn chain<M: CellMesh>(
         .with_min_len(ARC_CHUNK)
         .map_init(Vec::new, |tagged, a| {
             let edges = &arc_edges[arc_starts[a] as usize..arc_starts[a + 1] as usize];
+            if let Some(arc) = reuse.and_then(|r| r.arc(edges, arc_nodes[a])) {
+                return arc;
+            }
             describe(
                 mesh,
                 walls,

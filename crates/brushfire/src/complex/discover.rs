@@ -1,6 +1,6 @@
 //! Discovery: from burnt facets to a complex.
 
-use super::{arcs, blocks, grid_blocks, merge, walls, Block, Complex};
+use super::{arcs, blocks, carry, grid_blocks, merge, walls, Block, Complex};
 use crate::cells::CellMesh;
 use crate::error::InternalError;
 use crate::frame::{Axis, Transition};
@@ -55,6 +55,16 @@ fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
     count.iter().map(|&c| c != 0 && c != 2).collect()
 }
 
+/// Per block of `earlier`, the block of `cell_block` its cells are in (a
+/// reduction's blocks are unions of the earlier complex's).
+fn new_blocks(earlier: &Complex, cell_block: &[BlockId]) -> Vec<BlockId> {
+    let mut new = vec![BlockId::new(0); earlier.blocks.len()];
+    for (old, &b) in earlier.cell_block.iter().zip(cell_block) {
+        new[old.index()] = b;
+    }
+    new
+}
+
 /// Discover the complex that `walls` cut `mesh` into.
 pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, InternalError> {
     discover_over(mesh, walls, None)
@@ -89,10 +99,26 @@ fn discover_over<M: CellMesh>(
             blocks::develop(mesh, walls)
         }
     };
+    // A reduction's arc edges and walls carry over from the earlier
+    // complex's where only the removed walls' edges change; found by
+    // passes over every edge and wall facet otherwise.
     let edges_and_walls = || -> Result<_, InternalError> {
+        let singular = singular_vertices(mesh);
+        if let Some(c) = earlier.and_then(|e| carry::carry(mesh, walls, e)) {
+            return Ok((
+                c.arc_edges,
+                c.parts,
+                Some((c.touched, c.new_wall)),
+                singular,
+            ));
+        }
         let (is_arc, joins) = walls::classify_edges(mesh, walls)?;
+        let arc_edges = (is_arc.iter().enumerate())
+            .filter(|(_, &a)| a)
+            .map(|(e, _)| e as u32)
+            .collect();
         let parts = walls::components(mesh, walls, joins)?;
-        Ok((is_arc, parts, singular_vertices(mesh)))
+        Ok((arc_edges, parts, None, singular))
     };
     // The blocks (a walk on one thread) and the arc edges and wall
     // components (parallel chunks) read only the mesh and the walls: with a
@@ -111,7 +137,7 @@ fn discover_over<M: CellMesh>(
     if !charts.tori.is_empty() {
         return Ok(Discovered::Tori(charts.tori));
     }
-    let (is_arc, mut parts, singular_vertex) = match edges {
+    let (arc_edges, mut parts, carried, singular_vertex) = match edges {
         Some(edges) => edges?,
         None => edges_and_walls()?,
     };
@@ -126,13 +152,23 @@ fn discover_over<M: CellMesh>(
         &singular_vertex,
         earlier,
     )?;
+    let reuse = match (earlier, &carried) {
+        (Some(earlier), Some((touched, new_wall))) => Some(arcs::Reuse {
+            earlier,
+            touched,
+            new_wall,
+            new_block: new_blocks(earlier, &charts.cell_block),
+        }),
+        _ => None,
+    };
     let arc_parts = arcs::chain(
         mesh,
         walls,
-        &is_arc,
+        &arc_edges,
         &parts.facet_wall,
         &charts.cell_block,
         &singular_vertex,
+        reuse.as_ref(),
     )?;
     // Lists made at their sizes (at most, for a wall's arcs), then filled.
     let mut arc_count = vec![0usize; wall_list.len()];

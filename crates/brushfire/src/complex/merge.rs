@@ -192,7 +192,7 @@ fn across<M: CellMesh>(
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::super::blocks::{develop, BlockCharts};
     use super::super::{discover, rediscover, CellCharts, Complex, Discovered};
     use super::merge;
@@ -210,7 +210,7 @@ mod tests {
     /// turn between hexes; a torus of 8 hexes winds), as generated and
     /// moved by one affine map to wide, non-dyadic parameters, with every
     /// facet between two hexes and on the boundary a wall: each hex a block.
-    fn models() -> &'static [(String, TetMesh, Walls)] {
+    pub(in crate::complex) fn models() -> &'static [(String, TetMesh, Walls)] {
         static MODELS: OnceLock<Vec<(String, TetMesh, Walls)>> = OnceLock::new();
         MODELS.get_or_init(|| {
             let third = |k: u32| {
@@ -267,7 +267,7 @@ mod tests {
     }
 
     /// `earlier`'s walls without those `removed` marks.
-    fn without(walls: &Walls, earlier: &Complex, removed: &[bool]) -> Walls {
+    pub(in crate::complex) fn without(walls: &Walls, earlier: &Complex, removed: &[bool]) -> Walls {
         let mut walls = walls.clone();
         for (wall, _) in earlier.walls.iter().zip(removed).filter(|(_, &r)| r) {
             for &f in &wall.facets {

@@ -6,6 +6,7 @@
 
 mod arcs;
 mod blocks;
+mod carry;
 mod charts;
 mod discover;
 mod grid_blocks;

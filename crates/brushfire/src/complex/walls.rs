@@ -95,7 +95,7 @@ fn inside_block<M: CellMesh>(mesh: &M, e: EdgeId) -> Result<(), InternalError> {
 
 /// Whether `e` is an arc edge ([`classify_edges`]), and its join when it is
 /// not one and has wall facets; `tagged` a scratch buffer.
-fn classify_edge<M: CellMesh>(
+pub(super) fn classify_edge<M: CellMesh>(
     mesh: &M,
     walls: &Walls,
     e: EdgeId,
