@@ -203,7 +203,8 @@ mod tests {
     /// Rediscovery after each of two rounds of wall removals gives, byte for
     /// byte, the complex that discovery from scratch gives (the same error
     /// or the same tori otherwise), and it carried the arc edges and walls
-    /// over whenever there was a complex.
+    /// over (and, on a hex mesh, merged the blocks) whenever there was a
+    /// complex.
     fn carries_as_discovered<M: CellMesh>(
         name: &str,
         mesh: &M,
@@ -226,6 +227,10 @@ mod tests {
                 (Ok(Discovered::Complex(fresh)), Ok(Discovered::Complex(again))) => {
                     assert_eq!(contents(&fresh), contents(&again), "{name}");
                     assert!(carry(mesh, &reduced, &earlier).is_some(), "{name}");
+                    if M::GRID_CHARTS {
+                        let merged = super::super::grid_blocks::merge(mesh, &reduced, &earlier);
+                        assert!(merged.is_some(), "{name}: the grid merge gave up");
+                    }
                     let report = crate::validate::validate(mesh, &again);
                     assert!(report.is_valid(), "{name}: {report:?}");
                     (earlier, walls) = (*again, reduced);

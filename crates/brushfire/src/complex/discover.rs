@@ -92,7 +92,10 @@ fn discover_over<M: CellMesh>(
     // from those when the merge can tell, walked cell by cell otherwise.
     let develop = || {
         if M::GRID_CHARTS {
-            grid_blocks::develop(mesh, walls)
+            match earlier.and_then(|e| grid_blocks::merge(mesh, walls, e)) {
+                Some(charts) => Ok(charts),
+                None => grid_blocks::develop(mesh, walls),
+            }
         } else if let Some(charts) = earlier.and_then(|e| merge::merge(mesh, walls, e)) {
             Ok(charts)
         } else {

@@ -211,22 +211,163 @@ fn normalize<M: CellMesh>(
         }
     }
     for &c in members {
-        let map = chart[c.index()];
-        for (local, &f) in mesh.cell_facets(c).iter().enumerate() {
-            if !walls.is_tagged(f) {
-                continue;
-            }
-            let (i, positive, corner) = facing(mesh, c, local, map.rotation, b)?;
-            let x = map.apply(mesh.grid_corner_param(c, corner).ok_or_else(not_integral)?)[i];
-            let face = if positive { hi[i] } else { lo[i] };
-            if x != face {
-                return Err(off_face(mesh, b, f, &x, i, &face));
-            }
-        }
+        check_faces(mesh, walls, c, chart[c.index()], [lo, hi], b)?;
     }
     let shift = lo.map(|x| -x);
     for &c in members {
         chart[c.index()] = chart[c.index()].shifted(shift);
     }
     Ok(std::array::from_fn(|i| hi[i] - lo[i]))
+}
+
+/// Check that each boundary facet of cell `c` (developed by `map`) lies on
+/// the face of the box `[lo, hi]` its outward normal points to.
+fn check_faces<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    c: CellId,
+    map: GridTransition,
+    [lo, hi]: [[i32; 3]; 2],
+    b: BlockId,
+) -> Result<(), InternalError> {
+    for (local, &f) in mesh.cell_facets(c).iter().enumerate() {
+        if !walls.is_tagged(f) {
+            continue;
+        }
+        let (i, positive, corner) = facing(mesh, c, local, map.rotation, b)?;
+        let x = map.apply(mesh.grid_corner_param(c, corner).ok_or_else(not_integral)?)[i];
+        let face = if positive { hi[i] } else { lo[i] };
+        if x != face {
+            return Err(off_face(mesh, b, f, &x, i, &face));
+        }
+    }
+    Ok(())
+}
+
+/// [`develop`]'s blocks for walls that tag exactly the facets of some of
+/// `earlier`'s walls (checked; a reduction's), as unions of `earlier`'s
+/// blocks: `None` when the tagging is another, or a union has holonomy or
+/// is not a cuboid, for [`develop`] to decide and report.
+///
+/// The union-find holds the earlier blocks, each labelled by the map from
+/// its chart into its representative's, and joins them across every facet
+/// of every removed wall (a cycle whose maps disagree is holonomy). Earlier
+/// blocks are numbered, and developed from, their lowest cell in the
+/// canonical order, as [`develop`] numbers its blocks, so a union's root is
+/// its lowest earlier block's root, whose chart there is a translation: a
+/// union's chart is each earlier block's followed by its map into the
+/// lowest one's, shifted to the box of the earlier boxes' images. Each
+/// boundary facet is then checked on its box face, as [`normalize`] does,
+/// except in an earlier block left alone, whose charts, box and (fewer)
+/// boundary facets stay as they were checked.
+pub(super) fn merge<M: CellMesh>(
+    mesh: &M,
+    walls: &Walls,
+    earlier: &super::Complex,
+) -> Option<BlockCharts> {
+    let nc = mesh.cell_count();
+    let old_chart = &earlier.cell_chart;
+    if earlier.cell_block.len() != nc || old_chart.len() != nc || old_chart.grid(0).is_none() {
+        return None;
+    }
+    let nb_old = earlier.blocks.len();
+    let mut sets = Labelled::<GridTransition>::new(nb_old);
+    let mut surviving_facets = 0;
+    for wall in &earlier.walls {
+        let alive = walls.is_tagged(*wall.facets.first()?);
+        if wall.facets.iter().any(|&f| walls.is_tagged(f) != alive) {
+            return None;
+        }
+        if alive {
+            surviving_facets += wall.facets.len();
+            continue;
+        }
+        for &f in &wall.facets {
+            let [Some(ha), Some(hb)] = mesh.facet_half_facets(f) else {
+                continue;
+            };
+            let (a, b) = (mesh.half_facet_cell(ha), mesh.half_facet_cell(hb));
+            // From a's block chart to b's: back to a's chart, across, on.
+            let step = (old_chart.grid(a.index())?.inverse())
+                .then(&mesh.grid_transition(ha)?)
+                .then(&old_chart.grid(b.index())?);
+            let (x, y) = (earlier.cell_block[a.index()], earlier.cell_block[b.index()]);
+            if sets.join(x.index(), y.index(), step).is_some() {
+                return None;
+            }
+        }
+    }
+    if walls.tagged().ones().count() != surviving_facets {
+        return None;
+    }
+    // Per earlier block: its new block; per new block: its lowest earlier one.
+    let mut new_of_root = vec![u32::MAX; nb_old];
+    let mut new_of_old = Vec::with_capacity(nb_old);
+    let mut lowest = Vec::new();
+    for x in 0..nb_old {
+        let r = sets.find(x);
+        if new_of_root[r] == u32::MAX {
+            new_of_root[r] = lowest.len() as u32;
+            lowest.push(x);
+        }
+        new_of_old.push(new_of_root[r] as usize);
+    }
+    let up = sets.into_labels();
+    let mut maps: Vec<GridTransition> = (0..nb_old)
+        .map(|x| up[x].then(&up[lowest[new_of_old[x]]].inverse()))
+        .collect();
+    // Each new block's box from its earlier blocks' boxes `[0, dims]`.
+    let nb = lowest.len();
+    let mut boxes = vec![([i32::MAX; 3], [i32::MIN; 3]); nb];
+    let mut counts = vec![0usize; nb];
+    let mut alone = vec![true; nb];
+    for (x, block) in earlier.blocks.iter().enumerate() {
+        let b = new_of_old[x];
+        counts[b] += block.cell_count;
+        if lowest[b] != x {
+            alone[b] = false;
+        }
+        let mut dims = [0i32; 3];
+        for (d, exact) in dims.iter_mut().zip(&block.dims) {
+            *d = i32::try_from(exact.to_i64()?).ok()?;
+        }
+        let (lo, hi) = &mut boxes[b];
+        for p in [[0; 3], dims].map(|p| maps[x].apply(p)) {
+            for i in 0..3 {
+                lo[i] = lo[i].min(p[i]);
+                hi[i] = hi[i].max(p[i]);
+            }
+        }
+    }
+    for (x, map) in maps.iter_mut().enumerate() {
+        *map = map.shifted(boxes[new_of_old[x]].0.map(|c| -c));
+    }
+    let shapes: Vec<([Rational; 3], usize)> = (boxes.iter().zip(&counts))
+        .map(|((lo, hi), &n)| {
+            let dims = std::array::from_fn(|i| Rational::from_int(i64::from(hi[i] - lo[i])));
+            (dims, n)
+        })
+        .collect();
+    let mut cell_block = Vec::with_capacity(nc);
+    let mut chart = Vec::with_capacity(nc);
+    for c in (0..nc).map(CellId::new) {
+        let x = earlier.cell_block[c.index()].index();
+        let b = new_of_old[x];
+        let old = old_chart.grid(c.index())?;
+        let kept = alone[b] && maps[x] == GridTransition::IDENTITY;
+        let map = if kept { old } else { old.then(&maps[x]) };
+        if !kept {
+            let (lo, hi) = boxes[b];
+            let dims = std::array::from_fn(|i| hi[i] - lo[i]);
+            check_faces(mesh, walls, c, map, [[0; 3], dims], BlockId::new(b)).ok()?;
+        }
+        cell_block.push(BlockId::new(b));
+        chart.push(map);
+    }
+    Some(BlockCharts {
+        cell_block,
+        cell_chart: super::CellCharts::integral(chart),
+        shapes,
+        tori: Vec::new(),
+    })
 }

@@ -145,9 +145,25 @@ pub(super) fn merge<M: CellMesh>(
     let zero = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
     let mut cell_block = Vec::with_capacity(nc);
     let mut cell_chart = Vec::with_capacity(nc);
+    // An earlier block that is a new block alone, with its chart and box,
+    // keeps its cells' charts, and its boundary facets (some of those it
+    // had) were checked on the same box faces before.
+    let unchanged: Vec<bool> = (earlier.blocks.iter().enumerate())
+        .map(|(x, block)| {
+            let b = new_of_old[x] as usize;
+            to_new[x].is_identity()
+                && cell_counts[b] == block.cell_count
+                && shapes[b].0 == block.dims
+        })
+        .collect();
     for c in (0..nc).map(CellId::new) {
         let x = old_block(c);
         let b = BlockId(new_of_old[x]);
+        if unchanged[x] {
+            cell_block.push(b);
+            cell_chart.push(old_chart[c.index()].clone());
+            continue;
+        }
         let chart = old_chart[c.index()].then(&to_new[x]);
         let dims = &shapes[b.index()].0;
         check_boundary_facets(mesh, walls, c, &chart, [&zero, dims], b).ok()?;
