@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 
 use super::walls::tagged_into;
-use super::{Arc, Complex, Node, Sector};
+use super::{Arc, Moved, Node, Sector};
 use crate::cells::CellMesh;
 use crate::csr::Csr;
 use crate::error::InternalError;
@@ -23,17 +23,7 @@ pub(super) struct ArcParts {
 /// Arcs per parallel task of describing them.
 const ARC_CHUNK: usize = 256;
 
-/// What a rediscovery reads an unchanged arc's description from: the
-/// earlier complex, the edges whose fans' tagging changed, and the new
-/// wall of each earlier wall and the new block of each earlier block.
-pub(super) struct Reuse<'a> {
-    pub earlier: &'a Complex,
-    pub touched: &'a Bits,
-    pub new_wall: &'a [Option<WallId>],
-    pub new_block: Vec<BlockId>,
-}
-
-impl Reuse<'_> {
+impl Moved<'_> {
     /// The arc of `edges` between `nodes` as the earlier complex describes
     /// it, its walls and blocks renamed, when the earlier complex has an
     /// arc of the same edges in the same order and the first edge's fan,
@@ -52,7 +42,7 @@ impl Reuse<'_> {
             .collect::<Option<_>>()?;
         let sectors = (old.sectors.iter())
             .map(|s| Sector {
-                block: self.new_block[s.block.index()],
+                block: self.blocks[s.block.index()].0,
                 quarter_turns: s.quarter_turns,
             })
             .collect();
@@ -78,7 +68,7 @@ pub(super) fn chain<M: CellMesh>(
     facet_wall: &Sparse<WallId>,
     cell_block: &[BlockId],
     singular_vertex: &[bool],
-    reuse: Option<&Reuse>,
+    reuse: Option<&Moved>,
 ) -> Result<ArcParts, InternalError> {
     let nv = mesh.vertex_count();
     let ends = || {

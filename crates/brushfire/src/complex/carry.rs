@@ -11,7 +11,8 @@ use super::union_find::Labelled;
 use super::walls::{classify_edge, WallParts};
 use super::Complex;
 use crate::cells::CellMesh;
-use crate::ids::{FacetId, WallId};
+use crate::frame::Rotation;
+use crate::ids::{BlockId, FacetId, WallId};
 use crate::sparse::{Bits, RankedBits, Sparse};
 use crate::walls::Walls;
 
@@ -26,6 +27,22 @@ pub(super) struct Carried {
     pub touched: Bits,
     /// Per earlier wall, its wall in the new complex (`None` once removed).
     pub new_wall: Vec<Option<WallId>>,
+    /// Per earlier wall, whether its facets' flip bits changed (its sides
+    /// swapped).
+    pub flips: Vec<bool>,
+}
+
+/// What a rediscovery reads unchanged walls and arcs from: the earlier
+/// complex, the edges whose fans' tagging changed ([`Carried::touched`]),
+/// per earlier wall its new wall and whether its sides swapped, and per
+/// earlier block its new block and the rotation of its chart into that
+/// block's.
+pub(super) struct Moved<'a> {
+    pub earlier: &'a Complex,
+    pub touched: &'a Bits,
+    pub new_wall: &'a [Option<WallId>],
+    pub flips: &'a [bool],
+    pub blocks: &'a [(BlockId, Rotation)],
 }
 
 /// The arc edges and walls of `walls` on `mesh` from `earlier`'s, when
@@ -152,6 +169,7 @@ pub(super) fn carry<M: CellMesh>(mesh: &M, walls: &Walls, earlier: &Complex) -> 
         parts,
         touched,
         new_wall,
+        flips,
     })
 }
 

@@ -1,8 +1,10 @@
 //! Discovery: from burnt facets to a complex.
 
-use super::{arcs, blocks, carry, grid_blocks, merge, walls, Block, Complex};
+use super::blocks::BlockCharts;
+use super::{arcs, blocks, carry, grid_blocks, merge, walls, Block, Complex, Moved};
 use crate::cells::CellMesh;
 use crate::error::InternalError;
+use crate::frame::Rotation;
 use crate::frame::{Axis, Transition};
 use crate::ids::{BlockId, CellId, EdgeId, WallId};
 use crate::sparse::Sparse;
@@ -55,14 +57,21 @@ fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
     count.iter().map(|&c| c != 0 && c != 2).collect()
 }
 
-/// Per block of `earlier`, the block of `cell_block` its cells are in (a
-/// reduction's blocks are unions of the earlier complex's).
-fn new_blocks(earlier: &Complex, cell_block: &[BlockId]) -> Vec<BlockId> {
-    let mut new = vec![BlockId::new(0); earlier.blocks.len()];
-    for (old, &b) in earlier.cell_block.iter().zip(cell_block) {
-        new[old.index()] = b;
+/// Per block of `earlier`, the block of `charts` its cells are in (a
+/// reduction's blocks are unions of the earlier complex's) and the
+/// rotation of the map from its chart into that block's.
+fn new_blocks(earlier: &Complex, charts: &BlockCharts) -> Vec<(BlockId, Rotation)> {
+    let mut new = vec![None; earlier.blocks.len()];
+    for (c, old) in earlier.cell_block.iter().enumerate() {
+        new[old.index()].get_or_insert_with(|| {
+            let turn =
+                (earlier.cell_chart.rotation(c).inverse()).then(charts.cell_chart.rotation(c));
+            (charts.cell_block[c], turn)
+        });
     }
-    new
+    (new.into_iter())
+        .map(|b| b.unwrap_or((BlockId::new(0), Rotation::IDENTITY)))
+        .collect()
 }
 
 /// Discover the complex that `walls` cut `mesh` into.
@@ -111,7 +120,7 @@ fn discover_over<M: CellMesh>(
             return Ok((
                 c.arc_edges,
                 c.parts,
-                Some((c.touched, c.new_wall)),
+                Some((c.touched, c.new_wall, c.flips)),
                 singular,
             ));
         }
@@ -145,6 +154,19 @@ fn discover_over<M: CellMesh>(
         None => edges_and_walls()?,
     };
     let wall_facets = std::mem::take(&mut parts.wall_facets);
+    let blocks = earlier
+        .filter(|_| carried.is_some())
+        .map(|e| new_blocks(e, &charts));
+    let moved = match (earlier, &carried, &blocks) {
+        (Some(earlier), Some((touched, new_wall, flips)), Some(blocks)) => Some(Moved {
+            earlier,
+            touched,
+            new_wall,
+            flips,
+            blocks,
+        }),
+        _ => None,
+    };
     let mut wall_list = walls::assemble(
         mesh,
         walls,
@@ -154,16 +176,8 @@ fn discover_over<M: CellMesh>(
         &charts.cell_chart,
         &singular_vertex,
         earlier,
+        moved.as_ref(),
     )?;
-    let reuse = match (earlier, &carried) {
-        (Some(earlier), Some((touched, new_wall))) => Some(arcs::Reuse {
-            earlier,
-            touched,
-            new_wall,
-            new_block: new_blocks(earlier, &charts.cell_block),
-        }),
-        _ => None,
-    };
     let arc_parts = arcs::chain(
         mesh,
         walls,
@@ -171,7 +185,7 @@ fn discover_over<M: CellMesh>(
         &parts.facet_wall,
         &charts.cell_block,
         &singular_vertex,
-        reuse.as_ref(),
+        moved.as_ref(),
     )?;
     // Lists made at their sizes (at most, for a wall's arcs), then filled.
     let mut arc_count = vec![0usize; wall_list.len()];

@@ -14,6 +14,7 @@ mod merge;
 mod union_find;
 mod walls;
 
+use carry::Moved;
 pub(crate) use charts::CellCharts;
 pub use discover::{discover, rediscover, Discovered, ToroidalBlock};
 

@@ -3,8 +3,9 @@
 use rayon::prelude::*;
 
 use super::union_find::Labelled;
-use super::{BlockFace, Complex, Wall};
+use super::{BlockFace, Complex, Moved, Wall};
 use crate::cells::{CellMesh, EdgeFan, FacetArea};
+use crate::csr::Csr;
 use crate::error::InternalError;
 use crate::exact::{Fraction, FractionSum, Rational};
 use crate::frame::Rotation;
@@ -233,12 +234,25 @@ pub(super) fn assemble<M: CellMesh>(
     cell_chart: &super::CellCharts,
     singular_vertex: &[bool],
     earlier: Option<&Complex>,
+    moved: Option<&Moved>,
 ) -> Result<Vec<Wall>, InternalError> {
+    // Per new wall, the earlier walls it is made of.
+    let members = moved.map(|m| {
+        let pairs =
+            (m.new_wall.iter().enumerate()).filter_map(|(x, w)| w.map(|w| (w.index(), x as u32)));
+        Csr::build(wall_facets.len(), pairs)
+    });
     let built: Vec<Result<Wall, InternalError>> = wall_facets
         .into_par_iter()
         .with_min_len(WALL_CHUNK)
         .enumerate()
         .map(|(w, facets)| {
+            let old = members.as_ref().map(|m| m.row(w));
+            if let Some((m, old)) = moved.zip(old) {
+                if let Some(wall) = m.wall(mesh, parts, old, &facets, cell_chart) {
+                    return Ok(wall);
+                }
+            }
             // Integral charts have whole areas, cheaper to add up again.
             let known = earlier
                 .filter(|_| !M::GRID_CHARTS)
@@ -325,6 +339,103 @@ fn area_of_whole_walls(earlier: &Complex, facets: &[FacetId]) -> Option<Rational
     Some(area.value())
 }
 
+/// The rotation from the chart of side 1's block to side 0's, read at
+/// facet `f` (of flip bit `flip`); the identity at a boundary facet.
+fn side_rotation_at<M: CellMesh>(
+    mesh: &M,
+    f: FacetId,
+    flip: bool,
+    cell_chart: &super::CellCharts,
+) -> Rotation {
+    let [Some(a), Some(b)] = mesh.facet_half_facets(f) else {
+        return Rotation::IDENTITY;
+    };
+    // Order the halves as side 0, side 1.
+    let (s0, s1) = if side_of(mesh, a, flip) == 0 {
+        (a, b)
+    } else {
+        (b, a)
+    };
+    let (c0, c1) = (mesh.half_facet_cell(s0), mesh.half_facet_cell(s1));
+    cell_chart
+        .rotation(c1.index())
+        .inverse()
+        .then(mesh.transition(s1).rotation)
+        .then(cell_chart.rotation(c0.index()))
+}
+
+impl Moved<'_> {
+    /// The wall of `facets`, the union of the earlier walls `old`, from
+    /// theirs: each side the block face of the earlier sides it is made of
+    /// (swapped where a wall's flip bits changed), renamed and turned into
+    /// the new block's chart; the smallest distance, the largest reach, the
+    /// flags of any, the sum of the areas. `None` when the sides do not
+    /// agree, for [`assemble_wall`] to build and report.
+    fn wall<M: CellMesh>(
+        &self,
+        mesh: &M,
+        parts: &WallParts,
+        old: &[u32],
+        facets: &[FacetId],
+        cell_chart: &super::CellCharts,
+    ) -> Option<Wall> {
+        let mut sides: [Option<BlockFace>; 2] = [None, None];
+        let (mut distance, mut reach) = (None::<&Rational>, None::<&Rational>);
+        let (mut touches, mut on_arc, mut feature) = (false, false, false);
+        for &x in old {
+            let wall = &self.earlier.walls[x as usize];
+            for (s, side) in wall.sides.iter().enumerate() {
+                let Some(side) = side else { continue };
+                let (block, turn) = self.blocks[side.block.index()];
+                let here = BlockFace {
+                    block,
+                    face: turn.apply_dir(side.face),
+                };
+                let t = s ^ usize::from(self.flips[x as usize]);
+                match sides[t] {
+                    None => sides[t] = Some(here),
+                    Some(there) if there != here => return None,
+                    Some(_) => {}
+                }
+            }
+            if distance.is_none_or(|d| wall.distance < *d) {
+                distance = Some(&wall.distance);
+            }
+            if reach.is_none_or(|r| wall.reach > *r) {
+                reach = Some(&wall.reach);
+            }
+            touches |= wall.touches_singularity;
+            on_arc |= wall.touches_singular_arc;
+            feature |= wall.feature;
+        }
+        sides[0]?;
+        let area = match old {
+            [x] => self.earlier.walls[*x as usize].area.clone(),
+            _ => {
+                let mut sum = crate::exact::Sum::default();
+                for &x in old {
+                    sum.add(&self.earlier.walls[x as usize].area);
+                }
+                sum.value()
+            }
+        };
+        let first = *facets.first()?;
+        let flip = parts.facet_flip.get(first.index());
+        Some(Wall {
+            side_rotation: side_rotation_at(mesh, first, flip, cell_chart),
+            facets: facets.to_vec(),
+            sides,
+            distance: distance?.clone(),
+            reach: reach?.clone(),
+            area,
+            touches_singularity: touches,
+            touches_singular_arc: on_arc,
+            feature,
+            arcs: Vec::new(),
+        })
+    }
+}
+
 /// Build wall `w` of `facets` ([`assemble`]); its area is `known` when
 /// known (an earlier complex's walls', or the mesh's [`CellMesh::wall_area`]),
 /// its facets' sum otherwise.
@@ -371,20 +482,7 @@ fn assemble_wall<M: CellMesh>(
             }
         }
         if k == 0 {
-            if let [Some(a), Some(b)] = halves {
-                // Order the halves as side 0, side 1.
-                let (s0, s1) = if side_of(mesh, a, flip) == 0 {
-                    (a, b)
-                } else {
-                    (b, a)
-                };
-                let (c0, c1) = (mesh.half_facet_cell(s0), mesh.half_facet_cell(s1));
-                side_rotation = cell_chart
-                    .rotation(c1.index())
-                    .inverse()
-                    .then(mesh.transition(s1).rotation)
-                    .then(cell_chart.rotation(c0.index()));
-            }
+            side_rotation = side_rotation_at(mesh, f, flip, cell_chart);
         }
         let d = walls.distance(f);
         if distance.as_ref().is_none_or(|x| *d < *x) {
