@@ -1,8 +1,10 @@
 //! Discovery: from burnt facets to a complex.
 
-use super::{arcs, blocks, grid_blocks, merge, walls, Block, Complex};
+use super::blocks::BlockCharts;
+use super::{arcs, blocks, carry, grid_blocks, merge, walls, Block, Complex, Moved};
 use crate::cells::CellMesh;
 use crate::error::InternalError;
+use crate::frame::Rotation;
 use crate::frame::{Axis, Transition};
 use crate::ids::{BlockId, CellId, EdgeId, WallId};
 use crate::sparse::Sparse;
@@ -55,6 +57,23 @@ fn singular_vertices<M: CellMesh>(mesh: &M) -> Vec<bool> {
     count.iter().map(|&c| c != 0 && c != 2).collect()
 }
 
+/// Per block of `earlier`, the block of `charts` its cells are in (a
+/// reduction's blocks are unions of the earlier complex's) and the
+/// rotation of the map from its chart into that block's.
+fn new_blocks(earlier: &Complex, charts: &BlockCharts) -> Vec<(BlockId, Rotation)> {
+    let mut new = vec![None; earlier.blocks.len()];
+    for (c, old) in earlier.cell_block.iter().enumerate() {
+        new[old.index()].get_or_insert_with(|| {
+            let turn =
+                (earlier.cell_chart.rotation(c).inverse()).then(charts.cell_chart.rotation(c));
+            (charts.cell_block[c], turn)
+        });
+    }
+    (new.into_iter())
+        .map(|b| b.unwrap_or((BlockId::new(0), Rotation::IDENTITY)))
+        .collect()
+}
+
 /// Discover the complex that `walls` cut `mesh` into.
 pub fn discover<M: CellMesh>(mesh: &M, walls: &Walls) -> Result<Discovered, InternalError> {
     discover_over(mesh, walls, None)
@@ -82,17 +101,36 @@ fn discover_over<M: CellMesh>(
     // from those when the merge can tell, walked cell by cell otherwise.
     let develop = || {
         if M::GRID_CHARTS {
-            grid_blocks::develop(mesh, walls)
+            match earlier.and_then(|e| grid_blocks::merge(mesh, walls, e)) {
+                Some(charts) => Ok(charts),
+                None => grid_blocks::develop(mesh, walls),
+            }
         } else if let Some(charts) = earlier.and_then(|e| merge::merge(mesh, walls, e)) {
             Ok(charts)
         } else {
             blocks::develop(mesh, walls)
         }
     };
+    // A reduction's arc edges and walls carry over from the earlier
+    // complex's where only the removed walls' edges change; found by
+    // passes over every edge and wall facet otherwise.
     let edges_and_walls = || -> Result<_, InternalError> {
+        let singular = singular_vertices(mesh);
+        if let Some(c) = earlier.and_then(|e| carry::carry(mesh, walls, e)) {
+            return Ok((
+                c.arc_edges,
+                c.parts,
+                Some((c.touched, c.new_wall, c.flips)),
+                singular,
+            ));
+        }
         let (is_arc, joins) = walls::classify_edges(mesh, walls)?;
+        let arc_edges = (is_arc.iter().enumerate())
+            .filter(|(_, &a)| a)
+            .map(|(e, _)| e as u32)
+            .collect();
         let parts = walls::components(mesh, walls, joins)?;
-        Ok((is_arc, parts, singular_vertices(mesh)))
+        Ok((arc_edges, parts, None, singular))
     };
     // The blocks (a walk on one thread) and the arc edges and wall
     // components (parallel chunks) read only the mesh and the walls: with a
@@ -111,11 +149,24 @@ fn discover_over<M: CellMesh>(
     if !charts.tori.is_empty() {
         return Ok(Discovered::Tori(charts.tori));
     }
-    let (is_arc, mut parts, singular_vertex) = match edges {
+    let (arc_edges, mut parts, carried, singular_vertex) = match edges {
         Some(edges) => edges?,
         None => edges_and_walls()?,
     };
     let wall_facets = std::mem::take(&mut parts.wall_facets);
+    let blocks = earlier
+        .filter(|_| carried.is_some())
+        .map(|e| new_blocks(e, &charts));
+    let moved = match (earlier, &carried, &blocks) {
+        (Some(earlier), Some((touched, new_wall, flips)), Some(blocks)) => Some(Moved {
+            earlier,
+            touched,
+            new_wall,
+            flips,
+            blocks,
+        }),
+        _ => None,
+    };
     let mut wall_list = walls::assemble(
         mesh,
         walls,
@@ -125,14 +176,16 @@ fn discover_over<M: CellMesh>(
         &charts.cell_chart,
         &singular_vertex,
         earlier,
+        moved.as_ref(),
     )?;
     let arc_parts = arcs::chain(
         mesh,
         walls,
-        &is_arc,
+        &arc_edges,
         &parts.facet_wall,
         &charts.cell_block,
         &singular_vertex,
+        moved.as_ref(),
     )?;
     // Lists made at their sizes (at most, for a wall's arcs), then filled.
     let mut arc_count = vec![0usize; wall_list.len()];

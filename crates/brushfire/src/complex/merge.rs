@@ -145,9 +145,25 @@ pub(super) fn merge<M: CellMesh>(
     let zero = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
     let mut cell_block = Vec::with_capacity(nc);
     let mut cell_chart = Vec::with_capacity(nc);
+    // An earlier block that is a new block alone, with its chart and box,
+    // keeps its cells' charts, and its boundary facets (some of those it
+    // had) were checked on the same box faces before.
+    let unchanged: Vec<bool> = (earlier.blocks.iter().enumerate())
+        .map(|(x, block)| {
+            let b = new_of_old[x] as usize;
+            to_new[x].is_identity()
+                && cell_counts[b] == block.cell_count
+                && shapes[b].0 == block.dims
+        })
+        .collect();
     for c in (0..nc).map(CellId::new) {
         let x = old_block(c);
         let b = BlockId(new_of_old[x]);
+        if unchanged[x] {
+            cell_block.push(b);
+            cell_chart.push(old_chart[c.index()].clone());
+            continue;
+        }
         let chart = old_chart[c.index()].then(&to_new[x]);
         let dims = &shapes[b.index()].0;
         check_boundary_facets(mesh, walls, c, &chart, [&zero, dims], b).ok()?;
@@ -192,7 +208,7 @@ fn across<M: CellMesh>(
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::super::blocks::{develop, BlockCharts};
     use super::super::{discover, rediscover, CellCharts, Complex, Discovered};
     use super::merge;
@@ -210,7 +226,7 @@ mod tests {
     /// turn between hexes; a torus of 8 hexes winds), as generated and
     /// moved by one affine map to wide, non-dyadic parameters, with every
     /// facet between two hexes and on the boundary a wall: each hex a block.
-    fn models() -> &'static [(String, TetMesh, Walls)] {
+    pub(in crate::complex) fn models() -> &'static [(String, TetMesh, Walls)] {
         static MODELS: OnceLock<Vec<(String, TetMesh, Walls)>> = OnceLock::new();
         MODELS.get_or_init(|| {
             let third = |k: u32| {
@@ -267,7 +283,7 @@ mod tests {
     }
 
     /// `earlier`'s walls without those `removed` marks.
-    fn without(walls: &Walls, earlier: &Complex, removed: &[bool]) -> Walls {
+    pub(in crate::complex) fn without(walls: &Walls, earlier: &Complex, removed: &[bool]) -> Walls {
         let mut walls = walls.clone();
         for (wall, _) in earlier.walls.iter().zip(removed).filter(|(_, &r)| r) {
             for &f in &wall.facets {

@@ -6,6 +6,7 @@
 
 mod arcs;
 mod blocks;
+mod carry;
 mod charts;
 mod discover;
 mod grid_blocks;
@@ -13,6 +14,7 @@ mod merge;
 mod union_find;
 mod walls;
 
+use carry::Moved;
 pub(crate) use charts::CellCharts;
 pub use discover::{discover, rediscover, Discovered, ToroidalBlock};
 
