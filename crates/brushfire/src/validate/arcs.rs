@@ -3,7 +3,8 @@
 use super::{Report, Violation};
 use crate::cells::{CellMesh, EdgeFan};
 use crate::complex::Complex;
-use crate::ids::{ArcId, BlockId, EdgeId, NodeId, VertexId, WallId};
+use crate::ids::{ArcId, BlockId, EdgeId, FacetId, NodeId, VertexId, WallId};
+use crate::sparse::Bits;
 
 /// What is around an edge: its walls (in fan order) and sectors
 /// (block, quarter turns), from the complex's facet map. Kept between edges
@@ -56,14 +57,47 @@ impl Around {
 
 /// Arc edges are exactly the singular, feature, branching and bent ones; block
 /// edges and corners are on arcs and nodes.
+///
+/// An edge of no wall facet (most edges, inside blocks) needs no walk
+/// around its fan: it has no walls around it ([`check_bare_edge`]).
 pub(super) fn check_edges<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
+    let mut walled = Bits::zeros(mesh.edge_count());
+    for (f, _) in c.facet_wall.iter() {
+        for e in mesh.facet_edges(FacetId::new(f)).iter() {
+            walled.set(e.index());
+        }
+    }
     super::in_chunks(
         r,
         mesh.edge_count(),
         super::chunk(mesh.edge_count()),
         Around::default,
-        |around, e, r| check_edge(mesh, c, EdgeId::new(e), around, r),
+        |around, e, r| {
+            if walled.get(e) {
+                check_edge(mesh, c, EdgeId::new(e), around, r);
+            } else {
+                check_bare_edge(mesh, c, EdgeId::new(e), r);
+            }
+        },
     );
+}
+
+/// [`check_edge`] for an edge with no wall around it: never an arc edge,
+/// and not singular (a singular edge would lie inside a block).
+fn check_bare_edge<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId, r: &mut Report) {
+    let singular = mesh.is_singular(e);
+    if singular {
+        r.fail(Violation::SingularEdgeInsideBlock { edge: e });
+    }
+    let arc = c.edge_arc.get(e.index());
+    if arc.is_some() {
+        r.fail(Violation::ArcMembership {
+            edge: e,
+            arc,
+            expected: false,
+        });
+    }
+    check_singular_arc(c, e, singular, arc, r);
 }
 
 /// Edge `e`: an arc edge exactly when singular, a feature, branching or
@@ -102,6 +136,11 @@ fn check_edge<M: CellMesh>(mesh: &M, c: &Complex, e: EdgeId, around: &mut Around
             expected,
         });
     }
+    check_singular_arc(c, e, singular, arc, r);
+}
+
+/// A singular edge `e` on an arc (`arc`) must be on a singular one.
+fn check_singular_arc(c: &Complex, e: EdgeId, singular: bool, arc: Option<ArcId>, r: &mut Report) {
     if singular {
         if let Some(a) = arc {
             if !c.arcs[a.index()].singular {
