@@ -181,6 +181,7 @@ pub(super) fn check_walls<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
 
 /// Wall `wid`: its facets mapped to it, on the block faces its sides name,
 /// each side listed once on its block face.
+#[inline]
 fn check_wall<M: CellMesh>(mesh: &M, c: &Complex, wid: WallId, r: &mut Report) {
     let wall = &c.walls[wid.index()];
     if wall.facets.is_empty() {
@@ -239,12 +240,10 @@ fn check_wall<M: CellMesh>(mesh: &M, c: &Complex, wid: WallId, r: &mut Report) {
             };
             let corners = mesh.local_facet_corners(mesh.half_facet_local(h));
             let local_axis = normal.axis().index();
-            let flat = corners.iter().all(|&k| {
-                mesh.corner_param(cell, k)[local_axis]
-                    == mesh.corner_param(cell, corners[0])[local_axis]
-            });
-            if !flat || chart.apply_coordinate(&mesh.corner_param(cell, corners[0]), axis) != level
-            {
+            let first = mesh.corner_param(cell, corners[0]);
+            let flat = (corners[1..].iter())
+                .all(|&k| mesh.corner_param(cell, k)[local_axis] == first[local_axis]);
+            if !flat || chart.apply_coordinate(&first, axis) != level {
                 r.fail(Violation::WallFacetOffFace {
                     facet: f,
                     wall: wid,
