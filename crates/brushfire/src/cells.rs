@@ -14,6 +14,26 @@ use crate::exact::{Fraction, Rational};
 use crate::frame::{Dir, GridTransition, Transition};
 use crate::ids::{CellId, EdgeId, FacetId, HalfFacetId, VertexId};
 
+/// Widens the box `[lo, hi]` (both `None` while it is empty) to hold `p`.
+pub fn widen_box(
+    lo: &mut Option<[Rational; 3]>,
+    hi: &mut Option<[Rational; 3]>,
+    p: &[Rational; 3],
+) {
+    let (l, h) = (
+        lo.get_or_insert_with(|| p.clone()),
+        hi.get_or_insert_with(|| p.clone()),
+    );
+    for i in 0..3 {
+        if p[i] < l[i] {
+            l[i] = p[i].clone();
+        }
+        if p[i] > h[i] {
+            h[i] = p[i].clone();
+        }
+    }
+}
+
 /// The facets and cells around an edge, in cyclic order.
 ///
 /// `facets[i]` is the facet before `cells[i]` and `facets[(i + 1) % n]` the

@@ -2,7 +2,7 @@
 //! chart by composing transitions across its facets.
 
 use super::ToroidalBlock;
-use crate::cells::{Canonical, CellMesh};
+use crate::cells::{widen_box, Canonical, CellMesh};
 use crate::error::InternalError;
 use crate::exact::Rational;
 use crate::frame::{Axis, Transition};
@@ -183,20 +183,8 @@ fn normalize<M: CellMesh>(
     // a block's, in the order they were reached) are boxed together in
     // their own frame first, so that a run of them costs two images.
     let mut add_image = |chart: &Transition, cell: &[[Rational; 3]; 2]| {
-        let [a, b] = [chart.apply(&cell[0]), chart.apply(&cell[1])];
-        let (l, h) = (
-            lo.get_or_insert_with(|| a.clone()),
-            hi.get_or_insert_with(|| a.clone()),
-        );
-        for p in [a, b] {
-            for i in 0..3 {
-                if p[i] < l[i] {
-                    l[i] = p[i].clone();
-                }
-                if p[i] > h[i] {
-                    h[i] = p[i].clone();
-                }
-            }
+        for corner in cell {
+            widen_box(&mut lo, &mut hi, &chart.apply(corner));
         }
     };
     let charts: &[Transition] = cell_chart;

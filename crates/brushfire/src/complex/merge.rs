@@ -7,7 +7,7 @@
 
 use super::blocks::{check_boundary_facets, BlockCharts};
 use super::{CellCharts, Complex};
-use crate::cells::CellMesh;
+use crate::cells::{widen_box, CellMesh};
 use crate::exact::Rational;
 use crate::frame::Transition;
 use crate::ids::{BlockId, CellId};
@@ -113,29 +113,21 @@ pub(super) fn merge<M: CellMesh>(
     }
     // Each new block's box, from its earlier blocks' boxes `[0, dims]`.
     let nb = roots.len();
-    let mut boxes: Vec<Option<[[Rational; 3]; 2]>> = vec![None; nb];
+    let mut boxes: Vec<[Option<[Rational; 3]>; 2]> = vec![[None, None]; nb];
     let mut cell_counts = vec![0usize; nb];
     for (x, block) in earlier.blocks.iter().enumerate() {
         let b = new_of_old[x] as usize;
         cell_counts[b] += block.cell_count;
         let map = &to_new[x];
-        let [p, q] = [map.shift.clone(), map.apply(&block.dims)];
-        let [lo, hi] = boxes[b].get_or_insert_with(|| [p.clone(), p.clone()]);
-        for corner in [p, q] {
-            for i in 0..3 {
-                if corner[i] < lo[i] {
-                    lo[i] = corner[i].clone();
-                }
-                if corner[i] > hi[i] {
-                    hi[i] = corner[i].clone();
-                }
-            }
+        let [lo, hi] = &mut boxes[b];
+        for corner in [map.shift.clone(), map.apply(&block.dims)] {
+            widen_box(lo, hi, &corner);
         }
     }
     let mut shapes = Vec::with_capacity(nb);
     let mut shift = Vec::with_capacity(nb);
-    for (b, bounds) in boxes.into_iter().enumerate() {
-        let [lo, hi] = bounds?;
+    for (b, [lo, hi]) in boxes.into_iter().enumerate() {
+        let (lo, hi) = (lo?, hi?);
         shapes.push((std::array::from_fn(|i| &hi[i] - &lo[i]), cell_counts[b]));
         shift.push(lo.map(|x| -x));
     }

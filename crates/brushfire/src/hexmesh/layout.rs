@@ -13,7 +13,7 @@
 use std::collections::HashMap;
 
 use super::tiles::{self, Edge, Side, P2};
-use crate::cells::CellMesh;
+use crate::cells::{widen_box, CellMesh};
 use crate::complex::Complex;
 use crate::error::InternalError;
 use crate::exact::Rational;
@@ -295,7 +295,7 @@ fn patch<M: CellMesh>(
             })
             .collect();
         for (_, p) in &at {
-            grow(&mut lo, &mut hi, p);
+            widen_box(&mut lo, &mut hi, p);
         }
         for k in 0..at.len() {
             let (x, y) = (&at[k], &at[(k + 1) % at.len()]);
@@ -342,22 +342,6 @@ fn patch<M: CellMesh>(
         runs,
         cuts: Vec::new(),
     })
-}
-
-/// Widen the box `[lo, hi]` to hold `p`.
-fn grow(lo: &mut Option<P3>, hi: &mut Option<P3>, p: &P3) {
-    let (l, h) = (
-        lo.get_or_insert_with(|| p.clone()),
-        hi.get_or_insert_with(|| p.clone()),
-    );
-    for i in 0..3 {
-        if p[i] < l[i] {
-            l[i] = p[i].clone();
-        }
-        if p[i] > h[i] {
-            h[i] = p[i].clone();
-        }
-    }
 }
 
 /// The runs of arc `a` along a wall side whose arc edges lie at `along`:

@@ -25,6 +25,15 @@ fn error_bound(p: f64, s: f64, x: f64) -> f64 {
     8.0 * f64::EPSILON * (p.abs() + s.abs() + x.abs()) + f64::MIN_POSITIVE
 }
 
+/// True when `x = moved + shift`, from rounded inputs, lies strictly inside
+/// `(0, extent)` by more than the rounding errors ([`error_bound`]): the
+/// filter's answer; false when it cannot tell.
+fn clearly_inside(moved: f64, shift: f64, extent: f64) -> bool {
+    let x = moved + shift;
+    let err = error_bound(moved, shift, x);
+    x > err && x < extent - err - error_bound(extent, 0.0, 0.0)
+}
+
 /// Each corner's bound per axis, or the first corner outside the box with
 /// its coordinates.
 pub(super) type CornerBounds = Result<[[Bound; 3]; 8], (usize, [Rational; 3])>;
@@ -55,10 +64,7 @@ pub(super) fn corner_bounds<M: CellMesh>(
         let p = mesh.corner_param_f64(id, k);
         let moved = chart.rotation.apply_to(&p);
         for i in 0..3 {
-            let x = moved[i] + shift[i];
-            let err = error_bound(moved[i], shift[i], x);
-            let extent_err = error_bound(extent[i], 0.0, 0.0);
-            if x > err && x < extent[i] - err - extent_err {
+            if clearly_inside(moved[i], shift[i], extent[i]) {
                 continue;
             }
             let (j, kept) = chart.rotation.source(i);
@@ -111,10 +117,7 @@ fn fixed_corner_bounds<M: CellMesh>(
 fn filtered_bound(kept: bool, s: &Rational, d: &Rational, c: &Rational) -> Option<Bound> {
     let (shift, extent) = (s.to_f64(), d.to_f64());
     let moved = if kept { c.to_f64() } else { -c.to_f64() };
-    let x = moved + shift;
-    let err = error_bound(moved, shift, x);
-    let extent_err = error_bound(extent, 0.0, 0.0);
-    if x > err && x < extent - err - extent_err {
+    if clearly_inside(moved, shift, extent) {
         return Some(Bound::Inside);
     }
     Faces::new(kept, s, d).bound(c)

@@ -8,7 +8,7 @@ use super::{
 };
 use crate::api::input::Source;
 use crate::api::run::{with_mesh, MeshComplex, MeshRef};
-use crate::cells::CellMesh;
+use crate::cells::{widen_box, CellMesh};
 use crate::complex::Complex;
 use crate::error::{InternalError, Result};
 use crate::exact::Rational;
@@ -278,19 +278,7 @@ fn wall_side<M: CellMesh>(
             .ok_or_else(|| broken(format!("wall {w} has no side {side} at facet {f}")))?;
         let c = mesh.half_facet_cell(h);
         for &v in mesh.facet_vertices(f).iter() {
-            let p = in_block(mesh, complex, c, v);
-            let (l, u) = (
-                lo.get_or_insert_with(|| p.clone()),
-                hi.get_or_insert_with(|| p.clone()),
-            );
-            for i in 0..3 {
-                if p[i] < l[i] {
-                    l[i] = p[i].clone();
-                }
-                if p[i] > u[i] {
-                    u[i] = p[i].clone();
-                }
-            }
+            widen_box(&mut lo, &mut hi, &in_block(mesh, complex, c, v));
         }
         for &e in mesh.facet_edges(f).iter() {
             if let Some(a) = complex.edge_arc.get(e.index()) {
