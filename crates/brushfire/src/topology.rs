@@ -17,6 +17,8 @@ use crate::error::{InputError, InputErrorKind, Location};
 use crate::ids::{CellId, EdgeId, FacetId, VertexId};
 use crate::sparse::RankedBits;
 
+mod walk;
+
 /// Marks a missing second cell of a boundary facet.
 pub(crate) const NO_CELL: u32 = u32::MAX;
 
@@ -124,7 +126,7 @@ impl Connectivity {
     ) -> Result<Connectivity, InputError> {
         let at = cells_at_vertices(shape, cells, vertex_count);
         let across = pair_facets(shape, cells, &at, path, file_vertex)?;
-        let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
+        let mut c = Connectivity::from_pairs(shape, cells, Ok(at), across, path, file_vertex)?;
         c.build_facet_lists(shape, cells);
         Ok(c)
     }
@@ -140,7 +142,7 @@ impl Connectivity {
         path: &Path,
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
-        let at = cells_at_vertices(shape, cells, vertex_count);
+        let at = Err(vertex_count);
         let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
         c.build_facet_lists(shape, cells);
         Ok(c)
@@ -149,40 +151,66 @@ impl Connectivity {
     /// The rest of the connectivity once facets are paired: `across` holds per
     /// half-facet the half-facet on the other side ([`pair_facets`], for the
     /// cells as they are now) and `at` the cells at each vertex
-    /// ([`cells_at_vertices`]). Each is dropped once used, to keep the peak
-    /// low. A non-manifold edge is reported before a non-manifold vertex.
-    /// The facets' vertex and edge lists are left empty.
+    /// ([`cells_at_vertices`]), or the vertex count, for them to be found
+    /// when needed. Each is dropped once used, to keep the peak low. A
+    /// non-manifold edge is reported before a non-manifold vertex. The
+    /// facets' vertex and edge lists are left empty.
+    ///
+    /// Edges and fans are walked through the facet pairs
+    /// ([`Connectivity::walk_fans`]); where the walk gives up (on a bad
+    /// mesh: a non-manifold edge, a cell that repeats a vertex, cells
+    /// turning opposite ways), the slots are grouped around each vertex
+    /// instead, which names the error.
     pub(crate) fn from_pairs(
         shape: &Shape,
         cells: &[VertexId],
-        at: Csr,
+        at: Result<Csr, usize>,
         across: Vec<u32>,
         path: &Path,
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
-        let bad_vertex = shape
-            .facet_opposite_corner
-            .then(|| first_non_manifold_tet_vertex(cells, &across, at.rows()))
-            .flatten()
-            .unwrap_or_else(|| first_non_manifold_vertex(shape, cells, &at, &across));
+        let vertex_count = match &at {
+            Ok(at) => at.rows(),
+            Err(n) => *n,
+        };
+        let cells_at =
+            |at: Result<Csr, usize>| at.unwrap_or_else(|n| cells_at_vertices(shape, cells, n));
+        let repeats = cells.chunks_exact(shape.corners).any(repeats_a_vertex);
+        let (bad_vertex, at) = if shape.facet_opposite_corner && !repeats {
+            (
+                first_non_manifold_tet_vertex(cells, &across, vertex_count),
+                at,
+            )
+        } else {
+            let at = cells_at(at);
+            (
+                first_non_manifold_vertex(shape, cells, &at, &across),
+                Ok(at),
+            )
+        };
+        // The walk needs no rows of cells: they are found again if it gives up.
+        drop(at);
         let mut c = Connectivity::default();
         c.number_facets(&across);
+        let walked = !repeats && c.walk_fans(shape, cells, &across, vertex_count);
         drop(across);
-        let (by_vertex, order) = c.build_edges(shape, cells, &at);
-        drop(at);
-        c.build_fans(shape, cells, &by_vertex, &order)
-            .map_err(|e| {
-                let [a, b] = c.edge_vertices[e];
-                InputError::new(
-                    path,
-                    Location::File,
-                    InputErrorKind::NonManifoldEdge {
-                        a: file_vertex(a),
-                        b: file_vertex(b),
-                    },
-                )
-            })?;
-        drop((by_vertex, order));
+        if !walked {
+            let at = cells_at_vertices(shape, cells, vertex_count);
+            let (by_vertex, order) = c.build_edges(shape, cells, &at);
+            drop(at);
+            c.build_fans(shape, cells, &by_vertex, &order)
+                .map_err(|e| {
+                    let [a, b] = c.edge_vertices[e];
+                    InputError::new(
+                        path,
+                        Location::File,
+                        InputErrorKind::NonManifoldEdge {
+                            a: file_vertex(a),
+                            b: file_vertex(b),
+                        },
+                    )
+                })?;
+        }
         if let Some(v) = bad_vertex {
             let fv = file_vertex(v);
             return Err(InputError::new(
@@ -297,25 +325,15 @@ impl Connectivity {
         // Every facet of a shape has as many corners (and edges).
         let n = shape.facets[0].len();
         debug_assert!(shape.facets.iter().all(|f| f.len() == n));
-        let mut vertices = vec![VertexId(0); self.facet_halves.len() * n];
-        let mut edges = vec![EdgeId(0); vertices.len()];
-        let cell_edges = &self.cell_edges;
-        vertices
-            .par_chunks_mut(n)
-            .zip(edges.par_chunks_mut(n))
-            .zip(&self.facet_halves)
-            .with_min_len(1 << 12)
-            .for_each(|((vs, es), &[s, _])| {
-                let (c, f) = (s as usize / fpc, s as usize % fpc);
-                let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
-                for (v, &i) in vs.iter_mut().zip(shape.facets[f]) {
-                    *v = corners[i];
-                }
-                let own = &cell_edges[c * epc..(c + 1) * epc];
-                for (e, &le) in es.iter_mut().zip(shape.facet_edges[f]) {
-                    *e = own[le];
-                }
-            });
+        let mut vertices = Vec::with_capacity(self.facet_halves.len() * n);
+        let mut edges = Vec::with_capacity(vertices.capacity());
+        for &[s, _] in &self.facet_halves {
+            let (c, f) = (s as usize / fpc, s as usize % fpc);
+            let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
+            vertices.extend(shape.facets[f].iter().map(|&i| corners[i]));
+            let own = &self.cell_edges[c * epc..(c + 1) * epc];
+            edges.extend(shape.facet_edges[f].iter().map(|&l| own[l]));
+        }
         self.facet_vertices = vertices;
         self.facet_edges = edges;
     }
@@ -463,62 +481,58 @@ fn first_non_manifold_vertex(
     bad.map(VertexId::new)
 }
 
-/// [`first_non_manifold_vertex`] for tets, in one pass over the facet
-/// pairs instead of a search around every vertex: each tet's corners
-/// (`4 · tet + k`) are joined, in a union-find, to the corners at the same
-/// vertices of the tet across each of its facets; a vertex's tets are
-/// connected through facets at it exactly when all its corners end in one
-/// set. `None` when a tet repeats a vertex (the general path takes those).
+/// [`first_non_manifold_vertex`] for tets, from the facet pairs alone
+/// (no rows of cells at vertices): per vertex, a search from one of its
+/// tets across the paired facets at it (facet `i` lacks corner `i`), to a
+/// tet that has it too, against the count of its tets. Each tet is met once
+/// per corner. No tet may repeat a vertex (the general path takes those).
 fn first_non_manifold_tet_vertex(
     cells: &[VertexId],
     across: &[u32],
     vertex_count: usize,
-) -> Option<Option<VertexId>> {
-    let repeats = |q: &[VertexId]| (0..4).any(|i| (i + 1..4).any(|j| q[i] == q[j]));
-    if cells.chunks_exact(4).any(repeats) {
-        return None;
-    }
-    let mut parent: Vec<u32> = (0..cells.len() as u32).collect();
-    for (s, &other) in across.iter().enumerate() {
-        if other == NO_CELL || (other as usize) < s {
-            continue;
+) -> Option<VertexId> {
+    // Per vertex, how many tets have it, and the last of them.
+    let (mut count, mut some) = (vec![0u32; vertex_count], vec![0u32; vertex_count]);
+    for (t, q) in cells.chunks_exact(4).enumerate() {
+        for v in q {
+            count[v.index()] += 1;
+            some[v.index()] = t as u32;
         }
-        let (c, f) = (s / 4, s % 4);
-        let g = &cells[4 * (other as usize / 4)..][..4];
-        for k in (0..4).filter(|&k| k != f) {
-            // The corner of the other tet at the same vertex (a paired facet
-            // has the same corners).
-            if let Some(j) = g.iter().position(|&w| w == cells[4 * c + k]) {
-                let a = union_find_root(&mut parent, (4 * c + k) as u32);
-                let b = union_find_root(&mut parent, (other & !3) + j as u32);
-                parent[a.max(b) as usize] = a.min(b);
+    }
+    // Per tet, the last vertex whose search reached it.
+    let mut reached_at = vec![u32::MAX; cells.len() / 4];
+    let mut stack: Vec<u32> = Vec::new();
+    let bad = (0..vertex_count).find(|&v| {
+        if count[v] == 0 {
+            return false;
+        }
+        let (at, start) = (VertexId::new(v), some[v]);
+        reached_at[start as usize] = v as u32;
+        stack.push(start);
+        let mut reached = 1;
+        while let Some(t) = stack.pop() {
+            let t = t as usize;
+            for f in (0..4).filter(|&f| cells[4 * t + f] != at) {
+                let other = across[4 * t + f];
+                if other == NO_CELL {
+                    continue;
+                }
+                let u = other as usize / 4;
+                if reached_at[u] != v as u32 && cells[4 * u..4 * u + 4].contains(&at) {
+                    reached_at[u] = v as u32;
+                    reached += 1;
+                    stack.push(u as u32);
+                }
             }
         }
-    }
-    // Per vertex, the set of the first corner met at it.
-    let mut first = vec![u32::MAX; vertex_count];
-    let mut bad: Option<usize> = None;
-    for (s, v) in cells.iter().enumerate() {
-        let root = union_find_root(&mut parent, s as u32);
-        let seen = &mut first[v.index()];
-        if *seen == u32::MAX {
-            *seen = root;
-        } else if *seen != root {
-            bad = Some(bad.map_or(v.index(), |b| b.min(v.index())));
-        }
-    }
-    Some(bad.map(VertexId::new))
+        reached != count[v]
+    });
+    bad.map(VertexId::new)
 }
 
-/// The root of `x`'s set in the union-find `parent` (a root is its own
-/// parent), halving the path on the way.
-fn union_find_root(parent: &mut [u32], mut x: u32) -> u32 {
-    while parent[x as usize] != x {
-        let up = parent[parent[x as usize] as usize];
-        parent[x as usize] = up;
-        x = up;
-    }
-    x
+/// True when a cell's corners repeat a vertex.
+fn repeats_a_vertex(corners: &[VertexId]) -> bool {
+    (1..corners.len()).any(|k| corners[..k].contains(&corners[k]))
 }
 
 /// The most vertices a parallel task of the passes around vertices takes.
@@ -935,6 +949,139 @@ mod tests {
         let mut repeating = joined(&[nv / 2]);
         repeating[1] = repeating[0];
         assert_eq!(build(&SHAPE, &repeating), build(&general, &repeating));
+    }
+
+    /// The walk around edges and the grouping of slots around vertices:
+    /// whether the walk went through, its connectivity, and the grouping's
+    /// (or the first edge that is not one fan).
+    fn walked_and_grouped(
+        shape: &super::Shape,
+        cells: &[crate::ids::VertexId],
+        across: &[u32],
+        vertex_count: usize,
+    ) -> (bool, String, Result<String, usize>) {
+        let mut walked = super::Connectivity::default();
+        walked.number_facets(across);
+        let went = walked.walk_fans(shape, cells, across, vertex_count);
+        let mut grouped = super::Connectivity::default();
+        grouped.number_facets(across);
+        let at = super::cells_at_vertices(shape, cells, vertex_count);
+        let (rows, order) = grouped.build_edges(shape, cells, &at);
+        let fans = grouped.build_fans(shape, cells, &rows, &order);
+        (
+            went,
+            format!("{walked:?}"),
+            fans.map(|()| format!("{grouped:?}")),
+        )
+    }
+
+    /// The facet pairs of `cells`, which must be conforming.
+    fn paired(
+        shape: &super::Shape,
+        cells: &[crate::ids::VertexId],
+        vertex_count: usize,
+    ) -> Vec<u32> {
+        let at = super::cells_at_vertices(shape, cells, vertex_count);
+        super::pair_facets(shape, cells, &at, std::path::Path::new("t"), &|v| v.index()).unwrap()
+    }
+
+    /// Walking around each edge through the facet pairs gives the edges,
+    /// ids and fans that grouping the slots around each vertex gives: on a
+    /// hex mesh and on its tetrahedralization (renumbered at random, so that
+    /// edges run both ways and first slots are anywhere), with boundary and
+    /// interior edges.
+    #[test]
+    fn walked_fans_are_the_grouped_ones() {
+        use crate::ids::VertexId;
+        let mesh = bracket().hex_mesh(3).unwrap();
+        let hex = &crate::shapes::hex::SHAPE;
+        let nv = mesh.vertex_count();
+        let (went, walked, grouped) =
+            walked_and_grouped(hex, &mesh.hexes, &paired(hex, &mesh.hexes, nv), nv);
+        assert!(went);
+        assert_eq!(Ok(walked), grouped);
+        let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());
+        let nv = raw.positions.len();
+        let mut ids: Vec<u32> = (0..nv as u32).collect();
+        let mut x = 0x2545_f491_u64;
+        for i in (1..nv).rev() {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            ids.swap(i, (x % (i as u64 + 1)) as usize);
+        }
+        let tet = &crate::shapes::tet::SHAPE;
+        let cells: Vec<VertexId> = raw
+            .tets
+            .iter()
+            .flatten()
+            .map(|&v| VertexId(ids[v as usize]))
+            .collect();
+        let across = paired(tet, &cells, nv);
+        let (went, walked, grouped) = walked_and_grouped(tet, &cells, &across, nv);
+        assert!(went);
+        assert!(walked.contains("true") && walked.contains("false"));
+        assert_eq!(Ok(walked), grouped);
+    }
+
+    /// The walk gives up, and the grouping decides, where the pairs do not
+    /// make one fan per edge: two meshes joined along an edge (two fans of
+    /// one edge: the grouping's non-manifold edge), a tet turned inside out
+    /// (its facets enter where its neighbours leave), pairs that are not
+    /// mutual, and a pair of facets on different vertices.
+    #[test]
+    fn the_walk_gives_up_where_an_edge_is_not_one_fan() {
+        use crate::ids::VertexId;
+        let tet = &crate::shapes::tet::SHAPE;
+        let mesh = bracket().hex_mesh(2).unwrap();
+        let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());
+        let nv = raw.positions.len() as u32;
+        let cells: Vec<VertexId> = raw.tets.iter().flatten().map(|&v| VertexId(v)).collect();
+        let edge = raw.tets[0];
+        let mut joined = cells.clone();
+        joined.extend(
+            cells
+                .iter()
+                .map(|&v| match v.0 == edge[0] || v.0 == edge[1] {
+                    true => v,
+                    false => VertexId(2 * nv - 1 - v.0),
+                }),
+        );
+        let n = 2 * nv as usize;
+        let (went, _, grouped) = walked_and_grouped(tet, &joined, &paired(tet, &joined, n), n);
+        assert!(!went);
+        assert!(grouped.is_err());
+        let mut inverted = cells.clone();
+        inverted.swap(4 * 7, 4 * 7 + 1);
+        let n = nv as usize;
+        let across = paired(tet, &inverted, n);
+        let (went, _, _) = walked_and_grouped(tet, &inverted, &across, n);
+        assert!(!went);
+        let across = paired(tet, &cells, n);
+        let (went, walked, grouped) = walked_and_grouped(tet, &cells, &across, n);
+        assert!(went);
+        assert_eq!(Ok(walked), grouped);
+        let interior = (0..across.len())
+            .find(|&h| across[h] != super::NO_CELL)
+            .unwrap();
+        let mut one_way = across.clone();
+        one_way[across[interior] as usize] = super::NO_CELL;
+        assert!(!walked_and_grouped(tet, &cells, &one_way, n).0);
+        // Facet `interior` paired with a facet of a tet that lacks one of
+        // its vertices: the first tet's other facets.
+        let mut elsewhere = across.clone();
+        let (a, b) = (interior, across[interior] as usize);
+        let c = (a / 4) * 4 + (a + 1) % 4;
+        let d = across[c];
+        if d != super::NO_CELL && d as usize / 4 != b / 4 {
+            elsewhere[a] = d;
+            elsewhere[d as usize] = a as u32;
+            elsewhere[b] = super::NO_CELL;
+            elsewhere[c] = super::NO_CELL;
+            assert!(!walked_and_grouped(tet, &cells, &elsewhere, n).0);
+        } else {
+            panic!("the first tet's next facet has no other neighbour");
+        }
     }
 
     /// A hex mesh derives its facets' vertices and edges from their first

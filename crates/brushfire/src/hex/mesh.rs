@@ -85,7 +85,7 @@ impl HexMesh {
                 orientation.tangled
             ));
         }
-        let conn = Connectivity::from_pairs(&SHAPE, &corners, at, across, &path, &file_index)?;
+        let conn = Connectivity::from_pairs(&SHAPE, &corners, Ok(at), across, &path, &file_index)?;
         let edge_singular = (0..conn.edge_vertices.len())
             .map(|e| {
                 let fan = conn.fan(EdgeId::new(e));
