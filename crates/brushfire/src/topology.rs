@@ -124,9 +124,20 @@ impl Connectivity {
         path: &Path,
         file_vertex: &dyn Fn(VertexId) -> usize,
     ) -> Result<Connectivity, InputError> {
-        let at = cells_at_vertices(shape, cells, vertex_count);
-        let across = pair_facets(shape, cells, &at, path, file_vertex)?;
-        let mut c = Connectivity::from_pairs(shape, cells, Ok(at), across, path, file_vertex)?;
+        let tets = shape.facet_opposite_corner && !cells.chunks_exact(4).any(repeats_a_vertex);
+        let paired = tets
+            .then(|| pair_tet_facets(cells, vertex_count, path, file_vertex))
+            .transpose()?
+            .flatten();
+        let (at, across) = match paired {
+            Some(across) => (Err(vertex_count), across),
+            None => {
+                let at = cells_at_vertices(shape, cells, vertex_count);
+                let across = pair_facets(shape, cells, &at, path, file_vertex)?;
+                (Ok(at), across)
+            }
+        };
+        let mut c = Connectivity::from_pairs(shape, cells, at, across, path, file_vertex)?;
         c.build_facet_lists(shape, cells);
         Ok(c)
     }
@@ -764,6 +775,128 @@ pub(crate) fn pair_facets(
     Ok(across)
 }
 
+/// [`pair_facets`] for tets that repeat no vertex, without rows of cells at
+/// vertices: the half-facets grouped by their lowest vertex (counted, in
+/// half-facet order), then matched within each group through chains per
+/// middle vertex. The same pairs and errors. `None` (nothing decided) when a
+/// chain grows past [`MAX_CHAIN`], so that an edge with a huge fan costs no
+/// more than the sorts of [`pair_facets`], which then decides.
+fn pair_tet_facets(
+    cells: &[VertexId],
+    vertex_count: usize,
+    path: &Path,
+    file_vertex: &dyn Fn(VertexId) -> usize,
+) -> Result<Option<Vec<u32>>, InputError> {
+    let halves = cells.len();
+    let mut start = vec![0u32; vertex_count + 1];
+    for_tet_facet_keys(cells, |_, [lo, _, _]| start[lo as usize + 1] += 1);
+    for v in 0..vertex_count {
+        start[v + 1] += start[v];
+    }
+    // Per group position: the half-facet and its two higher corners.
+    let mut fill = start.clone();
+    let mut entries = vec![(0u32, 0u32, 0u32); halves];
+    for_tet_facet_keys(cells, |h, [lo, mid, hi]| {
+        let at = &mut fill[lo as usize];
+        entries[*at as usize] = (h, mid, hi);
+        *at += 1;
+    });
+    drop(fill);
+    let mut across = vec![NO_CELL; halves];
+    // Per middle vertex, the last group that used it and that group's
+    // first facet with it; per group position, the next facet (a first
+    // half-facet) with the same middle vertex, and its half-facet count.
+    let (mut used_by, mut head) = (vec![u32::MAX; vertex_count], vec![0u32; vertex_count]);
+    let (mut next, mut count) = (vec![u32::MAX; halves], vec![0u32; halves]);
+    let mut crowded: Option<(u32, usize, [u32; 3])> = None;
+    for v in 0..vertex_count {
+        let group = start[v] as usize..start[v + 1] as usize;
+        for i in group.clone() {
+            let (h, mid, hi) = entries[i];
+            let m = mid as usize;
+            if used_by[m] != v as u32 {
+                used_by[m] = v as u32;
+                head[m] = u32::MAX;
+            }
+            let mut j = head[m];
+            let mut steps = 0;
+            while j != u32::MAX && entries[j as usize].2 != hi {
+                j = next[j as usize];
+                steps += 1;
+                if steps > MAX_CHAIN {
+                    return Ok(None);
+                }
+            }
+            if j == u32::MAX {
+                // The facet's first half-facet.
+                next[i] = head[m];
+                head[m] = i as u32;
+                count[i] = 1;
+                continue;
+            }
+            let first = j as usize;
+            count[first] += 1;
+            if count[first] == 2 {
+                let other = entries[first].0;
+                across[h as usize] = other;
+                across[other as usize] = h;
+            }
+        }
+        for i in group.filter(|&i| count[i] > 2) {
+            let (h, mid, hi) = entries[i];
+            if crowded.is_none_or(|(s, _, _)| h < s) {
+                crowded = Some((h, count[i] as usize, [v as u32, mid, hi]));
+            }
+        }
+    }
+    if let Some((first, cells, key)) = crowded {
+        return Err(InputError::new(
+            path,
+            Location::Element {
+                kind: "cell",
+                index: first as usize / 4,
+            },
+            InputErrorKind::NonManifoldFacet {
+                vertices: key.iter().map(|&v| file_vertex(VertexId(v))).collect(),
+                cells,
+            },
+        ));
+    }
+    check_shared_facets(&across, 4, path)?;
+    Ok(Some(across))
+}
+
+/// Call `f(half-facet, its corners ascending)` for every half-facet of
+/// `cells` (tets, facet `i` lacking corner `i`), in order: each tet's
+/// corners sorted once, each facet's key that order without its own.
+fn for_tet_facet_keys(cells: &[VertexId], mut f: impl FnMut(u32, [u32; 3])) {
+    for (t, q) in cells.chunks_exact(4).enumerate() {
+        let q = [q[0].0, q[1].0, q[2].0, q[3].0];
+        let mut s = q;
+        for (a, b) in [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)] {
+            if s[a] > s[b] {
+                s.swap(a, b);
+            }
+        }
+        for (k, &v) in q.iter().enumerate() {
+            let key = if v == s[0] {
+                [s[1], s[2], s[3]]
+            } else if v == s[1] {
+                [s[0], s[2], s[3]]
+            } else if v == s[2] {
+                [s[0], s[1], s[3]]
+            } else {
+                [s[0], s[1], s[2]]
+            };
+            f((4 * t + k) as u32, key);
+        }
+    }
+}
+
+/// The longest chain of facets with one lowest and one middle vertex that
+/// [`pair_tet_facets`] walks (facets around the edge between the two).
+const MAX_CHAIN: usize = 64;
+
 /// [`pair_facets`]'s keys for the facets of tet `c` (facet `i` opposite
 /// corner `i`) whose lowest vertex is `v`, one of its corners, pushed onto
 /// `near` as the general path makes them: a facet's two other corners, low
@@ -875,9 +1008,15 @@ mod tests {
             super::pair_facets(shape, cells, &at, Path::new("t"), &|v| v.index())
                 .map_err(|e| e.to_string())
         };
+        let counted = |cells: &[VertexId]| {
+            super::pair_tet_facets(cells, nv, Path::new("t"), &|v| v.index())
+                .map(|a| a.expect("short chains"))
+                .map_err(|e| e.to_string())
+        };
         let paired = pair(&SHAPE, &cells);
         assert!(paired.is_ok());
         assert_eq!(paired, pair(&general, &cells));
+        assert_eq!(paired, counted(&cells));
         let mut repeating = cells.clone();
         repeating[1] = repeating[0];
         assert_eq!(pair(&SHAPE, &repeating), pair(&general, &repeating));
@@ -890,6 +1029,44 @@ mod tests {
         let crowded_error = pair(&SHAPE, &crowded);
         assert!(crowded_error.is_err());
         assert_eq!(crowded_error, pair(&general, &crowded));
+        assert_eq!(crowded_error, counted(&crowded));
+        // Two tets folded onto each other (sharing all four facets).
+        let mut folded = cells.clone();
+        folded.extend([cells[1], cells[0], cells[2], cells[3]]);
+        let folded_error = pair(&SHAPE, &folded);
+        assert!(folded_error.is_err());
+        assert_eq!(folded_error, counted(&folded));
+    }
+
+    /// A huge fan around one edge leaves the pairing to the sorts (its
+    /// chain of facets is too long), with the same connectivity: a closed
+    /// ring of tets around the edge from vertex 0 to vertex 1.
+    #[test]
+    fn a_huge_fan_is_paired_by_the_sorts() {
+        use crate::ids::VertexId;
+        use crate::shapes::tet::SHAPE;
+        use std::path::Path;
+        let ring = 2 * super::MAX_CHAIN as u32;
+        let cells: Vec<VertexId> = (0..ring)
+            .flat_map(|i| [0, 1, 2 + i, 2 + (i + 1) % ring])
+            .map(VertexId)
+            .collect();
+        let nv = ring as usize + 2;
+        let fv = |v: VertexId| v.index();
+        let counted = super::pair_tet_facets(&cells, nv, Path::new("t"), &fv);
+        assert!(matches!(counted, Ok(None)));
+        let general = super::Shape {
+            facet_opposite_corner: false,
+            ..SHAPE
+        };
+        let build = |shape: &super::Shape| {
+            super::Connectivity::build(shape, &cells, nv, Path::new("t"), &fv)
+                .map(|c| format!("{c:?}"))
+                .map_err(|e| e.to_string())
+        };
+        let built = build(&SHAPE);
+        assert!(built.is_ok());
+        assert_eq!(built, build(&general));
     }
 
     /// The tets' union-find finds the non-manifold vertex the general search
