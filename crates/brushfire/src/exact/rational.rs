@@ -123,6 +123,23 @@ impl Rational {
                 den /= g;
             }
         }
+        Self::from_i128_parts(num, den)
+    }
+
+    /// `num / den` for `den > 0` and `num != 0` sharing no odd factor (a
+    /// Knuth-style sum or product whose odd parts are known coprime): only
+    /// common twos are shifted out.
+    fn from_i128_odd_coprime(mut num: i128, mut den: i128) -> Rational {
+        debug_assert!(den > 0 && num != 0);
+        let twos = num.trailing_zeros().min(den.trailing_zeros());
+        num >>= twos;
+        den >>= twos;
+        Self::from_i128_parts(num, den)
+    }
+
+    /// `num / den`, reduced, with `den > 0`: inline when both fit `i64`.
+    #[inline]
+    pub(super) fn from_i128_parts(num: i128, den: i128) -> Rational {
         match (i64::try_from(num), i64::try_from(den)) {
             (Ok(num), Ok(den)) => Rational(small(num, den)),
             _ => Rational(Repr::Big(Arc::new(BigRational::new_raw(
@@ -411,8 +428,17 @@ impl Rational {
             return None;
         }
         Some(match &self.0 {
-            Repr::Small { num, den } => Self::from_i128(den.get() as i128, *num as i128),
-            Repr::Big(b) => Self::from_big_parts(b.denom().clone(), b.numer().clone()),
+            // Reduced already: only the sign moves to the numerator.
+            Repr::Small { num, den } => {
+                let den = den.get() as i128;
+                let flipped = if *num < 0 { -den } else { den };
+                Self::from_i128_parts(flipped, (*num as i128).abs())
+            }
+            Repr::Big(b) => {
+                let (num, den) = (b.numer(), b.denom());
+                let flipped = if num.is_negative() { -den } else { den.clone() };
+                Self::from_big_ratio(BigRational::new_raw(flipped, num.abs()))
+            }
         })
     }
 
@@ -710,10 +736,102 @@ pub fn over_common_denominator(values: &[&Rational]) -> (Vec<BigInt>, BigInt) {
     (nums, den)
 }
 
+/// `a / b + c / d` for reduced inline operands (`b, d > 0`; `c` is `i128`
+/// so that a difference can pass `-c`), by Knuth's method: a prime that
+/// divides one denominator and not the other divides neither the sum's
+/// numerator `a d + c b` nor, so, its reduced denominator. When either
+/// denominator is a power of two (dyadic parameters) no odd prime divides
+/// both, and only twos are shifted out: no gcd.
+#[inline]
+fn small_sum(a: i64, b: i64, c: i128, d: i64) -> Rational {
+    let (a, b, d) = (a as i128, b as i128, d as i128);
+    let num = a * d + c * b;
+    if num == 0 {
+        return Rational::ZERO;
+    }
+    if b == d {
+        return Rational::from_i128(a + c, b);
+    }
+    if b & (b - 1) == 0 || d & (d - 1) == 0 {
+        return Rational::from_i128_odd_coprime(num, b * d);
+    }
+    Rational::from_i128(num, b * d)
+}
+
+/// `gcd(|x|, y)` for `y > 0`: twos only when `y` is a power of two.
+#[inline]
+fn cross_gcd(x: i64, y: i64) -> i64 {
+    let (x, y) = (x.unsigned_abs(), y as u64);
+    if y & (y - 1) == 0 {
+        return 1 << x.trailing_zeros().min(y.trailing_zeros());
+    }
+    let shift = x.trailing_zeros().min(y.trailing_zeros());
+    let y = y >> y.trailing_zeros();
+    (super::gcd::odd_gcd_u64(y, x) << shift) as i64
+}
+
+/// `(a / b) · (c / d)` for reduced inline operands with nonzero numerators
+/// (`b, d > 0`), cancelled across (`gcd(a, d)` and `gcd(c, b)`, in words):
+/// the product is then reduced.
+#[inline]
+fn small_product(a: i64, b: i64, c: i64, d: i64) -> Rational {
+    let (g1, g2) = (cross_gcd(a, d), cross_gcd(c, b));
+    let (a, d) = (a as i128 / g1 as i128, d as i128 / g1 as i128);
+    let (c, b) = (c as i128 / g2 as i128, b as i128 / g2 as i128);
+    Rational::from_i128_parts(a * c, b * d)
+}
+
+/// `gcd(x, y)` of positive denominators: twos only when either is a power
+/// of two (dyadic parameters).
+#[inline]
+fn denominator_gcd(x: u128, y: u128) -> u128 {
+    if x & (x - 1) == 0 || y & (y - 1) == 0 {
+        return 1 << x.trailing_zeros().min(y.trailing_zeros());
+    }
+    gcd_u128(x, y)
+}
+
+/// `a / b + c / d` for reduced operands in `i128` (`b, d > 0`) by Knuth's
+/// method (see [`big_sum`]) in machine words; `None` when an intermediate
+/// overflows `i128` (then the caller takes big integers).
+fn word_sum(a: i128, b: i128, c: i128, d: i128) -> Option<Rational> {
+    let g = denominator_gcd(b as u128, d as u128) as i128;
+    let (b1, d1) = (b / g, d / g);
+    let t = a.checked_mul(d1)?.checked_add(c.checked_mul(b1)?)?;
+    if t == 0 {
+        return Some(Rational::ZERO);
+    }
+    let g2 = if g == 1 {
+        1
+    } else {
+        gcd_u128(t.unsigned_abs(), g as u128) as i128
+    };
+    let den = b1.checked_mul(d / g2)?;
+    Some(Rational::from_i128_parts(t / g2, den))
+}
+
+/// `(a / b) · (c / d)` for reduced operands in `i128` with nonzero
+/// numerators (`b, d > 0`), cancelled across as [`big_product`] does, in
+/// machine words; `None` when the product overflows `i128`.
+fn word_product(a: i128, b: i128, c: i128, d: i128) -> Option<Rational> {
+    let g1 = gcd_u128(a.unsigned_abs(), d as u128) as i128;
+    let g2 = gcd_u128(c.unsigned_abs(), b as u128) as i128;
+    let num = (a / g1).checked_mul(c / g2)?;
+    let den = (b / g2).checked_mul(d / g1)?;
+    Some(Rational::from_i128_parts(num, den))
+}
+
 /// `x + y` (or `x - y`) through big integers by Knuth's method: with
 /// `g = gcd(b, d)` only the small `g` can share factors with the sum's
-/// numerator, so no gcd of the large numerator is taken.
+/// numerator, so no gcd of the large numerator is taken. Operands whose
+/// parts fit `i128` are added in words while nothing overflows.
 fn big_sum(x: &Rational, y: &Rational, subtract: bool) -> Rational {
+    if let (Some((a, b)), Some((c, d))) = (x.i128_parts(), y.i128_parts()) {
+        let c = if subtract { c.checked_neg() } else { Some(c) };
+        if let Some(sum) = c.and_then(|c| word_sum(a, b, c, d)) {
+            return sum;
+        }
+    }
     let ((a, b), (mut c, d)) = (x.big_parts(), y.big_parts());
     if subtract {
         c = -c;
@@ -741,10 +859,15 @@ fn big_sum(x: &Rational, y: &Rational, subtract: bool) -> Rational {
 /// `x · y` through big integers, cancelling across (`gcd(a, d)` and
 /// `gcd(c, b)`) so that the product needs no gcd.
 fn big_product(x: &Rational, y: &Rational) -> Rational {
-    let ((a, b), (c, d)) = (x.big_parts(), y.big_parts());
-    if a.is_zero() || c.is_zero() {
+    if x.is_zero() || y.is_zero() {
         return Rational::ZERO;
     }
+    if let (Some((a, b)), Some((c, d))) = (x.i128_parts(), y.i128_parts()) {
+        if let Some(product) = word_product(a, b, c, d) {
+            return product;
+        }
+    }
+    let ((a, b), (c, d)) = (x.big_parts(), y.big_parts());
     let (g1, g2) = (big_gcd(&a, &d), big_gcd(&c, &b));
     let (a, d) = if g1.is_one() {
         (a, d)
@@ -776,8 +899,7 @@ impl Add for &Rational {
                     return Rational::from_int(s);
                 }
             }
-            let (a, b, c, d) = (*a as i128, b.get() as i128, *c as i128, d.get() as i128);
-            return Rational::from_i128(a * d + c * b, b * d);
+            return small_sum(*a, b.get(), *c as i128, d.get());
         }
         big_sum(self, rhs, false)
     }
@@ -800,8 +922,7 @@ impl Sub for &Rational {
                     return Rational::from_int(s);
                 }
             }
-            let (a, b, c, d) = (*a as i128, b.get() as i128, *c as i128, d.get() as i128);
-            return Rational::from_i128(a * d - c * b, b * d);
+            return small_sum(*a, b.get(), -(*c as i128), d.get());
         }
         big_sum(self, rhs, true)
     }
@@ -821,8 +942,7 @@ impl Mul for &Rational {
                     return Rational::from_int(p);
                 }
             }
-            let (a, b, c, d) = (*a as i128, b.get() as i128, *c as i128, d.get() as i128);
-            return Rational::from_i128(a * c, b * d);
+            return small_product(*a, b.get(), *c, d.get());
         }
         big_product(self, rhs)
     }
@@ -1017,6 +1137,45 @@ mod tests {
                 if !b.is_zero() {
                     assert_eq!(a.checked_div(b).unwrap().to_big(), &ba / &bb, "{a} / {b}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn word_paths_agree_with_big_rationals_at_the_edge_of_i128() {
+        // Parts at and near the edge of `i128` (the word paths of sums and
+        // products, their overflow into big integers) and of `i64` (the
+        // inline paths), dyadic and not, sharing factors or not.
+        let big = |n: BigInt, d: BigInt| Rational::from_big(n, d).unwrap();
+        let two = |k: u32| BigInt::one() << k;
+        let max = BigInt::from(i128::MAX);
+        let values = [
+            big(max.clone(), BigInt::from(3)),
+            big(-max.clone() - 1, BigInt::from(7)),
+            big(BigInt::from(5), max.clone()),
+            big(-max.clone() - 1, max.clone()),
+            big(max.clone(), two(126)),
+            big(BigInt::from(-3), two(126)),
+            big(two(100) + 1, BigInt::from(3).pow(60)),
+            big(BigInt::from(3).pow(60) * 2 + 1, two(70) * 3),
+            r(i64::MIN, 1),
+            r(i64::MAX, 1 << 62),
+            r(-7, i64::MAX),
+            r(3, 1 << 20),
+            r(1, 3),
+        ];
+        for a in &values {
+            assert_eq!(a.recip().map(|x| x.to_big()), Some(a.to_big().recip()));
+            for b in &values {
+                let (ba, bb) = (a.to_big(), b.to_big());
+                assert_eq!((a + b).to_big(), &ba + &bb, "{a} + {b}");
+                assert_eq!((a - b).to_big(), &ba - &bb, "{a} - {b}");
+                assert_eq!((a * b).to_big(), &ba * &bb, "{a} * {b}");
+                assert_eq!((a / b).to_big(), &ba / &bb, "{a} / {b}");
+                // Canonical: a result that fits inline is inline.
+                let s = &ba + &bb;
+                let fits = s.numer().to_i64().is_some() && s.denom().to_i64().is_some();
+                assert_eq!((a + b).is_inline(), fits, "{a} + {b}");
             }
         }
     }
