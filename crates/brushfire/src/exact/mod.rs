@@ -4,6 +4,7 @@ mod factored;
 mod filter;
 mod fixed;
 mod gcd;
+mod lerp;
 mod parse;
 mod rational;
 mod sum;
@@ -14,6 +15,7 @@ pub use factored::{
 };
 pub use filter::{decide, Approx, Field};
 pub use fixed::Fixed;
+pub use lerp::between;
 pub use parse::{ParseError, MAX_DIGITS};
 pub use rational::{dyadic_parts, over_common_denominator, Rational};
 pub use sum::Sum;

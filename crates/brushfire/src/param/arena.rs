@@ -17,7 +17,7 @@ use super::lineage::Lineage;
 use super::mesh::TetMesh;
 use crate::cells::CellMesh;
 use crate::error::InternalError;
-use crate::exact::Rational;
+use crate::exact::{between, Rational};
 use crate::ids::{EdgeId, VertexId};
 use crate::shapes::tet::TET_FACETS;
 use crate::topology::NO_CELL;
@@ -481,7 +481,7 @@ impl Arena {
                     let (px, py) = (&self.params[t as usize][ix], &self.params[t as usize][iy]);
                     let pm: P3 = std::array::from_fn(|i| match level {
                         Some(l) if l.chart == chart && l.axis == i => l.value.clone(),
-                        _ => &px[i] + &(lambda * &(&py[i] - &px[i])),
+                        _ => between(&px[i], &py[i], lambda),
                     });
                     made.push((chart, pm.clone()));
                     pm
