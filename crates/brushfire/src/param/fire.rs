@@ -41,18 +41,37 @@ pub struct Plane {
     pub chart: u32,
 }
 
-/// A front's distance, exact, with its rounding kept: the queue compares
-/// each entry's many times, and a wide value's rounding is not free.
+/// A front's distance, exact, with an enclosure from its rounding: the
+/// queue compares each entry's many times, and most comparisons are
+/// decided by two integer comparisons.
 #[derive(Clone, Debug)]
 struct Distance {
     exact: Rational,
-    rounded: f64,
+    /// Integers that order like doubles ([`ordered`]) with `lo ≤ exact ≤
+    /// hi`: 2²³ steps (doubles) either side of the rounding, at least a
+    /// relative 2⁻³⁰ beyond its error (below 2⁻⁵⁰: `Rational::to_f64`
+    /// rounds the parts' top 64 bits); the whole range when the rounding is
+    /// outside the normal doubles' safe range, and one point for zero.
+    lo: i64,
+    hi: i64,
 }
+
+/// A distance's enclosure's half-width, in steps between doubles.
+const ENCLOSURE_STEPS: i64 = 1 << 23;
 
 impl Distance {
     fn new(exact: Rational) -> Distance {
         let rounded = exact.to_f64();
-        Distance { exact, rounded }
+        let safe = rounded.is_finite() && (1e-290..=1e290).contains(&rounded.abs());
+        let (lo, hi) = if exact.is_zero() {
+            (ordered(0.0), ordered(0.0))
+        } else if safe {
+            let at = ordered(rounded);
+            (at - ENCLOSURE_STEPS, at + ENCLOSURE_STEPS)
+        } else {
+            (i64::MIN, i64::MAX)
+        };
+        Distance { exact, lo, hi }
     }
 }
 
@@ -66,7 +85,19 @@ impl Eq for Distance {}
 
 impl Ord for Distance {
     fn cmp(&self, other: &Distance) -> std::cmp::Ordering {
-        (self.exact).cmp_rounded(&other.exact, self.rounded, other.rounded)
+        use std::cmp::Ordering;
+        if self.hi < other.lo {
+            return Ordering::Less;
+        }
+        if self.lo > other.hi {
+            return Ordering::Greater;
+        }
+        // Overlapping enclosures: mostly equal distances (fronts that
+        // travelled alike).
+        if self.exact == other.exact {
+            return Ordering::Equal;
+        }
+        self.exact.cmp(&other.exact)
     }
 }
 
@@ -703,5 +734,45 @@ impl<'a> Fire<'a> {
             self.arena.tag_cut(h);
         }
         Ok(live)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_bigint::BigInt;
+    use std::cmp::Ordering;
+
+    #[test]
+    fn distances_order_exactly_through_their_enclosures() {
+        let big = |n: BigInt, d: BigInt| Rational::from_big(n, d).expect("nonzero");
+        let one = BigInt::from(1);
+        let third = big(one.clone(), BigInt::from(3));
+        // Values closer than any rounding tells apart, equal values made
+        // apart, zero, values below and beyond the normal range.
+        let values = [
+            Rational::ZERO,
+            third.clone(),
+            &third + &big(one.clone(), one.clone() << 200u32),
+            &third - &big(one.clone(), one.clone() << 200u32),
+            &(&third * &Rational::from_int(3)) / &Rational::from_int(3),
+            Rational::from_int(1),
+            &Rational::from_int(1) + &big(one.clone(), one.clone() << 60u32),
+            big(one.clone(), one.clone() << 1100u32),
+            big(one.clone() << 1100u32, BigInt::from(3)),
+            &big(one.clone() << 1100u32, BigInt::from(3)) + &Rational::ONE,
+            Rational::new(5, 1 << 40).expect("nonzero"),
+        ];
+        for a in &values {
+            for b in &values {
+                let (da, db) = (Distance::new(a.clone()), Distance::new(b.clone()));
+                assert_eq!(da.cmp(&db), a.cmp(b), "{a} against {b}");
+                assert_eq!(da == db, a == b);
+            }
+        }
+        assert_eq!(
+            Distance::new(values[2].clone()).cmp(&Distance::new(values[1].clone())),
+            Ordering::Greater
+        );
     }
 }
