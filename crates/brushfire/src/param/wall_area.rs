@@ -39,15 +39,25 @@ pub(super) struct HalfFacet<'a> {
     pub outward: Dir,
 }
 
-/// The in-plane coordinates of an edge's ends (`p_i, p_j, q_i, q_j`), its
-/// lower vertex id first, with the plane's normal axis.
-type EdgeKey<'a> = (usize, [&'a Rational; 4]);
+/// One facet's edge as a term of the sum: the plane's normal axis and the
+/// edge's vertices (lower id first), which group the terms of one mesh
+/// edge; the in-plane coordinates of its ends (`p_i, p_j, q_i, q_j`); and
+/// its coefficient of `(p × q)_k`.
+struct Term<'a> {
+    edge: (u8, u32, u32),
+    ends: [&'a Rational; 4],
+    coefficient: i64,
+}
 
 /// The exact area of the wall whose facets are `facets` (each an aligned
 /// facet of a positively oriented tet): equal to the sum of their areas.
+///
+/// The terms are grouped by mesh edge (sorted by axis and vertex ids, no
+/// hash of a wide value), and those of one edge with equal values combine:
+/// an edge inside the wall, seen from two facets in one chart, cancels.
+/// Any grouping sums the same terms, so the exact value is the same.
 pub(super) fn wall_area(facets: &[HalfFacet<'_>]) -> Rational {
-    // Each edge's net coefficient of `(p × q)_k`, from its lower vertex.
-    let mut edges: FxHashMap<EdgeKey<'_>, i64> = FxHashMap::default();
+    let mut terms: Vec<Term<'_>> = Vec::with_capacity(3 * facets.len());
     for f in facets {
         let k = f.outward.axis().index();
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
@@ -66,7 +76,26 @@ pub(super) fn wall_area(facets: &[HalfFacet<'_>]) -> Rational {
                 coefficient = -sign;
             }
             let (p, q) = (&f.params[a], &f.params[b]);
-            *edges.entry((k, [&p[i], &p[j], &q[i], &q[j]])).or_default() += coefficient;
+            terms.push(Term {
+                edge: (k as u8, f.vertices[a].0, f.vertices[b].0),
+                ends: [&p[i], &p[j], &q[i], &q[j]],
+                coefficient,
+            });
+        }
+    }
+    terms.sort_unstable_by_key(|t| t.edge);
+    // Each edge's terms with equal values, combined into the first.
+    for run in terms.chunk_by_mut(|a, b| a.edge == b.edge) {
+        for x in 0..run.len() {
+            if run[x].coefficient == 0 {
+                continue;
+            }
+            for y in x + 1..run.len() {
+                if run[y].coefficient != 0 && run[y].ends == run[x].ends {
+                    run[x].coefficient += run[y].coefficient;
+                    run[y].coefficient = 0;
+                }
+            }
         }
     }
     // Per axis line (the plane's axis, which in-plane axis is constant, its
@@ -74,7 +103,9 @@ pub(super) fn wall_area(facets: &[HalfFacet<'_>]) -> Rational {
     let mut lines: FxHashMap<(usize, usize, &Rational), FxHashMap<&Rational, i64>> =
         FxHashMap::default();
     let mut total = Sum::default();
-    for ((k, [pi, pj, qi, qj]), coefficient) in edges {
+    for term in &terms {
+        let (k, [pi, pj, qi, qj], coefficient) =
+            (usize::from(term.edge.0), term.ends, term.coefficient);
         if coefficient == 0 {
             continue;
         }
@@ -103,4 +134,76 @@ pub(super) fn wall_area(facets: &[HalfFacet<'_>]) -> Rational {
         total.add(&(c * &along.value()));
     }
     &total.value() / &Rational::from_int(2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cells::{CellMesh, FacetArea};
+    use crate::ids::FacetId;
+    use num_bigint::BigInt;
+
+    /// A mesh's parameters and corners, some of its half-facets with their
+    /// outward normals, and the sum of those facets' areas.
+    type Facets = (Vec<[P3; 4]>, Vec<VertexId>, Vec<(usize, Dir)>, Rational);
+
+    /// The boundary facets of `wedges-5` (aligned) as half-facets, with
+    /// each tet's parameters moved by `shift(t)`, and their areas' sum.
+    fn boundary(shift: &dyn Fn(usize) -> Rational) -> Facets {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+        let text = std::fs::read_to_string(path).unwrap();
+        let raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
+        let mesh = crate::param::input::ParamInput::build(raw).unwrap().mesh;
+        let (mut halves, mut sum) = (Vec::new(), Rational::ZERO);
+        for f in (0..mesh.facet_count()).map(FacetId::new) {
+            if let [Some(h), None] = mesh.facet_half_facets(f) {
+                let normal = mesh.half_facet_normal(h).expect("an aligned boundary");
+                halves.push((h.index(), normal));
+                sum = &sum
+                    + &match mesh.facet_area(h) {
+                        FacetArea::Whole(n) => Rational::from_int(n),
+                        FacetArea::Fraction(x) => x.to_rational(),
+                    };
+            }
+        }
+        let params = (mesh.params.iter().enumerate())
+            .map(|(t, p)| {
+                let s = shift(t);
+                p.each_ref().map(|q| q.each_ref().map(|x| x + &s))
+            })
+            .collect();
+        (params, mesh.tets.clone(), halves, sum)
+    }
+
+    fn area_of(params: &[[P3; 4]], tets: &[VertexId], halves: &[(usize, Dir)]) -> Rational {
+        let facets: Vec<HalfFacet<'_>> = (halves.iter())
+            .map(|&(h, outward)| HalfFacet {
+                vertices: &tets[4 * (h / 4)..4 * (h / 4) + 4],
+                params: &params[h / 4],
+                local: h % 4,
+                outward,
+            })
+            .collect();
+        wall_area(&facets)
+    }
+
+    /// Every set of aligned facets, not only a wall, has the sum of their
+    /// areas: in one chart (most shared edges cancel), with every tet's
+    /// chart moved by its own wide value (no two tets' terms cancel, and
+    /// the ends are wide), and in reverse order.
+    #[test]
+    fn the_area_of_aligned_facets_is_their_sum_however_the_terms_group() {
+        let (params, tets, mut halves, sum) = boundary(&|_| Rational::ZERO);
+        assert!(halves.len() > 20 && sum > Rational::ZERO);
+        assert_eq!(area_of(&params, &tets, &halves), sum);
+        let wide = |t: usize| {
+            let den = BigInt::from(3).pow(40) * BigInt::from(t + 1);
+            Rational::from_big(BigInt::from(t as i64 * 7 + 1), den).unwrap()
+        };
+        let (moved, ..) = boundary(&wide);
+        assert_eq!(area_of(&moved, &tets, &halves), sum);
+        halves.reverse();
+        assert_eq!(area_of(&moved, &tets, &halves), sum);
+        assert_eq!(area_of(&params, &tets, &halves), sum);
+    }
 }
