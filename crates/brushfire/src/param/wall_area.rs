@@ -39,25 +39,35 @@ pub(super) struct HalfFacet<'a> {
     pub outward: Dir,
 }
 
-/// One facet's edge as a term of the sum: the plane's normal axis and the
-/// edge's vertices (lower id first), which group the terms of one mesh
-/// edge; the in-plane coordinates of its ends (`p_i, p_j, q_i, q_j`); and
-/// its coefficient of `(p × q)_k`.
+/// One facet's edge as a term of the sum: the in-plane coordinates of its
+/// ends (`p_i, p_j, q_i, q_j`), its coefficient of `(p × q)_k`, the
+/// plane's normal axis `k`, and the next kept term of the same mesh edge
+/// with other values ([`NO_TERM`] for none).
 struct Term<'a> {
-    edge: (u8, u32, u32),
     ends: [&'a Rational; 4],
     coefficient: i64,
+    axis: u8,
+    next: u32,
 }
+
+/// No further term.
+const NO_TERM: u32 = u32::MAX;
 
 /// The exact area of the wall whose facets are `facets` (each an aligned
 /// facet of a positively oriented tet): equal to the sum of their areas.
 ///
-/// The terms are grouped by mesh edge (sorted by axis and vertex ids, no
-/// hash of a wide value), and those of one edge with equal values combine:
-/// an edge inside the wall, seen from two facets in one chart, cancels.
-/// Any grouping sums the same terms, so the exact value is the same.
+/// The terms are grouped by mesh edge (its plane's axis and its vertex
+/// ids: no hash of a wide value), and those of one edge with equal values
+/// combine: an edge inside the wall, seen from two facets in one chart,
+/// cancels. Any grouping sums the same terms, so the exact value is the
+/// same. (Grouping inline values by the values themselves, as before,
+/// cancels more terms in files with a chart per tet, ROCKERARM_Q's 8.4 M
+/// against 9.2 M, but costs the files of wide values more.)
 pub(super) fn wall_area(facets: &[HalfFacet<'_>]) -> Rational {
     let mut terms: Vec<Term<'_>> = Vec::with_capacity(3 * facets.len());
+    // Per mesh edge and axis, its first kept term.
+    let mut first: FxHashMap<(u32, u32, u8), u32> = FxHashMap::default();
+    first.reserve(3 * facets.len());
     for f in facets {
         let k = f.outward.axis().index();
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
@@ -76,25 +86,29 @@ pub(super) fn wall_area(facets: &[HalfFacet<'_>]) -> Rational {
                 coefficient = -sign;
             }
             let (p, q) = (&f.params[a], &f.params[b]);
-            terms.push(Term {
-                edge: (k as u8, f.vertices[a].0, f.vertices[b].0),
-                ends: [&p[i], &p[j], &q[i], &q[j]],
+            let ends = [&p[i], &p[j], &q[i], &q[j]];
+            let new = terms.len() as u32;
+            let term = Term {
+                ends,
                 coefficient,
-            });
-        }
-    }
-    terms.sort_unstable_by_key(|t| t.edge);
-    // Each edge's terms with equal values, combined into the first.
-    for run in terms.chunk_by_mut(|a, b| a.edge == b.edge) {
-        for x in 0..run.len() {
-            if run[x].coefficient == 0 {
-                continue;
-            }
-            for y in x + 1..run.len() {
-                if run[y].coefficient != 0 && run[y].ends == run[x].ends {
-                    run[x].coefficient += run[y].coefficient;
-                    run[y].coefficient = 0;
+                axis: k as u8,
+                next: NO_TERM,
+            };
+            let key = (f.vertices[a].0, f.vertices[b].0, k as u8);
+            let mut at = *first.entry(key).or_insert(new);
+            while at != new {
+                let kept = &mut terms[at as usize];
+                if kept.ends == ends {
+                    kept.coefficient += coefficient;
+                    break;
                 }
+                if kept.next == NO_TERM {
+                    kept.next = new;
+                }
+                at = kept.next;
+            }
+            if at == new {
+                terms.push(term);
             }
         }
     }
@@ -105,7 +119,7 @@ pub(super) fn wall_area(facets: &[HalfFacet<'_>]) -> Rational {
     let mut total = Sum::default();
     for term in &terms {
         let (k, [pi, pj, qi, qj], coefficient) =
-            (usize::from(term.edge.0), term.ends, term.coefficient);
+            (usize::from(term.axis), term.ends, term.coefficient);
         if coefficient == 0 {
             continue;
         }
