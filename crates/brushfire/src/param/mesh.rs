@@ -19,7 +19,7 @@ use super::geom::{
 use super::lineage::{first_untiled, Lineage, Tets};
 use super::rounded::RoundedCorners;
 use super::transitions::FacetTransitions;
-use super::turns::{quarter_turns_about, sweep, sweep_with};
+use super::turns::{quarter_turns_about, stepped_turns, sweep, sweep_with};
 use super::wall_area::{wall_area, HalfFacet};
 use crate::cells::{Canonical, CellMesh, EdgeFan, FacetArea};
 use crate::error::{InputError, InputErrorKind, Location};
@@ -127,8 +127,14 @@ pub struct TetMesh {
     /// [`FacetNormals`]): discovery and validation ask about the same
     /// half-facets again and again.
     facet_normals: FacetNormals,
-    /// Quarter turns of sectors around edges, as asked for.
+    /// Quarter turns of sectors around edges, as asked for (those
+    /// [`TetMesh::sector_steps`] do not give).
     sector_turns: std::sync::Mutex<FxHashMap<(u32, u32, u32), u32>>,
+    /// Per edge, the steps of the input check's sweep around its whole fan
+    /// ([`super::turns::Sweep::steps`]), from which a sector between two
+    /// aligned facets takes its quarter turns with no sweep of its own
+    /// ([`super::turns::stepped_turns`]); empty for a refinement.
+    sector_steps: Vec<u64>,
     /// The splits that made this mesh from its input (none for the input).
     pub(crate) lineage: Lineage,
 }
@@ -256,7 +262,11 @@ impl TetMesh {
         self.fit_transitions(input, &units, locate)?;
         self.check_boundary_alignment(locate)?;
         self.edge_singular = match singularities {
-            Singularities::Compute => self.find_singular_edges(&units, locate)?,
+            Singularities::Compute => {
+                let (singular, steps) = self.find_singular_edges(&units, locate)?;
+                self.sector_steps = steps;
+                singular
+            }
             Singularities::Given { singular: set, .. } => self
                 .conn
                 .edge_vertices
@@ -287,6 +297,7 @@ impl TetMesh {
             box_corners: std::sync::OnceLock::new(),
             facet_normals: FacetNormals::default(),
             sector_turns: Default::default(),
+            sector_steps: Vec::new(),
             lineage: Lineage::default(),
         }
     }
@@ -465,12 +476,13 @@ impl TetMesh {
     }
 
     /// Singular edges: those around which the parametric angle is not a full
-    /// (interior) or half (boundary) turn, or the charts do not come back.
+    /// (interior) or half (boundary) turn, or the charts do not come back;
+    /// and per edge its sweep's steps ([`TetMesh::sector_steps`]).
     fn find_singular_edges(
         &self,
         units: &Units,
         locate: &dyn Fn(usize) -> Location,
-    ) -> Result<Vec<bool>, InputError> {
+    ) -> Result<(Vec<bool>, Vec<u64>), InputError> {
         let mut out = vec![false; self.conn.edge_vertices.len()];
         // Wide or fractional parameters meet the filter: round each corner
         // once rather than in every sweep around its tet's edges.
@@ -495,6 +507,7 @@ impl TetMesh {
                 }
             })
             .collect();
+        let steps = sweeps.iter().map(|s| s.steps).collect();
         for ((e, flag), s) in out.iter_mut().enumerate().zip(sweeps) {
             let id = EdgeId::new(e);
             let fan = self.conn.fan(id);
@@ -539,7 +552,7 @@ impl TetMesh {
             }
             *flag = true;
         }
-        Ok(out)
+        Ok((out, steps))
     }
 
     /// Number of tets.
@@ -615,6 +628,7 @@ impl TetMesh {
             box_corners: self.box_corners.clone(),
             facet_normals: self.facet_normals.clone(),
             sector_turns: std::sync::Mutex::new(memo),
+            sector_steps: self.sector_steps.clone(),
             lineage: self.lineage.clone(),
         }
     }
@@ -948,7 +962,30 @@ impl CellMesh for TetMesh {
         Some(wall_area(&halves))
     }
 
+    /// From the input check's sweep of the whole fan when the sector lies
+    /// between two aligned facets (a whole number of quarter turns, see
+    /// [`super::turns::stepped_turns`]); otherwise swept, and kept.
+    ///
+    /// The validator stays independent of discovery this way: both read
+    /// the mesh's own sweep of its parameters (made when the input was
+    /// checked, exactly as a sweep of the sector would count), never a
+    /// value discovery derived or stored in the complex.
     fn sector_quarter_turns(&self, e: EdgeId, first: usize, count: usize) -> u32 {
+        if let Some(&steps) = self.sector_steps.get(e.index()) {
+            let fan = self.conn.fan(e);
+            let (n, nf) = (fan.cells.len(), fan.facets.len());
+            let [c_in, c_out] = [first, first + count - 1].map(|i| fan.cells[i % n]);
+            let [f_in, f_out] = [first, first + count].map(|i| fan.facets[i % nf]);
+            let aligned = [(f_in, c_in), (f_out, c_out)]
+                .into_iter()
+                .all(|(f, c)| self.half_facet_normal(self.half_facet_of(f, c)).is_some());
+            if let Some(turns) = aligned
+                .then(|| stepped_turns(steps, n, first, count))
+                .flatten()
+            {
+                return turns;
+            }
+        }
         // Discovery and validation ask about the same sectors again and again.
         let key = (e.0, first as u32, count as u32);
         let mut memo = self.sector_turns.lock().expect("no panic holds the lock");
@@ -1080,6 +1117,50 @@ mod tests {
                 }
             }
             assert!(flat > 0 && bent > 0, "{}", layout.name);
+        }
+    }
+
+    /// A sector's quarter turns from the input check's steps are its own
+    /// sweep's, on every sector of every edge (singular ones, whose
+    /// interior fans come back turned, included), with small dyadic and
+    /// wide non-dyadic parameters; and the steps answer most of them.
+    #[test]
+    fn sector_turns_from_the_whole_fans_steps_are_the_sectors_sweeps() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/wedges-5.hexex");
+        let text = std::fs::read_to_string(path).unwrap();
+        let raw = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
+        let mut wide = crate::io::hexex::parse(&text, path.as_ref()).unwrap();
+        let scale = Rational::new(7, 3).unwrap();
+        let offset = Rational::from_big(1.into(), num_bigint::BigInt::from(3).pow(50)).unwrap();
+        for x in wide.params.iter_mut().flatten().flatten() {
+            *x = &(&*x * &scale) + &offset;
+        }
+        let staircase = generate::staircase().hex_mesh(2).expect("a valid model");
+        for raw in [raw, wide, tetrahedralize_mesh(&staircase, "s.hexex".into())] {
+            let input = ParamInput::build(raw).expect("seamless");
+            let mesh = &input.mesh;
+            let (mut stepped, mut singular) = (0, 0);
+            for e in (0..mesh.edge_count()).map(EdgeId::new) {
+                let fan = mesh.edge_fan(e);
+                let n = fan.cells.len();
+                for first in 0..n {
+                    let most = if fan.is_boundary() { n - first } else { n };
+                    for count in 1..=most {
+                        let sweep = sweep(mesh, e, first, count).turns;
+                        assert_eq!(
+                            mesh.sector_quarter_turns(e, first, count),
+                            sweep,
+                            "edge {e}"
+                        );
+                        let key = (e.0, first as u32, count as u32);
+                        if !mesh.sector_turns.lock().unwrap().contains_key(&key) {
+                            stepped += 1;
+                            singular += usize::from(mesh.is_singular(e));
+                        }
+                    }
+                }
+            }
+            assert!(stepped > 100 && singular > 0, "{stepped} {singular}");
         }
     }
 

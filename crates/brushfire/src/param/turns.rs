@@ -18,6 +18,35 @@ pub struct Sweep {
     /// cell reached (after crossing the final facet back, for a full turn)
     /// to the chart of the first.
     pub rotation: Rotation,
+    /// The quarter-turn boundaries each of the first [`MAX_STEPS`] cells
+    /// swept crosses (cell `i` at bits `2 i` and `2 i + 1`), all counted in
+    /// the first cell's frame: see [`stepped_turns`].
+    pub steps: u64,
+}
+
+/// The most cells whose steps a [`Sweep`] keeps.
+pub const MAX_STEPS: usize = 32;
+
+/// The quarter turns of the `count` cells from `cells[first]` of an edge's
+/// fan of `n` cells, from the `steps` of a sweep of the whole fan from
+/// `cells[0]`, when the sector's angle is a whole number of quarter turns
+/// (as between two aligned facets): `None` for a fan of more than
+/// [`MAX_STEPS`] cells.
+///
+/// Each step counts the boundaries of the whole sweep's quadrants (its
+/// first cell's frame) that its cell's angle, below a half turn, crosses,
+/// so a run of steps counts those in the run's angular interval: half-open
+/// quadrants `[θ₀ + 90° k, θ₀ + 90° (k + 1))` meet an interval of `m`
+/// quarter turns in exactly `m` boundaries, whatever `θ₀`, so any frame
+/// gives the sweep of the sector itself (past the first cell of an
+/// interior fan too: the charts come back turned about the edge by whole
+/// quarter turns, which keep the quadrants' boundaries where they were).
+pub fn stepped_turns(steps: u64, n: usize, first: usize, count: usize) -> Option<u32> {
+    (n <= MAX_STEPS).then(|| {
+        (0..count)
+            .map(|i| (steps >> (2 * ((first + i) % n)) & 3) as u32)
+            .sum()
+    })
 }
 
 fn corner_of<M: CellMesh>(mesh: &M, c: CellId, v: VertexId) -> usize {
@@ -225,7 +254,7 @@ pub fn sweep_with<M: CellMesh>(
         })
     };
     let mut to_first = Rotation::IDENTITY;
-    let mut turns = 0;
+    let (mut turns, mut steps) = (0, 0u64);
     // The quadrant of the previous cell's exit spoke, which is this cell's
     // entry spoke: the transition across their facet maps the one onto the
     // other exactly, so both are the same vector in the first cell's chart.
@@ -238,7 +267,11 @@ pub fn sweep_with<M: CellMesh>(
             .take()
             .unwrap_or_else(|| quadrant_of(c, entry, to_first));
         let q_out = quadrant_of(c, exit, to_first);
-        turns += (q_out + 4 - q_in) % 4;
+        let step = (q_out + 4 - q_in) % 4;
+        turns += step;
+        if i < MAX_STEPS {
+            steps |= u64::from(step) << (2 * i);
+        }
         let wraps = !fan.is_boundary() && i + 1 == n;
         if i + 1 < count || wraps {
             let next = fan.cells[(j + 1) % n];
@@ -250,6 +283,7 @@ pub fn sweep_with<M: CellMesh>(
     Sweep {
         turns,
         rotation: to_first,
+        steps,
     }
 }
 
