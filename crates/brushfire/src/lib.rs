@@ -47,6 +47,7 @@ mod hex;
 pub mod hexmesh;
 pub mod ids;
 mod io;
+mod par;
 mod param;
 mod pipeline;
 mod reduce;

@@ -304,7 +304,8 @@ impl Connectivity {
             .par_chunks_mut(n)
             .zip(edges.par_chunks_mut(n))
             .zip(&self.facet_halves)
-            .with_min_len(1 << 12)
+            // Some 400 instructions a facet.
+            .with_min_len(crate::par::min_len(400))
             .for_each(|((vs, es), &[s, _])| {
                 let (c, f) = (s as usize / fpc, s as usize % fpc);
                 let corners = &cells[c * shape.corners..(c + 1) * shape.corners];
@@ -528,8 +529,10 @@ const VERTICES_PER_TASK: usize = 1 << 13;
 const EDGES_PER_TASK: usize = 1 << 14;
 
 /// The fewest items a parallel task takes, so that a task's setup stays
-/// small beside its work.
-const MIN_ITEMS_PER_TASK: usize = 256;
+/// small beside its work: a vertex of the passes around vertices costs a
+/// few thousand instructions, an edge's fan some 750 (FEMUR_SHELL0; see
+/// [`crate::par`]).
+const MIN_ITEMS_PER_TASK: usize = crate::par::min_len(750);
 
 /// Items per task when `n` items are split into parallel tasks of at most
 /// `most`: about [`TASKS`] tasks on a small mesh, so that its passes use

@@ -20,8 +20,9 @@ pub(super) struct ArcParts {
     pub vertex_node: Vec<Option<NodeId>>,
 }
 
-/// Arcs per parallel task of describing them.
-const ARC_CHUNK: usize = 256;
+/// The fewest arcs a parallel task describes: an arc (the fans of its
+/// edges walked) costs thousands of instructions (see [`crate::par`]).
+const ARC_CHUNK: usize = crate::par::min_len(5_000);
 
 impl Moved<'_> {
     /// The arc of `edges` between `nodes` as the earlier complex describes

@@ -20,8 +20,13 @@ pub(super) fn tagged_into(fan: &EdgeFan, walls: &Walls, out: &mut Vec<usize>) {
     out.extend((0..fan.facets.len()).filter(|&i| walls.is_tagged(fan.facets[i])));
 }
 
-/// Edges per parallel task in the passes over all edges.
+/// The most edges a parallel task of [`classify_edges`] takes.
 const EDGE_CHUNK: usize = 1 << 14;
+
+/// About what [`classify_edges`] spends on an edge, in instructions: an
+/// edge inside a block is two flags read, an edge on a wall a walk around
+/// its fan (FEMUR_SHELL0: a few hundred on average).
+const EDGE_COST: usize = 300;
 
 /// Per edge: true when a wall facet has it. Only such edges can be arc
 /// edges or join two wall facets, so only their fans are looked at.
@@ -57,14 +62,15 @@ pub(super) fn classify_edges<M: CellMesh>(
 ) -> Result<(Vec<bool>, Vec<Join>), InternalError> {
     let near_wall = wall_edges(mesh, walls);
     let mut is_arc = vec![false; mesh.edge_count()];
+    let per_task = crate::par::per_task(is_arc.len(), EDGE_COST, EDGE_CHUNK);
     let outcomes: Vec<Result<Vec<Join>, InternalError>> = is_arc
-        .par_chunks_mut(EDGE_CHUNK)
+        .par_chunks_mut(per_task)
         .enumerate()
         .map(|(k, chunk)| {
             let mut tagged = Vec::new();
             let mut joins = Vec::new();
             for (i, arc) in chunk.iter_mut().enumerate() {
-                let e = EdgeId::new(k * EDGE_CHUNK + i);
+                let e = EdgeId::new(k * per_task + i);
                 if !near_wall[e.index()] {
                     inside_block(mesh, e)?;
                     continue;
@@ -217,8 +223,40 @@ pub(super) fn components<M: CellMesh>(
     })
 }
 
-/// Walls per parallel task of [`assemble`].
-const WALL_CHUNK: usize = 256;
+/// About what [`assemble`] spends on a wall's facet, in instructions (its
+/// exact area, its sides' charts; FEMUR_SHELL0: 5.7 M over some 2 K wall
+/// facets).
+const WALL_FACET_COST: usize = 2_500;
+
+/// The most facets a parallel task of [`assemble`] takes.
+const WALL_FACETS_PER_TASK: usize = 1 << 14;
+
+/// `walls` (each given by its facets) cut into runs of consecutive walls
+/// for parallel tasks of about equal work: a wall's work grows with its
+/// facets, and a small mesh's few walls differ in size by orders of
+/// magnitude, so runs are cut by facet count, not wall count. Each run
+/// comes with the index of its first wall.
+fn wall_runs(walls: Vec<Vec<FacetId>>) -> Vec<(usize, Vec<Vec<FacetId>>)> {
+    let total: usize = walls.iter().map(Vec::len).sum();
+    let per_task = crate::par::per_task(total, WALL_FACET_COST, WALL_FACETS_PER_TASK);
+    let mut runs: Vec<(usize, Vec<Vec<FacetId>>)> = Vec::new();
+    // The facets in the last run.
+    let mut open = 0;
+    for (w, wall) in walls.into_iter().enumerate() {
+        let n = wall.len();
+        match runs.last_mut() {
+            Some((_, run)) if open < per_task => {
+                run.push(wall);
+                open += n;
+            }
+            _ => {
+                runs.push((w, vec![wall]));
+                open = n;
+            }
+        }
+    }
+    runs
+}
 
 /// Build each wall from its facets (`wall_facets`, taken from
 /// [`WallParts`]): its block faces, the rotation between the charts of its
@@ -242,33 +280,34 @@ pub(super) fn assemble<M: CellMesh>(
             (m.new_wall.iter().enumerate()).filter_map(|(x, w)| w.map(|w| (w.index(), x as u32)));
         Csr::build(wall_facets.len(), pairs)
     });
-    let built: Vec<Result<Wall, InternalError>> = wall_facets
-        .into_par_iter()
-        .with_min_len(WALL_CHUNK)
-        .enumerate()
-        .map(|(w, facets)| {
-            let old = members.as_ref().map(|m| m.row(w));
-            if let Some((m, old)) = moved.zip(old) {
-                if let Some(wall) = m.wall(mesh, parts, old, &facets, cell_chart) {
-                    return Ok(wall);
-                }
+    let build = |w: usize, facets: Vec<FacetId>| {
+        let old = members.as_ref().map(|m| m.row(w));
+        if let Some((m, old)) = moved.zip(old) {
+            if let Some(wall) = m.wall(mesh, parts, old, &facets, cell_chart) {
+                return Ok(wall);
             }
-            // Integral charts have whole areas, cheaper to add up again.
-            let known = earlier
-                .filter(|_| !M::GRID_CHARTS)
-                .and_then(|c| area_of_whole_walls(c, &facets))
-                .or_else(|| mesh.wall_area(&facets));
-            assemble_wall(
-                mesh,
-                walls,
-                parts,
-                w,
-                facets,
-                cell_block,
-                cell_chart,
-                singular_vertex,
-                known,
-            )
+        }
+        // Integral charts have whole areas, cheaper to add up again.
+        let known = earlier
+            .filter(|_| !M::GRID_CHARTS)
+            .and_then(|c| area_of_whole_walls(c, &facets))
+            .or_else(|| mesh.wall_area(&facets));
+        assemble_wall(
+            mesh,
+            walls,
+            parts,
+            w,
+            facets,
+            cell_block,
+            cell_chart,
+            singular_vertex,
+            known,
+        )
+    };
+    let built: Vec<Result<Wall, InternalError>> = wall_runs(wall_facets)
+        .into_par_iter()
+        .flat_map_iter(|(first, run)| {
+            (run.into_iter().enumerate()).map(move |(i, facets)| build(first + i, facets))
         })
         .collect();
     built.into_iter().collect()
@@ -532,9 +571,10 @@ fn assemble_wall<M: CellMesh>(
 
 #[cfg(test)]
 mod tests {
-    use super::Area;
+    use super::{wall_runs, Area, WALL_FACET_COST};
     use crate::cells::FacetArea;
     use crate::exact::{Denominator, Fraction, Rational};
+    use crate::ids::FacetId;
     use num_bigint::{BigInt, BigUint};
 
     /// A term: a whole number, or `n / (2^twos · odd)` unreduced, as
@@ -599,5 +639,47 @@ mod tests {
             &(&int(i64::MIN) - &int(1))
                 + &Rational::from_big(BigInt::from(i64::MAX), BigInt::from(5) << 62).unwrap()
         );
+    }
+
+    /// Walls of `sizes` facets (numbered in order) cut into runs.
+    fn runs(sizes: &[usize]) -> Vec<(usize, Vec<Vec<FacetId>>)> {
+        let mut next = 0;
+        let walls = (sizes.iter())
+            .map(|&n| {
+                next += n;
+                (next - n..next).map(FacetId::new).collect()
+            })
+            .collect();
+        wall_runs(walls)
+    }
+
+    /// Runs keep every wall, in order, each run starting at its first
+    /// wall's index; a run closes once it holds a task's facets, so a big
+    /// wall ends its run and small ones gather.
+    #[test]
+    fn wall_runs_cut_by_facets_in_order() {
+        assert!(runs(&[]).is_empty());
+        let task = crate::par::min_len(WALL_FACET_COST);
+        assert!(task > 1);
+        let sizes = [1, task, 1, 1, 3 * task, 0, 2, task - 1, 1, 1];
+        let cut = runs(&sizes);
+        let starts: Vec<usize> = cut.iter().map(|(w, _)| *w).collect();
+        assert_eq!(starts, [0, 2, 5, 8]);
+        let mut w = 0;
+        let mut facet = 0;
+        for (first, run) in &cut {
+            assert_eq!(*first, w);
+            for wall in run {
+                assert_eq!(wall.len(), sizes[w]);
+                for f in wall {
+                    assert_eq!(f.index(), facet);
+                    facet += 1;
+                }
+                w += 1;
+            }
+        }
+        assert_eq!(w, sizes.len());
+        // One wall, however large, is one run.
+        assert_eq!(runs(&[10 * task]).len(), 1);
     }
 }

@@ -118,8 +118,8 @@ pub fn parse(text: &str, path: &Path) -> Result<RawParamMesh, InputError> {
 const TET_PARAMETERS: usize = 12;
 
 /// The fewest tet lines a parallel chunk takes: each holds twelve exact
-/// numbers.
-const MIN_TET_LINES_PER_CHUNK: usize = 256;
+/// numbers, some 2 K instructions to read (see [`crate::par`]).
+const MIN_TET_LINES_PER_CHUNK: usize = crate::par::min_len(2_000);
 
 /// Tet lines per parallel chunk for `nt` tets: two chunks a thread (at
 /// least [`MIN_TET_LINES_PER_CHUNK`] lines), since each chunk reads a wide
@@ -253,7 +253,7 @@ fn read_tets(text: &str, lx: &mut Lexer, nv: usize, nt: usize, m: &mut RawParamM
     }
     m.params = starts
         .par_iter()
-        .with_min_len(1024)
+        .with_min_len(MIN_TET_LINES_PER_CHUNK)
         .map(|&start| {
             let mut tokens = text[start as usize..].split_ascii_whitespace();
             let mut p: [[Rational; 3]; 4] = Default::default();

@@ -9,8 +9,10 @@ use crate::error::{InputError, InputErrorKind, Location};
 /// The most lines a parallel chunk of [`Lexer::parallel_lines`] takes.
 const LINES_PER_CHUNK: usize = 1 << 15;
 
-/// The fewest lines a parallel chunk of [`Lexer::parallel_lines`] takes.
-const MIN_LINES_PER_CHUNK: usize = 512;
+/// The fewest lines a parallel chunk of [`Lexer::parallel_lines`] takes: a
+/// line of three coordinates costs some 500 instructions (see
+/// [`crate::par`]).
+const MIN_LINES_PER_CHUNK: usize = crate::par::min_len(500);
 
 /// How many chunks a short section is split into, so that it is read on
 /// every core too.

@@ -58,8 +58,9 @@ impl Tets<'_> {
     }
 }
 
-/// The fewest input tets a parallel task takes.
-const PAR_CHUNK: usize = 256;
+/// The fewest input tets a parallel task takes: one kept whole costs some
+/// hundred instructions, a split one thousands (see [`crate::par`]).
+const PAR_CHUNK: usize = crate::par::min_len(1_000);
 
 /// A tet while its splits are undone: corners and their parameters, the
 /// latter borrowed from the refined mesh (a parent's corners are all some

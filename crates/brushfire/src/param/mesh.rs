@@ -133,8 +133,16 @@ pub struct TetMesh {
     pub(crate) lineage: Lineage,
 }
 
-/// The fewest items a parallel task takes: smaller inputs stay on one thread.
-const PAR_CHUNK: usize = 1024;
+/// The fewest tets, facets or edges a parallel task of the checks takes:
+/// each costs some hundreds to thousands of instructions (FEMUR_SHELL0: a
+/// tet's orientation 1.7 K, an edge's sweep 4.8 K, a facet's transition
+/// 400; see [`crate::par`]).
+const PAR_CHUNK: usize = crate::par::min_len(1_000);
+
+/// Facets per parallel task of the total volume's exact sum: each task's
+/// sum is merged into the total (a union of factor lists), and the sum
+/// runs beside the fire, on a core the fire leaves free.
+const VOLUME_CHUNK: usize = 1024;
 
 fn error(path: &Path, location: Location, kind: InputErrorKind) -> InputError {
     InputError::new(path, location, kind)
@@ -897,12 +905,12 @@ impl CellMesh for TetMesh {
             let chunks: Vec<Fraction> = self
                 .conn
                 .facet_halves
-                .par_chunks(PAR_CHUNK)
+                .par_chunks(VOLUME_CHUNK)
                 .enumerate()
                 .map(|(chunk, halves)| {
                     let mut sum = FractionSum::default();
                     for (i, &[h0, h1]) in halves.iter().enumerate() {
-                        let f = chunk * PAR_CHUNK + i;
+                        let f = chunk * VOLUME_CHUNK + i;
                         let open = h0 == NO_CELL || h1 == NO_CELL;
                         if open || !self.transitions.get(f, 0).is_identity() {
                             for h in [h0, h1].into_iter().filter(|&h| h != NO_CELL) {

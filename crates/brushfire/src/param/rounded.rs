@@ -10,8 +10,9 @@ use crate::exact::Approx;
 #[cfg(doc)]
 use crate::exact::Rational;
 
-/// The fewest tets a parallel task rounds.
-const PAR_CHUNK: usize = 1024;
+/// The fewest tets a parallel task rounds: some 1.5 K instructions a tet
+/// (see [`crate::par`]).
+const PAR_CHUNK: usize = crate::par::min_len(1_500);
 
 /// Per tet, its corners' parameters as [`Rational::to_f64`] rounds them,
 /// which of them are exactly that double, and which coordinates two of its

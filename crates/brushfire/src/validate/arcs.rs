@@ -160,8 +160,12 @@ fn other_end(ends: [VertexId; 2], v: VertexId) -> Option<VertexId> {
     }
 }
 
-/// Arcs per parallel task of [`check_arcs`].
+/// The most arcs a parallel task of [`check_arcs`] takes.
 const ARC_CHUNK: usize = 1 << 10;
+
+/// About what [`check_arc`] spends on an arc, in instructions: its edges'
+/// surroundings compared along it (thousands; see [`crate::par`]).
+const ARC_COST: usize = 5_000;
 
 /// An arc's walls and sectors, sorted, and what is around one of its edges:
 /// [`check_arc`]'s scratch, kept between arcs to reuse its memory.
@@ -178,7 +182,7 @@ pub(super) fn check_arcs<M: CellMesh>(mesh: &M, c: &Complex, r: &mut Report) {
     super::in_chunks(
         r,
         c.arcs.len(),
-        ARC_CHUNK,
+        crate::par::per_task(c.arcs.len(), ARC_COST, ARC_CHUNK),
         ArcScratch::default,
         |scratch, a, r| check_arc(mesh, c, ArcId::new(a), scratch, r),
     );

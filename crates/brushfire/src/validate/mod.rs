@@ -129,8 +129,10 @@ const CHUNK: usize = 1 << 14;
 /// cut into, so that a small mesh's passes use every core too.
 const SMALL_TASKS: usize = 32;
 
-/// The fewest elements per task of a pass cut into [`SMALL_TASKS`].
-const MIN_CHUNK: usize = 256;
+/// The fewest elements per task of a pass cut into [`SMALL_TASKS`]: a
+/// cell's or an edge's checks cost 1.5–4 K instructions (FEMUR_SHELL0; see
+/// [`crate::par`]).
+const MIN_CHUNK: usize = crate::par::min_len(1_500);
 
 /// Elements per parallel task in a pass over `n` cells, facets or edges:
 /// [`CHUNK`], or fewer on a small mesh (at least [`MIN_CHUNK`]). The
