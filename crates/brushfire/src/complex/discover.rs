@@ -137,10 +137,11 @@ fn discover_over<M: CellMesh>(
     // thread to spare they run side by side (the second is wasted on a
     // round that finds tori). The canonical order both read, and the cell
     // boxes the walk reads, are filled first: neither may wait on a cache
-    // the other's thread is filling.
+    // the other's thread is filling; they read neither each other nor any
+    // other cache, so they are filled side by side (the canonical order of
+    // a small mesh is one sort on one thread).
     let (charts, edges) = if rayon::current_num_threads() > 1 {
-        mesh.canonical();
-        mesh.fill_cell_boxes();
+        rayon::join(|| mesh.canonical(), || mesh.fill_cell_boxes());
         let (charts, edges) = rayon::join(develop, edges_and_walls);
         (charts?, Some(edges))
     } else {

@@ -202,16 +202,37 @@ impl TetMesh {
         // parent with one end replaced, `m` on the open segment in the
         // parent's chart, the root the input tet.
         let refined = input.is_some();
-        let bad = (0..nt)
-            .into_par_iter()
-            .with_min_len(PAR_CHUNK)
-            .find_map_first(|t| {
-                let c = &tets[4 * t..4 * t + 4];
-                if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
-                    return Some((t, true));
-                }
-                (!refined && orientation(&params[t]) <= 0).then_some((t, false))
-            });
+        let first_bad = || {
+            (0..nt)
+                .into_par_iter()
+                .with_min_len(PAR_CHUNK)
+                .find_map_first(|t| {
+                    let c = &tets[4 * t..4 * t + 4];
+                    if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
+                        return Some((t, true));
+                    }
+                    (!refined && orientation(&params[t]) <= 0).then_some((t, false))
+                })
+        };
+        let (nv, file_vertex) = (positions.len(), &|v: VertexId| v.index());
+        let connect = || match &singularities {
+            Singularities::Compute => Connectivity::build(&SHAPE, &tets, nv, path, file_vertex),
+            Singularities::Given { across, .. } => {
+                Connectivity::build_paired(&SHAPE, &tets, nv, across.to_vec(), path, file_vertex)
+            }
+        };
+        // The connectivity reads the corners, not the parameters, and takes
+        // a tet that repeats a vertex too: it is built beside the tets'
+        // check (its serial parts leave a core to the check), whose error,
+        // the first in order, is reported before any of its own. Corners
+        // out of range (a parametrization from memory) are left to the
+        // order of one after the other.
+        let in_range = || {
+            (tets.par_iter())
+                .with_min_len(1 << 12)
+                .all(|v| v.index() < nv)
+        };
+        let (bad, conn) = rayon::join(first_bad, || in_range().then(connect));
         if let Some((t, repeats)) = bad {
             let kind = if repeats {
                 InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex"))
@@ -221,13 +242,7 @@ impl TetMesh {
             };
             return Err(Box::new((error(path, locate(t), kind), params)));
         }
-        let (nv, file_vertex) = (positions.len(), &|v: VertexId| v.index());
-        let conn = match singularities {
-            Singularities::Compute => Connectivity::build(&SHAPE, &tets, nv, path, file_vertex),
-            Singularities::Given { across, .. } => {
-                Connectivity::build_paired(&SHAPE, &tets, nv, across.to_vec(), path, file_vertex)
-            }
-        };
+        let conn = conn.unwrap_or_else(connect);
         let conn = match conn {
             Ok(conn) => conn,
             Err(e) => return Err(Box::new((e, params))),
