@@ -330,6 +330,53 @@ fn broken_hexex_files_name_the_line_and_the_fault() {
     assert!(e.to_string().contains("broken.hexex"), "{e}");
 }
 
+/// The connectivity is built beside the tets' check: a file with a
+/// non-manifold facet (a tet listed twice) and an inverted tet after it is
+/// still refused for the inverted tet, the earlier check, on one thread or
+/// two; without the inverted tet, for the facet.
+#[test]
+fn an_inverted_tet_is_reported_before_the_connectivity_built_beside_it() {
+    use crate::error::Location;
+    let good = cube_text();
+    let first_tet = good
+        .iter()
+        .position(|l| l.split_whitespace().count() == 16)
+        .unwrap();
+    let nt: usize = good[first_tet - 1].trim().parse().unwrap();
+    let last = first_tet + nt - 1;
+    let mut twice = good.clone();
+    twice.insert(first_tet, good[first_tet].clone());
+    twice[first_tet - 1] = (nt + 1).to_string();
+    // The last tet's fourth corner given the first's parameters: volume zero.
+    let mut both = twice.clone();
+    let t: Vec<String> = both[last + 1]
+        .split_whitespace()
+        .map(String::from)
+        .collect();
+    let mut flat = t.clone();
+    flat[13..16].clone_from_slice(&t[4..7]);
+    both[last + 1] = flat.join(" ");
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let e = refused(&twice);
+            assert!(
+                matches!(e.kind, InputErrorKind::NonManifoldFacet { cells: 3, .. }),
+                "{e}"
+            );
+            let e = refused(&both);
+            assert!(
+                matches!(e.kind, InputErrorKind::InvertedChart { tet, .. } if tet == nt),
+                "{e}"
+            );
+            assert_eq!(e.location, Location::Line(last + 2), "{e}");
+        });
+    }
+}
+
 #[test]
 fn a_feature_edge_in_a_flat_given_wall_is_an_arc_for_the_validator_too() {
     // The cube [0, 2]³ cut by the given wall u = 1, with the feature edges
