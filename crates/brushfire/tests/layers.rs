@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 /// unit is a module path; a file belongs to the longest unit that prefixes
 /// its module path.
 const LAYERS: &[&str] = &[
+    "par",
     "exact",
     "ids",
     "seeded",

@@ -610,13 +610,13 @@ mod tests {
         let in_order = parse_in_order(&text, path).unwrap();
         assert_eq!(lines.params, in_order.params);
         // Chunks of other sizes (by the thread count) read the same.
-        for threads in [1, 2, 5] {
+        for (threads, lines) in [(1, 350), (2, 175), (5, 70)] {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()
                 .unwrap();
             let chunks = pool.install(|| tet_lines_per_chunk(700));
-            assert_eq!(chunks, if threads == 1 { 350 } else { 256 });
+            assert_eq!(chunks, lines.max(MIN_TET_LINES_PER_CHUNK));
             let read = pool
                 .install(|| parse_parallel(&text, path))
                 .expect("well-formed");
