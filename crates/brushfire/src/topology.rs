@@ -553,8 +553,10 @@ const VERTICES_PER_TASK: usize = 1 << 13;
 const EDGES_PER_TASK: usize = 1 << 14;
 
 /// The fewest items a parallel task takes, so that a task's setup stays
-/// small beside its work.
-const MIN_ITEMS_PER_TASK: usize = 256;
+/// small beside its work: a vertex of the passes around vertices costs a
+/// few thousand instructions, an edge's fan some 750 (FEMUR_SHELL0; see
+/// [`crate::par`]).
+const MIN_ITEMS_PER_TASK: usize = crate::par::min_len(750);
 
 /// Items per task when `n` items are split into parallel tasks of at most
 /// `most`: about [`TASKS`] tasks on a small mesh, so that its passes use

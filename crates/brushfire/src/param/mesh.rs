@@ -139,8 +139,16 @@ pub struct TetMesh {
     pub(crate) lineage: Lineage,
 }
 
-/// The fewest items a parallel task takes: smaller inputs stay on one thread.
-const PAR_CHUNK: usize = 1024;
+/// The fewest tets, facets or edges a parallel task of the checks takes:
+/// each costs some hundreds to thousands of instructions (FEMUR_SHELL0: a
+/// tet's orientation 1.7 K, an edge's sweep 4.8 K, a facet's transition
+/// 400; see [`crate::par`]).
+const PAR_CHUNK: usize = crate::par::min_len(1_000);
+
+/// Facets per parallel task of the total volume's exact sum: each task's
+/// sum is merged into the total (a union of factor lists), and the sum
+/// runs beside the fire, on a core the fire leaves free.
+const VOLUME_CHUNK: usize = 1024;
 
 fn error(path: &Path, location: Location, kind: InputErrorKind) -> InputError {
     InputError::new(path, location, kind)
@@ -200,16 +208,37 @@ impl TetMesh {
         // parent with one end replaced, `m` on the open segment in the
         // parent's chart, the root the input tet.
         let refined = input.is_some();
-        let bad = (0..nt)
-            .into_par_iter()
-            .with_min_len(PAR_CHUNK)
-            .find_map_first(|t| {
-                let c = &tets[4 * t..4 * t + 4];
-                if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
-                    return Some((t, true));
-                }
-                (!refined && orientation(&params[t]) <= 0).then_some((t, false))
-            });
+        let first_bad = || {
+            (0..nt)
+                .into_par_iter()
+                .with_min_len(PAR_CHUNK)
+                .find_map_first(|t| {
+                    let c = &tets[4 * t..4 * t + 4];
+                    if (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])) {
+                        return Some((t, true));
+                    }
+                    (!refined && orientation(&params[t]) <= 0).then_some((t, false))
+                })
+        };
+        let (nv, file_vertex) = (positions.len(), &|v: VertexId| v.index());
+        let connect = || match &singularities {
+            Singularities::Compute => Connectivity::build(&SHAPE, &tets, nv, path, file_vertex),
+            Singularities::Given { across, .. } => {
+                Connectivity::build_paired(&SHAPE, &tets, nv, across.to_vec(), path, file_vertex)
+            }
+        };
+        // The connectivity reads the corners, not the parameters, and takes
+        // a tet that repeats a vertex too: it is built beside the tets'
+        // check (its serial parts leave a core to the check), whose error,
+        // the first in order, is reported before any of its own. Corners
+        // out of range (a parametrization from memory) are left to the
+        // order of one after the other.
+        let in_range = || {
+            (tets.par_iter())
+                .with_min_len(1 << 12)
+                .all(|v| v.index() < nv)
+        };
+        let (bad, conn) = rayon::join(first_bad, || in_range().then(connect));
         if let Some((t, repeats)) = bad {
             let kind = if repeats {
                 InputErrorKind::DegenerateCell(format!("tet {t} repeats a vertex"))
@@ -219,13 +248,7 @@ impl TetMesh {
             };
             return Err(Box::new((error(path, locate(t), kind), params)));
         }
-        let (nv, file_vertex) = (positions.len(), &|v: VertexId| v.index());
-        let conn = match singularities {
-            Singularities::Compute => Connectivity::build(&SHAPE, &tets, nv, path, file_vertex),
-            Singularities::Given { across, .. } => {
-                Connectivity::build_paired(&SHAPE, &tets, nv, across.to_vec(), path, file_vertex)
-            }
-        };
+        let conn = conn.unwrap_or_else(connect);
         let conn = match conn {
             Ok(conn) => conn,
             Err(e) => return Err(Box::new((e, params))),
@@ -911,12 +934,12 @@ impl CellMesh for TetMesh {
             let chunks: Vec<Fraction> = self
                 .conn
                 .facet_halves
-                .par_chunks(PAR_CHUNK)
+                .par_chunks(VOLUME_CHUNK)
                 .enumerate()
                 .map(|(chunk, halves)| {
                     let mut sum = FractionSum::default();
                     for (i, &[h0, h1]) in halves.iter().enumerate() {
-                        let f = chunk * PAR_CHUNK + i;
+                        let f = chunk * VOLUME_CHUNK + i;
                         let open = h0 == NO_CELL || h1 == NO_CELL;
                         if open || !self.transitions.get(f, 0).is_identity() {
                             for h in [h0, h1].into_iter().filter(|&h| h != NO_CELL) {
