@@ -682,6 +682,28 @@ fn firsts(corners: &[VertexId]) -> impl Iterator<Item = usize> + '_ {
 #[cfg(test)]
 mod tests {
     use crate::generate::bracket;
+    use crate::hex::HexMesh;
+    use crate::ids::VertexId;
+
+    /// The tets of `mesh` tetrahedralized, with their vertex ids shuffled by
+    /// a fixed xorshift from `seed` (so that a tet's lowest corner is at
+    /// any position), and the vertex count.
+    pub(super) fn renumbered_tets(mesh: &HexMesh, seed: u64) -> (Vec<VertexId>, usize) {
+        let raw = crate::generate::tetrahedralize_mesh(mesh, "t.hexex".into());
+        let nv = raw.positions.len();
+        let mut ids: Vec<u32> = (0..nv as u32).collect();
+        let mut x = seed;
+        for i in (1..nv).rev() {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            ids.swap(i, (x % (i as u64 + 1)) as usize);
+        }
+        let cells = (raw.tets.iter().flatten())
+            .map(|&v| VertexId(ids[v as usize]))
+            .collect();
+        (cells, nv)
+    }
 
     /// The parallel passes give the same connectivity on one thread and on
     /// several, with the same ids as first appearance in the cells: on a
@@ -708,7 +730,6 @@ mod tests {
     /// a vertex in no cell has an empty row.
     #[test]
     fn cells_at_vertices_lists_each_cell_once_in_order() {
-        use crate::ids::VertexId;
         use crate::shapes::tet::SHAPE;
         let cells: Vec<VertexId> = [[0, 1, 2, 3], [3, 1, 4, 0], [4, 4, 1, 5], [5, 1, 5, 5]]
             .into_iter()
@@ -729,7 +750,6 @@ mod tests {
     /// instead), and with a tet that repeats a vertex.
     #[test]
     fn tets_find_non_manifold_vertices_as_the_general_path_does() {
-        use crate::ids::VertexId;
         use crate::shapes::tet::SHAPE;
         use std::path::Path;
         let general = super::Shape {
@@ -821,7 +841,6 @@ mod tests {
     /// interior edges.
     #[test]
     fn walked_fans_are_the_grouped_ones() {
-        use crate::ids::VertexId;
         let mesh = bracket().hex_mesh(3).unwrap();
         let hex = &crate::shapes::hex::SHAPE;
         let nv = mesh.vertex_count();
@@ -829,23 +848,8 @@ mod tests {
             walked_and_grouped(hex, &mesh.hexes, &paired(hex, &mesh.hexes, nv), nv);
         assert!(went);
         assert_eq!(Ok(walked), grouped);
-        let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());
-        let nv = raw.positions.len();
-        let mut ids: Vec<u32> = (0..nv as u32).collect();
-        let mut x = 0x2545_f491_u64;
-        for i in (1..nv).rev() {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            ids.swap(i, (x % (i as u64 + 1)) as usize);
-        }
+        let (cells, nv) = renumbered_tets(&mesh, 0x2545_f491);
         let tet = &crate::shapes::tet::SHAPE;
-        let cells: Vec<VertexId> = raw
-            .tets
-            .iter()
-            .flatten()
-            .map(|&v| VertexId(ids[v as usize]))
-            .collect();
         let across = paired(tet, &cells, nv);
         let (went, walked, grouped) = walked_and_grouped(tet, &cells, &across, nv);
         assert!(went);
@@ -860,7 +864,6 @@ mod tests {
     /// mutual, and a pair of facets on different vertices.
     #[test]
     fn the_walk_gives_up_where_an_edge_is_not_one_fan() {
-        use crate::ids::VertexId;
         let tet = &crate::shapes::tet::SHAPE;
         let mesh = bracket().hex_mesh(2).unwrap();
         let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());

@@ -286,23 +286,7 @@ mod tests {
             ..SHAPE
         };
         let mesh = bracket().hex_mesh(2).unwrap();
-        let raw = crate::generate::tetrahedralize_mesh(&mesh, "t.hexex".into());
-        let nv = raw.positions.len();
-        // A fixed shuffle of the vertex ids.
-        let mut ids: Vec<u32> = (0..nv as u32).collect();
-        let mut x = 0x9e37_79b9_u64;
-        for i in (1..nv).rev() {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            ids.swap(i, (x % (i as u64 + 1)) as usize);
-        }
-        let cells: Vec<VertexId> = raw
-            .tets
-            .iter()
-            .flatten()
-            .map(|&v| VertexId(ids[v as usize]))
-            .collect();
+        let (cells, nv) = crate::topology::tests::renumbered_tets(&mesh, 0x9e37_79b9);
         let pair = |shape: &crate::topology::Shape, cells: &[VertexId]| {
             let at = crate::topology::cells_at_vertices(shape, cells, nv);
             super::pair_facets(shape, cells, &at, Path::new("t"), &|v| v.index())
