@@ -556,22 +556,17 @@ const VERTICES_PER_TASK: usize = 1 << 13;
 /// The most edges a parallel task of the fan pass takes.
 const EDGES_PER_TASK: usize = 1 << 14;
 
-/// The fewest items a parallel task takes, so that a task's setup stays
-/// small beside its work: a vertex of the passes around vertices costs a
-/// few thousand instructions, an edge's fan some 750 (FEMUR_SHELL0; see
-/// [`crate::par`]).
-const MIN_ITEMS_PER_TASK: usize = crate::par::min_len(750);
+/// The least an item of the passes costs, in instructions: a vertex of the
+/// passes around vertices costs a few thousand, an edge's fan some 750
+/// (FEMUR_SHELL0; see [`crate::par`]).
+const ITEM_COST: usize = 750;
 
 /// Items per task when `n` items are split into parallel tasks of at most
-/// `most`: about [`TASKS`] tasks on a small mesh, so that its passes use
-/// every core too. A function of `n` alone; the results do not depend on it
-/// anyway, since tasks are combined in order.
+/// `most` ([`crate::par::per_task`]). A function of `n` alone; the results
+/// do not depend on it anyway, since tasks are combined in order.
 fn items_per_task(n: usize, most: usize) -> usize {
-    n.div_ceil(TASKS).clamp(MIN_ITEMS_PER_TASK, most)
+    crate::par::per_task(n, ITEM_COST, most)
 }
-
-/// How many tasks a small mesh's passes are split into.
-const TASKS: usize = 32;
 
 /// The fans of a run of edges: per edge its cell count and whether it is on
 /// the boundary, and the facets and cells of all, edge after edge.

@@ -9,14 +9,9 @@ use crate::error::{InputError, InputErrorKind, Location};
 /// The most lines a parallel chunk of [`Lexer::parallel_lines`] takes.
 const LINES_PER_CHUNK: usize = 1 << 15;
 
-/// The fewest lines a parallel chunk of [`Lexer::parallel_lines`] takes: a
-/// line of three coordinates costs some 500 instructions (see
-/// [`crate::par`]).
-const MIN_LINES_PER_CHUNK: usize = crate::par::min_len(500);
-
-/// How many chunks a short section is split into, so that it is read on
-/// every core too.
-const CHUNKS: usize = 32;
+/// About what a line of three coordinates costs to parse, in instructions
+/// (see [`crate::par`]).
+const LINE_COST: usize = 500;
 
 /// The most tokens a line of [`Lexer::parallel_lines`] may hold.
 pub const MAX_LINE_TOKENS: usize = 16;
@@ -110,9 +105,7 @@ impl<'a> Lexer<'a> {
         tokens: usize,
         parse: impl Fn(&[&str]) -> Option<T> + Sync,
     ) -> Option<Vec<T>> {
-        let lines_per_chunk = n
-            .div_ceil(CHUNKS)
-            .clamp(MIN_LINES_PER_CHUNK, LINES_PER_CHUNK);
+        let lines_per_chunk = crate::par::per_task(n, LINE_COST, LINES_PER_CHUNK);
         self.parallel_lines_in(n, tokens, lines_per_chunk, |_: &mut (), t| parse(t))
     }
 

@@ -125,20 +125,15 @@ impl std::fmt::Display for Validation {
 /// cells, facets and edges.
 const CHUNK: usize = 1 << 14;
 
-/// About how many tasks a pass over fewer than `32 · CHUNK` elements is
-/// cut into, so that a small mesh's passes use every core too.
-const SMALL_TASKS: usize = 32;
-
-/// The fewest elements per task of a pass cut into [`SMALL_TASKS`]: a
-/// cell's or an edge's checks cost 1.5–4 K instructions (FEMUR_SHELL0; see
-/// [`crate::par`]).
-const MIN_CHUNK: usize = crate::par::min_len(1_500);
+/// About what a cell's or an edge's checks cost, in instructions: 1.5–4 K
+/// (FEMUR_SHELL0; see [`crate::par`]).
+const ELEMENT_COST: usize = 1_500;
 
 /// Elements per parallel task in a pass over `n` cells, facets or edges:
-/// [`CHUNK`], or fewer on a small mesh (at least [`MIN_CHUNK`]). The
+/// [`CHUNK`], or fewer on a small mesh ([`crate::par::per_task`]). The
 /// reports are merged in order, so the tasks' sizes do not change them.
 fn chunk(n: usize) -> usize {
-    n.div_ceil(SMALL_TASKS).clamp(MIN_CHUNK, CHUNK)
+    crate::par::per_task(n, ELEMENT_COST, CHUNK)
 }
 
 /// Run `check` on every element of `0..n` in parallel chunks of `chunk`,
